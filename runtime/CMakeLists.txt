@@ -1,0 +1,13 @@
+# The runtime: loads and runs variants on a host. It links GL hosts and GLM only, never the
+# compiler libraries, so an application shipping pre-built variants stays small.
+add_library(shaderbake_runtime STATIC
+  gl_api.cpp
+  gl_program.cpp
+  osmesa_host.cpp
+  egl_host.cpp
+  camera.cpp
+  frame.cpp
+)
+target_include_directories(shaderbake_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(shaderbake_runtime PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake_runtime PUBLIC glm::glm PkgConfig::OSMESA PkgConfig::EGL)

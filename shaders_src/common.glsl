@@ -1,0 +1,37 @@
+// Types and constants shared by every part of the tracer.
+
+const float SB_PI = 3.14159265358979;
+const float SB_INF = 1.0e30;
+// Relative offset for secondary-ray origins: scaled by the hit point's magnitude so the
+// offset stays above float32 rounding far from the origin (no acne, no leaks).
+const float SB_EPS = 1.0e-4;
+
+// Material kinds, as baked into the w component of sb_mat_albedo.
+const float SB_KIND_DIFFUSE = 0.0;
+const float SB_KIND_MIRROR = 1.0;
+const float SB_KIND_GLASS = 2.0;
+const float SB_KIND_METAL = 3.0;
+const float SB_KIND_EMISSIVE = 4.0;
+
+struct Ray {
+  vec3 origin;
+  vec3 dir;
+};
+
+// The closest hit found so far. uv and tangent are only meaningful for textured objects.
+struct Hit {
+  float t;
+  vec3 normal;
+  int material;
+  vec2 uv;
+  vec3 tangent;
+};
+
+Hit sb_no_hit() {
+  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n) {
+  float scale = max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
+  return p + n * (SB_EPS * scale);
+}

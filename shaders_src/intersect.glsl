@@ -1,0 +1,166 @@
+// Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
+// Rays are normalised (|dir| = 1).
+
+// Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
+// r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
+// two roots come from the stable q = b' + sign(b') sqrt(disc).
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  vec3 perp = f + b * ray.dir;
+  float r2 = sphere.w * sphere.w;
+  float disc = r2 - dot(perp, perp);
+  float t = SB_INF;
+  if (disc >= 0.0) {
+    float c = dot(f, f) - r2;
+    float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+    float t0 = q != 0.0 ? c / q : 0.0;
+    float t1 = q;
+    float near_t = min(t0, t1);
+    float far_t = max(t0, t1);
+    t = near_t > t_min ? near_t : (far_t > t_min ? far_t : SB_INF);
+  }
+  return t;
+}
+
+// Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
+float sb_hit_plane(Ray ray, vec4 plane, float t_min) {
+  float denom = dot(plane.xyz, ray.dir);
+  float t = SB_INF;
+  if (abs(denom) > 1.0e-12) {
+    float tp = (plane.w - dot(plane.xyz, ray.origin)) / denom;
+    t = tp > t_min ? tp : SB_INF;
+  }
+  return t;
+}
+
+// Disc: the plane through the centre, then the distance test in plane coordinates.
+float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min) {
+  float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
+  if (t < SB_INF) {
+    vec3 q = ray.origin - centre_radius.xyz + t * ray.dir;
+    t = dot(q, q) <= centre_radius.w * centre_radius.w ? t : SB_INF;
+  }
+  return t;
+}
+
+// Triangle (Moller-Trumbore) from a vertex and two edges; both sides hit.
+float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
+  vec3 p = cross(ray.dir, e2);
+  float det = dot(e1, p);
+  float t = SB_INF;
+  if (abs(det) > 1.0e-12) {
+    float inv_det = 1.0 / det;
+    vec3 s = ray.origin - v0;
+    float u = dot(s, p) * inv_det;
+    vec3 q = cross(s, e1);
+    float v = dot(ray.dir, q) * inv_det;
+    float tt = dot(e2, q) * inv_det;
+    bool inside = u >= 0.0 && v >= 0.0 && u + v <= 1.0;
+    t = inside && tt > t_min ? tt : SB_INF;
+  }
+  return t;
+}
+
+#if SB_HAS_TORUS
+// Torus around the local z axis (major radius R, minor radius r), solved as a quartic
+// after Inigo Quilez. The ray origin is first moved to the entry point of the bounding
+// sphere (radius R + 2r), so the quartic's coefficients stay small for far cameras; t is
+// shifted back at the end.
+float sb_torus_quartic(vec3 ro, vec3 rd, float big_r, float small_r) {
+  float po = 1.0;
+  float big_r2 = big_r * big_r;
+  float small_r2 = small_r * small_r;
+  float m = dot(ro, ro);
+  float n = dot(ro, rd);
+  float k = (m - small_r2 - big_r2) * 0.5;
+  float k3 = n;
+  float k2 = n * n + big_r2 * rd.z * rd.z + k;
+  float k1 = k * n + big_r2 * ro.z * rd.z;
+  float k0 = k * k + big_r2 * ro.z * ro.z - big_r2 * small_r2;
+  // Keep |c1| away from zero by solving for 1/t instead.
+  if (abs(k3 * (k3 * k3 - k2) + k1) < 0.01) {
+    po = -1.0;
+    float tmp = k1;
+    k1 = k3;
+    k3 = tmp;
+    k0 = 1.0 / k0;
+    k1 = k1 * k0;
+    k2 = k2 * k0;
+    k3 = k3 * k0;
+  }
+  float c2 = (2.0 * k2 - 3.0 * k3 * k3) / 3.0;
+  float c1 = 2.0 * (k3 * (k3 * k3 - k2) + k1);
+  float c0 = (k3 * (k3 * (-3.0 * k3 * k3 + 4.0 * k2) - 8.0 * k1) + 4.0 * k0) / 3.0;
+  float qq = c2 * c2 + c0;
+  float rr = 3.0 * c0 * c2 - c2 * c2 * c2 - c1 * c1;
+  float h = rr * rr - qq * qq * qq;
+  float z = 0.0;
+  if (h < 0.0) {
+    float sq = sqrt(qq);
+    z = 2.0 * sq * cos(acos(clamp(rr / (sq * qq), -1.0, 1.0)) / 3.0);
+  } else {
+    float sq = pow(sqrt(h) + abs(rr), 1.0 / 3.0);
+    z = (rr >= 0.0 ? 1.0 : -1.0) * abs(sq + qq / sq);
+  }
+  z = c2 - z;
+  float d1 = z - 3.0 * c2;
+  float d2 = z * z - 3.0 * c0;
+  float result = SB_INF;
+  bool valid = true;
+  if (abs(d1) < 1.0e-4) {
+    valid = d2 >= 0.0;
+    d2 = sqrt(max(d2, 0.0));
+  } else {
+    valid = d1 >= 0.0;
+    d1 = sqrt(max(d1, 0.0) * 0.5);
+    d2 = d1 != 0.0 ? c1 / d1 : 0.0;
+  }
+  if (valid) {
+    float h1 = d1 * d1 - z + d2;
+    if (h1 > 0.0) {
+      h1 = sqrt(h1);
+      float t1 = -d1 - h1 - k3;
+      float t2 = -d1 + h1 - k3;
+      t1 = po < 0.0 ? 2.0 / t1 : t1;
+      t2 = po < 0.0 ? 2.0 / t2 : t2;
+      if (t1 > 0.0) result = t1;
+      if (t2 > 0.0) result = min(result, t2);
+    }
+    float h2 = d1 * d1 - z - d2;
+    if (h2 > 0.0) {
+      h2 = sqrt(h2);
+      float t1 = d1 - h2 - k3;
+      float t2 = d1 + h2 - k3;
+      t1 = po < 0.0 ? 2.0 / t1 : t1;
+      t2 = po < 0.0 ? 2.0 / t2 : t2;
+      if (t1 > 0.0) result = min(result, t1);
+      if (t2 > 0.0) result = min(result, t2);
+    }
+  }
+  return result;
+}
+
+// A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
+float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min) {
+  vec3 ro = (ray.origin - centre) * frame;
+  vec3 rd = ray.dir * frame;
+  float bound = big_r + 2.0 * small_r;
+  float b = dot(ro, rd);
+  vec3 perp = ro - b * rd;
+  float disc = bound * bound - dot(perp, perp);
+  float t = SB_INF;
+  if (disc > 0.0) {
+    float shift = max(0.0, -b - sqrt(disc));
+    float tl = sb_torus_quartic(ro + shift * rd, rd, big_r, small_r);
+    t = tl < SB_INF && tl + shift > t_min ? tl + shift : SB_INF;
+  }
+  return t;
+}
+
+vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
+  vec3 p = (p_world - centre) * frame;
+  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
+  return normalize(frame * n);
+}
+#endif

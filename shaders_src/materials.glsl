@@ -1,0 +1,45 @@
+// Materials: the baked tables are indexed through a constant-bound loop, so the lookup
+// stays legal GLSL ES 1.00 (Appendix A: non-uniform arrays indexed by loop indices only).
+
+struct Material {
+  vec3 albedo;
+  float kind;
+  float specular;
+  float shininess;
+  float ior;
+  vec3 n;  // metal: real part of the complex index, per channel
+  vec3 k;  // metal: extinction coefficient, per channel
+  int texture;
+  int normal_map;
+};
+
+Material sb_material(int id) {
+  Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
+  SB_UNROLL for (int i = 0; i < SB_NUM_MATERIALS; i++) {
+    if (i == id) {
+      m = Material(sb_mat_albedo[i].rgb, sb_mat_albedo[i].w, sb_mat_spec[i].x, sb_mat_spec[i].y,
+                   sb_mat_spec[i].z, sb_mat_n[i].rgb, sb_mat_k[i].rgb, int(sb_mat_n[i].w),
+                   int(sb_mat_k[i].w));
+    }
+  }
+  return m;
+}
+
+// Schlick's approximation for dielectrics and for tinted mirrors (f0 per channel).
+vec3 sb_fresnel_schlick(float cos_theta, vec3 f0) {
+  float m = clamp(1.0 - cos_theta, 0.0, 1.0);
+  float m2 = m * m;
+  return f0 + (vec3(1.0) - f0) * (m2 * m2 * m);
+}
+
+// Fresnel reflectance of a conductor with complex index n + ik, unpolarised light: this is
+// what makes gold look like gold rather than like a yellow mirror.
+vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k) {
+  float c = clamp(cos_theta, 0.0, 1.0);
+  float c2 = c * c;
+  vec3 nk2 = n * n + k * k;
+  vec3 two_nc = 2.0 * n * c;
+  vec3 rs = (nk2 - two_nc + c2) / (nk2 + two_nc + c2);
+  vec3 rp = (nk2 * c2 - two_nc + 1.0) / (nk2 * c2 + two_nc + 1.0);
+  return 0.5 * (rs + rp);
+}

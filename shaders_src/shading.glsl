@@ -1,0 +1,50 @@
+// Local shading: ambient + Blinn-Phong per point light, with shadow rays; the sky; the glow.
+
+vec3 sb_background(vec3 dir) {
+#if SB_HAS_SKY_TEXTURE
+  return sb_sample_sky(sb_direction_uv(dir));
+#else
+  return SB_BACKGROUND;
+#endif
+}
+
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
+  if (m.kind == SB_KIND_EMISSIVE) return albedo;
+  vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
+  vec3 color = SB_AMBIENT * diffuse_weight;
+  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+    vec3 to_light = sb_light_pos[i] - p;
+    float dist = length(to_light);
+    vec3 l = to_light / dist;
+    float ndl = dot(n, l);
+    if (ndl > 0.0) {
+      float visible = 1.0;
+#if SB_SHADOWS
+      if (cfg_shadows && sb_occluded(Ray(sb_offset_origin(p, n), l), dist)) visible = 0.0;
+#endif
+      vec3 h = normalize(l - ray.dir);
+      float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
+      color += visible * sb_light_color[i] * (diffuse_weight * ndl + vec3(spec));
+    }
+  }
+  return color;
+}
+
+#if SB_HAS_GLOW
+// The halo around a glowing sphere (the sun): light scattered towards rays that pass near
+// it, falling off with the distance of closest approach; only in front of the hit.
+vec3 sb_glow(Ray ray, float hit_t) {
+  vec3 glow = vec3(0.0);
+  SB_UNROLL for (int i = 0; i < SB_NUM_GLOWS; i++) {
+    vec3 to_centre = sb_glow_sphere[i].xyz - ray.origin;
+    float t_close = dot(to_centre, ray.dir);
+    if (t_close > 0.0 && t_close < hit_t + sb_glow_sphere[i].w) {
+      vec3 perp = to_centre - t_close * ray.dir;
+      float d = max(length(perp) - sb_glow_sphere[i].w, 0.0);
+      float x = clamp(1.0 - d / sb_glow_color[i].w, 0.0, 1.0);
+      glow += sb_glow_color[i].rgb * (x * x * x);
+    }
+  }
+  return glow;
+}
+#endif

@@ -1,0 +1,24 @@
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+
+# The core library: every pipeline stage, one source file each. The CLI and the tests link it.
+add_library(shaderbake_core STATIC
+  diagnostics.cpp
+  json_source.cpp
+  scene.cpp
+  preprocess.cpp
+  bake.cpp
+  fsutil.cpp
+  source_map.cpp
+  image.cpp
+  textures.cpp
+  render.cpp
+)
+target_include_directories(shaderbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(shaderbake_core PRIVATE
+  SHADERBAKE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders_src")
+target_compile_options(shaderbake_core PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime PkgConfig::STB)
+
+add_executable(shaderbake main.cpp commands.cpp render_command.cpp)
+target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)

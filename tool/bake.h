@@ -1,0 +1,51 @@
+// Baking: the scene's objects, materials, lights and pinned settings become GLSL constants
+// in the master shader, and every part the scene does not use is left out.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+#include "preprocess.h"
+#include "scene.h"
+
+namespace sb {
+
+struct UniformInfo {
+  std::string name;
+  std::string type;  // GLSL type: "vec3", "float", "int", "bool", "sampler2D"
+  std::string role;  // "camera", "time", "setting", "texture"
+};
+
+struct SamplerBinding {
+  std::string uniform;  // "t_earth"
+  std::string texture;  // the scene's texture name
+  int unit = 0;
+};
+
+struct BakedShader {
+  SourceText fragment;  // #version 450, OpenGL semantics
+  SourceText vertex;
+  FeatureFlags features;
+  std::vector<UniformInfo> uniforms;  // both stages, in binding order
+  std::vector<SamplerBinding> samplers;
+  std::vector<std::string> live_settings;
+  int max_depth = 8;    // the deepest ray level the shader can trace
+  int trace_steps = 8;  // the trace loop's constant bound
+};
+
+struct BakeOptions {
+  std::filesystem::path shader_dir;  // holds tracer.frag, quad.vert and their includes
+};
+
+std::filesystem::path default_shader_dir();
+
+std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,
+                                      Diagnostics& diags);
+
+// A float as a GLSL literal that reads back to the same float32 ("1.0", "-0.25", "1e-06").
+std::string glsl_float(double v);
+
+}  // namespace sb

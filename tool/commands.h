@@ -1,0 +1,19 @@
+// The CLI's subcommands. Each parses into an options struct and calls the core library.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <map>
+#include <string>
+
+namespace sb {
+
+using CommandRunners = std::map<std::string, std::function<int()>>;
+
+void register_commands(CLI::App& app);
+int run_selected_command(CLI::App& app);
+
+// Defined beside the stages they drive.
+void register_render_command(CLI::App& app, CommandRunners& runners);
+
+}  // namespace sb

@@ -1,0 +1,160 @@
+#include "render.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "runtime/frame.h"
+#include "runtime/gl_program.h"
+#include "runtime/osmesa_host.h"
+#include "source_map.h"
+#include "textures.h"
+
+namespace sb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+sbrt::FrameState frame_state(const RenderRequest& r) {
+  sbrt::FrameState s;
+  s.camera = sbrt::camera_look_at(glm::vec3(r.view.position), glm::vec3(r.view.target),
+                                  static_cast<float>(r.view.fov_y_deg));
+  s.aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
+  s.time = static_cast<float>(r.time);
+  s.settings = scene_setting_values(*r.scene);
+  for (const auto& [name, value] : r.settings) s.settings[name] = value;
+  return s;
+}
+
+std::vector<Image> scene_textures(const Scene& scene) {
+  std::vector<Image> images;
+  for (const auto& t : scene.textures) {
+    auto kind = texture_kind_from_name(t.generator);
+    images.push_back(kind ? generate_texture(*kind, t.width, t.height) : Image{});
+  }
+  return images;
+}
+
+}  // namespace
+
+std::map<std::string, int> scene_setting_values(const Scene& scene) {
+  const Settings& s = scene.settings;
+  std::map<std::string, int> out;
+  if (s.max_depth.live) out["cfg_depth"] = s.max_depth.value;
+  if (s.shadows.live) out["cfg_shadows"] = s.shadows.value ? 1 : 0;
+  if (s.glow.live) out["cfg_glow"] = s.glow.value ? 1 : 0;
+  if (s.normal_maps.live) out["cfg_normal_maps"] = s.normal_maps.value ? 1 : 0;
+  if (s.color_mode.live) out["cfg_color_mode"] = static_cast<int>(s.color_mode.value);
+  return out;
+}
+
+bool parse_setting_override(const std::string& text, std::string* name, int* value,
+                            std::string* error) {
+  auto eq = text.find('=');
+  if (eq == std::string::npos) {
+    *error = "expected SETTING=VALUE, got \"" + text + "\"";
+    return false;
+  }
+  std::string key = text.substr(0, eq), val = text.substr(eq + 1);
+  static const std::map<std::string, std::string> kNames = {
+      {"depth", "cfg_depth"},         {"max_depth", "cfg_depth"},
+      {"shadows", "cfg_shadows"},     {"glow", "cfg_glow"},
+      {"normal_maps", "cfg_normal_maps"}, {"color_mode", "cfg_color_mode"}};
+  auto it = kNames.find(key);
+  if (it == kNames.end()) {
+    *error = "unknown setting \"" + key + "\" (expected depth, shadows, glow, normal_maps or "
+             "color_mode)";
+    return false;
+  }
+  *name = it->second;
+  if (key == "color_mode") {
+    auto mode = color_mode_from_name(val);
+    if (!mode) {
+      *error = "unknown colour mode \"" + val + "\" (expected RGB, BRB, BRR, RBB or GGR)";
+      return false;
+    }
+    *value = static_cast<int>(*mode);
+    return true;
+  }
+  if (val == "true" || val == "on") val = "1";
+  if (val == "false" || val == "off") val = "0";
+  try {
+    std::size_t used = 0;
+    *value = std::stoi(val, &used);
+    if (used != val.size()) throw std::invalid_argument(val);
+  } catch (const std::exception&) {
+    *error = "setting \"" + key + "\" needs an integer or on/off, got \"" + val + "\"";
+    return false;
+  }
+  if (*name == "cfg_depth" && (*value < 1 || *value > 8)) {
+    *error = "depth must be in 1..8, got " + val;
+    return false;
+  }
+  return true;
+}
+
+std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
+  std::string error;
+  sbrt::OsmesaOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  auto host = sbrt::OsmesaHost::create(options, &error);
+  if (!host) {
+    diags.error({}, "OSMesa: " + error);
+    return std::nullopt;
+  }
+  const sbrt::GlApi& gl = host->gl();
+  RenderResult result;
+  result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  auto start = Clock::now();
+  auto compiled = sbrt::compile_program(gl, request.vertex.str(), request.fragment.str(),
+                                        {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
+  result.compile_link_ms = ms_since(start);
+  result.driver_log = compiled.log;
+  if (!compiled.ok) {
+    bool mapped = add_compiler_log(compiled.log, request.fragment, diags, "");
+    if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
+    return std::nullopt;
+  }
+  std::vector<Image> images = scene_textures(*request.scene);
+  std::vector<sbrt::TextureUpload> uploads;
+  for (std::size_t i = 0; i < request.scene->textures.size(); ++i) {
+    uploads.push_back({"t_" + request.scene->textures[i].name, images[i].width, images[i].height,
+                       images[i].rgba.data()});
+  }
+  auto textures = sbrt::upload_textures(gl, compiled.program, uploads);
+  sbrt::FullscreenQuad quad;
+  if (!quad.create(gl, &error)) {
+    diags.error({}, error);
+    return std::nullopt;
+  }
+  gl.UseProgram(compiled.program);
+  sbrt::apply_frame(gl, compiled.program, frame_state(request));
+  gl.Viewport(0, 0, request.width, request.height);
+  quad.draw(gl);
+  gl.Finish();
+  result.first_frame_ms = ms_since(start);
+  std::vector<double> times;
+  for (int i = 0; i < request.frames; ++i) {
+    auto t = Clock::now();
+    quad.draw(gl);
+    gl.Finish();
+    times.push_back(ms_since(t));
+  }
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    result.frame_ms = times[times.size() / 2];
+  }
+  result.image.width = request.width;
+  result.image.height = request.height;
+  result.image.rgba = host->read_rgba();
+  quad.destroy(gl);
+  sbrt::delete_textures(gl, textures);
+  gl.DeleteProgram(compiled.program);
+  return result;
+}
+
+}  // namespace sb

@@ -1,0 +1,45 @@
+// Rendering a baked or compiled tracer under OSMesa: the scene supplies textures, views and
+// live settings. Used by `shaderbake render` and by the rendering tests.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "diagnostics.h"
+#include "image.h"
+#include "preprocess.h"
+#include "scene.h"
+
+namespace sb {
+
+struct RenderRequest {
+  const Scene* scene = nullptr;
+  SourceText vertex;
+  SourceText fragment;
+  int width = 800;
+  int height = 600;
+  CameraView view;
+  double time = 0.0;
+  std::map<std::string, int> settings;  // overrides of live settings: "cfg_depth" -> 3
+  int frames = 1;                       // frames drawn after the first, for timing
+};
+
+struct RenderResult {
+  Image image;
+  std::string gl_version;
+  std::string driver_log;  // compile and link info logs
+  double compile_link_ms = 0;
+  double first_frame_ms = 0;  // compile + link + first draw (llvmpipe compiles at first draw)
+  double frame_ms = 0;        // median of the frames after the first
+};
+
+// The live settings' values from the scene, by uniform name.
+std::map<std::string, int> scene_setting_values(const Scene& scene);
+// Parses "shadows=0", "depth=3", "color_mode=BRB" into uniform name and value.
+bool parse_setting_override(const std::string& text, std::string* name, int* value,
+                            std::string* error);
+
+std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags);
+
+}  // namespace sb
