@@ -27,6 +27,10 @@ struct Hit {
   vec3 tangent;
 };
 
+// Settings are pinned (const bool) or live (uniform int: SPIR-V has no bool uniforms).
+bool sb_on(bool pinned) { return pinned; }
+bool sb_on(int live) { return live != 0; }
+
 Hit sb_no_hit() {
   return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
 }

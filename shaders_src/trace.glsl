@@ -29,7 +29,7 @@ vec3 sb_trace(Ray primary) {
     bool alive = false;
     Hit hit = sb_find_closest(ray);
 #if SB_HAS_GLOW
-    if (cfg_glow) color += coeff * sb_glow(ray, hit.t);
+    if (sb_on(cfg_glow)) color += coeff * sb_glow(ray, hit.t);
 #endif
     if (hit.material < 0) {
       color += coeff * sb_background(ray.dir);
@@ -43,7 +43,7 @@ vec3 sb_trace(Ray primary) {
       if (m.texture >= 0) albedo *= sb_sample_texture(m.texture, hit.uv);
 #endif
 #if SB_HAS_NORMAL_MAPS
-      if (cfg_normal_maps && m.normal_map >= 0) {
+      if (sb_on(cfg_normal_maps) && m.normal_map >= 0) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
 #endif

@@ -1,1 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Every unit, golden and rendering test links the core library, as glslc's tests do.
+file(GLOB SB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(shaderbake_tests ${SB_TEST_SOURCES})
+target_compile_options(shaderbake_tests PRIVATE ${SB_WARNINGS})
+target_compile_definitions(shaderbake_tests PRIVATE
+  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
+target_link_libraries(shaderbake_tests PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
+add_dependencies(shaderbake_tests shaderbake)
+gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -12,13 +12,26 @@ add_library(shaderbake_core STATIC
   image.cpp
   textures.cpp
   render.cpp
+  target.cpp
+  spirv_compile.cpp
+  optimize.cpp
+  emit.cpp
+  fixups.cpp
+  validate.cpp
+  pipeline.cpp
+  manifest.cpp
+  build.cpp
 )
 target_include_directories(shaderbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(shaderbake_core PRIVATE
   SHADERBAKE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders_src")
 target_compile_options(shaderbake_core PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime PkgConfig::STB)
+target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime PkgConfig::STB
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt
+  spirv-cross-glsl spirv-cross-core Threads::Threads OpenSSL::Crypto)
 
-add_executable(shaderbake main.cpp commands.cpp render_command.cpp)
+add_executable(shaderbake main.cpp commands.cpp render_command.cpp compile_command.cpp
+  build_command.cpp compare_command.cpp)
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)
+target_compile_definitions(shaderbake PRIVATE SHADERBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -264,9 +264,9 @@ void SceneBaker::emit_settings() {
   auto boolean = [&](const Setting<bool>& setting, const char* name, const char* flag) {
     flags_[flag] = setting.live || setting.value;
     if (setting.live) {
-      line(std::string("uniform bool ") + name + ";", setting.loc);
+      line(std::string("uniform int ") + name + ";  // 0 or 1", setting.loc);
       out_.live_settings.push_back(name);
-      out_.uniforms.push_back({name, "bool", "setting"});
+      out_.uniforms.push_back({name, "int", "setting"});
     } else if (setting.value) {
       line(std::string("const bool ") + name + " = true;", setting.loc);
     }

@@ -60,6 +60,9 @@ void add_bake(CLI::App& app) {
 void register_commands(CLI::App& app) {
   add_bake(app);
   register_render_command(app, runners());
+  register_compile_command(app, runners());
+  register_build_command(app, runners());
+  register_compare_command(app, runners());
 }
 
 int run_selected_command(CLI::App& app) {

@@ -15,5 +15,8 @@ int run_selected_command(CLI::App& app);
 
 // Defined beside the stages they drive.
 void register_render_command(CLI::App& app, CommandRunners& runners);
+void register_compile_command(CLI::App& app, CommandRunners& runners);
+void register_build_command(CLI::App& app, CommandRunners& runners);
+void register_compare_command(CLI::App& app, CommandRunners& runners);
 
 }  // namespace sb

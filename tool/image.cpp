@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <system_error>
+#include <utility>
 
 // The stb implementations live in the system libstb (link -lstb); defining
 // STB_IMAGE_IMPLEMENTATION here would duplicate them.
@@ -143,8 +144,8 @@ bool write_png_atomic(const std::filesystem::path& path, const Image& image, std
   }
   std::filesystem::rename(temp, path, ec);
   if (ec) {
-    set_error(error, "cannot rename " + temp.string() + " to " + path.string() + ": " +
-                         ec.message());
+    set_error(error,
+              "cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
     return false;
@@ -200,8 +201,7 @@ std::optional<ImageDiff> compare_images(const Image& a, const Image& b, int thre
     d.rmse = std::sqrt(sum_squares / (static_cast<double>(d.pixels) * 3));
     d.share_over = static_cast<double>(d.pixels_over) / static_cast<double>(d.pixels);
   }
-  d.psnr = d.rmse == 0 ? std::numeric_limits<double>::infinity()
-                       : 20 * std::log10(255.0 / d.rmse);
+  d.psnr = d.rmse == 0 ? std::numeric_limits<double>::infinity() : 20 * std::log10(255.0 / d.rmse);
   return d;
 }
 

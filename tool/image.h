@@ -28,12 +28,12 @@ std::optional<Image> read_png(const std::filesystem::path& path, std::string* er
 
 struct ImageDiff {
   std::int64_t pixels = 0;
-  double rmse = 0;  // over RGB, in 0..255 units
-  double psnr = 0;  // dB, +infinity when identical
+  double rmse = 0;   // over RGB, in 0..255 units
+  double psnr = 0;   // dB, +infinity when identical
   int max_diff = 0;  // max abs per-channel difference, 0..255
   int threshold = 1;
   std::int64_t pixels_over = 0;  // pixels with any RGB channel differing by more than threshold
-  double share_over = 0;  // pixels_over / pixels (0 for empty images)
+  double share_over = 0;         // pixels_over / pixels (0 for empty images)
 };
 
 // Compares RGB channels (alpha ignored, since renders may differ there without any visible

@@ -39,18 +39,26 @@ std::uint32_t hash3(int x, int y, int z, std::uint32_t seed) {
 }
 
 // Uniform in [0, 1) from the top 24 bits, which are exactly representable.
-double unit(std::uint32_t h) { return static_cast<double>(h >> 8) * (1.0 / 16777216.0); }
+double unit(std::uint32_t h) {
+  return static_cast<double>(h >> 8) * (1.0 / 16777216.0);
+}
 
 // Successive independent values for one cell.
-double unit_n(std::uint32_t h, std::uint32_t n) { return unit(mix32(h + n * 0x632be5abU)); }
+double unit_n(std::uint32_t h, std::uint32_t n) {
+  return unit(mix32(h + n * 0x632be5abU));
+}
 
 double smoothstep(double e0, double e1, double x) {
   const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
   return t * t * (3 - 2 * t);
 }
 
-double lerp(double a, double b, double t) { return a + (b - a) * t; }
-dvec3 mix(const dvec3& a, const dvec3& b, double t) { return a + (b - a) * t; }
+double lerp(double a, double b, double t) {
+  return a + (b - a) * t;
+}
+dvec3 mix(const dvec3& a, const dvec3& b, double t) {
+  return a + (b - a) * t;
+}
 
 // Lattice periods for tileable noise; 0 means the axis does not wrap.
 struct Period {
@@ -74,34 +82,38 @@ int fast_floor(double x) {
 // Perlin's improved-noise gradients: the 12 cube edge directions (4 repeated to make 16), which
 // avoid the axis-aligned artefacts of random gradients. A table lookup keeps the loop branchless.
 struct Gradient {
-  double x, y, z;
+  double x = 0;
+  double y = 0;
+  double z = 0;
 };
 constexpr std::array<Gradient, 16> kGradients{{{1, 1, 0},
-                                                {-1, 1, 0},
-                                                {1, -1, 0},
-                                                {-1, -1, 0},
-                                                {1, 0, 1},
-                                                {-1, 0, 1},
-                                                {1, 0, -1},
-                                                {-1, 0, -1},
-                                                {0, 1, 1},
-                                                {0, -1, 1},
-                                                {0, 1, -1},
-                                                {0, -1, -1},
-                                                {1, 1, 0},
-                                                {-1, 1, 0},
-                                                {0, -1, 1},
-                                                {0, -1, -1}}};
+                                               {-1, 1, 0},
+                                               {1, -1, 0},
+                                               {-1, -1, 0},
+                                               {1, 0, 1},
+                                               {-1, 0, 1},
+                                               {1, 0, -1},
+                                               {-1, 0, -1},
+                                               {0, 1, 1},
+                                               {0, -1, 1},
+                                               {0, 1, -1},
+                                               {0, -1, -1},
+                                               {1, 1, 0},
+                                               {-1, 1, 0},
+                                               {0, -1, 1},
+                                               {0, -1, -1}}};
 
 double grad_dot(std::uint32_t h, double x, double y, double z) {
   const Gradient& g = kGradients[h >> 28];
   return g.x * x + g.y * y + g.z * z;
 }
 
-double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+double fade(double t) {
+  return t * t * t * (t * (t * 6 - 15) + 10);
+}
 
-// 3D gradient noise in roughly [-1, 1]. The lattice hash is split per axis so the eight corners
-// share the multiplications.
+// 3D gradient noise in roughly [-1, 1]. The lattice hash is hash3, split per axis so the eight
+// corners share the multiplications.
 double gradient_noise(const dvec3& p, std::uint32_t seed, const Period& period = {}) {
   const int ix = fast_floor(p.x);
   const int iy = fast_floor(p.y);
@@ -136,16 +148,34 @@ dvec3 octave_shift(int octave) {
   return dvec3(0.3183, 0.5774, 0.7071) * static_cast<double>(octave + 1);
 }
 
-Period doubled(const Period& p) { return {p.x * 2, p.y * 2, p.z * 2}; }
+Period doubled(const Period& p) {
+  return {p.x * 2, p.y * 2, p.z * 2};
+}
 
-// Fractal sum; `ridged` sums 1-|noise| for sharp crests (mountain ranges, marble veins).
-double fbm(dvec3 p, int octaves, std::uint32_t seed, Period period = {}, bool ridged = false) {
+// Plain sums signed noise; Ridged sums 1-|noise| for sharp crests (mountain ranges); Turbulent
+// sums |noise|, the classic input for marble veins.
+enum class Octaves { Plain, Ridged, Turbulent };
+
+double shape(double n, Octaves style) {
+  switch (style) {
+    case Octaves::Ridged:
+      return 1 - std::abs(n);
+    case Octaves::Turbulent:
+      return std::abs(n);
+    case Octaves::Plain:
+      break;
+  }
+  return n;
+}
+
+double fbm(dvec3 p, int octaves, std::uint32_t seed, Period period = {},
+           Octaves style = Octaves::Plain) {
   double sum = 0;
   double amplitude = 0.5;
   for (int o = 0; o < octaves; ++o) {
-    const double n = gradient_noise(p + octave_shift(o), seed + static_cast<std::uint32_t>(o),
-                                    period);
-    sum += amplitude * (ridged ? 1 - std::abs(n) : n);
+    const double n =
+        gradient_noise(p + octave_shift(o), seed + static_cast<std::uint32_t>(o), period);
+    sum += amplitude * shape(n, style);
     p *= 2.0;
     period = doubled(period);
     amplitude *= 0.5;
@@ -231,7 +261,9 @@ auto sample_sphere(const SphereGrid& g, F&& f) {
   return values;
 }
 
-int ceil_int(double x) { return -fast_floor(-x); }
+int ceil_int(double x) {
+  return -fast_floor(-x);
+}
 
 // Calls f(index, pixel_direction) for every pixel centre within `angle` (radians) of the unit
 // vector `dir`: the exact bounding rows, and per row the exact longitude span of the cap, so
@@ -248,7 +280,10 @@ void for_each_pixel_near(const SphereGrid& g, const dvec3& dir, double angle, F&
   const double xc = (phi / (2 * kPi) + 0.5) * g.width - 0.5;
   int x0 = ceil_int(xc - span / (2 * kPi) * g.width);
   int x1 = fast_floor(xc + span / (2 * kPi) * g.width);
-  if (x1 - x0 + 1 >= g.width) x0 = 0, x1 = g.width - 1;
+  if (x1 - x0 + 1 >= g.width) {  // the cap covers whole rows; visit each pixel once
+    x0 = 0;
+    x1 = g.width - 1;
+  }
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const int xx = wrap(x, g.width);
@@ -319,22 +354,28 @@ Image normal_map(const SphereGrid& g, const std::vector<double>& heights) {
 // ---------------------------------------------------------------------------------------------
 // Earth.
 
-constexpr double kSeaLevel = 0.075;  // fbm offset; about 30% of the sphere ends up as land
-constexpr double kEarthRelief = 0.012;  // land height per fbm unit in sphere radii (exaggerated)
+constexpr double kSeaLevel = 0.075;    // fbm offset; about 30% of the sphere ends up as land
+constexpr double kEarthRelief = 0.05;  // land height per fbm unit, sphere radii; exaggerated
 
-// Signed elevation in fbm units: > 0 land, < 0 sea. A low-frequency domain warp stretches the
-// continents into irregular shapes instead of round noise blobs.
-double earth_elevation(const dvec3& p) {
-  const dvec3 warp(gradient_noise(p * 1.1 + dvec3(7.1, 2.3, 5.9), 101),
-                   gradient_noise(p * 1.1 + dvec3(1.7, 9.2, 3.3), 102),
-                   gradient_noise(p * 1.1 + dvec3(4.4, 6.6, 8.1), 103));
+// A low-frequency domain warp: it stretches the continents into irregular shapes instead of
+// round noise blobs, and the clouds reuse it as their swirl to save noise evaluations.
+dvec3 earth_warp(const dvec3& p) {
+  return {gradient_noise(p * 1.1 + dvec3(7.1, 2.3, 5.9), 101),
+          gradient_noise(p * 1.1 + dvec3(1.7, 9.2, 3.3), 102),
+          gradient_noise(p * 1.1 + dvec3(4.4, 6.6, 8.1), 103)};
+}
+
+// Signed elevation in fbm units: > 0 land, < 0 sea.
+double earth_elevation(const dvec3& p, const dvec3& warp) {
   const double continents = fbm(p * 1.3 + warp * 0.8, 6, 104) - kSeaLevel;
   if (continents <= 0) return continents;
-  const double ridges = fbm(p * 3.5, 4, 105, {}, true) - 0.55;  // mountain ranges inland
+  const double ridges = fbm(p * 3.5, 4, 105, {}, Octaves::Ridged) - 0.55;  // mountain ranges
   return continents + std::max(ridges, 0.0) * smoothstep(0.0, 0.12, continents) * 0.8;
 }
 
-double earth_height(const dvec3& p) { return std::max(earth_elevation(p), 0.0) * kEarthRelief; }
+double earth_height(const dvec3& p) {
+  return std::max(earth_elevation(p, earth_warp(p)), 0.0) * kEarthRelief;
+}
 
 dvec3 ocean_colour(double elevation) {
   const dvec3 deep(0.02, 0.08, 0.24);
@@ -347,9 +388,9 @@ dvec3 ocean_colour(double elevation) {
 // Moisture by latitude (wet tropics, dry subtropics, moist temperate belt), wetter near coasts,
 // with broad noise so the climate zones do not read as stripes.
 double earth_moisture(const dvec3& p, double lat, double elevation) {
-  const double band = 0.9 * (1 - smoothstep(0.15, 0.4, lat)) + 0.7 * smoothstep(0.5, 0.68, lat);
-  const double coast = 0.25 * (1 - smoothstep(0.0, 0.12, elevation));
-  return band + coast + 1.1 * fbm(p * 1.8 + dvec3(3.1, 8.7, 1.3), 3, 106) - 0.1;
+  const double band = 0.95 * (1 - smoothstep(0.18, 0.42, lat)) + 0.8 * smoothstep(0.45, 0.65, lat);
+  const double coast = 0.3 * (1 - smoothstep(0.0, 0.15, elevation));
+  return band + coast + 1.1 * fbm(p * 1.8 + dvec3(3.1, 8.7, 1.3), 3, 106);
 }
 
 dvec3 land_colour(const dvec3& p, double elevation) {
@@ -359,23 +400,23 @@ dvec3 land_colour(const dvec3& p, double elevation) {
   const dvec3 steppe(0.58, 0.55, 0.32);
   const dvec3 grass(0.26, 0.45, 0.16);
   const dvec3 forest(0.08, 0.28, 0.09);
-  dvec3 c = mix(desert, steppe, smoothstep(0.05, 0.3, moisture));
-  c = mix(c, grass, smoothstep(0.3, 0.55, moisture));
+  dvec3 c = mix(desert, steppe, smoothstep(0.0, 0.25, moisture));
+  c = mix(c, grass, smoothstep(0.25, 0.5, moisture));
   c = mix(c, forest, smoothstep(0.6, 0.95, moisture));
+  c *= 1 + 0.12 * gradient_noise(p * 40.0, 111);  // fine mottling so land is not flat paint
   const double cold = lat + elevation * 0.5;
-  c = mix(c, dvec3(0.45, 0.43, 0.36), smoothstep(0.8, 0.9, cold));  // tundra
+  c = mix(c, dvec3(0.45, 0.43, 0.36), smoothstep(0.8, 0.9, cold));             // tundra
   c = mix(c, dvec3(0.45, 0.38, 0.31), smoothstep(0.3, 0.5, elevation) * 0.7);  // bare rock
-  return mix(c, dvec3(0.93, 0.94, 0.96), smoothstep(0.93, 0.97, cold));  // snow
+  return mix(c, dvec3(0.93, 0.94, 0.96), smoothstep(0.93, 0.97, cold));        // snow
 }
 
 // Cloud cover is denser in the tropics and the storm belts and sparse over the subtropics.
-double earth_clouds(const dvec3& p) {
+double earth_clouds(const dvec3& p, const dvec3& warp) {
   const double lat = std::abs(p.y);
   const double belts = 0.06 * (1 - smoothstep(0.0, 0.2, lat)) - 0.1 * smoothstep(0.25, 0.45, lat) +
                        0.12 * smoothstep(0.55, 0.8, lat);
-  const dvec3 swirl(gradient_noise(p * 2.0 + dvec3(4.1, 1.2, 7.7), 107), 0,
-                    gradient_noise(p * 2.0 + dvec3(9.3, 5.5, 2.8), 108));
-  const double n = fbm(p * 3.2 + swirl * 0.7, 4, 109) + belts;
+  const dvec3 swirl(warp.z, 0, -warp.x);  // a rotated copy looks unrelated to the coasts
+  const double n = fbm(p * 3.2 + swirl * 0.8, 4, 109) + belts;
   return smoothstep(0.15, 0.42, n) * 0.85;
 }
 
@@ -387,10 +428,11 @@ double earth_ice(const dvec3& p) {
 }
 
 dvec3 earth_colour(const dvec3& p) {
-  const double elevation = earth_elevation(p);
+  const dvec3 warp = earth_warp(p);
+  const double elevation = earth_elevation(p, warp);
   dvec3 c = elevation > 0 ? land_colour(p, elevation) : ocean_colour(elevation);
   c = mix(c, dvec3(0.90, 0.93, 0.97), earth_ice(p));
-  return mix(c, dvec3(0.97, 0.97, 0.98), earth_clouds(p));
+  return mix(c, dvec3(0.97, 0.97, 0.98), earth_clouds(p, warp));
 }
 
 Image earth_texture(int width, int height) {
@@ -433,9 +475,9 @@ MoonSample moon_base(const dvec3& p, MoonLayer layer) {
 }
 
 struct Crater {
-  dvec3 centre;  // 3D lattice point near the sphere, not on it
-  double delta = 0;  // |centre| - 1
-  double radius = 0;  // of the circle where the crater's ball cuts the sphere
+  dvec3 centre{0.0};   // 3D lattice point near the sphere, not on it
+  double delta = 0;    // |centre| - 1
+  double radius = 0;   // of the circle where the crater's ball cuts the sphere
   bool fresh = false;  // young craters keep a bright ejecta blanket
 };
 
@@ -446,15 +488,16 @@ struct CraterLevel {
   double probability = 0;
 };
 // Frequencies step by about 1.55 rather than 2 so the lattices of different levels do not align.
-constexpr std::array<CraterLevel, 9> kCraterLevels{{{3, 0.35},
-                                                    {4.6, 0.4},
-                                                    {7.1, 0.45},
-                                                    {11, 0.5},
-                                                    {17, 0.55},
-                                                    {26, 0.6},
-                                                    {40, 0.65},
-                                                    {62, 0.7},
-                                                    {96, 0.7}}};
+constexpr std::array<CraterLevel, 10> kCraterLevels{{{2, 0.3},
+                                                     {3, 0.4},
+                                                     {4.6, 0.5},
+                                                     {7.1, 0.55},
+                                                     {11, 0.6},
+                                                     {17, 0.7},
+                                                     {26, 0.75},
+                                                     {40, 0.8},
+                                                     {62, 0.85},
+                                                     {96, 0.9}}};
 
 // A ball centred off the sphere by delta cuts it in a circle of radius sqrt(r^2 - delta^2),
 // which spreads the sizes within a level naturally.
@@ -526,7 +569,8 @@ std::vector<MoonSample> moon_field(const SphereGrid& g, MoonLayer layer) {
 Image moon_texture(int width, int height) {
   const SphereGrid g = make_grid(width, height);
   std::vector<dvec3> rgb;
-  for (const MoonSample& s : moon_field(g, MoonLayer::Albedo)) rgb.push_back(dvec3(1.0, 0.98, 0.95) * s.albedo);
+  for (const MoonSample& s : moon_field(g, MoonLayer::Albedo))
+    rgb.push_back(dvec3(1.0, 0.98, 0.95) * s.albedo);
   return image_from_colours(width, height, rgb, false);
 }
 
@@ -560,8 +604,8 @@ dvec3 nebula_colour(const dvec3& d) {
 }
 
 struct Star {
-  dvec3 direction;
-  dvec3 colour;  // already scaled by brightness
+  dvec3 direction{0.0, 1.0, 0.0};
+  dvec3 colour{0.0};    // already scaled by brightness
   double sigma_px = 0;  // Gaussian width in pixels (rows), so stars stay 1-2 px at any size
 };
 
@@ -584,7 +628,7 @@ bool star_from_cell(int ix, int iy, int iz, Star* star) {
   const double r = glm::length(p);
   if (r > 1 || r < kStarShellInner) return false;
   const dvec3 d = p / r;
-  if (unit(h) >= 0.014 * (1 + 3 * galactic_band(d))) return false;  // the milky way is denser
+  if (unit(h) >= 0.02 * (1 + 3 * galactic_band(d))) return false;       // the milky way is denser
   const double brightness = 0.05 + 0.95 * std::pow(unit_n(h, 4), 8.0);  // many faint, few bright
   *star = {d, star_tint(unit_n(h, 5)) * brightness, 0.45 + 0.4 * brightness};
   return true;
@@ -626,7 +670,8 @@ struct TileSpace {
 };
 
 TileSpace tile_space(int width, int height, int cells_across) {
-  const int down = static_cast<int>(std::lround(cells_across * static_cast<double>(height) / width));
+  const int down =
+      static_cast<int>(std::lround(cells_across * static_cast<double>(height) / width));
   return {cells_across, std::max(down, 1)};
 }
 
@@ -660,20 +705,24 @@ Image checker_texture(int width, int height) {
   });
 }
 
+// Classic turbulence marble: sine bands bent by |noise| octaves. Whole cycles of the bands across
+// the tile in u and in v keep the pattern seamless.
 Image marble_texture(int width, int height) {
   const TileSpace n = tile_space(width, height, 4);
   const Period period{n.px, n.py, 0};
   return render_flat(width, height, [&](double u, double v) {
     const dvec3 p(u * n.px, v * n.py, 0.5);
-    const double turbulence = fbm(p, 5, 501, period, true);
-    // Whole cycles across the tile in u and v keep the vein pattern seamless.
-    const double main = std::abs(std::sin(kPi * (u * 2 + v) + 6 * turbulence));
-    const double fine = std::abs(std::sin(kPi * (u * 6 - v * 2) + 9 * fbm(p * 2.0, 4, 502,
-                                                                             doubled(period))));
-    const double mottle = fbm(p * 2.0 + 3.0, 4, 503, doubled(period));
-    dvec3 c = mix(dvec3(0.94, 0.93, 0.90), dvec3(0.80, 0.79, 0.77), smoothstep(-0.3, 0.3, mottle));
-    c = mix(c, dvec3(0.55, 0.56, 0.58), std::pow(1 - fine, 14.0) * 0.6);
-    return mix(c, dvec3(0.26, 0.28, 0.31), std::pow(1 - main, 9.0) * 0.9);
+    const double bend = fbm(p, 6, 501, period, Octaves::Turbulent);
+    const double main = 1 - std::abs(std::sin(kPi * (u * 3 + v * 2) + 5 * bend));
+    const dvec3 q = p * 2.0 + dvec3(2.3, 5.1, 0);
+    const double bend2 = fbm(q, 5, 502, doubled(period), Octaves::Turbulent);
+    const double fine = 1 - std::abs(std::sin(kPi * (u * 6 - v * 4) + 4 * bend2));
+    const double mottle = fbm(p * 2.0, 4, 503, doubled(period));
+    dvec3 c =
+        mix(dvec3(0.95, 0.94, 0.91), dvec3(0.80, 0.80, 0.79), smoothstep(-0.25, 0.35, mottle));
+    c = mix(c, dvec3(0.55, 0.57, 0.60), std::pow(fine, 30.0) * 0.5 * smoothstep(0.1, 0.4, bend2));
+    c = mix(c, dvec3(0.62, 0.63, 0.65), std::pow(main, 3.0) * 0.35);  // soft halo around veins
+    return mix(c, dvec3(0.28, 0.30, 0.34), std::pow(main, 14.0) * 0.85);
   });
 }
 

@@ -1,0 +1,23 @@
+// Stage: target fix-ups on the emitted GLSL, for what SPIRV-Cross leaves outside a target's
+// rules. Each rewrite is checked: text it does not recognise is an error, never passed on.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "diagnostics.h"
+#include "target.h"
+
+namespace sb {
+
+struct FixupContext {
+  Target target = Target::Glsl330;
+  Stage stage = Stage::Fragment;
+  // The trace loop's constant bound: the one loop that stays a loop after unrolling.
+  int trace_steps = 0;
+};
+
+std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,
+                                               Diagnostics& diags);
+
+}  // namespace sb

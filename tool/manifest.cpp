@@ -1,0 +1,110 @@
+#include "manifest.h"
+
+#include <openssl/evp.h>
+
+#include <cstdio>
+
+#include "version.h"
+
+namespace sb {
+
+std::string sha256_hex(const std::string& data) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(data.data(), data.size(), digest, &length, EVP_sha256(), nullptr);
+  std::string hex;
+  char byte[3];
+  for (unsigned int i = 0; i < length; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
+    hex += byte;
+  }
+  return hex;
+}
+
+namespace {
+
+nlohmann::json file_entry(const ManifestFile& f) {
+  return {{"path", f.path}, {"sha256", f.sha256}, {"bytes", f.bytes}};
+}
+
+nlohmann::json vec3_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::json live_settings(const Scene& scene, const BakedShader& baked) {
+  const Settings& s = scene.settings;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& name : baked.live_settings) {
+    nlohmann::json e = {{"name", name}};
+    if (name == "cfg_depth") {
+      e.update({{"type", "int"}, {"default", s.max_depth.value}, {"min", 1}, {"max", 8}});
+    } else if (name == "cfg_color_mode") {
+      e.update({{"type", "int"},
+                {"default", static_cast<int>(s.color_mode.value)},
+                {"values", {"RGB", "BRB", "BRR", "RBB", "GGR"}}});
+    } else {
+      bool v = name == "cfg_shadows" ? s.shadows.value
+               : name == "cfg_glow"  ? s.glow.value
+                                     : s.normal_maps.value;
+      e.update({{"type", "bool"}, {"default", v}});
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+nlohmann::json views_json(const Scene& scene) {
+  nlohmann::json views = nlohmann::json::object();
+  auto add = [&](const CameraView& v) {
+    views[v.name] = {{"position", vec3_json(v.position)},
+                     {"target", vec3_json(v.target)},
+                     {"fov_y", v.fov_y_deg}};
+  };
+  add(scene.camera);
+  for (const auto& v : scene.views) add(v);
+  return views;
+}
+
+}  // namespace
+
+nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
+                                      OptLevel opt, const CompiledVariant& v,
+                                      const ManifestFile& vertex, const ManifestFile& fragment,
+                                      const std::map<std::string, ManifestFile>& textures) {
+  const TargetInfo& info = target_info(target);
+  nlohmann::json uniforms = nlohmann::json::array();
+  for (const auto& u : v.baked.uniforms) {
+    if (u.type != "sampler2D") uniforms.push_back({{"name", u.name}, {"type", u.type}, {"role", u.role}});
+  }
+  nlohmann::json samplers = nlohmann::json::array();
+  for (const auto& s : v.baked.samplers) {
+    samplers.push_back({{"name", s.uniform}, {"unit", s.unit}, {"texture", s.texture},
+                        {"file", textures.at(s.texture).path}});
+  }
+  char version[16];
+  std::snprintf(version, sizeof version, "%d.%d", info.api_major, info.api_minor);
+  return {{"name", name},
+          {"scene", scene.name},
+          {"target", info.name},
+          {"host", {{"api", info.api}, {"version", version}, {"glsl", info.version},
+                    {"extensions", nlohmann::json::array()},
+                    {"fragment_precision", info.es ? "highp when GL_FRAGMENT_PRECISION_HIGH, "
+                                                     "else mediump" : "default"}}},
+          {"files", {{"vertex", file_entry(vertex)}, {"fragment", file_entry(fragment)}}},
+          {"attributes", {{{"name", "a_pos"}, {"location", 0}, {"type", "vec2"}}}},
+          {"uniforms", uniforms},
+          {"samplers", samplers},
+          {"live_settings", live_settings(scene, v.baked)},
+          {"features", kept_features(v.baked)},
+          {"max_depth", v.baked.max_depth},
+          {"views", views_json(scene)},
+          {"options", {{"opt", opt_level_name(opt)}}}};
+}
+
+nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures) {
+  return {{"format", "shaderbake-manifest"},
+          {"format_version", 1},
+          {"tool", {{"name", "shaderbake"}, {"version", kVersion}}},
+          {"textures", textures},
+          {"variants", variants}};
+}
+
+}  // namespace sb
