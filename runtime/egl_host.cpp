@@ -8,8 +8,6 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
-#include <map>
-#include <mutex>
 #include <string_view>
 
 #include "runtime/gl_program.h"
@@ -46,19 +44,11 @@ bool listed(const char* list, std::string_view name) {
   return false;
 }
 
-// eglGetPlatformDisplay hands every caller the same display and eglTerminate is not reference
-// counted, so hosts share one initialisation and only the last one out terminates it.
-std::mutex& display_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
-std::map<EGLDisplay, int>& display_users() {
-  static std::map<EGLDisplay, int> users;
-  return users;
-}
-
-EGLDisplay acquire_display(std::string* error) {
+// Every caller gets the same surfaceless display, and eglTerminate is not reference counted:
+// terminating it would destroy contexts other code in the process still uses. So the display
+// stays initialised until exit; eglInitialize on an initialised display is a cheap no-op.
+// (Terminating also unloads Mesa's driver, which makes LeakSanitizer report its caches.)
+EGLDisplay initialise_display(std::string* error) {
   if (!listed(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_MESA_platform_surfaceless")) {
     *error = "EGL client lacks EGL_MESA_platform_surfaceless";
     return EGL_NO_DISPLAY;
@@ -69,22 +59,12 @@ EGLDisplay acquire_display(std::string* error) {
     *error = egl_error("eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)");
     return EGL_NO_DISPLAY;
   }
-  std::lock_guard<std::mutex> lock(display_mutex());
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
     *error = egl_error("eglInitialize");
     return EGL_NO_DISPLAY;
   }
-  ++display_users()[display];
   return display;
-}
-
-void release_display(EGLDisplay display) {
-  std::lock_guard<std::mutex> lock(display_mutex());
-  auto it = display_users().find(display);
-  if (it == display_users().end() || --it->second > 0) return;
-  display_users().erase(it);
-  eglTerminate(display);
 }
 
 // Rendering goes to an FBO, so the config only has to support the API: EGL_SURFACE_TYPE 0
@@ -114,7 +94,7 @@ std::unique_ptr<EglHost> EglHost::create(const EglOptions& options, std::string*
     *error = "es_major must be 2 or 3, not " + std::to_string(options.es_major);
     return nullptr;
   }
-  EGLDisplay display = acquire_display(error);
+  EGLDisplay display = initialise_display(error);
   if (display == EGL_NO_DISPLAY) return nullptr;
   std::unique_ptr<EglHost> host(new EglHost(display));
   if (!host->create_context(options.es_major, error)) return nullptr;
@@ -131,7 +111,6 @@ EglHost::~EglHost() {
     }
     eglDestroyContext(display_, context_);
   }
-  release_display(display_);
 }
 
 bool EglHost::create_context(int es_major, std::string* error) {

@@ -22,7 +22,9 @@ class EglHost {
  public:
   // Initialises the display, creates and makes current the context, and binds an FBO whose
   // colour attachment is a width x height RGBA8 texture (unsized RGBA on ES 2.0 contexts).
+  // The display is shared and stays initialised for the rest of the process.
   static std::unique_ptr<EglHost> create(const EglOptions& options, std::string* error);
+  // Destroys the context (and with it the FBO); the display is left initialised.
   ~EglHost();
   EglHost(const EglHost&) = delete;
   EglHost& operator=(const EglHost&) = delete;

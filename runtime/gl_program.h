@@ -16,7 +16,9 @@ struct CompileResult {
   bool ok = false;
   unsigned program = 0;  // 0 unless ok; the caller owns it (DeleteProgram).
   // Compile and link info logs, each under a "<stage> info log:" heading; kept on success too
-  // because drivers report warnings (e.g. "used uninitialized") only there.
+  // because drivers report warnings (e.g. "used uninitialized") only there. Mesa's shader
+  // cache skips compiling sources it has seen before and then logs nothing, so set
+  // MESA_SHADER_CACHE_DISABLE=true before the first context when the warnings matter.
   std::string log;
   double compile_link_ms = 0;
 };

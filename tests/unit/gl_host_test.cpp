@@ -15,6 +15,11 @@
 #include "runtime/gl_program.h"
 #include "runtime/osmesa_host.h"
 
+// libOSMesa never frees some of what OSMesaMakeCurrent allocates (a bare create, make current,
+// release, destroy program leaks the same 480 bytes), so LeakSanitizer builds of this test
+// ignore leaks allocated inside it. Unused in builds without sanitizers.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+
 namespace sbrt {
 namespace {
 
@@ -326,7 +331,10 @@ std::unique_ptr<OsmesaHost> make_osmesa(OsmesaOptions options = {}) {
   return host;
 }
 
-std::unique_ptr<EglHost> make_egl(EglOptions options = {}) {
+// Defaults to ES 2 so that tests not about ES 3 also run under MESA_GLES_VERSION_OVERRIDE=2.0.
+constexpr EglOptions kEs2Options = {.width = 64, .height = 64, .es_major = 2};
+
+std::unique_ptr<EglHost> make_egl(EglOptions options = kEs2Options) {
   std::string error;
   std::unique_ptr<EglHost> host = EglHost::create(options, &error);
   EXPECT_NE(host, nullptr) << error;
@@ -336,13 +344,13 @@ std::unique_ptr<EglHost> make_egl(EglOptions options = {}) {
 // ---------------------------------------------------------------------------------------------
 // OSMesa
 
-TEST(OsmesaHostTest, DefaultContextIsHighestCompatibility) {
+TEST(OsmesaHostTest, DefaultContextIsCompatibility) {
   auto host = make_osmesa();
   ASSERT_NE(host, nullptr);
   const ContextInfo info = query_context(host->gl());
   EXPECT_FALSE(info.es);
   EXPECT_FALSE(info.core_profile);
-  EXPECT_GE(info.major, 3) << info.version;
+  EXPECT_GE(info.major, 2) << info.version;  // 2 only under MESA_GL_VERSION_OVERRIDE=2.1.
   EXPECT_FALSE(info.extensions.empty());
   EXPECT_FALSE(info.renderer.empty());
   EXPECT_EQ(host->width(), 64);
@@ -360,12 +368,39 @@ TEST(OsmesaHostTest, RendersGlsl330CoreInCoreProfile) {
   options.core_profile = true;
   options.major = 3;
   options.minor = 3;
-  auto host = make_osmesa(options);
-  ASSERT_NE(host, nullptr);
+  std::string error;
+  auto host = OsmesaHost::create(options, &error);
+  const bool overridden = std::getenv("MESA_GL_VERSION_OVERRIDE") != nullptr;
+  if (host == nullptr && overridden) GTEST_SKIP() << "capped by the override: " << error;
+  ASSERT_NE(host, nullptr) << error;
   const ContextInfo info = query_context(host->gl());
+  if (!info.core_profile && overridden) GTEST_SKIP() << "override forces " << info.version;
   EXPECT_TRUE(info.core_profile) << info.version;
   EXPECT_NE(host->gl().GenVertexArrays, nullptr);
   expect_renders_red(*host, kGlsl330);
+}
+
+TEST(OsmesaHostTest, RendersInEveryRequestableVersion) {
+  struct Request {
+    bool core;
+    int major, minor;
+  };
+  const Request requests[] = {{false, 2, 1}, {false, 3, 0}, {false, 3, 3}, {false, 4, 5},
+                              {true, 3, 2},  {true, 3, 3},  {true, 4, 1},  {true, 4, 5}};
+  const bool overridden = std::getenv("MESA_GL_VERSION_OVERRIDE") != nullptr;
+  for (const Request& r : requests) {
+    SCOPED_TRACE((r.core ? "core " : "compat ") + std::to_string(r.major) + "." +
+                 std::to_string(r.minor));
+    std::string error;
+    auto host = OsmesaHost::create(
+        {.core_profile = r.core, .major = r.major, .minor = r.minor}, &error);
+    if (host == nullptr && overridden) continue;  // Above the override's cap.
+    ASSERT_NE(host, nullptr) << error;
+    const ContextInfo info = query_context(host->gl());
+    // Mesa may hand out a newer version than requested, never an older one.
+    EXPECT_GE(info.major * 10 + info.minor, r.major * 10 + r.minor) << info.version;
+    expect_renders_red(*host, r.core ? kGlsl330 : kGlsl120);
+  }
 }
 
 TEST(OsmesaHostTest, ReadRgbaReturnsTopRowFirst) {
@@ -410,18 +445,6 @@ TEST(OsmesaHostTest, LinkErrorFailsWithLog) {
   EXPECT_NE(r.log.find("program link info log:"), std::string::npos) << r.log;
 }
 
-TEST(OsmesaHostTest, WarningsSurviveSuccessfulCompile) {
-  auto host = make_osmesa();
-  ASSERT_NE(host, nullptr);
-  const CompileResult r = compile_program(
-      host->gl(), kGlsl120.vertex,
-      "#version 120\nvoid main() { float x; gl_FragColor = vec4(x); }\n", {{"a_pos", 0}});
-  EXPECT_TRUE(r.ok) << r.log;
-  EXPECT_NE(r.log.find("used uninitialized"), std::string::npos) << r.log;
-  EXPECT_GT(r.compile_link_ms, 0.0);
-  host->gl().DeleteProgram(r.program);
-}
-
 TEST(OsmesaHostTest, RejectsBadOptions) {
   std::string error;
   OsmesaOptions options;
@@ -441,8 +464,12 @@ TEST(OsmesaHostTest, RejectsBadOptions) {
 // EGL
 
 TEST(EglHostTest, Es3ContextRendersEssl300) {
-  auto host = make_egl();
-  ASSERT_NE(host, nullptr);
+  std::string error;
+  auto host = EglHost::create({}, &error);
+  if (host == nullptr && std::getenv("MESA_GLES_VERSION_OVERRIDE") != nullptr) {
+    GTEST_SKIP() << "capped by the override: " << error;
+  }
+  ASSERT_NE(host, nullptr) << error;
   const ContextInfo info = query_context(host->gl());
   EXPECT_TRUE(info.es) << info.version;
   EXPECT_GE(info.major, 3);
@@ -466,9 +493,10 @@ TEST(EglHostTest, ReadRgbaReturnsTopRowFirst) {
   EglOptions options;
   options.width = 17;
   options.height = 10;
+  options.es_major = 2;
   auto host = make_egl(options);
   ASSERT_NE(host, nullptr);
-  expect_top_half_red(*host, kEssl300);
+  expect_top_half_red(*host, kEssl100);
 }
 
 TEST(EglHostTest, ResizeChangesTheTarget) {
@@ -486,7 +514,7 @@ TEST(EglHostTest, SyntaxErrorFailsWithLog) {
   auto host = make_egl();
   ASSERT_NE(host, nullptr);
   const CompileResult r =
-      compile_program(host->gl(), kEssl300.vertex, "#version 300 es\nvoid main() { oops }\n",
+      compile_program(host->gl(), kEssl100.vertex, "#version 100\nvoid main() { oops }\n",
                       {{"a_pos", 0}});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.log.find("fragment shader info log:"), std::string::npos) << r.log;
@@ -501,7 +529,7 @@ TEST(EglHostTest, TwoHostsShareTheDisplay) {
   }
   // The second host's destruction must not have terminated the display under the first.
   ASSERT_TRUE(first->make_current());
-  expect_renders_red(*first, kEssl300);
+  expect_renders_red(*first, kEssl100);
 }
 
 TEST(EglHostTest, RejectsBadOptions) {
@@ -523,10 +551,11 @@ TEST(MixedHostsTest, OsmesaAndEglTakeTurns) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Version overrides. Mesa reads MESA_*_VERSION_OVERRIDE once per process and API, so each check
-// runs in a death-test child that gtest re-executes from scratch ("threadsafe" style: fork +
-// exec, so no GL state or llvmpipe threads are inherited) and sets the variables before its
-// first context. The child reports through its exit code and stderr.
+// Checks that need a fresh process. Mesa reads MESA_*_VERSION_OVERRIDE once per process and API
+// (and MESA_SHADER_CACHE_DISABLE once per screen), so each check runs in a death-test child
+// that gtest re-executes from scratch ("threadsafe" style: fork + exec, so no GL state or
+// llvmpipe threads are inherited) and sets the variables before its first context. The child
+// reports through its exit code and stderr.
 
 [[noreturn]] void exit_child(const std::string& failure) {
   if (failure.empty()) std::_Exit(0);
@@ -617,20 +646,39 @@ std::string check_egl_es20() {
   return {};
 }
 
-class VersionOverrideDeathTest : public ::testing::Test {
+// Mesa's on-disk shader cache would hide the warning on every run after the first.
+std::string check_warnings_reach_the_log() {
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  std::string error;
+  auto host = OsmesaHost::create({}, &error);
+  if (host == nullptr) return error;
+  const CompileResult r = compile_program(
+      host->gl(), kGlsl120.vertex,
+      "#version 120\nvoid main() { float x; gl_FragColor = vec4(x); }\n", {{"a_pos", 0}});
+  if (!r.ok) return "compile failed:\n" + r.log;
+  if (r.log.find("used uninitialized") == std::string::npos) return "no warning in:\n" + r.log;
+  if (r.compile_link_ms <= 0.0) return "no compile time\n";
+  return {};
+}
+
+class FreshProcessDeathTest : public ::testing::Test {
  protected:
   void SetUp() override { GTEST_FLAG_SET(death_test_style, "threadsafe"); }
 };
 
-TEST_F(VersionOverrideDeathTest, OsmesaGl21) {
+TEST_F(FreshProcessDeathTest, OsmesaGl21) {
   EXPECT_EXIT(exit_child(check_osmesa_gl21()), ::testing::ExitedWithCode(0), "");
 }
 
-TEST_F(VersionOverrideDeathTest, OsmesaGl33) {
+TEST_F(FreshProcessDeathTest, OsmesaGl33) {
   EXPECT_EXIT(exit_child(check_osmesa_gl33()), ::testing::ExitedWithCode(0), "");
 }
 
-TEST_F(VersionOverrideDeathTest, EglEs20) {
+TEST_F(FreshProcessDeathTest, WarningsSurviveSuccessfulCompile) {
+  EXPECT_EXIT(exit_child(check_warnings_reach_the_log()), ::testing::ExitedWithCode(0), "");
+}
+
+TEST_F(FreshProcessDeathTest, EglEs20) {
   EXPECT_EXIT(exit_child(check_egl_es20()), ::testing::ExitedWithCode(0), "");
 }
 

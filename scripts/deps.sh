@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what the build, the tests and the main job need, from Debian 12's packages only.
+# Does nothing when everything is already there.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git python3
+  glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross
+  libglm-dev libosmesa6-dev libegl-dev libegl1-mesa-dev libgles-dev libgl-dev
+  nlohmann-json3-dev libstb-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
+  libssl-dev libsdl2-dev xvfb
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
