@@ -8,7 +8,8 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
-#include <string_view>
+#include <cstdlib>
+#include <iterator>
 
 #include "runtime/gl_program.h"
 
@@ -24,24 +25,38 @@ bool check_size(int width, int height, std::string* error) {
   return false;
 }
 
-void* egl_get_proc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
-
-std::string egl_error(const char* what) {
-  char code[16] = {};
-  std::snprintf(code, sizeof(code), "0x%04X", static_cast<unsigned>(eglGetError()));
-  return std::string(what) + " failed (EGL error " + code + ")";
+void* egl_get_proc(const char* name) {
+  return reinterpret_cast<void*>(eglGetProcAddress(name));
 }
 
-bool listed(const char* list, std::string_view name) {
-  if (list == nullptr) return false;
-  std::string_view rest(list);
-  while (!rest.empty()) {
-    const size_t end = rest.find(' ');
-    if (rest.substr(0, end) == name) return true;
-    if (end == std::string_view::npos) break;
-    rest.remove_prefix(end + 1);
+const char* egl_error_name(EGLint code) {
+  static constexpr const char* kNames[] = {
+      "EGL_SUCCESS",       "EGL_NOT_INITIALIZED",     "EGL_BAD_ACCESS",
+      "EGL_BAD_ALLOC",     "EGL_BAD_ATTRIBUTE",       "EGL_BAD_CONFIG",
+      "EGL_BAD_CONTEXT",   "EGL_BAD_CURRENT_SURFACE", "EGL_BAD_DISPLAY",
+      "EGL_BAD_MATCH",     "EGL_BAD_NATIVE_PIXMAP",   "EGL_BAD_NATIVE_WINDOW",
+      "EGL_BAD_PARAMETER", "EGL_BAD_SURFACE",         "EGL_CONTEXT_LOST"};
+  // The codes are consecutive from EGL_SUCCESS (0x3000) to EGL_CONTEXT_LOST (0x300E).
+  const EGLint index = code - EGL_SUCCESS;
+  if (index < 0 || index >= static_cast<EGLint>(std::size(kNames))) return "unknown EGL error";
+  return kNames[index];
+}
+
+// Describes the pending EGL error; names a version override, which caps what Mesa offers.
+std::string egl_error(const std::string& what) {
+  const EGLint code = eglGetError();
+  char hex[16] = {};
+  std::snprintf(hex, sizeof(hex), "0x%04X", static_cast<unsigned>(code));
+  std::string text = what + " failed: " + egl_error_name(code) + " (" + hex + ")";
+  if (const char* cap = std::getenv("MESA_GLES_VERSION_OVERRIDE")) {
+    text += std::string(", MESA_GLES_VERSION_OVERRIDE=") + cap;
   }
-  return false;
+  return text;
+}
+
+// EGL_NO_DISPLAY asks for the client extensions.
+bool egl_has(EGLDisplay display, const char* extension) {
+  return in_extension_list(eglQueryString(display, EGL_EXTENSIONS), extension);
 }
 
 // Every caller gets the same surfaceless display, and eglTerminate is not reference counted:
@@ -49,7 +64,7 @@ bool listed(const char* list, std::string_view name) {
 // stays initialised until exit; eglInitialize on an initialised display is a cheap no-op.
 // (Terminating also unloads Mesa's driver, which makes LeakSanitizer report its caches.)
 EGLDisplay initialise_display(std::string* error) {
-  if (!listed(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_MESA_platform_surfaceless")) {
+  if (!egl_has(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless")) {
     *error = "EGL client lacks EGL_MESA_platform_surfaceless";
     return EGL_NO_DISPLAY;
   }
@@ -114,7 +129,7 @@ EglHost::~EglHost() {
 }
 
 bool EglHost::create_context(int es_major, std::string* error) {
-  if (!listed(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
+  if (!egl_has(display_, "EGL_KHR_surfaceless_context")) {
     *error = "EGL display lacks EGL_KHR_surfaceless_context";
     return false;
   }
@@ -123,15 +138,14 @@ bool EglHost::create_context(int es_major, std::string* error) {
     return false;
   }
   EGLConfig config = choose_config(display_, es_major);
-  if (config == EGL_NO_CONFIG_KHR &&
-      !listed(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_no_config_context")) {
+  if (config == EGL_NO_CONFIG_KHR && !egl_has(display_, "EGL_KHR_no_config_context")) {
     *error = "no EGL config renders OpenGL ES " + std::to_string(es_major);
     return false;
   }
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, es_major, EGL_NONE};
   context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs);
   if (context_ == EGL_NO_CONTEXT) {
-    *error = egl_error(("eglCreateContext(OpenGL ES " + std::to_string(es_major) + ")").c_str());
+    *error = egl_error("eglCreateContext(OpenGL ES " + std::to_string(es_major) + ")");
     return false;
   }
   if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
@@ -170,8 +184,7 @@ bool EglHost::allocate_color(int width, int height, std::string* error) {
   // Unbound so that the caller's texture calls cannot touch the render target.
   gl_.BindTexture(GL_TEXTURE_2D, 0);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_,
-                           0);
+  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);
   const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum gl_error = take_gl_errors(gl_);
   if (status != GL_FRAMEBUFFER_COMPLETE || gl_error != GL_NO_ERROR) {
@@ -203,14 +216,20 @@ std::vector<uint8_t> EglHost::read_rgba() const {
   return read_framebuffer_rgba(gl_, width_, height_);
 }
 
-std::string EglHost::egl_vendor() const { return query(display_, EGL_VENDOR); }
+std::string EglHost::egl_vendor() const {
+  return query(display_, EGL_VENDOR);
+}
 
-std::string EglHost::egl_version() const { return query(display_, EGL_VERSION); }
+std::string EglHost::egl_version() const {
+  return query(display_, EGL_VERSION);
+}
 
-std::string EglHost::egl_extensions() const { return query(display_, EGL_EXTENSIONS); }
+std::string EglHost::egl_extensions() const {
+  return query(display_, EGL_EXTENSIONS);
+}
 
 std::string EglHost::egl_driver() const {
-  if (!listed(eglQueryString(display_, EGL_EXTENSIONS), "EGL_MESA_query_driver")) return {};
+  if (!egl_has(display_, "EGL_MESA_query_driver")) return {};
   auto driver_name = reinterpret_cast<PFNEGLGETDISPLAYDRIVERNAMEPROC>(
       eglGetProcAddress("eglGetDisplayDriverName"));
   const char* name = driver_name != nullptr ? driver_name(display_) : nullptr;

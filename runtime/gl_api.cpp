@@ -120,19 +120,6 @@ void load_framebuffers(Loader& l, GlApi* gl) {
   l.required(&gl->DeleteRenderbuffers, "glDeleteRenderbuffers", "glDeleteRenderbuffersEXT");
 }
 
-// Whole-word search of a space-separated GL_EXTENSIONS string.
-bool extension_listed(const char* list, std::string_view name) {
-  if (list == nullptr) return false;
-  std::string_view rest(list);
-  while (!rest.empty()) {
-    const size_t end = rest.find(' ');
-    if (rest.substr(0, end) == name) return true;
-    if (end == std::string_view::npos) break;
-    rest.remove_prefix(end + 1);
-  }
-  return false;
-}
-
 bool at_least(const ContextInfo& info, int major, int minor) {
   return info.major > major || (info.major == major && info.minor >= minor);
 }
@@ -147,14 +134,14 @@ void prune_desktop_optionals(const ContextInfo& info, GlApi* gl) {
   // Mesa can report "2.1 (Core Profile)" under MESA_GL_VERSION_OVERRIDE; a core context
   // cannot draw without a VAO, so keep them whenever the profile says core.
   const bool vao = at_least(info, 3, 0) || info.core_profile ||
-                   extension_listed(ext, "GL_ARB_vertex_array_object");
+                   in_extension_list(ext, "GL_ARB_vertex_array_object");
   if (!vao) {
     gl->GenVertexArrays = nullptr;
     gl->BindVertexArray = nullptr;
     gl->DeleteVertexArrays = nullptr;
   }
   if (!at_least(info, 3, 0)) gl->GetStringi = nullptr;
-  if (!at_least(info, 4, 1) && !extension_listed(ext, "GL_ARB_ES2_compatibility")) {
+  if (!at_least(info, 4, 1) && !in_extension_list(ext, "GL_ARB_ES2_compatibility")) {
     gl->GetShaderPrecisionFormat = nullptr;
   }
 }
@@ -168,7 +155,9 @@ void prune_es_optionals(const ContextInfo& info, GlApi* gl) {
   gl->DeleteVertexArrays = nullptr;
 }
 
-const char* to_cstr(const GLubyte* s) { return s ? reinterpret_cast<const char*>(s) : ""; }
+const char* to_cstr(const GLubyte* s) {
+  return s ? reinterpret_cast<const char*>(s) : "";
+}
 
 // Nulls the optional entry points the current context does not really provide.
 bool prune_optionals(GlApi* gl, std::string* error) {
@@ -216,6 +205,18 @@ bool load_gl_api(GlApi* api, void* (*get_proc)(const char* name), std::string* e
   return true;
 }
 
+bool in_extension_list(const char* list, std::string_view name) {
+  if (list == nullptr) return false;
+  std::string_view rest(list);
+  while (!rest.empty()) {
+    const size_t end = rest.find(' ');
+    if (rest.substr(0, end) == name) return true;
+    if (end == std::string_view::npos) break;
+    rest.remove_prefix(end + 1);
+  }
+  return false;
+}
+
 GLenum take_gl_errors(const GlApi& gl) {
   // Bounded because a lost context may report GL_CONTEXT_LOST forever.
   constexpr int kMaxErrors = 64;
@@ -229,18 +230,24 @@ GLenum take_gl_errors(const GlApi& gl) {
 }
 
 std::string gl_error_string(GLenum code) {
+  struct Named {
+    GLenum code;
+    const char* name;
+  };
+  static constexpr Named kNames[] = {
+      {GL_NO_ERROR, "GL_NO_ERROR"},
+      {GL_INVALID_ENUM, "GL_INVALID_ENUM"},
+      {GL_INVALID_VALUE, "GL_INVALID_VALUE"},
+      {GL_INVALID_OPERATION, "GL_INVALID_OPERATION"},
+      {GL_INVALID_FRAMEBUFFER_OPERATION, "GL_INVALID_FRAMEBUFFER_OPERATION"},
+      {GL_OUT_OF_MEMORY, "GL_OUT_OF_MEMORY"},
+      {GL_STACK_OVERFLOW, "GL_STACK_OVERFLOW"},
+      {GL_STACK_UNDERFLOW, "GL_STACK_UNDERFLOW"},
+      {GL_CONTEXT_LOST, "GL_CONTEXT_LOST"},
+  };
   const char* name = "unknown GL error";
-  switch (code) {
-    case GL_NO_ERROR: name = "GL_NO_ERROR"; break;
-    case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-    case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-    case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-    case GL_INVALID_FRAMEBUFFER_OPERATION: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
-    case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
-    case GL_STACK_OVERFLOW: name = "GL_STACK_OVERFLOW"; break;
-    case GL_STACK_UNDERFLOW: name = "GL_STACK_UNDERFLOW"; break;
-    case GL_CONTEXT_LOST: name = "GL_CONTEXT_LOST"; break;
-    default: break;
+  for (const Named& n : kNames) {
+    if (n.code == code) name = n.name;
   }
   char hex[16] = {};
   std::snprintf(hex, sizeof(hex), "0x%04X", code);

@@ -11,6 +11,7 @@
 #include <GL/glcorearb.h>
 
 #include <string>
+#include <string_view>
 
 namespace sbrt {
 
@@ -98,6 +99,10 @@ bool load_gl_api(GlApi* api, void* (*get_proc)(const char* name), std::string* e
 // Returns the oldest pending GL error (GL_NO_ERROR if none) and clears the rest, so a check
 // after a group of calls is not confused by errors left over from earlier ones.
 GLenum take_gl_errors(const GlApi& gl);
+
+// Whole-word search of a space-separated list such as GL_EXTENSIONS or EGL_EXTENSIONS; a null
+// list contains nothing.
+bool in_extension_list(const char* list, std::string_view name);
 
 // "GL_INVALID_OPERATION (0x0502)" and the like, for error strings.
 std::string gl_error_string(GLenum code);

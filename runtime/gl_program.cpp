@@ -187,9 +187,9 @@ std::vector<uint8_t> read_framebuffer_rgba(const GlApi& gl, int width, int heigh
   gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   gl.PixelStorei(GL_PACK_ALIGNMENT, alignment);
   if (take_gl_errors(gl) != GL_NO_ERROR) return {};
+  uint8_t* data = pixels.data();
   for (size_t top = 0, bottom = static_cast<size_t>(height) - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(pixels.begin() + top * row, pixels.begin() + (top + 1) * row,
-                     pixels.begin() + bottom * row);
+    std::swap_ranges(data + top * row, data + (top + 1) * row, data + bottom * row);
   }
   return pixels;
 }
@@ -360,8 +360,7 @@ ContextInfo query_context(const GlApi& gl) {
 }
 
 bool has_extension(const ContextInfo& info, std::string_view name) {
-  return std::find(info.extensions.begin(), info.extensions.end(), name) !=
-         info.extensions.end();
+  return std::find(info.extensions.begin(), info.extensions.end(), name) != info.extensions.end();
 }
 
 }  // namespace sbrt

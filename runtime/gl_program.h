@@ -76,8 +76,7 @@ struct ContextInfo {
 // "WebGL GLSL ES 1.0 (...)". Sets es, major, minor, glsl_major, glsl_minor and core_profile
 // (from a "(Core Profile)" hint only); leaves *out untouched and returns false when either
 // string is unrecognised or names a context without shaders (OpenGL ES-CM/ES-CL 1.x).
-bool parse_gl_version(std::string_view gl_version, std::string_view glsl_version,
-                      ContextInfo* out);
+bool parse_gl_version(std::string_view gl_version, std::string_view glsl_version, ContextInfo* out);
 
 // Describes the current context. Version fields stay 0 if its strings do not parse.
 ContextInfo query_context(const GlApi& gl);

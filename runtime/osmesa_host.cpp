@@ -25,17 +25,17 @@ void* osmesa_get_proc(const char* name) {
 
 std::vector<int> context_attribs(const OsmesaOptions& o) {
   // No depth, stencil or accumulation buffers: a fullscreen-quad ray tracer never uses them.
-  std::vector<int> attribs = {OSMESA_FORMAT,       OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,   0,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_ACCUM_BITS,   0,
-                              OSMESA_PROFILE,      o.core_profile ? OSMESA_CORE_PROFILE
-                                                                  : OSMESA_COMPAT_PROFILE};
+  std::vector<int> attribs = {
+      OSMESA_FORMAT,       OSMESA_RGBA,
+      OSMESA_DEPTH_BITS,   0,
+      OSMESA_STENCIL_BITS, 0,
+      OSMESA_ACCUM_BITS,   0,
+      OSMESA_PROFILE,      o.core_profile ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE};
   // Without an explicit version Mesa picks the highest it offers, which is also the only
   // request that succeeds whatever MESA_GL_VERSION_OVERRIDE says.
   if (o.major > 0) {
-    attribs.insert(attribs.end(), {OSMESA_CONTEXT_MAJOR_VERSION, o.major,
-                                   OSMESA_CONTEXT_MINOR_VERSION, o.minor});
+    attribs.insert(attribs.end(),
+                   {OSMESA_CONTEXT_MAJOR_VERSION, o.major, OSMESA_CONTEXT_MINOR_VERSION, o.minor});
   }
   attribs.push_back(0);
   return attribs;
@@ -54,8 +54,7 @@ std::string creation_failure(const OsmesaOptions& o) {
 
 }  // namespace
 
-std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options,
-                                               std::string* error) {
+std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std::string* error) {
   if (!check_size(options.width, options.height, error)) return nullptr;
   if (options.major < 0 || options.minor < 0 || (options.major == 0 && options.minor != 0)) {
     *error = "invalid GL version request " + std::to_string(options.major) + "." +
@@ -86,8 +85,7 @@ OsmesaHost::~OsmesaHost() {
 }
 
 bool OsmesaHost::make_current() {
-  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) ==
-         GL_TRUE;
+  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) == GL_TRUE;
 }
 
 bool OsmesaHost::attach_buffer(int width, int height) {

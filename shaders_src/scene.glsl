@@ -18,12 +18,19 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
   hit.tangent = tangent;
 }
 
+// Sphere texture coordinates come from the normal, so they are computed once for the
+// closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
   vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
+  sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+}
+
+void sb_finish_hit(inout Hit hit) {
 #if SB_HAS_TEXTURES
-  sb_record(hit, t, n, material, sb_direction_uv(n), sb_sphere_tangent(n));
-#else
-  sb_record(hit, t, n, material, vec2(0.0), vec3(1.0, 0.0, 0.0));
+  if (hit.tangent == vec3(0.0)) {
+    hit.uv = sb_direction_uv(hit.normal);
+    hit.tangent = sb_sphere_tangent(hit.normal);
+  }
 #endif
 }
 
@@ -80,6 +87,7 @@ Hit sb_find_closest(Ray ray) {
     }
   }
 #endif
+  sb_finish_hit(hit);
   return hit;
 }
 

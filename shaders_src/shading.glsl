@@ -12,8 +12,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
-  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
-    vec3 to_light = sb_light_pos[i] - p;
+  for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+    vec3 to_light = sb_light_pos(i) - p;
     float dist = length(to_light);
     vec3 l = to_light / dist;
     float ndl = dot(n, l);
@@ -24,7 +24,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
 #endif
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-      color += visible * sb_light_color[i] * (diffuse_weight * ndl + vec3(spec));
+      color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
     }
   }
   return color;

@@ -1,5 +1,6 @@
 #include "bake.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
@@ -234,14 +235,22 @@ void SceneBaker::emit_materials() {
 }
 
 void SceneBaker::emit_lights_and_glow() {
-  Table pos{"vec3", "sb_light_pos", {}}, col{"vec3", "sb_light_color", {}};
-  for (const auto& l : scene_.lights) {
-    pos.rows.push_back({vec3_literal(l.position), l.loc});
-    col.rows.push_back({vec3_literal(l.color), l.loc});
-  }
+  // Lights are read through functions, not tables: the light loop then stays a loop in
+  // GLSL ES 1.00 (which has no constant arrays) instead of unrolling three copies of every
+  // shadow ray.
   line("const int SB_NUM_LIGHTS = " + std::to_string(scene_.lights.size()) + ";", scene_loc());
-  emit_table(pos);
-  emit_table(col);
+  for (const char* field : {"pos", "color"}) {
+    line(std::string("vec3 sb_light_") + field + "(int i) {", scene_loc());
+    line("  vec3 v = vec3(0.0);", scene_loc());
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+      const Light& l = scene_.lights[i];
+      line("  if (i == " + std::to_string(i) + ") v = " +
+               vec3_literal(std::string(field) == "pos" ? l.position : l.color) + ";",
+           l.loc);
+    }
+    line("  return v;", scene_loc());
+    line("}", scene_loc());
+  }
   line("const vec3 SB_AMBIENT = " + vec3_literal(scene_.ambient) + ";", scene_loc());
   line("const vec3 SB_BACKGROUND = " + vec3_literal(scene_.sky.color) + ";", scene_loc());
 
@@ -390,6 +399,7 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
   std::vector<SourceLine> generated = baker.generate();
   out.features = baker.flags();
   out.trace_steps = trace_steps(out.features, out.max_depth);
+  out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));
   generated.push_back(
       {"const int SB_TRACE_STEPS = " + std::to_string(out.trace_steps) + ";", SourceLoc{scene.file, 1, 0}});
 

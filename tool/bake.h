@@ -34,6 +34,7 @@ struct BakedShader {
   std::vector<std::string> live_settings;
   int max_depth = 8;    // the deepest ray level the shader can trace
   int trace_steps = 8;  // the trace loop's constant bound
+  int max_loop_trips = 8;  // the largest bound of a loop that is never unrolled
 };
 
 struct BakeOptions {

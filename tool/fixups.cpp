@@ -28,31 +28,70 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
   }
 }
 
+// `for (int i = 0; i < 3; a = b, i++)`: SPIRV-Cross puts phi copies into the increment,
+// which Appendix A forbids. They move to the end of the body, which is exact when the body has
+// no `continue` (it would skip them); otherwise the loop is refused.
+bool hoist_continue_copies(std::vector<std::string>& lines, std::size_t header,
+                           const std::smatch& m, Diagnostics& diags, const char* target) {
+  std::string indent = m[1].str();
+  std::size_t open = header + 1;
+  if (open >= lines.size() || lines[open] != indent + "{") return false;
+  std::size_t close = open + 1;
+  while (close < lines.size() && lines[close] != indent + "}") {
+    if (lines[close].find("continue;") != std::string::npos) {
+      diags.error({}, std::string(target) + ": emitted line " + std::to_string(header + 1) +
+                          ": loop with continue and phi copies cannot be made canonical");
+      return false;
+    }
+    ++close;
+  }
+  if (close >= lines.size()) return false;
+  std::vector<std::string> copies;
+  std::string list = m[5].str();
+  std::size_t start = 0;
+  for (std::size_t comma = list.find(", "); ; comma = list.find(", ", start)) {
+    copies.push_back(indent + "    " + list.substr(start, comma - start) + ";");
+    if (comma == std::string::npos) break;
+    start = comma + 2;
+  }
+  lines[header] = indent + "for (int " + m[2].str() + " = " + m[3].str() + "; " + m[2].str() +
+                  " < " + m[4].str() + "; " + m[2].str() + "++)";
+  lines.insert(lines.begin() + static_cast<long>(close), copies.begin(), copies.end());
+  return true;
+}
+
 // GLSL ES 1.00 (Appendix A) allows only `for (int i = C; i < C; i++)`-shaped loops. After
-// unrolling, the trace loop is the only loop left; SPIRV-Cross writes it as `for (;;)` with
-// the exit test inside. `for (;;)` -> `for (int sb_loop = 0; sb_loop < N + 1; sb_loop++)` is
-// exact when the loop leaves by its own test within N + 1 passes, which the trace loop's
-// counter guarantees; `continue` keeps its meaning.
-bool canonicalise_loops(std::vector<std::string>& lines, int trace_steps, Diagnostics& diags,
+// unrolling, the loops left are the master's constant-bound loops (the trace loop, the light
+// loop); SPIRV-Cross writes them as `for (;;)` with the exit test inside, because their
+// loop-carried values are phis. `for (;;)` -> `for (int sb_loopN = 0; sb_loopN < M + 1;
+// sb_loopN++)` is exact when M is at least the loop's own trip count, since the loop still
+// leaves by its own test first; `continue` keeps its meaning. M is the largest constant loop
+// bound of the baked source.
+bool canonicalise_loops(std::vector<std::string>& lines, int max_loop_trips, Diagnostics& diags,
                         const char* target) {
   static const std::regex kCanonical(
       R"(^\s*for \(int (\w+) = -?\d+; \1 (<|<=|>|>=|!=) -?\d+; (\1\+\+|\1--|\+\+\1|--\1)\)\s*$)");
   static const std::regex kForever(R"(^(\s*)for \(;;\)\s*$)");
   static const std::regex kWhile(R"(^\s*(while \(|do\s*$|\} while \())");
+  static const std::regex kPhiCopies(
+      R"(^(\s*)for \(int (\w+) = (-?\d+); \2 < (-?\d+); ((?:\w+ = \w+, )*\w+ = \w+), \2\+\+\)\s*$)");
   int rewritten = 0;
   bool ok = true;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string& line = lines[i];
     std::smatch m;
     if (std::regex_match(line, m, kForever)) {
-      if (rewritten > 0 || trace_steps <= 0) {
+      if (max_loop_trips <= 0) {
         diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
-                            ": a second unbounded loop that cannot be made canonical");
+                            ": an unbounded loop where the source has none");
         ok = false;
       }
-      line = m[1].str() + "for (int sb_loop = 0; sb_loop < " + std::to_string(trace_steps + 1) +
-             "; sb_loop++)";
+      std::string var = "sb_loop" + std::to_string(rewritten);
+      line = m[1].str() + "for (int " + var + " = 0; " + var + " < " +
+             std::to_string(max_loop_trips + 1) + "; " + var + "++)";
       ++rewritten;
+    } else if (std::regex_match(line, m, kPhiCopies)) {
+      if (!hoist_continue_copies(lines, i, m, diags, target)) ok = false;
     } else if (line.find("for (") != std::string::npos && !std::regex_match(line, kCanonical)) {
       diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
                           ": loop is not in GLSL ES 1.00 canonical form: " + line);
@@ -99,7 +138,7 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
   });
   if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines);
   if (ctx.target == Target::Glsl100es &&
-      !canonicalise_loops(lines, ctx.trace_steps, diags, info.name)) {
+      !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
     return std::nullopt;
   }
   return join_lines(lines);

@@ -13,8 +13,8 @@ namespace sb {
 struct FixupContext {
   Target target = Target::Glsl330;
   Stage stage = Stage::Fragment;
-  // The trace loop's constant bound: the one loop that stays a loop after unrolling.
-  int trace_steps = 0;
+  // The largest trip count of a loop the master keeps as a loop (trace loop, light loop).
+  int max_loop_trips = 0;
 };
 
 std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,

@@ -28,7 +28,7 @@ class StageTimer {
 
 // Runs glslang -> spirv-opt -> SPIRV-Cross -> fix-ups for one stage.
 std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
-                                         const CompileOptions& options, int trace_steps,
+                                         const CompileOptions& options, int max_loop_trips,
                                          CompiledVariant& v, Diagnostics& diags) {
   const char* label = stage_name(stage);
   SpirvCompileOptions spv;
@@ -54,7 +54,7 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   std::optional<std::string> fixed;
   {
     StageTimer t(v.stage_ms, "fixups");
-    fixed = apply_target_fixups(*glsl, {options.target, stage, trace_steps}, diags);
+    fixed = apply_target_fixups(*glsl, {options.target, stage, max_loop_trips}, diags);
   }
   if (options.keep_intermediates) {
     auto set = [&](const char* key, const std::string& text) {
@@ -83,7 +83,7 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
   v.baked = std::move(*baked);
   auto vertex = compile_stage(v.baked.vertex, Stage::Vertex, options, 0, v, diags);
   auto fragment =
-      compile_stage(v.baked.fragment, Stage::Fragment, options, v.baked.trace_steps, v, diags);
+      compile_stage(v.baked.fragment, Stage::Fragment, options, v.baked.max_loop_trips, v, diags);
   if (!vertex || !fragment) return std::nullopt;
   {
     StageTimer t(v.stage_ms, "validate");

@@ -3,6 +3,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 
@@ -39,6 +40,10 @@ bool parse_stage(glslang::TShader& shader, const std::string& text, const TBuilt
                       shader.getInfoLog());
   return false;
 }
+
+// Mesa's shader cache would hand back an earlier compile with an empty info log, hiding the
+// warnings checked below; it must be off before the first context of the process.
+const bool kCacheDisabled = [] { return setenv("MESA_SHADER_CACHE_DISABLE", "true", 0) == 0; }();
 
 // Mesa is driven from one thread at a time: OSMesa and EGL contexts are made current here.
 std::mutex& driver_mutex() {

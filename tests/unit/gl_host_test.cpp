@@ -18,7 +18,9 @@
 // libOSMesa never frees some of what OSMesaMakeCurrent allocates (a bare create, make current,
 // release, destroy program leaks the same 480 bytes), so LeakSanitizer builds of this test
 // ignore leaks allocated inside it. Unused in builds without sanitizers.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
 
 namespace sbrt {
 namespace {
@@ -67,11 +69,11 @@ TEST(ParseGlVersionTest, UnderstandsRealDriverStrings) {
 
 TEST(ParseGlVersionTest, RejectsOddStringsAndLeavesOutputAlone) {
   const std::pair<const char*, const char*> cases[] = {
-      {"OpenGL ES-CM 1.1", ""},        // Fixed-function GLES: no shaders.
+      {"OpenGL ES-CM 1.1", ""},  // Fixed-function GLES: no shaders.
       {"OpenGL ES-CL 1.1 Mesa", "1.10"},
       {"garbage", "1.20"},
       {"", ""},
-      {"2.1 Mesa", ""},                // No GLSL at all.
+      {"2.1 Mesa", ""},  // No GLSL at all.
       {"2.1 Mesa", "garbage"},
       {"OpenGL ES", "OpenGL ES GLSL ES 1.0"},
       {"OpenGL ES 3.x", "OpenGL ES GLSL ES 3.00"},
@@ -103,10 +105,14 @@ const GLubyte* fake_extensions = nullptr;
 
 const GLubyte* APIENTRY fake_get_string(GLenum name) {
   switch (name) {
-    case GL_VERSION: return fake_version;
-    case GL_SHADING_LANGUAGE_VERSION: return fake_glsl;
-    case GL_EXTENSIONS: return fake_extensions;
-    default: return nullptr;
+    case GL_VERSION:
+      return fake_version;
+    case GL_SHADING_LANGUAGE_VERSION:
+      return fake_glsl;
+    case GL_EXTENSIONS:
+      return fake_extensions;
+    default:
+      return nullptr;
   }
 }
 
@@ -119,7 +125,9 @@ void* fake_get_proc(const char* name) {
   return reinterpret_cast<void*>(&fake_noop);
 }
 
-const GLubyte* gl_str(const char* s) { return reinterpret_cast<const GLubyte*>(s); }
+const GLubyte* gl_str(const char* s) {
+  return reinterpret_cast<const GLubyte*>(s);
+}
 
 class LoadGlApiTest : public ::testing::Test {
  protected:
@@ -284,14 +292,15 @@ constexpr Rgba kRed = {255, 0, 0, 255};
 constexpr Rgba kBlue = {0, 0, 255, 255};
 
 Rgba pixel(const std::vector<uint8_t>& rgba, int width, int x, int y) {
-  const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + x) * 4;
+  const size_t i =
+      (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
   return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
 }
 
 // Checks rows [y0, y1) of a top-row-first image against one colour.
-::testing::AssertionResult rows_are(const std::vector<uint8_t>& rgba, int width, int height,
-                                    int y0, int y1, Rgba want) {
-  if (rgba.size() != static_cast<size_t>(width) * height * 4) {
+::testing::AssertionResult rows_are(const std::vector<uint8_t>& rgba, int width, int height, int y0,
+                                    int y1, Rgba want) {
+  if (rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
     return ::testing::AssertionFailure() << "image has " << rgba.size() << " bytes";
   }
   for (int y = y0; y < y1; ++y) {
@@ -299,8 +308,8 @@ Rgba pixel(const std::vector<uint8_t>& rgba, int width, int x, int y) {
       const Rgba got = pixel(rgba, width, x, y);
       if (got != want) {
         return ::testing::AssertionFailure()
-               << "pixel (" << x << ", " << y << ") is " << int{got[0]} << "," << int{got[1]}
-               << "," << int{got[2]} << "," << int{got[3]};
+               << "pixel (" << x << ", " << y << ") is " << int{got[0]} << "," << int{got[1]} << ","
+               << int{got[2]} << "," << int{got[3]};
       }
     }
   }
@@ -316,8 +325,7 @@ void expect_renders_red(Host& host, const Dialect& dialect) {
 
 template <typename Host>
 void expect_top_half_red(Host& host, const Dialect& dialect) {
-  ASSERT_TRUE(
-      draw_fullscreen(host.gl(), dialect.vertex, dialect.fragment_top_red, host.height()));
+  ASSERT_TRUE(draw_fullscreen(host.gl(), dialect.vertex, dialect.fragment_top_red, host.height()));
   const std::vector<uint8_t> rgba = host.read_rgba();
   const int h = host.height();
   EXPECT_TRUE(rows_are(rgba, host.width(), h, 0, h / 2, kRed));
@@ -392,8 +400,8 @@ TEST(OsmesaHostTest, RendersInEveryRequestableVersion) {
     SCOPED_TRACE((r.core ? "core " : "compat ") + std::to_string(r.major) + "." +
                  std::to_string(r.minor));
     std::string error;
-    auto host = OsmesaHost::create(
-        {.core_profile = r.core, .major = r.major, .minor = r.minor}, &error);
+    auto host =
+        OsmesaHost::create({.core_profile = r.core, .major = r.major, .minor = r.minor}, &error);
     if (host == nullptr && overridden) continue;  // Above the override's cap.
     ASSERT_NE(host, nullptr) << error;
     const ContextInfo info = query_context(host->gl());
@@ -426,9 +434,9 @@ TEST(OsmesaHostTest, ResizeChangesTheTarget) {
 TEST(OsmesaHostTest, SyntaxErrorFailsWithLog) {
   auto host = make_osmesa();
   ASSERT_NE(host, nullptr);
-  const CompileResult r = compile_program(host->gl(), kGlsl120.vertex,
-                                          "#version 120\nvoid main() { gl_FragColor = ; }\n",
-                                          {{"a_pos", 0}});
+  const CompileResult r =
+      compile_program(host->gl(), kGlsl120.vertex,
+                      "#version 120\nvoid main() { gl_FragColor = ; }\n", {{"a_pos", 0}});
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.program, 0u);
   EXPECT_NE(r.log.find("fragment shader info log:"), std::string::npos) << r.log;
@@ -477,6 +485,7 @@ TEST(EglHostTest, Es3ContextRendersEssl300) {
   EXPECT_FALSE(info.extensions.empty());
   EXPECT_FALSE(host->egl_vendor().empty());
   EXPECT_FALSE(host->egl_version().empty());
+  EXPECT_EQ(host->egl_driver(), "swrast");  // Mesa's name for llvmpipe/softpipe.
   expect_renders_red(*host, kEssl300);
 }
 
@@ -513,9 +522,8 @@ TEST(EglHostTest, ResizeChangesTheTarget) {
 TEST(EglHostTest, SyntaxErrorFailsWithLog) {
   auto host = make_egl();
   ASSERT_NE(host, nullptr);
-  const CompileResult r =
-      compile_program(host->gl(), kEssl100.vertex, "#version 100\nvoid main() { oops }\n",
-                      {{"a_pos", 0}});
+  const CompileResult r = compile_program(host->gl(), kEssl100.vertex,
+                                          "#version 100\nvoid main() { oops }\n", {{"a_pos", 0}});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.log.find("fragment shader info log:"), std::string::npos) << r.log;
 }
@@ -643,6 +651,10 @@ std::string check_egl_es20() {
   host.reset();
   options.es_major = 3;
   if (EglHost::create(options, &error) != nullptr) return "ES 3 should be refused\n";
+  if (error.find("EGL_BAD_MATCH") == std::string::npos ||
+      error.find("MESA_GLES_VERSION_OVERRIDE=2.0") == std::string::npos) {
+    return "unhelpful error: " + error + "\n";
+  }
   return {};
 }
 

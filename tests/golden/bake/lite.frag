@@ -1,0 +1,535 @@
+#version 450
+// The master tracer. `shaderbake bake` resolves the includes, writes the scene's tables
+// and settings in place of "sb:scene", and drops every part the scene does not use.
+
+// Scene "lite", baked by shaderbake 0.1.0.
+#ifndef SB_UNROLL
+#define SB_UNROLL
+#endif
+uniform vec3 u_eye;
+uniform int cfg_shadows;  // 0 or 1
+uniform int cfg_glow;  // 0 or 1
+uniform int cfg_normal_maps;  // 0 or 1
+uniform int cfg_depth;
+const int SB_STACK_SIZE = 8;
+const int SB_NUM_SPHERES = 8;
+const int SB_NUM_SPHERE_CASTERS = 7;
+const int SB_NUM_MOVING = 2;
+const int SB_NUM_MOVING_CASTERS = 2;
+const int SB_NUM_DISCS = 1;
+const int SB_NUM_TRIANGLES = 2;
+uniform float u_time;
+const vec4 sb_sphere[8] = vec4[](
+  vec4(0.0, 1.6, 0.0, 1.5),
+  vec4(3.2, 1.0, 1.2, 1.0),
+  vec4(-2.8, 1.0, 2.0, 1.0),
+  vec4(1.6, 0.6, 3.6, 0.6),
+  vec4(-4.5, 0.8, -2.0, 0.8),
+  vec4(-0.4, 0.5, 4.2, 0.5),
+  vec4(-1.8, 0.4, 4.8, 0.4),
+  vec4(-30.0, 25.0, -60.0, 5.0));
+const int sb_sphere_mat[8] = int[](
+  1,
+  4,
+  3,
+  6,
+  8,
+  0,
+  10,
+  9);
+const vec4 sb_moving_base[2] = vec4[](
+  vec4(0.0, 2.2, 0.0, 0.4),
+  vec4(4.8, 1.5, -2.5, 0.8));
+const vec4 sb_moving_u[2] = vec4[](
+  vec4(2.6, 0.0, 0.0, 0.31415927),
+  vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 sb_moving_v[2] = vec4[](
+  vec4(0.0, 0.0, -2.6, 0.0),
+  vec4(0.0, 0.6, 0.0, 0.0));
+const int sb_moving_mat[2] = int[](
+  7,
+  5);
+const vec4 sb_disc[1] = vec4[](
+  vec4(0.0, 0.0, 0.0, 9.0));
+const vec3 sb_disc_n[1] = vec3[](
+  vec3(0.0, 1.0, 0.0));
+const int sb_disc_mat[1] = int[](
+  2);
+const vec3 sb_tri_v0[2] = vec3[](
+  vec3(-4.5, 0.0, -6.0),
+  vec3(-4.5, 0.0, -6.0));
+const vec3 sb_tri_e1[2] = vec3[](
+  vec3(9.0, 0.0, 0.0),
+  vec3(9.0, 5.0, 0.0));
+const vec3 sb_tri_e2[2] = vec3[](
+  vec3(9.0, 5.0, 0.0),
+  vec3(0.0, 5.0, 0.0));
+const int sb_tri_mat[2] = int[](
+  6,
+  6);
+const int SB_NUM_MATERIALS = 11;
+const vec4 sb_mat_albedo[11] = vec4[](
+  vec4(0.15, 0.3, 0.85, 0.0),
+  vec4(1.0, 1.0, 1.0, 0.0),
+  vec4(0.5, 0.55, 0.6, 0.0),
+  vec4(0.96, 0.98, 1.0, 2.0),
+  vec4(1.0, 1.0, 1.0, 3.0),
+  vec4(0.15, 0.7, 0.2, 0.0),
+  vec4(0.9, 0.9, 0.92, 1.0),
+  vec4(1.0, 1.0, 1.0, 0.0),
+  vec4(0.85, 0.15, 0.12, 0.0),
+  vec4(1.0, 0.92, 0.65, 4.0),
+  vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 sb_mat_spec[11] = vec4[](
+  vec4(0.5, 30.0, 1.5, 0.0),
+  vec4(0.25, 40.0, 1.5, 0.0),
+  vec4(0.1, 30.0, 1.5, 0.0),
+  vec4(0.9, 80.0, 1.5, 0.0),
+  vec4(0.8, 60.0, 1.5, 0.0),
+  vec4(0.5, 30.0, 1.5, 0.0),
+  vec4(0.6, 30.0, 1.5, 0.0),
+  vec4(0.05, 30.0, 1.5, 0.0),
+  vec4(0.5, 30.0, 1.5, 0.0),
+  vec4(0.5, 30.0, 1.5, 0.0),
+  vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 sb_mat_n[11] = vec4[](
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, 0.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(0.143, 0.374, 1.442, -1.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, 2.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, -1.0),
+  vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 sb_mat_k[11] = vec4[](
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, 1.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(3.983, 2.385, 1.603, -1.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, 3.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, -1.0),
+  vec4(0.0, 0.0, 0.0, -1.0));
+const int SB_NUM_LIGHTS = 3;
+const vec3 sb_light_pos[3] = vec3[](
+  vec3(10.0, 15.0, 10.0),
+  vec3(-10.0, 12.0, 6.0),
+  vec3(-30.0, 25.0, -60.0));
+const vec3 sb_light_color[3] = vec3[](
+  vec3(0.75, 0.75, 0.75),
+  vec3(0.35, 0.3, 0.25),
+  vec3(0.45, 0.4, 0.3));
+const vec3 SB_AMBIENT = vec3(0.12, 0.12, 0.14);
+const vec3 SB_BACKGROUND = vec3(0.6, 0.75, 0.9);
+const int SB_NUM_GLOWS = 1;
+const vec4 sb_glow_sphere[1] = vec4[](
+  vec4(-30.0, 25.0, -60.0, 5.0));
+const vec4 sb_glow_color[1] = vec4[](
+  vec4(1.0, 0.65, 0.25, 14.0));
+uniform sampler2D t_earth;
+uniform sampler2D t_earth_normal;
+uniform sampler2D t_moon;
+uniform sampler2D t_moon_normal;
+uniform sampler2D t_sky;
+vec3 sb_sample_sky(vec2 uv) { return texture(t_sky, uv).rgb; }
+vec3 sb_sample_texture(int slot, vec2 uv) {
+  vec3 c = vec3(1.0);
+  if (slot == 0) c = texture(t_earth, uv).rgb;
+  if (slot == 1) c = texture(t_earth_normal, uv).rgb;
+  if (slot == 2) c = texture(t_moon, uv).rgb;
+  if (slot == 3) c = texture(t_moon_normal, uv).rgb;
+  return c;
+}
+uniform int cfg_color_mode;
+vec3 sb_apply_color_mode(vec3 c) {
+  vec3 r = c;
+  if (cfg_color_mode == 1) r = c.brb;
+  if (cfg_color_mode == 2) r = c.brr;
+  if (cfg_color_mode == 3) r = c.rbb;
+  if (cfg_color_mode == 4) r = c.ggr;
+  return r;
+}
+const int SB_TRACE_STEPS = 255;
+// Types and constants shared by every part of the tracer.
+
+const float SB_PI = 3.14159265358979;
+const float SB_INF = 1.0e30;
+// Relative offset for secondary-ray origins: scaled by the hit point's magnitude so the
+// offset stays above float32 rounding far from the origin (no acne, no leaks).
+const float SB_EPS = 1.0e-4;
+
+// Material kinds, as baked into the w component of sb_mat_albedo.
+const float SB_KIND_DIFFUSE = 0.0;
+const float SB_KIND_MIRROR = 1.0;
+const float SB_KIND_GLASS = 2.0;
+const float SB_KIND_METAL = 3.0;
+const float SB_KIND_EMISSIVE = 4.0;
+
+struct Ray {
+  vec3 origin;
+  vec3 dir;
+};
+
+// The closest hit found so far. uv and tangent are only meaningful for textured objects.
+struct Hit {
+  float t;
+  vec3 normal;
+  int material;
+  vec2 uv;
+  vec3 tangent;
+};
+
+// Settings are pinned (const bool) or live (uniform int: SPIR-V has no bool uniforms).
+bool sb_on(bool pinned) { return pinned; }
+bool sb_on(int live) { return live != 0; }
+
+Hit sb_no_hit() {
+  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n) {
+  float scale = max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
+  return p + n * (SB_EPS * scale);
+}
+// The primary ray. The vertex shader interpolates the ray through the canvas
+// (forward * focal + right * ratio * x + up * y, the thesis's 3.3 model), so the fragment
+// shader only normalises it.
+
+Ray sb_camera_ray(vec3 canvas_ray) {
+  return Ray(u_eye, normalize(canvas_ray));
+}
+// Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
+// Rays are normalised (|dir| = 1).
+
+// Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
+// r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
+// two roots come from the stable q = b' + sign(b') sqrt(disc).
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  vec3 perp = f + b * ray.dir;
+  float r2 = sphere.w * sphere.w;
+  float disc = r2 - dot(perp, perp);
+  float t = SB_INF;
+  if (disc >= 0.0) {
+    float c = dot(f, f) - r2;
+    float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+    float t0 = q != 0.0 ? c / q : 0.0;
+    float t1 = q;
+    float near_t = min(t0, t1);
+    float far_t = max(t0, t1);
+    t = near_t > t_min ? near_t : (far_t > t_min ? far_t : SB_INF);
+  }
+  return t;
+}
+
+// Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
+float sb_hit_plane(Ray ray, vec4 plane, float t_min) {
+  float denom = dot(plane.xyz, ray.dir);
+  float t = SB_INF;
+  if (abs(denom) > 1.0e-12) {
+    float tp = (plane.w - dot(plane.xyz, ray.origin)) / denom;
+    t = tp > t_min ? tp : SB_INF;
+  }
+  return t;
+}
+
+// Disc: the plane through the centre, then the distance test in plane coordinates.
+float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min) {
+  float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
+  if (t < SB_INF) {
+    vec3 q = ray.origin - centre_radius.xyz + t * ray.dir;
+    t = dot(q, q) <= centre_radius.w * centre_radius.w ? t : SB_INF;
+  }
+  return t;
+}
+
+// Triangle (Moller-Trumbore) from a vertex and two edges; both sides hit.
+float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
+  vec3 p = cross(ray.dir, e2);
+  float det = dot(e1, p);
+  float t = SB_INF;
+  if (abs(det) > 1.0e-12) {
+    float inv_det = 1.0 / det;
+    vec3 s = ray.origin - v0;
+    float u = dot(s, p) * inv_det;
+    vec3 q = cross(s, e1);
+    float v = dot(ray.dir, q) * inv_det;
+    float tt = dot(e2, q) * inv_det;
+    bool inside = u >= 0.0 && v >= 0.0 && u + v <= 1.0;
+    t = inside && tt > t_min ? tt : SB_INF;
+  }
+  return t;
+}
+
+// Materials: the baked tables are indexed through a constant-bound loop, so the lookup
+// stays legal GLSL ES 1.00 (Appendix A: non-uniform arrays indexed by loop indices only).
+
+struct Material {
+  vec3 albedo;
+  float kind;
+  float specular;
+  float shininess;
+  float ior;
+  vec3 n;  // metal: real part of the complex index, per channel
+  vec3 k;  // metal: extinction coefficient, per channel
+  int texture;
+  int normal_map;
+};
+
+Material sb_material(int id) {
+  Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
+  SB_UNROLL for (int i = 0; i < SB_NUM_MATERIALS; i++) {
+    if (i == id) {
+      m = Material(sb_mat_albedo[i].rgb, sb_mat_albedo[i].w, sb_mat_spec[i].x, sb_mat_spec[i].y,
+                   sb_mat_spec[i].z, sb_mat_n[i].rgb, sb_mat_k[i].rgb, int(sb_mat_n[i].w),
+                   int(sb_mat_k[i].w));
+    }
+  }
+  return m;
+}
+
+// Schlick's approximation for dielectrics and for tinted mirrors (f0 per channel).
+vec3 sb_fresnel_schlick(float cos_theta, vec3 f0) {
+  float m = clamp(1.0 - cos_theta, 0.0, 1.0);
+  float m2 = m * m;
+  return f0 + (vec3(1.0) - f0) * (m2 * m2 * m);
+}
+
+// Fresnel reflectance of a conductor with complex index n + ik, unpolarised light: this is
+// what makes gold look like gold rather than like a yellow mirror.
+vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k) {
+  float c = clamp(cos_theta, 0.0, 1.0);
+  float c2 = c * c;
+  vec3 nk2 = n * n + k * k;
+  vec3 two_nc = 2.0 * n * c;
+  vec3 rs = (nk2 - two_nc + c2) / (nk2 + two_nc + c2);
+  vec3 rp = (nk2 * c2 - two_nc + 1.0) / (nk2 * c2 + two_nc + 1.0);
+  return 0.5 * (rs + rp);
+}
+// Texture coordinates and normal mapping. Equirectangular textures use
+// u = 0.5 + atan(d.z, d.x) / (2 pi), v = acos(d.y) / pi (v = 0 at +Y, the top image row).
+
+vec2 sb_direction_uv(vec3 d) {
+  return vec2(0.5 + atan(d.z, d.x) / (2.0 * SB_PI), acos(clamp(d.y, -1.0, 1.0)) / SB_PI);
+}
+
+// The direction of increasing u on a sphere, for its tangent frame.
+vec3 sb_sphere_tangent(vec3 n) {
+  vec3 t = vec3(-n.z, 0.0, n.x);
+  float len2 = dot(t, t);
+  return len2 > 1.0e-12 ? t * inversesqrt(len2) : vec3(1.0, 0.0, 0.0);
+}
+
+// n = normalize(2 * map - 1) in the tangent frame (T along +u, B towards the image top).
+vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded) {
+  vec3 m = normalize(encoded * 2.0 - 1.0);
+  vec3 t = normalize(tangent - n * dot(n, tangent));
+  vec3 b = cross(t, n);
+  return normalize(t * m.x + b * m.y + n * m.z);
+}
+// The scene loops: the closest hit for traced rays, any hit for shadow rays. The loops run
+// over the baked object tables with constant bounds.
+
+vec4 sb_moving_sphere(int i) {
+  float angle = sb_moving_u[i].w * u_time + sb_moving_v[i].w;
+  return vec4(sb_moving_base[i].xyz + sb_moving_u[i].xyz * cos(angle) +
+                  sb_moving_v[i].xyz * sin(angle),
+              sb_moving_base[i].w);
+}
+
+void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent) {
+  hit.t = t;
+  hit.normal = normal;
+  hit.material = material;
+  hit.uv = uv;
+  hit.tangent = tangent;
+}
+
+void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
+  vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
+  sb_record(hit, t, n, material, sb_direction_uv(n), sb_sphere_tangent(n));
+}
+
+Hit sb_find_closest(Ray ray) {
+  Hit hit = sb_no_hit();
+  float t_min = 0.0;
+  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERES; i++) {
+    float t = sb_hit_sphere(ray, sb_sphere[i], t_min);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sb_sphere[i], sb_sphere_mat[i]);
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING; i++) {
+    vec4 sphere = sb_moving_sphere(i);
+    float t = sb_hit_sphere(ray, sphere, t_min);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat[i]);
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
+    float t = sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], t_min);
+    if (t < hit.t) sb_record(hit, t, sb_disc_n[i], sb_disc_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    float t = sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], t_min);
+    if (t < hit.t) {
+      vec3 n = normalize(cross(sb_tri_e1[i], sb_tri_e2[i]));
+      sb_record(hit, t, n, sb_tri_mat[i], vec2(0.0), normalize(sb_tri_e1[i]));
+    }
+  }
+  return hit;
+}
+
+// True when something opaque lies between the ray origin and max_t. Emissive objects are
+// baked last in each table and cast no shadow (a light sits inside the sun).
+bool sb_occluded(Ray ray, float max_t) {
+  bool blocked = false;
+  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
+    blocked = blocked || sb_hit_sphere(ray, sb_sphere[i], 0.0) < max_t;
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
+    blocked = blocked || sb_hit_sphere(ray, sb_moving_sphere(i), 0.0) < max_t;
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
+    blocked = blocked || sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], 0.0) < max_t;
+  }
+  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    blocked = blocked || sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], 0.0) < max_t;
+  }
+  return blocked;
+}
+// Local shading: ambient + Blinn-Phong per point light, with shadow rays; the sky; the glow.
+
+vec3 sb_background(vec3 dir) {
+  return sb_sample_sky(sb_direction_uv(dir));
+}
+
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
+  if (m.kind == SB_KIND_EMISSIVE) return albedo;
+  vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
+  vec3 color = SB_AMBIENT * diffuse_weight;
+  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+    vec3 to_light = sb_light_pos[i] - p;
+    float dist = length(to_light);
+    vec3 l = to_light / dist;
+    float ndl = dot(n, l);
+    if (ndl > 0.0) {
+      float visible = 1.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n), l), dist)) visible = 0.0;
+      vec3 h = normalize(l - ray.dir);
+      float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
+      color += visible * sb_light_color[i] * (diffuse_weight * ndl + vec3(spec));
+    }
+  }
+  return color;
+}
+
+// The halo around a glowing sphere (the sun): light scattered towards rays that pass near
+// it, falling off with the distance of closest approach; only in front of the hit.
+vec3 sb_glow(Ray ray, float hit_t) {
+  vec3 glow = vec3(0.0);
+  SB_UNROLL for (int i = 0; i < SB_NUM_GLOWS; i++) {
+    vec3 to_centre = sb_glow_sphere[i].xyz - ray.origin;
+    float t_close = dot(to_centre, ray.dir);
+    if (t_close > 0.0 && t_close < hit_t + sb_glow_sphere[i].w) {
+      vec3 perp = to_centre - t_close * ray.dir;
+      float d = max(length(perp) - sb_glow_sphere[i].w, 0.0);
+      float x = clamp(1.0 - d / sb_glow_color[i].w, 0.0, 1.0);
+      glow += sb_glow_color[i].rgb * (x * x * x);
+    }
+  }
+  return glow;
+}
+// The iterative Whitted trace (thesis 3.4.3): one loop with an explicit stack of pending
+// rays. A surface that both reflects and refracts pushes the refracted ray and goes on with
+// the reflected one; the loop ends when the current ray dies and the stack is empty.
+// Written for GLSL ES 1.00: the loop has a constant bound (a ray tree of depth D has at most
+// 2^D - 1 segments), and the stack is read and written through constant-bound select loops.
+
+// A refracted ray waiting for its turn.
+struct Pending {
+  Ray ray;
+  vec3 coeff;
+  int level;
+};
+
+vec3 sb_trace(Ray primary) {
+  vec3 color = vec3(0.0);
+  Ray ray = primary;
+  vec3 coeff = vec3(1.0);
+  int level = 1;
+  Pending stack[SB_STACK_SIZE];
+  SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
+    stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+  }
+  int stack_size = 0;
+  for (int step = 0; step < SB_TRACE_STEPS; step++) {
+    bool alive = false;
+    Hit hit = sb_find_closest(ray);
+    if (sb_on(cfg_glow)) color += coeff * sb_glow(ray, hit.t);
+    if (hit.material < 0) {
+      color += coeff * sb_background(ray.dir);
+    } else {
+      Material m = sb_material(hit.material);
+      vec3 p = ray.origin + hit.t * ray.dir;
+      bool entering = dot(ray.dir, hit.normal) < 0.0;
+      vec3 n = entering ? hit.normal : -hit.normal;
+      vec3 albedo = m.albedo;
+      if (m.texture >= 0) albedo *= sb_sample_texture(m.texture, hit.uv);
+      if (sb_on(cfg_normal_maps) && m.normal_map >= 0) {
+        n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
+      }
+      color += coeff * sb_shade(ray, p, n, m, albedo);
+      float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
+      if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
+        alive = true;
+        level++;
+        vec3 reflected = reflect(ray.dir, n);
+        if (m.kind == SB_KIND_GLASS) {
+          float eta = entering ? 1.0 / m.ior : m.ior;
+          vec3 refracted = refract(ray.dir, n, eta);
+          // Total internal reflection: refract() returns the zero vector.
+          if (dot(refracted, refracted) > 0.0) {
+            float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+            // Leaving the dense medium, Schlick needs the angle on the outside.
+            float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+            vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
+            Pending next = Pending(Ray(sb_offset_origin(p, -n), normalize(refracted)),
+                                   coeff * (vec3(1.0) - fresnel) * albedo, level);
+            SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
+              if (i == stack_size) stack[i] = next;
+            }
+            stack_size++;
+            coeff *= fresnel;
+          }
+        }
+        if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
+        if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+        ray = Ray(sb_offset_origin(p, n), normalize(reflected));
+      }
+    }
+    if (!alive) {
+      if (stack_size == 0) break;
+      stack_size--;
+      SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
+        if (i == stack_size) {
+          ray = stack[i].ray;
+          coeff = stack[i].coeff;
+          level = stack[i].level;
+        }
+      }
+    }
+  }
+  return color;
+}
+
+layout(location = 0) in vec3 v_ray;
+layout(location = 0) out vec4 frag_color;
+
+void main() {
+  vec3 color = sb_trace(sb_camera_ray(v_ray));
+  frag_color = vec4(sb_apply_color_mode(clamp(color, 0.0, 1.0)), 1.0);
+}
