@@ -1,0 +1,99 @@
+// Golden images: the baked lite and pro scenes, rendered under OSMesa (llvmpipe) from their
+// "front" view at 160x120, must match tests/golden/images/NAME_front_160x120.png: at least
+// 99.5% of the pixels within 2/255 in every channel. llvmpipe is deterministic; the tolerance
+// only absorbs small driver differences.
+//
+// To accept a change on purpose, run the test binary with SB_UPDATE_GOLDEN=1:
+//   SB_UPDATE_GOLDEN=1 build/tests/shaderbake_tests --gtest_filter='GoldenImage*'
+// A render only succeeds once the shader has compiled and linked, so an update can never bless
+// a shader that does not compile. On a mismatch the actual image and an amplified difference
+// image are written to the temporary directory and named in the failure message.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bake.h"
+#include "image.h"
+#include "render.h"
+#include "scene.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = SB_SOURCE_DIR;
+const fs::path kGoldenDir = kSourceDir / "tests" / "golden" / "images";
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+constexpr int kThreshold = 2;          // per channel, in 0..255
+constexpr double kMaxShareOver = 0.005;  // at most 0.5% of the pixels beyond kThreshold
+
+bool update_requested() {
+  const char* v = std::getenv("SB_UPDATE_GOLDEN");
+  return v != nullptr && std::string(v) == "1";
+}
+
+class GoldenImageTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GoldenImageTest, FrontViewMatchesGolden) {
+  const std::string name = GetParam();
+  Diagnostics diags;
+  auto scene = load_scene(kSourceDir / "variants" / (name + ".json"), diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  auto baked = bake_scene(*scene, BakeOptions{kSourceDir / "shaders_src"}, diags);
+  ASSERT_TRUE(baked) << format_diagnostics(diags);
+  const CameraView* front = scene->find_view("front");
+  ASSERT_NE(front, nullptr);
+
+  RenderRequest request;
+  request.scene = &*scene;
+  request.vertex = baked->vertex;
+  request.fragment = baked->fragment;
+  request.width = kWidth;
+  request.height = kHeight;
+  request.view = *front;
+  request.time = 0.0;
+  auto result = render_osmesa(request, diags);
+  ASSERT_TRUE(result) << format_diagnostics(diags);
+  const Image& actual = result->image;
+  ASSERT_EQ(actual.rgba.size(), static_cast<std::size_t>(kWidth) * kHeight * 4);
+
+  const std::string file = name + "_front_" + std::to_string(kWidth) + "x" +
+                           std::to_string(kHeight) + ".png";
+  const fs::path golden_path = kGoldenDir / file;
+  std::string error;
+  if (update_requested()) {
+    fs::create_directories(kGoldenDir);
+    ASSERT_TRUE(write_png_atomic(golden_path, actual, &error)) << error;
+    std::cout << "[ UPDATED  ] " << golden_path.string() << " (" << result->gl_version << ")\n";
+    return;
+  }
+  auto golden = read_png(golden_path, &error);
+  ASSERT_TRUE(golden) << error << "\n(run the tests with SB_UPDATE_GOLDEN=1 to create it)";
+  auto diff = compare_images(*golden, actual, kThreshold, &error);
+  if (diff && diff->share_over <= kMaxShareOver) return;
+
+  const fs::path out_dir = fs::temp_directory_path() / "shaderbake_golden_images";
+  fs::create_directories(out_dir);
+  const fs::path actual_path = out_dir / (name + "_front_actual.png");
+  const fs::path diff_path = out_dir / (name + "_front_diff.png");
+  std::string write_error;
+  bool wrote = write_png_atomic(actual_path, actual, &write_error) &&
+               write_png_atomic(diff_path, diff_image(*golden, actual), &write_error);
+  ADD_FAILURE() << name << " front view differs from " << golden_path << ": "
+                << (diff ? format_diff(*diff) : error) << " (allowed: "
+                << kMaxShareOver * 100 << "% over " << kThreshold << ")\n"
+                << (wrote ? "  actual: " + actual_path.string() + "\n  diff:   " + diff_path.string()
+                          : "  could not write the actual and diff images: " + write_error)
+                << "\n  (renderer: " << result->gl_version
+                << "; if the change is intended, rerun with SB_UPDATE_GOLDEN=1)";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GoldenImageTest, ::testing::Values("lite", "pro"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace sb
