@@ -137,6 +137,16 @@ std::optional<JsonDocument> parse_json(const std::string& text, const std::strin
     diags.error(offset_to_loc(text, offset, file),
                 "invalid JSON: " + (colon != std::string::npos ? what.substr(colon) : what));
     return std::nullopt;
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999): not finite. Point at the literal.
+    std::string what = e.what();
+    auto quote = what.find('\'');
+    std::string literal =
+        quote != std::string::npos ? what.substr(quote + 1, what.rfind('\'') - quote - 1) : "";
+    std::size_t at = literal.empty() ? 0 : text.find(literal);
+    diags.error(offset_to_loc(text, at == std::string::npos ? 0 : at, file),
+                "number is not finite (" + (literal.empty() ? what : literal) + " overflows)");
+    return std::nullopt;
   }
   PositionScanner(text, doc).scan();
   return doc;

@@ -399,14 +399,20 @@ const vec4 sb_mat_k[15] = vec4[](
   vec4(0.0, 0.0, 0.0, -1.0),
   vec4(0.0, 0.0, 0.0, -1.0));
 const int SB_NUM_LIGHTS = 3;
-const vec3 sb_light_pos[3] = vec3[](
-  vec3(10.0, 15.0, 10.0),
-  vec3(-10.0, 12.0, 6.0),
-  vec3(-30.0, 25.0, -60.0));
-const vec3 sb_light_color[3] = vec3[](
-  vec3(0.75, 0.75, 0.75),
-  vec3(0.35, 0.3, 0.25),
-  vec3(0.45, 0.4, 0.3));
+vec3 sb_light_pos(int i) {
+  vec3 v = vec3(0.0);
+  if (i == 0) v = vec3(10.0, 15.0, 10.0);
+  if (i == 1) v = vec3(-10.0, 12.0, 6.0);
+  if (i == 2) v = vec3(-30.0, 25.0, -60.0);
+  return v;
+}
+vec3 sb_light_color(int i) {
+  vec3 v = vec3(0.0);
+  if (i == 0) v = vec3(0.75, 0.75, 0.75);
+  if (i == 1) v = vec3(0.35, 0.3, 0.25);
+  if (i == 2) v = vec3(0.45, 0.4, 0.3);
+  return v;
+}
 const vec3 SB_AMBIENT = vec3(0.12, 0.12, 0.14);
 const vec3 SB_BACKGROUND = vec3(0.6, 0.75, 0.9);
 const int SB_NUM_GLOWS = 1;
@@ -736,9 +742,18 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
   hit.tangent = tangent;
 }
 
+// Sphere texture coordinates come from the normal, so they are computed once for the
+// closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
   vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
-  sb_record(hit, t, n, material, sb_direction_uv(n), sb_sphere_tangent(n));
+  sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+}
+
+void sb_finish_hit(inout Hit hit) {
+  if (hit.tangent == vec3(0.0)) {
+    hit.uv = sb_direction_uv(hit.normal);
+    hit.tangent = sb_sphere_tangent(hit.normal);
+  }
 }
 
 Hit sb_find_closest(Ray ray) {
@@ -782,6 +797,7 @@ Hit sb_find_closest(Ray ray) {
       sb_record(hit, t, n, sb_torus_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
     }
   }
+  sb_finish_hit(hit);
   return hit;
 }
 
@@ -820,8 +836,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
-  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
-    vec3 to_light = sb_light_pos[i] - p;
+  for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+    vec3 to_light = sb_light_pos(i) - p;
     float dist = length(to_light);
     vec3 l = to_light / dist;
     float ndl = dot(n, l);
@@ -830,7 +846,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
       if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n), l), dist)) visible = 0.0;
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-      color += visible * sb_light_color[i] * (diffuse_weight * ndl + vec3(spec));
+      color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
     }
   }
   return color;
