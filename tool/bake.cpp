@@ -57,6 +57,8 @@ class SceneBaker {
   }
   int texture_slot(int texture);
   SourceLoc scene_loc() const { return SourceLoc{scene_.file, 1, 0}; }
+  // A defaulted setting was not written anywhere: its lines come from the scene file as a whole.
+  SourceLoc or_scene(const SourceLoc& loc) const { return loc.file.empty() ? scene_loc() : loc; }
 
   const Scene& scene_;
   BakedShader& out_;
@@ -273,11 +275,11 @@ void SceneBaker::emit_settings() {
   auto boolean = [&](const Setting<bool>& setting, const char* name, const char* flag) {
     flags_[flag] = setting.live || setting.value;
     if (setting.live) {
-      line(std::string("uniform int ") + name + ";  // 0 or 1", setting.loc);
+      line(std::string("uniform int ") + name + ";  // 0 or 1", or_scene(setting.loc));
       out_.live_settings.push_back(name);
       out_.uniforms.push_back({name, "int", "setting"});
     } else if (setting.value) {
-      line(std::string("const bool ") + name + " = true;", setting.loc);
+      line(std::string("const bool ") + name + " = true;", or_scene(setting.loc));
     }
   };
   boolean(s.shadows, "cfg_shadows", "SB_SHADOWS");
@@ -285,16 +287,17 @@ void SceneBaker::emit_settings() {
   boolean(s.normal_maps, "cfg_normal_maps", "SB_NORMAL_MAPS_ON");
   out_.max_depth = s.max_depth.live ? 8 : s.max_depth.value;
   if (s.max_depth.live) {
-    line("uniform int cfg_depth;", s.max_depth.loc);
+    line("uniform int cfg_depth;", or_scene(s.max_depth.loc));
     out_.live_settings.push_back("cfg_depth");
     out_.uniforms.push_back({"cfg_depth", "int", "setting"});
   } else {
-    line("const int cfg_depth = " + std::to_string(s.max_depth.value) + ";", s.max_depth.loc);
+    line("const int cfg_depth = " + std::to_string(s.max_depth.value) + ";", or_scene(s.max_depth.loc));
   }
-  line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";", s.max_depth.loc);
+  line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";", or_scene(s.max_depth.loc));
 }
 
 void SceneBaker::emit_textures() {
+  std::size_t material_slots = used_textures_.size();
   int sky_slot = texture_slot(scene_.sky.texture);
   flags_["SB_HAS_SKY_TEXTURE"] = sky_slot >= 0;
   for (std::size_t i = 0; i < used_textures_.size(); ++i) {
@@ -314,7 +317,7 @@ void SceneBaker::emit_textures() {
   line("vec3 sb_sample_texture(int slot, vec2 uv) {", scene_loc());
   line("  vec3 c = vec3(1.0);", scene_loc());
   for (std::size_t i = 0; i < used_textures_.size(); ++i) {
-    if (static_cast<int>(i) == sky_slot) continue;
+    if (i >= material_slots) continue;  // the sky's own texture, sampled by sb_sample_sky
     const TextureDef& t = scene_.textures[used_textures_[i]];
     line("  if (slot == " + std::to_string(i) + ") c = texture(t_" + t.name + ", uv).rgb;", t.loc);
   }
@@ -324,7 +327,8 @@ void SceneBaker::emit_textures() {
 
 void SceneBaker::emit_color_mode() {
   static const char* kSwizzles[] = {"rgb", "brb", "brr", "rbb", "ggr"};
-  const auto& mode = scene_.settings.color_mode;
+  auto mode = scene_.settings.color_mode;
+  mode.loc = or_scene(mode.loc);
   if (!mode.live) {
     line(std::string("vec3 sb_apply_color_mode(vec3 c) { return c.") +
              kSwizzles[static_cast<int>(mode.value)] + "; }",

@@ -275,7 +275,7 @@ TEST(BakeTest, SourceMapLeadsSphereRowsToTheSceneFile) {
 // Lines baked from settings the scene leaves out have no origin: emit_settings and
 // emit_color_mode use Setting::loc, which stays empty for a defaulted setting (bake.cpp).
 // Enable once those lines fall back to the scene file.
-TEST(BakeTest, DISABLED_DefaultedSettingsStillHaveAnOrigin) {
+TEST(BakeTest, DefaultedSettingsStillHaveAnOrigin) {
   Diagnostics diags;
   auto scene = parse_scene(R"({
   "name": "t",
