@@ -16,15 +16,6 @@
 namespace sbrt {
 namespace {
 
-constexpr int kMaxSide = 16384;
-
-bool check_size(int width, int height, std::string* error) {
-  if (width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide) return true;
-  *error = "surface size " + std::to_string(width) + "x" + std::to_string(height) +
-           " is outside 1.." + std::to_string(kMaxSide);
-  return false;
-}
-
 void* egl_get_proc(const char* name) {
   return reinterpret_cast<void*>(eglGetProcAddress(name));
 }
@@ -104,7 +95,7 @@ std::string query(EGLDisplay display, EGLint name) {
 }  // namespace
 
 std::unique_ptr<EglHost> EglHost::create(const EglOptions& options, std::string* error) {
-  if (!check_size(options.width, options.height, error)) return nullptr;
+  if (!check_surface_size(options.width, options.height, error)) return nullptr;
   if (options.es_major != 2 && options.es_major != 3) {
     *error = "es_major must be 2 or 3, not " + std::to_string(options.es_major);
     return nullptr;
@@ -206,7 +197,7 @@ bool EglHost::make_current() {
 
 bool EglHost::resize(int width, int height) {
   std::string ignored;
-  if (!check_size(width, height, &ignored)) return false;
+  if (!check_surface_size(width, height, &ignored)) return false;
   if (allocate_color(width, height, &ignored)) return true;
   allocate_color(width_, height_, &ignored);
   return false;

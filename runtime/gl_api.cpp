@@ -6,6 +6,14 @@
 #include "runtime/gl_program.h"
 
 namespace sbrt {
+
+bool check_surface_size(int width, int height, std::string* error) {
+  constexpr int kMaxSide = 16384;
+  if (width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide) return true;
+  *error = "surface size " + std::to_string(width) + "x" + std::to_string(height) +
+           " is outside 1.." + std::to_string(kMaxSide);
+  return false;
+}
 namespace {
 
 using GetProc = void* (*)(const char* name);

@@ -15,6 +15,10 @@
 
 namespace sbrt {
 
+// Both hosts' surface limit: far beyond any preview size, and keeps width * height * 4 well
+// inside size_t and GLsizei. Sets *error and returns false outside 1..16384.
+bool check_surface_size(int width, int height, std::string* error);
+
 // Field names mirror the GL function names minus the "gl" prefix (glGetString -> GetString),
 // rather than Google-style snake_case, so that call sites read like the GL specification.
 struct GlApi {

@@ -9,16 +9,6 @@
 namespace sbrt {
 namespace {
 
-// Far beyond any preview size, and keeps width * height * 4 well inside size_t and GLsizei.
-constexpr int kMaxSide = 16384;
-
-bool check_size(int width, int height, std::string* error) {
-  if (width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide) return true;
-  *error = "surface size " + std::to_string(width) + "x" + std::to_string(height) +
-           " is outside 1.." + std::to_string(kMaxSide);
-  return false;
-}
-
 void* osmesa_get_proc(const char* name) {
   return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
 }
@@ -55,7 +45,7 @@ std::string creation_failure(const OsmesaOptions& o) {
 }  // namespace
 
 std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std::string* error) {
-  if (!check_size(options.width, options.height, error)) return nullptr;
+  if (!check_surface_size(options.width, options.height, error)) return nullptr;
   if (options.major < 0 || options.minor < 0 || (options.major == 0 && options.minor != 0)) {
     *error = "invalid GL version request " + std::to_string(options.major) + "." +
              std::to_string(options.minor);
@@ -102,7 +92,7 @@ bool OsmesaHost::attach_buffer(int width, int height) {
 
 bool OsmesaHost::resize(int width, int height) {
   std::string ignored;
-  if (!check_size(width, height, &ignored)) return false;
+  if (!check_surface_size(width, height, &ignored)) return false;
   if (!attach_buffer(width, height)) {
     make_current();
     return false;
