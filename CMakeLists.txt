@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.20)
 project(shaderbake VERSION 0.1.0 LANGUAGES C CXX)
 
+# ccache, when the machine has it, so that several build trees (normal, sanitizer) share work.
+find_program(SB_CCACHE ccache)
+if(SB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SB_CCACHE})
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

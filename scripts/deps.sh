@@ -8,7 +8,7 @@ PACKAGES=(
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross
   libglm-dev libosmesa6-dev libegl-dev libegl1-mesa-dev libgles-dev libgl-dev
   nlohmann-json3-dev libstb-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
-  libssl-dev libsdl2-dev xvfb
+  libssl-dev libsdl2-dev xvfb ccache
 )
 
 missing=()

@@ -42,6 +42,7 @@ void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
       CompileOptions co;
       co.target = job.request->target;
       co.opt = job.request->opt;
+      co.force_mediump = job.request->force_mediump;
       co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
@@ -209,6 +210,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   for (const Job& job : jobs) {
     const CompiledVariant& v = *job.result;
     std::string name = variant_name(*job.scene, job.request->target);
+    if (job.request->force_mediump) name += "-mediump";
     ManifestFile vert{name + ".vert", sha256_hex(v.vertex), v.vertex.size()};
     ManifestFile frag{name + ".frag", sha256_hex(v.fragment), v.fragment.size()};
     if (!write_output(options.output_dir / vert.path, v.vertex, diags) ||
@@ -217,7 +219,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     }
     if (!options.dump_dir.empty()) write_dumps(job, name, options.dump_dir, diags);
     entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
-                                             job.request->opt, v, vert, frag,
+                                             job.request->opt, job.request->force_mediump, v,
+                                             vert, frag,
                                              textures[job.scene]));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
   }

@@ -18,6 +18,7 @@ struct VariantRequest {
   std::string scene_file;
   Target target = Target::Glsl330;
   OptLevel opt = OptLevel::Speed;
+  bool force_mediump = false;  // ES targets: mediump fragment precision even where highp exists
 };
 
 struct BuildOptions {

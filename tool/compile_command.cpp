@@ -14,6 +14,7 @@ struct CompileArgs {
   std::string scene;
   std::string target;
   std::string opt = "speed";
+  std::string precision = "highp";
   std::string output;
   std::string dump;
   std::string depfile;
@@ -37,7 +38,11 @@ int run_compile(const CompileArgs& a) {
     diags.error({}, "unknown --opt \"" + a.opt + "\" (expected none, size or speed)");
     return print();
   }
-  VariantRequest request{a.scene, *target, *opt};
+  if (a.precision != "highp" && a.precision != "mediump") {
+    diags.error({}, "unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
+    return print();
+  }
+  VariantRequest request{a.scene, *target, *opt, a.precision == "mediump"};
   BuildOptions options;
   options.output_dir = a.output;
   options.dump_dir = a.dump;
@@ -61,6 +66,9 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--scene", args->scene, "Scene file")->required();
   cmd->add_option("--target", args->target, "glsl120, glsl330, glsl100es or glsl300es")->required();
   cmd->add_option("--opt", args->opt, "none, size or speed")->capture_default_str();
+  cmd->add_option("--precision", args->precision,
+                  "ES fragment precision: highp (where the host has it) or mediump")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");

@@ -106,7 +106,7 @@ bool canonicalise_loops(std::vector<std::string>& lines, int max_loop_trips, Dia
 }
 
 // highp where the host has it; GLSL ES 1.00 and 3.00 fragment shaders need not support it.
-void precision_fallback(std::vector<std::string>& lines) {
+void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i] == "precision highp float;") {
       std::vector<std::string> block = {
@@ -114,6 +114,7 @@ void precision_fallback(std::vector<std::string>& lines) {
           "precision highp int;",              "#else",
           "precision mediump float;",          "precision mediump int;",
           "#endif"};
+      if (force_mediump) block = {"precision mediump float;", "precision mediump int;"};
       lines.erase(lines.begin() + static_cast<long>(i));
       if (i < lines.size() && lines[i] == "precision highp int;") {
         lines.erase(lines.begin() + static_cast<long>(i));
@@ -136,7 +137,7 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
   std::erase_if(lines, [](const std::string& l) {
     return l.rfind("#extension GL_ARB_shading_language_420pack", 0) == 0;
   });
-  if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines);
+  if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines, ctx.force_mediump);
   if (ctx.target == Target::Glsl100es &&
       !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
     return std::nullopt;

@@ -15,6 +15,9 @@ struct FixupContext {
   Stage stage = Stage::Fragment;
   // The largest trip count of a loop the master keeps as a loop (trace loop, light loop).
   int max_loop_trips = 0;
+  // ES fragment precision: highp where GL_FRAGMENT_PRECISION_HIGH says the host has it
+  // (mediump otherwise), or mediump always (to measure what a mediump-only host shows).
+  bool force_mediump = false;
 };
 
 std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,

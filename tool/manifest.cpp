@@ -66,7 +66,8 @@ nlohmann::json views_json(const Scene& scene) {
 }  // namespace
 
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, const CompiledVariant& v,
+                                      OptLevel opt, bool force_mediump,
+                                      const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures) {
   const TargetInfo& info = target_info(target);
@@ -86,8 +87,10 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"target", info.name},
           {"host", {{"api", info.api}, {"version", version}, {"glsl", info.version},
                     {"extensions", nlohmann::json::array()},
-                    {"fragment_precision", info.es ? "highp when GL_FRAGMENT_PRECISION_HIGH, "
-                                                     "else mediump" : "default"}}},
+                    {"fragment_precision",
+                     !info.es        ? "default"
+                     : force_mediump ? "mediump"
+                                     : "highp when GL_FRAGMENT_PRECISION_HIGH, else mediump"}}},
           {"files", {{"vertex", file_entry(vertex)}, {"fragment", file_entry(fragment)}}},
           {"attributes", {{{"name", "a_pos"}, {"location", 0}, {"type", "vec2"}}}},
           {"uniforms", uniforms},
@@ -96,7 +99,8 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"features", kept_features(v.baked)},
           {"max_depth", v.baked.max_depth},
           {"views", views_json(scene)},
-          {"options", {{"opt", opt_level_name(opt)}}}};
+          {"options", {{"opt", opt_level_name(opt)},
+                       {"precision", force_mediump ? "mediump" : "highp"}}}};
 }
 
 nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures) {

@@ -18,7 +18,8 @@ struct ManifestFile {
 std::string sha256_hex(const std::string& data);
 
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, const CompiledVariant& v,
+                                      OptLevel opt, bool force_mediump,
+                                      const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures);
 

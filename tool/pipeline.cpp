@@ -54,7 +54,8 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   std::optional<std::string> fixed;
   {
     StageTimer t(v.stage_ms, "fixups");
-    fixed = apply_target_fixups(*glsl, {options.target, stage, max_loop_trips}, diags);
+    fixed = apply_target_fixups(
+        *glsl, {options.target, stage, max_loop_trips, options.force_mediump}, diags);
   }
   if (options.keep_intermediates) {
     auto set = [&](const char* key, const std::string& text) {

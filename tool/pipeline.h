@@ -21,6 +21,7 @@ struct CompileOptions {
   std::filesystem::path shader_dir;
   ValidationOptions validation;
   bool keep_intermediates = false;  // for --dump
+  bool force_mediump = false;       // ES fragment shaders: mediump even where highp exists
 };
 
 struct StageOutput {
