@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <functional>
 
+#include "runtime/egl_host.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
 #include "runtime/osmesa_host.h"
@@ -60,12 +63,12 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
   }
   std::string key = text.substr(0, eq), val = text.substr(eq + 1);
   static const std::map<std::string, std::string> kNames = {
-      {"depth", "cfg_depth"},         {"max_depth", "cfg_depth"},
-      {"shadows", "cfg_shadows"},     {"glow", "cfg_glow"},
-      {"normal_maps", "cfg_normal_maps"}, {"color_mode", "cfg_color_mode"}};
+      {"depth", "cfg_depth"}, {"max_depth", "cfg_depth"},         {"shadows", "cfg_shadows"},
+      {"glow", "cfg_glow"},   {"normal_maps", "cfg_normal_maps"}, {"color_mode", "cfg_color_mode"}};
   auto it = kNames.find(key);
   if (it == kNames.end()) {
-    *error = "unknown setting \"" + key + "\" (expected depth, shadows, glow, normal_maps or "
+    *error = "unknown setting \"" + key +
+             "\" (expected depth, shadows, glow, normal_maps or "
              "color_mode)";
     return false;
   }
@@ -96,17 +99,14 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
   return true;
 }
 
-std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
+namespace {
+
+// Compiles, draws and reads back with whatever context `gl` is current in; `read` returns the
+// current framebuffer, top row first.
+std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderRequest& request,
+                                        const std::function<std::vector<std::uint8_t>()>& read,
+                                        Diagnostics& diags) {
   std::string error;
-  sbrt::OsmesaOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  auto host = sbrt::OsmesaHost::create(options, &error);
-  if (!host) {
-    diags.error({}, "OSMesa: " + error);
-    return std::nullopt;
-  }
-  const sbrt::GlApi& gl = host->gl();
   RenderResult result;
   result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
   auto start = Clock::now();
@@ -150,11 +150,47 @@ std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnost
   }
   result.image.width = request.width;
   result.image.height = request.height;
-  result.image.rgba = host->read_rgba();
+  result.image.rgba = read();
   quad.destroy(gl);
   sbrt::delete_textures(gl, textures);
   gl.DeleteProgram(compiled.program);
+  if (result.image.rgba.size() != static_cast<std::size_t>(request.width) * request.height * 4) {
+    diags.error({}, "reading the rendered image back failed");
+    return std::nullopt;
+  }
   return result;
+}
+
+}  // namespace
+
+std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
+  std::string error;
+  sbrt::OsmesaOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  auto host = sbrt::OsmesaHost::create(options, &error);
+  if (!host) {
+    diags.error({}, "OSMesa: " + error);
+    return std::nullopt;
+  }
+  return render_with(
+      host->gl(), request, [&] { return host->read_rgba(); }, diags);
+}
+
+std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
+                                       Diagnostics& diags) {
+  std::string error;
+  sbrt::EglOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  options.es_major = es_major;
+  auto host = sbrt::EglHost::create(options, &error);
+  if (!host) {
+    diags.error({}, "EGL: " + error);
+    return std::nullopt;
+  }
+  return render_with(
+      host->gl(), request, [&] { return host->read_rgba(); }, diags);
 }
 
 }  // namespace sb

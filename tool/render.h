@@ -1,5 +1,5 @@
-// Rendering a baked or compiled tracer under OSMesa: the scene supplies textures, views and
-// live settings. Used by `shaderbake render` and by the rendering tests.
+// Rendering a baked or compiled tracer under OSMesa (or EGL GLES): the scene supplies textures,
+// views and live settings. Used by `shaderbake render` and by the rendering tests.
 #pragma once
 
 #include <map>
@@ -41,5 +41,10 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
                             std::string* error);
 
 std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags);
+// The same under a surfaceless EGL GLES context (es_major 2 or 3; Mesa gives ES 3.x for 2
+// unless MESA_GLES_VERSION_OVERRIDE=2.0 was set before the first EGL call). For the
+// glsl100es and glsl300es variants.
+std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
+                                       Diagnostics& diags);
 
 }  // namespace sb
