@@ -9,6 +9,7 @@ PACKAGES=(
   libglm-dev libosmesa6-dev libegl-dev libegl1-mesa-dev libgles-dev libgl-dev
   nlohmann-json3-dev libstb-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   libssl-dev libsdl2-dev xvfb ccache
+  libcpp-httplib-dev chromium
 )
 
 missing=()

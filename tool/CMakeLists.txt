@@ -36,3 +36,10 @@ add_executable(shaderbake main.cpp commands.cpp render_command.cpp compile_comma
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)
 target_compile_definitions(shaderbake PRIVATE SHADERBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `shaderbake serve`: a loopback-only static server for the WebGL viewer, on Debian's
+# cpp-httplib (libcpp-httplib-dev; its pkg-config flags select the library's compiled ABI).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_sources(shaderbake_core PRIVATE serve.cpp)
+target_link_libraries(shaderbake_core PRIVATE PkgConfig::HTTPLIB)
+target_sources(shaderbake PRIVATE serve_command.cpp)

@@ -63,6 +63,7 @@ void register_commands(CLI::App& app) {
   register_compile_command(app, runners());
   register_build_command(app, runners());
   register_compare_command(app, runners());
+  register_serve_command(app, runners());
   register_reference_command(app, runners());
 }
 

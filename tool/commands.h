@@ -18,6 +18,7 @@ void register_render_command(CLI::App& app, CommandRunners& runners);
 void register_compile_command(CLI::App& app, CommandRunners& runners);
 void register_build_command(CLI::App& app, CommandRunners& runners);
 void register_compare_command(CLI::App& app, CommandRunners& runners);
+void register_serve_command(CLI::App& app, CommandRunners& runners);
 void register_reference_command(CLI::App& app, CommandRunners& runners);
 
 }  // namespace sb
