@@ -44,6 +44,8 @@ set(SB_WARNINGS -Wall -Wextra)
 add_subdirectory(runtime)
 # The tool: the core library with one source file per pipeline stage, and the thin CLI.
 add_subdirectory(tool)
+# Benchmarks (reported, never asserted): bench/results/.
+add_subdirectory(bench)
 
 if(SHADERBAKE_TESTS)
   enable_testing()
