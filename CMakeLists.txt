@@ -37,6 +37,8 @@ find_package(OpenSSL REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# The interactive viewer (runtime/viewer) opens its window and GL context through SDL2.
+find_package(SDL2 CONFIG REQUIRED)
 
 set(SB_WARNINGS -Wall -Wextra)
 

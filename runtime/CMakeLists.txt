@@ -7,7 +7,17 @@ add_library(shaderbake_runtime STATIC
   egl_host.cpp
   camera.cpp
   frame.cpp
+  variant_manifest.cpp
+  variant_select.cpp
+  live_settings.cpp
+  tracer_program.cpp
 )
 target_include_directories(shaderbake_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(shaderbake_runtime PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake_runtime PUBLIC glm::glm PkgConfig::OSMESA PkgConfig::EGL)
+target_link_libraries(shaderbake_runtime PUBLIC glm::glm PkgConfig::OSMESA PkgConfig::EGL
+  nlohmann_json::nlohmann_json OpenSSL::Crypto PkgConfig::STB)
+
+# The interactive viewer: SDL2 window and input on top of the runtime (still no compiler libs).
+add_executable(shaderbake-viewer viewer/viewer.cpp)
+target_compile_options(shaderbake-viewer PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake-viewer PRIVATE shaderbake_runtime SDL2::SDL2 CLI11::CLI11)

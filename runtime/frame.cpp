@@ -24,7 +24,8 @@ std::vector<unsigned> upload_textures(const GlApi& gl, unsigned program,
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (std::size_t i = 0; i < textures.size(); ++i) {
     const TextureUpload& t = textures[i];
-    gl.ActiveTexture(GL_TEXTURE0 + static_cast<unsigned>(i));
+    const int unit = t.unit >= 0 ? t.unit : static_cast<int>(i);
+    gl.ActiveTexture(GL_TEXTURE0 + static_cast<unsigned>(unit));
     gl.BindTexture(GL_TEXTURE_2D, names[i]);
     // GL's first row is the bottom one; the shaders' v runs from the image top, so upload
     // as is and let v = 0 address row 0.
@@ -35,7 +36,7 @@ std::vector<unsigned> upload_textures(const GlApi& gl, unsigned program,
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     int loc = gl.GetUniformLocation(program, t.uniform.c_str());
-    if (loc >= 0) gl.Uniform1i(loc, static_cast<int>(i));
+    if (loc >= 0) gl.Uniform1i(loc, unit);
   }
   gl.ActiveTexture(GL_TEXTURE0);
   return names;

@@ -27,9 +27,11 @@ struct TextureUpload {
   int width = 0;
   int height = 0;
   const std::uint8_t* rgba = nullptr;  // row 0 is the image's top row
+  int unit = -1;                       // the texture unit; -1 = its index in the list
 };
 
-// Uploads textures (linear filtering, repeat) and binds them to consecutive units.
+// Uploads textures (linear filtering, repeat) and binds them to their units (by default
+// consecutive ones) and their sampler uniforms to those units.
 // Returns the GL texture names, for delete_textures().
 std::vector<unsigned> upload_textures(const GlApi& gl, unsigned program,
                                       const std::vector<TextureUpload>& textures);

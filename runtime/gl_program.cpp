@@ -317,13 +317,36 @@ bool query_core_profile(const GlApi& gl, const ContextInfo& info) {
   return info.core_profile;
 }
 
-bool query_fragment_highp(const GlApi& gl) {
-  if (gl.GetShaderPrecisionFormat == nullptr) return false;
+void query_fragment_precision(const GlApi& gl, ContextInfo* info) {
+  if (gl.GetShaderPrecisionFormat == nullptr) {
+    info->fragment_highp = false;
+    return;
+  }
   GLint range[2] = {0, 0};
   GLint precision = 0;
   gl.GetShaderPrecisionFormat(GL_FRAGMENT_SHADER, GL_HIGH_FLOAT, range, &precision);
   // GLES reports a zero precision (and range) for highp when the stage does not support it.
-  return precision != 0;
+  info->fragment_highp = precision != 0;
+  info->fragment_highp_bits = precision;
+  info->fragment_highp_range = range[1];
+  range[0] = range[1] = 0;
+  precision = 0;
+  gl.GetShaderPrecisionFormat(GL_FRAGMENT_SHADER, GL_MEDIUM_FLOAT, range, &precision);
+  info->fragment_mediump_bits = precision;
+  info->fragment_mediump_range = range[1];
+}
+
+// GL 4.3 lists every #version it accepts; older contexts (and GLES) leave the list empty.
+std::vector<std::string> query_glsl_versions(const GlApi& gl, const ContextInfo& info) {
+  std::vector<std::string> versions;
+  if (info.es || gl.GetStringi == nullptr || !at_least(info, 4, 3)) return versions;
+  GLint count = 0;
+  gl.GetIntegerv(GL_NUM_SHADING_LANGUAGE_VERSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    std::string v = to_string(gl.GetStringi(GL_SHADING_LANGUAGE_VERSION, static_cast<GLuint>(i)));
+    if (!v.empty()) versions.push_back(std::move(v));
+  }
+  return versions;
 }
 
 }  // namespace
@@ -351,9 +374,10 @@ ContextInfo query_context(const GlApi& gl) {
   parse_gl_version(info.version, info.glsl_version, &info);
   info.extensions = query_extensions(gl, info);
   if (info.es) {
-    info.fragment_highp = query_fragment_highp(gl);
+    query_fragment_precision(gl, &info);
   } else {
     info.core_profile = query_core_profile(gl, info);
+    info.glsl_versions = query_glsl_versions(gl, info);
   }
   take_gl_errors(gl);  // Leave no error from these queries for the caller to trip over.
   return info;

@@ -68,7 +68,14 @@ struct ContextInfo {
   std::string version, glsl_version, renderer, vendor;
   bool core_profile = false;
   std::vector<std::string> extensions;
+  // GL_SHADING_LANGUAGE_VERSION by index (GL 4.3+ only; empty otherwise), e.g. "450 core",
+  // "120", "300 es": the #version lines the context accepts, where the driver says so.
+  std::vector<std::string> glsl_versions;
   bool fragment_highp = true;  // GLES only: false when fragment shaders lack highp float.
+  // glGetShaderPrecisionFormat(GL_FRAGMENT_SHADER, GL_HIGH_FLOAT / GL_MEDIUM_FLOAT) on GLES:
+  // mantissa bits (0 = not supported) and log2 of the range; 0 when not queried.
+  int fragment_highp_bits = 0, fragment_highp_range = 0;
+  int fragment_mediump_bits = 0, fragment_mediump_range = 0;
 };
 
 // Parses driver strings such as "4.6.0 NVIDIA 580.95", "3.3 (Core Profile) Mesa 22.3.6",
