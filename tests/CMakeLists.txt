@@ -12,3 +12,8 @@ target_compile_definitions(shaderbake_tests PRIVATE
 target_link_libraries(shaderbake_tests PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
 add_dependencies(shaderbake_tests shaderbake)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The report's page opens in headless Chromium without console errors and shows its plots.
+add_test(NAME report.html
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)
+set_tests_properties(report.html PROPERTIES TIMEOUT 600 LABELS report)
