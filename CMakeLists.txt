@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(shaderbake VERSION 0.1.0 LANGUAGES C CXX)
 
 # ccache, when the machine has it, so that several build trees (normal, sanitizer) share work.
@@ -16,7 +16,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SHADERBAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SHADERBAKE_TESTS "Build the tests" ON)
+option(SHADERBAKE_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 if(SHADERBAKE_SANITIZE)
   # vptr checks need RTTI, which Debian's glslang is built without.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
@@ -48,6 +48,25 @@ add_subdirectory(runtime)
 add_subdirectory(tool)
 # Benchmarks (reported, never asserted): bench/results/.
 add_subdirectory(bench)
+
+# shaderbake_add_variants() for projects that add_subdirectory() this one, and the package
+# (tool, master shader, function) for those that find_package(shaderbake) after install.
+include(cmake/ShaderbakeFunctions.cmake)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(SB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shaderbake)
+install(TARGETS shaderbake EXPORT shaderbakeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders_src/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shaderbake/shaders_src)
+install(DIRECTORY variants/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shaderbake/variants)
+install(FILES schema/scene.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/shaderbake/schema)
+install(EXPORT shaderbakeTargets NAMESPACE shaderbake:: DESTINATION ${SB_CMAKE_DIR})
+configure_package_config_file(cmake/shaderbakeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/shaderbakeConfig.cmake INSTALL_DESTINATION ${SB_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/shaderbakeConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shaderbakeConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/shaderbakeConfigVersion.cmake cmake/ShaderbakeFunctions.cmake
+  DESTINATION ${SB_CMAKE_DIR})
 
 if(SHADERBAKE_TESTS)
   enable_testing()

@@ -17,3 +17,12 @@ gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60
 add_test(NAME report.html
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)
 set_tests_properties(report.html PROPERTIES TIMEOUT 600 LABELS report)
+
+# A consumer project builds variants through shaderbake_add_variants(), as another project
+# would: after install through find_package (Ninja), and through add_subdirectory (Make).
+foreach(mode find_package add_subdirectory)
+  add_test(NAME cmake_consumer.${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/run.sh ${mode} ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode})
+  set_tests_properties(cmake_consumer.${mode} PROPERTIES TIMEOUT 900 LABELS cmake)
+endforeach()

@@ -35,7 +35,7 @@ target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::g
   spirv-cross-glsl spirv-cross-core Threads::Threads OpenSSL::Crypto)
 
 add_executable(shaderbake main.cpp commands.cpp render_command.cpp compile_command.cpp
-  build_command.cpp compare_command.cpp reference_command.cpp report_command.cpp)
+  build_command.cpp compare_command.cpp reference_command.cpp report_command.cpp manifest_command.cpp)
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)
 target_compile_definitions(shaderbake PRIVATE SHADERBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -380,6 +380,14 @@ int trace_steps(const FeatureFlags& flags, int max_depth) {
 
 std::filesystem::path default_shader_dir() {
   if (const char* env = std::getenv("SHADERBAKE_SHADER_DIR")) return env;
+  // An installed tool finds the master beside it (PREFIX/bin/shaderbake ->
+  // PREFIX/share/shaderbake/shaders_src); a build tree uses the source tree's.
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    auto installed = exe.parent_path().parent_path() / "share/shaderbake/shaders_src";
+    if (std::filesystem::is_regular_file(installed / "tracer.frag", ec)) return installed;
+  }
   return SHADERBAKE_SOURCE_SHADER_DIR;
 }
 

@@ -224,7 +224,9 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
                                              textures[job.scene]));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
   }
-  fs::path manifest = options.output_dir / "manifest.json";
+  fs::path manifest =
+      options.manifest_path.empty() ? options.output_dir / "manifest.json" : options.manifest_path;
+  if (!options.manifest_path.empty()) fs::create_directories(manifest.parent_path(), ec);
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;
   }

@@ -18,6 +18,8 @@ struct CompileArgs {
   std::string output;
   std::string dump;
   std::string depfile;
+  std::string manifest;
+  std::string shader_dir;
   bool no_driver = false;
 };
 
@@ -47,6 +49,8 @@ int run_compile(const CompileArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
+  options.manifest_path = a.manifest;
+  options.shader_dir = a.shader_dir;
   options.validation.driver = !a.no_driver;
   options.jobs = 1;
   auto built = build_variants({request}, options, diags);
@@ -72,6 +76,11 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_option("--manifest", args->manifest,
+                  "Write the manifest here instead of DIR/manifest.json (paths stay relative "
+                  "to DIR; merge several with `shaderbake manifest`)");
+  cmd->add_option("--shader-dir", args->shader_dir,
+                  "The master shader's directory (default: the installed one)");
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
   runners["compile"] = [args] { return run_compile(*args); };
 }

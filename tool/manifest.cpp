@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "json_source.h"
 #include "version.h"
 
 namespace sb {
@@ -109,6 +110,58 @@ nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann:
           {"tool", {{"name", "shaderbake"}, {"version", kVersion}}},
           {"textures", textures},
           {"variants", variants}};
+}
+
+std::optional<nlohmann::json> merge_manifests(const std::vector<std::filesystem::path>& parts,
+                                              Diagnostics& diags) {
+  std::map<std::string, nlohmann::json> variants;  // by name: deterministic order
+  std::map<std::string, nlohmann::json> textures;  // by path
+  for (const auto& part : parts) {
+    auto doc = load_json(part, diags);
+    if (!doc) return std::nullopt;
+    const auto& root = doc->root;
+    if (!root.is_object() || root.value("format", "") != "shaderbake-manifest" ||
+        !root.contains("variants") || !root["variants"].is_array() ||
+        !root.contains("textures") || !root["textures"].is_array()) {
+      diags.error(doc->loc(""), "not a shaderbake manifest (expected \"format\": "
+                                "\"shaderbake-manifest\" with variants and textures)");
+      return std::nullopt;
+    }
+    for (std::size_t i = 0; i < root["variants"].size(); ++i) {
+      const auto& v = root["variants"][i];
+      std::string ptr = "/variants/" + std::to_string(i);
+      std::string name = v.is_object() && v.contains("name") && v["name"].is_string()
+                             ? v["name"].get<std::string>()
+                             : "";
+      if (name.empty()) {
+        diags.error(doc->loc(ptr), ptr + ": a variant without a name");
+        return std::nullopt;
+      }
+      if (!variants.emplace(name, v).second) {
+        diags.error(doc->loc(ptr + "/name"), ptr + "/name: variant \"" + name +
+                                                 "\" is in more than one part");
+        return std::nullopt;
+      }
+    }
+    for (std::size_t i = 0; i < root["textures"].size(); ++i) {
+      const auto& t = root["textures"][i];
+      std::string ptr = "/textures/" + std::to_string(i);
+      if (!t.is_object() || !t.contains("path") || !t["path"].is_string()) {
+        diags.error(doc->loc(ptr), ptr + ": a texture without a path");
+        return std::nullopt;
+      }
+      auto [it, inserted] = textures.emplace(t["path"].get<std::string>(), t);
+      if (!inserted && it->second.value("sha256", "") != t.value("sha256", "")) {
+        diags.error(doc->loc(ptr + "/sha256"),
+                    ptr + "/sha256: texture " + it->first + " differs between parts");
+        return std::nullopt;
+      }
+    }
+  }
+  nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+  for (auto& [name, entry] : variants) v.push_back(entry);
+  for (auto& [path, entry] : textures) t.push_back(entry);
+  return manifest_document(v, t);
 }
 
 }  // namespace sb

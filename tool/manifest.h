@@ -1,8 +1,14 @@
 // manifest.json: what a host needs to pick, check and run each variant.
 #pragma once
 
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "diagnostics.h"
 
 #include "pipeline.h"
 #include "scene.h"
@@ -24,5 +30,11 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
                                       const std::map<std::string, ManifestFile>& textures);
 
 nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures);
+
+// Merges manifests written for the same output directory (one per variant, as the CMake
+// function writes them) into one: variants in name order, textures by path. A part that is not
+// a shaderbake manifest, a variant named twice, or one texture path with two hashes is an error.
+std::optional<nlohmann::json> merge_manifests(const std::vector<std::filesystem::path>& parts,
+                                              Diagnostics& diags);
 
 }  // namespace sb

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "bake.h"
+#include "golden_util.h"
 #include "image.h"
 #include "render.h"
 #include "scene.h"
@@ -31,10 +32,7 @@ constexpr int kHeight = 120;
 constexpr int kThreshold = 2;          // per channel, in 0..255
 constexpr double kMaxShareOver = 0.005;  // at most 0.5% of the pixels beyond kThreshold
 
-bool update_requested() {
-  const char* v = std::getenv("SB_UPDATE_GOLDEN");
-  return v != nullptr && std::string(v) == "1";
-}
+using golden::update_requested;
 
 class GoldenImageTest : public ::testing::TestWithParam<const char*> {};
 

@@ -1,0 +1,101 @@
+# shaderbake_add_variants(): builds shader variants with the shaderbake tool, one custom
+# command per variant, so that Ninja and Make rebuild exactly what an edit touched.
+#
+#   shaderbake_add_variants(NAME
+#     SCENES scene.json ...          scene files; a variant is named <scene file stem>-<target>
+#     [TARGETS glsl120 ...]          default: glsl120 glsl330 glsl100es glsl300es
+#     [OUTPUT_DIR dir]               default: ${CMAKE_CURRENT_BINARY_DIR}/NAME
+#     [OPT none|size|speed]          default: speed
+#     [SHADER_DIR dir]               a master shader other than the one installed with the tool
+#     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
+#     [NO_DRIVER_CHECK])             validate with glslang only, not with Mesa
+#
+# Creates the target NAME (built by default), whose output is OUTPUT_DIR/manifest.json, and sets
+# NAME_OUTPUT_DIR in the caller's scope. Each variant's command writes a depfile listing the
+# scene and every shader include it read, so editing one include rebuilds its dependants only,
+# and a build with nothing changed runs the tool zero times.
+
+# Functions record the policies in effect where they are defined: depfile paths are rewritten
+# for the generator (CMP0116), and DEPFILE works with Make as well as Ninja (CMake >= 3.20).
+cmake_policy(PUSH)
+cmake_policy(VERSION 3.20)
+
+function(shaderbake_add_variants NAME)
+  cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK"
+    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION" "SCENES;TARGETS")
+  if(SB_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown arguments: ${SB_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT SB_SCENES)
+    message(FATAL_ERROR "shaderbake_add_variants(${NAME}): SCENES is required")
+  endif()
+  if(NOT SB_TARGETS)
+    set(SB_TARGETS glsl120 glsl330 glsl100es glsl300es)
+  endif()
+  foreach(target IN LISTS SB_TARGETS)
+    if(NOT target MATCHES "^(glsl120|glsl330|glsl100es|glsl300es)$")
+      message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown target \"${target}\" "
+                          "(expected glsl120, glsl330, glsl100es or glsl300es)")
+    endif()
+  endforeach()
+  if(NOT SB_OUTPUT_DIR)
+    set(SB_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${NAME})
+  endif()
+  get_filename_component(SB_OUTPUT_DIR "${SB_OUTPUT_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  if(NOT SB_OPT)
+    set(SB_OPT speed)
+  endif()
+  if(TARGET shaderbake::shaderbake)
+    set(tool shaderbake::shaderbake)
+  elseif(TARGET shaderbake)
+    set(tool shaderbake)
+  else()
+    message(FATAL_ERROR "shaderbake_add_variants(${NAME}): no shaderbake tool target; use "
+                        "find_package(shaderbake) or add_subdirectory() on shaderbake first")
+  endif()
+
+  set(extra)
+  if(SB_SHADER_DIR)
+    get_filename_component(shader_dir "${SB_SHADER_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    list(APPEND extra --shader-dir ${shader_dir})
+  endif()
+  if(SB_NO_DRIVER_CHECK)
+    list(APPEND extra --no-driver-check)
+  endif()
+
+  # Per-variant manifests and depfiles live in a hidden folder that install() leaves out.
+  set(parts_dir ${SB_OUTPUT_DIR}/.shaderbake)
+  set(parts)
+  foreach(scene IN LISTS SB_SCENES)
+    get_filename_component(scene_abs "${scene}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    get_filename_component(stem "${scene}" NAME_WE)
+    foreach(target IN LISTS SB_TARGETS)
+      set(variant ${stem}-${target})
+      set(part ${parts_dir}/${variant}.json)
+      add_custom_command(OUTPUT ${part}
+        COMMAND ${tool} compile --scene ${scene_abs} --target ${target} --opt ${SB_OPT}
+                -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${extra}
+        DEPENDS ${scene_abs} $<TARGET_FILE:${tool}>
+        DEPFILE ${parts_dir}/${variant}.d
+        COMMENT "shaderbake: compiling ${variant}"
+        VERBATIM)
+      list(APPEND parts ${part})
+    endforeach()
+  endforeach()
+
+  set(manifest ${SB_OUTPUT_DIR}/manifest.json)
+  add_custom_command(OUTPUT ${manifest}
+    COMMAND ${tool} manifest ${parts} -o ${manifest}
+    DEPENDS ${parts} $<TARGET_FILE:${tool}>
+    COMMENT "shaderbake: ${NAME}/manifest.json"
+    VERBATIM)
+  add_custom_target(${NAME} ALL DEPENDS ${manifest})
+  set(${NAME}_OUTPUT_DIR ${SB_OUTPUT_DIR} PARENT_SCOPE)
+
+  if(SB_INSTALL_DESTINATION)
+    install(DIRECTORY ${SB_OUTPUT_DIR}/ DESTINATION ${SB_INSTALL_DESTINATION}
+      PATTERN .shaderbake EXCLUDE)
+  endif()
+endfunction()
+
+cmake_policy(POP)
