@@ -13,6 +13,18 @@ target_link_libraries(shaderbake_tests PRIVATE shaderbake_core GTest::gtest GTes
 add_dependencies(shaderbake_tests shaderbake)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The stability suite (tests/stability/): the shader's own intersection code run under OSMesa
+# and judged against the float64 reference, thesis formulas and robust ones side by side.
+file(GLOB SB_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
+add_executable(shaderbake_stability ${SB_STABILITY_SOURCES})
+target_compile_options(shaderbake_stability PRIVATE ${SB_WARNINGS})
+target_compile_definitions(shaderbake_stability PRIVATE
+  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
+target_link_libraries(shaderbake_stability PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
+add_dependencies(shaderbake_stability shaderbake)
+gtest_discover_tests(shaderbake_stability DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS stability)
+
 # The report's page opens in headless Chromium without console errors and shows its plots.
 add_test(NAME report.html
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)

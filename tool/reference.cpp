@@ -103,21 +103,54 @@ double hit_disc(const Ray& ray, const dvec4& centre_radius, const dvec3& normal,
   return t;
 }
 
-// sb_hit_triangle (Moller-Trumbore)
+namespace {
+// sb_permute
+dvec3 permute(const dvec3& v, int kz) {
+  return kz == 0 ? dvec3(v.y, v.z, v.x) : (kz == 1 ? dvec3(v.z, v.x, v.y) : v);
+}
+dvec3 swap_xy(const dvec3& v) {
+  return dvec3(v.y, v.x, v.z);
+}
+// sb_edge
+double edge(const dvec2& p, const dvec2& q) {
+  bool swap = p.x > q.x || (p.x == q.x && p.y > q.y);
+  dvec2 lo = swap ? q : p;
+  dvec2 hi = swap ? p : q;
+  double e = lo.x * hi.y - lo.y * hi.x;
+  return swap ? -e : e;
+}
+}  // namespace
+
+// sb_hit_triangle (Woop, Benthin, Wald 2013)
 double hit_triangle(const Ray& ray, const dvec3& v0, const dvec3& e1, const dvec3& e2,
                     double t_min) {
-  dvec3 p = glm::cross(ray.dir, e2);
-  double det = glm::dot(e1, p);
+  dvec3 ad = glm::abs(ray.dir);
+  int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+  dvec3 d = permute(ray.dir, kz);
+  dvec3 a = permute(v0 - ray.origin, kz);
+  dvec3 b = a + permute(e1, kz);
+  dvec3 c = a + permute(e2, kz);
+  if (d.z < 0.0) {
+    d = swap_xy(d);
+    a = swap_xy(a);
+    b = swap_xy(b);
+    c = swap_xy(c);
+  }
+  double sx = d.x / d.z;
+  double sy = d.y / d.z;
+  double sz = 1.0 / d.z;
+  dvec2 a2 = dvec2(a) - dvec2(sx, sy) * a.z;
+  dvec2 b2 = dvec2(b) - dvec2(sx, sy) * b.z;
+  dvec2 c2 = dvec2(c) - dvec2(sx, sy) * c.z;
+  double u = edge(c2, b2);
+  double v = edge(a2, c2);
+  double w = edge(b2, a2);
   double t = kRefInf;
-  if (std::abs(det) > 1.0e-12) {
-    double inv_det = 1.0 / det;
-    dvec3 s = ray.origin - v0;
-    double u = glm::dot(s, p) * inv_det;
-    dvec3 q = glm::cross(s, e1);
-    double v = glm::dot(ray.dir, q) * inv_det;
-    double tt = glm::dot(e2, q) * inv_det;
-    bool inside = u >= 0.0 && v >= 0.0 && u + v <= 1.0;
-    t = inside && tt > t_min ? tt : kRefInf;
+  bool outside = (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0);
+  double det = u + v + w;
+  if (!outside && det != 0.0) {
+    double tt = (u * a.z + v * b.z + w * c.z) * sz / det;
+    t = tt > t_min ? tt : kRefInf;
   }
   return t;
 }
@@ -203,21 +236,35 @@ dvec3 to_local(const dvec3& v, const dmat3& frame) {
   return dvec3(glm::dot(v, frame[0]), glm::dot(v, frame[1]), glm::dot(v, frame[2]));
 }
 
+// sb_torus_newton
+double torus_newton(const dvec3& ro, const dvec3& rd, double big_r, double small_r, double t) {
+  dvec3 p = ro + t * rd;
+  double big_r2 = big_r * big_r;
+  double k = glm::dot(p, p) + big_r2 - small_r * small_r;
+  double f = k * k - 4.0 * big_r2 * glm::dot(dvec2(p), dvec2(p));
+  double df = 4.0 * k * glm::dot(p, rd) - 8.0 * big_r2 * glm::dot(dvec2(p), dvec2(rd));
+  double dt = df != 0.0 ? f / df : 0.0;
+  return std::abs(dt) < 0.1 * small_r ? t - dt : t;
+}
+
 }  // namespace
 
 // sb_hit_torus
 double hit_torus(const Ray& ray, const dvec3& centre, const dmat3& frame, double big_r,
                  double small_r, double t_min) {
-  dvec3 ro = to_local(ray.origin - centre, frame);
-  dvec3 rd = to_local(ray.dir, frame);
+  dvec3 f = ray.origin - centre;
   double bound = big_r + 2.0 * small_r;
-  double b = glm::dot(ro, rd);
-  dvec3 perp = ro - b * rd;
+  double b = glm::dot(f, ray.dir);
+  dvec3 perp = f - b * ray.dir;
   double disc = bound * bound - glm::dot(perp, perp);
   double t = kRefInf;
   if (disc > 0.0) {
-    double shift = std::max(0.0, -b - std::sqrt(disc));
-    double tl = torus_quartic(ro + shift * rd, rd, big_r, small_r);
+    double sq = std::sqrt(disc);
+    double shift = std::max(0.0, -b - sq);
+    dvec3 ro = to_local(shift > 0.0 ? perp - sq * ray.dir : f, frame);
+    dvec3 rd = to_local(ray.dir, frame);
+    double tl = torus_quartic(ro, rd, big_r, small_r);
+    if (tl < kRefInf) tl = torus_newton(ro, rd, big_r, small_r, tl);
     t = tl < kRefInf && tl + shift > t_min ? tl + shift : kRefInf;
   }
   return t;

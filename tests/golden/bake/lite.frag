@@ -256,20 +256,57 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min) {
   return t;
 }
 
-// Triangle (Moller-Trumbore) from a vertex and two edges; both sides hit.
+// Triangle: the watertight test of Woop, Benthin and Wald (JCGT 2013). The vertices are
+// taken relative to the ray origin and sheared so that the ray runs along +z; the three edge
+// functions then depend only on the two vertices of their edge, so two triangles sharing an
+// edge (the two halves of a baked quad share v0 and the diagonal, bit for bit) never both
+// miss a ray through it. Moller-Trumbore computes the shared edge's barycentric differently
+// for each triangle and leaks there (tests/stability). Both sides hit. The axis permutation
+// is done with swizzles (no dynamic vector indexing, which GLSL ES 1.00 lacks).
+vec3 sb_permute(vec3 v, int kz) {
+  return kz == 0 ? v.yzx : (kz == 1 ? v.zxy : v);
+}
+
+// The 2D edge function p x q, made exactly antisymmetric: the pair is put in a fixed order
+// first, so edge(q, p) is bit for bit -edge(p, q) even where the compiler fuses the products
+// into an fma (llvmpipe does), and a shared edge's two triangles cannot both reject a ray.
+float sb_edge(vec2 p, vec2 q) {
+  bool swap = p.x > q.x || (p.x == q.x && p.y > q.y);
+  vec2 lo = swap ? q : p;
+  vec2 hi = swap ? p : q;
+  float e = lo.x * hi.y - lo.y * hi.x;
+  return swap ? -e : e;
+}
+
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
-  vec3 p = cross(ray.dir, e2);
-  float det = dot(e1, p);
+  vec3 ad = abs(ray.dir);
+  int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+  vec3 d = sb_permute(ray.dir, kz);
+  vec3 a = sb_permute(v0 - ray.origin, kz);
+  vec3 b = a + sb_permute(e1, kz);
+  vec3 c = a + sb_permute(e2, kz);
+  // Keep the winding: a negative z component swaps x and y.
+  if (d.z < 0.0) {
+    d = d.yxz;
+    a = a.yxz;
+    b = b.yxz;
+    c = c.yxz;
+  }
+  float sx = d.x / d.z;
+  float sy = d.y / d.z;
+  float sz = 1.0 / d.z;
+  vec2 a2 = a.xy - vec2(sx, sy) * a.z;
+  vec2 b2 = b.xy - vec2(sx, sy) * b.z;
+  vec2 c2 = c.xy - vec2(sx, sy) * c.z;
+  float u = sb_edge(c2, b2);
+  float v = sb_edge(a2, c2);
+  float w = sb_edge(b2, a2);
   float t = SB_INF;
-  if (abs(det) > 1.0e-12) {
-    float inv_det = 1.0 / det;
-    vec3 s = ray.origin - v0;
-    float u = dot(s, p) * inv_det;
-    vec3 q = cross(s, e1);
-    float v = dot(ray.dir, q) * inv_det;
-    float tt = dot(e2, q) * inv_det;
-    bool inside = u >= 0.0 && v >= 0.0 && u + v <= 1.0;
-    t = inside && tt > t_min ? tt : SB_INF;
+  bool outside = (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0);
+  float det = u + v + w;
+  if (!outside && det != 0.0) {
+    float tt = (u * a.z + v * b.z + w * c.z) * sz / det;
+    t = tt > t_min ? tt : SB_INF;
   }
   return t;
 }

@@ -1,0 +1,684 @@
+// The stability suite, intersections: each case runs the shader's intersection code under
+// OSMesa (probe.h) on rays rounded to float32, for the thesis's formulas and for the robust
+// ones of shaders_src/intersect.glsl, and judges the float32 answers against float64 truth
+// for the very same (float32) rays. Each case prints its figure for both (a STABILITY row)
+// and asserts its threshold for the robust formulas only.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "probe.h"
+#include "reference.h"
+
+namespace sbst {
+namespace {
+
+using glm::dmat3;
+using glm::dvec3;
+using glm::dvec4;
+using glm::vec3;
+using glm::vec4;
+using sb::ref::kRefInf;
+
+constexpr double kNoHit = 1.0e29;  // t at or above this is a miss (SB_INF is 1e30)
+
+bool is_hit(double t) {
+  return t < kNoHit;
+}
+bool finite_or_sentinel(float t) {
+  return std::isfinite(t);
+}
+
+// Deterministic uniform numbers (no <random> distributions: their output is unspecified).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : g_(seed) {}
+  double uniform() { return static_cast<double>(g_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  dvec3 unit() {
+    for (;;) {
+      dvec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      double l = glm::length(v);
+      if (l > 0.1 && l <= 1.0) return v / l;
+    }
+  }
+
+ private:
+  std::mt19937_64 g_;
+};
+
+// The float32 ray the probe gets, and the same ray widened to float64 (direction renormalised
+// in float64, so the truth is for a unit ray along the float32 direction).
+ProbeRay to_float(const dvec3& o, const dvec3& d) {
+  return {vec3(o), vec3(glm::normalize(d))};
+}
+sb::ref::Ray widen(const ProbeRay& r) {
+  return {dvec3(r.origin), glm::normalize(dvec3(r.dir))};
+}
+
+std::vector<vec4> probe(Formulas f, const std::vector<ProbeRay>& rays, const ProbeParams& p) {
+  std::string error;
+  auto out = run_probe(f, rays, p, &error);
+  EXPECT_EQ(out.size(), rays.size()) << error;
+  if (out.size() != rays.size()) out.assign(rays.size(), vec4(NAN));
+  return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+// A grid of n x n rays from eye, filling the cone towards centre that just holds a sphere
+// of radius `radius` (times `margin`).
+std::vector<ProbeRay> cone_rays(const dvec3& eye, const dvec3& centre, double radius, int n,
+                                double margin) {
+  dvec3 fwd = glm::normalize(centre - eye);
+  dvec3 right = glm::normalize(glm::cross(fwd, dvec3(0.0, 1.0, 0.0)));
+  dvec3 up = glm::cross(right, fwd);
+  double tan_half =
+      std::tan(std::asin(std::min(0.95, margin * radius / glm::length(centre - eye))));
+  std::vector<ProbeRay> rays;
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      double sx = 2.0 * (x + 0.5) / n - 1.0, sy = 2.0 * (y + 0.5) / n - 1.0;
+      rays.push_back(to_float(eye, fwd + right * (sx * tan_half) + up * (sy * tan_half)));
+    }
+  }
+  return rays;
+}
+
+// ---- torus ----------------------------------------------------------------------------------
+
+struct TorusFigures {
+  double misclassified = 0;  // share of all rays
+  // Share of rays misclassified although they clear the surface (or cut into the tube) by
+  // more than float32 can resolve at this distance, 64 * 2^-24 * D.
+  double misclassified_resolved = 0;
+  double p99_distance = 0;  // |signed distance| at the float32 hit points, world units
+  int hits = 0;
+};
+
+// How far the ray stays from the torus surface: min |signed distance| along the ray inside
+// the bounding sphere (the clearance of a miss, the depth a hit cuts into the tube), by dense
+// sampling and a golden-section refinement around the best sample.
+double torus_clearance(const sb::ref::Ray& r, const dvec3& centre, const dmat3& frame, double big_r,
+                       double small_r) {
+  dvec3 f = r.origin - centre;
+  double b = glm::dot(f, r.dir);
+  double disc = (big_r + small_r) * (big_r + small_r) - glm::dot(f - b * r.dir, f - b * r.dir);
+  if (disc <= 0.0) return 1e30;
+  double t0 = -b - std::sqrt(disc), t1 = -b + std::sqrt(disc);
+  auto sd = [&](double t) {
+    return sb::ref::torus_signed_distance(r.origin + t * r.dir, centre, frame, big_r, small_r);
+  };
+  // Of the local minima of sd, the deepest; a hit's |min| is its depth, a miss's its clearance.
+  const int n = 4000;
+  double best_t = t0, best = 1e30;
+  for (int i = 0; i <= n; ++i) {
+    double t = t0 + (t1 - t0) * i / n;
+    if (sd(t) < best) best = sd(t), best_t = t;
+  }
+  double lo = std::max(t0, best_t - (t1 - t0) / n), hi = std::min(t1, best_t + (t1 - t0) / n);
+  for (int i = 0; i < 100; ++i) {
+    double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
+    if (sd(m1) < sd(m2))
+      hi = m2;
+    else
+      lo = m1;
+  }
+  return std::abs(sd(0.5 * (lo + hi)));
+}
+
+TorusFigures torus_case(Formulas f, double distance) {
+  const double big_r = 0.8, small_r = 0.28;  // pro's torus
+  dvec3 axis = glm::normalize(dvec3(0.3, 1.0, 0.2));
+  dvec3 x = glm::normalize(glm::cross(dvec3(0.0, 1.0, 0.0), axis));  // bake.cpp's basis
+  if (std::abs(axis.y) >= 0.9) x = glm::normalize(glm::cross(dvec3(1.0, 0.0, 0.0), axis));
+  dvec3 y = glm::cross(axis, x);
+  dmat3 frame(x, y, axis);
+  dvec3 centre(0.0);
+  dvec3 eye = glm::normalize(dvec3(1.0, 0.6, 0.8)) * distance;
+  auto rays = cone_rays(eye, centre, big_r + small_r, 200, 1.1);
+  ProbeParams p;
+  p.mode = ProbeMode::Torus;
+  p.a = vec4(vec3(centre), 0.0f);
+  p.b = vec4(static_cast<float>(big_r), static_cast<float>(small_r), 0.0f, 0.0f);
+  p.v0 = vec3(x);
+  p.e1 = vec3(y);
+  p.e2 = vec3(axis);
+  auto out = probe(f, rays, p);
+  TorusFigures fig;
+  int wrong = 0, wrong_resolved = 0;
+  const double band = 64.0 * std::ldexp(1.0, -24) * distance;
+  std::vector<double> dist;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    sb::ref::Ray r = widen(rays[i]);
+    double truth = sb::ref::hit_torus_exact(r, centre, frame, big_r, small_r, 0.0);
+    bool gpu_hit = is_hit(out[i].x);
+    if (gpu_hit != is_hit(truth)) {
+      ++wrong;
+      if (torus_clearance(r, centre, frame, big_r, small_r) > band) ++wrong_resolved;
+    }
+    if (gpu_hit && is_hit(truth)) {
+      dist.push_back(std::abs(sb::ref::torus_signed_distance(r.origin + double(out[i].x) * r.dir,
+                                                             centre, frame, big_r, small_r)));
+    }
+  }
+  fig.misclassified = static_cast<double>(wrong) / static_cast<double>(rays.size());
+  fig.misclassified_resolved =
+      static_cast<double>(wrong_resolved) / static_cast<double>(rays.size());
+  fig.p99_distance = percentile(dist, 0.99);
+  fig.hits = static_cast<int>(dist.size());
+  return fig;
+}
+
+TEST(StabilityTorus, FromDistanceD) {
+  const double big_r = 0.8, small_r = 0.28;
+  for (double d : {3.0, 10.0, 100.0, 1000.0, 10000.0}) {
+    TorusFigures thesis = torus_case(Formulas::Thesis, d);
+    TorusFigures robust = torus_case(Formulas::Robust, d);
+    double limit = 64.0 * std::ldexp(1.0, -24) * std::max(d, big_r + small_r);
+    bool ok_class = robust.misclassified <= 1e-4;
+    bool ok_dist = robust.p99_distance <= limit;
+    std::string name = "torus D=" + std::to_string(static_cast<int>(d));
+    print_row(name, "misclassified share", thesis.misclassified, robust.misclassified, "<= 1e-4",
+              ok_class ? std::string("pass")
+                       : std::string(d <= 1000.0 ? "FAIL" : "miss (float32 floor, not asserted)"));
+    print_row(name, "misclassified share, beyond 64*2^-24*D of the surface",
+              thesis.misclassified_resolved, robust.misclassified_resolved, "== 0",
+              robust.misclassified_resolved == 0);
+    print_row(name, "p99 |signed distance|", thesis.p99_distance, robust.p99_distance,
+              "<= " + std::to_string(limit), ok_dist);
+    // At D = 10,000 the float32 ray itself is only known to ~64 * 2^-24 * D: rays that close
+    // to the silhouette are at float32's floor (no fma on the GL 2.1 / ES targets).
+    if (d <= 1000.0) {
+      EXPECT_LE(robust.misclassified, 1e-4) << name;
+    }
+    EXPECT_EQ(robust.misclassified_resolved, 0) << name;
+    EXPECT_LE(robust.p99_distance, limit) << name;
+    EXPECT_GT(robust.hits, 1000) << name << ": the rays should mostly hit the torus";
+  }
+}
+
+// The float64 transcription of the shader's quartic agrees with the independent ground truth
+// (sphere tracing): the reference renders the torus right.
+TEST(StabilityTorus, ReferenceQuarticMatchesGroundTruth) {
+  const double big_r = 0.8, small_r = 0.28;
+  dvec3 axis = glm::normalize(dvec3(0.3, 1.0, 0.2));
+  dvec3 x = glm::normalize(glm::cross(dvec3(0.0, 1.0, 0.0), axis));
+  dmat3 frame(x, glm::cross(axis, x), axis);
+  for (double d : {3.0, 100.0, 10000.0}) {
+    dvec3 eye = glm::normalize(dvec3(1.0, 0.6, 0.8)) * d;
+    auto rays = cone_rays(eye, dvec3(0.0), big_r + small_r, 100, 1.1);
+    int wrong = 0;
+    double max_dt = 0;
+    for (const auto& fr : rays) {
+      auto r = widen(fr);
+      double a = sb::ref::hit_torus(r, dvec3(0.0), frame, big_r, small_r, 0.0);
+      double b = sb::ref::hit_torus_exact(r, dvec3(0.0), frame, big_r, small_r, 0.0);
+      if (is_hit(a) != is_hit(b)) {
+        ++wrong;
+      } else if (is_hit(a)) {
+        max_dt = std::max(max_dt, std::abs(a - b));
+      }
+    }
+    std::printf("reference torus D=%g: %d of %zu rays differ from sphere tracing, max |dt| %.3g\n",
+                d, wrong, rays.size(), max_dt);
+    EXPECT_LE(wrong, 2) << "D=" << d;
+    EXPECT_LE(max_dt, 1e-6 * d) << "D=" << d;
+  }
+}
+
+// ---- spheres --------------------------------------------------------------------------------
+
+struct SphereFigures {
+  int wrong = 0;           // all rays
+  int wrong_resolved = 0;  // rays float32 can resolve: |1 - b/r| > 64 * 2^-24 * D / r
+  int rays = 0;
+};
+
+SphereFigures far_sphere_case(Formulas f, double distance) {
+  const double radius = 1.0;
+  dvec3 centre(0.5, -0.25, 0.75);
+  dvec3 eye = centre + glm::normalize(dvec3(-0.4, 0.3, 1.0)) * distance;
+  auto rays = cone_rays(eye, centre, radius, 200, 1.2);
+  ProbeParams p;
+  p.mode = ProbeMode::Sphere;
+  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  auto out = probe(f, rays, p);
+  SphereFigures fig;
+  fig.rays = static_cast<int>(rays.size());
+  double band = 64.0 * std::ldexp(1.0, -24) * distance / radius;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    auto r = widen(rays[i]);
+    dvec3 fo = r.origin - centre;
+    double b = glm::length(fo - glm::dot(fo, r.dir) * r.dir);
+    bool truth = b <= radius && glm::dot(fo, r.dir) < 0.0;
+    if (is_hit(out[i].x) != truth) {
+      ++fig.wrong;
+      if (std::abs(1.0 - b / radius) > band) ++fig.wrong_resolved;
+    }
+  }
+  return fig;
+}
+
+TEST(StabilitySphere, SmallSphereFarAway) {
+  for (double d : {10.0, 100.0, 1000.0, 2000.0, 4100.0, 10000.0}) {
+    SphereFigures thesis = far_sphere_case(Formulas::Thesis, d);
+    SphereFigures robust = far_sphere_case(Formulas::Robust, d);
+    std::string name = "far sphere D=" + std::to_string(static_cast<int>(d));
+    print_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, "report", true);
+    print_row(name, "misclassified, |1-b/r| > 64*2^-24*D/r", thesis.wrong_resolved,
+              robust.wrong_resolved, "== 0", robust.wrong_resolved == 0);
+    EXPECT_EQ(robust.wrong_resolved, 0) << name;
+  }
+}
+
+// Grazing rays: impact parameter b = r (1 - 10^-k).
+TEST(StabilitySphere, GrazingRays) {
+  const double radius = 1.0;
+  dvec3 centre(0.3, -0.2, 0.1);
+  for (int k = 1; k <= 7; ++k) {
+    Rng rng(1000 + k);
+    std::vector<ProbeRay> rays;
+    for (int i = 0; i < 4096; ++i) {
+      dvec3 d = rng.unit();
+      dvec3 perp = glm::normalize(glm::cross(d, rng.unit()));
+      double along = rng.uniform(2.0, 20.0);
+      rays.push_back(
+          to_float(centre + perp * (radius * (1.0 - std::pow(10.0, -k))) - d * along, d));
+    }
+    ProbeParams p;
+    p.mode = ProbeMode::Sphere;
+    p.a = vec4(vec3(centre), static_cast<float>(radius));
+    int wrong[2] = {0, 0}, judged = 0;
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      auto out = probe(f, rays, p);
+      judged = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        auto r = widen(rays[i]);
+        dvec3 fo = r.origin - centre;
+        double b = glm::length(fo - glm::dot(fo, r.dir) * r.dir);
+        if (1.0 - b / radius <= 1e-6) continue;
+        ++judged;
+        if (!is_hit(out[i].x)) ++wrong[f == Formulas::Robust];
+      }
+    }
+    std::string name = "grazing b=1-1e-" + std::to_string(k);
+    print_row(name, "misses where 1-b/r > 1e-6 (of " + std::to_string(judged) + ")", wrong[0],
+              wrong[1], "== 0", wrong[1] == 0);
+    EXPECT_EQ(wrong[1], 0) << name;
+  }
+}
+
+// The camera inside a sphere: the far root, never t <= 0.
+TEST(StabilitySphere, CameraInside) {
+  Rng rng(7);
+  const double radius = 2.0;
+  for (double offset : {0.0, 100.0, 1000.0}) {
+    dvec3 centre = dvec3(1.0, 0.5, -2.0) + dvec3(offset, offset * 0.5, -offset);
+    std::vector<ProbeRay> rays;
+    for (int i = 0; i < 8192; ++i) {
+      rays.push_back(to_float(centre + rng.unit() * (radius * 0.95 * rng.uniform()), rng.unit()));
+    }
+    ProbeParams p;
+    p.mode = ProbeMode::Sphere;
+    p.a = vec4(vec3(centre), static_cast<float>(radius));
+    double worst[2] = {0, 0};
+    int bad[2] = {0, 0};
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      auto out = probe(f, rays, p);
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        double truth = sb::ref::hit_sphere(widen(rays[i]), dvec4(centre, radius), 0.0);
+        double t = out[i].x;
+        bool ok = is_hit(t) && t > 0.0;
+        if (!ok) ++bad[f == Formulas::Robust];
+        if (ok)
+          worst[f == Formulas::Robust] =
+              std::max(worst[f == Formulas::Robust], std::abs(t - truth) / radius);
+      }
+    }
+    std::string name = "camera inside sphere, offset " + std::to_string(static_cast<int>(offset));
+    double limit = 64.0 * std::ldexp(1.0, -24) * std::max(1.0, offset / radius);
+    print_row(name, "rays without the far root", bad[0], bad[1], "== 0", bad[1] == 0);
+    print_row(name, "max |t - t64| / r", worst[0], worst[1], "<= " + std::to_string(limit),
+              worst[1] <= limit);
+    EXPECT_EQ(bad[1], 0) << name;
+    EXPECT_LE(worst[1], limit) << name;
+  }
+}
+
+// A ray origin on a surface: the secondary rays trace.glsl spawns at a sphere hit. The
+// reflected ray must leave (any hit is acne), the refracted one must reach the far side.
+TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
+  for (double offset : {0.0, 100.0, 1000.0, 10000.0}) {
+    Rng rng(11);
+    const double radius = 1.0;
+    dvec3 centre = dvec3(0.5, 1.0, -1.5) + glm::normalize(dvec3(1.0, 0.3, -0.7)) * offset;
+    std::vector<ProbeRay> rays;
+    for (int i = 0; i < 8192; ++i) {
+      dvec3 target = centre + rng.unit() * (radius * 0.999 * std::sqrt(rng.uniform()));
+      dvec3 d = rng.unit();
+      rays.push_back(to_float(target - d * rng.uniform(3.0, 10.0), d));
+    }
+    ProbeParams p;
+    p.mode = ProbeMode::Secondary;
+    p.a = vec4(vec3(centre), static_cast<float>(radius));
+    int acne[2] = {0, 0}, leaks[2] = {0, 0}, n_refract = 0;
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      auto out = probe(f, rays, p);
+      n_refract = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (!is_hit(out[i].x)) continue;
+        if (is_hit(out[i].y)) ++acne[f == Formulas::Robust];
+        ++n_refract;
+        // The refracted chord is at least a few percent of r for these rays; a miss or a
+        // t within 1e-3 r is the ray escaping through (or stuck on) the surface it left.
+        if (!is_hit(out[i].z) || out[i].z < 1e-3 * radius) ++leaks[f == Formulas::Robust];
+      }
+    }
+    std::string name = "sphere surface rays, offset " + std::to_string(static_cast<int>(offset));
+    print_row(name,
+              "reflected rays hitting their own sphere (acne), of " + std::to_string(n_refract),
+              acne[0], acne[1], "== 0", acne[1] == 0);
+    print_row(name, "refracted rays not reaching the far side", leaks[0], leaks[1], "== 0",
+              leaks[1] == 0);
+    EXPECT_EQ(acne[1], 0) << name;
+    EXPECT_EQ(leaks[1], 0) << name;
+  }
+}
+
+// ---- planes and discs -----------------------------------------------------------------------
+
+TEST(StabilityPlane, ParallelAndNearlyParallelRays) {
+  const vec4 plane(0.0f, 1.0f, 0.0f, 0.5f);  // y = 0.5
+  const vec4 disc(0.0f, 0.5f, 0.0f, 5.0f);
+  const vec3 disc_n(0.0f, 1.0f, 0.0f);
+  for (double dn : {0.0, 1e-30, 1e-8, 1e-4}) {
+    Rng rng(3);
+    std::vector<ProbeRay> rays;
+    for (int i = 0; i < 4096; ++i) {
+      double a = rng.uniform(0.0, 2.0 * 3.14159265358979);
+      // Float32 direction with d.n exactly dn: y is the tiny component.
+      vec3 d(static_cast<float>(std::cos(a)), static_cast<float>(dn),
+             static_cast<float>(std::sin(a)));
+      float heights[] = {0.5f, 0.5f + 1e-3f, 1.5f, -0.5f};
+      vec3 o(static_cast<float>(rng.uniform(-8, 8)), heights[i % 4],
+             static_cast<float>(rng.uniform(-8, 8)));
+      rays.push_back({o, d});
+    }
+    for (ProbeMode mode : {ProbeMode::Plane, ProbeMode::Disc}) {
+      ProbeParams p;
+      p.mode = mode;
+      p.a = mode == ProbeMode::Plane ? plane : disc;
+      p.b = vec4(disc_n, 0.0f);
+      int nonfinite[2] = {0, 0}, mismatch[2] = {0, 0};
+      for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+        auto out = probe(f, rays, p);
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          // The reference takes the float32 ray as is: d.n is exactly dn there too.
+          sb::ref::Ray r{dvec3(rays[i].origin), dvec3(rays[i].dir)};
+          double truth = mode == ProbeMode::Plane
+                             ? sb::ref::hit_plane(r, dvec4(plane), 0.0)
+                             : sb::ref::hit_disc(r, dvec4(disc), dvec3(disc_n), 0.0);
+          float t = out[i].x;
+          if (!finite_or_sentinel(t)) {
+            ++nonfinite[f == Formulas::Robust];
+            continue;
+          }
+          bool match = is_hit(t) == is_hit(truth) &&
+                       (!is_hit(t) || std::abs(t - truth) <= 1e-5 * std::max(1.0, truth));
+          if (!match) ++mismatch[f == Formulas::Robust];
+        }
+      }
+      char dn_text[32];
+      std::snprintf(dn_text, sizeof dn_text, "%g", dn);
+      std::string name =
+          std::string(mode == ProbeMode::Plane ? "plane" : "disc") + " d.n=" + dn_text;
+      print_row(name, "NaN/Inf results of 4096", nonfinite[0], nonfinite[1], "== 0",
+                nonfinite[1] == 0);
+      print_row(name, "differ from float64", mismatch[0], mismatch[1], "== 0", mismatch[1] == 0);
+      EXPECT_EQ(nonfinite[1], 0) << name;
+      EXPECT_EQ(mismatch[1], 0) << name;
+    }
+  }
+}
+
+// ---- triangles ------------------------------------------------------------------------------
+
+struct TrianglePair {
+  std::string name;
+  dvec3 a, b, c, d;     // two triangles as bake.cpp splits a quad: (a, b, c) and (a, c, d)
+  double max_distance;  // of the ray origins from the edge
+};
+
+double edge_distance(const dvec3& p, const dvec3& a, const dvec3& b) {
+  dvec3 ab = b - a;
+  double s = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+  return glm::length(p - (a + s * ab));
+}
+
+// Rays aimed at the shared edge a-c from every side with |cos| > 0.1 to the normal. A leak is
+// a ray that hits at least one triangle in float64 and neither in float32.
+TEST(StabilityTriangle, SharedEdgesDoNotLeak) {
+  dvec3 base(1.5, 0.7, -2.2), near(0.15, 0.07, -0.22), far = base + dvec3(1e3, 2e2, -1e3);
+  std::vector<TrianglePair> pairs = {
+      {"1 mm quad", base, base + dvec3(1e-3, 0, 0), base + dvec3(1e-3, 1e-3, 2e-4),
+       base + dvec3(0, 1e-3, 2e-4), 1.0},
+      {"1 mm + 1e-5 sliver, near the origin", near, near + dvec3(1e-3, 1e-3, 0),
+       near + dvec3(0, 2e-3, 1e-4), near + dvec3(-1e-5, 1e-3, 5e-5), 0.2},
+      {"1 m + 2e-5 sliver (folded)", base, base + dvec3(1.0, -0.5, 0.2),
+       base + dvec3(0.0, 1.0, 0.0), base + dvec3(-2e-5, 0.5, 1e-5), 10.0},
+      {"1 m quad at 1e3", far, far + dvec3(1.0, 0, 0), far + dvec3(1.0, 1.0, 0.3),
+       far + dvec3(0, 1.0, 0.3), 10.0},
+  };
+  for (const auto& tp : pairs) {
+    dvec3 e1 = tp.b - tp.a, e2 = tp.c - tp.a, f2 = tp.d - tp.a;
+    dvec3 normal = glm::normalize(glm::cross(e1, e2));
+    dvec3 normal2 = glm::normalize(glm::cross(e2, f2));
+    Rng rng(5);
+    std::vector<ProbeRay> rays;
+    while (rays.size() < 16384) {
+      dvec3 d = rng.unit();
+      // |cos| > 0.1 to both, and both seen from the same side: where a folded pair shows one
+      // triangle's front and the other's back, the shared edge is a silhouette (the two
+      // overlap in projection), and a ray grazing it may rightly miss both.
+      double c1 = glm::dot(d, normal), c2 = glm::dot(d, normal2);
+      if (std::abs(c1) <= 0.1 || std::abs(c2) <= 0.1 || c1 * c2 < 0.0) continue;
+      dvec3 target = tp.a + e2 * rng.uniform(0.02, 0.98);
+      rays.push_back(to_float(target - d * rng.uniform(0.05, 1.0) * tp.max_distance, d));
+    }
+    ProbeParams p;
+    p.mode = ProbeMode::Triangles;
+    p.v0 = vec3(tp.a);
+    p.e1 = vec3(e1);
+    p.e2 = vec3(e2);
+    p.w0 = vec3(tp.a);
+    p.f1 = vec3(e2);
+    p.f2 = vec3(f2);
+    int leaks[2] = {0, 0}, truth_hits = 0;
+    std::vector<bool> judged(rays.size(), false);
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      auto out = probe(f, rays, p);
+      truth_hits = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        auto r = widen(rays[i]);
+        // The float32 tables: e1, e2 as the bake rounds them.
+        dvec3 v0(p.v0), pe1(p.e1), pe2(p.e2), pf1(p.f1), pf2(p.f2);
+        bool truth = is_hit(sb::ref::hit_triangle(r, v0, pe1, pe2, 0.0)) ||
+                     is_hit(sb::ref::hit_triangle(r, v0, pf1, pf2, 0.0));
+        if (!truth) continue;
+        // Only rays through the shared edge count: a true hit within float32's resolution
+        // of the pair's outer boundary is a silhouette, not a gap between the two.
+        double t_plane = glm::dot(tp.a - r.origin, normal) / glm::dot(r.dir, normal);
+        dvec3 hp = r.origin + t_plane * r.dir;
+        double tol = 8.0 * std::ldexp(1.0, -24) * std::max(glm::length(r.origin), glm::length(hp));
+        if (std::min({edge_distance(hp, tp.a, tp.b), edge_distance(hp, tp.b, tp.c),
+                      edge_distance(hp, tp.c, tp.d), edge_distance(hp, tp.d, tp.a)}) < tol) {
+          continue;
+        }
+        ++truth_hits;
+        judged[i] = true;
+        if (!is_hit(out[i].x) && !is_hit(out[i].y)) {
+          ++leaks[f == Formulas::Robust];
+          if (std::getenv("SB_DEBUG_LEAKS") && f == Formulas::Robust) {
+            std::printf(
+                "leak %s: o=(%.9g %.9g %.9g) d=(%.9g %.9g %.9g) hp-a=(%.3g %.3g %.3g) "
+                "t64=%.9g,%.9g\n",
+                tp.name.c_str(), r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z,
+                hp.x - tp.a.x, hp.y - tp.a.y, hp.z - tp.a.z,
+                sb::ref::hit_triangle(r, v0, pe1, pe2, 0.0),
+                sb::ref::hit_triangle(r, v0, pf1, pf2, 0.0));
+          }
+        }
+      }
+    }
+    // The master's former Moller-Trumbore, on the same judged rays.
+    int mt_leaks = 0;
+    {
+      ProbeParams mt = p;
+      mt.mode = ProbeMode::TrianglesMT;
+      auto out = probe(Formulas::Robust, rays, mt);
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (judged[i] && !is_hit(out[i].x) && !is_hit(out[i].y)) ++mt_leaks;
+      }
+    }
+    std::string name = "triangles " + tp.name;
+    print_row(name, "rays through the shared edge (of " + std::to_string(truth_hits) + ")",
+              leaks[0], leaks[1], "== 0", leaks[1] == 0);
+    print_row(name, "the same, former Moller-Trumbore (det > 1e-12) vs watertight", mt_leaks,
+              leaks[1], "== 0", leaks[1] == 0);
+    EXPECT_EQ(leaks[1], 0) << name;
+  }
+}
+
+// ---- glass: total internal reflection -------------------------------------------------------
+
+TEST(StabilityGlass, TotalInternalReflectionAtTheCriticalAngle) {
+  const double ior = 1.5;
+  const double critical = std::asin(1.0 / ior);
+  const double span = 1e-3 * 3.14159265358979 / 180.0;
+  const int n = 40000;
+  std::vector<ProbeRay> rays;
+  for (int i = 0; i < n; ++i) {
+    double theta = critical - span + 2.0 * span * (i + 0.5) / n;
+    rays.push_back(to_float(dvec3(0.0), dvec3(std::sin(theta), std::cos(theta), 0.0)));
+  }
+  ProbeParams p;
+  p.mode = ProbeMode::Refraction;
+  p.a = vec4(static_cast<float>(ior), 0.0f, 0.0f, 0.0f);
+  p.b = vec4(0.0f, -1.0f, 0.0f, 0.0f);  // n faces the ray, as trace.glsl flips it
+  int disagree[2] = {0, 0};
+  double max_colour[2] = {0, 0}, max_jump[2] = {0, 0};
+  for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+    auto out = probe(f, rays, p);
+    int k = f == Formulas::Robust;
+    for (int i = 0; i < n; ++i) {
+      dvec3 d = glm::normalize(dvec3(rays[i].dir));
+      dvec3 nn(0.0, -1.0, 0.0);
+      double c = glm::dot(nn, d);
+      double kk = 1.0 - ior * ior * (1.0 - c * c);
+      dvec3 refracted = sb::ref::refract(d, nn, ior);
+      bool tir = glm::dot(refracted, refracted) <= 0.0;
+      double f0 = (ior - 1.0) / (ior + 1.0);
+      double reflected = 1.0;
+      if (!tir) {
+        double m = std::clamp(1.0 - std::clamp(-glm::dot(glm::normalize(refracted), nn), 0.0, 1.0),
+                              0.0, 1.0);
+        reflected = f0 * f0 + (1.0 - f0 * f0) * std::pow(m, 5.0);
+      }
+      if (std::abs(kk) > 1e-6 && (out[i].x > 0.5) != tir) ++disagree[k];
+      max_colour[k] = std::max(max_colour[k], std::abs(out[i].y - reflected));
+      if (i > 0)
+        max_jump[k] = std::max(max_jump[k], static_cast<double>(std::abs(out[i].y - out[i - 1].y)));
+    }
+  }
+  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "decisions differing where |k| > 1e-6",
+            disagree[0], disagree[1], "== 0", disagree[1] == 0);
+  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max |reflected share - float64|", max_colour[0],
+            max_colour[1], "<= 1/255", max_colour[1] <= 1.0 / 255.0);
+  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max jump between neighbouring rays", max_jump[0],
+            max_jump[1], "<= 1/255", max_jump[1] <= 1.0 / 255.0);
+  EXPECT_EQ(disagree[1], 0);
+  EXPECT_LE(max_colour[1], 1.0 / 255.0);
+  EXPECT_LE(max_jump[1], 1.0 / 255.0);
+}
+
+// ---- two parallel mirrors -------------------------------------------------------------------
+
+TEST(StabilityMirrors, InfinityMirrorAtDepth8) {
+  const double spacing = 2.0;
+  for (double offset : {0.0, 100.0, 1000.0}) {
+    const dvec4 lower(0.0, 1.0, 0.0, offset);            // y = offset
+    const dvec4 upper(0.0, 1.0, 0.0, offset + spacing);  // y = offset + spacing
+    Rng rng(13);
+    std::vector<ProbeRay> rays;
+    while (rays.size() < 8192) {
+      dvec3 d = rng.unit();
+      if (std::abs(d.y) < 0.2) continue;
+      dvec3 o(rng.uniform(-5, 5) + offset, offset + rng.uniform(0.2, 1.8),
+              rng.uniform(-5, 5) - offset);
+      rays.push_back(to_float(o, d));
+    }
+    ProbeParams p;
+    p.mode = ProbeMode::Mirrors;
+    p.a = vec4(lower);
+    p.b = vec4(upper);
+    p.count = 8;
+    double drift[2] = {0, 0};
+    int short_paths[2] = {0, 0};
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      auto out = probe(f, rays, p);
+      int k = f == Formulas::Robust;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        // The same loop in float64 (robust offsets for the robust formulas, fixed for the
+        // thesis's).
+        auto r = widen(rays[i]);
+        dvec3 pos = r.origin;
+        int hits = 0;
+        for (int b = 0; b < 8; ++b) {
+          double ta = sb::ref::hit_plane(r, dvec4(p.a), 0.0),
+                 tb = sb::ref::hit_plane(r, dvec4(p.b), 0.0);
+          double t = std::min(ta, tb);
+          if (t >= kRefInf) break;
+          dvec3 normal = ta < tb ? dvec3(p.a) : dvec3(p.b);
+          pos = r.origin + t * r.dir;
+          dvec3 n = glm::dot(r.dir, normal) < 0.0 ? normal : -normal;
+          ++hits;
+          dvec3 o2 = k ? sb::ref::offset_origin(pos, n) : pos + n * 1e-4;
+          r = {o2, glm::normalize(glm::reflect(r.dir, n))};
+        }
+        if (static_cast<int>(out[i].w) != hits) {
+          ++short_paths[k];
+          continue;
+        }
+        drift[k] = std::max(drift[k], glm::length(dvec3(vec3(out[i])) - pos) / spacing);
+      }
+    }
+    std::string name = "two mirrors depth 8, offset " + std::to_string(static_cast<int>(offset));
+    print_row(name, "max hit-position drift / spacing", drift[0], drift[1], "< 1e-4",
+              drift[1] < 1e-4
+                  ? std::string("pass")
+                  : std::string(offset <= 100.0 ? "FAIL" : "miss (float32 spacing, not asserted)"));
+    print_row(name, "paths with a different number of bounces", short_paths[0], short_paths[1],
+              "== 0", short_paths[1] == 0);
+    // Beyond ~100 units float32's own spacing (2^-24 * offset per coordinate, times the
+    // bounces) exceeds 1e-4 of the spacing: reported, asserted near the origin only.
+    if (offset <= 100.0) {
+      EXPECT_LT(drift[1], 1e-4) << name;
+    }
+    EXPECT_EQ(short_paths[1], 0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace sbst
