@@ -166,8 +166,9 @@ class Viewer {
 
   int run(std::deque<ScriptStep> script) {
     const bool scripted = !script.empty();
-    Uint64 last = SDL_GetPerformanceCounter(), fps_since = last;
-    int fps_frames = 0;
+    const Uint64 started = SDL_GetPerformanceCounter();
+    Uint64 last = started, fps_since = started;
+    int fps_frames = 0, frames_drawn = 0;
     while (!quit_) {
       std::string shot;
       bool draw_needed = !scripted;
@@ -197,7 +198,14 @@ class Viewer {
           }
         }
       }
-      if (scripted && !draw_needed) break;  // the script has ended
+      if (scripted && !draw_needed) {  // the script has ended: say what the title showed
+        handle_events();  // keys pushed after the last frame still take effect (and echo)
+        const double seconds = static_cast<double>(SDL_GetPerformanceCounter() - started) /
+                               static_cast<double>(SDL_GetPerformanceFrequency());
+        update_title(seconds > 0 ? frames_drawn / seconds : 0.0);
+        echo(std::string("window title: ") + SDL_GetWindowTitle(window_));
+        break;
+      }
       handle_events();
       const Uint64 now = SDL_GetPerformanceCounter();
       const double dt = scripted ? 1.0 / 60.0
@@ -212,6 +220,7 @@ class Viewer {
       if (!shot.empty() && !save(shot, width, height)) return 1;
       SDL_GL_SwapWindow(window_);
       ++fps_frames;
+      ++frames_drawn;
       const double since =
           static_cast<double>(now - fps_since) / static_cast<double>(SDL_GetPerformanceFrequency());
       if (since >= 0.5) {
