@@ -1,5 +1,5 @@
-// Materials: the baked tables are indexed through a constant-bound loop, so the lookup
-// stays legal GLSL ES 1.00 (Appendix A: non-uniform arrays indexed by loop indices only).
+// Materials: read from the baked tables through their NAME_at(id) accessors (a function of
+// constants on GLSL ES 1.00, which may not index arrays by a computed id).
 
 struct Material {
   vec3 albedo;
@@ -15,12 +15,10 @@ struct Material {
 
 Material sb_material(int id) {
   Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-  SB_UNROLL for (int i = 0; i < SB_NUM_MATERIALS; i++) {
-    if (i == id) {
-      m = Material(sb_mat_albedo[i].rgb, sb_mat_albedo[i].w, sb_mat_spec[i].x, sb_mat_spec[i].y,
-                   sb_mat_spec[i].z, sb_mat_n[i].rgb, sb_mat_k[i].rgb, int(sb_mat_n[i].w),
-                   int(sb_mat_k[i].w));
-    }
+  if (id >= 0 && id < SB_NUM_MATERIALS) {
+    vec4 albedo = sb_mat_albedo_at(id), spec = sb_mat_spec_at(id);
+    vec4 n = sb_mat_n_at(id), k = sb_mat_k_at(id);
+    m = Material(albedo.rgb, albedo.w, spec.x, spec.y, spec.z, n.rgb, k.rgb, int(n.w), int(k.w));
   }
   return m;
 }

@@ -1,12 +1,13 @@
 // The scene loops: the closest hit for traced rays, any hit for shadow rays. The loops run
-// over the baked object tables with constant bounds.
+// over the baked object tables with constant bounds, reading them through the baked NAME_at(i)
+// accessors: a constant array where the target has them, a function of constants where it
+// does not (GLSL ES 1.00), so the loops stay loops there instead of unrolling every object.
 
 #if SB_HAS_MOVING
 vec4 sb_moving_sphere(int i) {
-  float angle = sb_moving_u[i].w * u_time + sb_moving_v[i].w;
-  return vec4(sb_moving_base[i].xyz + sb_moving_u[i].xyz * cos(angle) +
-                  sb_moving_v[i].xyz * sin(angle),
-              sb_moving_base[i].w);
+  vec4 base = sb_moving_base_at(i), u = sb_moving_u_at(i), v = sb_moving_v_at(i);
+  float angle = u.w * u_time + v.w;
+  return vec4(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
 }
 #endif
 
@@ -38,52 +39,56 @@ Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
 #if SB_HAS_SPHERES
-  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERES; i++) {
-    float t = sb_hit_sphere(ray, sb_sphere[i], t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sb_sphere[i], sb_sphere_mat[i]);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
+    vec4 sphere = sb_sphere_at(i);
+    float t = sb_hit_sphere(ray, sphere, t_min);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_sphere_mat_at(i));
   }
 #endif
 #if SB_HAS_MOVING
-  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING; i++) {
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat[i]);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
   }
 #endif
 #if SB_HAS_PLANES
-  SB_UNROLL for (int i = 0; i < SB_NUM_PLANES; i++) {
-    float t = sb_hit_plane(ray, sb_plane[i], t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    vec4 plane = sb_plane_at(i);
+    float t = sb_hit_plane(ray, plane, t_min);
     if (t < hit.t) {
       vec3 p = ray.origin + t * ray.dir;
-      vec2 uv = vec2(dot(p, sb_plane_u[i].xyz) + sb_plane_u[i].w,
-                     dot(p, sb_plane_v[i].xyz) + sb_plane_v[i].w);
-      sb_record(hit, t, sb_plane[i].xyz, sb_plane_mat[i], uv, normalize(sb_plane_u[i].xyz));
+      vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
+      vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
+      sb_record(hit, t, plane.xyz, sb_plane_mat_at(i), uv, normalize(pu.xyz));
     }
   }
 #endif
 #if SB_HAS_DISCS
-  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
-    float t = sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], t_min);
-    if (t < hit.t) sb_record(hit, t, sb_disc_n[i], sb_disc_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
+    vec3 n = sb_disc_n_at(i);
+    float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
+    if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
 #endif
 #if SB_HAS_TRIANGLES
-  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    float t = sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    vec3 e1 = sb_tri_e1_at(i), e2 = sb_tri_e2_at(i);
+    float t = sb_hit_triangle(ray, sb_tri_v0_at(i), e1, e2, t_min);
     if (t < hit.t) {
-      vec3 n = normalize(cross(sb_tri_e1[i], sb_tri_e2[i]));
-      sb_record(hit, t, n, sb_tri_mat[i], vec2(0.0), normalize(sb_tri_e1[i]));
+      sb_record(hit, t, normalize(cross(e1, e2)), sb_tri_mat_at(i), vec2(0.0), normalize(e1));
     }
   }
 #endif
 #if SB_HAS_TORUS
-  SB_UNROLL for (int i = 0; i < SB_NUM_TORI; i++) {
-    float t = sb_hit_torus(ray, sb_torus_centre[i], sb_torus_frame[i], sb_torus_radii[i].x,
-                           sb_torus_radii[i].y, t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec3 centre = sb_torus_centre_at(i);
+    mat3 frame = sb_torus_frame_at(i);
+    vec2 radii = sb_torus_radii_at(i);
+    float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
     if (t < hit.t) {
-      vec3 n = sb_torus_normal(ray.origin + t * ray.dir, sb_torus_centre[i], sb_torus_frame[i],
-                               sb_torus_radii[i].x, sb_torus_radii[i].y);
-      sb_record(hit, t, n, sb_torus_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
+      vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
+      sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
     }
   }
 #endif
@@ -97,34 +102,36 @@ Hit sb_find_closest(Ray ray) {
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
 #if SB_HAS_SPHERE_CASTERS
-  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_sphere[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
+    blocked = blocked || sb_hit_sphere(ray, sb_sphere_at(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_MOVING_CASTERS
-  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere(ray, sb_moving_sphere(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_PLANES
-  SB_UNROLL for (int i = 0; i < SB_NUM_PLANES; i++) {
-    blocked = blocked || sb_hit_plane(ray, sb_plane[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    blocked = blocked || sb_hit_plane(ray, sb_plane_at(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_DISCS
-  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
-    blocked = blocked || sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
+    blocked = blocked || sb_hit_disc(ray, sb_disc_at(i), sb_disc_n_at(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_TRIANGLES
-  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    blocked = blocked || sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    blocked = blocked ||
+              sb_hit_triangle(ray, sb_tri_v0_at(i), sb_tri_e1_at(i), sb_tri_e2_at(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_TORUS
-  SB_UNROLL for (int i = 0; i < SB_NUM_TORI; i++) {
-    blocked = blocked || sb_hit_torus(ray, sb_torus_centre[i], sb_torus_frame[i],
-                                      sb_torus_radii[i].x, sb_torus_radii[i].y, 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec2 radii = sb_torus_radii_at(i);
+    blocked = blocked || sb_hit_torus(ray, sb_torus_centre_at(i), sb_torus_frame_at(i), radii.x,
+                                      radii.y, 0.0) < max_t;
   }
 #endif
   return blocked;

@@ -20,7 +20,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
     if (ndl > 0.0) {
       float visible = 1.0;
 #if SB_SHADOWS
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n), l), dist)) visible = 0.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin), l), dist)) visible = 0.0;
 #endif
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
@@ -35,14 +35,15 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
 // it, falling off with the distance of closest approach; only in front of the hit.
 vec3 sb_glow(Ray ray, float hit_t) {
   vec3 glow = vec3(0.0);
-  SB_UNROLL for (int i = 0; i < SB_NUM_GLOWS; i++) {
-    vec3 to_centre = sb_glow_sphere[i].xyz - ray.origin;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_GLOWS; i++) {
+    vec4 sphere = sb_glow_sphere_at(i), color = sb_glow_color_at(i);
+    vec3 to_centre = sphere.xyz - ray.origin;
     float t_close = dot(to_centre, ray.dir);
-    if (t_close > 0.0 && t_close < hit_t + sb_glow_sphere[i].w) {
+    if (t_close > 0.0 && t_close < hit_t + sphere.w) {
       vec3 perp = to_centre - t_close * ray.dir;
-      float d = max(length(perp) - sb_glow_sphere[i].w, 0.0);
-      float x = clamp(1.0 - d / sb_glow_color[i].w, 0.0, 1.0);
-      glow += sb_glow_color[i].rgb * (x * x * x);
+      float d = max(length(perp) - sphere.w, 0.0);
+      float x = clamp(1.0 - d / color.w, 0.0, 1.0);
+      glow += color.rgb * (x * x * x);
     }
   }
   return glow;

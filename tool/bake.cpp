@@ -37,13 +37,16 @@ struct Table {
 
 class SceneBaker {
  public:
-  SceneBaker(const Scene& scene, BakedShader& out) : scene_(scene), out_(out) {}
+  SceneBaker(const Scene& scene, const BakeOptions& options, BakedShader& out)
+      : scene_(scene), options_(options), out_(out) {}
   std::vector<SourceLine> generate();
   FeatureFlags flags() const { return flags_; }
+  int longest_table() const { return static_cast<int>(longest_table_); }
 
  private:
   void line(const std::string& text, const SourceLoc& loc) { lines_.push_back({text, loc}); }
   void emit_table(const Table& t);
+  void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent);
   void emit_count(const char* name, std::size_t n, const char* flag);
   void collect_objects();
   void emit_geometry();
@@ -61,6 +64,7 @@ class SceneBaker {
   SourceLoc or_scene(const SourceLoc& loc) const { return loc.file.empty() ? scene_loc() : loc; }
 
   const Scene& scene_;
+  const BakeOptions& options_;
   BakedShader& out_;
   FeatureFlags flags_;
   std::vector<SourceLine> lines_;
@@ -69,16 +73,45 @@ class SceneBaker {
   std::vector<int> tri_materials_;
   std::vector<SourceLoc> tri_locs_;
   std::vector<int> used_textures_;  // scene texture index per sampler slot
+  std::size_t longest_table_ = 0;
 };
 
 void SceneBaker::emit_table(const Table& t) {
   if (t.rows.empty()) return;
+  longest_table_ = std::max(longest_table_, t.rows.size());
+  const SourceLoc& at = t.rows.front().origin;
+  if (options_.table_functions) {
+    line(t.type + " " + t.name + "_at(int i) {", at);
+    emit_table_tree(t, 0, t.rows.size(), "  ");
+    line("}", at);
+    return;
+  }
   line("const " + t.type + " " + t.name + "[" + std::to_string(t.rows.size()) + "] = " + t.type +
            "[](",
-       t.rows.front().origin);
+       at);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     line("  " + t.rows[i].text + (i + 1 < t.rows.size() ? "," : ");"), t.rows[i].origin);
   }
+  line(t.type + " " + t.name + "_at(int i) { return " + t.name + "[i]; }", at);
+}
+
+// Rows lo..hi-1 as comparisons: halves while more than four rows remain, then a short chain.
+// About log2(N) + 3 comparisons per read; every row appears once, on its own source line.
+void SceneBaker::emit_table_tree(const Table& t, std::size_t lo, std::size_t hi,
+                                 const std::string& indent) {
+  if (hi - lo <= 4) {
+    for (std::size_t i = lo; i + 1 < hi; ++i) {
+      line(indent + "if (i == " + std::to_string(i) + ") return " + t.rows[i].text + ";",
+           t.rows[i].origin);
+    }
+    line(indent + "return " + t.rows[hi - 1].text + ";", t.rows[hi - 1].origin);
+    return;
+  }
+  std::size_t mid = lo + (hi - lo) / 2;
+  line(indent + "if (i < " + std::to_string(mid) + ") {", t.rows[lo].origin);
+  emit_table_tree(t, lo, mid, indent + "  ");
+  line(indent + "}", t.rows[mid - 1].origin);
+  emit_table_tree(t, mid, hi, indent);
 }
 
 void SceneBaker::emit_count(const char* name, std::size_t n, const char* flag) {
@@ -355,6 +388,8 @@ std::vector<SourceLine> SceneBaker::generate() {
   line("#ifndef SB_UNROLL", at);
   line("#define SB_UNROLL", at);
   line("#endif", at);
+  // Loops over the scene's tables: unrolled with the others unless the tables are functions.
+  line(options_.table_functions ? "#define SB_SCENE_LOOP" : "#define SB_SCENE_LOOP SB_UNROLL", at);
   line("uniform vec3 u_eye;", scene_.camera.loc);
   out_.uniforms.push_back({"u_eye", "vec3", "camera"});
   emit_settings();
@@ -407,11 +442,15 @@ std::string glsl_float(double v) {
 std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,
                                       Diagnostics& diags) {
   BakedShader out;
-  SceneBaker baker(scene, out);
+  SceneBaker baker(scene, options, out);
   std::vector<SourceLine> generated = baker.generate();
   out.features = baker.flags();
   out.trace_steps = trace_steps(out.features, out.max_depth);
   out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));
+  if (options.table_functions) {
+    // The scene loops stay loops too; their bound is the longest table's length.
+    out.max_loop_trips = std::max(out.max_loop_trips, baker.longest_table());
+  }
   generated.push_back(
       {"const int SB_TRACE_STEPS = " + std::to_string(out.trace_steps) + ";", SourceLoc{scene.file, 1, 0}});
 

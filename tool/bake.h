@@ -39,6 +39,11 @@ struct BakedShader {
 
 struct BakeOptions {
   std::filesystem::path shader_dir;  // holds tracer.frag, quad.vert and their includes
+  // Each table NAME is read through `T NAME_at(int i)`. Normally that returns a constant
+  // array's element; with table_functions it is a balanced tree of comparisons over the rows'
+  // constants instead, for targets without constant arrays (GLSL ES 1.00): the scene loops
+  // then stay loops (SB_SCENE_LOOP is not unrolled) rather than one copy per object.
+  bool table_functions = false;
 };
 
 std::filesystem::path default_shader_dir();

@@ -78,7 +78,10 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
   std::optional<BakedShader> baked;
   {
     StageTimer t(v.stage_ms, "bake");
-    baked = bake_scene(scene, BakeOptions{options.shader_dir}, diags);
+    BakeOptions bake_options{options.shader_dir};
+    // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
+    bake_options.table_functions = options.target == Target::Glsl100es;
+    baked = bake_scene(scene, bake_options, diags);
   }
   if (!baked) return std::nullopt;
   v.baked = std::move(*baked);
