@@ -134,21 +134,24 @@ void add_report_conclusions(json& doc) {
       h["ship"] = p["id"];
       h["opt"] = p["opt"];
       h["frame_ms"] = c["frame_ms"];
-      h["frame_ratio"] = c.value("frame_ratio", 0.0);
       h["first_frame_ms"] = p["first_frame_ms"];
-      h["first_frame_ratio"] = p.value("first_frame_ratio", 0.0);
       h["compile_link_ms"] = p["compile_link_ms"];
       h["fragment_bytes"] = p["fragment_bytes"];
-      h["size_ratio"] = p.value("size_ratio", 0.0);
+      // Ratios only where the raw master of the same run rendered.
+      if (c.contains("frame_ratio")) h["frame_ratio"] = c["frame_ratio"];
+      for (const char* k : {"first_frame_ratio", "size_ratio"}) {
+        if (p.contains(k)) h[k] = p[k];
+      }
       h["tool_total_ms"] = p["tool_total_ms"];
       h["vs_reference"] = c.value("vs_reference", json());
       h["vs_raw"] = c.value("vs_raw", json());
       if (const json* cli = find_program(doc, scene + "/cli-" + target)) {
         json cj = {{"status", (*cli)["status"]}, {"valid", cli->value("cli_valid", false)}};
         if ((*cli)["status"] == "ok") {
-          cj["first_frame_ratio"] = cli->value("first_frame_ratio", 0.0);
+          if (cli->contains("first_frame_ratio"))
+            cj["first_frame_ratio"] = (*cli)["first_frame_ratio"];
           if (const json* cc = headline_config(doc, (*cli)["id"])) {
-            cj["frame_ratio"] = cc->value("frame_ratio", 0.0);
+            if (cc->contains("frame_ratio")) cj["frame_ratio"] = (*cc)["frame_ratio"];
             cj["vs_reference"] = cc->value("vs_reference", json());
           }
         }
@@ -158,7 +161,7 @@ void add_report_conclusions(json& doc) {
       if (const json* m = find_program(doc, mp)) {
         json mj = {{"program", mp}, {"status", (*m)["status"]}};
         if (const json* mc = headline_config(doc, mp); mc && (*mc)["status"] == "ok") {
-          mj["frame_ratio"] = mc->value("frame_ratio", 0.0);
+          if (mc->contains("frame_ratio")) mj["frame_ratio"] = (*mc)["frame_ratio"];
           mj["vs_reference"] = mc->value("vs_reference", json());
           mj["vs_raw"] = mc->value("vs_raw", json());
         }
