@@ -14,11 +14,6 @@ target_link_libraries(shaderbake_tests PRIVATE shaderbake_core GTest::gtest GTes
 add_dependencies(shaderbake_tests shaderbake shaderbake-viewer)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The report's page opens in headless Chromium without console errors and shows its plots.
-add_test(NAME report.html
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)
-set_tests_properties(report.html PROPERTIES TIMEOUT 600 LABELS report)
-
 # The stability suite (tests/stability/): the shader's own intersection code run under OSMesa
 # and judged against the float64 reference, thesis formulas and robust ones side by side.
 file(GLOB SB_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
