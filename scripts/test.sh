@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
+# The web tests' npm packages (playwright-core, pngjs), as tests/web/package-lock.json pins them.
+[ -d tests/web/node_modules ] || (cd tests/web && npm ci --no-audit --no-fund)
 jobs=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo

@@ -39,3 +39,28 @@ foreach(mode find_package add_subdirectory)
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode})
   set_tests_properties(cmake_consumer.${mode} PROPERTIES TIMEOUT 900 LABELS cmake)
 endforeach()
+
+# The WebGL runtime, the viewer and `shaderbake serve` in Debian's headless Chromium
+# (tests/web: node's test runner with playwright-core; scripts/test.sh runs `npm ci` there).
+# web.variants builds the variants they serve; web.viewer takes both cores (SwiftShader).
+set(SB_WEB_DIR ${CMAKE_CURRENT_BINARY_DIR}/web)
+find_program(SB_NODE_EXECUTABLE node)
+add_test(NAME web.variants
+  COMMAND shaderbake build lite-glsl100es lite-glsl300es pro-glsl100es pro-glsl300es
+          -o ${SB_WEB_DIR}/variants)
+set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900 LABELS web)
+foreach(suite serve viewer)
+  if(SB_NODE_EXECUTABLE)
+    add_test(NAME web.${suite}
+      COMMAND ${SB_NODE_EXECUTABLE} --test --test-reporter=spec
+              ${CMAKE_CURRENT_SOURCE_DIR}/web/${suite}.test.mjs
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/web)
+  else()
+    add_test(NAME web.${suite} COMMAND ${CMAKE_COMMAND} -E echo "node is not installed")
+    set_tests_properties(web.${suite} PROPERTIES WILL_FAIL ON)
+  endif()
+  set_tests_properties(web.${suite} PROPERTIES FIXTURES_REQUIRED web_variants LABELS web
+    TIMEOUT 1200 ENVIRONMENT
+    "SB_SHADERBAKE_EXE=$<TARGET_FILE:shaderbake>;SB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SB_WEB_VARIANTS_DIR=${SB_WEB_DIR}/variants;SB_WEB_WORK_DIR=${SB_WEB_DIR}/work-${suite}")
+endforeach()
+set_tests_properties(web.viewer PROPERTIES PROCESSORS 2)

@@ -19,18 +19,12 @@ const MIN_V = f32(0.01);
 const MAX_V = f32(3.14);
 const DEG_TO_RAD = f32(0.01745329251994329576923690768489);  // glm::radians, in float
 
-function clampf(x, lo, hi) {
-  return Math.min(Math.max(x, lo), hi);
-}
+function clampf(x, lo, hi) { return Math.min(Math.max(x, lo), hi); }
 
-function sub3(a, b) {
-  return [f32(a[0] - b[0]), f32(a[1] - b[1]), f32(a[2] - b[2])];
-}
+function sub3(a, b) { return [f32(a[0] - b[0]), f32(a[1] - b[1]), f32(a[2] - b[2])]; }
 
 // glm::dot: (x*x' + y*y') + z*z'.
-function dot3(a, b) {
-  return f32(f32(f32(a[0] * b[0]) + f32(a[1] * b[1])) + f32(a[2] * b[2]));
-}
+function dot3(a, b) { return f32(f32(f32(a[0] * b[0]) + f32(a[1] * b[1])) + f32(a[2] * b[2])); }
 
 // glm::cross, term by term.
 function cross3(x, y) {
@@ -88,7 +82,10 @@ export const SETTING_UNIFORMS = {
 };
 
 // Targets each WebGL version runs, best first: WebGL 2 accepts GLSL ES 3.00 and 1.00.
-export const TARGETS_FOR_WEBGL = {2: ['glsl300es', 'glsl100es'], 1: ['glsl100es']};
+export const TARGETS_FOR_WEBGL = {
+  2: ['glsl300es', 'glsl100es'],
+  1: ['glsl100es']
+};
 
 // A manifest path must stay inside the variant directory, as the native runtime requires.
 export function checkRelativePath(path) {
@@ -159,11 +156,11 @@ export function rankVariants(manifest, scene, webglVersion, fragmentHighp = true
     const mediump = v.options && v.options.precision === 'mediump';
     return fragmentHighp === mediump ? 1 : 0;
   };
-  return manifest.variants
-      .map((v, index) => ({v, index}))
+  return manifest.variants.map((v, index) => ({v, index}))
       .filter(({v}) => v.scene === scene && targets.includes(v.target))
-      .sort((a, b) => targets.indexOf(a.v.target) - targets.indexOf(b.v.target) ||
-                precisionRank(a.v) - precisionRank(b.v) || a.index - b.index)
+      .sort(
+          (a, b) => targets.indexOf(a.v.target) - targets.indexOf(b.v.target) ||
+              precisionRank(a.v) - precisionRank(b.v) || a.index - b.index)
       .map(({v}) => v);
 }
 
@@ -179,9 +176,7 @@ async function sha256Hex(buffer) {
 const QUAD_CORNERS = new Float32Array([-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1]);
 
 class ContextLostError extends Error {
-  constructor() {
-    super('the WebGL context was lost');
-  }
+  constructor() { super('the WebGL context was lost'); }
 }
 
 function settingDefaults(variant) {
@@ -203,11 +198,11 @@ export class TracerRenderer extends EventTarget {
     this.canvas = canvas;
     this.options = options;
     this.logLines = [];
-    this.sources = new Map();   // variant name -> {vertex, fragment}
-    this.images = new Map();    // texture path -> ImageBitmap (kept to survive context loss)
-    this.rejected = [];         // {variant, reason}
+    this.sources = new Map();  // variant name -> {vertex, fragment}
+    this.images = new Map();   // texture path -> ImageBitmap (kept to survive context loss)
+    this.rejected = [];        // {variant, reason}
     this.variant = null;
-    this.gpu = null;            // GL objects; null while lost
+    this.gpu = null;  // GL objects; null while lost
     this.lost = false;
     this.compileLinkMs = NaN;
     this.firstFrameMs = NaN;
@@ -220,8 +215,9 @@ export class TracerRenderer extends EventTarget {
   log(level, message) {
     const line = {level, message, at: performance.now()};
     this.logLines.push(line);
-    (level === 'error' ? console.error : level === 'warn' ? console.warn : console.log)(
-        `[shaderbake] ${message}`);
+    (level === 'error'    ? console.error :
+         level === 'warn' ? console.warn :
+                            console.log)(`[shaderbake] ${message}`);
     this.dispatchEvent(new CustomEvent('log', {detail: line}));
   }
 
@@ -242,13 +238,16 @@ export class TracerRenderer extends EventTarget {
     if (o.variant) this.ranked = this.ranked.filter((v) => v.name === o.variant);
     if (!this.ranked.length) {
       const wanted = TARGETS_FOR_WEBGL[this.webglVersion].join(' or ');
-      throw new Error(`no variant of scene "${this.scene}" for WebGL ${this.webglVersion} ` +
-                      `(needs ${wanted}${o.variant ? `, named ${o.variant}` : ''})`);
+      throw new Error(
+          `no variant of scene "${this.scene}" for WebGL ${this.webglVersion} ` +
+          `(needs ${wanted}${o.variant ? `, named ${o.variant}` : ''})`);
     }
-    this.log('info', `WebGL ${this.webglVersion}: ${gl.getParameter(gl.VERSION)}; ` +
-                         `${this.rendererName()}; fragment highp ` +
-                         `${this.fragmentHighp ? 'yes' : 'no'}; candidates ` +
-                         this.ranked.map((v) => v.name).join(', '));
+    this.log(
+        'info',
+        `WebGL ${this.webglVersion}: ${gl.getParameter(gl.VERSION)}; ` +
+            `${this.rendererName()}; fragment highp ` +
+            `${this.fragmentHighp ? 'yes' : 'no'}; candidates ` +
+            this.ranked.map((v) => v.name).join(', '));
     this.canvas.addEventListener('webglcontextlost', (e) => this.onContextLost(e));
     this.canvas.addEventListener('webglcontextrestored', () => this.onContextRestored());
     await this.buildGpu(0);
@@ -285,9 +284,7 @@ export class TracerRenderer extends EventTarget {
     return ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
   }
 
-  fileUrl(path) {
-    return new URL(path, this.manifestUrl);
-  }
+  fileUrl(path) { return new URL(path, this.manifestUrl); }
 
   // Fetches a file the manifest lists and checks its size and sha256.
   async fetchChecked(path, expected) {
@@ -414,8 +411,9 @@ export class TracerRenderer extends EventTarget {
       }
     }
     if (!chosen) {
-      throw new Error(`the browser rejected every variant of "${this.scene}" for WebGL ` +
-                      `${this.webglVersion}: ${this.rejected.map((r) => r.variant).join(', ')}`);
+      throw new Error(
+          `the browser rejected every variant of "${this.scene}" for WebGL ` +
+          `${this.webglVersion}: ${this.rejected.map((r) => r.variant).join(', ')}`);
     }
     const program = compiled.program;
     const textures = [];
@@ -449,8 +447,10 @@ export class TracerRenderer extends EventTarget {
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
     gl.bufferData(gl.ARRAY_BUFFER, QUAD_CORNERS, gl.STATIC_DRAW);
     const locations = new Map();
-    const names = ['u_eye', 'u_forward', 'u_right', 'u_up', 'u_focal', 'u_aspect', 'u_time',
-                   ...(chosen.live_settings || []).map((s) => s.name)];
+    const names = [
+      'u_eye', 'u_forward', 'u_right', 'u_up', 'u_focal', 'u_aspect', 'u_time',
+      ...(chosen.live_settings || []).map((s) => s.name)
+    ];
     for (const name of names) locations.set(name, gl.getUniformLocation(program, name));
     this.gpu = {program, textures, buffer, locations};
     if (this.variant !== chosen) {
@@ -467,8 +467,10 @@ export class TracerRenderer extends EventTarget {
     this.reason = this.rejected.length ?
         `fallback: ${this.rejected.map((r) => r.variant).join(', ')} rejected by the browser` :
         `best for WebGL ${this.webglVersion} (${TARGETS_FOR_WEBGL[this.webglVersion][0]})`;
-    this.log('info', `chose ${chosen.name}: ${this.reason}; compile+link ` +
-                         `${compiled.ms.toFixed(1)} ms`);
+    this.log(
+        'info',
+        `chose ${chosen.name}: ${this.reason}; compile+link ` +
+            `${compiled.ms.toFixed(1)} ms`);
     // The first frame finishes the driver's work (ANGLE and SwiftShader build the pipeline
     // at the first draw): time it to a 1-pixel read, which waits for the frame.
     if (!this.camera) this.setView(this.options.view || 'default');
@@ -511,9 +513,7 @@ export class TracerRenderer extends EventTarget {
 
   // --- state ---
 
-  views() {
-    return (this.variant && this.variant.views) || {};
-  }
+  views() { return (this.variant && this.variant.views) || {}; }
 
   setView(name) {
     const view = this.views()[name];
@@ -527,8 +527,8 @@ export class TracerRenderer extends EventTarget {
   }
 
   setCamera(eye, u, v) {
-    this.cameraState = {...this.cameraState, eye: eye.map(f32), u: f32(u),
-                        v: clampf(f32(v), MIN_V, MAX_V)};
+    this.cameraState =
+        {...this.cameraState, eye: eye.map(f32), u: f32(u), v: clampf(f32(v), MIN_V, MAX_V)};
     const c = this.cameraState;
     this.camera = cameraFromAngles(c.eye, c.u, c.v, c.fov);
   }
@@ -545,8 +545,8 @@ export class TracerRenderer extends EventTarget {
     if (!spec) return false;
     let v = Math.trunc(Number(value));
     if (spec.type === 'bool') v = v ? 1 : 0;
-    if (Array.isArray(spec.values)) v = ((v % spec.values.length) + spec.values.length) %
-        spec.values.length;
+    if (Array.isArray(spec.values))
+      v = ((v % spec.values.length) + spec.values.length) % spec.values.length;
     if (Number.isFinite(spec.min)) v = Math.max(spec.min, v);
     if (Number.isFinite(spec.max)) v = Math.min(spec.max, v);
     this.settings[uniform] = v;

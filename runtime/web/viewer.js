@@ -24,11 +24,12 @@ const deterministic = ['1', 'true', 'yes'].includes(params.get('deterministic') 
 const canvas = document.getElementById('view');
 const $ = (id) => document.getElementById(id);
 
-const MOVE_SPEED = 3.0;         // scene units per second
-const SLOW_FACTOR = 0.25;       // with Shift held
-const STEP = 0.5;               // one key press in deterministic mode
-const LOOK_RAD_PER_PX = 0.005;  // drag to look
-const TOUCH_MOVE_PER_PX = 0.02; // two-finger drag
+// As the native viewer (runtime/viewer/viewer.cpp).
+const MOVE_SPEED = 4.0;          // scene units per second
+const SLOW_FACTOR = 0.2;         // with Shift held
+const STEP = 0.5;                // one key press in deterministic mode
+const LOOK_RAD_PER_PX = 0.005;   // drag to look
+const TOUCH_MOVE_PER_PX = 0.02;  // two-finger drag
 
 function parseSize(text) {
   const m = /^(\d+)x(\d+)$/.exec(text || '');
@@ -91,13 +92,13 @@ function updateHud() {
       `FPS ${state.fps.toFixed(1)} (${state.frameMs.toFixed(1)} ms/frame)` :
       'FPS measuring…';
   $('variant').textContent = `variant ${r.variant.name} (${r.variant.target}, WebGL ` +
-                             `${r.webglVersion}) — ${r.reason}`;
+      `${r.webglVersion}) — ${r.reason}`;
   $('compile').textContent = `compile+link ${r.compileLinkMs.toFixed(1)} ms, first frame ` +
-                             `${r.firstFrameMs.toFixed(1)} ms`;
+      `${r.firstFrameMs.toFixed(1)} ms`;
   const parts = [];
-  for (const [label, uniform] of [['shadows', 'cfg_shadows'], ['glow', 'cfg_glow'],
-                                  ['normal maps', 'cfg_normal_maps'], ['depth', 'cfg_depth'],
-                                  ['colour', 'cfg_color_mode']]) {
+  for (const [label, uniform] of [
+           ['shadows', 'cfg_shadows'], ['glow', 'cfg_glow'], ['normal maps', 'cfg_normal_maps'],
+           ['depth', 'cfg_depth'], ['colour', 'cfg_color_mode']]) {
     parts.push(`${label} ${r.settingLabel(uniform)}`);
   }
   parts.push(state.paused ? 'time paused' : 'time running');
@@ -152,30 +153,58 @@ const ACTIONS = {
 
 function actionForKey(e) {
   switch (e.code) {
-    case 'Digit1': case 'Numpad1': return 'shadows';
-    case 'KeyG': return 'glow';
-    case 'KeyN': return 'normal_maps';
-    case 'KeyP': return 'pause';
-    case 'NumpadAdd': return 'depth+';
-    case 'NumpadSubtract': return 'depth-';
-    default: break;
+    case 'Digit1':
+    case 'Numpad1':
+      return 'shadows';
+    case 'KeyG':
+      return 'glow';
+    case 'KeyN':
+      return 'normal_maps';
+    case 'KeyP':
+      return 'pause';
+    case 'NumpadAdd':
+    case 'PageUp':
+      return 'depth+';
+    case 'NumpadSubtract':
+    case 'PageDown':
+      return 'depth-';
+    case 'KeyC':
+      return 'color+';  // the native viewer's keys; [ and ] work too
+    case 'KeyX':
+      return 'color-';
+    default:
+      break;
   }
   switch (e.key) {
-    case '+': case '=': return 'depth+';
-    case '-': case '_': return 'depth-';
-    case '[': case '{': return 'color-';
-    case ']': case '}': return 'color+';
-    default: return null;
+    case '+':
+    case '=':
+      return 'depth+';
+    case '-':
+    case '_':
+      return 'depth-';
+    case '[':
+    case '{':
+      return 'color-';
+    case ']':
+    case '}':
+      return 'color+';
+    default:
+      return null;
   }
 }
 
-const MOVE_KEYS = {KeyW: [1, 0], KeyS: [-1, 0], KeyD: [0, 1], KeyA: [0, -1]};
+const MOVE_KEYS = {
+  KeyW: [1, 0],
+  KeyS: [-1, 0],
+  KeyD: [0, 1],
+  KeyA: [0, -1]
+};
 
 function move(forwardAmount, rightAmount) {
   const r = renderer;
   const c = r.camera;
-  const eye = r.cameraState.eye.map((e, i) =>
-    e + c.forward[i] * forwardAmount + c.right[i] * rightAmount);
+  const eye =
+      r.cameraState.eye.map((e, i) => e + c.forward[i] * forwardAmount + c.right[i] * rightAmount);
   r.setCamera(eye, r.cameraState.u, r.cameraState.v);
 }
 
@@ -230,19 +259,23 @@ function onPointerMove(e) {
     const n = state.pointers.size;
     move((-dy * TOUCH_MOVE_PER_PX) / n, (dx * TOUCH_MOVE_PER_PX) / n);
   } else {
-    r.setCamera(r.cameraState.eye, r.cameraState.u + dx * LOOK_RAD_PER_PX,
-                r.cameraState.v + dy * LOOK_RAD_PER_PX);
+    r.setCamera(
+        r.cameraState.eye, r.cameraState.u + dx * LOOK_RAD_PER_PX,
+        r.cameraState.v + dy * LOOK_RAD_PER_PX);
   }
   changed();
 }
 
-function onPointerUp(e) {
-  state.pointers.delete(e.pointerId);
-}
+function onPointerUp(e) { state.pointers.delete(e.pointerId); }
 
 function frameLoop(now) {
   requestAnimationFrame(frameLoop);
   const r = renderer;
+  if (!state.lastFrame) {
+    // The FPS counts frames from the loop's first frame, not from the page load.
+    state.fpsWindowStart = now;
+    state.frames = 0;
+  }
   const dt = state.lastFrame ? Math.min((now - state.lastFrame) / 1000, 0.25) : 0;
   state.lastFrame = now;
   if (state.keys.size) {
@@ -381,7 +414,8 @@ async function main() {
     const uniform = SETTING_UNIFORMS[name];
     const spec = renderer.variant.live_settings.find((s) => s.name === uniform);
     const v = spec && Array.isArray(spec.values) && spec.values.includes(value) ?
-        spec.values.indexOf(value) : value;
+        spec.values.indexOf(value) :
+        value;
     if (!renderer.setSetting(uniform, v)) {
       renderer.log('warn', `set=${name}: baked into ${renderer.variant.name}, ignored`);
     }
