@@ -2,9 +2,13 @@
 
 const float SB_PI = 3.14159265358979;
 const float SB_INF = 1.0e30;
-// Relative offset for secondary-ray origins: scaled by the hit point's magnitude so the
-// offset stays above float32 rounding far from the origin (no acne, no leaks).
+// Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
+// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest coordinate of the hit
+// point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
+// so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
+// the scene moved to 1e2..1e5).
 const float SB_EPS = 1.0e-4;
+const float SB_EPS_REL = 3.814697265625e-06;
 
 // Material kinds, as baked into the w component of sb_mat_albedo.
 const float SB_KIND_DIFFUSE = 0.0;
@@ -35,7 +39,7 @@ Hit sb_no_hit() {
   return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n) {
-  float scale = max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
-  return p + n * (SB_EPS * scale);
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
+  vec3 m = max(abs(p), abs(from));
+  return p + n * max(SB_EPS, SB_EPS_REL * max(m.x, max(m.y, m.z)));
 }

@@ -37,8 +37,9 @@ using glm::dvec3;
 using glm::dvec4;
 
 namespace {
-constexpr double kPi = 3.14159265358979;  // SB_PI
-constexpr double kEps = 1.0e-4;           // SB_EPS
+constexpr double kPi = 3.14159265358979;        // SB_PI
+constexpr double kEps = 1.0e-4;                 // SB_EPS
+constexpr double kEpsRel = 3.814697265625e-06;  // SB_EPS_REL
 double sign_of(double x) {
   return x >= 0.0 ? 1.0 : -1.0;
 }
@@ -47,9 +48,9 @@ double sign_of(double x) {
 // ---- common.glsl ----------------------------------------------------------------------------
 
 // sb_offset_origin
-dvec3 offset_origin(const dvec3& p, const dvec3& n) {
-  double scale = std::max(1.0, std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
-  return p + n * (kEps * scale);
+dvec3 offset_origin(const dvec3& p, const dvec3& n, const dvec3& from) {
+  dvec3 m = glm::max(glm::abs(p), glm::abs(from));
+  return p + n * std::max(kEps, kEpsRel * std::max(m.x, std::max(m.y, m.z)));
 }
 
 dvec3 refract(const dvec3& i, const dvec3& n, double eta) {
@@ -720,7 +721,7 @@ dvec3 Tracer::shade(const Ray& ray, const dvec3& p, const dvec3& n, const Materi
     double ndl = glm::dot(n, l);
     if (ndl > 0.0) {
       double visible = 1.0;
-      if (s_.shadows && occluded(Ray{ref::offset_origin(p, n), l}, dist)) visible = 0.0;
+      if (s_.shadows && occluded(Ray{ref::offset_origin(p, n, ray.origin), l}, dist)) visible = 0.0;
       dvec3 h = glm::normalize(l - ray.dir);
       double spec = m.specular * std::pow(std::max(glm::dot(n, h), 0.0), m.shininess);
       color += visible * light.color * (diffuse_weight * ndl + dvec3(spec));
@@ -792,7 +793,7 @@ dvec3 Tracer::trace(Ray primary) const {
             double cos_f =
                 entering ? cos_i : std::clamp(-glm::dot(glm::normalize(refracted), n), 0.0, 1.0);
             dvec3 fresnel = fresnel_schlick(cos_f, dvec3(f0 * f0));
-            Pending next{Ray{ref::offset_origin(p, -n), glm::normalize(refracted)},
+            Pending next{Ray{ref::offset_origin(p, -n, ray.origin), glm::normalize(refracted)},
                          coeff * (dvec3(1.0) - fresnel) * albedo, level};
             if (stack_size < s_.stack_size) stack[static_cast<std::size_t>(stack_size)] = next;
             stack_size++;
@@ -801,7 +802,7 @@ dvec3 Tracer::trace(Ray primary) const {
         }
         if (m.kind == MaterialKind::Mirror) coeff *= fresnel_schlick(cos_i, albedo);
         if (m.kind == MaterialKind::Metal) coeff *= fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray{ref::offset_origin(p, n), glm::normalize(reflected)};
+        ray = Ray{ref::offset_origin(p, n, ray.origin), glm::normalize(reflected)};
       }
     }
     if (!alive) {

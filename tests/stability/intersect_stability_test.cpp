@@ -360,7 +360,9 @@ TEST(StabilitySphere, CameraInside) {
 // A ray origin on a surface: the secondary rays trace.glsl spawns at a sphere hit. The
 // reflected ray must leave (any hit is acne), the refracted one must reach the far side.
 TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
-  for (double offset : {0.0, 100.0, 1000.0, 10000.0}) {
+  const std::pair<double, double> cases[] = {{0.0, 10.0},     {100.0, 10.0}, {1000.0, 10.0},
+                                             {10000.0, 10.0}, {0.0, 1000.0}, {100.0, 1000.0}};
+  for (auto [offset, camera] : cases) {
     Rng rng(11);
     const double radius = 1.0;
     dvec3 centre = dvec3(0.5, 1.0, -1.5) + glm::normalize(dvec3(1.0, 0.3, -0.7)) * offset;
@@ -368,7 +370,7 @@ TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
     for (int i = 0; i < 8192; ++i) {
       dvec3 target = centre + rng.unit() * (radius * 0.999 * std::sqrt(rng.uniform()));
       dvec3 d = rng.unit();
-      rays.push_back(to_float(target - d * rng.uniform(3.0, 10.0), d));
+      rays.push_back(to_float(target - d * rng.uniform(0.3, 1.0) * camera, d));
     }
     ProbeParams p;
     p.mode = ProbeMode::Secondary;
@@ -386,7 +388,8 @@ TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
         if (!is_hit(out[i].z) || out[i].z < 1e-3 * radius) ++leaks[f == Formulas::Robust];
       }
     }
-    std::string name = "sphere surface rays, offset " + std::to_string(static_cast<int>(offset));
+    std::string name = "sphere surface rays, offset " + std::to_string(static_cast<int>(offset)) +
+                       ", camera " + std::to_string(static_cast<int>(camera)) + " away";
     print_row(name,
               "reflected rays hitting their own sphere (acne), of " + std::to_string(n_refract),
               acne[0], acne[1], "== 0", acne[1] == 0);
@@ -654,7 +657,7 @@ TEST(StabilityMirrors, InfinityMirrorAtDepth8) {
           pos = r.origin + t * r.dir;
           dvec3 n = glm::dot(r.dir, normal) < 0.0 ? normal : -normal;
           ++hits;
-          dvec3 o2 = k ? sb::ref::offset_origin(pos, n) : pos + n * 1e-4;
+          dvec3 o2 = k ? sb::ref::offset_origin(pos, n, r.origin) : pos + n * 1e-4;
           r = {o2, glm::normalize(glm::reflect(r.dir, n))};
         }
         if (static_cast<int>(out[i].w) != hits) {

@@ -130,7 +130,7 @@ void main() {
 std::string fragment_source(Formulas f) {
   std::string s = "#version 450\n#define SB_HAS_TORUS 1\n";
   s += f == Formulas::Thesis ? "#define SB_PROBE_OFFSET(p, n) ((p) + (n) * SB_EPS)\n"
-                             : "#define SB_PROBE_OFFSET(p, n) sb_offset_origin(p, n)\n";
+                             : "#define SB_PROBE_OFFSET(p, n) sb_offset_origin(p, n, ray.origin)\n";
   s += read_source("common.glsl");
   s += read_source(f == Formulas::Thesis ? "intersect_thesis.glsl" : "intersect.glsl");
   s += kProbeMain;

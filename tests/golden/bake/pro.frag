@@ -6,6 +6,7 @@
 #ifndef SB_UNROLL
 #define SB_UNROLL
 #endif
+#define SB_SCENE_LOOP SB_UNROLL
 uniform vec3 u_eye;
 uniform int cfg_shadows;  // 0 or 1
 uniform int cfg_glow;  // 0 or 1
@@ -130,6 +131,7 @@ const vec4 sb_sphere[108] = vec4[](
   vec4(11.409, -1.0, -1.441, 0.5),
   vec4(13.693, -1.075, -0.436, 0.425),
   vec4(-30.0, 25.0, -60.0, 5.0));
+vec4 sb_sphere_at(int i) { return sb_sphere[i]; }
 const int sb_sphere_mat[108] = int[](
   2,
   5,
@@ -239,32 +241,44 @@ const int sb_sphere_mat[108] = int[](
   7,
   10,
   12);
+int sb_sphere_mat_at(int i) { return sb_sphere_mat[i]; }
 const vec4 sb_moving_base[2] = vec4[](
   vec4(0.0, 2.2, 0.0, 0.4),
   vec4(4.8, 1.5, -2.5, 0.8));
+vec4 sb_moving_base_at(int i) { return sb_moving_base[i]; }
 const vec4 sb_moving_u[2] = vec4[](
   vec4(2.6, 0.0, 0.0, 0.31415927),
   vec4(0.0, 0.0, 0.0, 1.5707964));
+vec4 sb_moving_u_at(int i) { return sb_moving_u[i]; }
 const vec4 sb_moving_v[2] = vec4[](
   vec4(0.0, 0.0, -2.6, 0.0),
   vec4(0.0, 0.6, 0.0, 0.0));
+vec4 sb_moving_v_at(int i) { return sb_moving_v[i]; }
 const int sb_moving_mat[2] = int[](
   8,
   6);
+int sb_moving_mat_at(int i) { return sb_moving_mat[i]; }
 const vec4 sb_plane[1] = vec4[](
   vec4(0.0, 1.0, 0.0, -1.5));
+vec4 sb_plane_at(int i) { return sb_plane[i]; }
 const vec4 sb_plane_u[1] = vec4[](
   vec4(0.0, 0.0, 0.25, 0.0));
+vec4 sb_plane_u_at(int i) { return sb_plane_u[i]; }
 const vec4 sb_plane_v[1] = vec4[](
   vec4(0.25, 0.0, 0.0, 0.0));
+vec4 sb_plane_v_at(int i) { return sb_plane_v[i]; }
 const int sb_plane_mat[1] = int[](
   1);
+int sb_plane_mat_at(int i) { return sb_plane_mat[i]; }
 const vec4 sb_disc[1] = vec4[](
   vec4(0.0, 0.0, 0.0, 9.0));
+vec4 sb_disc_at(int i) { return sb_disc[i]; }
 const vec3 sb_disc_n[1] = vec3[](
   vec3(0.0, 1.0, 0.0));
+vec3 sb_disc_n_at(int i) { return sb_disc_n[i]; }
 const int sb_disc_mat[1] = int[](
   3);
+int sb_disc_mat_at(int i) { return sb_disc_mat[i]; }
 const vec3 sb_tri_v0[14] = vec3[](
   vec3(-4.5, 0.0, -6.0),
   vec3(-4.5, 0.0, -6.0),
@@ -280,6 +294,7 @@ const vec3 sb_tri_v0[14] = vec3[](
   vec3(-7.8, 0.3, -2.3),
   vec3(-5.2, 0.3, -2.3),
   vec3(-5.2, 0.3, -2.3));
+vec3 sb_tri_v0_at(int i) { return sb_tri_v0[i]; }
 const vec3 sb_tri_e1[14] = vec3[](
   vec3(9.0, 0.0, 0.0),
   vec3(9.0, 5.0, 0.0),
@@ -295,6 +310,7 @@ const vec3 sb_tri_e1[14] = vec3[](
   vec3(0.0, 2.6, 2.6),
   vec3(0.0, 2.6, 0.0),
   vec3(0.0, 2.6, 2.6));
+vec3 sb_tri_e1_at(int i) { return sb_tri_e1[i]; }
 const vec3 sb_tri_e2[14] = vec3[](
   vec3(9.0, 5.0, 0.0),
   vec3(0.0, 5.0, 0.0),
@@ -310,6 +326,7 @@ const vec3 sb_tri_e2[14] = vec3[](
   vec3(0.0, 2.6, 0.0),
   vec3(0.0, 2.6, 2.6),
   vec3(0.0, 0.0, 2.6));
+vec3 sb_tri_e2_at(int i) { return sb_tri_e2[i]; }
 const int sb_tri_mat[14] = int[](
   7,
   7,
@@ -325,14 +342,19 @@ const int sb_tri_mat[14] = int[](
   4,
   4,
   4);
+int sb_tri_mat_at(int i) { return sb_tri_mat[i]; }
 const vec3 sb_torus_centre[1] = vec3[](
   vec3(-6.5, 1.6, -1.0));
+vec3 sb_torus_centre_at(int i) { return sb_torus_centre[i]; }
 const mat3 sb_torus_frame[1] = mat3[](
   mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+mat3 sb_torus_frame_at(int i) { return sb_torus_frame[i]; }
 const vec2 sb_torus_radii[1] = vec2[](
   vec2(0.8, 0.28));
+vec2 sb_torus_radii_at(int i) { return sb_torus_radii[i]; }
 const int sb_torus_mat[1] = int[](
   9);
+int sb_torus_mat_at(int i) { return sb_torus_mat[i]; }
 const int SB_NUM_MATERIALS = 15;
 const vec4 sb_mat_albedo[15] = vec4[](
   vec4(0.15, 0.3, 0.85, 0.0),
@@ -350,6 +372,7 @@ const vec4 sb_mat_albedo[15] = vec4[](
   vec4(1.0, 0.92, 0.65, 4.0),
   vec4(0.9, 0.9, 0.9, 0.0),
   vec4(0.9, 0.8, 0.2, 0.0));
+vec4 sb_mat_albedo_at(int i) { return sb_mat_albedo[i]; }
 const vec4 sb_mat_spec[15] = vec4[](
   vec4(0.5, 30.0, 1.5, 0.0),
   vec4(0.1, 30.0, 1.5, 0.0),
@@ -366,6 +389,7 @@ const vec4 sb_mat_spec[15] = vec4[](
   vec4(0.5, 30.0, 1.5, 0.0),
   vec4(0.5, 30.0, 1.5, 0.0),
   vec4(0.5, 30.0, 1.5, 0.0));
+vec4 sb_mat_spec_at(int i) { return sb_mat_spec[i]; }
 const vec4 sb_mat_n[15] = vec4[](
   vec4(1.0, 1.0, 1.0, -1.0),
   vec4(1.0, 1.0, 1.0, 0.0),
@@ -382,6 +406,7 @@ const vec4 sb_mat_n[15] = vec4[](
   vec4(1.0, 1.0, 1.0, -1.0),
   vec4(1.0, 1.0, 1.0, -1.0),
   vec4(1.0, 1.0, 1.0, -1.0));
+vec4 sb_mat_n_at(int i) { return sb_mat_n[i]; }
 const vec4 sb_mat_k[15] = vec4[](
   vec4(0.0, 0.0, 0.0, -1.0),
   vec4(0.0, 0.0, 0.0, -1.0),
@@ -398,6 +423,7 @@ const vec4 sb_mat_k[15] = vec4[](
   vec4(0.0, 0.0, 0.0, -1.0),
   vec4(0.0, 0.0, 0.0, -1.0),
   vec4(0.0, 0.0, 0.0, -1.0));
+vec4 sb_mat_k_at(int i) { return sb_mat_k[i]; }
 const int SB_NUM_LIGHTS = 3;
 vec3 sb_light_pos(int i) {
   vec3 v = vec3(0.0);
@@ -418,8 +444,10 @@ const vec3 SB_BACKGROUND = vec3(0.6, 0.75, 0.9);
 const int SB_NUM_GLOWS = 1;
 const vec4 sb_glow_sphere[1] = vec4[](
   vec4(-30.0, 25.0, -60.0, 5.0));
+vec4 sb_glow_sphere_at(int i) { return sb_glow_sphere[i]; }
 const vec4 sb_glow_color[1] = vec4[](
   vec4(1.0, 0.65, 0.25, 14.0));
+vec4 sb_glow_color_at(int i) { return sb_glow_color[i]; }
 uniform sampler2D t_checker;
 uniform sampler2D t_earth;
 uniform sampler2D t_earth_normal;
@@ -450,9 +478,13 @@ const int SB_TRACE_STEPS = 255;
 
 const float SB_PI = 3.14159265358979;
 const float SB_INF = 1.0e30;
-// Relative offset for secondary-ray origins: scaled by the hit point's magnitude so the
-// offset stays above float32 rounding far from the origin (no acne, no leaks).
+// Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
+// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest coordinate of the hit
+// point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
+// so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
+// the scene moved to 1e2..1e5).
 const float SB_EPS = 1.0e-4;
+const float SB_EPS_REL = 3.814697265625e-06;
 
 // Material kinds, as baked into the w component of sb_mat_albedo.
 const float SB_KIND_DIFFUSE = 0.0;
@@ -483,9 +515,9 @@ Hit sb_no_hit() {
   return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n) {
-  float scale = max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
-  return p + n * (SB_EPS * scale);
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
+  vec3 m = max(abs(p), abs(from));
+  return p + n * max(SB_EPS, SB_EPS_REL * max(m.x, max(m.y, m.z)));
 }
 // The primary ray. The vertex shader interpolates the ray through the canvas
 // (forward * focal + right * ratio * x + up * y, the thesis's 3.3 model), so the fragment
@@ -714,8 +746,8 @@ vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float s
   vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
   return normalize(frame * n);
 }
-// Materials: the baked tables are indexed through a constant-bound loop, so the lookup
-// stays legal GLSL ES 1.00 (Appendix A: non-uniform arrays indexed by loop indices only).
+// Materials: read from the baked tables through their NAME_at(id) accessors (a function of
+// constants on GLSL ES 1.00, which may not index arrays by a computed id).
 
 struct Material {
   vec3 albedo;
@@ -731,12 +763,10 @@ struct Material {
 
 Material sb_material(int id) {
   Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-  SB_UNROLL for (int i = 0; i < SB_NUM_MATERIALS; i++) {
-    if (i == id) {
-      m = Material(sb_mat_albedo[i].rgb, sb_mat_albedo[i].w, sb_mat_spec[i].x, sb_mat_spec[i].y,
-                   sb_mat_spec[i].z, sb_mat_n[i].rgb, sb_mat_k[i].rgb, int(sb_mat_n[i].w),
-                   int(sb_mat_k[i].w));
-    }
+  if (id >= 0 && id < SB_NUM_MATERIALS) {
+    vec4 albedo = sb_mat_albedo_at(id), spec = sb_mat_spec_at(id);
+    vec4 n = sb_mat_n_at(id), k = sb_mat_k_at(id);
+    m = Material(albedo.rgb, albedo.w, spec.x, spec.y, spec.z, n.rgb, k.rgb, int(n.w), int(k.w));
   }
   return m;
 }
@@ -781,13 +811,14 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded) {
   return normalize(t * m.x + b * m.y + n * m.z);
 }
 // The scene loops: the closest hit for traced rays, any hit for shadow rays. The loops run
-// over the baked object tables with constant bounds.
+// over the baked object tables with constant bounds, reading them through the baked NAME_at(i)
+// accessors: a constant array where the target has them, a function of constants where it
+// does not (GLSL ES 1.00), so the loops stay loops there instead of unrolling every object.
 
 vec4 sb_moving_sphere(int i) {
-  float angle = sb_moving_u[i].w * u_time + sb_moving_v[i].w;
-  return vec4(sb_moving_base[i].xyz + sb_moving_u[i].xyz * cos(angle) +
-                  sb_moving_v[i].xyz * sin(angle),
-              sb_moving_base[i].w);
+  vec4 base = sb_moving_base_at(i), u = sb_moving_u_at(i), v = sb_moving_v_at(i);
+  float angle = u.w * u_time + v.w;
+  return vec4(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
 }
 
 void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent) {
@@ -815,42 +846,46 @@ void sb_finish_hit(inout Hit hit) {
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
-  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERES; i++) {
-    float t = sb_hit_sphere(ray, sb_sphere[i], t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sb_sphere[i], sb_sphere_mat[i]);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
+    vec4 sphere = sb_sphere_at(i);
+    float t = sb_hit_sphere(ray, sphere, t_min);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_sphere_mat_at(i));
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING; i++) {
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat[i]);
+    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_PLANES; i++) {
-    float t = sb_hit_plane(ray, sb_plane[i], t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    vec4 plane = sb_plane_at(i);
+    float t = sb_hit_plane(ray, plane, t_min);
     if (t < hit.t) {
       vec3 p = ray.origin + t * ray.dir;
-      vec2 uv = vec2(dot(p, sb_plane_u[i].xyz) + sb_plane_u[i].w,
-                     dot(p, sb_plane_v[i].xyz) + sb_plane_v[i].w);
-      sb_record(hit, t, sb_plane[i].xyz, sb_plane_mat[i], uv, normalize(sb_plane_u[i].xyz));
+      vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
+      vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
+      sb_record(hit, t, plane.xyz, sb_plane_mat_at(i), uv, normalize(pu.xyz));
     }
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
-    float t = sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], t_min);
-    if (t < hit.t) sb_record(hit, t, sb_disc_n[i], sb_disc_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
+    vec3 n = sb_disc_n_at(i);
+    float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
+    if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    float t = sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    vec3 e1 = sb_tri_e1_at(i), e2 = sb_tri_e2_at(i);
+    float t = sb_hit_triangle(ray, sb_tri_v0_at(i), e1, e2, t_min);
     if (t < hit.t) {
-      vec3 n = normalize(cross(sb_tri_e1[i], sb_tri_e2[i]));
-      sb_record(hit, t, n, sb_tri_mat[i], vec2(0.0), normalize(sb_tri_e1[i]));
+      sb_record(hit, t, normalize(cross(e1, e2)), sb_tri_mat_at(i), vec2(0.0), normalize(e1));
     }
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_TORI; i++) {
-    float t = sb_hit_torus(ray, sb_torus_centre[i], sb_torus_frame[i], sb_torus_radii[i].x,
-                           sb_torus_radii[i].y, t_min);
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec3 centre = sb_torus_centre_at(i);
+    mat3 frame = sb_torus_frame_at(i);
+    vec2 radii = sb_torus_radii_at(i);
+    float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
     if (t < hit.t) {
-      vec3 n = sb_torus_normal(ray.origin + t * ray.dir, sb_torus_centre[i], sb_torus_frame[i],
-                               sb_torus_radii[i].x, sb_torus_radii[i].y);
-      sb_record(hit, t, n, sb_torus_mat[i], vec2(0.0), vec3(1.0, 0.0, 0.0));
+      vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
+      sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
     }
   }
   sb_finish_hit(hit);
@@ -861,24 +896,26 @@ Hit sb_find_closest(Ray ray) {
 // baked last in each table and cast no shadow (a light sits inside the sun).
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
-  SB_UNROLL for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_sphere[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
+    blocked = blocked || sb_hit_sphere(ray, sb_sphere_at(i), 0.0) < max_t;
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere(ray, sb_moving_sphere(i), 0.0) < max_t;
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_PLANES; i++) {
-    blocked = blocked || sb_hit_plane(ray, sb_plane[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    blocked = blocked || sb_hit_plane(ray, sb_plane_at(i), 0.0) < max_t;
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_DISCS; i++) {
-    blocked = blocked || sb_hit_disc(ray, sb_disc[i], sb_disc_n[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
+    blocked = blocked || sb_hit_disc(ray, sb_disc_at(i), sb_disc_n_at(i), 0.0) < max_t;
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    blocked = blocked || sb_hit_triangle(ray, sb_tri_v0[i], sb_tri_e1[i], sb_tri_e2[i], 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
+    blocked = blocked ||
+              sb_hit_triangle(ray, sb_tri_v0_at(i), sb_tri_e1_at(i), sb_tri_e2_at(i), 0.0) < max_t;
   }
-  SB_UNROLL for (int i = 0; i < SB_NUM_TORI; i++) {
-    blocked = blocked || sb_hit_torus(ray, sb_torus_centre[i], sb_torus_frame[i],
-                                      sb_torus_radii[i].x, sb_torus_radii[i].y, 0.0) < max_t;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec2 radii = sb_torus_radii_at(i);
+    blocked = blocked || sb_hit_torus(ray, sb_torus_centre_at(i), sb_torus_frame_at(i), radii.x,
+                                      radii.y, 0.0) < max_t;
   }
   return blocked;
 }
@@ -899,7 +936,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
     float ndl = dot(n, l);
     if (ndl > 0.0) {
       float visible = 1.0;
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n), l), dist)) visible = 0.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin), l), dist)) visible = 0.0;
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
       color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
@@ -912,14 +949,15 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
 // it, falling off with the distance of closest approach; only in front of the hit.
 vec3 sb_glow(Ray ray, float hit_t) {
   vec3 glow = vec3(0.0);
-  SB_UNROLL for (int i = 0; i < SB_NUM_GLOWS; i++) {
-    vec3 to_centre = sb_glow_sphere[i].xyz - ray.origin;
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_GLOWS; i++) {
+    vec4 sphere = sb_glow_sphere_at(i), color = sb_glow_color_at(i);
+    vec3 to_centre = sphere.xyz - ray.origin;
     float t_close = dot(to_centre, ray.dir);
-    if (t_close > 0.0 && t_close < hit_t + sb_glow_sphere[i].w) {
+    if (t_close > 0.0 && t_close < hit_t + sphere.w) {
       vec3 perp = to_centre - t_close * ray.dir;
-      float d = max(length(perp) - sb_glow_sphere[i].w, 0.0);
-      float x = clamp(1.0 - d / sb_glow_color[i].w, 0.0, 1.0);
-      glow += sb_glow_color[i].rgb * (x * x * x);
+      float d = max(length(perp) - sphere.w, 0.0);
+      float x = clamp(1.0 - d / color.w, 0.0, 1.0);
+      glow += color.rgb * (x * x * x);
     }
   }
   return glow;
@@ -978,7 +1016,7 @@ vec3 sb_trace(Ray primary) {
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n), normalize(refracted)),
+            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin), normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo, level);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -989,7 +1027,7 @@ vec3 sb_trace(Ray primary) {
         }
         if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
         if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray(sb_offset_origin(p, n), normalize(reflected));
+        ray = Ray(sb_offset_origin(p, n, ray.origin), normalize(reflected));
       }
     }
     if (!alive) {

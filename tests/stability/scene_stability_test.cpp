@@ -1,0 +1,238 @@
+// The stability suite, whole renders: the scene offset far from the origin, glsl100es at
+// mediump against highp, and (with SB_STABILITY_BENCH=1, from bench/stability.sh) the frame
+// time the robust intersections cost against the thesis's formulas.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bake.h"
+#include "pipeline.h"
+#include "preprocess.h"
+#include "probe.h"
+#include "reference.h"
+#include "render.h"
+#include "scene.h"
+
+namespace sbst {
+namespace {
+
+using glm::dvec3;
+
+const std::filesystem::path kShaderDir = std::filesystem::path(SB_SOURCE_DIR) / "shaders_src";
+
+sb::Scene load(const std::string& name) {
+  sb::Diagnostics diags;
+  auto scene = sb::load_scene(std::string(SB_SOURCE_DIR) + "/variants/" + name + ".json", diags);
+  EXPECT_TRUE(scene) << sb::format_diagnostics(diags);
+  return scene ? *scene : sb::Scene{};
+}
+
+// The baked master with intersect.glsl's lines replaced by intersect_thesis.glsl's (same
+// functions, same feature flags): the thesis baseline of a real render.
+sb::BakedShader with_formulas(sb::BakedShader baked, Formulas f) {
+  if (f == Formulas::Robust) return baked;
+  sb::Diagnostics diags;
+  auto thesis = sb::preprocess(
+      kShaderDir / "intersect_thesis.glsl", baked.features,
+      [](const std::string&) { return std::nullopt; }, diags);
+  EXPECT_TRUE(thesis) << sb::format_diagnostics(diags);
+  if (!thesis) return baked;
+  auto& lines = baked.fragment.lines;
+  auto from_intersect = [](const sb::SourceLine& l) {
+    return std::filesystem::path(l.origin.file).filename() == "intersect.glsl";
+  };
+  auto first = std::find_if(lines.begin(), lines.end(), from_intersect);
+  auto last = std::find_if(lines.rbegin(), lines.rend(), from_intersect).base();
+  EXPECT_TRUE(first != lines.end()) << "no intersect.glsl lines in the baked master";
+  if (first == lines.end()) return baked;
+  auto at = lines.erase(first, last);
+  lines.insert(at, thesis->lines.begin(), thesis->lines.end());
+  return baked;
+}
+
+sb::BakedShader bake(const sb::Scene& scene) {
+  sb::Diagnostics diags;
+  auto baked = sb::bake_scene(scene, sb::BakeOptions{kShaderDir}, diags);
+  EXPECT_TRUE(baked) << sb::format_diagnostics(diags);
+  return baked ? *baked : sb::BakedShader{};
+}
+
+sb::Image render(const sb::Scene& scene, const sb::BakedShader& baked, const sb::CameraView& view,
+                 int w, int h, int frames = 0, double* frame_ms = nullptr) {
+  sb::RenderRequest r;
+  r.scene = &scene;
+  r.vertex = baked.vertex;
+  r.fragment = baked.fragment;
+  r.width = w;
+  r.height = h;
+  r.view = view;
+  r.frames = frames;
+  sb::Diagnostics diags;
+  auto result = sb::render_osmesa(r, diags);
+  EXPECT_TRUE(result) << sb::format_diagnostics(diags);
+  if (!result)
+    return sb::Image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  if (frame_ms) *frame_ms = result->frame_ms;
+  return result->image;
+}
+
+// Every position in the scene (objects, lights, views) moved by `offset`.
+sb::Scene shifted(sb::Scene s, const dvec3& offset) {
+  for (auto& o : s.objects) {
+    o.centre += offset;
+    o.point += offset;
+    for (auto& v : o.vertices) v += offset;
+    o.motion.base += offset;
+  }
+  for (auto& l : s.lights) l.position += offset;
+  for (auto* v : {&s.camera}) {
+    v->position += offset;
+    v->target += offset;
+  }
+  for (auto& v : s.views) {
+    v.position += offset;
+    v.target += offset;
+  }
+  return s;
+}
+
+TEST(StabilityScene, WholeSceneOffset) {
+  const int w = 96, h = 72;
+  sb::Scene base = load("lite");
+  const sb::CameraView* view = base.find_view("front");
+  ASSERT_NE(view, nullptr);
+  std::map<Formulas, sb::Image> at_zero;
+  for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+    at_zero[f] = render(base, with_formulas(bake(base), f), *view, w, h);
+    if (std::getenv("SB_STABILITY_IMAGES")) {
+      sb::write_png_atomic(std::string("/tmp/offset-") + formulas_name(f) + "-0.png", at_zero[f],
+                           nullptr);
+    }
+  }
+  for (double offset : {1e2, 1e3, 1e4, 1e5}) {
+    dvec3 shift = dvec3(1.0, 0.25, -0.5) * offset;
+    sb::Scene s = shifted(base, shift);
+    sb::CameraView v = *s.find_view("front");
+    sb::ImageDiff d[2];
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      sb::Image img = render(s, with_formulas(bake(s), f), v, w, h);
+      std::string error;
+      auto diff = sb::compare_images(at_zero[f], img, 1, &error);
+      ASSERT_TRUE(diff) << error;
+      d[f == Formulas::Robust] = *diff;
+      if (std::getenv("SB_STABILITY_IMAGES")) {
+        std::string name = std::string("/tmp/offset-") + formulas_name(f) + "-" +
+                           std::to_string(static_cast<long>(offset)) + ".png";
+        sb::write_png_atomic(name, img, nullptr);
+      }
+    }
+    std::string name = "lite offset " + std::to_string(static_cast<long>(offset));
+    // Float32 spacing at 1e2 is 2^-17 (8e-6): the image must hold; beyond, the table says
+    // how it degrades (SB_EPS scales the secondary-ray offset with |p|: 1e-4 |p| is 10 units
+    // at 1e5, and the scene's 0.4-unit moon is a few float32 steps wide there).
+    bool asserted = offset <= 1e2;
+    auto status = [&](bool ok) {
+      return std::string(asserted ? (ok ? "pass" : "FAIL") : "report");
+    };
+    print_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, asserted ? ">= 40" : "report",
+              status(d[1].psnr >= 40.0));
+    print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
+              asserted ? "<= 0.01" : "report", status(d[1].share_over <= 0.01));
+    if (asserted) {
+      EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
+      EXPECT_LE(d[1].share_over, 0.01) << name << ": " << sb::format_diff(d[1]);
+    }
+  }
+}
+
+// A copy of shaders_src/ whose intersect.glsl is the thesis baseline, for compile_variant.
+std::filesystem::path shader_dir(Formulas f) {
+  if (f == Formulas::Robust) return kShaderDir;
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() /
+             ("shaderbake_thesis_shaders_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::copy(kShaderDir, d);
+    std::filesystem::copy_file(kShaderDir / "intersect_thesis.glsl", d / "intersect.glsl",
+                               std::filesystem::copy_options::overwrite_existing);
+    return d;
+  }();
+  return dir;
+}
+
+// glsl100es at mediump (what a host without highp fragment shaders runs) against highp.
+TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
+  const int w = 64, h = 48;
+  sb::Scene scene = load("lite");
+  sb::ImageDiff diff[2];
+  for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+    sb::Image img[2];
+    for (bool mediump : {false, true}) {
+      sb::CompileOptions options;
+      options.target = sb::Target::Glsl100es;
+      options.shader_dir = shader_dir(f);
+      options.force_mediump = mediump;
+      options.validation.driver = false;
+      sb::Diagnostics diags;
+      auto v = sb::compile_variant(scene, options, diags);
+      ASSERT_TRUE(v) << sb::format_diagnostics(diags);
+      if (mediump) {
+        EXPECT_EQ(v->fragment.find("precision highp float"), std::string::npos)
+            << "a mediump fragment shader must not compute in highp";
+        EXPECT_NE(v->fragment.find("precision mediump float"), std::string::npos);
+      }
+      sb::RenderRequest r;
+      r.scene = &scene;
+      r.vertex.lines = {{v->vertex, {}}};
+      r.fragment.lines = {{v->fragment, {}}};
+      r.width = w;
+      r.height = h;
+      r.view = *scene.find_view("front");
+      auto result = sb::render_egl(r, 3, diags);
+      ASSERT_TRUE(result) << sb::format_diagnostics(diags);
+      img[mediump] = result->image;
+      if (std::getenv("SB_STABILITY_IMAGES")) {
+        sb::write_png_atomic(std::string("/tmp/glsl100es-") + formulas_name(f) +
+                                 (mediump ? "-mediump.png" : "-highp.png"),
+                             img[mediump], nullptr);
+      }
+    }
+    std::string error;
+    auto d = sb::compare_images(img[0], img[1], 1, &error);
+    ASSERT_TRUE(d) << error;
+    diff[f == Formulas::Robust] = *d;
+  }
+  // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows:
+  // printed, not asserted (a mediump-only host cannot trace this scene well either way).
+  const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
+  print_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, "report", std::string("report"));
+  print_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, "report",
+            std::string("report"));
+}
+
+// The frame-time cost of the robust forms: pro at 400x300 through the raw master, both ways,
+// median of several frames. A benchmark (bench/stability.sh), not a timed test.
+TEST(StabilityBench, FrameCostOfRobustIntersections) {
+  if (!std::getenv("SB_STABILITY_BENCH"))
+    GTEST_SKIP() << "set SB_STABILITY_BENCH=1 (bench/stability.sh)";
+  sb::Scene scene = load("pro");
+  sb::BakedShader baked = bake(scene);
+  const char* views[] = {"front", "cube"};
+  for (const char* name : views) {
+    double ms[2] = {0, 0};
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      render(scene, with_formulas(baked, f), *scene.find_view(name), 400, 300, 5,
+             &ms[f == Formulas::Robust]);
+    }
+    std::printf("FRAMECOST | pro %s 400x300 | %.1f | %.1f | %+.1f%%\n", name, ms[0], ms[1],
+                100.0 * (ms[1] / ms[0] - 1.0));
+  }
+}
+
+}  // namespace
+}  // namespace sbst
