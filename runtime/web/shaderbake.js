@@ -246,7 +246,8 @@ export class TracerRenderer extends EventTarget {
         'info',
         `WebGL ${this.webglVersion}: ${gl.getParameter(gl.VERSION)}; ` +
             `${this.rendererName()}; fragment highp ` +
-            `${this.fragmentHighp ? 'yes' : 'no'}; candidates ` +
+            `${this.fragmentHighp ? 'yes' : 'no'}; KHR_parallel_shader_compile ` +
+            `${gl.getExtension('KHR_parallel_shader_compile') ? 'yes' : 'no'}; candidates ` +
             this.ranked.map((v) => v.name).join(', '));
     this.canvas.addEventListener('webglcontextlost', (e) => this.onContextLost(e));
     this.canvas.addEventListener('webglcontextrestored', () => this.onContextRestored());
