@@ -87,9 +87,12 @@ bool candidates_for(const VariantManifest& m, const ContextInfo& info,
     return false;
   }
   VariantRanking ranking = rank_variants(of_scene, info);
-  // Variants for the other API are never candidates; naming them would only be noise.
+  // Variants for the other API are never candidates; naming them would only be noise, unless
+  // nothing runs, when every reason counts.
   for (const auto& r : ranking.rejected) {
-    if (r.variant->host.es == info.es) *summary += "; " + r.variant->name + " " + r.why;
+    if (r.variant->host.es == info.es || ranking.runnable.empty()) {
+      *summary += "; " + r.variant->name + " " + r.why;
+    }
   }
   if (ranking.runnable.empty()) {
     *error = "error: no variant of scene \"" + scene + "\" runs on this host (" +

@@ -266,8 +266,8 @@ int run_render_dir(const RenderArgs& a) {
   if (image.rgba.empty()) return fail("reading the frame back raised a GL error");
   if (!write_png_atomic(a.output, image, &error)) return fail(error);
   std::cout << "rendered " << a.output << " (" << width << "x" << height << ", " << info.version
-            << "): compile+link " << tracer->compile_link_ms() << " ms, first frame "
-            << first_frame_ms << " ms";
+            << "): compile+link " << tracer->compile_link_ms() << " ms, textures "
+            << tracer->texture_ms() << " ms, first frame " << first_frame_ms << " ms";
   if (!times.empty()) {
     std::sort(times.begin(), times.end());
     std::cout << ", frame " << times[times.size() / 2] << " ms (median of " << times.size() << ")";

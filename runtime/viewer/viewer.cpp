@@ -343,7 +343,7 @@ class Viewer {
 
   void update_title(double fps) {
     char title[256];
-    std::snprintf(title, sizeof title, "shaderbake-viewer: %s | %.1f FPS | %s | %s",
+    std::snprintf(title, sizeof title, "shaderbake-viewer: %s | %.3g FPS | %s | %s",
                   tracer_->variant().name.c_str(), fps,
                   tracer_->settings().describe(sbrt::Setting::kDepth).c_str(),
                   clock_.paused ? "paused" : "running");
