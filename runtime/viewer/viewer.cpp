@@ -388,9 +388,11 @@ int run_viewer(const Options& o) {
   std::deque<ScriptStep> script;
   std::string error;
   std::string text = o.script;
-  if (o.frames > 0 || !o.screenshot.empty()) {
-    text += " frames:" + std::to_string(std::max(o.frames - 1, 0));
-    if (!o.screenshot.empty()) text += " shot:" + o.screenshot;
+  if (!o.screenshot.empty()) {
+    if (o.frames > 1) text += " frames:" + std::to_string(o.frames - 1);
+    text += " shot:" + o.screenshot;  // the shot draws the last frame
+  } else if (o.frames > 0) {
+    text += " frames:" + std::to_string(o.frames);
   }
   if (!parse_script(text, &script, &error)) {
     std::cerr << "error: " << error << "\n";
