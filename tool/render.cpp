@@ -161,6 +161,56 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
   return result;
 }
 
+// Compiles once, then draws and reads back each frame in turn.
+std::optional<std::vector<Image>> frames_with(
+    const sbrt::GlApi& gl, const RenderRequest& request, const std::vector<FrameSpec>& frames,
+    const std::function<std::vector<std::uint8_t>()>& read, Diagnostics& diags) {
+  std::string error;
+  auto compiled = sbrt::compile_program(gl, request.vertex.str(), request.fragment.str(),
+                                        {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
+  if (!compiled.ok) {
+    bool mapped = add_compiler_log(compiled.log, request.fragment, diags, "");
+    if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
+    return std::nullopt;
+  }
+  std::vector<Image> images = scene_textures(*request.scene);
+  std::vector<sbrt::TextureUpload> uploads;
+  for (std::size_t i = 0; i < request.scene->textures.size(); ++i) {
+    uploads.push_back({"t_" + request.scene->textures[i].name, images[i].width, images[i].height,
+                       images[i].rgba.data()});
+  }
+  auto textures = sbrt::upload_textures(gl, compiled.program, uploads);
+  sbrt::FullscreenQuad quad;
+  if (!quad.create(gl, &error)) {
+    diags.error({}, error);
+    gl.DeleteProgram(compiled.program);
+    return std::nullopt;
+  }
+  gl.UseProgram(compiled.program);
+  gl.Viewport(0, 0, request.width, request.height);
+  std::vector<Image> out;
+  for (const FrameSpec& f : frames) {
+    RenderRequest r = request;
+    r.view = f.view;
+    r.time = f.time;
+    r.settings = f.settings;
+    sbrt::apply_frame(gl, compiled.program, frame_state(r));
+    quad.draw(gl);
+    gl.Finish();
+    Image img{request.width, request.height, read()};
+    if (img.rgba.size() != static_cast<std::size_t>(request.width) * request.height * 4) {
+      diags.error({}, "reading the rendered image back failed");
+      break;
+    }
+    out.push_back(std::move(img));
+  }
+  quad.destroy(gl);
+  sbrt::delete_textures(gl, textures);
+  gl.DeleteProgram(compiled.program);
+  if (out.size() != frames.size()) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
@@ -191,6 +241,35 @@ std::optional<RenderResult> render_egl(const RenderRequest& request, int es_majo
   }
   return render_with(
       host->gl(), request, [&] { return host->read_rgba(); }, diags);
+}
+
+std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
+                                                const std::vector<FrameSpec>& frames,
+                                                RenderHost host, Diagnostics& diags) {
+  std::string error;
+  if (host == RenderHost::Osmesa) {
+    sbrt::OsmesaOptions options;
+    options.width = request.width;
+    options.height = request.height;
+    auto h = sbrt::OsmesaHost::create(options, &error);
+    if (!h) {
+      diags.error({}, "OSMesa: " + error);
+      return std::nullopt;
+    }
+    return frames_with(
+        h->gl(), request, frames, [&] { return h->read_rgba(); }, diags);
+  }
+  sbrt::EglOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  options.es_major = host == RenderHost::EglGles2 ? 2 : 3;
+  auto h = sbrt::EglHost::create(options, &error);
+  if (!h) {
+    diags.error({}, "EGL: " + error);
+    return std::nullopt;
+  }
+  return frames_with(
+      h->gl(), request, frames, [&] { return h->read_rgba(); }, diags);
 }
 
 }  // namespace sb

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "diagnostics.h"
 #include "image.h"
@@ -46,5 +47,21 @@ std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnost
 // glsl100es and glsl300es variants.
 std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
                                        Diagnostics& diags);
+
+// One frame of a sweep: what changes between draws of the same program.
+struct FrameSpec {
+  CameraView view;
+  std::map<std::string, int> settings;  // overrides of live settings, as RenderRequest's
+  double time = 0.0;
+};
+
+enum class RenderHost { Osmesa, EglGles2, EglGles3 };
+
+// Compiles request's shaders once in one context and renders every frame from them (the
+// request's view, time and settings are ignored): for sweeps over views and settings, where
+// compiling (and llvmpipe's first-draw JIT) would otherwise dominate.
+std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
+                                                const std::vector<FrameSpec>& frames,
+                                                RenderHost host, Diagnostics& diags);
 
 }  // namespace sb

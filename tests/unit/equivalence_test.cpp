@@ -1,0 +1,339 @@
+// Render equivalence: optimisation changes nothing you can see. For lite and pro, every target,
+// four named views and the settings sweep (shadows on/off x depth 1/8), the optimised variant
+// renders like the raw baked master (#version 450 compiled by Mesa) under the same driver:
+// at least 99.9% of pixels within 1/255 and PSNR >= 50 dB. Across implementations: EGL GLES
+// against OSMesa for the ES targets, softpipe against llvmpipe. Every image is also measured
+// against the float64 reference (tool/reference.h) and the figures printed. On failure the
+// images and a diff image are written and named in the message.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bake.h"
+#include "fsutil.h"
+#include "image.h"
+#include "pipeline.h"
+#include "reference.h"
+#include "render.h"
+#include "scene.h"
+#include "target.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kWidth = 64;
+constexpr int kHeight = 48;
+const fs::path kSourceDir = SB_SOURCE_DIR;
+
+struct SceneSweep {
+  std::string name;
+  std::vector<std::string> views;
+};
+
+const SceneSweep kSweeps[] = {
+    {"lite", {"front", "mirror", "gold", "top"}},
+    {"pro", {"front", "mirror", "cube", "field"}},
+};
+
+struct Frame {
+  std::string label;  // "front shadows=1 depth=8"
+  FrameSpec spec;
+};
+
+const Scene& scene(const std::string& name) {
+  static std::map<std::string, Scene> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Diagnostics diags;
+  auto s = load_scene(kSourceDir / "variants" / (name + ".json"), diags);
+  EXPECT_TRUE(s) << format_diagnostics(diags);
+  return cache[name] = s ? *s : Scene{};
+}
+
+std::vector<Frame> frames(const SceneSweep& sweep) {
+  std::vector<Frame> out;
+  const Scene& s = scene(sweep.name);
+  for (const auto& view : sweep.views) {
+    const CameraView* v = s.find_view(view);
+    EXPECT_NE(v, nullptr) << sweep.name << " has no view " << view;
+    if (!v) continue;
+    for (int shadows : {1, 0}) {
+      for (int depth : {1, 8}) {
+        Frame f;
+        f.label = view + " shadows=" + std::to_string(shadows) + " depth=" + std::to_string(depth);
+        f.spec.view = *v;
+        f.spec.settings = {{"cfg_shadows", shadows}, {"cfg_depth", depth}};
+        out.push_back(f);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<FrameSpec> specs(const std::vector<Frame>& fs) {
+  std::vector<FrameSpec> out;
+  for (const auto& f : fs) out.push_back(f.spec);
+  return out;
+}
+
+SourceText text(const std::string& s) {
+  SourceText t;
+  t.lines.push_back({s, {}});
+  return t;
+}
+
+std::vector<Image> render_all(const Scene& s, const SourceText& vertex, const SourceText& fragment,
+                              const std::vector<Frame>& fs, RenderHost host, int w = kWidth,
+                              int h = kHeight) {
+  RenderRequest r;
+  r.scene = &s;
+  r.vertex = vertex;
+  r.fragment = fragment;
+  r.width = w;
+  r.height = h;
+  Diagnostics diags;
+  auto images = render_frames(r, specs(fs), host, diags);
+  EXPECT_TRUE(images) << format_diagnostics(diags);
+  if (!images) {
+    return std::vector<Image>(
+        fs.size(), Image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)});
+  }
+  return *images;
+}
+
+const BakedShader& baked(const std::string& name) {
+  static std::map<std::string, BakedShader> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Diagnostics diags;
+  auto b = bake_scene(scene(name), BakeOptions{kSourceDir / "shaders_src"}, diags);
+  EXPECT_TRUE(b) << format_diagnostics(diags);
+  return cache[name] = b ? *b : BakedShader{};
+}
+
+// The raw master's frames under OSMesa, once per scene.
+const std::vector<Image>& master_frames(const SceneSweep& sweep) {
+  static std::map<std::string, std::vector<Image>> cache;
+  auto it = cache.find(sweep.name);
+  if (it != cache.end()) return it->second;
+  const BakedShader& b = baked(sweep.name);
+  return cache[sweep.name] =
+             render_all(scene(sweep.name), b.vertex, b.fragment, frames(sweep), RenderHost::Osmesa);
+}
+
+// The float64 reference's frames, once per scene.
+const std::vector<Image>& reference_frames(const SceneSweep& sweep) {
+  static std::map<std::string, std::vector<Image>> cache;
+  auto it = cache.find(sweep.name);
+  if (it != cache.end()) return it->second;
+  std::vector<Image> out;
+  for (const auto& f : frames(sweep)) {
+    ReferenceRequest r;
+    r.scene = &scene(sweep.name);
+    r.view = f.spec.view;
+    r.width = kWidth;
+    r.height = kHeight;
+    r.settings = f.spec.settings;
+    Diagnostics diags;
+    auto result = render_reference(r, diags);
+    EXPECT_TRUE(result) << format_diagnostics(diags);
+    out.push_back(result ? result->image : Image{});
+  }
+  return cache[sweep.name] = out;
+}
+
+CompiledVariant compile(const std::string& name, Target target) {
+  CompileOptions options;
+  options.target = target;
+  options.shader_dir = kSourceDir / "shaders_src";
+  options.validation.driver = false;  // the renders below compile it with Mesa anyway
+  Diagnostics diags;
+  auto v = compile_variant(scene(name), options, diags);
+  EXPECT_TRUE(v) << format_diagnostics(diags);
+  return v ? *v : CompiledVariant{};
+}
+
+fs::path failure_dir() {
+  fs::path d = fs::temp_directory_path() / "shaderbake_equivalence";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string safe(std::string s) {
+  for (char& c : s) {
+    if (c == ' ' || c == '=') c = '_';
+  }
+  return s;
+}
+
+// Compares; on failure writes both images and the diff and names them.
+void expect_equivalent(const Image& expected, const Image& actual, const std::string& what,
+                       const std::string& file_stem, ImageDiff* worst) {
+  std::string error;
+  auto d = compare_images(expected, actual, 1, &error);
+  ASSERT_TRUE(d) << what << ": " << error;
+  if (d->psnr < worst->psnr) worst->psnr = d->psnr;
+  if (d->share_over > worst->share_over) worst->share_over = d->share_over;
+  worst->max_diff = std::max(worst->max_diff, d->max_diff);
+  if (d->share_over <= 0.001 && d->psnr >= 50.0) return;
+  fs::path dir = failure_dir();
+  fs::path a = dir / (safe(file_stem) + "-expected.png"),
+           b = dir / (safe(file_stem) + "-actual.png"), c = dir / (safe(file_stem) + "-diff.png");
+  write_png_atomic(a, expected, nullptr);
+  write_png_atomic(b, actual, nullptr);
+  write_png_atomic(c, diff_image(expected, actual), nullptr);
+  ADD_FAILURE() << what << ": " << format_diff(*d) << "\n  expected " << a.string()
+                << "\n  actual   " << b.string() << "\n  diff     " << c.string();
+}
+
+std::string db(double psnr) {
+  if (psnr >= 1e9) return "inf (identical)";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f dB", psnr);
+  return buf;
+}
+
+double psnr(const Image& a, const Image& b) {
+  std::string error;
+  auto d = compare_images(a, b, 1, &error);
+  EXPECT_TRUE(d) << error;
+  return d ? d->psnr : 0.0;
+}
+
+// ---- optimised variant against the raw master -------------------------------------------------
+
+class Equivalence : public ::testing::TestWithParam<int> {};
+
+TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
+  const SceneSweep& sweep = kSweeps[GetParam()];
+  std::vector<Frame> fs = frames(sweep);
+  const std::vector<Image>& master = master_frames(sweep);
+  const std::vector<Image>& ref = reference_frames(sweep);
+  ASSERT_EQ(master.size(), fs.size());
+  // The raw master against float64, per frame.
+  std::map<std::string, std::vector<double>> ref_psnr;  // "raw" or target -> per frame
+  for (std::size_t i = 0; i < fs.size(); ++i) ref_psnr["raw"].push_back(psnr(ref[i], master[i]));
+  for (Target target : all_targets()) {
+    CompiledVariant v = compile(sweep.name, target);
+    ASSERT_FALSE(v.fragment.empty());
+    std::vector<Image> images =
+        render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::Osmesa);
+    ImageDiff worst;
+    worst.psnr = 1e9;
+    std::string tname(target_info(target).name);
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      expect_equivalent(master[i], images[i], sweep.name + "-" + tname + " " + fs[i].label,
+                        sweep.name + "-" + tname + "-" + fs[i].label, &worst);
+      ref_psnr[tname].push_back(psnr(ref[i], images[i]));
+    }
+    std::printf(
+        "EQUIVALENCE | %s | %s vs raw master (OSMesa) | %zu frames | worst PSNR %s | "
+        "worst share > 1/255 %.4f%% | max diff %d\n",
+        sweep.name.c_str(), tname.c_str(), fs.size(), db(worst.psnr).c_str(),
+        100.0 * worst.share_over, worst.max_diff);
+  }
+  // Against the float64 reference: each view's worst frame, for the raw master and each target.
+  int misses = 0, judged = 0;
+  for (const auto& [who, values] : ref_psnr) {
+    for (std::size_t v = 0; v < sweep.views.size(); ++v) {
+      double lo = 1e9;
+      for (std::size_t k = 0; k < 4; ++k) lo = std::min(lo, values[v * 4 + k]);
+      ++judged;
+      if (lo < 45.0) ++misses;
+      std::printf(
+          "REFERENCE | %s | %s | view %s | worst PSNR vs float64 over 4 settings %.1f dB%s\n",
+          sweep.name.c_str(), who.c_str(), sweep.views[v].c_str(), lo,
+          lo < 45.0 ? "  (below the 45 dB target)" : "");
+      // Every variant is within a few dB of the raw master's own distance to float64: the
+      // error is float32's, not the optimiser's.
+      double raw_lo = 1e9;
+      for (std::size_t k = 0; k < 4; ++k) raw_lo = std::min(raw_lo, ref_psnr["raw"][v * 4 + k]);
+      EXPECT_GE(lo, raw_lo - 3.0) << sweep.name << " " << who << " view " << sweep.views[v];
+      EXPECT_GE(lo, 35.0) << sweep.name << " " << who << " view " << sweep.views[v]
+                          << ": far from the float64 reference";
+    }
+  }
+  std::printf("REFERENCE | %s | %d of %d (variant, view) pairs below 45 dB\n", sweep.name.c_str(),
+              misses, judged);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Equivalence, ::testing::Values(0, 1),
+                         [](const auto& info) { return kSweeps[info.param].name; });
+
+// ---- across implementations -------------------------------------------------------------------
+
+// The ES targets under a real GLES context (surfaceless EGL, ES 3.x, which also runs #version
+// 100 shaders) against the same variant under OSMesa's desktop context.
+TEST(EquivalenceAcross, EglGlesMatchesOsmesaForTheEsTargets) {
+  for (const SceneSweep& sweep : kSweeps) {
+    std::vector<Frame> fs = frames(sweep);
+    fs.resize(4);  // the first view's four settings
+    for (Target target : {Target::Glsl100es, Target::Glsl300es}) {
+      CompiledVariant v = compile(sweep.name, target);
+      ASSERT_FALSE(v.fragment.empty());
+      auto osmesa =
+          render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::Osmesa);
+      auto egl =
+          render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::EglGles3);
+      ImageDiff worst;
+      worst.psnr = 1e9;
+      std::string tname(target_info(target).name);
+      for (std::size_t i = 0; i < fs.size(); ++i) {
+        expect_equivalent(osmesa[i], egl[i],
+                          sweep.name + "-" + tname + " EGL vs OSMesa " + fs[i].label,
+                          sweep.name + "-" + tname + "-egl-" + fs[i].label, &worst);
+      }
+      std::printf(
+          "EQUIVALENCE | %s | %s EGL GLES vs OSMesa | %zu frames | worst PSNR %s | "
+          "worst share > 1/255 %.4f%%\n",
+          sweep.name.c_str(), tname.c_str(), fs.size(), db(worst.psnr).c_str(),
+          100.0 * worst.share_over);
+    }
+  }
+}
+
+// softpipe against llvmpipe: GALLIUM_DRIVER must be set before Mesa loads, so the CLI renders in
+// a child process; small images, since softpipe interprets the shader.
+TEST(EquivalenceAcross, SoftpipeMatchesLlvmpipe) {
+  fs::path dir = fs::temp_directory_path() / "shaderbake_equivalence_softpipe";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string exe = SB_SHADERBAKE_EXE;
+  for (const char* name : {"lite", "pro"}) {
+    std::string scene_file = (kSourceDir / "variants" / (std::string(name) + ".json")).string();
+    CompiledVariant v = compile(name, Target::Glsl330);
+    std::string error;
+    fs::path frag = dir / (std::string(name) + "-glsl330.frag"),
+             vert = dir / (std::string(name) + "-glsl330.vert");
+    ASSERT_TRUE(write_file_atomic(frag, v.fragment, &error)) << error;
+    ASSERT_TRUE(write_file_atomic(vert, v.vertex, &error)) << error;
+    for (const char* driver : {"llvmpipe", "softpipe"}) {
+      std::string out = (dir / (std::string(name) + "-" + driver + ".png")).string();
+      std::string cmd = "env GALLIUM_DRIVER=" + std::string(driver) + " '" + exe + "' render '" +
+                        frag.string() + "' --vertex '" + vert.string() + "' --scene '" +
+                        scene_file + "' --size 32x24 --view front -o '" + out + "' > /dev/null";
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    }
+    auto a = read_png(dir / (std::string(name) + "-llvmpipe.png"), &error);
+    auto b = read_png(dir / (std::string(name) + "-softpipe.png"), &error);
+    ASSERT_TRUE(a && b) << error;
+    ImageDiff worst;
+    worst.psnr = 1e9;
+    expect_equivalent(*a, *b, std::string(name) + "-glsl330 softpipe vs llvmpipe",
+                      std::string(name) + "-glsl330-softpipe", &worst);
+    std::printf(
+        "EQUIVALENCE | %s | glsl330 softpipe vs llvmpipe (32x24, front) | PSNR %s | "
+        "share > 1/255 %.4f%%\n",
+        name, db(worst.psnr).c_str(), 100.0 * worst.share_over);
+  }
+}
+
+}  // namespace
+}  // namespace sb
