@@ -21,7 +21,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "fsutil.h"
 #include "render.h"
@@ -407,6 +410,17 @@ void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
   *v = glm::cross(n, *u);
 }
 
+// Generating the demo textures takes longer than a small reference render: keep them.
+const Image& cached_texture(TextureKind kind, int width, int height) {
+  static std::mutex mutex;
+  static std::map<std::tuple<int, int, int>, Image> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto key = std::make_tuple(static_cast<int>(kind), width, height);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, generate_texture(kind, width, height)).first;
+  return it->second;
+}
+
 RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overrides, double time) {
   RefScene s;
   s.scene = &scene;
@@ -516,8 +530,8 @@ RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overr
     if (!used[i]) continue;
     auto kind = texture_kind_from_name(scene.textures[i].generator);
     if (!kind) continue;
-    Image img = generate_texture(*kind, scene.textures[i].width, scene.textures[i].height);
-    s.textures[i] = {img.width, img.height, std::move(img.rgba)};
+    const Image& img = cached_texture(*kind, scene.textures[i].width, scene.textures[i].height);
+    s.textures[i] = {img.width, img.height, img.rgba};
   }
   return s;
 }
