@@ -4,11 +4,17 @@
 // logged and the next one drawn.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "runtime/egl_host.h"
+#include "runtime/gl_program.h"
+#include "runtime/osmesa_host.h"
+#include "runtime/tracer_program.h"
 #include "runtime/variant_manifest.h"
+#include "runtime/variant_select.h"
 #include "runtime_test_support.h"
 
 namespace {
@@ -130,6 +136,70 @@ TEST(RuntimeHost, ADriverRejectionFallsBackToTheNextVariant) {
   EXPECT_NE(none.status, 0);
   EXPECT_HAS(none.err, "every candidate failed");
   EXPECT_FALSE(fs::exists(dir / "none.png"));
+}
+
+// What query_context reads from real contexts: the driver's list of #version lines (GL 4.3+)
+// and, on ES, the fragment shader's float precision.
+TEST(RuntimeContext, InspectsRealContexts) {
+  std::string error;
+  auto gl = sbrt::OsmesaHost::create({}, &error);
+  ASSERT_TRUE(gl) << error;
+  const sbrt::ContextInfo desktop = sbrt::query_context(gl->gl());
+  EXPECT_FALSE(desktop.es);
+  EXPECT_GE(desktop.major, 3);
+  EXPECT_FALSE(desktop.extensions.empty());
+  auto listed = [&](const char* v) {
+    return std::find(desktop.glsl_versions.begin(), desktop.glsl_versions.end(), v) !=
+           desktop.glsl_versions.end();
+  };
+  EXPECT_TRUE(listed("330") && listed("120")) << desktop.glsl_versions.size();
+  gl.reset();
+  auto es = sbrt::EglHost::create({}, &error);
+  ASSERT_TRUE(es) << error;
+  const sbrt::ContextInfo info = sbrt::query_context(es->gl());
+  EXPECT_TRUE(info.es);
+  EXPECT_TRUE(info.fragment_highp);
+  EXPECT_GE(info.fragment_highp_bits, 23);  // llvmpipe's highp is IEEE single precision
+  EXPECT_GE(info.fragment_mediump_bits, 10);
+  EXPECT_HAS(sbrt::describe_host(info), "fragment highp");
+}
+
+// An application linking the runtime alone: load the manifest, let TracerProgram pick and
+// compile, draw into the current framebuffer, change a live setting.
+TEST(RuntimeContext, TracerProgramDrawsInTheCurrentContext) {
+  std::vector<std::string> errors;
+  auto manifest = sbrt::load_variant_manifest(sbrt_test::lite_variants(), &errors);
+  ASSERT_TRUE(manifest) << errors.front();
+  std::string error;
+  sbrt::OsmesaOptions options;
+  options.width = 64;
+  options.height = 48;
+  auto host = sbrt::OsmesaHost::create(options, &error);
+  ASSERT_TRUE(host) << error;
+  const sbrt::ContextInfo info = sbrt::query_context(host->gl());
+  std::vector<std::string> log;
+  auto tracer = sbrt::TracerProgram::load(host->gl(), *manifest, info, {}, &log, &error);
+  ASSERT_TRUE(tracer) << error;
+  EXPECT_EQ(tracer->variant().name, "lite-glsl330");
+  EXPECT_EQ(tracer->choice().rfind("chose lite-glsl330: host OpenGL ", 0), 0u) << tracer->choice();
+  EXPECT_TRUE(log.empty()) << log.front();  // every active uniform is in the manifest
+  const sbrt::ManifestView* view = tracer->variant().find_view("mirror");
+  ASSERT_NE(view, nullptr);
+  tracer->draw(sbrt::camera_from_view(*view), 0.0, 64, 48);
+  const std::vector<uint8_t> with_shadows = host->read_rgba();
+  tracer->settings().toggle(sbrt::Setting::kShadows);
+  tracer->draw(sbrt::camera_from_view(*view), 0.0, 64, 48);
+  const std::vector<uint8_t> without = host->read_rgba();
+  ASSERT_EQ(with_shadows.size(), 64u * 48u * 4u);
+  EXPECT_NE(with_shadows, without);
+  // The same frame as the CLI draws (a separate process, PNG textures from the same directory).
+  TempDir dir("inprocess");
+  sb::Image image{64, 48, with_shadows};
+  ASSERT_TRUE(sb::write_png_atomic(dir / "a.png", image, &error)) << error;
+  auto r = sbrt_test::run(sbrt_test::cli() + " render " + sbrt_test::lite_variants().string() +
+                          " --size 64x48 --view mirror -o " + (dir / "b.png").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  sbrt_test::expect_equivalent(dir / "a.png", dir / "b.png");
 }
 
 }  // namespace
