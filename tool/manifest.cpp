@@ -1,25 +1,16 @@
 #include "manifest.h"
 
-#include <openssl/evp.h>
-
 #include <cstdio>
 
 #include "json_source.h"
+#include "runtime/variant_manifest.h"
 #include "version.h"
 
 namespace sb {
 
+// One hash for what the tool writes and what the runtime checks.
 std::string sha256_hex(const std::string& data) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_Digest(data.data(), data.size(), digest, &length, EVP_sha256(), nullptr);
-  std::string hex;
-  char byte[3];
-  for (unsigned int i = 0; i < length; ++i) {
-    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
-    hex += byte;
-  }
-  return hex;
+  return sbrt::sha256_hex(data.data(), data.size());
 }
 
 namespace {
