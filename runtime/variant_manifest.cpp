@@ -3,6 +3,8 @@
 #include <openssl/evp.h>
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -61,6 +63,13 @@ const char* type_name(const json& v) {
     default:
       return "an unsupported value";
   }
+}
+
+// A number a float can hold (converting a larger double to float is undefined behaviour).
+bool fits_float(const json& v) {
+  if (!v.is_number()) return false;
+  const double d = v.get<double>();
+  return std::isfinite(d) && std::fabs(d) <= static_cast<double>(FLT_MAX);
 }
 
 // Reads typed members of a parsed manifest and collects every problem with its JSON pointer.
@@ -145,13 +154,17 @@ class Reader {
     const json* v = typed(
         obj, ptr, key, [](const json& j) { return j.is_number(); }, "a number");
     if (v == nullptr) return false;
+    if (!fits_float(*v)) {
+      error(child(ptr, key), "is out of range for a float");
+      return false;
+    }
     *out = v->get<float>();
     return true;
   }
   bool vec3(const json& obj, const std::string& ptr, const char* key, glm::vec3* out) {
     const json* v = array(obj, ptr, key);
     if (v == nullptr) return false;
-    if (v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number()) {
+    if (v->size() != 3 || !fits_float((*v)[0]) || !fits_float((*v)[1]) || !fits_float((*v)[2])) {
       error(child(ptr, key), "expected an array of 3 numbers");
       return false;
     }
@@ -570,6 +583,9 @@ std::optional<VariantManifest> load_variant_manifest(const fs::path& dir,
   } catch (const json::parse_error& e) {
     errors->push_back(file + ":" + line_col(text.str(), e.byte) +
                       ": error: not valid JSON: " + e.what());
+    return std::nullopt;
+  } catch (const json::exception& e) {
+    errors->push_back(file + ": error: not valid JSON: " + e.what());
     return std::nullopt;
   }
   Reader r(file, errors);

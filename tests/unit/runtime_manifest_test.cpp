@@ -172,12 +172,14 @@ TEST_F(Tampered, WrongTypes) {
     m["variants"][1]["files"]["vertex"]["bytes"] = -5;
     m["variants"][2]["live_settings"][0]["default"] = "yes";
     m["variants"][3]["views"]["front"]["position"] = json::array({1, 2});
+    m["variants"][3]["views"]["mirror"]["fov_y"] = 1e300;
     m["textures"][0]["sha256"] = 42;
   });
   EXPECT_HAS(e, "/variants/0/host/glsl: expected an integer, got a string");
   EXPECT_HAS(e, "/variants/1/files/vertex/bytes: must be in 0..");
   EXPECT_HAS(e, "/variants/2/live_settings/0/default: expected a boolean, got a string");
   EXPECT_HAS(e, "/variants/3/views/front/position: expected an array of 3 numbers");
+  EXPECT_HAS(e, "/variants/3/views/mirror/fov_y: is out of range for a float");
   EXPECT_HAS(e, "/textures/0/sha256: expected a string, got an integer");
 }
 
