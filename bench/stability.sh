@@ -27,11 +27,13 @@ SB_STABILITY_BENCH=1 "$bin" > "$log" 2>&1 || true  # a failing case still gets i
   echo
   echo "## Frame time of the robust intersections"
   echo
-  echo "pro, raw baked master (#version 450) under OSMesa llvmpipe, 400x300, median of 5 frames"
-  echo "after the first; the thesis build swaps intersect_thesis.glsl in for intersect.glsl."
+  echo "pro, raw baked master (#version 450) under OSMesa llvmpipe, 400x300; the thesis build swaps"
+  echo "intersect_thesis.glsl in for intersect.glsl. Wall: median of 4 frames after the first."
+  echo "CPU: the process's CPU time per extra frame (llvmpipe's threads included), steadier than"
+  echo "wall time on a shared machine. Load average during this run: $(cut -d' ' -f1-3 /proc/loadavg)."
   echo
-  echo "| scene, view, size | thesis ms | robust ms | cost |"
-  echo "|---|---|---|---|"
+  echo "| scene, view, size | thesis wall ms | robust wall ms | wall cost | thesis CPU ms | robust CPU ms | CPU cost |"
+  echo "|---|---|---|---|---|---|---|"
   grep '^FRAMECOST' "$log" | sed 's/^FRAMECOST | /| /; s/$/ |/'
   echo
   echo "Failures reported by the run: $(grep -c '^\[  FAILED  \]' "$log" || true)"

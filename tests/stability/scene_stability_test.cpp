@@ -2,6 +2,7 @@
 // mediump against highp, and (with SB_STABILITY_BENCH=1, from bench/stability.sh) the frame
 // time the robust intersections cost against the thesis's formulas.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -223,14 +224,30 @@ TEST(StabilityBench, FrameCostOfRobustIntersections) {
   sb::Scene scene = load("pro");
   sb::BakedShader baked = bake(scene);
   const char* views[] = {"front", "cube"};
+  // Wall time is at the mercy of whatever else runs on the machine; the process's CPU time
+  // (llvmpipe's threads included) per extra frame is the steadier figure: a render with 4
+  // extra frames minus one with none, over 4.
+  auto cpu_ms = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+           (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+  };
   for (const char* name : views) {
-    double ms[2] = {0, 0};
+    double wall[2] = {0, 0}, cpu[2] = {0, 0};
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      render(scene, with_formulas(baked, f), *scene.find_view(name), 400, 300, 5,
-             &ms[f == Formulas::Robust]);
+      int k = f == Formulas::Robust;
+      sb::BakedShader shader = with_formulas(baked, f);
+      double c0 = cpu_ms();
+      render(scene, shader, *scene.find_view(name), 400, 300, 0);
+      double c1 = cpu_ms();
+      render(scene, shader, *scene.find_view(name), 400, 300, 4, &wall[k]);
+      double c2 = cpu_ms();
+      cpu[k] = ((c2 - c1) - (c1 - c0)) / 4.0;
     }
-    std::printf("FRAMECOST | pro %s 400x300 | %.1f | %.1f | %+.1f%%\n", name, ms[0], ms[1],
-                100.0 * (ms[1] / ms[0] - 1.0));
+    std::printf("FRAMECOST | pro %s 400x300 | %.1f | %.1f | %+.1f%% | %.1f | %.1f | %+.1f%%\n",
+                name, wall[0], wall[1], 100.0 * (wall[1] / wall[0] - 1.0), cpu[0], cpu[1],
+                100.0 * (cpu[1] / cpu[0] - 1.0));
   }
 }
 
