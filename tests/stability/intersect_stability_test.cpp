@@ -196,7 +196,7 @@ TEST(StabilityTorus, FromDistanceD) {
     print_row(name, "misclassified share, beyond 64*2^-24*D of the surface",
               thesis.misclassified_resolved, robust.misclassified_resolved, "== 0",
               robust.misclassified_resolved == 0);
-    print_row(name, "p99 |signed distance|", thesis.p99_distance, robust.p99_distance,
+    print_row(name, "p99 abs(signed distance)", thesis.p99_distance, robust.p99_distance,
               "<= " + std::to_string(limit), ok_dist);
     // At D = 10,000 the float32 ray itself is only known to ~64 * 2^-24 * D: rays that close
     // to the silhouette are at float32's floor (no fma on the GL 2.1 / ES targets).
@@ -277,7 +277,7 @@ TEST(StabilitySphere, SmallSphereFarAway) {
     SphereFigures robust = far_sphere_case(Formulas::Robust, d);
     std::string name = "far sphere D=" + std::to_string(static_cast<int>(d));
     print_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, "report", true);
-    print_row(name, "misclassified, |1-b/r| > 64*2^-24*D/r", thesis.wrong_resolved,
+    print_row(name, "misclassified, abs(1-b/r) > 64*2^-24*D/r", thesis.wrong_resolved,
               robust.wrong_resolved, "== 0", robust.wrong_resolved == 0);
     EXPECT_EQ(robust.wrong_resolved, 0) << name;
   }
@@ -350,7 +350,7 @@ TEST(StabilitySphere, CameraInside) {
     std::string name = "camera inside sphere, offset " + std::to_string(static_cast<int>(offset));
     double limit = 64.0 * std::ldexp(1.0, -24) * std::max(1.0, offset / radius);
     print_row(name, "rays without the far root", bad[0], bad[1], "== 0", bad[1] == 0);
-    print_row(name, "max |t - t64| / r", worst[0], worst[1], "<= " + std::to_string(limit),
+    print_row(name, "max abs(t - t64) / r", worst[0], worst[1], "<= " + std::to_string(limit),
               worst[1] <= limit);
     EXPECT_EQ(bad[1], 0) << name;
     EXPECT_LE(worst[1], limit) << name;
@@ -605,10 +605,10 @@ TEST(StabilityGlass, TotalInternalReflectionAtTheCriticalAngle) {
         max_jump[k] = std::max(max_jump[k], static_cast<double>(std::abs(out[i].y - out[i - 1].y)));
     }
   }
-  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "decisions differing where |k| > 1e-6",
+  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "decisions differing where abs(k) > 1e-6",
             disagree[0], disagree[1], "== 0", disagree[1] == 0);
-  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max |reflected share - float64|", max_colour[0],
-            max_colour[1], "<= 1/255", max_colour[1] <= 1.0 / 255.0);
+  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max abs(reflected share - float64)",
+            max_colour[0], max_colour[1], "<= 1/255", max_colour[1] <= 1.0 / 255.0);
   print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max jump between neighbouring rays", max_jump[0],
             max_jump[1], "<= 1/255", max_jump[1] <= 1.0 / 255.0);
   EXPECT_EQ(disagree[1], 0);
