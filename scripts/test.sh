@@ -16,6 +16,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSHADERBAKE_SANITIZE
 cmake --build build-asan -j "$jobs"
 # Leak checking is off: Mesa's llvmpipe JIT keeps process-lifetime allocations that LSan
 # reports; ASan's memory errors and UBSan stay fatal. The consumer-project tests (label cmake)
-# check the build system, not memory safety, and ran in the normal build above.
+# check the build system, not memory safety, and ran in the normal build above; so do the
+# Chromium rendering tests (label browser), whose server web.serve checks here.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE cmake
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'cmake|browser'

@@ -42,13 +42,17 @@ endforeach()
 
 # The WebGL runtime, the viewer and `shaderbake serve` in Debian's headless Chromium
 # (tests/web: node's test runner with playwright-core; scripts/test.sh runs `npm ci` there).
-# web.variants builds the variants they serve; web.viewer takes both cores (SwiftShader).
+# web.variants builds the variants web.viewer serves; web.viewer takes both cores (SwiftShader)
+# and is labelled browser: it checks rendering, not memory, and the ASan run leaves it out
+# (under Debug+ASan each of its OSMesa references took a minute instead of seconds); web.serve
+# runs the server in both builds.
 set(SB_WEB_DIR ${CMAKE_CURRENT_BINARY_DIR}/web)
 find_program(SB_NODE_EXECUTABLE node)
 add_test(NAME web.variants
   COMMAND shaderbake build lite-glsl100es lite-glsl300es pro-glsl100es pro-glsl300es
           -o ${SB_WEB_DIR}/variants)
-set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900 LABELS web)
+set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900
+  LABELS "web;browser")
 foreach(suite serve viewer)
   if(SB_NODE_EXECUTABLE)
     add_test(NAME web.${suite}
@@ -59,8 +63,8 @@ foreach(suite serve viewer)
     add_test(NAME web.${suite} COMMAND ${CMAKE_COMMAND} -E echo "node is not installed")
     set_tests_properties(web.${suite} PROPERTIES WILL_FAIL ON)
   endif()
-  set_tests_properties(web.${suite} PROPERTIES FIXTURES_REQUIRED web_variants LABELS web
-    TIMEOUT 1200 ENVIRONMENT
+  set_tests_properties(web.${suite} PROPERTIES LABELS web TIMEOUT 1200 ENVIRONMENT
     "SB_SHADERBAKE_EXE=$<TARGET_FILE:shaderbake>;SB_SOURCE_DIR=${PROJECT_SOURCE_DIR};SB_WEB_VARIANTS_DIR=${SB_WEB_DIR}/variants;SB_WEB_WORK_DIR=${SB_WEB_DIR}/work-${suite}")
 endforeach()
-set_tests_properties(web.viewer PROPERTIES PROCESSORS 2)
+set_tests_properties(web.viewer PROPERTIES FIXTURES_REQUIRED web_variants PROCESSORS 2
+  LABELS "web;browser")

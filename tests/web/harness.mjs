@@ -16,19 +16,22 @@ export const WORK_DIR = process.env.SB_WEB_WORK_DIR;
 export const VARIANTS_DIR = process.env.SB_WEB_VARIANTS_DIR;
 export const CHROMIUM = process.env.SB_CHROMIUM || '/usr/bin/chromium';
 
-export function requireEnvironment() {
-  for (const [name, value] of Object.entries({
-         SB_SHADERBAKE_EXE: SHADERBAKE,
-         SB_SOURCE_DIR: SOURCE_DIR,
-         SB_WEB_WORK_DIR: WORK_DIR,
-         SB_WEB_VARIANTS_DIR: VARIANTS_DIR,
-       })) {
+export function requireEnvironment({variants = true} = {}) {
+  const needed = {
+    SB_SHADERBAKE_EXE: SHADERBAKE,
+    SB_SOURCE_DIR: SOURCE_DIR,
+    SB_WEB_WORK_DIR: WORK_DIR
+  };
+  if (variants) needed.SB_WEB_VARIANTS_DIR = VARIANTS_DIR;
+  for (const [name, value] of Object.entries(needed)) {
     if (!value) throw new Error(`${name} is not set (run the web tests through ctest)`);
   }
-  if (!fs.existsSync(path.join(VARIANTS_DIR, 'manifest.json'))) {
+  if (variants && !fs.existsSync(path.join(VARIANTS_DIR, 'manifest.json'))) {
     throw new Error(
         `${VARIANTS_DIR}/manifest.json is missing (the web.variants fixture builds it)`);
   }
+  // Each run starts from an empty work directory (one per suite: see tests/CMakeLists.txt).
+  fs.rmSync(WORK_DIR, {recursive: true, force: true});
   fs.mkdirSync(WORK_DIR, {recursive: true});
 }
 

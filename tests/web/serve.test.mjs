@@ -7,25 +7,27 @@ import os from 'node:os';
 import path from 'node:path';
 import {after, before, describe, test} from 'node:test';
 
-import {request, requireEnvironment, shaderbake, startServer, VARIANTS_DIR, WORK_DIR} from './harness.mjs';
+import {request, requireEnvironment, shaderbake, startServer, WORK_DIR, writePng} from './harness.mjs';
 
 describe('shaderbake serve', () => {
   let server;
   let dir;
   const SECRET = 'top secret, outside the served directory';
+  const MANIFEST = '{"format": "shaderbake-manifest", "variants": [], "textures": []}\n';
 
   before(async () => {
-    requireEnvironment();
-    // A small served directory of our own, beside a secret and with symlinks pointing out.
+    requireEnvironment({variants: false});
+    // A small variant directory of our own (the server does not read what it serves), beside
+    // a secret and with symlinks pointing out.
     const base = fs.mkdtempSync(path.join(WORK_DIR, 'serve-'));
     dir = path.join(base, 'variants');
     fs.mkdirSync(path.join(dir, 'textures'), {recursive: true});
-    for (const f of ['manifest.json', 'lite-glsl100es.frag', 'lite-glsl100es.vert']) {
-      fs.copyFileSync(path.join(VARIANTS_DIR, f), path.join(dir, f));
-    }
-    const texture = fs.readdirSync(path.join(VARIANTS_DIR, 'textures'))[0];
-    fs.copyFileSync(
-        path.join(VARIANTS_DIR, 'textures', texture), path.join(dir, 'textures', 'a.png'));
+    fs.writeFileSync(path.join(dir, 'manifest.json'), MANIFEST);
+    fs.writeFileSync(
+        path.join(dir, 'lite-glsl100es.frag'), '#version 100\nprecision mediump float;\n');
+    fs.writeFileSync(
+        path.join(dir, 'lite-glsl100es.vert'), '#version 100\nattribute vec2 a_pos;\n');
+    writePng(path.join(dir, 'textures', 'a.png'), {width: 2, height: 2, rgba: Buffer.alloc(16, 9)});
     fs.writeFileSync(path.join(base, 'secret.txt'), SECRET);
     fs.symlinkSync(path.join(base, 'secret.txt'), path.join(dir, 'escape.txt'));
     fs.symlinkSync(base, path.join(dir, 'up'));
@@ -102,9 +104,7 @@ describe('shaderbake serve', () => {
       assert.equal(r.status, 405, method);
       assert.equal(r.headers.allow, 'GET, HEAD', method);
     }
-    assert.equal(
-        fs.readFileSync(path.join(dir, 'manifest.json'), 'utf8'),
-        fs.readFileSync(path.join(VARIANTS_DIR, 'manifest.json'), 'utf8'));
+    assert.equal(fs.readFileSync(path.join(dir, 'manifest.json'), 'utf8'), MANIFEST);
   });
 
   test('answers only requests that name a loopback host', async () => {
