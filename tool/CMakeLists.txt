@@ -34,7 +34,7 @@ target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::g
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt
   spirv-cross-glsl spirv-cross-core Threads::Threads OpenSSL::Crypto)
 
-add_executable(shaderbake main.cpp commands.cpp render_command.cpp compile_command.cpp
+add_executable(shaderbake main.cpp commands.cpp cli_args.cpp render_command.cpp compile_command.cpp
   build_command.cpp compare_command.cpp reference_command.cpp report_command.cpp manifest_command.cpp)
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)

@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli_args.h"
 #include "commands.h"
 #include "reference.h"
 #include "render.h"
@@ -23,27 +24,6 @@ struct ReferenceArgs {
   int threads = 2;
 };
 
-bool parse_size(const std::string& s, int* w, int* h) {
-  char x = 0;
-  std::istringstream in(s);
-  return (in >> *w >> x >> *h) && x == 'x' && in.eof() && *w > 0 && *h > 0 && *w <= 8192 &&
-         *h <= 8192;
-}
-
-bool parse_camera(std::string s, CameraView* view) {
-  std::replace(s.begin(), s.end(), ':', ',');
-  std::istringstream in(s);
-  double v[6];
-  char comma = 0;
-  for (int i = 0; i < 6; ++i) {
-    if (!(in >> v[i])) return false;
-    if (i < 5 && !(in >> comma && comma == ',')) return false;
-  }
-  view->position = {v[0], v[1], v[2]};
-  view->target = {v[3], v[4], v[5]};
-  return (in >> std::ws).eof();
-}
-
 int run_reference(const ReferenceArgs& a) {
   Diagnostics diags;
   auto fail = [&](const std::string& message) {
@@ -62,15 +42,10 @@ int run_reference(const ReferenceArgs& a) {
   if (!parse_size(a.size, &request.width, &request.height)) {
     return fail("--size must be WxH, e.g. 800x600");
   }
-  request.view = scene->camera;
-  if (!a.view.empty()) {
-    const CameraView* v = scene->find_view(a.view);
-    if (!v) return fail("the scene has no view \"" + a.view + "\"");
-    request.view = *v;
-  }
-  if (!a.camera.empty() && !parse_camera(a.camera, &request.view)) {
-    return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
-  }
+  std::string view_error;
+  auto view = choose_view(*scene, a.view, a.camera, &view_error);
+  if (!view) return fail(view_error);
+  request.view = *view;
   if (a.threads < 1 || a.threads > 64) return fail("--threads must be in 1..64");
   if (!a.raw.empty()) {
     std::string ext = std::filesystem::path(a.raw).extension().string();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "bake.h"
+#include "cli_args.h"
 #include "commands.h"
 #include "fsutil.h"
 #include "render.h"
@@ -38,27 +39,6 @@ struct RenderArgs {
   std::string api;
 };
 
-bool parse_size(const std::string& s, int* w, int* h) {
-  char x = 0;
-  std::istringstream in(s);
-  return (in >> *w >> x >> *h) && x == 'x' && in.eof() && *w > 0 && *h > 0 && *w <= 8192 &&
-         *h <= 8192;
-}
-
-bool parse_camera(const std::string& s, CameraView* view) {
-  std::replace(const_cast<std::string&>(s).begin(), const_cast<std::string&>(s).end(), ':', ',');
-  std::istringstream in(s);
-  double v[6];
-  char comma = 0;
-  for (int i = 0; i < 6; ++i) {
-    if (!(in >> v[i])) return false;
-    if (i < 5 && !(in >> comma && comma == ',')) return false;
-  }
-  view->position = {v[0], v[1], v[2]};
-  view->target = {v[3], v[4], v[5]};
-  return in.eof() || (in >> std::ws).eof();
-}
-
 int run_render(RenderArgs a) {
   Diagnostics diags;
   if (a.scene.empty()) {
@@ -81,15 +61,10 @@ int run_render(RenderArgs a) {
   if (!parse_size(a.size, &request.width, &request.height)) {
     return fail("--size must be WxH, e.g. 800x600");
   }
-  request.view = scene->camera;
-  if (!a.view.empty()) {
-    const CameraView* v = scene->find_view(a.view);
-    if (!v) return fail("the scene has no view \"" + a.view + "\"");
-    request.view = *v;
-  }
-  if (!a.camera.empty() && !parse_camera(a.camera, &request.view)) {
-    return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
-  }
+  std::string view_error;
+  auto view = choose_view(*scene, a.view, a.camera, &view_error);
+  if (!view) return fail(view_error);
+  request.view = *view;
   request.time = a.time;
   request.frames = a.frames;
   for (const auto& s : a.sets) {
@@ -242,8 +217,7 @@ int run_render_dir(const RenderArgs& a) {
   sbrt::ManifestView chosen = *view;
   if (!a.camera.empty()) {
     CameraView camera;
-    const std::string text = a.camera;  // parse_camera edits its argument
-    if (!parse_camera(text, &camera)) return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
+    if (!parse_camera(a.camera, &camera)) return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
     chosen.position = glm::vec3(camera.position);
     chosen.target = glm::vec3(camera.target);
   }
