@@ -25,8 +25,10 @@ const std::vector<std::string> kToSsa = {
     "--ssa-rewrite",
 };
 
-// Full unrolling of the loops marked [[unroll]]: afterwards each baked table is indexed by a
-// constant and folds away, which GLSL ES 1.00 needs (it has no constant arrays).
+// Full unrolling of the loops marked [[unroll]] (GLSL ES 1.00 only: the trace stack's select
+// loops): afterwards the stack is indexed by constants and scalar replacement turns it into
+// scalars, which GLSL ES 1.00 needs (no dynamic indexing of local arrays). Scene tables are not
+// unrolled there: the baker writes them as accessor functions (bake.h, table_functions).
 const std::vector<std::string> kUnroll = {
     "--loop-unroll",
     "--ccp",
