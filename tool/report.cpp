@@ -448,8 +448,8 @@ std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& dia
   auto start = Clock::now();
   auto sweep = plan_sweep(o, diags);
   if (!sweep) return std::nullopt;
-  int width = o.width > 0 ? o.width : (o.sweep == SweepSize::Full ? 320 : 200);
-  int height = o.height > 0 ? o.height : (o.sweep == SweepSize::Full ? 240 : 150);
+  int width = o.width > 0 ? o.width : (o.sweep == SweepSize::Full ? 320 : 128);
+  int height = o.height > 0 ? o.height : (o.sweep == SweepSize::Full ? 240 : 96);
   std::error_code ec;
   fs::create_directories(o.output_dir / "img", ec);
   if (ec || !fs::is_directory(o.output_dir / "img")) {

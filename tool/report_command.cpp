@@ -74,7 +74,7 @@ void register_report_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--matrix", args->matrix, "Variant definitions")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--sweep", args->sweep, "quick or full")->capture_default_str();
-  cmd->add_option("--size", args->size, "Render size WxH (default: quick 200x150, full 320x240)");
+  cmd->add_option("--size", args->size, "Render size WxH (default: quick 128x96, full 320x240)");
   cmd->add_option("--frames", args->frames, "Timed frames per configuration (>= 10)")
       ->capture_default_str();
   cmd->add_option("--first-frame-reps", args->first_frame_reps,
