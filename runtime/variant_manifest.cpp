@@ -395,6 +395,17 @@ bool lexically_inside(const std::string& p, std::string* why) {
   return true;
 }
 
+// A digest as lowercase hex digits.
+std::string digest_hex(const unsigned char* digest, unsigned int length) {
+  std::string hex;
+  char byte[3];
+  for (unsigned int i = 0; i < length; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
+    hex += byte;
+  }
+  return hex;
+}
+
 // sha256 of a file read in chunks; "" when it cannot be read.
 std::string file_sha256(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -411,13 +422,7 @@ std::string file_sha256(const fs::path& path) {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (EVP_DigestFinal_ex(ctx.get(), digest, &length) != 1) return {};
-  std::string hex;
-  char byte[3];
-  for (unsigned int i = 0; i < length; ++i) {
-    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
-    hex += byte;
-  }
-  return hex;
+  return digest_hex(digest, length);
 }
 
 // Checks files against the disk, hashing each distinct file once.
@@ -546,13 +551,7 @@ std::string sha256_hex(const void* data, std::size_t size) {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (EVP_Digest(data, size, digest, &length, EVP_sha256(), nullptr) != 1) return {};
-  std::string hex;
-  char byte[3];
-  for (unsigned int i = 0; i < length; ++i) {
-    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
-    hex += byte;
-  }
-  return hex;
+  return digest_hex(digest, length);
 }
 
 std::optional<VariantManifest> load_variant_manifest(const fs::path& dir,
