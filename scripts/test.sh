@@ -12,7 +12,9 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSHADERBAKE_SANITIZE=ON
+# Optimised (-O2 -g) with the sanitizers: the float64 reference and the report's sweeps are
+# CPU-bound C++ that an -O0 build would slow past the tests' timeouts.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADERBAKE_SANITIZE=ON
 cmake --build build-asan -j "$jobs"
 # Leak checking is off: Mesa's llvmpipe JIT keeps process-lifetime allocations that LSan
 # reports; ASan's memory errors and UBSan stay fatal. The consumer-project tests (label cmake)
