@@ -140,20 +140,10 @@ void SceneBaker::collect_objects() {
         tri_locs_.push_back(o.loc);
         break;
       case ObjectType::Box: {
-        // 12 triangles, two per face, wound outwards.
-        dvec3 h = o.size * 0.5;
-        auto corner = [&](int i) {
-          return o.centre + dvec3((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
-        };
-        static const int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-        for (const auto& f : kFaces) {
-          tri_vertices_.push_back({corner(f[0]), corner(f[1]), corner(f[2])});
-          tri_vertices_.push_back({corner(f[0]), corner(f[2]), corner(f[3])});
-          for (int k = 0; k < 2; ++k) {
-            tri_materials_.push_back(o.material);
-            tri_locs_.push_back(o.loc);
-          }
+        for (const auto& tri : box_triangles(o)) {
+          tri_vertices_.push_back(tri);
+          tri_materials_.push_back(o.material);
+          tri_locs_.push_back(o.loc);
         }
         break;
       }

@@ -458,17 +458,8 @@ RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overr
                           o.vertices[2] - o.vertices[0], o.material});
         break;
       case ObjectType::Box: {
-        // bake.cpp's 12 triangles, in its order.
-        dvec3 h = o.size * 0.5;
-        auto corner = [&](int i) {
-          return o.centre + dvec3((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
-        };
-        static const int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-        for (const auto& f : kFaces) {
-          dvec3 a = corner(f[0]), b = corner(f[1]), c = corner(f[2]), d = corner(f[3]);
-          s.tris.push_back({a, b - a, c - a, o.material});
-          s.tris.push_back({a, c - a, d - a, o.material});
+        for (const auto& t : box_triangles(o)) {
+          s.tris.push_back({t[0], t[1] - t[0], t[2] - t[0], o.material});
         }
         break;
       }

@@ -41,8 +41,8 @@ class Reader {
       if (!keys.count(it.key())) {
         std::string list;
         for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-        fail(n.pointer + "/" + it.key(), "unknown field '" + it.key() + "' (expected one of: " +
-                                             list + ")");
+        fail(n.pointer + "/" + it.key(),
+             "unknown field '" + it.key() + "' (expected one of: " + list + ")");
         ok = false;
       }
     }
@@ -274,18 +274,18 @@ void SceneParser::parse_settings(const Node& n) {
   parse_setting(n, "shadows", &scene_.settings.shadows, read_bool);
   parse_setting(n, "glow", &scene_.settings.glow, read_bool);
   parse_setting(n, "normal_maps", &scene_.settings.normal_maps, read_bool);
-  parse_setting(n, "color_mode", &scene_.settings.color_mode,
-                [this](const Node& v, ColorMode* out) {
-                  auto s = r_.string(v);
-                  if (!s) return;
-                  auto m = color_mode_from_name(*s);
-                  if (!m) {
-                    r_.fail(v.pointer, "unknown colour mode \"" + *s +
-                                           "\" (expected RGB, BRB, BRR, RBB or GGR)");
-                    return;
-                  }
-                  *out = *m;
-                });
+  parse_setting(
+      n, "color_mode", &scene_.settings.color_mode, [this](const Node& v, ColorMode* out) {
+        auto s = r_.string(v);
+        if (!s) return;
+        auto m = color_mode_from_name(*s);
+        if (!m) {
+          r_.fail(v.pointer,
+                  "unknown colour mode \"" + *s + "\" (expected RGB, BRB, BRR, RBB or GGR)");
+          return;
+        }
+        *out = *m;
+      });
 }
 
 void SceneParser::parse_textures(const Node& n) {
@@ -293,8 +293,8 @@ void SceneParser::parse_textures(const Node& n) {
     r_.fail(n.pointer, "expected an object of named textures");
     return;
   }
-  static const std::set<std::string> kGenerators = {"earth", "earth_normal", "moon", "moon_normal",
-                                                    "sky", "checker", "marble"};
+  static const std::set<std::string> kGenerators = {"earth", "earth_normal", "moon",  "moon_normal",
+                                                    "sky",   "checker",      "marble"};
   for (auto it = n.value->begin(); it != n.value->end(); ++it) {
     Node t{&it.value(), n.pointer + "/" + it.key()};
     TextureDef def;
@@ -312,7 +312,9 @@ void SceneParser::parse_textures(const Node& n) {
     if (w > 8192 || h > 8192 || w != std::floor(w) || h != std::floor(h)) {
       r_.fail(t.pointer, "texture size must be whole pixels up to 8192");
     }
-    auto power_of_two = [](double v) { return v >= 1 && (static_cast<long>(v) & (static_cast<long>(v) - 1)) == 0; };
+    auto power_of_two = [](double v) {
+      return v >= 1 && (static_cast<long>(v) & (static_cast<long>(v) - 1)) == 0;
+    };
     // GLSL ES 1.00 hosts (WebGL 1) can only repeat power-of-two textures.
     if (!power_of_two(w) || !power_of_two(h)) {
       r_.fail(t.pointer, "texture size must be a power of two in both axes");
@@ -357,8 +359,10 @@ void SceneParser::parse_material(const Node& n, Material* m) {
   std::string type;
   if (r_.read_string(n, "type", &type, true)) {
     static const std::pair<const char*, MaterialKind> kKinds[] = {
-        {"diffuse", MaterialKind::Diffuse}, {"mirror", MaterialKind::Mirror},
-        {"glass", MaterialKind::Glass},     {"metal", MaterialKind::Metal},
+        {"diffuse", MaterialKind::Diffuse},
+        {"mirror", MaterialKind::Mirror},
+        {"glass", MaterialKind::Glass},
+        {"metal", MaterialKind::Metal},
         {"emissive", MaterialKind::Emissive}};
     bool found = false;
     for (const auto& [name, kind] : kKinds) {
@@ -567,6 +571,23 @@ std::optional<ColorMode> color_mode_from_name(std::string_view name) {
 std::string_view material_kind_name(MaterialKind k) {
   static const char* kNames[] = {"diffuse", "mirror", "glass", "metal", "emissive"};
   return kNames[static_cast<int>(k)];
+}
+
+std::array<std::array<glm::dvec3, 3>, 12> box_triangles(const Object& box) {
+  const glm::dvec3 h = box.size * 0.5;
+  auto corner = [&](int i) {
+    return box.centre +
+           glm::dvec3((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
+  };
+  static const int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                   {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::array<std::array<glm::dvec3, 3>, 12> out;
+  for (int f = 0; f < 6; ++f) {
+    const int* q = kFaces[f];
+    out[2 * f] = {corner(q[0]), corner(q[1]), corner(q[2])};
+    out[2 * f + 1] = {corner(q[0]), corner(q[2]), corner(q[3])};
+  }
+  return out;
 }
 
 const CameraView* Scene::find_view(std::string_view name) const {

@@ -127,6 +127,10 @@ struct Scene {
 };
 
 std::optional<Scene> load_scene(const std::filesystem::path& path, Diagnostics& diags);
+
+// A box as the 12 triangles the tracer draws (two per face, wound outwards), vertices in
+// order. The baker and the float64 reference both use it, so they trace the same triangles.
+std::array<std::array<glm::dvec3, 3>, 12> box_triangles(const Object& box);
 std::optional<Scene> parse_scene(const std::string& text, const std::string& file,
                                  Diagnostics& diags);
 
