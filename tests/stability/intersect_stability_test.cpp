@@ -191,18 +191,13 @@ TEST(StabilityTorus, FromDistanceD) {
     bool ok_dist = robust.p99_distance <= limit;
     std::string name = "torus D=" + std::to_string(static_cast<int>(d));
     print_row(name, "misclassified share", thesis.misclassified, robust.misclassified, "<= 1e-4",
-              ok_class ? std::string("pass")
-                       : std::string(d <= 1000.0 ? "FAIL" : "miss (float32 floor, not asserted)"));
+              ok_class);
     print_row(name, "misclassified share, beyond 64*2^-24*D of the surface",
               thesis.misclassified_resolved, robust.misclassified_resolved, "== 0",
               robust.misclassified_resolved == 0);
     print_row(name, "p99 abs(signed distance)", thesis.p99_distance, robust.p99_distance,
               "<= " + std::to_string(limit), ok_dist);
-    // At D = 10,000 the float32 ray itself is only known to ~64 * 2^-24 * D: rays that close
-    // to the silhouette are at float32's floor (no fma on the GL 2.1 / ES targets).
-    if (d <= 1000.0) {
-      EXPECT_LE(robust.misclassified, 1e-4) << name;
-    }
+    EXPECT_LE(robust.misclassified, 1e-4) << name;
     EXPECT_EQ(robust.misclassified_resolved, 0) << name;
     EXPECT_LE(robust.p99_distance, limit) << name;
     EXPECT_GT(robust.hits, 1000) << name << ": the rays should mostly hit the torus";
@@ -276,9 +271,11 @@ TEST(StabilitySphere, SmallSphereFarAway) {
     SphereFigures thesis = far_sphere_case(Formulas::Thesis, d);
     SphereFigures robust = far_sphere_case(Formulas::Robust, d);
     std::string name = "far sphere D=" + std::to_string(static_cast<int>(d));
-    print_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, "report", true);
+    print_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, "== 0",
+              robust.wrong == 0);
     print_row(name, "misclassified, abs(1-b/r) > 64*2^-24*D/r", thesis.wrong_resolved,
               robust.wrong_resolved, "== 0", robust.wrong_resolved == 0);
+    EXPECT_EQ(robust.wrong, 0) << name;
     EXPECT_EQ(robust.wrong_resolved, 0) << name;
   }
 }

@@ -237,13 +237,36 @@ Ray sb_camera_ray(vec3 canvas_ray) {
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
 // Rays are normalised (|dir| = 1).
 
+// origin + s dir - centre, to float32's precision at the result's own magnitude. For a far
+// camera, a far object or both, two of the three terms are large and nearly cancel, and
+// rounding s dir at their magnitude (2^-24 |s|: 6e-4 at 1e4) would move the point off the
+// ray. So s dir is split into s_hi dir_hi, exact in float32 (s_hi has at most 11 significant
+// bits, dir_hi at most 13), and a small remainder; per component the two larger of origin,
+// centre and that product are added first, a difference of two nearby floats that is itself
+// exact (Sterbenz), and the smallest term last. Only floor, powers of two and selects: no
+// fma, no `precise`, nothing a compiler may reassociate, so it holds on every target (a
+// fused multiply-add gives the same result).
+vec3 sb_ray_point(vec3 origin, vec3 dir, float s, vec3 centre) {
+  float as = abs(s);
+  float q = as < 2048.0 ? 1.0 : (as < 32768.0 ? 16.0 : (as < 524288.0 ? 256.0 : 4096.0));
+  float s_hi = floor(s / q) * q;
+  vec3 d_hi = floor(dir * 4096.0) * (1.0 / 4096.0);
+  vec3 big = s_hi * d_hi;
+  vec3 tail = s_hi * (dir - d_hi) + (s - s_hi) * dir;
+  vec3 ao = abs(origin);
+  vec3 ac = abs(centre);
+  vec3 head = mix((big - centre) + origin, (origin + big) - centre, step(ac, ao));
+  head = mix(head, (origin - centre) + big, step(abs(big), min(ao, ac)));
+  return head + tail;
+}
+
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
 // two roots come from the stable q = b' + sign(b') sqrt(disc).
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
   vec3 f = ray.origin - sphere.xyz;
   float b = -dot(f, ray.dir);
-  vec3 perp = f + b * ray.dir;
+  vec3 perp = sb_ray_point(ray.origin, ray.dir, b, sphere.xyz);
   float r2 = sphere.w * sphere.w;
   float disc = r2 - dot(perp, perp);
   float t = SB_INF;
