@@ -161,14 +161,16 @@ class Reader {
     *out = v->get<float>();
     return true;
   }
-  bool vec3(const json& obj, const std::string& ptr, const char* key, glm::vec3* out) {
+  template <typename Vec>
+  bool vec3(const json& obj, const std::string& ptr, const char* key, Vec* out) {
     const json* v = array(obj, ptr, key);
     if (v == nullptr) return false;
     if (v->size() != 3 || !fits_float((*v)[0]) || !fits_float((*v)[1]) || !fits_float((*v)[2])) {
       error(child(ptr, key), "expected an array of 3 numbers");
       return false;
     }
-    *out = glm::vec3((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
+    using T = typename Vec::value_type;
+    *out = Vec((*v)[0].get<T>(), (*v)[1].get<T>(), (*v)[2].get<T>());
     return true;
   }
   bool strings(const json& obj, const std::string& ptr, const char* key,
@@ -369,6 +371,9 @@ void read_variant(Reader& r, const json& v, const std::string& ptr, ManifestVari
   r.strings(v, ptr, "features", &out->features);
   r.int32(v, ptr, "max_depth", 1, 8, &out->max_depth);
   read_views(r, v, ptr, out);
+  // Optional (manifests before it are camera-relative to nothing): the world position of the
+  // scene's (0, 0, 0).
+  if (v.contains("origin")) r.vec3(v, ptr, "origin", &out->origin);
   if (const json* o = r.object(v, ptr, "options")) {
     r.string(*o, child(ptr, "options"), "opt", &out->opt);
     r.string(*o, child(ptr, "options"), "precision", &out->precision);

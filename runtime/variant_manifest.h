@@ -66,6 +66,7 @@ struct ManifestVariant {
   std::vector<std::string> features;
   int max_depth = 0;
   std::vector<ManifestView> views;
+  glm::dvec3 origin{0.0};  // world position of the scene's (0, 0, 0); views and u_eye are relative
   std::string opt, precision;
 
   const ManifestSetting* find_setting(const std::string& uniform) const;

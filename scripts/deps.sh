@@ -12,6 +12,10 @@ PACKAGES=(
   libcpp-httplib-dev chromium
 )
 
+# Node.js runs the web tests (playwright-core drives Debian's chromium); Debian's own when the
+# machine has none.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(nodejs npm)
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j "$(nproc)"
 SB=build/tool/shaderbake
@@ -13,10 +14,10 @@ mkdir -p out/previews out/baked
 for scene in lite pro; do
   "$SB" bake --scene "variants/$scene.json" -o "out/baked/$scene.frag"
   "$SB" render "out/baked/$scene.frag" --scene "variants/$scene.json" --size 800x600 \
-    --frames 3 -o "out/previews/$scene-raw.png"
+    -o "out/previews/$scene-raw.png"
   for target in glsl120 glsl330 glsl100es glsl300es; do
     "$SB" render "out/variants/$scene-$target.frag" --vertex "out/variants/$scene-$target.vert" \
-      --scene "variants/$scene.json" --size 800x600 --frames 3 -o "out/previews/$scene-$target.png"
+      --scene "variants/$scene.json" --size 800x600 -o "out/previews/$scene-$target.png"
     "$SB" compare "out/previews/$scene-raw.png" "out/previews/$scene-$target.png"
   done
 done

@@ -7,6 +7,9 @@ bash scripts/deps.sh
 # The web tests' npm packages (playwright-core, pngjs), as tests/web/package-lock.json pins them.
 [ -d tests/web/node_modules ] || (cd tests/web && npm ci --no-audit --no-fund)
 jobs=$(nproc)
+# ccache (when installed) shares objects between this tree's two builds and with other clones
+# of the repository on this machine: paths are hashed relative to the checkout.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j "$jobs"

@@ -55,9 +55,7 @@ class SceneBaker {
   void emit_settings();
   void emit_textures();
   void emit_color_mode();
-  bool material_casts(int m) const {
-    return scene_.materials[m].kind != MaterialKind::Emissive;
-  }
+  bool material_casts(int m) const { return scene_.materials[m].kind != MaterialKind::Emissive; }
   int texture_slot(int texture);
   SourceLoc scene_loc() const { return SourceLoc{scene_.file, 1, 0}; }
   // A defaulted setting was not written anywhere: its lines come from the scene file as a whole.
@@ -131,9 +129,15 @@ void SceneBaker::collect_objects() {
         list.push_back(&o);
         break;
       }
-      case ObjectType::Plane: planes_.push_back(&o); break;
-      case ObjectType::Disc: discs_.push_back(&o); break;
-      case ObjectType::Torus: tori_.push_back(&o); break;
+      case ObjectType::Plane:
+        planes_.push_back(&o);
+        break;
+      case ObjectType::Disc:
+        discs_.push_back(&o);
+        break;
+      case ObjectType::Torus:
+        tori_.push_back(&o);
+        break;
       case ObjectType::Triangle:
         tri_vertices_.push_back(o.vertices);
         tri_materials_.push_back(o.material);
@@ -183,8 +187,12 @@ void SceneBaker::emit_geometry() {
     dvec3 u, v;
     orthonormal_basis(o->normal, &u, &v);
     plane.rows.push_back({vec4_literal(o->normal, glm::dot(o->normal, o->point)), o->loc});
-    pu.rows.push_back({vec4_literal(u * o->uv_scale, 0.0), o->loc});
-    pv.rows.push_back({vec4_literal(v * o->uv_scale, 0.0), o->loc});
+    // Texture coordinates are measured from the plane's point, so they move with the scene
+    // (and do not depend on where its origin is).
+    pu.rows.push_back(
+        {vec4_literal(u * o->uv_scale, -glm::dot(u, o->point) * o->uv_scale), o->loc});
+    pv.rows.push_back(
+        {vec4_literal(v * o->uv_scale, -glm::dot(v, o->point) * o->uv_scale), o->loc});
     pm.rows.push_back({std::to_string(o->material), o->loc});
   }
   Table disc{"vec4", "sb_disc", {}}, dn{"vec3", "sb_disc_n", {}}, dm{"int", "sb_disc_mat", {}};
@@ -208,15 +216,15 @@ void SceneBaker::emit_geometry() {
     dvec3 x, y;
     orthonormal_basis(o->normal, &x, &y);
     tc.rows.push_back({vec3_literal(o->centre), o->loc});
-    tf.rows.push_back({"mat3(" + vec3_literal(x) + ", " + vec3_literal(y) + ", " +
-                           vec3_literal(o->normal) + ")",
-                       o->loc});
+    tf.rows.push_back(
+        {"mat3(" + vec3_literal(x) + ", " + vec3_literal(y) + ", " + vec3_literal(o->normal) + ")",
+         o->loc});
     tr.rows.push_back(
         {"vec2(" + glsl_float(o->major_radius) + ", " + glsl_float(o->minor_radius) + ")", o->loc});
     tom.rows.push_back({std::to_string(o->material), o->loc});
   }
   for (const Table* t : {&sphere, &sphere_mat, &mb, &mu, &mv, &mm, &plane, &pu, &pv, &pm, &disc,
-                         &dn, &dm, &t0, &t1, &t2, &tm, &tc, &tf, &tr, &tom}) {
+                         &dn,     &dm,         &t0, &t1, &t2, &tm, &tc,    &tf, &tr, &tom}) {
     emit_table(*t);
   }
 }
@@ -243,10 +251,9 @@ void SceneBaker::emit_materials() {
     glass = glass || m.kind == MaterialKind::Glass;
     metal = metal || m.kind == MaterialKind::Metal;
     albedo.rows.push_back({vec4_literal(m.color, static_cast<double>(m.kind)), m.loc});
-    spec.rows.push_back(
-        {"vec4(" + glsl_float(m.specular) + ", " + glsl_float(m.shininess) + ", " +
-             glsl_float(m.ior) + ", 0.0)",
-         m.loc});
+    spec.rows.push_back({"vec4(" + glsl_float(m.specular) + ", " + glsl_float(m.shininess) + ", " +
+                             glsl_float(m.ior) + ", 0.0)",
+                         m.loc});
     n.rows.push_back({vec4_literal(m.n, tex), m.loc});
     k.rows.push_back({vec4_literal(m.k, nmap), m.loc});
   }
@@ -269,8 +276,8 @@ void SceneBaker::emit_lights_and_glow() {
     line("  vec3 v = vec3(0.0);", scene_loc());
     for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
       const Light& l = scene_.lights[i];
-      line("  if (i == " + std::to_string(i) + ") v = " +
-               vec3_literal(std::string(field) == "pos" ? l.position : l.color) + ";",
+      line("  if (i == " + std::to_string(i) +
+               ") v = " + vec3_literal(std::string(field) == "pos" ? l.position : l.color) + ";",
            l.loc);
     }
     line("  return v;", scene_loc());
@@ -314,9 +321,11 @@ void SceneBaker::emit_settings() {
     out_.live_settings.push_back("cfg_depth");
     out_.uniforms.push_back({"cfg_depth", "int", "setting"});
   } else {
-    line("const int cfg_depth = " + std::to_string(s.max_depth.value) + ";", or_scene(s.max_depth.loc));
+    line("const int cfg_depth = " + std::to_string(s.max_depth.value) + ";",
+         or_scene(s.max_depth.loc));
   }
-  line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";", or_scene(s.max_depth.loc));
+  line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";",
+       or_scene(s.max_depth.loc));
 }
 
 void SceneBaker::emit_textures() {
@@ -441,8 +450,8 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
     // The scene loops stay loops too; their bound is the longest table's length.
     out.max_loop_trips = std::max(out.max_loop_trips, baker.longest_table());
   }
-  generated.push_back(
-      {"const int SB_TRACE_STEPS = " + std::to_string(out.trace_steps) + ";", SourceLoc{scene.file, 1, 0}});
+  generated.push_back({"const int SB_TRACE_STEPS = " + std::to_string(out.trace_steps) + ";",
+                       SourceLoc{scene.file, 1, 0}});
 
   VirtualInclude vi = [&](const std::string& name) -> std::optional<std::vector<SourceLine>> {
     if (name == "scene") return generated;

@@ -37,9 +37,15 @@ std::optional<CameraView> choose_view(const Scene& scene, const std::string& vie
     }
     chosen = *v;
   }
-  if (!camera.empty() && !parse_camera(camera, &chosen)) {
-    *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
-    return std::nullopt;
+  if (!camera.empty()) {
+    if (!parse_camera(camera, &chosen)) {
+      *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
+      return std::nullopt;
+    }
+    // --camera is given in world coordinates, as the scene file writes them; the loaded scene
+    // is measured from its origin (see set_origin).
+    chosen.position -= scene.origin;
+    chosen.target -= scene.origin;
   }
   return chosen;
 }

@@ -91,6 +91,7 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"features", kept_features(v.baked)},
           {"max_depth", v.baked.max_depth},
           {"views", views_json(scene)},
+          {"origin", {scene.origin.x, scene.origin.y, scene.origin.z}},
           {"options", {{"opt", opt_level_name(opt)},
                        {"precision", force_mediump ? "mediump" : "highp"}}}};
 }

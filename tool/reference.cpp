@@ -448,7 +448,8 @@ RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overr
         dvec3 u, v;
         orthonormal_basis(o.normal, &u, &v);
         s.planes.push_back({dvec4(o.normal, glm::dot(o.normal, o.point)),
-                            dvec4(u * o.uv_scale, 0.0), dvec4(v * o.uv_scale, 0.0), o.material});
+                            dvec4(u * o.uv_scale, -glm::dot(u, o.point) * o.uv_scale),
+                            dvec4(v * o.uv_scale, -glm::dot(v, o.point) * o.uv_scale), o.material});
         break;
       }
       case ObjectType::Disc:

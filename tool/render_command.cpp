@@ -218,8 +218,9 @@ int run_render_dir(const RenderArgs& a) {
   if (!a.camera.empty()) {
     CameraView camera;
     if (!parse_camera(a.camera, &camera)) return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
-    chosen.position = glm::vec3(camera.position);
-    chosen.target = glm::vec3(camera.target);
+    // World coordinates, as the scene file writes them; the variant's are relative to origin.
+    chosen.position = glm::vec3(camera.position - tracer->variant().origin);
+    chosen.target = glm::vec3(camera.target - tracer->variant().origin);
   }
   const sbrt::CameraBasis basis = sbrt::camera_from_view(chosen);
   tracer->draw(basis, a.time, width, height);

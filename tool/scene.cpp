@@ -191,7 +191,7 @@ std::optional<Scene> SceneParser::parse() {
   Node root{&doc_.root, ""};
   scene_.file = doc_.file;
   if (!r_.expect_object(root, {"$schema", "name", "camera", "views", "settings", "textures",
-                               "materials", "lights", "objects", "sky", "ambient"})) {
+                               "materials", "lights", "objects", "sky", "ambient", "origin"})) {
     if (!root.value->is_object()) return std::nullopt;
   }
   r_.read_string(root, "name", &scene_.name, true);
@@ -218,6 +218,19 @@ std::optional<Scene> SceneParser::parse() {
   if (auto sky = r_.field(root, "sky", false)) parse_sky(*sky);
   r_.read_vec3(root, "ambient", &scene_.ambient, false);
   if (auto o = r_.field(root, "objects", true)) parse_objects(*o);
+  glm::dvec3 origin = scene_.camera.position;
+  if (auto n = r_.field(root, "origin", false)) {
+    if (n->value->is_string() && *n->value == "camera") {
+      origin = scene_.camera.position;
+    } else if (n->value->is_string() && *n->value == "world") {
+      origin = glm::dvec3(0.0);
+    } else if (n->value->is_string()) {
+      r_.fail(n->pointer, "origin must be \"camera\", \"world\" or a position [x, y, z]");
+    } else if (auto v = r_.vec3(*n)) {
+      origin = *v;
+    }
+  }
+  set_origin(scene_, origin);
   return scene_;
 }
 
@@ -571,6 +584,26 @@ std::optional<ColorMode> color_mode_from_name(std::string_view name) {
 std::string_view material_kind_name(MaterialKind k) {
   static const char* kNames[] = {"diffuse", "mirror", "glass", "metal", "emissive"};
   return kNames[static_cast<int>(k)];
+}
+
+void set_origin(Scene& scene, const glm::dvec3& world_origin) {
+  const glm::dvec3 d = scene.origin - world_origin;
+  for (auto& o : scene.objects) {
+    o.centre += d;
+    o.point += d;
+    for (auto& v : o.vertices) v += d;
+    o.motion.base += d;
+  }
+  for (auto& l : scene.lights) l.position += d;
+  for (CameraView* v : {&scene.camera}) {
+    v->position += d;
+    v->target += d;
+  }
+  for (auto& v : scene.views) {
+    v.position += d;
+    v.target += d;
+  }
+  scene.origin = world_origin;
 }
 
 std::array<std::array<glm::dvec3, 3>, 12> box_triangles(const Object& box) {

@@ -122,9 +122,20 @@ struct Scene {
   std::vector<Object> objects;
   Sky sky;
   glm::dvec3 ambient{0.1};
+  // The world position of the scene's (0, 0, 0). The loader moves every position above by
+  // -origin; the default origin is the default camera's position, so the baked float32
+  // constants and the shader's arithmetic are camera-relative and a scene modelled far from
+  // the world origin keeps float32's precision where the camera looks ("origin": "camera" |
+  // "world" | [x, y, z] in the scene file).
+  glm::dvec3 origin{0.0};
 
   const CameraView* find_view(std::string_view name) const;
 };
+
+// Re-measures every position (objects, lights, camera, views) from `world_origin`: the
+// scene is unchanged in the world, its coordinates become p + scene.origin - world_origin.
+// The subtraction is done in double, before anything is rounded to float32.
+void set_origin(Scene& scene, const glm::dvec3& world_origin);
 
 std::optional<Scene> load_scene(const std::filesystem::path& path, Diagnostics& diags);
 

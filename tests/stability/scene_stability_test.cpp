@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bake.h"
 #include "pipeline.h"
@@ -82,71 +83,63 @@ sb::Image render(const sb::Scene& scene, const sb::BakedShader& baked, const sb:
   return result->image;
 }
 
-// Every position in the scene (objects, lights, views) moved by `offset`.
-sb::Scene shifted(sb::Scene s, const dvec3& offset) {
-  for (auto& o : s.objects) {
-    o.centre += offset;
-    o.point += offset;
-    for (auto& v : o.vertices) v += offset;
-    o.motion.base += offset;
-  }
-  for (auto& l : s.lights) l.position += offset;
-  for (auto* v : {&s.camera}) {
-    v->position += offset;
-    v->target += offset;
-  }
-  for (auto& v : s.views) {
-    v.position += offset;
-    v.target += offset;
-  }
+// The scene with every coordinate as written in its file larger by `offset`, as if it had been
+// modelled there; then measured either from the world origin ("origin": "world") or from its
+// default camera (the loader's default, "origin": "camera").
+sb::Scene moved(const sb::Scene& base, const dvec3& offset, bool camera_relative) {
+  sb::Scene s = base;
+  sb::set_origin(s, dvec3(0.0));
+  sb::set_origin(s, -offset);
+  if (camera_relative) sb::set_origin(s, s.origin + s.camera.position);
   return s;
 }
 
 TEST(StabilityScene, WholeSceneOffset) {
-  const int w = 96, h = 72;
+  const int w = 80, h = 60;
   sb::Scene base = load("lite");
-  const sb::CameraView* view = base.find_view("front");
-  ASSERT_NE(view, nullptr);
-  std::map<Formulas, sb::Image> at_zero;
-  for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-    at_zero[f] = render(base, with_formulas(bake(base), f), *view, w, h);
-    if (std::getenv("SB_STABILITY_IMAGES")) {
-      sb::write_png_atomic(std::string("/tmp/offset-") + formulas_name(f) + "-0.png", at_zero[f],
-                           nullptr);
-    }
-  }
-  for (double offset : {1e2, 1e3, 1e4, 1e5}) {
-    dvec3 shift = dvec3(1.0, 0.25, -0.5) * offset;
-    sb::Scene s = shifted(base, shift);
-    sb::CameraView v = *s.find_view("front");
-    sb::ImageDiff d[2];
+  for (bool camera_relative : {false, true}) {
+    std::map<Formulas, sb::Image> at_zero;
+    sb::Scene zero = moved(base, dvec3(0.0), camera_relative);
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      sb::Image img = render(s, with_formulas(bake(s), f), v, w, h);
-      std::string error;
-      auto diff = sb::compare_images(at_zero[f], img, 1, &error);
-      ASSERT_TRUE(diff) << error;
-      d[f == Formulas::Robust] = *diff;
-      if (std::getenv("SB_STABILITY_IMAGES")) {
-        std::string name = std::string("/tmp/offset-") + formulas_name(f) + "-" +
-                           std::to_string(static_cast<long>(offset)) + ".png";
-        sb::write_png_atomic(name, img, nullptr);
-      }
+      at_zero[f] = render(zero, with_formulas(bake(zero), f), *zero.find_view("front"), w, h);
     }
-    std::string name = "lite offset " + std::to_string(static_cast<long>(offset));
-    // Float32 spacing at 1e2 is 2^-17 (8e-6): the image must hold; beyond, the table says
-    // how it degrades (SB_EPS scales the secondary-ray offset with |p|: 1e-4 |p| is 10 units
-    // at 1e5, and the scene's 0.4-unit moon is a few float32 steps wide there).
-    bool asserted = offset <= 1e2;
-    auto status = [&](bool ok) {
-      return std::string(asserted ? (ok ? "pass" : "FAIL") : "report");
-    };
-    print_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, asserted ? ">= 40" : "report",
-              status(d[1].psnr >= 40.0));
-    print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
-              asserted ? "<= 0.01" : "report", status(d[1].share_over <= 0.01));
-    if (asserted) {
-      EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
-      EXPECT_LE(d[1].share_over, 0.01) << name << ": " << sb::format_diff(d[1]);
+    // (Camera-relative, two offsets are enough: the baked coordinates do not depend on it.)
+    for (double offset : camera_relative ? std::vector<double>{1e3, 1e5}
+                                         : std::vector<double>{1e2, 1e3, 1e4, 1e5}) {
+      sb::Scene s = moved(base, dvec3(1.0, 0.25, -0.5) * offset, camera_relative);
+      sb::ImageDiff d[2];
+      for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+        sb::Image img = render(s, with_formulas(bake(s), f), *s.find_view("front"), w, h);
+        std::string error;
+        auto diff = sb::compare_images(at_zero[f], img, 1, &error);
+        ASSERT_TRUE(diff) << error;
+        d[f == Formulas::Robust] = *diff;
+        if (std::getenv("SB_STABILITY_IMAGES")) {
+          sb::write_png_atomic(std::string("/tmp/offset-") + formulas_name(f) +
+                                   (camera_relative ? "-camera-" : "-world-") +
+                                   std::to_string(static_cast<long>(offset)) + ".png",
+                               img, nullptr);
+        }
+      }
+      std::string name =
+          "lite offset " + std::to_string(static_cast<long>(offset)) +
+          (camera_relative ? ", camera-relative origin (default)" : ", world coordinates");
+      // Camera-relative, the baked coordinates are the offset-0 ones (the subtraction is done
+      // in double), so the image must hold at every offset. In world coordinates float32's
+      // spacing at 1e2 is 2^-17 (8e-6) and the image must hold; beyond, the table says how it
+      // degrades (the scene's 0.4-unit moon is a few float32 steps wide at 1e5).
+      bool asserted = camera_relative || offset <= 1e2;
+      auto status = [&](bool ok) {
+        return std::string(asserted ? (ok ? "pass" : "FAIL") : "report");
+      };
+      print_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, asserted ? ">= 40" : "report",
+                status(d[1].psnr >= 40.0));
+      print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
+                asserted ? "<= 0.01" : "report", status(d[1].share_over <= 0.01));
+      if (asserted) {
+        EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
+        EXPECT_LE(d[1].share_over, 0.01) << name << ": " << sb::format_diff(d[1]);
+      }
     }
   }
 }

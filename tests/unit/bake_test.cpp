@@ -1,7 +1,10 @@
 // Baking: the shipped scenes bake, unused features leave no code behind, the source map leads
 // every line back to where it was written, and errors in the master shader are reported at
 // their own file and line.
+#include "bake.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -9,9 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
-#include "bake.h"
 #include "render.h"
 #include "scene.h"
 
@@ -236,10 +237,11 @@ TEST(BakeTest, SourceMapLeadsSphereRowsToTheSceneFile) {
   auto baked = bake(scene, diags);
   ASSERT_TRUE(baked) << format_diagnostics(diags);
   const std::string json = read_text(kSourceDir / "variants" / "lite.json");
-  // The earth: {"type": "sphere", "centre": [0, 1.6, 0], "radius": 1.5, ...}.
+  // The earth: {"type": "sphere", "centre": [0, 1.6, 0], "radius": 1.5, ...}, baked relative
+  // to the default camera at (0, 3, 12).
   const int scene_line = line_of(json, "\"centre\": [0, 1.6, 0], \"radius\": 1.5");
   ASSERT_GT(scene_line, 0);
-  const std::string row = "  vec4(0.0, 1.6, 0.0, 1.5),";
+  const std::string row = "  vec4(0.0, -1.4, -12.0, 1.5),";
   int baked_line = 0;
   for (std::size_t i = 0; i < baked->fragment.lines.size(); ++i) {
     if (baked->fragment.lines[i].text == row) baked_line = static_cast<int>(i) + 1;
@@ -254,7 +256,8 @@ TEST(BakeTest, SourceMapLeadsSphereRowsToTheSceneFile) {
   const int moon_line = line_of(json, "\"material\": \"moon\"") - 4;
   int moving_line = 0;
   for (std::size_t i = 0; i < baked->fragment.lines.size(); ++i) {
-    if (baked->fragment.lines[i].text == "  vec4(0.0, 2.2, 0.0, 0.4),") moving_line = static_cast<int>(i) + 1;
+    if (baked->fragment.lines[i].text == "  vec4(0.0, -0.8, -12.0, 0.4),")
+      moving_line = static_cast<int>(i) + 1;
   }
   ASSERT_GT(moving_line, 0);
   EXPECT_EQ(baked->fragment.origin(moving_line).line, moon_line);
@@ -328,7 +331,8 @@ TEST(BakeTest, GlslErrorInAnIncludeIsReportedThere) {
 
 TEST(BakeTest, MissingIncludeIsReportedAtTheInclude) {
   ShaderCopy copy;
-  const int line = copy.edit("tracer.frag", "#include \"camera.glsl\"", "#include \"missing.glsl\"");
+  const int line =
+      copy.edit("tracer.frag", "#include \"camera.glsl\"", "#include \"missing.glsl\"");
   ASSERT_GT(line, 0);
   Scene scene = load("lite");
   Diagnostics diags;
@@ -345,7 +349,8 @@ TEST(BakeTest, IncludeCycleIsReportedAtTheInclude) {
   ShaderCopy copy;
   // common.glsl -> loop.glsl -> common.glsl
   write_text(copy.file("loop.glsl"), "// Includes its includer.\n#include \"common.glsl\"\n");
-  const int line = copy.edit("common.glsl", "const float SB_PI", "#include \"loop.glsl\"\nconst float SB_PI");
+  const int line =
+      copy.edit("common.glsl", "const float SB_PI", "#include \"loop.glsl\"\nconst float SB_PI");
   ASSERT_GT(line, 0);
   Scene scene = load("lite");
   Diagnostics diags;
@@ -360,8 +365,9 @@ TEST(BakeTest, IncludeCycleIsReportedAtTheInclude) {
 
 TEST(BakeTest, UnknownFeatureFlagIsAnError) {
   ShaderCopy copy;
-  const int line = copy.edit("shading.glsl", "vec3 sb_background(vec3 dir) {",
-                             "#if SB_HAS_FOG\nvec3 sb_fog;\n#endif\nvec3 sb_background(vec3 dir) {");
+  const int line =
+      copy.edit("shading.glsl", "vec3 sb_background(vec3 dir) {",
+                "#if SB_HAS_FOG\nvec3 sb_fog;\n#endif\nvec3 sb_background(vec3 dir) {");
   ASSERT_GT(line, 0);
   Scene scene = load("lite");
   Diagnostics diags;

@@ -1,12 +1,13 @@
 // The scene parser: the shipped scenes load, and every class of bad input is reported at the
 // line and column of the offending value, naming its JSON pointer, with no scene returned.
+#include "scene.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <string_view>
 
 #include "diagnostics.h"
-#include "scene.h"
 
 namespace sb {
 namespace {
@@ -59,10 +60,62 @@ TEST(SceneTest, ProParses) {
   EXPECT_EQ(scene->settings.max_depth.value, 5);
 }
 
+// Positions are measured from the scene's origin: by default its camera, so that the baked
+// float32 coordinates are camera-relative; "world" keeps them as written; a position is exact.
+TEST(SceneTest, OriginMovesEveryPositionInDouble) {
+  auto with_origin = [](const std::string& origin) {
+    return R"({
+  "name": "t",)" +
+           origin + R"(
+  "camera": {"position": [100000.5, 3, 12], "target": [100000.5, 1, 0]},
+  "views": {"side": {"position": [100010.5, 3, 0]}},
+  "materials": {"m": {"type": "diffuse"}},
+  "lights": [{"position": [100000.5, 50, 0]}],
+  "objects": [
+    {"type": "sphere", "centre": [100001.75, 1.5, -0.25], "radius": 1, "material": "m"},
+    {"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"},
+    {"type": "triangle", "vertices": [[100000, 0, 0], [100001, 0, 0], [100000, 1, 0]], "material": "m"}
+  ]
+})";
+  };
+  Diagnostics diags;
+  auto cam = parse_scene(with_origin(""), "origin.json", diags);
+  ASSERT_TRUE(cam) << format_diagnostics(diags);
+  EXPECT_EQ(cam->origin, glm::dvec3(100000.5, 3, 12));
+  EXPECT_EQ(cam->camera.position, glm::dvec3(0.0));
+  EXPECT_EQ(cam->camera.target, glm::dvec3(0, -2, -12));
+  EXPECT_EQ(cam->views.at(0).position, glm::dvec3(10, 0, -12));
+  EXPECT_EQ(cam->lights.at(0).position, glm::dvec3(0, 47, -12));
+  EXPECT_EQ(cam->objects.at(0).centre, glm::dvec3(1.25, -1.5, -12.25));
+  EXPECT_EQ(cam->objects.at(1).point, glm::dvec3(-100000.5, -4, -12));
+  EXPECT_EQ(cam->objects.at(2).vertices[1], glm::dvec3(0.5, -3, -12));
+
+  auto world = parse_scene(with_origin(R"( "origin": "world",)"), "origin.json", diags);
+  ASSERT_TRUE(world) << format_diagnostics(diags);
+  EXPECT_EQ(world->origin, glm::dvec3(0.0));
+  EXPECT_EQ(world->objects.at(0).centre, glm::dvec3(100001.75, 1.5, -0.25));
+
+  auto at = parse_scene(with_origin(R"( "origin": [100000, 0, 0],)"), "origin.json", diags);
+  ASSERT_TRUE(at) << format_diagnostics(diags);
+  EXPECT_EQ(at->objects.at(0).centre, glm::dvec3(1.75, 1.5, -0.25));
+  // set_origin re-measures without moving anything in the world.
+  set_origin(*at, cam->origin);
+  EXPECT_EQ(at->objects.at(0).centre, cam->objects.at(0).centre);
+  EXPECT_EQ(at->views.at(0).target, cam->views.at(0).target);
+
+  Diagnostics bad;
+  EXPECT_FALSE(parse_scene(with_origin(R"( "origin": "camra",)"), "origin.json", bad));
+  EXPECT_NE(format_diagnostics(bad).find("origin.json:2:"), std::string::npos)
+      << format_diagnostics(bad);
+  EXPECT_NE(format_diagnostics(bad).find("origin must be \"camera\", \"world\""), std::string::npos)
+      << format_diagnostics(bad);
+}
+
 TEST(SceneTest, MotionFollowsTheDocumentedFormula) {
   // orbit: p(0) = centre, a quarter period later rotated right-handed about the axis.
   const std::string text = R"({
   "name": "t",
+  "origin": "world",
   "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
   "materials": {"m": {"type": "diffuse"}},
   "lights": [{"position": [0, 5, 0]}],
@@ -167,7 +220,8 @@ TEST(SceneErrorTest, JsonSyntaxErrorPointsIntoTheUnexpectedToken) {
   // A missing comma before "material" (columns 57..66): the line is exact and the column
   // lies within the token.
   Diagnostics diags;
-  auto scene = parse_scene(replace_once(kBase, "\"radius\": 1,", "\"radius\": 1"), "bad.json", diags);
+  auto scene =
+      parse_scene(replace_once(kBase, "\"radius\": 1,", "\"radius\": 1"), "bad.json", diags);
   EXPECT_FALSE(scene);
   ASSERT_EQ(diags.all().size(), 1u) << format_diagnostics(diags);
   const Diagnostic& d = diags.all()[0];
@@ -207,7 +261,8 @@ TEST(SceneErrorTest, UnknownMaterialReference) {
 }
 
 TEST(SceneErrorTest, UnknownTextureReference) {
-  expect_error(replace_once(kBase, "{\"type\": \"diffuse\"}", "{\"type\": \"diffuse\", \"texture\": \"nope\"}"),
+  expect_error(replace_once(kBase, "{\"type\": \"diffuse\"}",
+                            "{\"type\": \"diffuse\", \"texture\": \"nope\"}"),
                {4, 53, "/materials/m/texture", "unknown texture \"nope\""});
 }
 
@@ -221,8 +276,8 @@ TEST(SceneErrorTest, InfinityIsAnError) {
   Diagnostics diags;
   std::optional<Scene> scene;
   try {
-    scene = parse_scene(replace_once(kBase, "\"radius\": 1", "\"radius\": 1e999"), "bad.json",
-                        diags);
+    scene =
+        parse_scene(replace_once(kBase, "\"radius\": 1", "\"radius\": 1e999"), "bad.json", diags);
   } catch (const std::exception& ex) {
     FAIL() << "parse_scene threw instead of reporting a diagnostic: " << ex.what();
   }
@@ -250,19 +305,19 @@ TEST(SceneErrorTest, ZeroRadius) {
 TEST(SceneErrorTest, ZeroNormal) {
   const std::string plane =
       R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0], "material": "m"})";
-  expect_error(replace_once(kBase,
-                            R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})",
-                            plane),
-               {7, 53, "/objects/0/normal", "normal must not be a zero vector"});
+  expect_error(
+      replace_once(
+          kBase, R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", plane),
+      {7, 53, "/objects/0/normal", "normal must not be a zero vector"});
 }
 
 TEST(SceneErrorTest, DegenerateTriangle) {
   const std::string tri =
       R"({"type": "triangle", "vertices": [[0, 0, 0], [1, 1, 1], [2, 2, 2]], "material": "m"})";
-  expect_error(replace_once(kBase,
-                            R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})",
-                            tri),
-               {7, 38, "/objects/0/vertices", "degenerate triangle"});
+  expect_error(
+      replace_once(kBase,
+                   R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", tri),
+      {7, 38, "/objects/0/vertices", "degenerate triangle"});
 }
 
 TEST(SceneErrorTest, DepthZero) {

@@ -21,14 +21,14 @@ const int SB_NUM_DISCS = 1;
 const int SB_NUM_TRIANGLES = 2;
 uniform float u_time;
 const vec4 sb_sphere[8] = vec4[](
-  vec4(0.0, 1.6, 0.0, 1.5),
-  vec4(3.2, 1.0, 1.2, 1.0),
-  vec4(-2.8, 1.0, 2.0, 1.0),
-  vec4(1.6, 0.6, 3.6, 0.6),
-  vec4(-4.5, 0.8, -2.0, 0.8),
-  vec4(-0.4, 0.5, 4.2, 0.5),
-  vec4(-1.8, 0.4, 4.8, 0.4),
-  vec4(-30.0, 25.0, -60.0, 5.0));
+  vec4(0.0, -1.4, -12.0, 1.5),
+  vec4(3.2, -2.0, -10.8, 1.0),
+  vec4(-2.8, -2.0, -10.0, 1.0),
+  vec4(1.6, -2.4, -8.4, 0.6),
+  vec4(-4.5, -2.2, -14.0, 0.8),
+  vec4(-0.4, -2.5, -7.8, 0.5),
+  vec4(-1.8, -2.6, -7.2, 0.4),
+  vec4(-30.0, 22.0, -72.0, 5.0));
 vec4 sb_sphere_at(int i) { return sb_sphere[i]; }
 const int sb_sphere_mat[8] = int[](
   1,
@@ -41,8 +41,8 @@ const int sb_sphere_mat[8] = int[](
   9);
 int sb_sphere_mat_at(int i) { return sb_sphere_mat[i]; }
 const vec4 sb_moving_base[2] = vec4[](
-  vec4(0.0, 2.2, 0.0, 0.4),
-  vec4(4.8, 1.5, -2.5, 0.8));
+  vec4(0.0, -0.8, -12.0, 0.4),
+  vec4(4.8, -1.5, -14.5, 0.8));
 vec4 sb_moving_base_at(int i) { return sb_moving_base[i]; }
 const vec4 sb_moving_u[2] = vec4[](
   vec4(2.6, 0.0, 0.0, 0.31415927),
@@ -57,7 +57,7 @@ const int sb_moving_mat[2] = int[](
   5);
 int sb_moving_mat_at(int i) { return sb_moving_mat[i]; }
 const vec4 sb_disc[1] = vec4[](
-  vec4(0.0, 0.0, 0.0, 9.0));
+  vec4(0.0, -3.0, -12.0, 9.0));
 vec4 sb_disc_at(int i) { return sb_disc[i]; }
 const vec3 sb_disc_n[1] = vec3[](
   vec3(0.0, 1.0, 0.0));
@@ -66,8 +66,8 @@ const int sb_disc_mat[1] = int[](
   2);
 int sb_disc_mat_at(int i) { return sb_disc_mat[i]; }
 const vec3 sb_tri_v0[2] = vec3[](
-  vec3(-4.5, 0.0, -6.0),
-  vec3(-4.5, 0.0, -6.0));
+  vec3(-4.5, -3.0, -18.0),
+  vec3(-4.5, -3.0, -18.0));
 vec3 sb_tri_v0_at(int i) { return sb_tri_v0[i]; }
 const vec3 sb_tri_e1[2] = vec3[](
   vec3(9.0, 0.0, 0.0),
@@ -137,9 +137,9 @@ vec4 sb_mat_k_at(int i) { return sb_mat_k[i]; }
 const int SB_NUM_LIGHTS = 3;
 vec3 sb_light_pos(int i) {
   vec3 v = vec3(0.0);
-  if (i == 0) v = vec3(10.0, 15.0, 10.0);
-  if (i == 1) v = vec3(-10.0, 12.0, 6.0);
-  if (i == 2) v = vec3(-30.0, 25.0, -60.0);
+  if (i == 0) v = vec3(10.0, 12.0, -2.0);
+  if (i == 1) v = vec3(-10.0, 9.0, -6.0);
+  if (i == 2) v = vec3(-30.0, 22.0, -72.0);
   return v;
 }
 vec3 sb_light_color(int i) {
@@ -153,7 +153,7 @@ const vec3 SB_AMBIENT = vec3(0.12, 0.12, 0.14);
 const vec3 SB_BACKGROUND = vec3(0.6, 0.75, 0.9);
 const int SB_NUM_GLOWS = 1;
 const vec4 sb_glow_sphere[1] = vec4[](
-  vec4(-30.0, 25.0, -60.0, 5.0));
+  vec4(-30.0, 22.0, -72.0, 5.0));
 vec4 sb_glow_sphere_at(int i) { return sb_glow_sphere[i]; }
 const vec4 sb_glow_color[1] = vec4[](
   vec4(1.0, 0.65, 0.25, 14.0));
