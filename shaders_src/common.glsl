@@ -7,8 +7,15 @@ const float SB_INF = 1.0e30;
 // point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
 // so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
 // the scene moved to 1e2..1e5).
+#if SB_MEDIUMP
+// A mediump-only variant (GLSL ES's minimum is a 10-bit mantissa; fp16 on real hardware and in
+// llvmpipe): the same rule at fp16's spacing, 2^-7 (8 fp16 ulps) of the coordinate.
+const float SB_EPS = 1.0e-2;
+const float SB_EPS_REL = 0.0078125;
+#else
 const float SB_EPS = 1.0e-4;
 const float SB_EPS_REL = 3.814697265625e-06;
+#endif
 
 // Material kinds, as baked into the w component of sb_mat_albedo.
 const float SB_KIND_DIFFUSE = 0.0;

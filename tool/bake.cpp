@@ -332,6 +332,7 @@ void SceneBaker::emit_textures() {
   std::size_t material_slots = used_textures_.size();
   int sky_slot = texture_slot(scene_.sky.texture);
   flags_["SB_HAS_SKY_TEXTURE"] = sky_slot >= 0;
+  flags_["SB_MEDIUMP"] = options_.mediump;
   for (std::size_t i = 0; i < used_textures_.size(); ++i) {
     const TextureDef& t = scene_.textures[used_textures_[i]];
     std::string uniform = "t_" + t.name;

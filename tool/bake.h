@@ -44,6 +44,9 @@ struct BakeOptions {
   // constants instead, for targets without constant arrays (GLSL ES 1.00): the scene loops
   // then stay loops (SB_SCENE_LOOP is not unrolled) rather than one copy per object.
   bool table_functions = false;
+  // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP, so
+  // that the master's precision-dependent constants (the secondary-ray offsets) follow.
+  bool mediump = false;
 };
 
 std::filesystem::path default_shader_dir();

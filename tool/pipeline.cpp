@@ -81,6 +81,7 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
     BakeOptions bake_options{options.shader_dir};
     // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
     bake_options.table_functions = options.target == Target::Glsl100es;
+    bake_options.mediump = options.force_mediump;
     baked = bake_scene(scene, bake_options, diags);
   }
   if (!baked) return std::nullopt;

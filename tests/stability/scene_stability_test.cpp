@@ -202,7 +202,10 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
     diff[f == Formulas::Robust] = *d;
   }
   // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows:
-  // printed, not asserted (a mediump-only host cannot trace this scene well either way).
+  // printed, not asserted. What breaks: with float32's secondary-ray offsets every reflective
+  // surface and the floor's shadows were speckled with self-hits (18 dB); the mediump variant's
+  // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors'
+  // and the glass's fine detail and the texture lookups' fp16 rounding (28 dB).
   const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
   print_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, "report", std::string("report"));
   print_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, "report",
