@@ -39,11 +39,34 @@ Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
 #if SB_HAS_SPHERES
+  // The material is looked up once, after the loop: where the tables are functions (GLSL ES
+  // 1.00) a lookup is a tree of comparisons, and one in the loop body would run every time.
+  int sphere_hit = -1;
+#if SB_GROUPED_SPHERES
+  // Four spheres per lookup (sb_sphere_group_at(g) holds rows 4g..4g+3, the last group padded
+  // with its last row), so the lookup tree is walked a quarter as often.
+  SB_SCENE_LOOP for (int g = 0; g < SB_NUM_SPHERE_GROUPS; g++) {
+    mat4 group = sb_sphere_group_at(g);
+    SB_UNROLL for (int k = 0; k < 4; k++) {
+      float t = sb_hit_sphere(ray, group[k], t_min);
+      if (t < hit.t) {
+        sb_record_sphere(hit, ray, t, group[k], 0);
+        sphere_hit = 4 * g + k;
+      }
+    }
+  }
+#else
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
     vec4 sphere = sb_sphere_at(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_sphere_mat_at(i));
+    if (t < hit.t) {
+      sb_record_sphere(hit, ray, t, sphere, 0);
+      sphere_hit = i;
+    }
   }
+#endif
+  // The spheres come first, so a hit so far is theirs.
+  if (sphere_hit >= 0) hit.material = sb_sphere_mat_at(sphere_hit);
 #endif
 #if SB_HAS_MOVING
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
@@ -72,13 +95,18 @@ Hit sb_find_closest(Ray ray) {
   }
 #endif
 #if SB_HAS_TRIANGLES
+  // A triangle is one row (v0, e1, e2); its material is looked up after the loop, as above.
+  int tri_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    vec3 e1 = sb_tri_e1_at(i), e2 = sb_tri_e2_at(i);
-    float t = sb_hit_triangle(ray, sb_tri_v0_at(i), e1, e2, t_min);
+    mat3 tri = sb_tri_at(i);
+    float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
     if (t < hit.t) {
-      sb_record(hit, t, normalize(cross(e1, e2)), sb_tri_mat_at(i), vec2(0.0), normalize(e1));
+      sb_record(hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+      tri_hit = i;
     }
   }
+  // No other loop ran since, so if a triangle was recorded the hit is still that triangle.
+  if (tri_hit >= 0) hit.material = sb_tri_mat_at(tri_hit);
 #endif
 #if SB_HAS_TORUS
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
@@ -102,9 +130,21 @@ Hit sb_find_closest(Ray ray) {
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
 #if SB_HAS_SPHERE_CASTERS
+#if SB_GROUPED_SPHERES
+  SB_SCENE_LOOP for (int g = 0; g < SB_NUM_SPHERE_CASTER_GROUPS; g++) {
+    mat4 group = sb_sphere_group_at(g);
+    SB_UNROLL for (int k = 0; k < 4; k++) {
+      // The casters are the table's first rows: a group may run into the emissive ones.
+      if (4 * g + k < SB_NUM_SPHERE_CASTERS) {
+        blocked = blocked || sb_hit_sphere(ray, group[k], 0.0) < max_t;
+      }
+    }
+  }
+#else
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere(ray, sb_sphere_at(i), 0.0) < max_t;
   }
+#endif
 #endif
 #if SB_HAS_MOVING_CASTERS
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
@@ -123,8 +163,8 @@ bool sb_occluded(Ray ray, float max_t) {
 #endif
 #if SB_HAS_TRIANGLES
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    blocked = blocked ||
-              sb_hit_triangle(ray, sb_tri_v0_at(i), sb_tri_e1_at(i), sb_tri_e2_at(i), 0.0) < max_t;
+    mat3 tri = sb_tri_at(i);
+    blocked = blocked || sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
   }
 #endif
 #if SB_HAS_TORUS

@@ -12,6 +12,9 @@ namespace {
 
 using glm::dvec3;
 
+// Spheres per lookup where the tables are functions (a mat4 holds four rows).
+constexpr std::size_t kSphereGroup = 4;
+
 std::string vec3_literal(const dvec3& v) {
   return "vec3(" + glsl_float(v.x) + ", " + glsl_float(v.y) + ", " + glsl_float(v.z) + ")";
 }
@@ -159,6 +162,14 @@ void SceneBaker::collect_objects() {
   bool shadows = flags_["SB_SHADOWS"];
   emit_count("SB_NUM_SPHERES", spheres_.size(), "SB_HAS_SPHERES");
   emit_count("SB_NUM_SPHERE_CASTERS", shadows ? sphere_casters : 0, "SB_HAS_SPHERE_CASTERS");
+  if (options_.table_functions) {
+    auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
+    emit_count("SB_NUM_SPHERE_GROUPS", groups(spheres_.size()), "SB_GROUPED_SPHERES");
+    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(sphere_casters) : 0,
+               "SB_HAS_SPHERE_CASTER_GROUPS");
+  } else {
+    flags_["SB_GROUPED_SPHERES"] = false;
+  }
   emit_count("SB_NUM_MOVING", moving_.size(), "SB_HAS_MOVING");
   emit_count("SB_NUM_MOVING_CASTERS", shadows ? moving_casters : 0, "SB_HAS_MOVING_CASTERS");
   emit_count("SB_NUM_PLANES", planes_.size(), "SB_HAS_PLANES");
@@ -201,13 +212,13 @@ void SceneBaker::emit_geometry() {
     dn.rows.push_back({vec3_literal(o->normal), o->loc});
     dm.rows.push_back({std::to_string(o->material), o->loc});
   }
-  Table t0{"vec3", "sb_tri_v0", {}}, t1{"vec3", "sb_tri_e1", {}}, t2{"vec3", "sb_tri_e2", {}},
-      tm{"int", "sb_tri_mat", {}};
+  // A triangle is one row, mat3(v0, e1, e2): one lookup per triangle.
+  Table tri{"mat3", "sb_tri", {}}, tm{"int", "sb_tri_mat", {}};
   for (std::size_t i = 0; i < tri_vertices_.size(); ++i) {
     const auto& v = tri_vertices_[i];
-    t0.rows.push_back({vec3_literal(v[0]), tri_locs_[i]});
-    t1.rows.push_back({vec3_literal(v[1] - v[0]), tri_locs_[i]});
-    t2.rows.push_back({vec3_literal(v[2] - v[0]), tri_locs_[i]});
+    tri.rows.push_back({"mat3(" + vec3_literal(v[0]) + ", " + vec3_literal(v[1] - v[0]) + ", " +
+                            vec3_literal(v[2] - v[0]) + ")",
+                        tri_locs_[i]});
     tm.rows.push_back({std::to_string(tri_materials_[i]), tri_locs_[i]});
   }
   Table tc{"vec3", "sb_torus_centre", {}}, tf{"mat3", "sb_torus_frame", {}},
@@ -223,8 +234,22 @@ void SceneBaker::emit_geometry() {
         {"vec2(" + glsl_float(o->major_radius) + ", " + glsl_float(o->minor_radius) + ")", o->loc});
     tom.rows.push_back({std::to_string(o->material), o->loc});
   }
-  for (const Table* t : {&sphere, &sphere_mat, &mb, &mu, &mv, &mm, &plane, &pu, &pv, &pm, &disc,
-                         &dn,     &dm,         &t0, &t1, &t2, &tm, &tc,    &tf, &tr, &tom}) {
+  // Where the tables are functions, the spheres are also read four rows per lookup.
+  Table sphere_group{"mat4", "sb_sphere_group", {}};
+  if (flags_["SB_GROUPED_SPHERES"]) {
+    const std::size_t n = sphere.rows.size();
+    for (std::size_t g = 0; g * kSphereGroup < n; ++g) {
+      std::string row = "mat4(";
+      for (std::size_t k = 0; k < kSphereGroup; ++k) {
+        row += sphere.rows[std::min(g * kSphereGroup + k, n - 1)].text;
+        row += k + 1 < kSphereGroup ? ", " : ")";
+      }
+      sphere_group.rows.push_back({row, sphere.rows[g * kSphereGroup].origin});
+    }
+  }
+  for (const Table* t :
+       {&sphere, &sphere_group, &sphere_mat, &mb, &mu,  &mv, &mm, &plane, &pu, &pv,
+        &pm,     &disc,         &dn,         &dm, &tri, &tm, &tc, &tf,    &tr, &tom}) {
     emit_table(*t);
   }
 }

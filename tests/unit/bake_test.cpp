@@ -139,7 +139,7 @@ TEST(BakeTest, LiteHasNoTorusOrBoxCode) {
   EXPECT_FALSE(contains(text, "SB_NUM_TORI"));
   // A box would add 12 triangles: only the mirror's 2 are there.
   EXPECT_TRUE(contains(text, "const int SB_NUM_TRIANGLES = 2;"));
-  EXPECT_TRUE(contains(text, "const vec3 sb_tri_v0[2] = vec3[]("));
+  EXPECT_TRUE(contains(text, "const mat3 sb_tri[2] = mat3[]("));
   // No plane in lite either.
   EXPECT_FALSE(contains(text, "sb_plane"));
 }
@@ -153,6 +153,30 @@ TEST(BakeTest, ProHasTorusCode) {
   EXPECT_TRUE(contains(text, "const int SB_NUM_TRIANGLES = 14;"));
   EXPECT_TRUE(contains(text, "const int SB_NUM_SPHERES = 108;"));
   EXPECT_TRUE(contains(text, "const int SB_NUM_MOVING = 2;"));
+}
+
+// GLSL ES 1.00's tables are functions, and the spheres are read four rows per lookup: pro's
+// 108 spheres are 27 groups, the shadow loop's 107 casters too, and every row is in a group.
+TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
+  Scene scene = load("pro");
+  BakeOptions options{kShaderDir};
+  options.table_functions = true;
+  Diagnostics diags;
+  auto baked = bake_scene(scene, options, diags);
+  ASSERT_TRUE(baked) << format_diagnostics(diags);
+  const std::string text = baked->fragment.str();
+  EXPECT_TRUE(contains(text, "const int SB_NUM_SPHERE_GROUPS = 27;"));
+  EXPECT_TRUE(contains(text, "const int SB_NUM_SPHERE_CASTER_GROUPS = 27;"));
+  EXPECT_TRUE(contains(text, "mat4 sb_sphere_group_at(int i) {"));
+  EXPECT_FALSE(contains(text, "const vec4 sb_sphere["));  // no constant arrays in ES 1.00
+  EXPECT_TRUE(contains(text, "mat3 sb_tri_at(int i) {"));
+  // One leaf per group in the lookup tree.
+  std::size_t leaves = 0;
+  for (std::size_t at = text.find("return mat4("); at != std::string::npos;
+       at = text.find("return mat4(", at + 1)) {
+    ++leaves;
+  }
+  EXPECT_EQ(leaves, 27u);
 }
 
 TEST(BakeTest, ShadowsPinnedOffRemoveTheShadowCode) {

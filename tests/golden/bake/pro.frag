@@ -279,54 +279,22 @@ vec3 sb_disc_n_at(int i) { return sb_disc_n[i]; }
 const int sb_disc_mat[1] = int[](
   3);
 int sb_disc_mat_at(int i) { return sb_disc_mat[i]; }
-const vec3 sb_tri_v0[14] = vec3[](
-  vec3(-4.5, -3.0, -18.0),
-  vec3(-4.5, -3.0, -18.0),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-7.8, -2.7, -11.7),
-  vec3(-7.8, -2.7, -11.7),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-7.8, -0.1, -14.3),
-  vec3(-7.8, -0.1, -14.3),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-7.8, -2.7, -14.3),
-  vec3(-5.2, -2.7, -14.3),
-  vec3(-5.2, -2.7, -14.3));
-vec3 sb_tri_v0_at(int i) { return sb_tri_v0[i]; }
-const vec3 sb_tri_e1[14] = vec3[](
-  vec3(9.0, 0.0, 0.0),
-  vec3(9.0, 5.0, 0.0),
-  vec3(0.0, 2.6, 0.0),
-  vec3(2.6, 2.6, 0.0),
-  vec3(2.6, 0.0, 0.0),
-  vec3(2.6, 2.6, 0.0),
-  vec3(2.6, 0.0, 0.0),
-  vec3(2.6, 0.0, 2.6),
-  vec3(0.0, 0.0, 2.6),
-  vec3(2.6, 0.0, 2.6),
-  vec3(0.0, 0.0, 2.6),
-  vec3(0.0, 2.6, 2.6),
-  vec3(0.0, 2.6, 0.0),
-  vec3(0.0, 2.6, 2.6));
-vec3 sb_tri_e1_at(int i) { return sb_tri_e1[i]; }
-const vec3 sb_tri_e2[14] = vec3[](
-  vec3(9.0, 5.0, 0.0),
-  vec3(0.0, 5.0, 0.0),
-  vec3(2.6, 2.6, 0.0),
-  vec3(2.6, 0.0, 0.0),
-  vec3(2.6, 2.6, 0.0),
-  vec3(0.0, 2.6, 0.0),
-  vec3(2.6, 0.0, 2.6),
-  vec3(0.0, 0.0, 2.6),
-  vec3(2.6, 0.0, 2.6),
-  vec3(2.6, 0.0, 0.0),
-  vec3(0.0, 2.6, 2.6),
-  vec3(0.0, 2.6, 0.0),
-  vec3(0.0, 2.6, 2.6),
-  vec3(0.0, 0.0, 2.6));
-vec3 sb_tri_e2_at(int i) { return sb_tri_e2[i]; }
+const mat3 sb_tri[14] = mat3[](
+  mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)),
+  mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)),
+  mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)),
+  mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)),
+  mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)),
+  mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)),
+  mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)),
+  mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)),
+  mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+mat3 sb_tri_at(int i) { return sb_tri[i]; }
 const int sb_tri_mat[14] = int[](
   7,
   7,
@@ -869,11 +837,19 @@ void sb_finish_hit(inout Hit hit) {
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
+  // The material is looked up once, after the loop: where the tables are functions (GLSL ES
+  // 1.00) a lookup is a tree of comparisons, and one in the loop body would run every time.
+  int sphere_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
     vec4 sphere = sb_sphere_at(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_sphere_mat_at(i));
+    if (t < hit.t) {
+      sb_record_sphere(hit, ray, t, sphere, 0);
+      sphere_hit = i;
+    }
   }
+  // The spheres come first, so a hit so far is theirs.
+  if (sphere_hit >= 0) hit.material = sb_sphere_mat_at(sphere_hit);
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
@@ -894,13 +870,18 @@ Hit sb_find_closest(Ray ray) {
     float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
     if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
+  // A triangle is one row (v0, e1, e2); its material is looked up after the loop, as above.
+  int tri_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    vec3 e1 = sb_tri_e1_at(i), e2 = sb_tri_e2_at(i);
-    float t = sb_hit_triangle(ray, sb_tri_v0_at(i), e1, e2, t_min);
+    mat3 tri = sb_tri_at(i);
+    float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
     if (t < hit.t) {
-      sb_record(hit, t, normalize(cross(e1, e2)), sb_tri_mat_at(i), vec2(0.0), normalize(e1));
+      sb_record(hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+      tri_hit = i;
     }
   }
+  // No other loop ran since, so if a triangle was recorded the hit is still that triangle.
+  if (tri_hit >= 0) hit.material = sb_tri_mat_at(tri_hit);
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
     vec3 centre = sb_torus_centre_at(i);
     mat3 frame = sb_torus_frame_at(i);
@@ -932,8 +913,8 @@ bool sb_occluded(Ray ray, float max_t) {
     blocked = blocked || sb_hit_disc(ray, sb_disc_at(i), sb_disc_n_at(i), 0.0) < max_t;
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
-    blocked = blocked ||
-              sb_hit_triangle(ray, sb_tri_v0_at(i), sb_tri_e1_at(i), sb_tri_e2_at(i), 0.0) < max_t;
+    mat3 tri = sb_tri_at(i);
+    blocked = blocked || sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
     vec2 radii = sb_torus_radii_at(i);
