@@ -20,6 +20,11 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
   return t;
 }
 
+// The thesis had one sphere test for every ray.
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
+  return sb_hit_sphere(ray, sphere, t_min);
+}
+
 // Plane: divides by d.n without a guard (d.n = 0 gives Inf or NaN).
 float sb_hit_plane(Ray ray, vec4 plane, float t_min) {
   float tp = (plane.w - dot(plane.xyz, ray.origin)) / dot(plane.xyz, ray.dir);

@@ -136,19 +136,19 @@ bool sb_occluded(Ray ray, float max_t) {
     SB_UNROLL for (int k = 0; k < 4; k++) {
       // The casters are the table's first rows: a group may run into the emissive ones.
       if (4 * g + k < SB_NUM_SPHERE_CASTERS) {
-        blocked = blocked || sb_hit_sphere(ray, group[k], 0.0) < max_t;
+        blocked = blocked || sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
       }
     }
   }
 #else
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_sphere_at(i), 0.0) < max_t;
+    blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
 #endif
 #endif
 #if SB_HAS_MOVING_CASTERS
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_moving_sphere(i), 0.0) < max_t;
+    blocked = blocked || sb_hit_sphere_shadow(ray, sb_moving_sphere(i), 0.0) < max_t;
   }
 #endif
 #if SB_HAS_PLANES

@@ -65,19 +65,17 @@ dvec3 refract(const dvec3& i, const dvec3& n, double eta) {
 
 // ---- intersect.glsl -------------------------------------------------------------------------
 
-// sb_ray_point: origin + s dir - centre. The shader splits s dir into an exact product and a
-// remainder so that float32 keeps the point on the ray; in double the plain sum is that point.
+// sb_ray_point: f + s dir. The shader splits s dir into an exact product and a remainder so
+// that float32 keeps the point on the ray; in double the plain sum is that point.
 namespace {
-dvec3 ray_point(const dvec3& origin, const dvec3& dir, double s, const dvec3& centre) {
-  return origin + s * dir - centre;
-}
+dvec3 ray_point(const dvec3& f, const dvec3& dir, double s) { return f + s * dir; }
 }  // namespace
 
 // sb_hit_sphere: Ray Tracing Gems ch. 7.
 double hit_sphere(const Ray& ray, const dvec4& sphere, double t_min) {
   dvec3 f = ray.origin - dvec3(sphere);
   double b = -glm::dot(f, ray.dir);
-  dvec3 perp = ray_point(ray.origin, ray.dir, b, dvec3(sphere));
+  dvec3 perp = ray_point(f, ray.dir, b);
   double r2 = sphere.w * sphere.w;
   double disc = r2 - glm::dot(perp, perp);
   double t = kRefInf;
@@ -273,7 +271,7 @@ double hit_torus(const Ray& ray, const dvec3& centre, const dmat3& frame, double
   if (disc > 0.0) {
     double sq = std::sqrt(disc);
     double shift = std::max(0.0, -b - sq);
-    dvec3 ro = to_local(shift > 0.0 ? ray_point(ray.origin, ray.dir, shift, centre) : f, frame);
+    dvec3 ro = to_local(shift > 0.0 ? ray_point(f, ray.dir, shift) : f, frame);
     dvec3 rd = to_local(ray.dir, frame);
     double tl = torus_quartic(ro, rd, big_r, small_r);
     if (tl < kRefInf) tl = torus_newton(ro, rd, big_r, small_r, tl);

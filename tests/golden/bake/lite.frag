@@ -229,37 +229,27 @@ Ray sb_camera_ray(vec3 canvas_ray) {
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
 // Rays are normalised (|dir| = 1).
 
-// origin + s dir - centre, to float32's precision at the result's own magnitude. For a far
-// camera, a far object or both, two of the three terms are large and nearly cancel, and
-// rounding s dir at their magnitude (2^-24 |s|: 6e-4 at 1e4) would move the point off the
-// ray. So s dir is split into s_hi dir_hi, exact in float32 (s_hi has at most 11 significant
-// bits, dir_hi at most 13), and a small remainder; per component the two larger of origin,
-// centre and that product are added first, a difference of two nearby floats that is itself
-// exact (Sterbenz), and the smallest term last. Only floor, powers of two and selects: no
-// fma, no `precise`, nothing a compiler may reassociate, so it holds on every target (a
-// fused multiply-add gives the same result).
-vec3 sb_ray_point(vec3 origin, vec3 dir, float s, vec3 centre) {
+// f + s dir (f = origin - centre), to float32's precision at the result's own magnitude. For a
+// far camera or a far object f and s dir are large and nearly cancel, and rounding s dir at
+// their magnitude (2^-24 |s|: 6e-4 at 1e4) would move the point off the ray. So s dir is split
+// into s_hi dir_hi, exact in float32 (s_hi has at most 11 significant bits, dir_hi at most 13),
+// and a small remainder; f + s_hi dir_hi is a difference of two nearby floats and itself exact
+// (Sterbenz). Only floor and powers of two: no fma, no `precise`, nothing a compiler may
+// reassociate, so it holds on every target (a fused multiply-add gives the same result). f
+// itself is exact when origin and centre are close or one of them is 0 or coarse, which the
+// camera-relative baking (scene "origin") makes the rule.
+vec3 sb_ray_point(vec3 f, vec3 dir, float s) {
   float as = abs(s);
   float q = as < 2048.0 ? 1.0 : (as < 32768.0 ? 16.0 : (as < 524288.0 ? 256.0 : 4096.0));
   float s_hi = floor(s / q) * q;
   vec3 d_hi = floor(dir * 4096.0) * (1.0 / 4096.0);
-  vec3 big = s_hi * d_hi;
-  vec3 tail = s_hi * (dir - d_hi) + (s - s_hi) * dir;
-  vec3 ao = abs(origin);
-  vec3 ac = abs(centre);
-  vec3 head = mix((big - centre) + origin, (origin + big) - centre, step(ac, ao));
-  head = mix(head, (origin - centre) + big, step(abs(big), min(ao, ac)));
-  return head + tail;
+  return (f + s_hi * d_hi) + (s_hi * (dir - d_hi) + (s - s_hi) * dir);
 }
 
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
 // two roots come from the stable q = b' + sign(b') sqrt(disc).
-float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 f = ray.origin - sphere.xyz;
-  float b = -dot(f, ray.dir);
-  vec3 perp = sb_ray_point(ray.origin, ray.dir, b, sphere.xyz);
-  float r2 = sphere.w * sphere.w;
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
   float disc = r2 - dot(perp, perp);
   float t = SB_INF;
   if (disc >= 0.0) {
@@ -272,6 +262,22 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
     t = near_t > t_min ? near_t : (far_t > t_min ? far_t : SB_INF);
   }
   return t;
+}
+
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+}
+
+// Shadow rays, the hottest loop (every caster for every light): the same test with the plain
+// f + b dir. A shadow ray starts on a surface of the (camera-relative) scene, so b is the
+// distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
+// subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  return sb_sphere_roots(f, f + b * ray.dir, b, sphere.w * sphere.w, t_min);
 }
 
 // Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
@@ -494,10 +500,10 @@ Hit sb_find_closest(Ray ray) {
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_sphere_at(i), 0.0) < max_t;
+    blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {
-    blocked = blocked || sb_hit_sphere(ray, sb_moving_sphere(i), 0.0) < max_t;
+    blocked = blocked || sb_hit_sphere_shadow(ray, sb_moving_sphere(i), 0.0) < max_t;
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
     blocked = blocked || sb_hit_disc(ray, sb_disc_at(i), sb_disc_n_at(i), 0.0) < max_t;
