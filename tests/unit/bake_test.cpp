@@ -323,8 +323,8 @@ TEST(BakeTest, DefaultedSettingsStillHaveAnOrigin) {
 
 TEST(BakeTest, GlslErrorInAnIncludeIsReportedThere) {
   ShaderCopy copy;
-  const int broken = copy.edit("intersect.glsl", "float r2 = sphere.w * sphere.w;",
-                               "float r2 = sphere.w * * sphere.w;");
+  const int broken = copy.edit("intersect.glsl", "float disc = r2 - dot(perp, perp);",
+                               "float disc = r2 - * dot(perp, perp);");
   ASSERT_GT(broken, 0);
   Scene scene = load("lite");
   Diagnostics diags;
