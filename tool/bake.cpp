@@ -116,7 +116,7 @@ void SceneBaker::emit_table_tree(const Table& t, std::size_t lo, std::size_t hi,
 }
 
 void SceneBaker::emit_count(const char* name, std::size_t n, const char* flag) {
-  flags_[flag] = n > 0;
+  if (flag != nullptr) flags_[flag] = n > 0;
   if (n > 0) line("const int " + std::string(name) + " = " + std::to_string(n) + ";", scene_loc());
 }
 
@@ -165,8 +165,8 @@ void SceneBaker::collect_objects() {
   if (options_.table_functions) {
     auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
     emit_count("SB_NUM_SPHERE_GROUPS", groups(spheres_.size()), "SB_GROUPED_SPHERES");
-    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(sphere_casters) : 0,
-               "SB_HAS_SPHERE_CASTER_GROUPS");
+    // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
+    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(sphere_casters) : 0, nullptr);
   } else {
     flags_["SB_GROUPED_SPHERES"] = false;
   }

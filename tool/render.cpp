@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
 
 #include "runtime/egl_host.h"
 #include "runtime/frame.h"
@@ -101,46 +102,90 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
 
 namespace {
 
-// Compiles, draws and reads back with whatever context `gl` is current in; `read` returns the
-// current framebuffer, top row first.
-std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderRequest& request,
-                                        const std::function<std::vector<std::uint8_t>()>& read,
-                                        Diagnostics& diags) {
-  std::string error;
-  RenderResult result;
-  result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+using ReadFn = std::function<std::vector<std::uint8_t>()>;
+
+// One render's GL objects, released together: the request's program (in use), the scene's
+// textures and the fullscreen quad, with the viewport set.
+struct Prepared {
+  explicit Prepared(const sbrt::GlApi& g) : gl(g) {}
+  Prepared(const Prepared&) = delete;
+  Prepared& operator=(const Prepared&) = delete;
+  ~Prepared() {
+    if (has_quad) quad.destroy(gl);
+    sbrt::delete_textures(gl, textures);
+    if (program != 0) gl.DeleteProgram(program);
+  }
+
+  const sbrt::GlApi& gl;
+  unsigned program = 0;
+  std::vector<unsigned> textures;
+  sbrt::FullscreenQuad quad;
+  bool has_quad = false;
+};
+
+// Compiles and links (the time and the driver's log go to *compile_ms and *log; errors are
+// mapped back to what the user wrote), uploads the scene's textures and makes the quad.
+bool prepare(const RenderRequest& request, Prepared* p, double* compile_ms, std::string* log,
+             Diagnostics& diags) {
+  const sbrt::GlApi& gl = p->gl;
   auto start = Clock::now();
   auto compiled = sbrt::compile_program(gl, request.vertex.str(), request.fragment.str(),
                                         {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
-  result.compile_link_ms = ms_since(start);
-  result.driver_log = compiled.log;
+  if (compile_ms) *compile_ms = ms_since(start);
+  if (log) *log = compiled.log;
   if (!compiled.ok) {
     bool mapped = add_compiler_log(compiled.log, request.fragment, diags, "");
     if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
-    return std::nullopt;
+    return false;
   }
+  p->program = compiled.program;
   std::vector<Image> images = scene_textures(*request.scene);
   std::vector<sbrt::TextureUpload> uploads;
   for (std::size_t i = 0; i < request.scene->textures.size(); ++i) {
     uploads.push_back({"t_" + request.scene->textures[i].name, images[i].width, images[i].height,
                        images[i].rgba.data()});
   }
-  auto textures = sbrt::upload_textures(gl, compiled.program, uploads);
-  sbrt::FullscreenQuad quad;
-  if (!quad.create(gl, &error)) {
+  p->textures = sbrt::upload_textures(gl, p->program, uploads);
+  std::string error;
+  if (!p->quad.create(gl, &error)) {
     diags.error({}, error);
+    return false;
+  }
+  p->has_quad = true;
+  gl.UseProgram(p->program);
+  gl.Viewport(0, 0, request.width, request.height);
+  return true;
+}
+
+// The current framebuffer, top row first, checked for size.
+std::optional<Image> read_image(const ReadFn& read, const RenderRequest& request,
+                                Diagnostics& diags) {
+  Image img{request.width, request.height, read()};
+  if (img.rgba.size() != static_cast<std::size_t>(request.width) * request.height * 4) {
+    diags.error({}, "reading the rendered image back failed");
     return std::nullopt;
   }
-  gl.UseProgram(compiled.program);
-  sbrt::apply_frame(gl, compiled.program, frame_state(request));
-  gl.Viewport(0, 0, request.width, request.height);
-  quad.draw(gl);
+  return img;
+}
+
+// Compiles, draws and reads back with whatever context `gl` is current in.
+std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderRequest& request,
+                                        const ReadFn& read, Diagnostics& diags) {
+  RenderResult result;
+  result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  auto start = Clock::now();
+  Prepared p(gl);
+  if (!prepare(request, &p, &result.compile_link_ms, &result.driver_log, diags)) {
+    return std::nullopt;
+  }
+  sbrt::apply_frame(gl, p.program, frame_state(request));
+  p.quad.draw(gl);
   gl.Finish();
   result.first_frame_ms = ms_since(start);
   std::vector<double> times;
   for (int i = 0; i < request.frames; ++i) {
     auto t = Clock::now();
-    quad.draw(gl);
+    p.quad.draw(gl);
     gl.Finish();
     times.push_back(ms_since(t));
   }
@@ -148,104 +193,38 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
     std::sort(times.begin(), times.end());
     result.frame_ms = times[times.size() / 2];
   }
-  result.image.width = request.width;
-  result.image.height = request.height;
-  result.image.rgba = read();
-  quad.destroy(gl);
-  sbrt::delete_textures(gl, textures);
-  gl.DeleteProgram(compiled.program);
-  if (result.image.rgba.size() != static_cast<std::size_t>(request.width) * request.height * 4) {
-    diags.error({}, "reading the rendered image back failed");
-    return std::nullopt;
-  }
+  auto image = read_image(read, request, diags);
+  if (!image) return std::nullopt;
+  result.image = std::move(*image);
   return result;
 }
 
 // Compiles once, then draws and reads back each frame in turn.
-std::optional<std::vector<Image>> frames_with(
-    const sbrt::GlApi& gl, const RenderRequest& request, const std::vector<FrameSpec>& frames,
-    const std::function<std::vector<std::uint8_t>()>& read, Diagnostics& diags) {
-  std::string error;
-  auto compiled = sbrt::compile_program(gl, request.vertex.str(), request.fragment.str(),
-                                        {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
-  if (!compiled.ok) {
-    bool mapped = add_compiler_log(compiled.log, request.fragment, diags, "");
-    if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
-    return std::nullopt;
-  }
-  std::vector<Image> images = scene_textures(*request.scene);
-  std::vector<sbrt::TextureUpload> uploads;
-  for (std::size_t i = 0; i < request.scene->textures.size(); ++i) {
-    uploads.push_back({"t_" + request.scene->textures[i].name, images[i].width, images[i].height,
-                       images[i].rgba.data()});
-  }
-  auto textures = sbrt::upload_textures(gl, compiled.program, uploads);
-  sbrt::FullscreenQuad quad;
-  if (!quad.create(gl, &error)) {
-    diags.error({}, error);
-    gl.DeleteProgram(compiled.program);
-    return std::nullopt;
-  }
-  gl.UseProgram(compiled.program);
-  gl.Viewport(0, 0, request.width, request.height);
+std::optional<std::vector<Image>> frames_with(const sbrt::GlApi& gl, const RenderRequest& request,
+                                              const std::vector<FrameSpec>& frames,
+                                              const ReadFn& read, Diagnostics& diags) {
+  Prepared p(gl);
+  if (!prepare(request, &p, nullptr, nullptr, diags)) return std::nullopt;
   std::vector<Image> out;
   for (const FrameSpec& f : frames) {
     RenderRequest r = request;
     r.view = f.view;
     r.time = f.time;
     r.settings = f.settings;
-    sbrt::apply_frame(gl, compiled.program, frame_state(r));
-    quad.draw(gl);
+    sbrt::apply_frame(gl, p.program, frame_state(r));
+    p.quad.draw(gl);
     gl.Finish();
-    Image img{request.width, request.height, read()};
-    if (img.rgba.size() != static_cast<std::size_t>(request.width) * request.height * 4) {
-      diags.error({}, "reading the rendered image back failed");
-      break;
-    }
-    out.push_back(std::move(img));
+    auto image = read_image(read, request, diags);
+    if (!image) return std::nullopt;
+    out.push_back(std::move(*image));
   }
-  quad.destroy(gl);
-  sbrt::delete_textures(gl, textures);
-  gl.DeleteProgram(compiled.program);
-  if (out.size() != frames.size()) return std::nullopt;
   return out;
 }
 
-}  // namespace
-
-std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
-  std::string error;
-  sbrt::OsmesaOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  auto host = sbrt::OsmesaHost::create(options, &error);
-  if (!host) {
-    diags.error({}, "OSMesa: " + error);
-    return std::nullopt;
-  }
-  return render_with(
-      host->gl(), request, [&] { return host->read_rgba(); }, diags);
-}
-
-std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
-                                       Diagnostics& diags) {
-  std::string error;
-  sbrt::EglOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  options.es_major = es_major;
-  auto host = sbrt::EglHost::create(options, &error);
-  if (!host) {
-    diags.error({}, "EGL: " + error);
-    return std::nullopt;
-  }
-  return render_with(
-      host->gl(), request, [&] { return host->read_rgba(); }, diags);
-}
-
-std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
-                                                const std::vector<FrameSpec>& frames,
-                                                RenderHost host, Diagnostics& diags) {
+// Makes a context of the kind `host` names at the request's size and runs fn(gl, read) in it.
+template <typename Fn>
+auto on_host(RenderHost host, const RenderRequest& request, Diagnostics& diags, Fn fn)
+    -> std::invoke_result_t<Fn, const sbrt::GlApi&, const ReadFn&> {
   std::string error;
   if (host == RenderHost::Osmesa) {
     sbrt::OsmesaOptions options;
@@ -256,8 +235,7 @@ std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
       diags.error({}, "OSMesa: " + error);
       return std::nullopt;
     }
-    return frames_with(
-        h->gl(), request, frames, [&] { return h->read_rgba(); }, diags);
+    return fn(h->gl(), ReadFn([&] { return h->read_rgba(); }));
   }
   sbrt::EglOptions options;
   options.width = request.width;
@@ -268,8 +246,32 @@ std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
     diags.error({}, "EGL: " + error);
     return std::nullopt;
   }
-  return frames_with(
-      h->gl(), request, frames, [&] { return h->read_rgba(); }, diags);
+  return fn(h->gl(), ReadFn([&] { return h->read_rgba(); }));
+}
+
+}  // namespace
+
+std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
+  return on_host(RenderHost::Osmesa, request, diags,
+                 [&](const sbrt::GlApi& gl, const ReadFn& read) {
+                   return render_with(gl, request, read, diags);
+                 });
+}
+
+std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
+                                       Diagnostics& diags) {
+  RenderHost host = es_major == 2 ? RenderHost::EglGles2 : RenderHost::EglGles3;
+  return on_host(host, request, diags, [&](const sbrt::GlApi& gl, const ReadFn& read) {
+    return render_with(gl, request, read, diags);
+  });
+}
+
+std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
+                                                const std::vector<FrameSpec>& frames,
+                                                RenderHost host, Diagnostics& diags) {
+  return on_host(host, request, diags, [&](const sbrt::GlApi& gl, const ReadFn& read) {
+    return frames_with(gl, request, frames, read, diags);
+  });
 }
 
 }  // namespace sb
