@@ -20,13 +20,13 @@
 #include <sstream>
 #include <thread>
 
-#include "bake.h"
-#include "build.h"
-#include "cli_baseline.h"
-#include "fsutil.h"
-#include "pipeline.h"
-#include "report.h"
-#include "spirv_compile.h"
+#include "pipeline/bake.h"
+#include "pipeline/build.h"
+#include "devtools/cli_baseline.h"
+#include "core/fsutil.h"
+#include "pipeline/pipeline.h"
+#include "devtools/report.h"
+#include "pipeline/spirv_compile.h"
 
 namespace {
 

@@ -3,8 +3,6 @@
 add_library(shaderbake_runtime STATIC
   gl_api.cpp
   gl_program.cpp
-  osmesa_host.cpp
-  egl_host.cpp
   camera.cpp
   frame.cpp
   variant_manifest.cpp
@@ -14,8 +12,14 @@ add_library(shaderbake_runtime STATIC
 )
 target_include_directories(shaderbake_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(shaderbake_runtime PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake_runtime PUBLIC glm::glm PkgConfig::OSMESA PkgConfig::EGL
-  nlohmann_json::nlohmann_json OpenSSL::Crypto PkgConfig::STB)
+target_link_libraries(shaderbake_runtime PUBLIC glm::glm nlohmann_json::nlohmann_json
+  OpenSSL::Crypto PkgConfig::STB)
+
+# hosts/: offscreen GL contexts (OSMesa, EGL surfaceless) for the tool, the tests and headless
+# renders. A library of its own, so that an SDL or browser application does not link them.
+add_library(shaderbake_hosts STATIC hosts/osmesa_host.cpp hosts/egl_host.cpp)
+target_compile_options(shaderbake_hosts PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake_hosts PUBLIC shaderbake_runtime PkgConfig::OSMESA PkgConfig::EGL)
 
 # The interactive viewer: SDL2 window and input on top of the runtime (still no compiler libs).
 add_executable(shaderbake-viewer viewer/viewer.cpp)

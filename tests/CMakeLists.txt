@@ -10,7 +10,7 @@ target_compile_definitions(shaderbake_tests PRIVATE
   SB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>"
   SB_VIEWER_EXE="$<TARGET_FILE:shaderbake-viewer>")
-target_link_libraries(shaderbake_tests PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
+target_link_libraries(shaderbake_tests PRIVATE shaderbake_devtools GTest::gtest GTest::gtest_main Threads::Threads)
 add_dependencies(shaderbake_tests shaderbake shaderbake-viewer)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -1,48 +1,73 @@
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/core/version.h @ONLY)
 
-# The core library: every pipeline stage, one source file each. The CLI and the tests link it.
+# The core library: every pipeline stage, one source file each, and what they stand on. The CLI,
+# the developer tools and the tests link it; an application shipping variants links only
+# shaderbake_runtime. Headers are included by folder ("pipeline/bake.h").
 add_library(shaderbake_core STATIC
-  diagnostics.cpp
-  json_source.cpp
-  scene.cpp
-  preprocess.cpp
-  bake.cpp
-  fsutil.cpp
-  source_map.cpp
-  image.cpp
-  textures.cpp
-  render.cpp
-  target.cpp
-  spirv_compile.cpp
-  optimize.cpp
-  emit.cpp
-  fixups.cpp
-  validate.cpp
-  pipeline.cpp
-  manifest.cpp
-  build.cpp
-  cli_baseline.cpp
-  report.cpp
-  report_writers.cpp
-  reference.cpp
+  # core/: what every stage uses (diagnostics, files, the located JSON reader).
+  core/diagnostics.cpp
+  core/fsutil.cpp
+  core/json_source.cpp
+  # scene/: the scene file, its layout as rows, the generated textures.
+  scene/scene.cpp
+  scene/textures.cpp
+  # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
+  pipeline/target.cpp
+  pipeline/preprocess.cpp
+  pipeline/bake.cpp
+  pipeline/source_map.cpp
+  pipeline/spirv_compile.cpp
+  pipeline/optimize.cpp
+  pipeline/emit.cpp
+  pipeline/fixups.cpp
+  pipeline/validate.cpp
+  pipeline/pipeline.cpp
+  pipeline/manifest.cpp
+  pipeline/build.cpp
+  # render/: a shader on an OSMesa or EGL host, and the images it gives.
+  render/image.cpp
+  render/render.cpp
+  # reference/: the float64 CPU tracer, the yardstick for every variant.
+  reference/reference.cpp
 )
 target_include_directories(shaderbake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(shaderbake_core PRIVATE
   SHADERBAKE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders_src")
 target_compile_options(shaderbake_core PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime PkgConfig::STB
-  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt
-  spirv-cross-glsl spirv-cross-core Threads::Threads OpenSSL::Crypto)
+target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime
+  shaderbake_hosts PkgConfig::STB glslang::glslang glslang::SPIRV
+  glslang::glslang-default-resource-limits SPIRV-Tools-opt spirv-cross-glsl spirv-cross-core
+  Threads::Threads OpenSSL::Crypto)
 
-add_executable(shaderbake main.cpp commands.cpp cli_args.cpp render_command.cpp compile_command.cpp
-  build_command.cpp compare_command.cpp reference_command.cpp report_command.cpp manifest_command.cpp)
-target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake PRIVATE shaderbake_core CLI11::CLI11)
-target_compile_definitions(shaderbake PRIVATE SHADERBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-# `shaderbake serve`: a loopback-only static server for the WebGL viewer, on Debian's
-# cpp-httplib (libcpp-httplib-dev; its pkg-config flags select the library's compiled ABI).
+# devtools/: what developers of shaders use beside the pipeline (the report, the Khronos CLI
+# baseline, the loopback server for the WebGL viewer). A library of its own, so that linking
+# the core does not link an HTTP server. `serve` is on Debian's cpp-httplib
+# (libcpp-httplib-dev; its pkg-config flags select the library's compiled ABI).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_sources(shaderbake_core PRIVATE serve.cpp)
-target_link_libraries(shaderbake_core PRIVATE PkgConfig::HTTPLIB)
-target_sources(shaderbake PRIVATE serve_command.cpp)
+add_library(shaderbake_devtools STATIC
+  devtools/cli_baseline.cpp
+  devtools/report.cpp
+  devtools/report_writers.cpp
+  devtools/serve.cpp
+)
+target_compile_options(shaderbake_devtools PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake_devtools PUBLIC shaderbake_core PRIVATE PkgConfig::HTTPLIB)
+
+# cli/: the thin executable, one file per command.
+add_executable(shaderbake
+  cli/main.cpp
+  cli/commands.cpp
+  cli/bake_command.cpp
+  cli/cli_args.cpp
+  cli/render_command.cpp
+  cli/compile_command.cpp
+  cli/build_command.cpp
+  cli/compare_command.cpp
+  cli/reference_command.cpp
+  cli/report_command.cpp
+  cli/manifest_command.cpp
+  cli/serve_command.cpp
+)
+target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake PRIVATE shaderbake_devtools CLI11::CLI11)
+target_compile_definitions(shaderbake PRIVATE SHADERBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

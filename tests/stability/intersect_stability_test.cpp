@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "probe.h"
-#include "reference.h"
+#include "reference/reference.h"
 
 namespace sbst {
 namespace {

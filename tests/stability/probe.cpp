@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "runtime/gl_program.h"
-#include "runtime/osmesa_host.h"
+#include "runtime/hosts/osmesa_host.h"
 
 namespace sbst {
 namespace {

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "bake.h"
-#include "pipeline.h"
-#include "preprocess.h"
+#include "pipeline/bake.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/preprocess.h"
 #include "probe.h"
-#include "reference.h"
-#include "render.h"
-#include "scene.h"
+#include "reference/reference.h"
+#include "render/render.h"
+#include "scene/scene.h"
 
 namespace sbst {
 namespace {

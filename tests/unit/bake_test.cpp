@@ -1,7 +1,7 @@
 // Baking: the shipped scenes bake, unused features leave no code behind, the source map leads
 // every line back to where it was written, and errors in the master shader are reported at
 // their own file and line.
-#include "bake.h"
+#include "pipeline/bake.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "render.h"
-#include "scene.h"
+#include "render/render.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {

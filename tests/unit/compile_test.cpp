@@ -7,14 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "build.h"
-#include "fsutil.h"
-#include "image.h"
-#include "manifest.h"
-#include "source_map.h"
-#include "pipeline.h"
-#include "render.h"
-#include "validate.h"
+#include "pipeline/build.h"
+#include "core/fsutil.h"
+#include "render/image.h"
+#include "pipeline/manifest.h"
+#include "pipeline/source_map.h"
+#include "pipeline/pipeline.h"
+#include "render/render.h"
+#include "pipeline/validate.h"
 
 namespace sb {
 namespace {

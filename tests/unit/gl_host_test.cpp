@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/egl_host.h"
+#include "runtime/hosts/egl_host.h"
 #include "runtime/gl_api.h"
 #include "runtime/gl_program.h"
-#include "runtime/osmesa_host.h"
+#include "runtime/hosts/osmesa_host.h"
 
 // libOSMesa never frees some of what OSMesaMakeCurrent allocates (a bare create, make current,
 // release, destroy program leaks the same 480 bytes), so LeakSanitizer builds of this test

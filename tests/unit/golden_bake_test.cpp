@@ -15,10 +15,10 @@
 #include <unistd.h>
 #include <vector>
 
-#include "bake.h"
-#include "fsutil.h"
+#include "pipeline/bake.h"
+#include "core/fsutil.h"
 #include "golden_util.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {

@@ -14,11 +14,11 @@
 #include <filesystem>
 #include <string>
 
-#include "bake.h"
+#include "pipeline/bake.h"
 #include "golden_util.h"
-#include "image.h"
-#include "render.h"
-#include "scene.h"
+#include "render/image.h"
+#include "render/render.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {

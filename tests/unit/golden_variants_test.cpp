@@ -13,11 +13,11 @@
 #include <string>
 #include <tuple>
 
-#include "fsutil.h"
+#include "core/fsutil.h"
 #include "golden_util.h"
-#include "pipeline.h"
-#include "scene.h"
-#include "target.h"
+#include "pipeline/pipeline.h"
+#include "scene/scene.h"
+#include "pipeline/target.h"
 
 namespace sb {
 namespace {

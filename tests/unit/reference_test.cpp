@@ -1,7 +1,7 @@
 // The float64 reference tracer: it renders what the shader renders (to within float32's error),
 // the same image however many threads draw it, its intersection functions give the analytic
 // answers, and `shaderbake reference` writes PNG and raw float output or reports bad input.
-#include "reference.h"
+#include "reference/reference.h"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +12,10 @@
 #include <fstream>
 #include <string>
 
-#include "bake.h"
-#include "fsutil.h"
-#include "render.h"
-#include "scene.h"
+#include "pipeline/bake.h"
+#include "core/fsutil.h"
+#include "render/render.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "bake.h"
-#include "render.h"
+#include "pipeline/bake.h"
+#include "render/render.h"
 #include "runtime/camera.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string>
 
-#include "image.h"
+#include "render/image.h"
 
 namespace sbrt_test {
 

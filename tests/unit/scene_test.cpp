@@ -1,13 +1,13 @@
 // The scene parser: the shipped scenes load, and every class of bad input is reported at the
 // line and column of the offending value, naming its JSON pointer, with no scene returned.
-#include "scene.h"
+#include "scene/scene.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <string_view>
 
-#include "diagnostics.h"
+#include "core/diagnostics.h"
 
 namespace sb {
 namespace {

@@ -1,5 +1,5 @@
 // `shaderbake serve`'s path resolution, loopback checks and a real request round trip.
-#include "serve.h"
+#include "devtools/serve.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>

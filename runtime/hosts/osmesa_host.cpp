@@ -1,0 +1,109 @@
+#include "runtime/hosts/osmesa_host.h"
+
+#include <GL/osmesa.h>
+
+#include <cstdlib>
+
+#include "runtime/gl_program.h"
+
+namespace sbrt {
+namespace {
+
+void* osmesa_get_proc(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
+
+std::vector<int> context_attribs(const OsmesaOptions& o) {
+  // No depth, stencil or accumulation buffers: a fullscreen-quad ray tracer never uses them.
+  std::vector<int> attribs = {
+      OSMESA_FORMAT,       OSMESA_RGBA,
+      OSMESA_DEPTH_BITS,   0,
+      OSMESA_STENCIL_BITS, 0,
+      OSMESA_ACCUM_BITS,   0,
+      OSMESA_PROFILE,      o.core_profile ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE};
+  // Without an explicit version Mesa picks the highest it offers, which is also the only
+  // request that succeeds whatever MESA_GL_VERSION_OVERRIDE says.
+  if (o.major > 0) {
+    attribs.insert(attribs.end(),
+                   {OSMESA_CONTEXT_MAJOR_VERSION, o.major, OSMESA_CONTEXT_MINOR_VERSION, o.minor});
+  }
+  attribs.push_back(0);
+  return attribs;
+}
+
+std::string creation_failure(const OsmesaOptions& o) {
+  std::string what = std::string("OSMesaCreateContextAttribs failed for a ") +
+                     (o.core_profile ? "core" : "compatibility") + " profile context";
+  if (o.major > 0) what += " of version " + std::to_string(o.major) + "." + std::to_string(o.minor);
+  // The override caps what Mesa offers, and a version above it is refused outright.
+  if (const char* cap = std::getenv("MESA_GL_VERSION_OVERRIDE")) {
+    what += std::string(" (MESA_GL_VERSION_OVERRIDE=") + cap + ")";
+  }
+  return what;
+}
+
+}  // namespace
+
+std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std::string* error) {
+  if (!check_surface_size(options.width, options.height, error)) return nullptr;
+  if (options.major < 0 || options.minor < 0 || (options.major == 0 && options.minor != 0)) {
+    *error = "invalid GL version request " + std::to_string(options.major) + "." +
+             std::to_string(options.minor);
+    return nullptr;
+  }
+  const std::vector<int> attribs = context_attribs(options);
+  OSMesaContext context = OSMesaCreateContextAttribs(attribs.data(), nullptr);
+  if (context == nullptr) {
+    *error = creation_failure(options);
+    return nullptr;
+  }
+  std::unique_ptr<OsmesaHost> host(new OsmesaHost(context));
+  if (!host->attach_buffer(options.width, options.height)) {
+    *error = "OSMesaMakeCurrent failed";
+    return nullptr;
+  }
+  if (!load_gl_api(&host->gl_, &osmesa_get_proc, error)) return nullptr;
+  host->gl_.Viewport(0, 0, host->width_, host->height_);
+  return host;
+}
+
+OsmesaHost::~OsmesaHost() {
+  // OSMesaDestroyContext does not unbind, and a dangling current context would be reused by
+  // the next GL call on this thread.
+  if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(context_);
+}
+
+bool OsmesaHost::make_current() {
+  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) == GL_TRUE;
+}
+
+bool OsmesaHost::attach_buffer(int width, int height) {
+  std::vector<uint8_t> pixels(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+  if (OSMesaMakeCurrent(context_, pixels.data(), GL_UNSIGNED_BYTE, width, height) != GL_TRUE) {
+    return false;
+  }
+  // The old buffer is released only now that Mesa no longer renders into it.
+  buffer_.swap(pixels);
+  width_ = width;
+  height_ = height;
+  return true;
+}
+
+bool OsmesaHost::resize(int width, int height) {
+  std::string ignored;
+  if (!check_surface_size(width, height, &ignored)) return false;
+  if (!attach_buffer(width, height)) {
+    make_current();
+    return false;
+  }
+  // Mesa sizes the viewport only on a context's first MakeCurrent.
+  gl_.Viewport(0, 0, width_, height_);
+  return true;
+}
+
+std::vector<uint8_t> OsmesaHost::read_rgba() const {
+  return read_framebuffer_rgba(gl_, width_, height_);
+}
+
+}  // namespace sbrt

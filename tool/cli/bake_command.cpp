@@ -1,0 +1,56 @@
+// `shaderbake bake --scene S -o OUT.frag`: the baked master (#version 450) and its source map.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/fsutil.h"
+#include "pipeline/bake.h"
+#include "pipeline/source_map.h"
+#include "scene/scene.h"
+
+namespace sb {
+namespace {
+
+int report(const Diagnostics& diags) {
+  std::cerr << format_diagnostics(diags);
+  return diags.has_errors() ? 1 : 0;
+}
+
+struct BakeArgs {
+  std::string scene;
+  std::string output;
+  std::string shader_dir;
+};
+
+int run_bake(const BakeArgs& a) {
+  Diagnostics diags;
+  auto scene = load_scene(a.scene, diags);
+  if (!scene) return report(diags);
+  BakeOptions options{a.shader_dir.empty() ? default_shader_dir()
+                                           : std::filesystem::path(a.shader_dir)};
+  auto baked = bake_scene(*scene, options, diags);
+  if (!baked) return report(diags);
+  std::string error;
+  // The source map first: a baked shader without its map could not report errors properly.
+  if (!write_file_atomic(a.output + ".map.json", source_map_json(baked->fragment), &error) ||
+      !write_file_atomic(a.output, baked->fragment.str(), &error)) {
+    diags.error(SourceLoc{a.output}, error);
+    return report(diags);
+  }
+  return report(diags);
+}
+
+}  // namespace
+
+void register_bake_command(CLI::App& app, CommandRunners& runners) {
+  auto args = std::make_shared<BakeArgs>();
+  auto* cmd = app.add_subcommand("bake", "Specialise the master shader for a scene (#version 450)");
+  cmd->add_option("--scene", args->scene, "Scene file (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "Baked fragment shader to write")->required();
+  cmd->add_option("--shader-dir", args->shader_dir, "Master shader directory");
+  runners["bake"] = [args] { return run_bake(*args); };
+}
+
+}  // namespace sb

@@ -1,0 +1,79 @@
+// `shaderbake build`: the variant matrix of variants/ (or the named variants) into DIR.
+#include <iostream>
+#include <memory>
+
+#include "pipeline/build.h"
+#include "cli/commands.h"
+
+namespace sb {
+namespace {
+
+struct BuildArgs {
+  std::vector<std::string> variants;  // "lite-glsl330" names; empty: all
+  std::string matrix;
+  std::string output;
+  std::string dump;
+  std::string depfile;
+  int jobs = 0;
+  bool no_driver = false;
+  bool timings = false;
+};
+
+int run_build(const BuildArgs& a) {
+  Diagnostics diags;
+  auto print = [&] {
+    std::cerr << format_diagnostics(diags);
+    return diags.has_errors() ? 1 : 0;
+  };
+  auto matrix = load_variant_matrix(a.matrix, diags);
+  if (!matrix) return print();
+  std::vector<VariantRequest> selected;
+  for (const auto& r : *matrix) {
+    std::string stem = std::filesystem::path(r.scene_file).stem().string();
+    std::string name = stem + "-" + target_info(r.target).name;
+    bool wanted = a.variants.empty();
+    for (const auto& v : a.variants) wanted = wanted || v == name || v == stem;
+    if (wanted) selected.push_back(r);
+  }
+  if (selected.empty()) {
+    diags.error({}, "no variant matches the names given");
+    return print();
+  }
+  BuildOptions options;
+  options.output_dir = a.output;
+  options.dump_dir = a.dump;
+  options.depfile = a.depfile;
+  options.jobs = a.jobs;
+  options.validation.driver = !a.no_driver;
+  auto built = build_variants(selected, options, diags);
+  if (!built) return print();
+  for (const auto& v : built->variants) {
+    std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes)";
+    if (a.timings) {
+      for (const auto& [stage, ms] : v.stage_ms) std::cout << " " << stage << "=" << ms << "ms";
+    }
+    std::cout << "\n";
+  }
+  std::cout << built->variants.size() << " variants in " << built->wall_ms << " ms -> "
+            << a.output << "/manifest.json\n";
+  return print();
+}
+
+}  // namespace
+
+void register_build_command(CLI::App& app, CommandRunners& runners) {
+  auto args = std::make_shared<BuildArgs>();
+  args->matrix = (std::filesystem::path(SHADERBAKE_SOURCE_DIR) / "variants/variants.json").string();
+  auto* cmd = app.add_subcommand("build", "Build the variant matrix into DIR with a manifest");
+  cmd->add_option("variants", args->variants, "Variant or scene names (default: all)");
+  cmd->add_option("--matrix", args->matrix, "Variant definitions")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output directory")->required();
+  cmd->add_option("-j,--jobs", args->jobs, "Parallel jobs (default: one per core)");
+  cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
+  cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
+  cmd->add_flag("--timings", args->timings, "Print each variant's time per stage");
+  runners["build"] = [args] { return run_build(*args); };
+}
+
+}  // namespace sb

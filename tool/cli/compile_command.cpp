@@ -1,0 +1,88 @@
+// `shaderbake compile`: one scene, one target, through the whole pipeline.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/fsutil.h"
+#include "pipeline/build.h"
+#include "pipeline/pipeline.h"
+
+namespace sb {
+namespace {
+
+struct CompileArgs {
+  std::string scene;
+  std::string target;
+  std::string opt = "speed";
+  std::string precision = "highp";
+  std::string output;
+  std::string dump;
+  std::string depfile;
+  std::string manifest;
+  std::string shader_dir;
+  bool no_driver = false;
+};
+
+int run_compile(const CompileArgs& a) {
+  Diagnostics diags;
+  auto print = [&] {
+    std::cerr << format_diagnostics(diags);
+    return diags.has_errors() ? 1 : 0;
+  };
+  auto target = target_from_name(a.target);
+  if (!target) {
+    diags.error({}, "unknown target \"" + a.target +
+                        "\" (expected glsl120, glsl330, glsl100es or glsl300es)");
+    return print();
+  }
+  auto opt = opt_level_from_name(a.opt);
+  if (!opt) {
+    diags.error({}, "unknown --opt \"" + a.opt + "\" (expected none, size or speed)");
+    return print();
+  }
+  if (a.precision != "highp" && a.precision != "mediump") {
+    diags.error({}, "unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
+    return print();
+  }
+  VariantRequest request{a.scene, *target, *opt, a.precision == "mediump"};
+  BuildOptions options;
+  options.output_dir = a.output;
+  options.dump_dir = a.dump;
+  options.depfile = a.depfile;
+  options.manifest_path = a.manifest;
+  options.shader_dir = a.shader_dir;
+  options.validation.driver = !a.no_driver;
+  options.jobs = 1;
+  auto built = build_variants({request}, options, diags);
+  if (!built) return print();
+  for (const auto& v : built->variants) {
+    std::cout << "compiled " << v.name << ": " << v.fragment_file << " (" << v.fragment_bytes
+              << " bytes), " << v.vertex_file << "\n";
+  }
+  return print();
+}
+
+}  // namespace
+
+void register_compile_command(CLI::App& app, CommandRunners& runners) {
+  auto args = std::make_shared<CompileArgs>();
+  auto* cmd = app.add_subcommand("compile", "Compile one scene for one target into DIR");
+  cmd->add_option("--scene", args->scene, "Scene file")->required();
+  cmd->add_option("--target", args->target, "glsl120, glsl330, glsl100es or glsl300es")->required();
+  cmd->add_option("--opt", args->opt, "none, size or speed")->capture_default_str();
+  cmd->add_option("--precision", args->precision,
+                  "ES fragment precision: highp (where the host has it) or mediump")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output directory")->required();
+  cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
+  cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_option("--manifest", args->manifest,
+                  "Write the manifest here instead of DIR/manifest.json (paths stay relative "
+                  "to DIR; merge several with `shaderbake manifest`)");
+  cmd->add_option("--shader-dir", args->shader_dir,
+                  "The master shader's directory (default: the installed one)");
+  cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
+  runners["compile"] = [args] { return run_compile(*args); };
+}
+
+}  // namespace sb

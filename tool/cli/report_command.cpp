@@ -1,0 +1,87 @@
+// `shaderbake report`: the sweep of tool/devtools/report.h into DIR (index.html, report.md, results.json).
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "devtools/report.h"
+
+namespace sb {
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> variants;
+  std::string matrix;
+  std::string output;
+  std::string sweep = "quick";
+  std::string size;
+  int frames = 10;
+  int first_frame_reps = 5;
+  bool quiet = false;
+};
+
+int run_report_command(const ReportArgs& a) {
+  Diagnostics diags;
+  auto print = [&] {
+    std::cerr << format_diagnostics(diags);
+    return diags.has_errors() ? 1 : 0;
+  };
+  ReportOptions o;
+  o.output_dir = a.output;
+  o.variants = a.variants;
+  o.matrix_file = a.matrix;
+  o.frames = a.frames;
+  o.first_frame_reps = a.first_frame_reps;
+  o.progress = !a.quiet;
+  if (a.sweep == "quick") {
+    o.sweep = SweepSize::Quick;
+  } else if (a.sweep == "full") {
+    o.sweep = SweepSize::Full;
+  } else {
+    diags.error({}, "unknown --sweep \"" + a.sweep + "\" (expected quick or full)");
+    return print();
+  }
+  if (!a.size.empty()) {
+    std::istringstream in(a.size);
+    char x = 0;
+    if (!(in >> o.width >> x >> o.height) || x != 'x' || !in.eof() || o.width < 8 || o.height < 8 ||
+        o.width > 4096 || o.height > 4096) {
+      diags.error({}, "--size must be WxH between 8x8 and 4096x4096, e.g. 320x240");
+      return print();
+    }
+  }
+  if (a.frames < 10 || a.first_frame_reps < 5) {
+    diags.error({}, "--frames must be at least 10 and --first-frame-reps at least 5");
+    return print();
+  }
+  auto summary = run_report(o, diags);
+  if (!summary) return print();
+  std::cout << "report: " << summary->programs << " programs, " << summary->configurations
+            << " configurations (" << summary->failed << " programs failed) in " << summary->wall_s
+            << " s -> " << a.output << "/index.html, report.md, results.json\n";
+  return print();
+}
+
+}  // namespace
+
+void register_report_command(CLI::App& app, CommandRunners& runners) {
+  auto args = std::make_shared<ReportArgs>();
+  args->matrix = (std::filesystem::path(SHADERBAKE_SOURCE_DIR) / "variants/variants.json").string();
+  auto* cmd = app.add_subcommand(
+      "report",
+      "Measure a sweep of variants under OSMesa and write index.html, report.md, results.json");
+  cmd->add_option("variants", args->variants, "Scene or variant names (default: all)");
+  cmd->add_option("--matrix", args->matrix, "Variant definitions")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output directory")->required();
+  cmd->add_option("--sweep", args->sweep, "quick or full")->capture_default_str();
+  cmd->add_option("--size", args->size, "Render size WxH (default: quick 128x96, full 320x240)");
+  cmd->add_option("--frames", args->frames, "Timed frames per configuration (>= 10)")
+      ->capture_default_str();
+  cmd->add_option("--first-frame-reps", args->first_frame_reps,
+                  "Fresh compiles per program for time to first frame (>= 5)")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  runners["report"] = [args] { return run_report_command(*args); };
+}
+
+}  // namespace sb

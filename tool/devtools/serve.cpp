@@ -1,0 +1,324 @@
+#include "devtools/serve.h"
+
+#include <arpa/inet.h>
+#include <httplib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <mutex>
+#include <optional>
+
+#include "core/fsutil.h"
+
+namespace sb {
+namespace fs = std::filesystem;
+
+namespace {
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// Strict percent-decoding of one path segment: a malformed escape is an error, not a literal.
+std::optional<std::string> percent_decode(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '%') {
+      out += s[i];
+      continue;
+    }
+    if (i + 2 >= s.size()) return std::nullopt;
+    int hi = hex_value(s[i + 1]), lo = hex_value(s[i + 2]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  return out;
+}
+
+// Whether `path` is `root` or lies under it, component by component (so "/a/bc" is not under
+// "/a/b").
+bool is_within(const fs::path& root, const fs::path& path) {
+  auto r = root.begin(), p = path.begin();
+  for (; r != root.end(); ++r, ++p) {
+    if (p == path.end() || *r != *p) return false;
+  }
+  return true;
+}
+
+ResolvedFile refuse(ServeStatus status, std::string reason) {
+  ResolvedFile r;
+  r.status = status;
+  r.reason = std::move(reason);
+  return r;
+}
+
+// Resolves decoded segments under one root; the last may be empty (a trailing slash).
+ResolvedFile resolve_under(const fs::path& root, const std::vector<std::string>& segments) {
+  std::error_code ec;
+  fs::path canonical_root = fs::canonical(root, ec);
+  if (ec) return refuse(ServeStatus::NotFound, "the served directory is missing");
+  fs::path joined = canonical_root;
+  for (const auto& s : segments) {
+    if (!s.empty()) joined /= s;
+  }
+  fs::path resolved = fs::weakly_canonical(joined, ec);
+  if (ec) return refuse(ServeStatus::NotFound, "cannot resolve the path");
+  if (!is_within(canonical_root, resolved)) {
+    return refuse(ServeStatus::Forbidden, "the path leads outside the served directory");
+  }
+  if (fs::is_directory(resolved, ec)) {
+    resolved = fs::weakly_canonical(resolved / "index.html", ec);
+    if (ec || !is_within(canonical_root, resolved)) {
+      return refuse(ServeStatus::Forbidden, "the path leads outside the served directory");
+    }
+  }
+  if (!fs::is_regular_file(resolved, ec)) return refuse(ServeStatus::NotFound, "no such file");
+  ResolvedFile ok;
+  ok.status = ServeStatus::Ok;
+  ok.file = resolved;
+  return ok;
+}
+
+int http_status(ServeStatus s) {
+  switch (s) {
+    case ServeStatus::Ok:
+      return 200;
+    case ServeStatus::BadRequest:
+      return 400;
+    case ServeStatus::Forbidden:
+      return 403;
+    case ServeStatus::NotFound:
+      return 404;
+  }
+  return 500;
+}
+
+}  // namespace
+
+ResolvedFile resolve_request(const std::vector<ServeMount>& mounts, std::string_view raw_target) {
+  std::string_view path = raw_target.substr(0, raw_target.find_first_of("?#"));
+  if (path.empty() || path.front() != '/') {
+    return refuse(ServeStatus::BadRequest, "the request path must start with '/'");
+  }
+  // Split the still-encoded path, so that an encoded '/' can never create a segment boundary.
+  std::vector<std::string> segments;
+  for (std::size_t start = 1;;) {
+    std::size_t end = path.find('/', start);
+    std::string_view raw = path.substr(start, end == std::string_view::npos ? end : end - start);
+    auto decoded = percent_decode(raw);
+    if (!decoded) return refuse(ServeStatus::BadRequest, "malformed percent-encoding");
+    const bool last = end == std::string_view::npos;
+    if (decoded->empty() && !last) {
+      return refuse(ServeStatus::Forbidden, "empty path segment (an absolute path?)");
+    }
+    if (decoded->find_first_of(std::string_view("/\\\0", 3)) != std::string::npos) {
+      return refuse(ServeStatus::Forbidden, "encoded separator or NUL in the path");
+    }
+    if (!decoded->empty() && decoded->front() == '.') {
+      return refuse(ServeStatus::Forbidden, "'.', '..' and hidden files are not served");
+    }
+    segments.push_back(std::move(*decoded));
+    if (last) break;
+    start = end + 1;
+  }
+  // Longest prefix first: "/variants/" before "/".
+  const ServeMount* best = nullptr;
+  for (const auto& m : mounts) {
+    if (path.substr(0, m.prefix.size()) == m.prefix &&
+        (!best || m.prefix.size() > best->prefix.size())) {
+      best = &m;
+    }
+  }
+  if (!best) return refuse(ServeStatus::NotFound, "no such file");
+  // The prefix's own segments ("/variants/" -> 1) are not part of the file path.
+  std::size_t skip =
+      static_cast<std::size_t>(std::count(best->prefix.begin(), best->prefix.end(), '/') - 1);
+  if (skip > segments.size()) return refuse(ServeStatus::NotFound, "no such file");
+  std::vector<std::string> rest(segments.begin() + static_cast<std::ptrdiff_t>(skip),
+                                segments.end());
+  return resolve_under(best->root, rest);
+}
+
+bool is_loopback_host(std::string_view host) {
+  if (host == "localhost") return true;
+  std::string h(host);
+  in_addr v4{};
+  if (inet_pton(AF_INET, h.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  if (inet_pton(AF_INET6, h.c_str(), &v6) == 1) return IN6_IS_ADDR_LOOPBACK(&v6);
+  return false;
+}
+
+bool is_loopback_host_header(std::string_view header) {
+  std::string_view host = header;
+  if (!host.empty() && host.front() == '[') {
+    auto close = host.find(']');
+    if (close == std::string_view::npos) return false;
+    std::string_view after = host.substr(close + 1);
+    if (!after.empty() && after.front() != ':') return false;
+    host = host.substr(1, close - 1);
+  } else {
+    host = host.substr(0, host.find(':'));
+  }
+  return is_loopback_host(host);
+}
+
+std::string content_type_for(const fs::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".html" || ext == ".htm") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".json") return "application/json";
+  if (ext == ".png") return "image/png";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".frag" || ext == ".vert" || ext == ".glsl" || ext == ".txt" || ext == ".md") {
+    return "text/plain; charset=utf-8";
+  }
+  return "application/octet-stream";
+}
+
+struct StaticServer::Impl {
+  ServeOptions options;
+  std::vector<ServeMount> mounts;
+  httplib::Server server;
+  int port = 0;
+  std::mutex log_mutex;
+
+  void log(const httplib::Request& req, int status, const std::string& reason) {
+    if (!options.log_requests) return;
+    std::lock_guard<std::mutex> lock(log_mutex);
+    std::cerr << status << " " << req.method << " " << req.target;
+    if (!reason.empty()) std::cerr << " (" << reason << ")";
+    std::cerr << "\n";
+  }
+
+  void refuse(const httplib::Request& req, httplib::Response& res, int status,
+              const std::string& reason) {
+    res.status = status;
+    res.set_content(reason + "\n", "text/plain; charset=utf-8");
+    log(req, status, reason);
+  }
+
+  void serve_file(const httplib::Request& req, httplib::Response& res) {
+    ResolvedFile r = resolve_request(mounts, req.target);
+    if (r.status != ServeStatus::Ok) return refuse(req, res, http_status(r.status), r.reason);
+    std::string error;
+    auto data = read_file(r.file, &error);
+    if (!data) return refuse(req, res, 404, "unreadable");
+    res.status = 200;
+    res.set_content(std::move(*data), content_type_for(r.file).c_str());
+    log(req, 200, "");
+  }
+
+  void install_handlers() {
+    server.set_default_headers({{"X-Content-Type-Options", "nosniff"},
+                                {"Cache-Control", "no-cache"},
+                                {"Cross-Origin-Resource-Policy", "same-origin"}});
+    server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      if (!is_loopback_host_header(req.get_header_value("Host"))) {
+        refuse(req, res, 403, "the Host header must name a loopback address");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      // Methods with a body get their own handlers below (httplib reads the body first, so
+      // keep-alive stays in step); everything else that is not GET or HEAD ends here.
+      static const char* const kRouted[] = {"GET",   "HEAD",   "POST",   "PUT",
+                                            "PATCH", "DELETE", "OPTIONS"};
+      if (std::find(std::begin(kRouted), std::end(kRouted), req.method) == std::end(kRouted)) {
+        method_not_allowed(req, res);
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
+    // [\s\S]: a decoded path may hold a newline, which "." does not match.
+    const std::string any = R"([\s\S]*)";
+    server.Get(
+        any, [this](const httplib::Request& req, httplib::Response& res) { serve_file(req, res); });
+    auto reject = [this](const httplib::Request& req, httplib::Response& res) {
+      method_not_allowed(req, res);
+    };
+    server.Post(any, reject);
+    server.Put(any, reject);
+    server.Patch(any, reject);
+    server.Delete(any, reject);
+    server.Options(any, reject);
+  }
+
+  void method_not_allowed(const httplib::Request& req, httplib::Response& res) {
+    res.set_header("Allow", "GET, HEAD");
+    refuse(req, res, 405, "read-only server: only GET and HEAD");
+  }
+};
+
+StaticServer::StaticServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+StaticServer::~StaticServer() = default;
+
+std::unique_ptr<StaticServer> StaticServer::create(const ServeOptions& options,
+                                                   Diagnostics& diags) {
+  if (!is_loopback_host(options.host)) {
+    diags.error({}, "--host " + options.host +
+                        " is not a loopback address: shaderbake serve binds only to 127.0.0.1, "
+                        "::1 or localhost");
+    return nullptr;
+  }
+  if (options.port < 0 || options.port > 65535) {
+    diags.error({}, "--port must be in 0..65535 (0: any free port)");
+    return nullptr;
+  }
+  std::error_code ec;
+  for (const auto* dir : {&options.variants_dir, &options.web_dir}) {
+    if (!fs::is_directory(*dir, ec)) {
+      diags.error(SourceLoc{dir->string()}, "not a directory");
+      return nullptr;
+    }
+  }
+  if (!fs::is_regular_file(options.variants_dir / "manifest.json", ec)) {
+    diags.warning(SourceLoc{options.variants_dir.string()},
+                  "no manifest.json here (build one with `shaderbake build -o DIR`)");
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->mounts = {{"/variants/", options.variants_dir}, {"/", options.web_dir}};
+  impl->install_handlers();
+  std::string host = options.host == "localhost" ? "127.0.0.1" : options.host;
+  impl->options.host = host;
+  if (options.port == 0) {
+    impl->port = impl->server.bind_to_any_port(host);
+  } else if (impl->server.bind_to_port(host, options.port)) {
+    impl->port = options.port;
+  } else {
+    impl->port = -1;
+  }
+  if (impl->port <= 0) {
+    diags.error(
+        {}, "cannot listen on " + host + ":" + std::to_string(options.port) + " (port in use?)");
+    return nullptr;
+  }
+  return std::unique_ptr<StaticServer>(new StaticServer(std::move(impl)));
+}
+
+int StaticServer::port() const {
+  return impl_->port;
+}
+
+std::string StaticServer::url() const {
+  const std::string& h = impl_->options.host;
+  std::string host = h.find(':') != std::string::npos ? "[" + h + "]" : h;
+  return "http://" + host + ":" + std::to_string(impl_->port) + "/";
+}
+
+bool StaticServer::run() {
+  return impl_->server.listen_after_bind();
+}
+
+void StaticServer::stop() {
+  impl_->server.stop();
+}
+
+}  // namespace sb

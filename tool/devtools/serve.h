@@ -1,0 +1,76 @@
+// `shaderbake serve`: a read-only static HTTP server for a variant directory and the WebGL
+// viewer, bound to loopback only. The page is served at "/" (from runtime/web) and the variant
+// directory under "/variants/". Nothing outside those two roots is reachable: every request
+// path is decoded segment by segment, "."/".."/dot-files, encoded separators and empty
+// segments are refused, and the joined path is resolved (symlinks included) and must stay
+// under its root's canonical path.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/diagnostics.h"
+
+namespace sb {
+
+// One served root: request paths starting with `prefix` ("/variants/", "/") map to `root`.
+struct ServeMount {
+  std::string prefix;
+  std::filesystem::path root;
+};
+
+enum class ServeStatus { Ok, BadRequest, Forbidden, NotFound };
+
+struct ResolvedFile {
+  ServeStatus status = ServeStatus::NotFound;
+  std::filesystem::path file;  // set when Ok: a regular file under its mount's root
+  std::string reason;          // why a request was refused, for the log and the response body
+};
+
+// Maps a raw (percent-encoded) request target such as "/variants/manifest.json?x=1" to a file
+// under the first mount whose prefix matches, longest prefix first. A directory serves its
+// index.html.
+ResolvedFile resolve_request(const std::vector<ServeMount>& mounts, std::string_view raw_target);
+
+// True for 127.0.0.0/8, ::1 and "localhost": the only addresses `serve` binds to.
+bool is_loopback_host(std::string_view host);
+// True when an HTTP Host header ("127.0.0.1:8080", "localhost", "[::1]:80") names loopback;
+// refusing other names keeps DNS-rebinding pages from reading the server.
+bool is_loopback_host_header(std::string_view host_header);
+
+// Content-Type by extension: .html, .js, .json, .png, .frag/.vert as text/plain, else
+// application/octet-stream.
+std::string content_type_for(const std::filesystem::path& file);
+
+struct ServeOptions {
+  std::filesystem::path variants_dir;
+  std::filesystem::path web_dir;
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port
+  bool log_requests = true;
+};
+
+class StaticServer {
+ public:
+  // Checks the directories and the host (loopback only) and binds the port; errors go to diags.
+  static std::unique_ptr<StaticServer> create(const ServeOptions& options, Diagnostics& diags);
+  ~StaticServer();
+  StaticServer(const StaticServer&) = delete;
+  StaticServer& operator=(const StaticServer&) = delete;
+
+  int port() const;
+  std::string url() const;  // "http://127.0.0.1:PORT/"
+  // Serves until stop() is called from another thread; false if the listener failed.
+  bool run();
+  void stop();
+
+ private:
+  struct Impl;
+  explicit StaticServer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sb

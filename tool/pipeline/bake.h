@@ -1,0 +1,60 @@
+// Baking: the scene's objects, materials, lights and pinned settings become GLSL constants
+// in the master shader, and every part the scene does not use is left out.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "pipeline/preprocess.h"
+#include "scene/scene.h"
+
+namespace sb {
+
+struct UniformInfo {
+  std::string name;
+  std::string type;  // GLSL type: "vec3", "float", "int", "bool", "sampler2D"
+  std::string role;  // "camera", "time", "setting", "texture"
+};
+
+struct SamplerBinding {
+  std::string uniform;  // "t_earth"
+  std::string texture;  // the scene's texture name
+  int unit = 0;
+};
+
+struct BakedShader {
+  SourceText fragment;  // #version 450, OpenGL semantics
+  SourceText vertex;
+  FeatureFlags features;
+  std::vector<UniformInfo> uniforms;  // both stages, in binding order
+  std::vector<SamplerBinding> samplers;
+  std::vector<std::string> live_settings;
+  int max_depth = 8;    // the deepest ray level the shader can trace
+  int trace_steps = 8;  // the trace loop's constant bound
+  int max_loop_trips = 8;  // the largest bound of a loop that is never unrolled
+};
+
+struct BakeOptions {
+  std::filesystem::path shader_dir;  // holds tracer.frag, quad.vert and their includes
+  // Each table NAME is read through `T NAME_at(int i)`. Normally that returns a constant
+  // array's element; with table_functions it is a balanced tree of comparisons over the rows'
+  // constants instead, for targets without constant arrays (GLSL ES 1.00): the scene loops
+  // then stay loops (SB_SCENE_LOOP is not unrolled) rather than one copy per object.
+  bool table_functions = false;
+  // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP, so
+  // that the master's precision-dependent constants (the secondary-ray offsets) follow.
+  bool mediump = false;
+};
+
+std::filesystem::path default_shader_dir();
+
+std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,
+                                      Diagnostics& diags);
+
+// A float as a GLSL literal that reads back to the same float32 ("1.0", "-0.25", "1e-06").
+std::string glsl_float(double v);
+
+}  // namespace sb

@@ -1,0 +1,241 @@
+#include "pipeline/build.h"
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/fsutil.h"
+#include "render/image.h"
+#include "core/json_source.h"
+#include "pipeline/manifest.h"
+#include "pipeline/spirv_compile.h"
+#include "scene/textures.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Job {
+  const VariantRequest* request = nullptr;
+  const Scene* scene = nullptr;
+  std::optional<CompiledVariant> result;
+  Diagnostics diags;
+};
+
+std::string variant_name(const Scene& scene, Target target) {
+  return scene.name + "-" + target_info(target).name;
+}
+
+void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
+  int workers = options.jobs > 0 ? options.jobs
+                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  initialize_glslang();
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      Job& job = jobs[i];
+      CompileOptions co;
+      co.target = job.request->target;
+      co.opt = job.request->opt;
+      co.force_mediump = job.request->force_mediump;
+      co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
+      co.validation = options.validation;
+      co.keep_intermediates = !options.dump_dir.empty();
+      job.result = compile_variant(*job.scene, co, job.diags);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < std::min<int>(workers, static_cast<int>(jobs.size())); ++i) {
+    threads.emplace_back(work);
+  }
+  work();
+  for (auto& t : threads) t.join();
+}
+
+bool write_output(const fs::path& path, const std::string& text, Diagnostics& diags) {
+  std::string error;
+  if (write_file_atomic(path, text, &error)) return true;
+  diags.error(SourceLoc{path.string()}, error);
+  return false;
+}
+
+// Textures a set of variants samples, generated once each: name -> manifest file entry.
+bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
+                    std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
+                    nlohmann::json& listing, Diagnostics& diags) {
+  std::map<std::string, ManifestFile> written;  // file path -> entry
+  for (const Job& job : jobs) {
+    for (const auto& s : job.result->baked.samplers) {
+      const TextureDef* def = nullptr;
+      for (const auto& t : job.scene->textures) {
+        if (t.name == s.texture) def = &t;
+      }
+      std::string rel = "textures/" + def->generator + "-" + std::to_string(def->width) + "x" +
+                        std::to_string(def->height) + ".png";
+      if (!written.count(rel)) {
+        auto kind = texture_kind_from_name(def->generator);
+        Image image = generate_texture(*kind, def->width, def->height);
+        std::string error;
+        fs::create_directories(dir / "textures");
+        if (!write_png_atomic(dir / rel, image, &error)) {
+          diags.error(SourceLoc{(dir / rel).string()}, error);
+          return false;
+        }
+        std::string bytes = read_file(dir / rel, &error).value_or("");
+        written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
+        listing.push_back({{"path", rel}, {"sha256", written[rel].sha256},
+                           {"bytes", bytes.size()}, {"generator", def->generator},
+                           {"width", def->width}, {"height", def->height}});
+      }
+      out[job.scene][s.texture] = written[rel];
+    }
+  }
+  return true;
+}
+
+void write_dumps(const Job& job, const std::string& name, const fs::path& dir, Diagnostics& diags) {
+  fs::create_directories(dir);
+  for (const auto& [stage, text] : job.result->intermediates) {
+    std::string ext = stage.substr(stage.find('.'));
+    std::string base = stage.substr(0, stage.find('.'));
+    write_output(dir / (name + "." + base + ".vert" + ext), text.vertex, diags);
+    write_output(dir / (name + "." + base + ".frag" + ext), text.fragment, diags);
+  }
+}
+
+std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
+  std::set<std::string> deps;
+  for (const Job& job : jobs) {
+    deps.insert(fs::absolute(job.request->scene_file).lexically_normal().string());
+    for (const auto& d : job.result->baked.fragment.dependencies) deps.insert(d);
+    for (const auto& d : job.result->baked.vertex.dependencies) deps.insert(d);
+  }
+  auto escape = [](const std::string& s) {
+    std::string out;
+    for (char c : s) {
+      if (c == ' ') out += '\\';
+      out += c;
+    }
+    return out;
+  };
+  std::string text = escape(target.string()) + ":";
+  for (const auto& d : deps) text += " \\\n  " + escape(d);
+  return text + "\n";
+}
+
+}  // namespace
+
+std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& file,
+                                                              Diagnostics& diags) {
+  auto doc = load_json(file, diags);
+  if (!doc) return std::nullopt;
+  std::vector<VariantRequest> out;
+  const auto& root = doc->root;
+  if (!root.is_object() || !root.contains("variants") || !root["variants"].is_array()) {
+    diags.error(doc->loc(""), "expected {\"variants\": [...]}");
+    return std::nullopt;
+  }
+  for (std::size_t i = 0; i < root["variants"].size(); ++i) {
+    const auto& v = root["variants"][i];
+    std::string ptr = "/variants/" + std::to_string(i);
+    if (!v.is_object() || !v.contains("scene") || !v["scene"].is_string() ||
+        !v.contains("targets") || !v["targets"].is_array()) {
+      diags.error(doc->loc(ptr), ptr + ": expected {\"scene\": FILE, \"targets\": [...]}");
+      return std::nullopt;
+    }
+    OptLevel opt = OptLevel::Speed;
+    if (v.contains("opt")) {
+      auto o = v["opt"].is_string() ? opt_level_from_name(v["opt"].get<std::string>()) : std::nullopt;
+      if (!o) {
+        diags.error(doc->loc(ptr + "/opt"), ptr + "/opt: expected none, size or speed");
+        return std::nullopt;
+      }
+      opt = *o;
+    }
+    for (std::size_t k = 0; k < v["targets"].size(); ++k) {
+      const auto& t = v["targets"][k];
+      auto target = t.is_string() ? target_from_name(t.get<std::string>()) : std::nullopt;
+      std::string tptr = ptr + "/targets/" + std::to_string(k);
+      if (!target) {
+        diags.error(doc->loc(tptr), tptr + ": unknown target (expected glsl120, glsl330, "
+                                           "glsl100es or glsl300es)");
+        return std::nullopt;
+      }
+      out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt});
+    }
+  }
+  return out;
+}
+
+std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& requests,
+                                          const BuildOptions& options, Diagnostics& diags) {
+  auto start = Clock::now();
+  std::map<std::string, std::optional<Scene>> scenes;
+  for (const auto& r : requests) {
+    if (!scenes.count(r.scene_file)) scenes[r.scene_file] = load_scene(r.scene_file, diags);
+  }
+  if (diags.has_errors()) return std::nullopt;
+  std::vector<Job> jobs(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    jobs[i].request = &requests[i];
+    jobs[i].scene = &*scenes[requests[i].scene_file];
+  }
+  run_jobs(jobs, options);
+  bool ok = true;
+  for (Job& job : jobs) {
+    diags.append(job.diags);
+    ok = ok && job.result.has_value();
+  }
+  if (!ok) return std::nullopt;
+
+  std::error_code ec;
+  fs::create_directories(options.output_dir, ec);
+  if (ec || !fs::is_directory(options.output_dir)) {
+    diags.error(SourceLoc{options.output_dir.string()},
+                "cannot create output directory: " + ec.message());
+    return std::nullopt;
+  }
+  std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
+  nlohmann::json texture_listing = nlohmann::json::array();
+  if (!write_textures(jobs, options.output_dir, textures, texture_listing, diags)) {
+    return std::nullopt;
+  }
+  BuildResult result;
+  nlohmann::json entries = nlohmann::json::array();
+  for (const Job& job : jobs) {
+    const CompiledVariant& v = *job.result;
+    std::string name = variant_name(*job.scene, job.request->target);
+    if (job.request->force_mediump) name += "-mediump";
+    ManifestFile vert{name + ".vert", sha256_hex(v.vertex), v.vertex.size()};
+    ManifestFile frag{name + ".frag", sha256_hex(v.fragment), v.fragment.size()};
+    if (!write_output(options.output_dir / vert.path, v.vertex, diags) ||
+        !write_output(options.output_dir / frag.path, v.fragment, diags)) {
+      return std::nullopt;
+    }
+    if (!options.dump_dir.empty()) write_dumps(job, name, options.dump_dir, diags);
+    entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
+                                             job.request->opt, job.request->force_mediump, v,
+                                             vert, frag,
+                                             textures[job.scene]));
+    result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
+  }
+  fs::path manifest =
+      options.manifest_path.empty() ? options.output_dir / "manifest.json" : options.manifest_path;
+  if (!options.manifest_path.empty()) fs::create_directories(manifest.parent_path(), ec);
+  if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
+    return std::nullopt;
+  }
+  if (!options.depfile.empty() &&
+      !write_output(options.depfile, depfile_text(jobs, manifest), diags)) {
+    return std::nullopt;
+  }
+  result.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace sb

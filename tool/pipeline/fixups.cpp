@@ -1,0 +1,148 @@
+#include "pipeline/fixups.h"
+
+#include <regex>
+#include <sstream>
+#include <vector>
+
+namespace sb {
+namespace {
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos)) {
+    s.replace(pos, from.size(), to);
+    pos += to.size();
+  }
+}
+
+// `for (int i = 0; i < 3; a = b, i++)`: SPIRV-Cross puts phi copies into the increment,
+// which Appendix A forbids. They move to the end of the body, which is exact when the body has
+// no `continue` (it would skip them); otherwise the loop is refused.
+bool hoist_continue_copies(std::vector<std::string>& lines, std::size_t header,
+                           const std::smatch& m, Diagnostics& diags, const char* target) {
+  std::string indent = m[1].str();
+  std::size_t open = header + 1;
+  if (open >= lines.size() || lines[open] != indent + "{") return false;
+  std::size_t close = open + 1;
+  while (close < lines.size() && lines[close] != indent + "}") {
+    if (lines[close].find("continue;") != std::string::npos) {
+      diags.error({}, std::string(target) + ": emitted line " + std::to_string(header + 1) +
+                          ": loop with continue and phi copies cannot be made canonical");
+      return false;
+    }
+    ++close;
+  }
+  if (close >= lines.size()) return false;
+  std::vector<std::string> copies;
+  std::string list = m[5].str();
+  std::size_t start = 0;
+  for (std::size_t comma = list.find(", "); ; comma = list.find(", ", start)) {
+    copies.push_back(indent + "    " + list.substr(start, comma - start) + ";");
+    if (comma == std::string::npos) break;
+    start = comma + 2;
+  }
+  lines[header] = indent + "for (int " + m[2].str() + " = " + m[3].str() + "; " + m[2].str() +
+                  " < " + m[4].str() + "; " + m[2].str() + "++)";
+  lines.insert(lines.begin() + static_cast<long>(close), copies.begin(), copies.end());
+  return true;
+}
+
+// GLSL ES 1.00 (Appendix A) allows only `for (int i = C; i < C; i++)`-shaped loops. After
+// unrolling, the loops left are the master's constant-bound loops (the trace loop, the light
+// loop); SPIRV-Cross writes them as `for (;;)` with the exit test inside, because their
+// loop-carried values are phis. `for (;;)` -> `for (int sb_loopN = 0; sb_loopN < M + 1;
+// sb_loopN++)` is exact when M is at least the loop's own trip count, since the loop still
+// leaves by its own test first; `continue` keeps its meaning. M is the largest constant loop
+// bound of the baked source.
+bool canonicalise_loops(std::vector<std::string>& lines, int max_loop_trips, Diagnostics& diags,
+                        const char* target) {
+  static const std::regex kCanonical(
+      R"(^\s*for \(int (\w+) = -?\d+; \1 (<|<=|>|>=|!=) -?\d+; (\1\+\+|\1--|\+\+\1|--\1)\)\s*$)");
+  static const std::regex kForever(R"(^(\s*)for \(;;\)\s*$)");
+  static const std::regex kWhile(R"(^\s*(while \(|do\s*$|\} while \())");
+  static const std::regex kPhiCopies(
+      R"(^(\s*)for \(int (\w+) = (-?\d+); \2 < (-?\d+); ((?:\w+ = \w+, )*\w+ = \w+), \2\+\+\)\s*$)");
+  int rewritten = 0;
+  bool ok = true;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string& line = lines[i];
+    std::smatch m;
+    if (std::regex_match(line, m, kForever)) {
+      if (max_loop_trips <= 0) {
+        diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
+                            ": an unbounded loop where the source has none");
+        ok = false;
+      }
+      std::string var = "sb_loop" + std::to_string(rewritten);
+      line = m[1].str() + "for (int " + var + " = 0; " + var + " < " +
+             std::to_string(max_loop_trips + 1) + "; " + var + "++)";
+      ++rewritten;
+    } else if (std::regex_match(line, m, kPhiCopies)) {
+      if (!hoist_continue_copies(lines, i, m, diags, target)) ok = false;
+    } else if (line.find("for (") != std::string::npos && !std::regex_match(line, kCanonical)) {
+      diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
+                          ": loop is not in GLSL ES 1.00 canonical form: " + line);
+      ok = false;
+    } else if (std::regex_search(line, kWhile)) {
+      diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
+                          ": while/do loops are not allowed in GLSL ES 1.00: " + line);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// highp where the host has it; GLSL ES 1.00 and 3.00 fragment shaders need not support it.
+void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i] == "precision highp float;") {
+      std::vector<std::string> block = {
+          "#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;",
+          "precision highp int;",              "#else",
+          "precision mediump float;",          "precision mediump int;",
+          "#endif"};
+      if (force_mediump) block = {"precision mediump float;", "precision mediump int;"};
+      lines.erase(lines.begin() + static_cast<long>(i));
+      if (i < lines.size() && lines[i] == "precision highp int;") {
+        lines.erase(lines.begin() + static_cast<long>(i));
+      }
+      lines.insert(lines.begin() + static_cast<long>(i), block.begin(), block.end());
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,
+                                               Diagnostics& diags) {
+  const TargetInfo& info = target_info(ctx.target);
+  std::string text = glsl;
+  bool legacy = ctx.target == Target::Glsl120 || ctx.target == Target::Glsl100es;
+  if (legacy && ctx.stage == Stage::Fragment) replace_all(text, "gl_FragData[0]", "gl_FragColor");
+  std::vector<std::string> lines = split_lines(text);
+  std::erase_if(lines, [](const std::string& l) {
+    return l.rfind("#extension GL_ARB_shading_language_420pack", 0) == 0;
+  });
+  if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines, ctx.force_mediump);
+  if (ctx.target == Target::Glsl100es &&
+      !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
+    return std::nullopt;
+  }
+  return join_lines(lines);
+}
+
+}  // namespace sb

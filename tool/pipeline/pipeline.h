@@ -1,0 +1,47 @@
+// One variant, start to end: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups ->
+// validation. Each stage takes the previous stage's result; nothing is written here.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/bake.h"
+#include "core/diagnostics.h"
+#include "scene/scene.h"
+#include "pipeline/target.h"
+#include "pipeline/validate.h"
+
+namespace sb {
+
+struct CompileOptions {
+  Target target = Target::Glsl330;
+  OptLevel opt = OptLevel::Speed;
+  std::filesystem::path shader_dir;
+  ValidationOptions validation;
+  bool keep_intermediates = false;  // for --dump
+  bool force_mediump = false;       // ES fragment shaders: mediump even where highp exists
+};
+
+struct StageOutput {
+  std::string vertex;
+  std::string fragment;
+};
+
+struct CompiledVariant {
+  std::string vertex;    // final target GLSL
+  std::string fragment;
+  BakedShader baked;
+  std::map<std::string, double> stage_ms;  // "bake", "glslang", "spirv-opt", "spirv-cross", ...
+  std::map<std::string, StageOutput> intermediates;  // when keep_intermediates
+  ValidationReport validation;
+};
+
+std::optional<CompiledVariant> compile_variant(const Scene& scene, const CompileOptions& options,
+                                               Diagnostics& diags);
+
+// The named feature flags a variant kept ("torus", "shadows", ...), for the manifest.
+std::vector<std::string> kept_features(const BakedShader& baked);
+
+}  // namespace sb

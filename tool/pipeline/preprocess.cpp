@@ -1,0 +1,266 @@
+#include "pipeline/preprocess.h"
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+namespace sb {
+namespace {
+
+std::string trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  std::size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// Evaluates an #if expression over feature flags: identifiers, 0, 1, !, &&, ||, parentheses.
+class FlagExpression {
+ public:
+  FlagExpression(const std::string& text, const FeatureFlags& flags) : s_(text), flags_(flags) {}
+
+  std::optional<bool> evaluate(std::string* error) {
+    bool v = or_expr();
+    skip();
+    if (error_.empty() && pos_ != s_.size()) error_ = "unexpected '" + s_.substr(pos_) + "'";
+    if (!error_.empty()) {
+      *error = error_;
+      return std::nullopt;
+    }
+    return v;
+  }
+
+ private:
+  void skip() {
+    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+  }
+  bool eat(const char* tok) {
+    skip();
+    std::string t(tok);
+    if (s_.compare(pos_, t.size(), t) == 0) {
+      pos_ += t.size();
+      return true;
+    }
+    return false;
+  }
+  bool or_expr() {
+    bool v = and_expr();
+    while (eat("||")) v = and_expr() || v;
+    return v;
+  }
+  bool and_expr() {
+    bool v = unary();
+    while (eat("&&")) v = unary() && v;
+    return v;
+  }
+  bool unary() {
+    if (eat("!")) return !unary();
+    if (eat("(")) {
+      bool v = or_expr();
+      if (!eat(")")) fail("expected ')'");
+      return v;
+    }
+    skip();
+    std::size_t start = pos_;
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) ||
+                                s_[pos_] == '_')) {
+      ++pos_;
+    }
+    std::string word = s_.substr(start, pos_ - start);
+    if (word == "0" || word == "1") return word == "1";
+    if (word.empty()) {
+      fail("expected a feature flag");
+      return false;
+    }
+    auto it = flags_.find(word);
+    if (it == flags_.end()) {
+      fail("unknown feature flag '" + word + "'");
+      return false;
+    }
+    return it->second;
+  }
+  void fail(const std::string& message) {
+    if (error_.empty()) error_ = message;
+  }
+
+  const std::string& s_;
+  const FeatureFlags& flags_;
+  std::size_t pos_ = 0;
+  std::string error_;
+};
+
+struct Conditional {
+  bool active;      // lines in the current branch are kept
+  bool taken;       // some branch of this #if was already kept
+  bool parent_active;
+  SourceLoc loc;
+};
+
+class Preprocessor {
+ public:
+  Preprocessor(const FeatureFlags& flags, const VirtualInclude& vi, Diagnostics& diags)
+      : flags_(flags), virtual_include_(vi), diags_(diags) {}
+
+  bool include_file(const std::filesystem::path& path, const SourceLoc& from);
+  SourceText take() { return std::move(out_); }
+
+ private:
+  bool process_line(const std::string& line, const SourceLoc& loc,
+                    const std::filesystem::path& dir, std::vector<Conditional>& stack);
+  bool directive(const std::string& word, const std::string& rest, const SourceLoc& loc,
+                 const std::filesystem::path& dir, std::vector<Conditional>& stack);
+  std::optional<bool> condition(const std::string& expr, const SourceLoc& loc);
+  bool include(const std::string& rest, const SourceLoc& loc, const std::filesystem::path& dir);
+
+  const FeatureFlags& flags_;
+  const VirtualInclude& virtual_include_;
+  Diagnostics& diags_;
+  SourceText out_;
+  std::vector<std::string> include_stack_;
+};
+
+bool Preprocessor::include_file(const std::filesystem::path& path, const SourceLoc& from) {
+  std::string name = path.lexically_normal().string();
+  for (const auto& open : include_stack_) {
+    if (open == name) {
+      diags_.error(from, "include cycle: \"" + name + "\" includes itself");
+      return false;
+    }
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags_.error(from, "cannot open include file \"" + name + "\"");
+    return false;
+  }
+  out_.dependencies.insert(std::filesystem::absolute(path).lexically_normal().string());
+  include_stack_.push_back(name);
+  std::vector<Conditional> stack;
+  std::string line;
+  int number = 0;
+  bool ok = true;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    ok = process_line(line, SourceLoc{name, number, 0}, path.parent_path(), stack) && ok;
+  }
+  for (const auto& open : stack) {
+    diags_.error(open.loc, "#if without #endif");
+    ok = false;
+  }
+  include_stack_.pop_back();
+  return ok;
+}
+
+bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc,
+                                const std::filesystem::path& dir,
+                                std::vector<Conditional>& stack) {
+  std::string t = trim(line);
+  bool active = stack.empty() || stack.back().active;
+  if (!t.empty() && t[0] == '#') {
+    std::string body = trim(t.substr(1));
+    std::size_t end = 0;
+    while (end < body.size() && std::isalpha(static_cast<unsigned char>(body[end]))) ++end;
+    std::string word = body.substr(0, end);
+    std::string rest = trim(body.substr(end));
+    if (word == "if" || word == "elif" || word == "else" || word == "endif" ||
+        (word == "include" && active)) {
+      SourceLoc at = loc;
+      at.column = static_cast<int>(line.find('#')) + 1;
+      return directive(word, rest, at, dir, stack);
+    }
+    if (word == "ifdef" || word == "ifndef") {
+      diags_.error(loc, "#" + word + " is not allowed in the master shader: use #if FLAG");
+      return false;
+    }
+  }
+  if (active) out_.lines.push_back(SourceLine{line, loc});
+  return true;
+}
+
+bool Preprocessor::directive(const std::string& word, const std::string& rest,
+                             const SourceLoc& loc, const std::filesystem::path& dir,
+                             std::vector<Conditional>& stack) {
+  bool active = stack.empty() || stack.back().active;
+  if (word == "include") return include(rest, loc, dir);
+  if (word == "if") {
+    std::optional<bool> v = active ? condition(rest, loc) : std::optional<bool>(false);
+    stack.push_back({active && v.value_or(false), v.value_or(false), active, loc});
+    return v.has_value();
+  }
+  if (stack.empty()) {
+    diags_.error(loc, "#" + word + " without #if");
+    return false;
+  }
+  Conditional& top = stack.back();
+  if (word == "endif") {
+    stack.pop_back();
+    return true;
+  }
+  if (word == "else") {
+    top.active = top.parent_active && !top.taken;
+    top.taken = true;
+    return true;
+  }
+  // #elif
+  std::optional<bool> v = top.parent_active && !top.taken ? condition(rest, loc)
+                                                         : std::optional<bool>(false);
+  top.active = top.parent_active && !top.taken && v.value_or(false);
+  top.taken = top.taken || v.value_or(false);
+  return v.has_value();
+}
+
+std::optional<bool> Preprocessor::condition(const std::string& expr, const SourceLoc& loc) {
+  std::string error;
+  std::string e = expr;
+  auto comment = e.find("//");
+  if (comment != std::string::npos) e = e.substr(0, comment);
+  auto v = FlagExpression(e, flags_).evaluate(&error);
+  if (!v) diags_.error(loc, "in #if: " + error);
+  return v;
+}
+
+bool Preprocessor::include(const std::string& rest, const SourceLoc& loc,
+                           const std::filesystem::path& dir) {
+  if (rest.size() < 2 || rest.front() != '"' || rest.find('"', 1) == std::string::npos) {
+    diags_.error(loc, "expected #include \"file\"");
+    return false;
+  }
+  std::string name = rest.substr(1, rest.find('"', 1) - 1);
+  if (name.rfind("sb:", 0) == 0) {
+    auto lines = virtual_include_ ? virtual_include_(name.substr(3)) : std::nullopt;
+    if (!lines) {
+      diags_.error(loc, "unknown generated include \"" + name + "\"");
+      return false;
+    }
+    out_.lines.insert(out_.lines.end(), lines->begin(), lines->end());
+    return true;
+  }
+  return include_file(dir / name, loc);
+}
+
+}  // namespace
+
+std::string SourceText::str() const {
+  std::string out;
+  for (const auto& l : lines) {
+    out += l.text;
+    out += '\n';
+  }
+  return out;
+}
+
+SourceLoc SourceText::origin(int line, int column) const {
+  if (line < 1 || line > static_cast<int>(lines.size())) return SourceLoc{};
+  SourceLoc loc = lines[line - 1].origin;
+  if (column > 0) loc.column = column;
+  return loc;
+}
+
+std::optional<SourceText> preprocess(const std::filesystem::path& file, const FeatureFlags& flags,
+                                     const VirtualInclude& virtual_include, Diagnostics& diags) {
+  Preprocessor pp(flags, virtual_include, diags);
+  if (!pp.include_file(file, SourceLoc{file.string()})) return std::nullopt;
+  return pp.take();
+}
+
+}  // namespace sb

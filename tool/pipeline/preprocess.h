@@ -1,0 +1,41 @@
+// The first stage: resolves #include and the feature conditionals (#if SB_...) of the master
+// shader, keeping for every output line the file and line it came from (the source map).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+
+namespace sb {
+
+struct SourceLine {
+  std::string text;
+  SourceLoc origin;
+};
+
+struct SourceText {
+  std::vector<SourceLine> lines;
+  std::set<std::string> dependencies;  // every file read, for depfiles
+
+  std::string str() const;
+  // The origin of 1-based output line `line` (column kept), for mapping compiler errors.
+  SourceLoc origin(int line, int column = 0) const;
+};
+
+// Feature flags decide `#if` blocks. Every identifier in an #if must be a known flag, so a
+// typo is an error rather than a silently dropped block.
+using FeatureFlags = std::map<std::string, bool>;
+
+// Resolves `#include "sb:NAME"` to generated lines.
+using VirtualInclude = std::function<std::optional<std::vector<SourceLine>>(const std::string&)>;
+
+std::optional<SourceText> preprocess(const std::filesystem::path& file, const FeatureFlags& flags,
+                                     const VirtualInclude& virtual_include, Diagnostics& diags);
+
+}  // namespace sb

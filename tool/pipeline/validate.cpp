@@ -1,0 +1,130 @@
+#include "pipeline/validate.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+
+#include "runtime/hosts/egl_host.h"
+#include "runtime/gl_program.h"
+#include "runtime/hosts/osmesa_host.h"
+#include "pipeline/spirv_compile.h"
+
+namespace sb {
+namespace {
+
+// GLSL ES 1.00 Appendix A, as glslang's resource limits: only constant-bound inductive
+// loops, no while/do, and arrays indexed only by constant-index expressions.
+TBuiltInResource appendix_a_limits() {
+  TBuiltInResource r = *GetDefaultResources();
+  r.limits.nonInductiveForLoops = false;
+  r.limits.whileLoops = false;
+  r.limits.doWhileLoops = false;
+  r.limits.generalUniformIndexing = false;
+  r.limits.generalAttributeMatrixVectorIndexing = false;
+  r.limits.generalVaryingIndexing = false;
+  r.limits.generalSamplerIndexing = false;
+  r.limits.generalVariableIndexing = false;
+  r.limits.generalConstantMatrixVectorIndexing = false;
+  return r;
+}
+
+bool parse_stage(glslang::TShader& shader, const std::string& text, const TBuiltInResource& res,
+                 const char* label, Diagnostics& diags) {
+  const char* strings[] = {text.c_str()};
+  shader.setStrings(strings, 1);
+  if (shader.parse(&res, 100, false, EShMsgDefault)) return true;
+  diags.error({}, std::string("glslang rejected the emitted ") + label + " shader:\n" +
+                      shader.getInfoLog());
+  return false;
+}
+
+// Mesa's shader cache would hand back an earlier compile with an empty info log, hiding the
+// warnings checked below; it must be off before the first context of the process.
+const bool kCacheDisabled = [] { return setenv("MESA_SHADER_CACHE_DISABLE", "true", 0) == 0; }();
+
+// Mesa is driven from one thread at a time: OSMesa and EGL contexts are made current here.
+std::mutex& driver_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+bool check_driver_log(const std::string& log, const char* host, Diagnostics& diags) {
+  if (log.find("used uninitialized") != std::string::npos) {
+    diags.error({}, std::string(host) + ": the driver reports an uninitialised value:\n" + log);
+    return false;
+  }
+  return true;
+}
+
+bool compile_on(const sbrt::GlApi& gl, const std::string& vertex, const std::string& fragment,
+                const char* host, ValidationReport* report, Diagnostics& diags) {
+  auto result = sbrt::compile_program(gl, vertex, fragment, {{"a_pos", 0}});
+  if (!result.ok) {
+    diags.error({}, std::string(host) + " rejected the variant:\n" + result.log);
+    return false;
+  }
+  if (report && !result.log.empty()) report->driver_logs += std::string(host) + ":\n" + result.log;
+  gl.DeleteProgram(result.program);
+  return check_driver_log(result.log, host, diags);
+}
+
+bool validate_with_driver(const std::string& vertex, const std::string& fragment, Target target,
+                          ValidationReport* report, Diagnostics& diags) {
+  std::lock_guard<std::mutex> lock(driver_mutex());
+  std::string error;
+  auto osmesa = sbrt::OsmesaHost::create({}, &error);
+  if (!osmesa) {
+    diags.error({}, "OSMesa: " + error);
+    return false;
+  }
+  bool ok = compile_on(osmesa->gl(), vertex, fragment, "Mesa (OSMesa)", report, diags);
+  osmesa.reset();
+  const TargetInfo& info = target_info(target);
+  if (info.es) {
+    sbrt::EglOptions options;
+    options.es_major = info.api_major;
+    auto egl = sbrt::EglHost::create(options, &error);
+    if (!egl) {
+      diags.error({}, "EGL: " + error);
+      return false;
+    }
+    ok = compile_on(egl->gl(), vertex, fragment, "Mesa (EGL GLES)", report, diags) && ok;
+  }
+  return ok;
+}
+
+}  // namespace
+
+bool validate_with_glslang(const std::string& vertex, const std::string& fragment, Target target,
+                           Diagnostics& diags) {
+  initialize_glslang();
+  TBuiltInResource res =
+      target == Target::Glsl100es ? appendix_a_limits() : *GetDefaultResources();
+  glslang::TShader vs(EShLangVertex), fs(EShLangFragment);
+  if (!parse_stage(vs, vertex, res, "vertex", diags) ||
+      !parse_stage(fs, fragment, res, "fragment", diags)) {
+    return false;
+  }
+  glslang::TProgram program;
+  program.addShader(&vs);
+  program.addShader(&fs);
+  if (!program.link(EShMsgDefault)) {
+    diags.error({}, std::string("glslang could not link the emitted stages:\n") +
+                        program.getInfoLog());
+    return false;
+  }
+  return true;
+}
+
+bool validate_variant(const std::string& vertex, const std::string& fragment, Target target,
+                      const ValidationOptions& options, ValidationReport* report,
+                      Diagnostics& diags) {
+  if (!validate_with_glslang(vertex, fragment, target, diags)) return false;
+  if (!options.driver) return true;
+  return validate_with_driver(vertex, fragment, target, report, diags);
+}
+
+}  // namespace sb

@@ -1,0 +1,235 @@
+#include "render/image.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <system_error>
+#include <utility>
+
+// The stb implementations live in the system libstb (link -lstb); defining
+// STB_IMAGE_IMPLEMENTATION here would duplicate them.
+
+namespace sb {
+namespace {
+
+void set_error(std::string* error, std::string message) {
+  if (error != nullptr) *error = std::move(message);
+}
+
+std::size_t pixel_bytes(int width, int height) {
+  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+}
+
+bool is_well_formed(const Image& image) {
+  return image.width >= 0 && image.height >= 0 &&
+         image.rgba.size() == pixel_bytes(image.width, image.height);
+}
+
+// stb takes the row stride as an int, so the width is bounded by that.
+bool check_writable(const Image& image, std::string* error) {
+  if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 4) {
+    set_error(error, "cannot write an image of size " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height));
+    return false;
+  }
+  if (!is_well_formed(image)) {
+    set_error(error, "image has " + std::to_string(image.rgba.size()) + " bytes, expected " +
+                         std::to_string(pixel_bytes(image.width, image.height)));
+    return false;
+  }
+  return true;
+}
+
+void append_bytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+
+// Encoding into memory first means a failed encode never touches the file system.
+bool encode_png(const Image& image, std::vector<std::uint8_t>* png, std::string* error) {
+  const int ok = stbi_write_png_to_func(append_bytes, png, image.width, image.height, 4,
+                                        image.rgba.data(), image.width * 4);
+  if (ok == 0 || png->empty()) {
+    set_error(error, "PNG encoding failed");
+    return false;
+  }
+  return true;
+}
+
+// The pid and a per-process counter keep concurrent writers (other processes, other threads)
+// from sharing a temporary file; the leading dot hides it from globs like *.png.
+std::filesystem::path temp_path_for(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  const std::string name = "." + path.filename().string() + ".tmp." +
+                           std::to_string(static_cast<long>(::getpid())) + "." +
+                           std::to_string(counter.fetch_add(1));
+  return path.parent_path() / name;
+}
+
+bool write_file(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
+                std::string* error) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    set_error(error, "cannot create " + path.string());
+    return false;
+  }
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) {
+    set_error(error, "cannot write " + path.string());
+    return false;
+  }
+  return true;
+}
+
+struct StbiFree {
+  void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
+};
+
+int channel_diff(const std::uint8_t* a, const std::uint8_t* b, int channel) {
+  return std::abs(static_cast<int>(a[channel]) - static_cast<int>(b[channel]));
+}
+
+// Appends rather than inserting: GCC 12 flags std::string::insert here with a bogus -Wrestrict.
+std::string group_thousands(std::int64_t value) {
+  const std::string digits = std::to_string(value);
+  const std::size_t sign = value < 0 ? 1 : 0;
+  std::string out = digits.substr(0, sign);
+  for (std::size_t i = sign; i < digits.size(); ++i) {
+    if (i > sign && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+void diff_pixel(const Image& a, const Image& b, int x, int y, std::uint8_t* out) {
+  const bool in_a = x < a.width && y < a.height;
+  const bool in_b = x < b.width && y < b.height;
+  if (!in_a || !in_b) {
+    const std::uint8_t magenta[4] = {255, 0, 255, 255};
+    std::copy(magenta, magenta + 4, out);
+    return;
+  }
+  const std::uint8_t* pa = &a.rgba[(static_cast<std::size_t>(y) * a.width + x) * 4];
+  const std::uint8_t* pb = &b.rgba[(static_cast<std::size_t>(y) * b.width + x) * 4];
+  for (int c = 0; c < 3; ++c) {
+    out[c] = static_cast<std::uint8_t>(std::min(255, channel_diff(pa, pb, c) * 8));
+  }
+  out[3] = 255;
+}
+
+}  // namespace
+
+bool write_png_atomic(const std::filesystem::path& path, const Image& image, std::string* error) {
+  if (!check_writable(image, error)) return false;
+  std::vector<std::uint8_t> png;
+  if (!encode_png(image, &png, error)) return false;
+  const std::filesystem::path temp = temp_path_for(path);
+  std::error_code ec;
+  if (!write_file(temp, png, error)) {
+    std::filesystem::remove(temp, ec);
+    return false;
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    set_error(error,
+              "cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    return false;
+  }
+  return true;
+}
+
+std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {
+  int width = 0;
+  int height = 0;
+  int channels_in_file = 0;
+  std::unique_ptr<stbi_uc, StbiFree> pixels(
+      stbi_load(path.string().c_str(), &width, &height, &channels_in_file, 4));
+  if (!pixels) {
+    const char* reason = stbi_failure_reason();
+    set_error(error, "cannot read " + path.string() + ": " + (reason ? reason : "unknown error"));
+    return std::nullopt;
+  }
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.assign(pixels.get(), pixels.get() + pixel_bytes(width, height));
+  return image;
+}
+
+std::optional<ImageDiff> compare_images(const Image& a, const Image& b, int threshold,
+                                        std::string* error) {
+  if (a.width != b.width || a.height != b.height) {
+    set_error(error, "image sizes differ: " + std::to_string(a.width) + "x" +
+                         std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                         std::to_string(b.height));
+    return std::nullopt;
+  }
+  if (!is_well_formed(a) || !is_well_formed(b)) {
+    set_error(error, "image pixel data does not match its size");
+    return std::nullopt;
+  }
+  ImageDiff d;
+  d.threshold = threshold;
+  d.pixels = static_cast<std::int64_t>(a.width) * a.height;
+  double sum_squares = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    int pixel_max = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int diff = channel_diff(&a.rgba[i], &b.rgba[i], c);
+      sum_squares += static_cast<double>(diff) * diff;
+      pixel_max = std::max(pixel_max, diff);
+    }
+    d.max_diff = std::max(d.max_diff, pixel_max);
+    if (pixel_max > threshold) ++d.pixels_over;
+  }
+  if (d.pixels > 0) {
+    d.rmse = std::sqrt(sum_squares / (static_cast<double>(d.pixels) * 3));
+    d.share_over = static_cast<double>(d.pixels_over) / static_cast<double>(d.pixels);
+  }
+  d.psnr = d.rmse == 0 ? std::numeric_limits<double>::infinity() : 20 * std::log10(255.0 / d.rmse);
+  return d;
+}
+
+Image diff_image(const Image& a, const Image& b) {
+  Image out;
+  if (!is_well_formed(a) || !is_well_formed(b)) return out;
+  out.width = std::max(a.width, b.width);
+  out.height = std::max(a.height, b.height);
+  out.rgba.assign(pixel_bytes(out.width, out.height), 0);
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      diff_pixel(a, b, x, y, &out.rgba[(static_cast<std::size_t>(y) * out.width + x) * 4]);
+    }
+  }
+  return out;
+}
+
+std::string format_diff(const ImageDiff& d) {
+  char psnr[32];
+  if (std::isinf(d.psnr)) {
+    std::snprintf(psnr, sizeof psnr, "inf");
+  } else {
+    std::snprintf(psnr, sizeof psnr, "%.1f", d.psnr);
+  }
+  char head[128];
+  std::snprintf(head, sizeof head, "rmse %.3f psnr %s dB max %d over(>%d) %.4f%% (", d.rmse, psnr,
+                d.max_diff, d.threshold, d.share_over * 100);
+  return head + group_thousands(d.pixels_over) + " of " + group_thousands(d.pixels) + " px)";
+}
+
+}  // namespace sb
