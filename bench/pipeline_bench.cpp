@@ -20,12 +20,12 @@
 #include <sstream>
 #include <thread>
 
+#include "core/fsutil.h"
+#include "devtools/cli_baseline.h"
+#include "devtools/report.h"
 #include "pipeline/bake.h"
 #include "pipeline/build.h"
-#include "devtools/cli_baseline.h"
-#include "core/fsutil.h"
 #include "pipeline/pipeline.h"
-#include "devtools/report.h"
 #include "pipeline/spirv_compile.h"
 
 namespace {

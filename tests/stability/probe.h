@@ -1,7 +1,8 @@
 // The stability suite's probe: the shader's own intersection code (shaders_src/intersect.glsl,
 // or the thesis baseline intersect_thesis.glsl) compiled by Mesa under OSMesa, run on one ray
 // per pixel. Rays go in as RGBA32F textures, results come back from an RGBA32F framebuffer,
-// so nothing is lost to 8-bit colour. The float64 side is tool/reference/reference.h's ref:: functions.
+// so nothing is lost to 8-bit colour. The float64 side is tool/reference/reference.h's ref::
+// functions.
 #pragma once
 
 #include <glm/glm.hpp>

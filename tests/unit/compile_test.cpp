@@ -7,21 +7,23 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "pipeline/build.h"
 #include "core/fsutil.h"
-#include "render/image.h"
+#include "pipeline/build.h"
 #include "pipeline/manifest.h"
-#include "pipeline/source_map.h"
 #include "pipeline/pipeline.h"
-#include "render/render.h"
+#include "pipeline/source_map.h"
 #include "pipeline/validate.h"
+#include "render/image.h"
+#include "render/render.h"
 
 namespace sb {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path source_dir() { return SB_SOURCE_DIR; }
+fs::path source_dir() {
+  return SB_SOURCE_DIR;
+}
 
 Scene load(const std::string& name) {
   Diagnostics diags;
@@ -80,7 +82,9 @@ TEST_P(EveryTarget, LiteOutputIsValidatedAndRendersLikeTheRawMaster) {
 INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget,
                          ::testing::Values(Target::Glsl120, Target::Glsl330, Target::Glsl100es,
                                            Target::Glsl300es),
-                         [](const auto& info) { return std::string(target_info(info.param).name); });
+                         [](const auto& info) {
+                           return std::string(target_info(info.param).name);
+                         });
 
 TEST(CompileTest, Glsl120UsesLegacyKeywordsOnly) {
   CompiledVariant v = compile(load("lite"), Target::Glsl120, false);
@@ -110,8 +114,8 @@ TEST(CompileTest, Glsl100esMeetsAppendixA) {
     std::regex loop(R"(for \(([^)]*)\))");
     for (std::sregex_iterator it(v.fragment.begin(), v.fragment.end(), loop), end; it != end;
          ++it) {
-      EXPECT_TRUE(std::regex_match((*it)[1].str(),
-                                   std::regex(R"(int (\w+) = -?\d+; \1 < \d+; \1\+\+)")))
+      EXPECT_TRUE(
+          std::regex_match((*it)[1].str(), std::regex(R"(int (\w+) = -?\d+; \1 < \d+; \1\+\+)")))
           << (*it)[0];
     }
   }
@@ -190,9 +194,9 @@ TEST(CompileTest, ManifestDescribesEveryVariant) {
   options.output_dir = temp_dir("manifest");
   options.validation.driver = false;
   Diagnostics diags;
-  auto built = build_variants({{(source_dir() / "variants/lite.json").string(), Target::Glsl120,
-                                OptLevel::Speed}},
-                              options, diags);
+  auto built = build_variants(
+      {{(source_dir() / "variants/lite.json").string(), Target::Glsl120, OptLevel::Speed}}, options,
+      diags);
   ASSERT_TRUE(built) << format_diagnostics(diags);
   std::string error;
   auto text = read_file(options.output_dir / "manifest.json", &error);
@@ -203,8 +207,8 @@ TEST(CompileTest, ManifestDescribesEveryVariant) {
   EXPECT_EQ(v["name"], "lite-glsl120");
   EXPECT_EQ(v["host"]["api"], "opengl");
   EXPECT_EQ(v["host"]["version"], "2.1");
-  auto frag = read_file(options.output_dir / v["files"]["fragment"]["path"].get<std::string>(),
-                        &error);
+  auto frag =
+      read_file(options.output_dir / v["files"]["fragment"]["path"].get<std::string>(), &error);
   ASSERT_TRUE(frag);
   EXPECT_EQ(v["files"]["fragment"]["sha256"], sha256_hex(*frag));
   EXPECT_FALSE(v["samplers"].empty());
@@ -237,8 +241,9 @@ int line_of(const fs::path& file, const std::string& needle) {
 }
 
 TEST(CompileErrorTest, SyntaxErrorInAnIncludeIsReportedAtTheInclude) {
-  fs::path dir = broken_shader_dir("syntax", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
-                                   "float denom = dot(plane.xyz, ray.dir) +;");
+  fs::path dir =
+      broken_shader_dir("syntax", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
+                        "float denom = dot(plane.xyz, ray.dir) +;");
   CompileOptions options;
   options.shader_dir = dir;
   Diagnostics diags;
@@ -276,9 +281,9 @@ TEST(CompileErrorTest, UnwritableOutputDirectoryWritesNothing) {
   options.output_dir = file / "sub";  // a directory under a regular file cannot exist
   options.validation.driver = false;
   Diagnostics diags;
-  EXPECT_FALSE(build_variants({{(source_dir() / "variants/lite.json").string(), Target::Glsl330,
-                                OptLevel::Speed}},
-                              options, diags));
+  EXPECT_FALSE(build_variants(
+      {{(source_dir() / "variants/lite.json").string(), Target::Glsl330, OptLevel::Speed}}, options,
+      diags));
   EXPECT_TRUE(diags.has_errors());
 }
 

@@ -3,8 +3,8 @@
 // renders like the raw baked master (#version 450 compiled by Mesa) under the same driver:
 // at least 99.9% of pixels within 1/255 and PSNR >= 50 dB. Across implementations: EGL GLES
 // against OSMesa for the ES targets, softpipe against llvmpipe. Every image is also measured
-// against the float64 reference (tool/reference/reference.h) and the figures printed. On failure the
-// images and a diff image are written and named in the message.
+// against the float64 reference (tool/reference/reference.h) and the figures printed. On failure
+// the images and a diff image are written and named in the message.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/bake.h"
 #include "core/fsutil.h"
-#include "render/image.h"
+#include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/target.h"
 #include "reference/reference.h"
+#include "render/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
-#include "pipeline/target.h"
 
 namespace sb {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "runtime/hosts/egl_host.h"
 #include "runtime/gl_api.h"
 #include "runtime/gl_program.h"
+#include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 
 // libOSMesa never frees some of what OSMesaMakeCurrent allocates (a bare create, make current,

@@ -5,6 +5,7 @@
 // The golden is only rewritten after the new text compiles with glslangValidator, so an update
 // can never bless a shader that does not compile.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,12 +13,11 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
-#include "pipeline/bake.h"
 #include "core/fsutil.h"
 #include "golden_util.h"
+#include "pipeline/bake.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -33,8 +33,9 @@ const fs::path kGoldenDir = kSourceDir / "tests" / "golden" / "bake";
 
 fs::path scratch_dir() {
   static std::atomic<int> counter{0};
-  fs::path dir = fs::temp_directory_path() / ("shaderbake_golden_bake_" + std::to_string(::getpid()) +
-                                              "_" + std::to_string(counter++));
+  fs::path dir =
+      fs::temp_directory_path() /
+      ("shaderbake_golden_bake_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   fs::create_directories(dir);
   return dir;
 }

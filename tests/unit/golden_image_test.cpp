@@ -14,8 +14,8 @@
 #include <filesystem>
 #include <string>
 
-#include "pipeline/bake.h"
 #include "golden_util.h"
+#include "pipeline/bake.h"
 #include "render/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
@@ -29,7 +29,7 @@ const fs::path kSourceDir = SB_SOURCE_DIR;
 const fs::path kGoldenDir = kSourceDir / "tests" / "golden" / "images";
 constexpr int kWidth = 160;
 constexpr int kHeight = 120;
-constexpr int kThreshold = 2;          // per channel, in 0..255
+constexpr int kThreshold = 2;            // per channel, in 0..255
 constexpr double kMaxShareOver = 0.005;  // at most 0.5% of the pixels beyond kThreshold
 
 using golden::update_requested;
@@ -59,8 +59,8 @@ TEST_P(GoldenImageTest, FrontViewMatchesGolden) {
   const Image& actual = result->image;
   ASSERT_EQ(actual.rgba.size(), static_cast<std::size_t>(kWidth) * kHeight * 4);
 
-  const std::string file = name + "_front_" + std::to_string(kWidth) + "x" +
-                           std::to_string(kHeight) + ".png";
+  const std::string file =
+      name + "_front_" + std::to_string(kWidth) + "x" + std::to_string(kHeight) + ".png";
   const fs::path golden_path = kGoldenDir / file;
   std::string error;
   if (update_requested()) {
@@ -82,10 +82,11 @@ TEST_P(GoldenImageTest, FrontViewMatchesGolden) {
   bool wrote = write_png_atomic(actual_path, actual, &write_error) &&
                write_png_atomic(diff_path, diff_image(*golden, actual), &write_error);
   ADD_FAILURE() << name << " front view differs from " << golden_path << ": "
-                << (diff ? format_diff(*diff) : error) << " (allowed: "
-                << kMaxShareOver * 100 << "% over " << kThreshold << ")\n"
-                << (wrote ? "  actual: " + actual_path.string() + "\n  diff:   " + diff_path.string()
-                          : "  could not write the actual and diff images: " + write_error)
+                << (diff ? format_diff(*diff) : error) << " (allowed: " << kMaxShareOver * 100
+                << "% over " << kThreshold << ")\n"
+                << (wrote
+                        ? "  actual: " + actual_path.string() + "\n  diff:   " + diff_path.string()
+                        : "  could not write the actual and diff images: " + write_error)
                 << "\n  (renderer: " << result->gl_version
                 << "; if the change is intended, rerun with SB_UPDATE_GOLDEN=1)";
 }

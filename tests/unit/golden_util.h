@@ -26,8 +26,8 @@ inline std::vector<std::string> split_lines(const std::string& text) {
 // A unified diff of two texts (LCS on lines), with `context` lines around each change, cut
 // after `max_lines` lines of output.
 inline std::string unified_diff(const std::string& expected, const std::string& actual,
-                         const std::string& expected_name, const std::string& actual_name,
-                         int context = 3, int max_lines = 80) {
+                                const std::string& expected_name, const std::string& actual_name,
+                                int context = 3, int max_lines = 80) {
   const auto a = split_lines(expected), b = split_lines(actual);
   const std::size_t n = a.size(), m = b.size();
   // lcs[i][j]: the LCS length of a[i..] and b[j..].
@@ -38,7 +38,7 @@ inline std::string unified_diff(const std::string& expected, const std::string& 
     }
   }
   struct Op {
-    char kind;  // ' ', '-', '+'
+    char kind;           // ' ', '-', '+'
     std::size_t ia, ib;  // the line index in a and b before this op
   };
   std::vector<Op> ops;

@@ -16,8 +16,8 @@
 #include "core/fsutil.h"
 #include "golden_util.h"
 #include "pipeline/pipeline.h"
-#include "scene/scene.h"
 #include "pipeline/target.h"
+#include "scene/scene.h"
 
 namespace sb {
 namespace {
@@ -38,8 +38,8 @@ class GoldenVariantsTest : public ::testing::TestWithParam<Param> {};
 TEST_P(GoldenVariantsTest, MatchesGolden) {
   const std::string name = variant_name(GetParam());
   Diagnostics diags;
-  auto scene = load_scene(kSourceDir / "variants" / (std::string(std::get<0>(GetParam())) + ".json"),
-                          diags);
+  auto scene =
+      load_scene(kSourceDir / "variants" / (std::string(std::get<0>(GetParam())) + ".json"), diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags);
   CompileOptions options;
   options.target = std::get<1>(GetParam());

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <string>
 
-#include "pipeline/bake.h"
 #include "core/fsutil.h"
+#include "pipeline/bake.h"
 #include "render/render.h"
 #include "scene/scene.h"
 

@@ -2,6 +2,8 @@
 // views do what they say. Where a test needs to know what a pixel shows (sky, floor, mirror,
 // moon), a small CPU ray caster classifies the pixel from the scene itself, and only pixels
 // whose classification is stable under a small growth or shrinkage of every object count.
+#include "render/render.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "pipeline/bake.h"
-#include "render/render.h"
 #include "runtime/camera.h"
 #include "scene/scene.h"
 
@@ -41,7 +42,8 @@ const BakedScene& lite() {
       return b;
     }
     b.scene = *scene;
-    auto shader = bake_scene(b.scene, BakeOptions{std::string(SB_SOURCE_DIR) + "/shaders_src"}, diags);
+    auto shader =
+        bake_scene(b.scene, BakeOptions{std::string(SB_SOURCE_DIR) + "/shaders_src"}, diags);
     if (!shader) {
       ADD_FAILURE() << format_diagnostics(diags);
       return b;
@@ -117,8 +119,8 @@ struct Ray3 {
 
 // The primary ray of pixel (x, y), row 0 at the top, as quad.vert and camera.glsl make it.
 Ray3 primary_ray(const CameraView& v, int x, int y) {
-  sbrt::CameraBasis c =
-      sbrt::camera_look_at(glm::vec3(v.position), glm::vec3(v.target), static_cast<float>(v.fov_y_deg));
+  sbrt::CameraBasis c = sbrt::camera_look_at(glm::vec3(v.position), glm::vec3(v.target),
+                                             static_cast<float>(v.fov_y_deg));
   double aspect = static_cast<double>(kWidth) / kHeight;
   double ndc_x = 2.0 * (x + 0.5) / kWidth - 1.0;
   double ndc_y = 1.0 - 2.0 * (y + 0.5) / kHeight;
@@ -234,7 +236,8 @@ bool is_type(int object, ObjectType type) {
   return object >= 0 && lite().scene.objects[object].type == type;
 }
 
-int count_changed(const Image& a, const Image& b, const std::vector<int>& pixels, int threshold = 2) {
+int count_changed(const Image& a, const Image& b, const std::vector<int>& pixels,
+                  int threshold = 2) {
   int n = 0;
   for (int i : pixels) n += max_channel_diff(a, b, i) > threshold;
   return n;
@@ -288,8 +291,8 @@ TEST(RenderTest, SkyViewShowsTheSkyTexture) {
   const int total = kWidth * kHeight;
   EXPECT_GT(dark, total * 9 / 10) << "space should be dark";
   EXPECT_GE(bright, 3) << "some stars should show";
-  EXPECT_EQ(floor_like, 0) << "2x2 blocks of floor grey (" << floor_grey.r << ", " << floor_grey.g << ", "
-                           << floor_grey.b << ") in the sky view";
+  EXPECT_EQ(floor_like, 0) << "2x2 blocks of floor grey (" << floor_grey.r << ", " << floor_grey.g
+                           << ", " << floor_grey.b << ") in the sky view";
   EXPECT_EQ(background_like, 0) << "the plain background colour instead of the sky texture";
 }
 
@@ -297,7 +300,8 @@ TEST(RenderTest, ShadowsChangeTheFloorButNotTheSky) {
   const Image& on = render("front", {{"cfg_shadows", 1}});
   const Image& off = render("front", {{"cfg_shadows", 0}});
   const std::vector<int> sky = mask("front", 0.0, [](int o) { return o == -1; });
-  const std::vector<int> floor = mask("front", 0.0, [](int o) { return is_type(o, ObjectType::Disc); });
+  const std::vector<int> floor =
+      mask("front", 0.0, [](int o) { return is_type(o, ObjectType::Disc); });
   ASSERT_GT(sky.size(), 300u);
   ASSERT_GT(floor.size(), 500u);
   EXPECT_EQ(count_changed(on, off, sky, 0), 0) << "shadows changed the sky";
@@ -340,8 +344,9 @@ void expect_swizzle(const Image& rgb, const Image& out, const char* mode,
     if (!ok && first < 0) first = i;
     bad += !ok;
   }
-  EXPECT_EQ(bad, 0) << mode << ": " << bad << " pixels are not the swizzled RGB render, the first at ("
-                    << first % kWidth << ", " << first / kWidth << ")";
+  EXPECT_EQ(bad, 0) << mode << ": " << bad
+                    << " pixels are not the swizzled RGB render, the first at (" << first % kWidth
+                    << ", " << first / kWidth << ")";
 }
 
 TEST(RenderTest, ColourModesSwizzleTheOutput) {
@@ -353,14 +358,18 @@ TEST(RenderTest, ColourModesSwizzleTheOutput) {
     coloured += std::abs(p.r - p.b) > 20 || std::abs(p.r - p.g) > 20;
   }
   ASSERT_GT(coloured, 200);
-  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 1}}), "BRB",
-                 [](Rgb c) { return Rgb{c.b, c.r, c.b}; });
-  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 2}}), "BRR",
-                 [](Rgb c) { return Rgb{c.b, c.r, c.r}; });
-  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 3}}), "RBB",
-                 [](Rgb c) { return Rgb{c.r, c.b, c.b}; });
-  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 4}}), "GGR",
-                 [](Rgb c) { return Rgb{c.g, c.g, c.r}; });
+  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 1}}), "BRB", [](Rgb c) {
+    return Rgb{c.b, c.r, c.b};
+  });
+  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 2}}), "BRR", [](Rgb c) {
+    return Rgb{c.b, c.r, c.r};
+  });
+  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 3}}), "RBB", [](Rgb c) {
+    return Rgb{c.r, c.b, c.b};
+  });
+  expect_swizzle(rgb, render("front", {{"cfg_color_mode", 4}}), "GGR", [](Rgb c) {
+    return Rgb{c.g, c.g, c.r};
+  });
 }
 
 TEST(RenderTest, TheMoonMovesWithTime) {

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "runtime/hosts/egl_host.h"
 #include "runtime/gl_program.h"
+#include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_manifest.h"

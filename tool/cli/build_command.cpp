@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "pipeline/build.h"
 #include "cli/commands.h"
+#include "pipeline/build.h"
 
 namespace sb {
 namespace {
@@ -54,8 +54,8 @@ int run_build(const BuildArgs& a) {
     }
     std::cout << "\n";
   }
-  std::cout << built->variants.size() << " variants in " << built->wall_ms << " ms -> "
-            << a.output << "/manifest.json\n";
+  std::cout << built->variants.size() << " variants in " << built->wall_ms << " ms -> " << a.output
+            << "/manifest.json\n";
   return print();
 }
 

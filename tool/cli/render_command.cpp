@@ -8,16 +8,16 @@
 #include <memory>
 #include <sstream>
 
-#include "pipeline/bake.h"
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
+#include "pipeline/bake.h"
+#include "pipeline/source_map.h"
 #include "render/render.h"
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_select.h"
-#include "pipeline/source_map.h"
 
 namespace sb {
 namespace {

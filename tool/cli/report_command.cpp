@@ -1,4 +1,5 @@
-// `shaderbake report`: the sweep of tool/devtools/report.h into DIR (index.html, report.md, results.json).
+// `shaderbake report`: the sweep of tool/devtools/report.h into DIR (index.html, report.md,
+// results.json).
 #include <iostream>
 #include <memory>
 #include <sstream>

@@ -34,9 +34,15 @@ std::string format_diagnostic(const Diagnostic& d) {
     out += ": ";
   }
   switch (d.severity) {
-    case Severity::Error: out += "error: "; break;
-    case Severity::Warning: out += "warning: "; break;
-    case Severity::Note: out += "note: "; break;
+    case Severity::Error:
+      out += "error: ";
+      break;
+    case Severity::Warning:
+      out += "warning: ";
+      break;
+    case Severity::Note:
+      out += "note: ";
+      break;
   }
   return out + d.message;
 }

@@ -1,12 +1,13 @@
 #include "core/fsutil.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace sb {
 

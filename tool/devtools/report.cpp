@@ -12,17 +12,17 @@
 #include <sstream>
 #include <thread>
 
-#include "pipeline/build.h"
-#include "devtools/cli_baseline.h"
 #include "core/fsutil.h"
+#include "devtools/cli_baseline.h"
+#include "devtools/report_writers.h"
+#include "pipeline/build.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
 #include "render/render.h"
-#include "devtools/report_writers.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/osmesa_host.h"
-#include "pipeline/spirv_compile.h"
 #include "scene/textures.h"
 
 namespace sb {

@@ -32,8 +32,8 @@ struct BakedShader {
   std::vector<UniformInfo> uniforms;  // both stages, in binding order
   std::vector<SamplerBinding> samplers;
   std::vector<std::string> live_settings;
-  int max_depth = 8;    // the deepest ray level the shader can trace
-  int trace_steps = 8;  // the trace loop's constant bound
+  int max_depth = 8;       // the deepest ray level the shader can trace
+  int trace_steps = 8;     // the trace loop's constant bound
   int max_loop_trips = 8;  // the largest bound of a loop that is never unrolled
 };
 
@@ -44,8 +44,8 @@ struct BakeOptions {
   // constants instead, for targets without constant arrays (GLSL ES 1.00): the scene loops
   // then stay loops (SB_SCENE_LOOP is not unrolled) rather than one copy per object.
   bool table_functions = false;
-  // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP, so
-  // that the master's precision-dependent constants (the secondary-ray offsets) follow.
+  // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP,
+  // so that the master's precision-dependent constants (the secondary-ray offsets) follow.
   bool mediump = false;
 };
 

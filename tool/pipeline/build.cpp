@@ -8,10 +8,10 @@
 #include <thread>
 
 #include "core/fsutil.h"
-#include "render/image.h"
 #include "core/json_source.h"
 #include "pipeline/manifest.h"
 #include "pipeline/spirv_compile.h"
+#include "render/image.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -32,8 +32,9 @@ std::string variant_name(const Scene& scene, Target target) {
 }
 
 void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
-  int workers = options.jobs > 0 ? options.jobs
-                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  int workers = options.jobs > 0
+                    ? options.jobs
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   initialize_glslang();
   std::atomic<std::size_t> next{0};
   auto work = [&] {
@@ -88,9 +89,12 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
         }
         std::string bytes = read_file(dir / rel, &error).value_or("");
         written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
-        listing.push_back({{"path", rel}, {"sha256", written[rel].sha256},
-                           {"bytes", bytes.size()}, {"generator", def->generator},
-                           {"width", def->width}, {"height", def->height}});
+        listing.push_back({{"path", rel},
+                           {"sha256", written[rel].sha256},
+                           {"bytes", bytes.size()},
+                           {"generator", def->generator},
+                           {"width", def->width},
+                           {"height", def->height}});
       }
       out[job.scene][s.texture] = written[rel];
     }
@@ -131,7 +135,7 @@ std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
 }  // namespace
 
 std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& file,
-                                                              Diagnostics& diags) {
+                                                               Diagnostics& diags) {
   auto doc = load_json(file, diags);
   if (!doc) return std::nullopt;
   std::vector<VariantRequest> out;
@@ -150,7 +154,8 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
     }
     OptLevel opt = OptLevel::Speed;
     if (v.contains("opt")) {
-      auto o = v["opt"].is_string() ? opt_level_from_name(v["opt"].get<std::string>()) : std::nullopt;
+      auto o =
+          v["opt"].is_string() ? opt_level_from_name(v["opt"].get<std::string>()) : std::nullopt;
       if (!o) {
         diags.error(doc->loc(ptr + "/opt"), ptr + "/opt: expected none, size or speed");
         return std::nullopt;
@@ -162,8 +167,9 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       auto target = t.is_string() ? target_from_name(t.get<std::string>()) : std::nullopt;
       std::string tptr = ptr + "/targets/" + std::to_string(k);
       if (!target) {
-        diags.error(doc->loc(tptr), tptr + ": unknown target (expected glsl120, glsl330, "
-                                           "glsl100es or glsl300es)");
+        diags.error(doc->loc(tptr), tptr +
+                                        ": unknown target (expected glsl120, glsl330, "
+                                        "glsl100es or glsl300es)");
         return std::nullopt;
       }
       out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt});
@@ -219,9 +225,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     }
     if (!options.dump_dir.empty()) write_dumps(job, name, options.dump_dir, diags);
     entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
-                                             job.request->opt, job.request->force_mediump, v,
-                                             vert, frag,
-                                             textures[job.scene]));
+                                             job.request->opt, job.request->force_mediump, v, vert,
+                                             frag, textures[job.scene]));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
   }
   fs::path manifest =

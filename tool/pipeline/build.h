@@ -26,8 +26,9 @@ struct BuildOptions {
   std::filesystem::path shader_dir;  // empty: the default master shader directory
   std::filesystem::path dump_dir;    // empty: no intermediates
   std::filesystem::path depfile;     // empty: none
-  // Where the manifest goes (its paths are relative to output_dir); empty: output_dir/manifest.json.
-  // The CMake function writes one manifest per variant and merges them with `shaderbake manifest`.
+  // Where the manifest goes (its paths are relative to output_dir); empty:
+  // output_dir/manifest.json. The CMake function writes one manifest per variant and merges them
+  // with `shaderbake manifest`.
   std::filesystem::path manifest_path;
   ValidationOptions validation;
   int jobs = 0;  // 0: one per core
@@ -47,7 +48,7 @@ struct BuildResult {
 
 // The (scene, target) list of a variants file such as variants/variants.json.
 std::optional<std::vector<VariantRequest>> load_variant_matrix(const std::filesystem::path& file,
-                                                              Diagnostics& diags);
+                                                               Diagnostics& diags);
 
 std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& requests,
                                           const BuildOptions& options, Diagnostics& diags);

@@ -49,7 +49,7 @@ bool hoist_continue_copies(std::vector<std::string>& lines, std::size_t header,
   std::vector<std::string> copies;
   std::string list = m[5].str();
   std::size_t start = 0;
-  for (std::size_t comma = list.find(", "); ; comma = list.find(", ", start)) {
+  for (std::size_t comma = list.find(", ");; comma = list.find(", ", start)) {
     copies.push_back(indent + "    " + list.substr(start, comma - start) + ";");
     if (comma == std::string::npos) break;
     start = comma + 2;
@@ -109,11 +109,13 @@ bool canonicalise_loops(std::vector<std::string>& lines, int max_loop_trips, Dia
 void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i] == "precision highp float;") {
-      std::vector<std::string> block = {
-          "#ifdef GL_FRAGMENT_PRECISION_HIGH", "precision highp float;",
-          "precision highp int;",              "#else",
-          "precision mediump float;",          "precision mediump int;",
-          "#endif"};
+      std::vector<std::string> block = {"#ifdef GL_FRAGMENT_PRECISION_HIGH",
+                                        "precision highp float;",
+                                        "precision highp int;",
+                                        "#else",
+                                        "precision mediump float;",
+                                        "precision mediump int;",
+                                        "#endif"};
       if (force_mediump) block = {"precision mediump float;", "precision mediump int;"};
       lines.erase(lines.begin() + static_cast<long>(i));
       if (i < lines.size() && lines[i] == "precision highp int;") {

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "core/json_source.h"
-#include "runtime/variant_manifest.h"
 #include "core/version.h"
+#include "runtime/variant_manifest.h"
 
 namespace sb {
 
@@ -19,7 +19,9 @@ nlohmann::json file_entry(const ManifestFile& f) {
   return {{"path", f.path}, {"sha256", f.sha256}, {"bytes", f.bytes}};
 }
 
-nlohmann::json vec3_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::json vec3_json(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 nlohmann::json live_settings(const Scene& scene, const BakedShader& baked) {
   const Settings& s = scene.settings;
@@ -58,18 +60,20 @@ nlohmann::json views_json(const Scene& scene) {
 }  // namespace
 
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, bool force_mediump,
-                                      const CompiledVariant& v,
+                                      OptLevel opt, bool force_mediump, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures) {
   const TargetInfo& info = target_info(target);
   nlohmann::json uniforms = nlohmann::json::array();
   for (const auto& u : v.baked.uniforms) {
-    if (u.type != "sampler2D") uniforms.push_back({{"name", u.name}, {"type", u.type}, {"role", u.role}});
+    if (u.type != "sampler2D")
+      uniforms.push_back({{"name", u.name}, {"type", u.type}, {"role", u.role}});
   }
   nlohmann::json samplers = nlohmann::json::array();
   for (const auto& s : v.baked.samplers) {
-    samplers.push_back({{"name", s.uniform}, {"unit", s.unit}, {"texture", s.texture},
+    samplers.push_back({{"name", s.uniform},
+                        {"unit", s.unit},
+                        {"texture", s.texture},
                         {"file", textures.at(s.texture).path}});
   }
   char version[16];
@@ -77,12 +81,15 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
   return {{"name", name},
           {"scene", scene.name},
           {"target", info.name},
-          {"host", {{"api", info.api}, {"version", version}, {"glsl", info.version},
-                    {"extensions", nlohmann::json::array()},
-                    {"fragment_precision",
-                     !info.es        ? "default"
-                     : force_mediump ? "mediump"
-                                     : "highp when GL_FRAGMENT_PRECISION_HIGH, else mediump"}}},
+          {"host",
+           {{"api", info.api},
+            {"version", version},
+            {"glsl", info.version},
+            {"extensions", nlohmann::json::array()},
+            {"fragment_precision", !info.es ? "default"
+                                   : force_mediump
+                                       ? "mediump"
+                                       : "highp when GL_FRAGMENT_PRECISION_HIGH, else mediump"}}},
           {"files", {{"vertex", file_entry(vertex)}, {"fragment", file_entry(fragment)}}},
           {"attributes", {{{"name", "a_pos"}, {"location", 0}, {"type", "vec2"}}}},
           {"uniforms", uniforms},
@@ -92,8 +99,8 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"max_depth", v.baked.max_depth},
           {"views", views_json(scene)},
           {"origin", {scene.origin.x, scene.origin.y, scene.origin.z}},
-          {"options", {{"opt", opt_level_name(opt)},
-                       {"precision", force_mediump ? "mediump" : "highp"}}}};
+          {"options",
+           {{"opt", opt_level_name(opt)}, {"precision", force_mediump ? "mediump" : "highp"}}}};
 }
 
 nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures) {
@@ -113,10 +120,11 @@ std::optional<nlohmann::json> merge_manifests(const std::vector<std::filesystem:
     if (!doc) return std::nullopt;
     const auto& root = doc->root;
     if (!root.is_object() || root.value("format", "") != "shaderbake-manifest" ||
-        !root.contains("variants") || !root["variants"].is_array() ||
-        !root.contains("textures") || !root["textures"].is_array()) {
-      diags.error(doc->loc(""), "not a shaderbake manifest (expected \"format\": "
-                                "\"shaderbake-manifest\" with variants and textures)");
+        !root.contains("variants") || !root["variants"].is_array() || !root.contains("textures") ||
+        !root["textures"].is_array()) {
+      diags.error(doc->loc(""),
+                  "not a shaderbake manifest (expected \"format\": "
+                  "\"shaderbake-manifest\" with variants and textures)");
       return std::nullopt;
     }
     for (std::size_t i = 0; i < root["variants"].size(); ++i) {
@@ -130,8 +138,8 @@ std::optional<nlohmann::json> merge_manifests(const std::vector<std::filesystem:
         return std::nullopt;
       }
       if (!variants.emplace(name, v).second) {
-        diags.error(doc->loc(ptr + "/name"), ptr + "/name: variant \"" + name +
-                                                 "\" is in more than one part");
+        diags.error(doc->loc(ptr + "/name"),
+                    ptr + "/name: variant \"" + name + "\" is in more than one part");
         return std::nullopt;
       }
     }

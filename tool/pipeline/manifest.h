@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-
 #include "pipeline/pipeline.h"
 #include "scene/scene.h"
 
@@ -24,8 +23,7 @@ struct ManifestFile {
 std::string sha256_hex(const std::string& data);
 
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, bool force_mediump,
-                                      const CompiledVariant& v,
+                                      OptLevel opt, bool force_mediump, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures);
 

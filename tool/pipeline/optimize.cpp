@@ -101,19 +101,19 @@ std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   return passes;
 }
 
-std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target,
-                                          OptLevel level, Diagnostics& diags) {
+std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
+                                          Diagnostics& diags) {
   std::vector<std::string> passes = optimizer_passes(target, level);
   if (passes.empty()) return module;
   spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
   bool failed = false;
-  optimizer.SetMessageConsumer([&](spv_message_level_t severity, const char*,
-                                   const spv_position_t&, const char* message) {
-    if (severity <= SPV_MSG_ERROR) {
-      diags.error({}, std::string("spirv-opt: ") + message);
-      failed = true;
-    }
-  });
+  optimizer.SetMessageConsumer(
+      [&](spv_message_level_t severity, const char*, const spv_position_t&, const char* message) {
+        if (severity <= SPV_MSG_ERROR) {
+          diags.error({}, std::string("spirv-opt: ") + message);
+          failed = true;
+        }
+      });
   if (!optimizer.RegisterPassesFromFlags(passes)) {
     diags.error({}, "spirv-opt: a pass flag was not recognised");
     return std::nullopt;

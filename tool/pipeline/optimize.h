@@ -14,8 +14,8 @@ namespace sb {
 // The spirv-opt flags run for a target and level, in order.
 std::vector<std::string> optimizer_passes(Target target, OptLevel level);
 
-std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target,
-                                          OptLevel level, Diagnostics& diags);
+std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
+                                          Diagnostics& diags);
 
 std::string disassemble_spirv(const SpirvModule& module);
 

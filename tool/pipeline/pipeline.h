@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/bake.h"
 #include "core/diagnostics.h"
-#include "scene/scene.h"
+#include "pipeline/bake.h"
 #include "pipeline/target.h"
 #include "pipeline/validate.h"
+#include "scene/scene.h"
 
 namespace sb {
 
@@ -30,7 +30,7 @@ struct StageOutput {
 };
 
 struct CompiledVariant {
-  std::string vertex;    // final target GLSL
+  std::string vertex;  // final target GLSL
   std::string fragment;
   BakedShader baked;
   std::map<std::string, double> stage_ms;  // "bake", "glslang", "spirv-opt", "spirv-cross", ...

@@ -62,8 +62,8 @@ class FlagExpression {
     }
     skip();
     std::size_t start = pos_;
-    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) ||
-                                s_[pos_] == '_')) {
+    while (pos_ < s_.size() &&
+           (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) {
       ++pos_;
     }
     std::string word = s_.substr(start, pos_ - start);
@@ -90,8 +90,8 @@ class FlagExpression {
 };
 
 struct Conditional {
-  bool active;      // lines in the current branch are kept
-  bool taken;       // some branch of this #if was already kept
+  bool active;  // lines in the current branch are kept
+  bool taken;   // some branch of this #if was already kept
   bool parent_active;
   SourceLoc loc;
 };
@@ -105,8 +105,8 @@ class Preprocessor {
   SourceText take() { return std::move(out_); }
 
  private:
-  bool process_line(const std::string& line, const SourceLoc& loc,
-                    const std::filesystem::path& dir, std::vector<Conditional>& stack);
+  bool process_line(const std::string& line, const SourceLoc& loc, const std::filesystem::path& dir,
+                    std::vector<Conditional>& stack);
   bool directive(const std::string& word, const std::string& rest, const SourceLoc& loc,
                  const std::filesystem::path& dir, std::vector<Conditional>& stack);
   std::optional<bool> condition(const std::string& expr, const SourceLoc& loc);
@@ -152,8 +152,7 @@ bool Preprocessor::include_file(const std::filesystem::path& path, const SourceL
 }
 
 bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc,
-                                const std::filesystem::path& dir,
-                                std::vector<Conditional>& stack) {
+                                const std::filesystem::path& dir, std::vector<Conditional>& stack) {
   std::string t = trim(line);
   bool active = stack.empty() || stack.back().active;
   if (!t.empty() && t[0] == '#') {
@@ -177,9 +176,8 @@ bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc,
   return true;
 }
 
-bool Preprocessor::directive(const std::string& word, const std::string& rest,
-                             const SourceLoc& loc, const std::filesystem::path& dir,
-                             std::vector<Conditional>& stack) {
+bool Preprocessor::directive(const std::string& word, const std::string& rest, const SourceLoc& loc,
+                             const std::filesystem::path& dir, std::vector<Conditional>& stack) {
   bool active = stack.empty() || stack.back().active;
   if (word == "include") return include(rest, loc, dir);
   if (word == "if") {
@@ -202,8 +200,8 @@ bool Preprocessor::directive(const std::string& word, const std::string& rest,
     return true;
   }
   // #elif
-  std::optional<bool> v = top.parent_active && !top.taken ? condition(rest, loc)
-                                                         : std::optional<bool>(false);
+  std::optional<bool> v =
+      top.parent_active && !top.taken ? condition(rest, loc) : std::optional<bool>(false);
   top.active = top.parent_active && !top.taken && v.value_or(false);
   top.taken = top.taken || v.value_or(false);
   return v.has_value();

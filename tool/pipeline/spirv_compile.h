@@ -22,8 +22,7 @@ struct SpirvCompileOptions {
 };
 
 std::optional<SpirvModule> compile_to_spirv(const SourceText& source, Stage stage,
-                                            const SpirvCompileOptions& options,
-                                            Diagnostics& diags);
+                                            const SpirvCompileOptions& options, Diagnostics& diags);
 
 // Once per process, before any thread compiles (glslang keeps global tables).
 void initialize_glslang();

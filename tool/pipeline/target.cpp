@@ -12,7 +12,9 @@ const TargetInfo kTargets[] = {
 
 }  // namespace
 
-const TargetInfo& target_info(Target t) { return kTargets[static_cast<int>(t)]; }
+const TargetInfo& target_info(Target t) {
+  return kTargets[static_cast<int>(t)];
+}
 
 std::optional<Target> target_from_name(std::string_view name) {
   for (const auto& t : kTargets) {
@@ -36,9 +38,12 @@ std::optional<OptLevel> opt_level_from_name(std::string_view name) {
 
 std::string_view opt_level_name(OptLevel level) {
   switch (level) {
-    case OptLevel::None: return "none";
-    case OptLevel::Size: return "size";
-    case OptLevel::Speed: return "speed";
+    case OptLevel::None:
+      return "none";
+    case OptLevel::Size:
+      return "size";
+    case OptLevel::Speed:
+      return "speed";
   }
   return "speed";
 }

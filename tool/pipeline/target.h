@@ -17,7 +17,7 @@ struct TargetInfo {
   const char* name;  // "glsl120"
   int version;       // 120
   bool es;
-  const char* api;   // "opengl" or "gles"
+  const char* api;           // "opengl" or "gles"
   int api_major, api_minor;  // the oldest context that runs it
 };
 
@@ -28,6 +28,8 @@ const std::vector<Target>& all_targets();
 std::optional<OptLevel> opt_level_from_name(std::string_view name);
 std::string_view opt_level_name(OptLevel level);
 
-inline const char* stage_name(Stage s) { return s == Stage::Vertex ? "vertex" : "fragment"; }
+inline const char* stage_name(Stage s) {
+  return s == Stage::Vertex ? "vertex" : "fragment";
+}
 
 }  // namespace sb

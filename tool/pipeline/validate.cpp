@@ -7,10 +7,10 @@
 #include <memory>
 #include <mutex>
 
-#include "runtime/hosts/egl_host.h"
-#include "runtime/gl_program.h"
-#include "runtime/hosts/osmesa_host.h"
 #include "pipeline/spirv_compile.h"
+#include "runtime/gl_program.h"
+#include "runtime/hosts/egl_host.h"
+#include "runtime/hosts/osmesa_host.h"
 
 namespace sb {
 namespace {
@@ -101,8 +101,7 @@ bool validate_with_driver(const std::string& vertex, const std::string& fragment
 bool validate_with_glslang(const std::string& vertex, const std::string& fragment, Target target,
                            Diagnostics& diags) {
   initialize_glslang();
-  TBuiltInResource res =
-      target == Target::Glsl100es ? appendix_a_limits() : *GetDefaultResources();
+  TBuiltInResource res = target == Target::Glsl100es ? appendix_a_limits() : *GetDefaultResources();
   glslang::TShader vs(EShLangVertex), fs(EShLangFragment);
   if (!parse_stage(vs, vertex, res, "vertex", diags) ||
       !parse_stage(fs, fragment, res, "fragment", diags)) {
@@ -112,8 +111,8 @@ bool validate_with_glslang(const std::string& vertex, const std::string& fragmen
   program.addShader(&vs);
   program.addShader(&fs);
   if (!program.link(EShMsgDefault)) {
-    diags.error({}, std::string("glslang could not link the emitted stages:\n") +
-                        program.getInfoLog());
+    diags.error({},
+                std::string("glslang could not link the emitted stages:\n") + program.getInfoLog());
     return false;
   }
   return true;

@@ -68,7 +68,9 @@ dvec3 refract(const dvec3& i, const dvec3& n, double eta) {
 // sb_ray_point: f + s dir. The shader splits s dir into an exact product and a remainder so
 // that float32 keeps the point on the ray; in double the plain sum is that point.
 namespace {
-dvec3 ray_point(const dvec3& f, const dvec3& dir, double s) { return f + s * dir; }
+dvec3 ray_point(const dvec3& f, const dvec3& dir, double s) {
+  return f + s * dir;
+}
 }  // namespace
 
 // sb_hit_sphere: Ray Tracing Gems ch. 7.

@@ -6,11 +6,11 @@
 #include <functional>
 #include <type_traits>
 
-#include "runtime/hosts/egl_host.h"
+#include "pipeline/source_map.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
+#include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
-#include "pipeline/source_map.h"
 #include "scene/textures.h"
 
 namespace sb {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-#include "render/image.h"
 #include "pipeline/preprocess.h"
+#include "render/image.h"
 #include "scene/scene.h"
 
 namespace sb {

@@ -78,15 +78,15 @@ struct Motion {
 struct Object {
   ObjectType type = ObjectType::Sphere;
   int material = 0;
-  glm::dvec3 centre{0.0};           // sphere, disc, box, torus
-  double radius = 1.0;              // sphere, disc
-  glm::dvec3 normal{0.0, 1.0, 0.0}; // plane, disc; torus: symmetry axis
-  glm::dvec3 point{0.0};            // plane
-  double uv_scale = 1.0;            // plane
+  glm::dvec3 centre{0.0};                // sphere, disc, box, torus
+  double radius = 1.0;                   // sphere, disc
+  glm::dvec3 normal{0.0, 1.0, 0.0};      // plane, disc; torus: symmetry axis
+  glm::dvec3 point{0.0};                 // plane
+  double uv_scale = 1.0;                 // plane
   std::array<glm::dvec3, 3> vertices{};  // triangle
-  glm::dvec3 size{1.0};             // box (edge lengths)
-  double major_radius = 1.0;        // torus
-  double minor_radius = 0.25;       // torus
+  glm::dvec3 size{1.0};                  // box (edge lengths)
+  double major_radius = 1.0;             // torus
+  double minor_radius = 0.25;            // torus
   Motion motion;
   SourceLoc loc;
 };
