@@ -7,6 +7,8 @@ add_library(shaderbake_runtime STATIC
   frame.cpp
   variant_manifest.cpp
   variant_select.cpp
+  file_output.cpp
+  json_text.cpp
   live_settings.cpp
   tracer_program.cpp
 )

@@ -14,6 +14,8 @@
 #include <set>
 #include <sstream>
 
+#include "runtime/json_text.h"
+
 namespace sbrt {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -22,22 +24,8 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-std::string pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string child(const std::string& ptr, const std::string& key) {
-  return ptr + "/" + pointer_token(key);
+  return ptr + "/" + json_pointer_token(key);
 }
 std::string child(const std::string& ptr, std::size_t index) {
   return ptr + "/" + std::to_string(index);
@@ -198,16 +186,8 @@ class Reader {
 
 // "LINE:COL" (1-based) of nlohmann's 1-based byte position of a parse error.
 std::string line_col(const std::string& text, std::size_t byte) {
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(col);
+  const TextPosition at = text_position(text, byte > 0 ? byte - 1 : 0);
+  return std::to_string(at.line) + ":" + std::to_string(at.column);
 }
 
 bool is_sha256(const std::string& s) {
@@ -521,6 +501,97 @@ void check_variant_refs(Reader& r, const VariantManifest& m, const ManifestVaria
   }
 }
 
+// The parsed manifest.json of a variant directory; nullopt (with one error) when the directory
+// or the file is missing or the file is not JSON.
+std::optional<json> parse_manifest_json(const fs::path& dir, const fs::path& path,
+                                        std::vector<std::string>* errors) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    errors->push_back(dir.string() +
+                      ": error: not a variant directory (it does not exist or is "
+                      "not a directory)");
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    errors->push_back(file + ": error: cannot open the manifest (is " + dir.string() +
+                      " a directory written by `shaderbake build`?)");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    errors->push_back(file + ":" + line_col(text.str(), e.byte) +
+                      ": error: not valid JSON: " + e.what());
+  } catch (const json::exception& e) {
+    errors->push_back(file + ": error: not valid JSON: " + e.what());
+  }
+  return std::nullopt;
+}
+
+// The manifest's structure and types: its format, the textures and the variants.
+void read_manifest(Reader& r, const json& root, VariantManifest* m) {
+  std::string format;
+  if (r.string(root, "", "format", &format) && format != "shaderbake-manifest") {
+    r.error("/format", "expected \"shaderbake-manifest\", got \"" + format + "\"");
+  }
+  if (r.int32(root, "", "format_version", 1, 1000000, &m->format_version) &&
+      m->format_version != kFormatVersion) {
+    r.error("/format_version", "this runtime reads format_version " +
+                                   std::to_string(kFormatVersion) + ", the manifest has " +
+                                   std::to_string(m->format_version));
+  }
+  if (const json* tool = r.object(root, "", "tool")) {
+    std::string name;
+    r.string(*tool, "/tool", "name", &name);
+    r.string(*tool, "/tool", "version", &m->tool_version);
+  }
+  read_list<ManifestTexture>(r, root, "", "textures", &m->textures,
+                             [&](const json& t, const std::string& p, ManifestTexture* item) {
+                               read_file_entry(r, t, p, &item->file);
+                               if (t.contains("generator")) {
+                                 r.string(t, p, "generator", &item->name);
+                               }
+                               r.int32(t, p, "width", 1, 16384, &item->width);
+                               r.int32(t, p, "height", 1, 16384, &item->height);
+                             });
+  read_list<ManifestVariant>(r, root, "", "variants", &m->variants,
+                             [&](const json& v, const std::string& p, ManifestVariant* item) {
+                               read_variant(r, v, p, item);
+                             });
+  if (root.contains("variants") && root["variants"].is_array() && root["variants"].empty()) {
+    r.error("/variants", "the manifest lists no variants");
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < m->variants.size(); ++i) {
+    if (!m->variants[i].name.empty() && !names.insert(m->variants[i].name).second) {
+      r.error(child(child("/variants", i), "name"),
+              "variant \"" + m->variants[i].name + "\" is listed twice");
+    }
+  }
+}
+
+// Every file the manifest names, against the disk, and the samplers' references.
+void check_manifest_files(Reader& r, const VariantManifest& m, const ManifestCheck& check) {
+  FileChecker files(r, m.dir, check.verify_hashes);
+  for (std::size_t i = 0; i < m.textures.size(); ++i) {
+    files.check_file(m.textures[i].file, child("/textures", i));
+  }
+  for (std::size_t i = 0; i < m.variants.size(); ++i) {
+    const ManifestVariant& v = m.variants[i];
+    const std::string p = child("/variants", i);
+    files.check_file(v.vertex, child(child(p, "files"), "vertex"));
+    files.check_file(v.fragment, child(child(p, "files"), "fragment"));
+    for (std::size_t s = 0; s < v.samplers.size(); ++s) {
+      files.check_path(v.samplers[s].file, child(child(child(p, "samplers"), s), "file"));
+    }
+    check_variant_refs(r, m, v, p);
+  }
+}
+
 }  // namespace
 
 const ManifestSetting* ManifestVariant::find_setting(const std::string& uniform) const {
@@ -565,92 +636,17 @@ std::optional<VariantManifest> load_variant_manifest(const fs::path& dir,
   VariantManifest m;
   m.dir = dir;
   m.manifest_path = dir / "manifest.json";
-  const std::string file = m.manifest_path.string();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    errors->push_back(dir.string() +
-                      ": error: not a variant directory (it does not exist or is "
-                      "not a directory)");
+  const std::optional<json> root = parse_manifest_json(dir, m.manifest_path, errors);
+  if (!root) return std::nullopt;
+  Reader r(m.manifest_path.string(), errors);
+  if (!root->is_object()) {
+    r.error("", std::string("expected an object, got ") + type_name(*root));
     return std::nullopt;
   }
-  std::ifstream in(m.manifest_path, std::ios::binary);
-  if (!in) {
-    errors->push_back(file + ": error: cannot open the manifest (is " + dir.string() +
-                      " a directory written by `shaderbake build`?)");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    errors->push_back(file + ":" + line_col(text.str(), e.byte) +
-                      ": error: not valid JSON: " + e.what());
-    return std::nullopt;
-  } catch (const json::exception& e) {
-    errors->push_back(file + ": error: not valid JSON: " + e.what());
-    return std::nullopt;
-  }
-  Reader r(file, errors);
-  if (!root.is_object()) {
-    r.error("", std::string("expected an object, got ") + type_name(root));
-    return std::nullopt;
-  }
-  std::string format;
-  if (r.string(root, "", "format", &format) && format != "shaderbake-manifest") {
-    r.error("/format", "expected \"shaderbake-manifest\", got \"" + format + "\"");
-  }
-  if (r.int32(root, "", "format_version", 1, 1000000, &m.format_version) &&
-      m.format_version != kFormatVersion) {
-    r.error("/format_version", "this runtime reads format_version " +
-                                   std::to_string(kFormatVersion) + ", the manifest has " +
-                                   std::to_string(m.format_version));
-  }
-  if (const json* tool = r.object(root, "", "tool")) {
-    std::string name;
-    r.string(*tool, "/tool", "name", &name);
-    r.string(*tool, "/tool", "version", &m.tool_version);
-  }
-  read_list<ManifestTexture>(r, root, "", "textures", &m.textures,
-                             [&](const json& t, const std::string& p, ManifestTexture* item) {
-                               read_file_entry(r, t, p, &item->file);
-                               if (t.contains("generator")) {
-                                 r.string(t, p, "generator", &item->name);
-                               }
-                               r.int32(t, p, "width", 1, 16384, &item->width);
-                               r.int32(t, p, "height", 1, 16384, &item->height);
-                             });
-  read_list<ManifestVariant>(r, root, "", "variants", &m.variants,
-                             [&](const json& v, const std::string& p, ManifestVariant* item) {
-                               read_variant(r, v, p, item);
-                             });
-  if (root.contains("variants") && root["variants"].is_array() && root["variants"].empty()) {
-    r.error("/variants", "the manifest lists no variants");
-  }
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < m.variants.size(); ++i) {
-    if (!m.variants[i].name.empty() && !names.insert(m.variants[i].name).second) {
-      r.error(child(child("/variants", i), "name"),
-              "variant \"" + m.variants[i].name + "\" is listed twice");
-    }
-  }
+  read_manifest(r, *root, &m);
   // The files are checked only once the structure is sound: every pointer below is valid.
   if (r.count() > 0) return std::nullopt;
-  FileChecker files(r, dir, check.verify_hashes);
-  for (std::size_t i = 0; i < m.textures.size(); ++i) {
-    files.check_file(m.textures[i].file, child("/textures", i));
-  }
-  for (std::size_t i = 0; i < m.variants.size(); ++i) {
-    const std::string p = child("/variants", i);
-    files.check_file(m.variants[i].vertex, child(child(p, "files"), "vertex"));
-    files.check_file(m.variants[i].fragment, child(child(p, "files"), "fragment"));
-    for (std::size_t s = 0; s < m.variants[i].samplers.size(); ++s) {
-      files.check_path(m.variants[i].samplers[s].file,
-                       child(child(child(p, "samplers"), s), "file"));
-    }
-    check_variant_refs(r, m, m.variants[i], p);
-  }
+  check_manifest_files(r, m, check);
   if (r.count() > 0) return std::nullopt;
   return m;
 }

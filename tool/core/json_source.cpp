@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/json_text.h"
+
 namespace sb {
 namespace {
 
@@ -42,18 +44,6 @@ class PositionScanner {
     if (pos_ < text_.size()) advance();  // closing quote
     return out;
   }
-  static std::string escape_pointer(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-      if (c == '~')
-        out += "~0";
-      else if (c == '/')
-        out += "~1";
-      else
-        out += c;
-    }
-    return out;
-  }
   void value(const std::string& pointer) {
     skip_ws();
     if (pos_ >= text_.size()) return;
@@ -66,7 +56,7 @@ class PositionScanner {
         std::string key = string_token();
         skip_ws();
         advance();  // ':'
-        value(pointer + "/" + escape_pointer(key));
+        value(pointer + "/" + sbrt::json_pointer_token(key));
         skip_ws();
         if (pos_ < text_.size() && text_[pos_] == ',') advance();
         skip_ws();
@@ -104,16 +94,8 @@ class PositionScanner {
 }  // namespace
 
 SourceLoc offset_to_loc(const std::string& text, std::size_t offset, const std::string& file) {
-  SourceLoc loc{file, 1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++loc.line;
-      loc.column = 1;
-    } else {
-      ++loc.column;
-    }
-  }
-  return loc;
+  const sbrt::TextPosition at = sbrt::text_position(text, offset);
+  return SourceLoc{file, at.line, at.column};
 }
 
 SourceLoc JsonDocument::loc(const std::string& pointer) const {

@@ -1,20 +1,17 @@
 #include "render/image.h"
 
 #include <stb_image.h>
-#include <stb_image_write.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <memory>
-#include <system_error>
 #include <utility>
+
+#include "runtime/file_output.h"
 
 // The stb implementations live in the system libstb (link -lstb); defining
 // STB_IMAGE_IMPLEMENTATION here would duplicate them.
@@ -45,50 +42,6 @@ bool check_writable(const Image& image, std::string* error) {
   if (!is_well_formed(image)) {
     set_error(error, "image has " + std::to_string(image.rgba.size()) + " bytes, expected " +
                          std::to_string(pixel_bytes(image.width, image.height)));
-    return false;
-  }
-  return true;
-}
-
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
-}
-
-// Encoding into memory first means a failed encode never touches the file system.
-bool encode_png(const Image& image, std::vector<std::uint8_t>* png, std::string* error) {
-  const int ok = stbi_write_png_to_func(append_bytes, png, image.width, image.height, 4,
-                                        image.rgba.data(), image.width * 4);
-  if (ok == 0 || png->empty()) {
-    set_error(error, "PNG encoding failed");
-    return false;
-  }
-  return true;
-}
-
-// The pid and a per-process counter keep concurrent writers (other processes, other threads)
-// from sharing a temporary file; the leading dot hides it from globs like *.png.
-std::filesystem::path temp_path_for(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  const std::string name = "." + path.filename().string() + ".tmp." +
-                           std::to_string(static_cast<long>(::getpid())) + "." +
-                           std::to_string(counter.fetch_add(1));
-  return path.parent_path() / name;
-}
-
-bool write_file(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
-                std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    set_error(error, "cannot create " + path.string());
-    return false;
-  }
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) {
-    set_error(error, "cannot write " + path.string());
     return false;
   }
   return true;
@@ -134,23 +87,7 @@ void diff_pixel(const Image& a, const Image& b, int x, int y, std::uint8_t* out)
 
 bool write_png_atomic(const std::filesystem::path& path, const Image& image, std::string* error) {
   if (!check_writable(image, error)) return false;
-  std::vector<std::uint8_t> png;
-  if (!encode_png(image, &png, error)) return false;
-  const std::filesystem::path temp = temp_path_for(path);
-  std::error_code ec;
-  if (!write_file(temp, png, error)) {
-    std::filesystem::remove(temp, ec);
-    return false;
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    set_error(error,
-              "cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    return false;
-  }
-  return true;
+  return sbrt::write_png_atomic(path, image.width, image.height, image.rgba.data(), error);
 }
 
 std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {

@@ -1,0 +1,26 @@
+// Output files are written whole or not at all: to a temporary file beside the target, then
+// renamed over it, so that a reader never sees half a file and an error leaves none behind. The
+// runtime's screenshots and every output of the tool (which stands on the runtime) go through
+// here.
+#ifndef SHADERBAKE_RUNTIME_FILE_OUTPUT_H_
+#define SHADERBAKE_RUNTIME_FILE_OUTPUT_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace sbrt {
+
+// On failure returns false and sets *error (when error is not null), naming `path`.
+bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes,
+                       std::string* error);
+
+// 8-bit RGBA, tightly packed, top row first, as a PNG written atomically. The caller checks the
+// size (rgba holds width * height * 4 bytes).
+bool write_png_atomic(const std::filesystem::path& path, int width, int height,
+                      const std::uint8_t* rgba, std::string* error);
+
+}  // namespace sbrt
+
+#endif  // SHADERBAKE_RUNTIME_FILE_OUTPUT_H_
