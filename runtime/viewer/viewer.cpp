@@ -14,7 +14,6 @@
 //   shot:FILE     draw a frame and save it as a PNG
 // The window closes when the script ends.
 #include <SDL.h>
-#include <stb_image_write.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -29,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/file_output.h"
 #include "runtime/gl_program.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_manifest.h"
@@ -106,41 +106,54 @@ void push_drag(int dx, int dy) {
   SDL_PushEvent(&e);
 }
 
-bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba,
-               std::string* error) {
-  std::vector<unsigned char> png;
-  auto append = [](void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<unsigned char>*>(context);
-    out->insert(out->end(), static_cast<unsigned char*>(data),
-                static_cast<unsigned char*>(data) + size);
-  };
-  if (rgba.empty() ||
-      !stbi_write_png_to_func(append, &png, width, height, 4, rgba.data(), width * 4)) {
-    *error = "cannot encode the screenshot";
-    return false;
-  }
-  // Written beside the target and renamed, so a reader never sees half a file.
-  const std::string temp = path + ".tmp";
-  FILE* f = std::fopen(temp.c_str(), "wb");
-  if (f == nullptr || std::fwrite(png.data(), 1, png.size(), f) != png.size() ||
-      std::fclose(f) != 0) {
-    if (f != nullptr) std::remove(temp.c_str());
-    *error = "cannot write " + temp;
-    return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    *error = "cannot write " + path + ": " + ec.message();
-    return false;
-  }
-  return true;
-}
-
 void* sdl_get_proc(const char* name) {
   return SDL_GL_GetProcAddress(name);
 }
+
+// Feeds a --script into SDL's event queue, one drawn frame at a time.
+class ScriptPlayer {
+ public:
+  explicit ScriptPlayer(std::deque<ScriptStep> steps) : steps_(std::move(steps)) {}
+
+  // Pushes the events of the steps before the next drawn frame. Returns false when the script
+  // has ended; *shot is the file to save the frame as, or "".
+  bool next_frame(std::string* shot) {
+    shot->clear();
+    while (!steps_.empty()) {
+      ScriptStep& step = steps_.front();
+      if (step.op == "frames") {  // frames:N
+        const int n = std::atoi(step.arg.c_str());
+        if (n <= 1) steps_.pop_front();
+        if (n > 1) step.arg = std::to_string(n - 1);
+        if (n > 0) return true;
+        continue;
+      }
+      const ScriptStep done = step;
+      steps_.pop_front();
+      if (done.op == "shot") {
+        *shot = done.arg;
+        return true;
+      }
+      push(done);
+    }
+    return false;
+  }
+
+ private:
+  static void push(const ScriptStep& step) {
+    if (step.op == "drag") {
+      int dx = 0, dy = 0;
+      std::sscanf(step.arg.c_str(), "%d,%d", &dx, &dy);
+      push_drag(dx, dy);
+      return;
+    }
+    const SDL_Keycode key = SDL_GetKeyFromName(step.arg.c_str());  // key, down, up
+    if (step.op != "up") push_key(key, true);
+    if (step.op != "down") push_key(key, false);
+  }
+
+  std::deque<ScriptStep> steps_;
+};
 
 // The fly-through camera: the thesis's spherical angles plus a position.
 struct FlyCamera {
@@ -149,91 +162,23 @@ struct FlyCamera {
   sbrt::CameraBasis basis() const { return sbrt::camera_from_angles(eye, u, v, fov_y); }
 };
 
-class Viewer {
- public:
-  Viewer(const Options& o, SDL_Window* window, const sbrt::GlApi& gl, sbrt::TracerProgram* tracer)
-      : options_(o), window_(window), gl_(gl), tracer_(tracer) {}
+void echo(const std::string& line) {
+  std::cout << line << std::endl;
+}
 
-  void start(const sbrt::ManifestView& view) {
+// What the user's input changes: the camera, the live settings, time and v-sync. Each change is
+// echoed to the terminal.
+class Controls {
+ public:
+  Controls(const Options& o, const sbrt::ManifestView& view, sbrt::LiveSettings* settings)
+      : settings_(*settings), vsync_(o.vsync) {
     camera_.eye = view.position;
     sbrt::angles_from_forward(view.target - view.position, &camera_.u, &camera_.v);
     camera_.fov_y = view.fov_y_deg;
-    clock_.time = options_.time;
-    clock_.paused = options_.paused;
-    vsync_ = options_.vsync;
+    clock_.time = o.time;
+    clock_.paused = o.paused;
     SDL_GL_SetSwapInterval(vsync_ ? 1 : 0);
   }
-
-  int run(std::deque<ScriptStep> script) {
-    const bool scripted = !script.empty();
-    const Uint64 started = SDL_GetPerformanceCounter();
-    Uint64 last = started, fps_since = started;
-    int fps_frames = 0, frames_drawn = 0;
-    while (!quit_) {
-      std::string shot;
-      bool draw_needed = !scripted;
-      while (scripted && !script.empty() && !draw_needed) {
-        ScriptStep& step = script.front();
-        if (step.op == "key" || step.op == "down" || step.op == "up") {
-          const SDL_Keycode key = SDL_GetKeyFromName(step.arg.c_str());
-          if (step.op != "up") push_key(key, true);
-          if (step.op != "down") push_key(key, false);
-          script.pop_front();
-        } else if (step.op == "drag") {
-          int dx = 0, dy = 0;
-          std::sscanf(step.arg.c_str(), "%d,%d", &dx, &dy);
-          push_drag(dx, dy);
-          script.pop_front();
-        } else if (step.op == "shot") {
-          shot = step.arg;
-          draw_needed = true;
-          script.pop_front();
-        } else {  // frames:N
-          int n = std::atoi(step.arg.c_str());
-          draw_needed = n > 0;
-          if (n <= 1) {
-            script.pop_front();
-          } else {
-            step.arg = std::to_string(n - 1);
-          }
-        }
-      }
-      if (scripted && !draw_needed) {  // the script has ended: say what the title showed
-        handle_events();  // keys pushed after the last frame still take effect (and echo)
-        const double seconds = static_cast<double>(SDL_GetPerformanceCounter() - started) /
-                               static_cast<double>(SDL_GetPerformanceFrequency());
-        update_title(seconds > 0 ? frames_drawn / seconds : 0.0);
-        echo(std::string("window title: ") + SDL_GetWindowTitle(window_));
-        break;
-      }
-      handle_events();
-      const Uint64 now = SDL_GetPerformanceCounter();
-      const double dt = scripted ? 1.0 / 60.0
-                                 : static_cast<double>(now - last) /
-                                       static_cast<double>(SDL_GetPerformanceFrequency());
-      last = now;
-      move(static_cast<float>(dt));
-      clock_.advance(dt);
-      int width = 0, height = 0;
-      SDL_GL_GetDrawableSize(window_, &width, &height);
-      tracer_->draw(camera_.basis(), clock_.time, width, height);
-      if (!shot.empty() && !save(shot, width, height)) return 1;
-      SDL_GL_SwapWindow(window_);
-      ++fps_frames;
-      ++frames_drawn;
-      const double since =
-          static_cast<double>(now - fps_since) / static_cast<double>(SDL_GetPerformanceFrequency());
-      if (since >= 0.5) {
-        update_title(fps_frames / since);
-        fps_since = now;
-        fps_frames = 0;
-      }
-    }
-    return 0;
-  }
-
- private:
-  void echo(const std::string& line) { std::cout << line << std::endl; }
 
   void handle_events() {
     SDL_Event e;
@@ -250,18 +195,11 @@ class Viewer {
           held_.erase(e.key.keysym.sym);
           break;
         case SDL_MOUSEBUTTONDOWN:
-          if (e.button.button == SDL_BUTTON_LEFT) dragging_ = true;
-          break;
         case SDL_MOUSEBUTTONUP:
-          if (e.button.button == SDL_BUTTON_LEFT) dragging_ = false;
+          if (e.button.button == SDL_BUTTON_LEFT) dragging_ = e.type == SDL_MOUSEBUTTONDOWN;
           break;
         case SDL_MOUSEMOTION:
-          if (dragging_ || (e.motion.state & SDL_BUTTON_LMASK) != 0) {
-            constexpr float kRadiansPerPixel = 0.005f;
-            camera_.u += static_cast<float>(e.motion.xrel) * kRadiansPerPixel;
-            camera_.v = std::clamp(camera_.v + static_cast<float>(e.motion.yrel) * kRadiansPerPixel,
-                                   0.01f, 3.14f);
-          }
+          look(e.motion);
           break;
         default:
           break;
@@ -269,59 +207,10 @@ class Viewer {
     }
   }
 
-  void on_key(SDL_Keycode key) {
-    sbrt::LiveSettings& s = tracer_->settings();
-    switch (key) {
-      case SDLK_1:
-        echo(s.toggle(sbrt::Setting::kShadows));
-        break;
-      case SDLK_g:
-        echo(s.toggle(sbrt::Setting::kGlow));
-        break;
-      case SDLK_n:
-        echo(s.toggle(sbrt::Setting::kNormalMaps));
-        break;
-      case SDLK_PAGEUP:
-      case SDLK_EQUALS:
-      case SDLK_PLUS:
-      case SDLK_KP_PLUS:
-        echo(s.step(sbrt::Setting::kDepth, +1));
-        break;
-      case SDLK_PAGEDOWN:
-      case SDLK_MINUS:
-      case SDLK_KP_MINUS:
-        echo(s.step(sbrt::Setting::kDepth, -1));
-        break;
-      case SDLK_c:
-        echo(s.step(sbrt::Setting::kColorMode, +1));
-        break;
-      case SDLK_x:
-        echo(s.step(sbrt::Setting::kColorMode, -1));
-        break;
-      case SDLK_p:
-        clock_.paused = !clock_.paused;
-        echo(clock_.paused ? "time paused" : "time running");
-        break;
-      case SDLK_v:
-        vsync_ = !vsync_;
-        if (SDL_GL_SetSwapInterval(vsync_ ? 1 : 0) != 0) {
-          echo(std::string("v-sync ") + (vsync_ ? "on" : "off") +
-               " refused by the driver: " + SDL_GetError());
-        } else {
-          echo(std::string("v-sync ") + (vsync_ ? "on" : "off"));
-        }
-        break;
-      case SDLK_ESCAPE:
-        quit_ = true;
-        break;
-      default:
-        break;
-    }
-  }
-
-  void move(float dt) {
+  // Walks with the held keys for dt seconds and advances the scene's time.
+  void advance(double dt) {
     constexpr float kSpeed = 4.0f;  // units per second; the scenes fit in a 100-unit cube
-    const float speed = kSpeed * (held_.count(SDLK_LSHIFT) ? 0.2f : 1.0f) * dt;
+    const float speed = kSpeed * (held_.count(SDLK_LSHIFT) ? 0.2f : 1.0f) * static_cast<float>(dt);
     const sbrt::CameraBasis b = camera_.basis();
     glm::vec3 step(0.0f);
     if (held_.count(SDLK_w)) step += b.forward;
@@ -329,12 +218,138 @@ class Viewer {
     if (held_.count(SDLK_d)) step += b.right;
     if (held_.count(SDLK_a)) step -= b.right;
     camera_.eye += step * speed;
+    clock_.advance(dt);
+  }
+
+  sbrt::CameraBasis camera() const { return camera_.basis(); }
+  double time() const { return clock_.time; }
+  bool paused() const { return clock_.paused; }
+  bool quit() const { return quit_; }
+
+ private:
+  void look(const SDL_MouseMotionEvent& motion) {
+    if (!dragging_ && (motion.state & SDL_BUTTON_LMASK) == 0) return;
+    constexpr float kRadiansPerPixel = 0.005f;
+    camera_.u += static_cast<float>(motion.xrel) * kRadiansPerPixel;
+    camera_.v =
+        std::clamp(camera_.v + static_cast<float>(motion.yrel) * kRadiansPerPixel, 0.01f, 3.14f);
+  }
+
+  void on_key(SDL_Keycode key) {
+    switch (key) {
+      case SDLK_1:
+        return echo(settings_.toggle(sbrt::Setting::kShadows));
+      case SDLK_g:
+        return echo(settings_.toggle(sbrt::Setting::kGlow));
+      case SDLK_n:
+        return echo(settings_.toggle(sbrt::Setting::kNormalMaps));
+      case SDLK_PAGEUP:
+      case SDLK_EQUALS:
+      case SDLK_PLUS:
+      case SDLK_KP_PLUS:
+        return echo(settings_.step(sbrt::Setting::kDepth, +1));
+      case SDLK_PAGEDOWN:
+      case SDLK_MINUS:
+      case SDLK_KP_MINUS:
+        return echo(settings_.step(sbrt::Setting::kDepth, -1));
+      case SDLK_c:
+        return echo(settings_.step(sbrt::Setting::kColorMode, +1));
+      case SDLK_x:
+        return echo(settings_.step(sbrt::Setting::kColorMode, -1));
+      case SDLK_p:
+        clock_.paused = !clock_.paused;
+        return echo(clock_.paused ? "time paused" : "time running");
+      case SDLK_v:
+        return toggle_vsync();
+      case SDLK_ESCAPE:
+        quit_ = true;
+        return;
+      default:
+        return;
+    }
+  }
+
+  void toggle_vsync() {
+    vsync_ = !vsync_;
+    const std::string state = std::string("v-sync ") + (vsync_ ? "on" : "off");
+    if (SDL_GL_SetSwapInterval(vsync_ ? 1 : 0) != 0) {
+      echo(state + " refused by the driver: " + SDL_GetError());
+    } else {
+      echo(state);
+    }
+  }
+
+  sbrt::LiveSettings& settings_;
+  FlyCamera camera_;
+  sbrt::SceneClock clock_;
+  std::set<SDL_Keycode> held_;
+  bool dragging_ = false, vsync_ = true, quit_ = false;
+};
+
+double seconds_between(Uint64 from, Uint64 to) {
+  return static_cast<double>(to - from) / static_cast<double>(SDL_GetPerformanceFrequency());
+}
+
+// The frame loop: input, movement, drawing, screenshots and the FPS in the window title.
+class Viewer {
+ public:
+  Viewer(SDL_Window* window, const sbrt::GlApi& gl, sbrt::TracerProgram* tracer, Controls* controls)
+      : window_(window), gl_(gl), tracer_(*tracer), controls_(*controls) {}
+
+  int run(std::deque<ScriptStep> script) {
+    const bool scripted = !script.empty();
+    ScriptPlayer player(std::move(script));
+    const Uint64 started = SDL_GetPerformanceCounter();
+    Uint64 last = started, fps_since = started;
+    int fps_frames = 0, frames_drawn = 0;
+    while (!controls_.quit()) {
+      std::string shot;
+      if (scripted && !player.next_frame(&shot)) {
+        finish_script(started, frames_drawn);
+        break;
+      }
+      controls_.handle_events();
+      const Uint64 now = SDL_GetPerformanceCounter();
+      controls_.advance(scripted ? 1.0 / 60.0 : seconds_between(last, now));
+      last = now;
+      if (!draw(shot)) return 1;
+      ++fps_frames;
+      ++frames_drawn;
+      const double since = seconds_between(fps_since, now);
+      if (since >= 0.5) {
+        update_title(fps_frames / since);
+        fps_since = now;
+        fps_frames = 0;
+      }
+    }
+    return 0;
+  }
+
+ private:
+  // The script has ended: keys pushed after the last frame still take effect (and echo), then
+  // it says what the title showed.
+  void finish_script(Uint64 started, int frames_drawn) {
+    controls_.handle_events();
+    const double seconds = seconds_between(started, SDL_GetPerformanceCounter());
+    update_title(seconds > 0 ? frames_drawn / seconds : 0.0);
+    echo(std::string("window title: ") + SDL_GetWindowTitle(window_));
+  }
+
+  // Draws a frame, saves it when `shot` names a file, and shows it.
+  bool draw(const std::string& shot) {
+    int width = 0, height = 0;
+    SDL_GL_GetDrawableSize(window_, &width, &height);
+    tracer_.draw(controls_.camera(), controls_.time(), width, height);
+    if (!shot.empty() && !save(shot, width, height)) return false;
+    SDL_GL_SwapWindow(window_);
+    return true;
   }
 
   bool save(const std::string& path, int width, int height) {
     std::string error;
-    if (!write_png(path, width, height, sbrt::read_framebuffer_rgba(gl_, width, height), &error)) {
-      std::cerr << "error: " << error << "\n";
+    const std::vector<uint8_t> rgba = sbrt::read_framebuffer_rgba(gl_, width, height);
+    if (rgba.empty() || !sbrt::write_png_atomic(path, width, height, rgba.data(), &error)) {
+      std::cerr << "error: " << (rgba.empty() ? "cannot read the screenshot back" : error) << "\n";
       return false;
     }
     echo("saved " + path);
@@ -344,20 +359,16 @@ class Viewer {
   void update_title(double fps) {
     char title[256];
     std::snprintf(title, sizeof title, "shaderbake-viewer: %s | %.3g FPS | %s | %s",
-                  tracer_->variant().name.c_str(), fps,
-                  tracer_->settings().describe(sbrt::Setting::kDepth).c_str(),
-                  clock_.paused ? "paused" : "running");
+                  tracer_.variant().name.c_str(), fps,
+                  tracer_.settings().describe(sbrt::Setting::kDepth).c_str(),
+                  controls_.paused() ? "paused" : "running");
     SDL_SetWindowTitle(window_, title);
   }
 
-  const Options& options_;
   SDL_Window* window_;
   const sbrt::GlApi& gl_;
-  sbrt::TracerProgram* tracer_;
-  FlyCamera camera_;
-  sbrt::SceneClock clock_;
-  std::set<SDL_Keycode> held_;
-  bool dragging_ = false, vsync_ = true, quit_ = false;
+  sbrt::TracerProgram& tracer_;
+  Controls& controls_;
 };
 
 void request_context(const Options& o) {
@@ -379,14 +390,8 @@ void request_context(const Options& o) {
   }
 }
 
-int run_viewer(const Options& o) {
-  int width = 0, height = 0;
-  if (!parse_size(o.size, &width, &height)) {
-    std::cerr << "error: --size must be WxH, e.g. 800x600\n";
-    return 1;
-  }
-  std::deque<ScriptStep> script;
-  std::string error;
+// --script, then --frames and --screenshot as steps after it. Prints why on failure.
+bool build_script(const Options& o, std::deque<ScriptStep>* script) {
   std::string text = o.script;
   if (!o.screenshot.empty()) {
     if (o.frames > 1) text += " frames:" + std::to_string(o.frames - 1);
@@ -394,10 +399,58 @@ int run_viewer(const Options& o) {
   } else if (o.frames > 0) {
     text += " frames:" + std::to_string(o.frames);
   }
-  if (!parse_script(text, &script, &error)) {
+  std::string error;
+  if (!parse_script(text, script, &error)) {
+    std::cerr << "error: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
+// Picks and loads the variant for the window's GL context, applies --set and --view, and runs.
+int run_in_context(const Options& o, SDL_Window* window, const sbrt::VariantManifest& manifest,
+                   std::deque<ScriptStep> script) {
+  std::string error;
+  sbrt::GlApi gl;
+  if (!sbrt::load_gl_api(&gl, &sdl_get_proc, &error)) {
     std::cerr << "error: " << error << "\n";
     return 1;
   }
+  const sbrt::ContextInfo info = sbrt::query_context(gl);
+  std::cout << "GL_VERSION " << info.version << "; GL_RENDERER " << info.renderer << "\n";
+  std::vector<std::string> log;
+  auto tracer = sbrt::TracerProgram::load(gl, manifest, info, {o.scene, o.variant}, &log, &error);
+  for (const auto& line : log) std::cerr << line << "\n";
+  if (!tracer) {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  std::cout << tracer->choice() << "\n";
+  for (const auto& s : o.sets) {
+    if (!tracer->settings().apply_override(s, &error)) {
+      std::cerr << "error: --set " << s << ": " << error << "\n";
+      return 1;
+    }
+  }
+  const std::string view_name = o.view.empty() ? "default" : o.view;
+  const sbrt::ManifestView* view = tracer->variant().find_view(view_name);
+  if (view == nullptr) {
+    std::cerr << "error: variant " << tracer->variant().name << " has no view \"" << view_name
+              << "\"\n";
+    return 1;
+  }
+  Controls controls(o, *view, &tracer->settings());
+  return Viewer(window, gl, tracer.get(), &controls).run(std::move(script));
+}
+
+int run_viewer(const Options& o) {
+  int width = 0, height = 0;
+  if (!parse_size(o.size, &width, &height)) {
+    std::cerr << "error: --size must be WxH, e.g. 800x600\n";
+    return 1;
+  }
+  std::deque<ScriptStep> script;
+  if (!build_script(o, &script)) return 1;
   std::vector<std::string> errors;
   auto manifest = sbrt::load_variant_manifest(o.dir, &errors);
   if (!manifest) {
@@ -417,40 +470,7 @@ int run_viewer(const Options& o) {
   if (context == nullptr) {
     std::cerr << "error: cannot open a GL window: " << SDL_GetError() << "\n";
   } else {
-    rc = [&] {
-      sbrt::GlApi gl;
-      if (!sbrt::load_gl_api(&gl, &sdl_get_proc, &error)) {
-        std::cerr << "error: " << error << "\n";
-        return 1;
-      }
-      const sbrt::ContextInfo info = sbrt::query_context(gl);
-      std::cout << "GL_VERSION " << info.version << "; GL_RENDERER " << info.renderer << "\n";
-      std::vector<std::string> log;
-      auto tracer =
-          sbrt::TracerProgram::load(gl, *manifest, info, {o.scene, o.variant}, &log, &error);
-      for (const auto& line : log) std::cerr << line << "\n";
-      if (!tracer) {
-        std::cerr << error << "\n";
-        return 1;
-      }
-      std::cout << tracer->choice() << "\n";
-      for (const auto& s : o.sets) {
-        if (!tracer->settings().apply_override(s, &error)) {
-          std::cerr << "error: --set " << s << ": " << error << "\n";
-          return 1;
-        }
-      }
-      const std::string view_name = o.view.empty() ? "default" : o.view;
-      const sbrt::ManifestView* view = tracer->variant().find_view(view_name);
-      if (view == nullptr) {
-        std::cerr << "error: variant " << tracer->variant().name << " has no view \"" << view_name
-                  << "\"\n";
-        return 1;
-      }
-      Viewer viewer(o, window, gl, tracer.get());
-      viewer.start(*view);
-      return viewer.run(std::move(script));
-    }();
+    rc = run_in_context(o, window, *manifest, std::move(script));
     SDL_GL_DeleteContext(context);
   }
   if (window != nullptr) SDL_DestroyWindow(window);
