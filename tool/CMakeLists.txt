@@ -47,6 +47,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(shaderbake_devtools STATIC
   devtools/cli_baseline.cpp
   devtools/report.cpp
+  devtools/report_conclusions.cpp
+  devtools/report_format.cpp
+  devtools/report_measure.cpp
+  devtools/report_plan.cpp
   devtools/report_writers.cpp
   devtools/serve.cpp
 )

@@ -90,7 +90,7 @@ SourceText text(const std::string& s) {
 }
 
 std::vector<Image> render_all(const Scene& s, const SourceText& vertex, const SourceText& fragment,
-                              const std::vector<Frame>& fs, RenderHost host, int w = kWidth,
+                              const std::vector<Frame>& fs, ContextKind context, int w = kWidth,
                               int h = kHeight) {
   RenderRequest r;
   r.scene = &s;
@@ -99,7 +99,7 @@ std::vector<Image> render_all(const Scene& s, const SourceText& vertex, const So
   r.width = w;
   r.height = h;
   Diagnostics diags;
-  auto images = render_frames(r, specs(fs), host, diags);
+  auto images = render_frames(r, specs(fs), context, diags);
   EXPECT_TRUE(images) << format_diagnostics(diags);
   if (!images) {
     return std::vector<Image>(
@@ -124,8 +124,8 @@ const std::vector<Image>& master_frames(const SceneSweep& sweep) {
   auto it = cache.find(sweep.name);
   if (it != cache.end()) return it->second;
   const BakedShader& b = baked(sweep.name);
-  return cache[sweep.name] =
-             render_all(scene(sweep.name), b.vertex, b.fragment, frames(sweep), RenderHost::Osmesa);
+  return cache[sweep.name] = render_all(scene(sweep.name), b.vertex, b.fragment, frames(sweep),
+                                        ContextKind::Osmesa);
 }
 
 // The float64 reference's frames, once per scene.
@@ -224,7 +224,7 @@ TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
     CompiledVariant v = compile(sweep.name, target);
     ASSERT_FALSE(v.fragment.empty());
     std::vector<Image> images =
-        render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::Osmesa);
+        render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, ContextKind::Osmesa);
     ImageDiff worst;
     worst.psnr = 1e9;
     std::string tname(target_info(target).name);
@@ -279,9 +279,9 @@ TEST(EquivalenceAcross, EglGlesMatchesOsmesaForTheEsTargets) {
       CompiledVariant v = compile(sweep.name, target);
       ASSERT_FALSE(v.fragment.empty());
       auto osmesa =
-          render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::Osmesa);
-      auto egl =
-          render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, RenderHost::EglGles3);
+          render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, ContextKind::Osmesa);
+      auto egl = render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs,
+                            ContextKind::EglGles3);
       ImageDiff worst;
       worst.psnr = 1e9;
       std::string tname(target_info(target).name);

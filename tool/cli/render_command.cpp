@@ -101,7 +101,7 @@ int run_render(RenderArgs a) {
 }
 
 // A desktop (OSMesa) or ES (surfaceless EGL) context behind one interface.
-struct RenderHost {
+struct OffscreenContext {
   std::unique_ptr<sbrt::OsmesaHost> osmesa;
   std::unique_ptr<sbrt::EglHost> egl;
   const sbrt::GlApi& gl() const { return osmesa ? osmesa->gl() : egl->gl(); }
@@ -137,7 +137,7 @@ std::string pick_host(const RenderArgs& a, const sbrt::VariantManifest& m, std::
   return forced != nullptr && forced->host.es ? "egl" : "osmesa";
 }
 
-bool create_host(const std::string& kind, int width, int height, RenderHost* host,
+bool create_host(const std::string& kind, int width, int height, OffscreenContext* host,
                  std::string* error) {
   if (kind == "egl") {
     sbrt::EglOptions o;
@@ -193,7 +193,7 @@ int run_render_dir(const RenderArgs& a) {
   std::string error;
   const std::string kind = pick_host(a, *manifest, &error);
   if (kind.empty()) return fail(error);
-  RenderHost host;
+  OffscreenContext host;
   if (!create_host(kind, width, height, &host, &error)) return fail(error);
   const sbrt::GlApi& gl = host.gl();
   const sbrt::ContextInfo info = sbrt::query_context(gl);

@@ -5,25 +5,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <set>
-#include <sstream>
-#include <thread>
 
 #include "core/fsutil.h"
 #include "devtools/cli_baseline.h"
+#include "devtools/report_plan.h"
 #include "devtools/report_writers.h"
-#include "pipeline/build.h"
+#include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
-#include "render/render.h"
-#include "runtime/frame.h"
-#include "runtime/gl_program.h"
-#include "runtime/hosts/osmesa_host.h"
-#include "scene/textures.h"
 
 namespace sb {
 namespace {
@@ -36,221 +29,9 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-sbrt::FrameState frame_state(const Scene& scene, const FramePoint& p, int w, int h, double time) {
-  sbrt::FrameState s;
-  s.camera = sbrt::camera_look_at(glm::vec3(p.view.position), glm::vec3(p.view.target),
-                                  static_cast<float>(p.view.fov_y_deg));
-  s.aspect = static_cast<float>(w) / static_cast<float>(h);
-  s.time = static_cast<float>(time);
-  s.settings = scene_setting_values(scene);
-  for (const auto& [name, value] : p.settings) s.settings[name] = value;
-  return s;
-}
-
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n')) +
          (!s.empty() && s.back() != '\n' ? 1 : 0);
-}
-
-}  // namespace
-
-Samples make_samples(std::vector<double> values) {
-  Samples s;
-  s.values = values;
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  std::size_t n = values.size();
-  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  s.min = values.front();
-  s.max = values.back();
-  return s;
-}
-
-std::vector<Image> generate_scene_textures(const Scene& scene) {
-  std::vector<Image> images;
-  for (const auto& t : scene.textures) {
-    auto kind = texture_kind_from_name(t.generator);
-    images.push_back(kind ? generate_texture(*kind, t.width, t.height) : Image{});
-  }
-  return images;
-}
-
-std::optional<MeasureResult> measure_program(const MeasureRequest& r, Diagnostics& diags) {
-  if (r.points.empty() || !r.scene || !r.textures) {
-    diags.error({}, "measure_program: no scene, textures or frame points");
-    return std::nullopt;
-  }
-  std::string error;
-  sbrt::OsmesaOptions options;
-  options.width = r.width;
-  options.height = r.height;
-  auto host = sbrt::OsmesaHost::create(options, &error);
-  if (!host) {
-    diags.error({}, "OSMesa: " + error);
-    return std::nullopt;
-  }
-  const sbrt::GlApi& gl = host->gl();
-  MeasureResult out;
-  out.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
-  out.gl_renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
-  std::vector<sbrt::TextureUpload> uploads;
-  for (std::size_t i = 0; i < r.scene->textures.size() && i < r.textures->size(); ++i) {
-    const Image& im = (*r.textures)[i];
-    uploads.push_back({"t_" + r.scene->textures[i].name, im.width, im.height, im.rgba.data()});
-  }
-  sbrt::FullscreenQuad quad;
-  if (!quad.create(gl, &error)) {
-    diags.error({}, error);
-    return std::nullopt;
-  }
-  unsigned program = 0;
-  std::vector<unsigned> textures;
-  auto release = [&] {
-    if (program) gl.DeleteProgram(program);
-    sbrt::delete_textures(gl, textures);
-    program = 0;
-    textures.clear();
-  };
-  std::vector<double> compile_link, first_frame;
-  gl.Viewport(0, 0, r.width, r.height);
-  for (int rep = 0; rep < std::max(1, r.first_frame_reps); ++rep) {
-    release();
-    auto start = Clock::now();
-    auto compiled = sbrt::compile_program(gl, r.vertex, r.fragment,
-                                          {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
-    compile_link.push_back(ms_since(start));
-    out.driver_log = compiled.log;
-    if (!compiled.ok) {
-      diags.error({}, "the driver rejected the shader:\n" + compiled.log);
-      quad.destroy(gl);
-      return std::nullopt;
-    }
-    program = compiled.program;
-    textures = sbrt::upload_textures(gl, program, uploads);
-    gl.UseProgram(program);
-    sbrt::apply_frame(gl, program, frame_state(*r.scene, r.points[0], r.width, r.height, r.time));
-    quad.draw(gl);
-    gl.Finish();
-    first_frame.push_back(ms_since(start));
-  }
-  out.compile_link_ms = make_samples(compile_link);
-  out.first_frame_ms = make_samples(first_frame);
-  for (const FramePoint& p : r.points) {
-    sbrt::apply_frame(gl, program, frame_state(*r.scene, p, r.width, r.height, r.time));
-    for (int i = 0; i < r.warmup_frames; ++i) {
-      quad.draw(gl);
-      gl.Finish();
-    }
-    std::vector<double> times;
-    for (int i = 0; i < std::max(1, r.frames); ++i) {
-      auto t = Clock::now();
-      quad.draw(gl);
-      gl.Finish();
-      times.push_back(ms_since(t));
-    }
-    PointMeasurement m;
-    m.frame_ms = make_samples(times);
-    m.image.width = r.width;
-    m.image.height = r.height;
-    m.image.rgba = host->read_rgba();
-    out.points.push_back(std::move(m));
-  }
-  release();
-  quad.destroy(gl);
-  return out;
-}
-
-MachineInfo describe_machine() {
-  MachineInfo m;
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) == 0 && m.cpu.empty()) {
-      auto colon = line.find(':');
-      if (colon != std::string::npos) m.cpu = line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  }
-  m.cores = static_cast<int>(std::thread::hardware_concurrency());
-  std::string error;
-  sbrt::OsmesaOptions options;
-  if (auto host = sbrt::OsmesaHost::create(options, &error)) {
-    const sbrt::GlApi& gl = host->gl();
-    m.gl_vendor = reinterpret_cast<const char*>(gl.GetString(GL_VENDOR));
-    m.gl_renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
-    m.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
-    auto mesa = m.gl_version.find("Mesa ");
-    if (mesa != std::string::npos) m.mesa_version = m.gl_version.substr(mesa + 5);
-  }
-  // A GPU is only named when the machine has one; every figure here is llvmpipe either way.
-  bool nvidia = fs::exists("/dev/nvidia0");
-  bool dri = false;
-  std::error_code ec;
-  if (fs::is_directory("/dev/dri", ec)) {
-    for (const auto& e : fs::directory_iterator("/dev/dri", ec)) {
-      dri = dri || e.path().filename().string().rfind("renderD", 0) == 0;
-    }
-  }
-  if (nvidia || dri) {
-    m.gpu = std::string("present (") + (nvidia ? "/dev/nvidia0" : "/dev/dri/renderD*") +
-            ") but not measured: every figure is OSMesa llvmpipe";
-  } else {
-    m.gpu = "not available: no GPU device in this session; every figure is OSMesa llvmpipe (CPU)";
-  }
-  return m;
-}
-
-namespace {
-
-enum class ProgramKind { Raw, Shaderbake, Cli };
-
-struct ProgramSpec {
-  const Scene* scene = nullptr;
-  ProgramKind kind = ProgramKind::Raw;
-  Target target = Target::Glsl330;
-  OptLevel opt = OptLevel::Speed;
-  bool mediump = false;
-  std::string id;                   // "pro/glsl330-speed"
-  std::string label;                // "330 speed", for plots
-  std::vector<std::size_t> points;  // indices into the scene's frame points
-};
-
-std::string short_target(Target t) {
-  std::string n = target_info(t).name;
-  return n.substr(4);  // "glsl330" -> "330"
-}
-
-// The frame points of a scene: the settings grid at the main view (the headline one first),
-// then, in the full sweep, every other named view at the headline settings.
-struct ScenePoints {
-  std::vector<FramePoint> points;
-  std::vector<std::string> keys;  // "front d4 sh1"
-  std::vector<bool> is_view;      // the extra named-view points
-};
-
-ScenePoints scene_points(const Scene& scene, SweepSize sweep) {
-  ScenePoints sp;
-  const CameraView* front = scene.find_view("front");
-  CameraView main = front ? *front : scene.camera;
-  if (main.name.empty()) main.name = "camera";
-  std::vector<std::pair<int, int>> grid = {{4, 1}};
-  if (sweep == SweepSize::Full) {
-    grid.clear();
-    for (int shadows : {1, 0}) {
-      for (int depth : {4, 1, 2, 8}) grid.push_back({depth, shadows});
-    }
-  }
-  auto add = [&](const CameraView& v, int depth, int shadows, bool view) {
-    FramePoint p{v, {{"cfg_depth", depth}, {"cfg_shadows", shadows}}};
-    sp.points.push_back(p);
-    sp.keys.push_back(v.name + " d" + std::to_string(depth) + " sh" + std::to_string(shadows));
-    sp.is_view.push_back(view);
-  };
-  for (auto [depth, shadows] : grid) add(main, depth, shadows, false);
-  if (sweep == SweepSize::Full) {
-    for (const CameraView& v : scene.views) {
-      if (v.name != main.name) add(v, 4, 1, true);
-    }
-  }
-  return sp;
 }
 
 json samples_json(const Samples& s) {
@@ -295,139 +76,12 @@ class Progress {
                   done_, total_, what.c_str(), elapsed, eta);
     std::cerr << line << std::flush;
   }
-  double elapsed_s() const { return ms_since(start_) / 1000.0; }
 
  private:
   int total_ = 0, done_ = 0;
   bool on_ = true;
   Clock::time_point start_;
 };
-
-struct Sweep {
-  std::vector<std::unique_ptr<Scene>> scenes;
-  std::map<const Scene*, ScenePoints> points;
-  std::map<const Scene*, std::set<Target>> targets;
-  std::vector<ProgramSpec> programs;
-};
-
-bool wanted(const ReportOptions& o, const std::string& scene, Target t) {
-  if (o.variants.empty()) return true;
-  for (const auto& v : o.variants) {
-    if (v == scene || v == scene + "-" + target_info(t).name) return true;
-  }
-  return false;
-}
-
-std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
-  auto matrix = load_variant_matrix(o.matrix_file, diags);
-  if (!matrix) return std::nullopt;
-  Sweep sw;
-  std::map<std::string, Scene*> by_file;
-  for (const auto& req : *matrix) {
-    std::string stem = fs::path(req.scene_file).stem().string();
-    if (!wanted(o, stem, req.target)) continue;
-    if (!by_file.count(req.scene_file)) {
-      auto scene = load_scene(req.scene_file, diags);
-      if (!scene) return std::nullopt;
-      sw.scenes.push_back(std::make_unique<Scene>(std::move(*scene)));
-      by_file[req.scene_file] = sw.scenes.back().get();
-    }
-    sw.targets[by_file[req.scene_file]].insert(req.target);
-  }
-  if (sw.scenes.empty()) {
-    diags.error({}, "no variant matches the names given");
-    return std::nullopt;
-  }
-  std::vector<OptLevel> opts = {OptLevel::Speed};
-  if (o.sweep == SweepSize::Full) opts = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
-  for (const auto& scene : sw.scenes) {
-    const Scene* s = scene.get();
-    sw.points[s] = scene_points(*s, o.sweep);
-    const ScenePoints& sp = sw.points[s];
-    std::vector<std::size_t> grid, all;
-    for (std::size_t i = 0; i < sp.points.size(); ++i) {
-      all.push_back(i);
-      if (!sp.is_view[i]) grid.push_back(i);
-    }
-    auto add = [&](ProgramKind kind, Target t, OptLevel opt, bool mediump) {
-      ProgramSpec p{s, kind, t, opt, mediump, "", "", {}};
-      std::string tn = target_info(t).name, on(opt_level_name(opt));
-      if (kind == ProgramKind::Raw) {
-        p.id = s->name + "/raw";
-        p.label = "raw";
-      } else if (kind == ProgramKind::Cli) {
-        p.id = s->name + "/cli-" + tn;
-        p.label = "cli " + short_target(t);
-      } else {
-        p.id = s->name + "/" + tn + "-" + on + (mediump ? "-mediump" : "");
-        p.label = short_target(t) + " " + on + (mediump ? " mp" : "");
-      }
-      // The named views are drawn by what ships (speed, highp) and by the raw master.
-      bool views = kind == ProgramKind::Raw ||
-                   (kind == ProgramKind::Shaderbake && opt == OptLevel::Speed && !mediump);
-      p.points = views ? all : grid;
-      sw.programs.push_back(std::move(p));
-    };
-    add(ProgramKind::Raw, Target::Glsl330, OptLevel::None, false);
-    for (Target t : sw.targets[s]) {
-      for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, false);
-      if (t == Target::Glsl100es) {
-        for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, true);
-      }
-    }
-    for (Target t : sw.targets[s]) add(ProgramKind::Cli, t, OptLevel::Speed, false);
-  }
-  return sw;
-}
-
-// What a program gives the driver, and what producing it cost.
-struct Built {
-  std::string vertex, fragment;
-  std::map<std::string, double> tool_ms;
-  json extra = json::object();
-};
-
-std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& baked, double bake_ms,
-                                   const ReportOptions& o, const fs::path& work,
-                                   Diagnostics& diags) {
-  Built b;
-  if (p.kind == ProgramKind::Raw) {
-    b.vertex = baked.vertex.str();
-    b.fragment = baked.fragment.str();
-    b.tool_ms["bake"] = bake_ms;
-    return b;
-  }
-  if (p.kind == ProgramKind::Cli) {
-    CliBaselineRequest req{baked.vertex.str(), baked.fragment.str(), p.target, work};
-    auto cli = run_cli_baseline(req, diags);
-    if (!cli) return std::nullopt;
-    b.vertex = cli->vertex;
-    b.fragment = cli->fragment;
-    b.tool_ms = cli->stage_ms;
-    b.extra["cli_valid"] = cli->valid;
-    b.extra["cli_validation_error"] = cli->validation_error;
-    json procs = json::array();
-    for (const auto& run : cli->processes) {
-      std::string cmd;
-      for (const auto& a : run.argv)
-        cmd += (cmd.empty() ? "" : " ") + fs::path(a).filename().string();
-      procs.push_back({{"command", cmd}, {"wall_ms", run.wall_ms}, {"max_rss_kb", run.max_rss_kb}});
-    }
-    b.extra["processes"] = procs;
-    return b;
-  }
-  CompileOptions co;
-  co.target = p.target;
-  co.opt = p.opt;
-  co.force_mediump = p.mediump;
-  co.shader_dir = o.shader_dir.empty() ? default_shader_dir() : o.shader_dir;
-  auto v = compile_variant(*p.scene, co, diags);
-  if (!v) return std::nullopt;
-  b.vertex = v->vertex;
-  b.fragment = v->fragment;
-  b.tool_ms = v->stage_ms;
-  return b;
-}
 
 std::string file_stem(const std::string& id) {
   std::string s = id;
@@ -442,14 +96,354 @@ bool write_png(const fs::path& path, const Image& image, Diagnostics& diags) {
   return false;
 }
 
+fs::path shader_dir(const ReportOptions& o) {
+  return o.shader_dir.empty() ? default_shader_dir() : o.shader_dir;
+}
+
+// What a program gives the driver, and what producing it cost.
+struct Built {
+  std::string vertex, fragment;
+  std::map<std::string, double> tool_ms;
+  json extra = json::object();
+};
+
+std::optional<Built> build_by_cli(const ProgramSpec& p, const BakedShader& baked,
+                                  const fs::path& work, Diagnostics& diags) {
+  CliBaselineRequest req{baked.vertex.str(), baked.fragment.str(), p.target, work};
+  auto cli = run_cli_baseline(req, diags);
+  if (!cli) return std::nullopt;
+  Built b{cli->vertex, cli->fragment, cli->stage_ms};
+  b.extra["cli_valid"] = cli->valid;
+  b.extra["cli_validation_error"] = cli->validation_error;
+  json procs = json::array();
+  for (const auto& run : cli->processes) {
+    std::string cmd;
+    for (const auto& a : run.argv)
+      cmd += (cmd.empty() ? "" : " ") + fs::path(a).filename().string();
+    procs.push_back({{"command", cmd}, {"wall_ms", run.wall_ms}, {"max_rss_kb", run.max_rss_kb}});
+  }
+  b.extra["processes"] = procs;
+  return b;
+}
+
+std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& baked, double bake_ms,
+                                   const ReportOptions& o, const fs::path& work,
+                                   Diagnostics& diags) {
+  if (p.kind == ProgramKind::Raw) {
+    Built b{baked.vertex.str(), baked.fragment.str(), {}};
+    b.tool_ms["bake"] = bake_ms;
+    return b;
+  }
+  if (p.kind == ProgramKind::Cli) return build_by_cli(p, baked, work, diags);
+  CompileOptions co;
+  co.target = p.target;
+  co.opt = p.opt;
+  co.force_mediump = p.mediump;
+  co.shader_dir = shader_dir(o);
+  auto v = compile_variant(*p.scene, co, diags);
+  if (!v) return std::nullopt;
+  return Built{v->vertex, v->fragment, v->stage_ms};
+}
+
+int count_configurations(const Sweep& sweep) {
+  int total = 0;
+  for (const auto& p : sweep.programs) total += static_cast<int>(p.points.size());
+  return total;
+}
+
+// The sweep's state: what it records, and where. `diags` takes only the fatal errors (an output
+// that cannot be written); a configuration that fails is recorded with its error.
+struct ReportRun {
+  ReportRun(const ReportOptions& options, const Sweep& planned, fs::path scratch,
+            Diagnostics& fatal)
+      : o(options),
+        sweep(planned),
+        work(std::move(scratch)),
+        machine(describe_machine()),
+        progress(count_configurations(planned), options.progress),
+        diags(fatal) {}
+
+  const ReportOptions& o;
+  const Sweep& sweep;
+  fs::path work;  // the Khronos CLI's scratch files
+  MachineInfo machine;
+  Progress progress;
+  Diagnostics& diags;
+  json programs = json::array(), configs = json::array(), references = json::array();
+  ReportSummary summary;
+};
+
+// A scene's inputs to every program, and the raw master's results that the others are
+// compared with.
+struct SceneRun {
+  const Scene& scene;
+  const ScenePoints& sp;
+  std::vector<Image> textures;
+  std::vector<std::optional<Image>> reference;  // per frame point
+  std::optional<BakedShader> baked;
+  Diagnostics bake_diags;
+  double bake_ms = 0;
+  std::vector<std::optional<Image>> raw_images;  // per frame point
+  std::vector<double> raw_frame;                 // median frame ms per frame point
+  json raw_program;
+};
+
+// The float64 reference, once per frame point; the first one's image is written.
+bool render_references(ReportRun& run, SceneRun& s) {
+  for (std::size_t i = 0; i < s.sp.points.size(); ++i) {
+    ReferenceRequest rr;
+    rr.scene = &s.scene;
+    rr.view = s.sp.points[i].view;
+    rr.width = run.sweep.width;
+    rr.height = run.sweep.height;
+    rr.settings = s.sp.points[i].settings;
+    rr.threads = std::max(1, run.machine.cores);
+    Diagnostics rd;
+    auto r = render_reference(rr, rd);
+    json entry = {{"scene", s.scene.name}, {"point", s.sp.keys[i]}};
+    if (r) {
+      s.reference[i] = r->image;
+      entry["ms"] = r->ms;
+      entry["status"] = "ok";
+    } else {
+      entry["status"] = "failed";
+      entry["error"] = format_diagnostics(rd);
+    }
+    run.references.push_back(entry);
+    const fs::path png = run.o.output_dir / "img" / (s.scene.name + "-reference.png");
+    if (i == 0 && s.reference[0] && !write_png(png, *s.reference[0], run.diags)) return false;
+  }
+  return true;
+}
+
+json program_json(const ProgramSpec& p) {
+  json pj = {{"id", p.id}, {"label", p.label}, {"scene", p.scene->name}};
+  pj["kind"] = program_kind_name(p.kind);
+  pj["target"] = p.kind == ProgramKind::Raw ? "glsl450" : target_info(p.target).name;
+  pj["opt"] = p.kind == ProgramKind::Raw ? "none" : std::string(opt_level_name(p.opt));
+  if (p.kind == ProgramKind::Cli) pj["opt"] = "spirv-opt -O";
+  pj["precision"] = p.mediump ? "mediump" : "highp";
+  return pj;
+}
+
+// What building cost and gave; the fragment shader itself is written beside the report, for
+// whoever wants to read what was measured.
+bool record_build(ReportRun& run, const ProgramSpec& p, const Built& built, json& pj) {
+  pj["tool_ms"] = built.tool_ms;
+  double tool_total = 0;
+  for (const auto& [stage, ms] : built.tool_ms) tool_total += ms;
+  pj["tool_total_ms"] = tool_total;
+  pj["fragment_bytes"] = built.fragment.size();
+  pj["fragment_lines"] = count_lines(built.fragment);
+  pj["vertex_bytes"] = built.vertex.size();
+  pj.update(built.extra);
+  if (p.kind == ProgramKind::Raw) return true;
+  const fs::path dir = run.o.output_dir / "shaders";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::string error;
+  if (!write_file_atomic(dir / (file_stem(p.id) + ".frag"), built.fragment, &error)) {
+    run.diags.error(SourceLoc{dir.string()}, error);
+    return false;
+  }
+  return true;
+}
+
+// The program's timings, and against the raw master of the same run where it rendered.
+void record_measurement(SceneRun& s, const ProgramSpec& p, const Built& built,
+                        const MeasureResult& m, json& pj) {
+  pj["compile_link_ms"] = samples_json(m.compile_link_ms);
+  pj["first_frame_ms"] = samples_json(m.first_frame_ms);
+  pj["uninitialized_warnings"] = m.driver_log.find("used uninitialized") != std::string::npos;
+  if (p.kind == ProgramKind::Raw) s.raw_program = pj;
+  if (!s.raw_program.contains("first_frame_ms") || p.kind == ProgramKind::Raw) return;
+  const json& raw = s.raw_program;
+  pj["first_frame_ratio"] = m.first_frame_ms.median / raw["first_frame_ms"]["median"].get<double>();
+  pj["compile_link_ratio"] =
+      m.compile_link_ms.median / raw["compile_link_ms"]["median"].get<double>();
+  pj["size_ratio"] =
+      static_cast<double>(built.fragment.size()) / raw["fragment_bytes"].get<double>();
+}
+
+// A frame point's image against the float64 reference and, but for the raw master itself,
+// against the raw master's image at the same point.
+void compare_point(SceneRun& s, const ProgramSpec& p, std::size_t i, const PointMeasurement& pm,
+                   json& cj) {
+  std::string error;
+  if (s.reference[i]) {
+    auto d = compare_images(*s.reference[i], pm.image, kThreshold, &error);
+    if (d) cj["vs_reference"] = diff_json(*d);
+  }
+  if (p.kind == ProgramKind::Raw) {
+    s.raw_images[i] = pm.image;
+    s.raw_frame[i] = pm.frame_ms.median;
+  } else if (s.raw_images[i]) {
+    auto d = compare_images(*s.raw_images[i], pm.image, kThreshold, &error);
+    if (d) {
+      cj["vs_raw"] = diff_json(*d);
+      cj["equivalent_to_raw"] = equivalent(*d);
+    }
+    cj["frame_ratio"] = pm.frame_ms.median / s.raw_frame[i];
+  }
+}
+
+// The program's thumbnail (its first point) and its difference from what it is compared with.
+bool write_point_images(ReportRun& run, const SceneRun& s, const ProgramSpec& p, std::size_t i,
+                        const PointMeasurement& pm, json& cj) {
+  const fs::path img = run.o.output_dir / "img";
+  std::string thumb = file_stem(p.id) + ".png";
+  cj["image"] = "img/" + thumb;
+  if (!write_png(img / thumb, pm.image, run.diags)) return false;
+  const bool raw = p.kind == ProgramKind::Raw;
+  const std::optional<Image>& base = raw ? s.reference[i] : s.raw_images[i];
+  if (!base) return true;
+  std::string diff = file_stem(p.id) + (raw ? "-diff-ref.png" : "-diff-raw.png");
+  cj["diff_image"] = "img/" + diff;
+  return write_png(img / diff, diff_image(*base, pm.image), run.diags);
+}
+
+// One configuration per frame point the program draws.
+bool record_configs(ReportRun& run, SceneRun& s, const ProgramSpec& p,
+                    const std::optional<MeasureResult>& m, const json& pj) {
+  for (std::size_t k = 0; k < p.points.size(); ++k) {
+    std::size_t i = p.points[k];
+    ++run.summary.configurations;
+    json cj = {{"id", p.id + " " + s.sp.keys[i]},
+               {"program", p.id},
+               {"scene", s.scene.name},
+               {"view", s.sp.points[i].view.name},
+               {"settings", s.sp.points[i].settings},
+               {"point", s.sp.keys[i]},
+               {"named_view", static_cast<bool>(s.sp.is_view[i])}};
+    if (!m) {
+      cj["status"] = "failed";
+      cj["error"] = pj["error"];
+      run.configs.push_back(cj);
+      continue;
+    }
+    const PointMeasurement& pm = m->points[k];
+    cj["status"] = "ok";
+    cj["frame_ms"] = samples_json(pm.frame_ms);
+    compare_point(s, p, i, pm, cj);
+    if (k == 0 && !write_point_images(run, s, p, i, pm, cj)) return false;
+    run.configs.push_back(cj);
+  }
+  return true;
+}
+
+std::optional<MeasureResult> measure_built(const ReportRun& run, const SceneRun& s,
+                                           const ProgramSpec& p, const Built& built,
+                                           Diagnostics& diags) {
+  MeasureRequest mr;
+  mr.scene = &s.scene;
+  mr.vertex = built.vertex;
+  mr.fragment = built.fragment;
+  mr.textures = &s.textures;
+  mr.width = run.sweep.width;
+  mr.height = run.sweep.height;
+  for (std::size_t i : p.points) mr.points.push_back(s.sp.points[i]);
+  mr.first_frame_reps = run.o.first_frame_reps;
+  mr.frames = run.o.frames;
+  return measure_program(mr, diags);
+}
+
+// Builds, measures and records one program; false only when an output cannot be written.
+bool run_program(ReportRun& run, SceneRun& s, const ProgramSpec& p) {
+  ++run.summary.programs;
+  json pj = program_json(p);
+  Diagnostics pd;
+  std::optional<Built> built;
+  if (s.baked)
+    built = build_program(p, *s.baked, s.bake_ms, run.o, run.work, pd);
+  else
+    pd.append(s.bake_diags);
+  std::optional<MeasureResult> m;
+  if (built) {
+    m = measure_built(run, s, p, *built, pd);
+    if (!record_build(run, p, *built, pj)) return false;
+  }
+  pj["status"] = m ? "ok" : "failed";
+  if (m) {
+    record_measurement(s, p, *built, *m, pj);
+  } else {
+    pj["error"] = format_diagnostics(pd);
+    ++run.summary.failed;
+  }
+  if (!record_configs(run, s, p, m, pj)) return false;
+  run.programs.push_back(pj);
+  run.progress.step(static_cast<int>(p.points.size()),
+                    std::string(pj["status"] == "ok" ? "" : "FAILED ") + p.id);
+  return true;
+}
+
+bool run_scene(ReportRun& run, const Scene& scene) {
+  const ScenePoints& sp = run.sweep.points.at(&scene);
+  SceneRun s{scene, sp, generate_scene_textures(scene), {}, {}, {}, 0, {}, {}, {}};
+  s.reference.resize(sp.points.size());
+  s.raw_images.resize(sp.points.size());
+  s.raw_frame.assign(sp.points.size(), 0.0);
+  if (!render_references(run, s)) return false;
+  auto bake_start = Clock::now();
+  s.baked = bake_scene(scene, BakeOptions{shader_dir(run.o)}, s.bake_diags);
+  s.bake_ms = ms_since(bake_start);
+  for (const ProgramSpec& p : run.sweep.programs) {
+    if (p.scene == &scene && !run_program(run, s, p)) return false;
+  }
+  return true;
+}
+
+json report_document(const ReportRun& run) {
+  const ReportOptions& o = run.o;
+  const char* cache = std::getenv("MESA_SHADER_CACHE_DISABLE");
+  json doc;
+  doc["schema"] = "shaderbake-report/1";
+  doc["sweep"] = o.sweep == SweepSize::Full ? "full" : "quick";
+  doc["size"] = {run.sweep.width, run.sweep.height};
+  doc["method"] = {
+      {"frames", o.frames},
+      {"warmup_frames", 2},
+      {"first_frame_reps", o.first_frame_reps},
+      {"shader_cache_disabled", std::string(cache ? cache : "")},
+      {"first_frame", "compile + link + texture upload + first draw + glFinish, fresh program"},
+      {"frame", "one draw + glFinish after warm-up, same program"}};
+  doc["tolerance"] = {
+      {"threshold", kThreshold}, {"max_share_over", kMaxShareOver}, {"min_psnr", kMinPsnr}};
+  const MachineInfo& m = run.machine;
+  doc["machine"] = {{"cpu", m.cpu},
+                    {"cores", m.cores},
+                    {"gl_vendor", m.gl_vendor},
+                    {"gl_renderer", m.gl_renderer},
+                    {"gl_version", m.gl_version},
+                    {"mesa_version", m.mesa_version},
+                    {"gpu", m.gpu}};
+  doc["references"] = run.references;
+  doc["programs"] = run.programs;
+  doc["configurations"] = run.configs;
+  doc["wall_s"] = run.summary.wall_s;
+  add_report_conclusions(doc);
+  return doc;
+}
+
+bool write_report_files(const fs::path& dir, const json& doc, Diagnostics& diags) {
+  std::string error;
+  const std::pair<const char*, std::string> files[] = {{"results.json", doc.dump(2) + "\n"},
+                                                       {"report.md", report_markdown(doc)},
+                                                       {"index.html", report_html(doc)}};
+  for (const auto& [name, text] : files) {
+    if (!write_file_atomic(dir / name, text, &error)) {
+      diags.error(SourceLoc{(dir / name).string()}, error);
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& diags) {
   auto start = Clock::now();
   auto sweep = plan_sweep(o, diags);
   if (!sweep) return std::nullopt;
-  int width = o.width > 0 ? o.width : (o.sweep == SweepSize::Full ? 320 : 128);
-  int height = o.height > 0 ? o.height : (o.sweep == SweepSize::Full ? 240 : 96);
   std::error_code ec;
   fs::create_directories(o.output_dir / "img", ec);
   if (ec || !fs::is_directory(o.output_dir / "img")) {
@@ -459,220 +453,14 @@ std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& dia
   }
   const fs::path work = o.output_dir / (".work-" + std::to_string(::getpid()));
   initialize_glslang();
-  MachineInfo machine = describe_machine();
-
-  int total = 0;
-  for (const auto& p : sweep->programs) total += static_cast<int>(p.points.size());
-  Progress progress(total, o.progress);
-
-  json programs = json::array(), configs = json::array(), references = json::array();
-  ReportSummary summary;
-  for (const auto& scene_ptr : sweep->scenes) {
-    const Scene& scene = *scene_ptr;
-    const ScenePoints& sp = sweep->points[&scene];
-    std::vector<Image> textures = generate_scene_textures(scene);
-    // The float64 reference, once per frame point.
-    std::vector<std::optional<Image>> ref(sp.points.size());
-    for (std::size_t i = 0; i < sp.points.size(); ++i) {
-      ReferenceRequest rr;
-      rr.scene = &scene;
-      rr.view = sp.points[i].view;
-      rr.width = width;
-      rr.height = height;
-      rr.settings = sp.points[i].settings;
-      rr.threads = std::max(1, machine.cores);
-      Diagnostics rd;
-      auto r = render_reference(rr, rd);
-      json entry = {{"scene", scene.name}, {"point", sp.keys[i]}};
-      if (r) {
-        ref[i] = r->image;
-        entry["ms"] = r->ms;
-        entry["status"] = "ok";
-      } else {
-        entry["status"] = "failed";
-        entry["error"] = format_diagnostics(rd);
-      }
-      references.push_back(entry);
-      if (i == 0 && ref[0] &&
-          !write_png(o.output_dir / "img" / (scene.name + "-reference.png"), *ref[0], diags)) {
-        return std::nullopt;
-      }
-    }
-    auto bake_start = Clock::now();
-    Diagnostics bake_diags;
-    auto baked = bake_scene(
-        scene, BakeOptions{o.shader_dir.empty() ? default_shader_dir() : o.shader_dir}, bake_diags);
-    double bake_ms = ms_since(bake_start);
-    std::vector<std::optional<Image>> raw_images(sp.points.size());
-    std::vector<double> raw_frame(sp.points.size(), 0.0);
-    json raw_program;
-    for (const ProgramSpec& p : sweep->programs) {
-      if (p.scene != &scene) continue;
-      ++summary.programs;
-      json pj = {{"id", p.id}, {"label", p.label}, {"scene", scene.name}};
-      pj["kind"] = p.kind == ProgramKind::Raw   ? "raw"
-                   : p.kind == ProgramKind::Cli ? "cli"
-                                                : "shaderbake";
-      pj["target"] = p.kind == ProgramKind::Raw ? "glsl450" : target_info(p.target).name;
-      pj["opt"] = p.kind == ProgramKind::Raw ? "none" : std::string(opt_level_name(p.opt));
-      if (p.kind == ProgramKind::Cli) pj["opt"] = "spirv-opt -O";
-      pj["precision"] = p.mediump ? "mediump" : "highp";
-      Diagnostics pd;
-      std::optional<Built> built;
-      if (baked)
-        built = build_program(p, *baked, bake_ms, o, work, pd);
-      else
-        pd.append(bake_diags);
-      std::optional<MeasureResult> m;
-      if (built) {
-        MeasureRequest mr;
-        mr.scene = &scene;
-        mr.vertex = built->vertex;
-        mr.fragment = built->fragment;
-        mr.textures = &textures;
-        mr.width = width;
-        mr.height = height;
-        for (std::size_t i : p.points) mr.points.push_back(sp.points[i]);
-        mr.first_frame_reps = o.first_frame_reps;
-        mr.frames = o.frames;
-        m = measure_program(mr, pd);
-        pj["tool_ms"] = built->tool_ms;
-        double tool_total = 0;
-        for (const auto& [stage, ms] : built->tool_ms) tool_total += ms;
-        pj["tool_total_ms"] = tool_total;
-        pj["fragment_bytes"] = built->fragment.size();
-        pj["fragment_lines"] = count_lines(built->fragment);
-        pj["vertex_bytes"] = built->vertex.size();
-        pj.update(built->extra);
-        if (p.kind == ProgramKind::Cli || p.kind == ProgramKind::Shaderbake) {
-          std::string ext = p.kind == ProgramKind::Cli ? ".frag" : ".frag";
-          std::string error;
-          // The fragment shader itself, for whoever wants to read what was measured.
-          fs::create_directories(o.output_dir / "shaders", ec);
-          if (!write_file_atomic(o.output_dir / "shaders" / (file_stem(p.id) + ext),
-                                 built->fragment, &error)) {
-            diags.error(SourceLoc{(o.output_dir / "shaders").string()}, error);
-            return std::nullopt;
-          }
-        }
-      }
-      pj["status"] = m ? "ok" : "failed";
-      if (!m) {
-        pj["error"] = format_diagnostics(pd);
-        ++summary.failed;
-      } else {
-        pj["compile_link_ms"] = samples_json(m->compile_link_ms);
-        pj["first_frame_ms"] = samples_json(m->first_frame_ms);
-        pj["uninitialized_warnings"] =
-            m->driver_log.find("used uninitialized") != std::string::npos;
-        if (p.kind == ProgramKind::Raw) raw_program = pj;
-        if (raw_program.contains("first_frame_ms") && p.kind != ProgramKind::Raw) {
-          pj["first_frame_ratio"] =
-              m->first_frame_ms.median / raw_program["first_frame_ms"]["median"].get<double>();
-          pj["compile_link_ratio"] =
-              m->compile_link_ms.median / raw_program["compile_link_ms"]["median"].get<double>();
-          pj["size_ratio"] = static_cast<double>(built->fragment.size()) /
-                             raw_program["fragment_bytes"].get<double>();
-        }
-      }
-      std::string thumb = file_stem(p.id) + ".png";
-      for (std::size_t k = 0; k < p.points.size(); ++k) {
-        std::size_t i = p.points[k];
-        ++summary.configurations;
-        json cj = {{"id", p.id + " " + sp.keys[i]},
-                   {"program", p.id},
-                   {"scene", scene.name},
-                   {"view", sp.points[i].view.name},
-                   {"settings", sp.points[i].settings},
-                   {"point", sp.keys[i]},
-                   {"named_view", static_cast<bool>(sp.is_view[i])}};
-        if (!m) {
-          cj["status"] = "failed";
-          cj["error"] = pj["error"];
-          configs.push_back(cj);
-          continue;
-        }
-        const PointMeasurement& pm = m->points[k];
-        cj["status"] = "ok";
-        cj["frame_ms"] = samples_json(pm.frame_ms);
-        std::string error;
-        if (ref[i]) {
-          auto d = compare_images(*ref[i], pm.image, kThreshold, &error);
-          if (d) cj["vs_reference"] = diff_json(*d);
-        }
-        if (p.kind == ProgramKind::Raw) {
-          raw_images[i] = pm.image;
-          raw_frame[i] = pm.frame_ms.median;
-        } else if (raw_images[i]) {
-          auto d = compare_images(*raw_images[i], pm.image, kThreshold, &error);
-          if (d) {
-            cj["vs_raw"] = diff_json(*d);
-            cj["equivalent_to_raw"] = equivalent(*d);
-          }
-          cj["frame_ratio"] = pm.frame_ms.median / raw_frame[i];
-        }
-        if (k == 0) {
-          cj["image"] = "img/" + thumb;
-          if (!write_png(o.output_dir / "img" / thumb, pm.image, diags)) return std::nullopt;
-          const std::optional<Image>& base = p.kind == ProgramKind::Raw ? ref[i] : raw_images[i];
-          if (base) {
-            std::string diff =
-                file_stem(p.id) + (p.kind == ProgramKind::Raw ? "-diff-ref.png" : "-diff-raw.png");
-            cj["diff_image"] = "img/" + diff;
-            if (!write_png(o.output_dir / "img" / diff, diff_image(*base, pm.image), diags)) {
-              return std::nullopt;
-            }
-          }
-        }
-        configs.push_back(cj);
-      }
-      programs.push_back(pj);
-      progress.step(static_cast<int>(p.points.size()),
-                    std::string(pj["status"] == "ok" ? "" : "FAILED ") + p.id);
-    }
+  ReportRun run(o, *sweep, work, diags);
+  for (const auto& scene : sweep->scenes) {
+    if (!run_scene(run, *scene)) return std::nullopt;
   }
   fs::remove_all(work, ec);
-
-  json doc;
-  doc["schema"] = "shaderbake-report/1";
-  doc["sweep"] = o.sweep == SweepSize::Full ? "full" : "quick";
-  doc["size"] = {width, height};
-  doc["method"] = {
-      {"frames", o.frames},
-      {"warmup_frames", 2},
-      {"first_frame_reps", o.first_frame_reps},
-      {"shader_cache_disabled", std::string(std::getenv("MESA_SHADER_CACHE_DISABLE")
-                                                ? std::getenv("MESA_SHADER_CACHE_DISABLE")
-                                                : "")},
-      {"first_frame", "compile + link + texture upload + first draw + glFinish, fresh program"},
-      {"frame", "one draw + glFinish after warm-up, same program"}};
-  doc["tolerance"] = {
-      {"threshold", kThreshold}, {"max_share_over", kMaxShareOver}, {"min_psnr", kMinPsnr}};
-  doc["machine"] = {{"cpu", machine.cpu},
-                    {"cores", machine.cores},
-                    {"gl_vendor", machine.gl_vendor},
-                    {"gl_renderer", machine.gl_renderer},
-                    {"gl_version", machine.gl_version},
-                    {"mesa_version", machine.mesa_version},
-                    {"gpu", machine.gpu}};
-  doc["references"] = references;
-  doc["programs"] = programs;
-  doc["configurations"] = configs;
-  summary.wall_s = ms_since(start) / 1000.0;
-  doc["wall_s"] = summary.wall_s;
-  add_report_conclusions(doc);
-
-  std::string error;
-  const std::pair<const char*, std::string> files[] = {{"results.json", doc.dump(2) + "\n"},
-                                                       {"report.md", report_markdown(doc)},
-                                                       {"index.html", report_html(doc)}};
-  for (const auto& [name, text] : files) {
-    if (!write_file_atomic(o.output_dir / name, text, &error)) {
-      diags.error(SourceLoc{(o.output_dir / name).string()}, error);
-      return std::nullopt;
-    }
-  }
-  return summary;
+  run.summary.wall_s = ms_since(start) / 1000.0;
+  if (!write_report_files(o.output_dir, report_document(run), diags)) return std::nullopt;
+  return run.summary;
 }
 
 }  // namespace sb

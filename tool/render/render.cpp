@@ -23,23 +23,7 @@ double ms_since(Clock::time_point start) {
 }
 
 sbrt::FrameState frame_state(const RenderRequest& r) {
-  sbrt::FrameState s;
-  s.camera = sbrt::camera_look_at(glm::vec3(r.view.position), glm::vec3(r.view.target),
-                                  static_cast<float>(r.view.fov_y_deg));
-  s.aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
-  s.time = static_cast<float>(r.time);
-  s.settings = scene_setting_values(*r.scene);
-  for (const auto& [name, value] : r.settings) s.settings[name] = value;
-  return s;
-}
-
-std::vector<Image> scene_textures(const Scene& scene) {
-  std::vector<Image> images;
-  for (const auto& t : scene.textures) {
-    auto kind = texture_kind_from_name(t.generator);
-    images.push_back(kind ? generate_texture(*kind, t.width, t.height) : Image{});
-  }
-  return images;
+  return scene_frame_state(*r.scene, r.view, r.settings, r.width, r.height, r.time);
 }
 
 }  // namespace
@@ -104,55 +88,15 @@ namespace {
 
 using ReadFn = std::function<std::vector<std::uint8_t>()>;
 
-// One render's GL objects, released together: the request's program (in use), the scene's
-// textures and the fullscreen quad, with the viewport set.
-struct Prepared {
-  explicit Prepared(const sbrt::GlApi& g) : gl(g) {}
-  Prepared(const Prepared&) = delete;
-  Prepared& operator=(const Prepared&) = delete;
-  ~Prepared() {
-    if (has_quad) quad.destroy(gl);
-    sbrt::delete_textures(gl, textures);
-    if (program != 0) gl.DeleteProgram(program);
-  }
-
-  const sbrt::GlApi& gl;
-  unsigned program = 0;
-  std::vector<unsigned> textures;
-  sbrt::FullscreenQuad quad;
-  bool has_quad = false;
-};
-
 // Compiles and links (the time and the driver's log go to *compile_ms and *log; errors are
-// mapped back to what the user wrote), uploads the scene's textures and makes the quad.
-bool prepare(const RenderRequest& request, Prepared* p, double* compile_ms, std::string* log,
-             Diagnostics& diags) {
-  const sbrt::GlApi& gl = p->gl;
-  auto start = Clock::now();
-  auto compiled = sbrt::compile_program(gl, request.vertex.str(), request.fragment.str(),
-                                        {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
-  if (compile_ms) *compile_ms = ms_since(start);
-  if (log) *log = compiled.log;
-  if (!compiled.ok) {
-    bool mapped = add_compiler_log(compiled.log, request.fragment, diags, "");
-    if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
-    return false;
-  }
-  p->program = compiled.program;
-  std::vector<Image> images = scene_textures(*request.scene);
-  std::vector<sbrt::TextureUpload> uploads;
-  for (std::size_t i = 0; i < request.scene->textures.size(); ++i) {
-    uploads.push_back({"t_" + request.scene->textures[i].name, images[i].width, images[i].height,
-                       images[i].rgba.data()});
-  }
-  p->textures = sbrt::upload_textures(gl, p->program, uploads);
-  std::string error;
-  if (!p->quad.create(gl, &error)) {
-    diags.error({}, error);
-    return false;
-  }
-  p->has_quad = true;
-  gl.UseProgram(p->program);
+// mapped back to what the user wrote), uploads the scene's textures, makes the quad and sets the
+// viewport.
+bool prepare(const sbrt::GlApi& gl, const RenderRequest& request, SceneProgram* p,
+             double* compile_ms, std::string* log, Diagnostics& diags) {
+  ProgramSources sources{request.vertex.str(), request.fragment.str(), &request.fragment};
+  const std::vector<Image> textures = generate_scene_textures(*request.scene);
+  if (!p->load(sources, *request.scene, textures, compile_ms, log, diags)) return false;
+  if (!p->create_quad(diags)) return false;
   gl.Viewport(0, 0, request.width, request.height);
   return true;
 }
@@ -174,19 +118,17 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
   RenderResult result;
   result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
   auto start = Clock::now();
-  Prepared p(gl);
-  if (!prepare(request, &p, &result.compile_link_ms, &result.driver_log, diags)) {
+  SceneProgram p(gl);
+  if (!prepare(gl, request, &p, &result.compile_link_ms, &result.driver_log, diags)) {
     return std::nullopt;
   }
-  sbrt::apply_frame(gl, p.program, frame_state(request));
-  p.quad.draw(gl);
-  gl.Finish();
+  p.apply(frame_state(request));
+  p.draw();
   result.first_frame_ms = ms_since(start);
   std::vector<double> times;
   for (int i = 0; i < request.frames; ++i) {
     auto t = Clock::now();
-    p.quad.draw(gl);
-    gl.Finish();
+    p.draw();
     times.push_back(ms_since(t));
   }
   if (!times.empty()) {
@@ -203,17 +145,16 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
 std::optional<std::vector<Image>> frames_with(const sbrt::GlApi& gl, const RenderRequest& request,
                                               const std::vector<FrameSpec>& frames,
                                               const ReadFn& read, Diagnostics& diags) {
-  Prepared p(gl);
-  if (!prepare(request, &p, nullptr, nullptr, diags)) return std::nullopt;
+  SceneProgram p(gl);
+  if (!prepare(gl, request, &p, nullptr, nullptr, diags)) return std::nullopt;
   std::vector<Image> out;
   for (const FrameSpec& f : frames) {
     RenderRequest r = request;
     r.view = f.view;
     r.time = f.time;
     r.settings = f.settings;
-    sbrt::apply_frame(gl, p.program, frame_state(r));
-    p.quad.draw(gl);
-    gl.Finish();
+    p.apply(frame_state(r));
+    p.draw();
     auto image = read_image(read, request, diags);
     if (!image) return std::nullopt;
     out.push_back(std::move(*image));
@@ -223,10 +164,10 @@ std::optional<std::vector<Image>> frames_with(const sbrt::GlApi& gl, const Rende
 
 // Makes a context of the kind `host` names at the request's size and runs fn(gl, read) in it.
 template <typename Fn>
-auto on_host(RenderHost host, const RenderRequest& request, Diagnostics& diags, Fn fn)
+auto on_host(ContextKind host, const RenderRequest& request, Diagnostics& diags, Fn fn)
     -> std::invoke_result_t<Fn, const sbrt::GlApi&, const ReadFn&> {
   std::string error;
-  if (host == RenderHost::Osmesa) {
+  if (host == ContextKind::Osmesa) {
     sbrt::OsmesaOptions options;
     options.width = request.width;
     options.height = request.height;
@@ -240,7 +181,7 @@ auto on_host(RenderHost host, const RenderRequest& request, Diagnostics& diags, 
   sbrt::EglOptions options;
   options.width = request.width;
   options.height = request.height;
-  options.es_major = host == RenderHost::EglGles2 ? 2 : 3;
+  options.es_major = host == ContextKind::EglGles2 ? 2 : 3;
   auto h = sbrt::EglHost::create(options, &error);
   if (!h) {
     diags.error({}, "EGL: " + error);
@@ -251,8 +192,88 @@ auto on_host(RenderHost host, const RenderRequest& request, Diagnostics& diags, 
 
 }  // namespace
 
+std::vector<Image> generate_scene_textures(const Scene& scene) {
+  std::vector<Image> images;
+  for (const auto& t : scene.textures) {
+    auto kind = texture_kind_from_name(t.generator);
+    images.push_back(kind ? generate_texture(*kind, t.width, t.height) : Image{});
+  }
+  return images;
+}
+
+sbrt::FrameState scene_frame_state(const Scene& scene, const CameraView& view,
+                                   const std::map<std::string, int>& overrides, int width,
+                                   int height, double time) {
+  sbrt::FrameState s;
+  s.camera = sbrt::camera_look_at(glm::vec3(view.position), glm::vec3(view.target),
+                                  static_cast<float>(view.fov_y_deg));
+  s.aspect = static_cast<float>(width) / static_cast<float>(height);
+  s.time = static_cast<float>(time);
+  s.settings = scene_setting_values(scene);
+  for (const auto& [name, value] : overrides) s.settings[name] = value;
+  return s;
+}
+
+SceneProgram::~SceneProgram() {
+  if (has_quad_) quad_.destroy(gl_);
+  release_program();
+}
+
+bool SceneProgram::load(const ProgramSources& sources, const Scene& scene,
+                        const std::vector<Image>& textures, double* compile_ms, std::string* log,
+                        Diagnostics& diags) {
+  release_program();
+  auto start = Clock::now();
+  auto compiled = sbrt::compile_program(gl_, sources.vertex, sources.fragment,
+                                        {{"a_pos", sbrt::FullscreenQuad::kPositionLocation}});
+  if (compile_ms) *compile_ms = ms_since(start);
+  if (log) *log = compiled.log;
+  if (!compiled.ok) {
+    bool mapped = sources.fragment_lines != nullptr &&
+                  add_compiler_log(compiled.log, *sources.fragment_lines, diags, "");
+    if (!mapped) diags.error({}, "the driver rejected the shader:\n" + compiled.log);
+    return false;
+  }
+  program_ = compiled.program;
+  std::vector<sbrt::TextureUpload> uploads;
+  for (std::size_t i = 0; i < scene.textures.size() && i < textures.size(); ++i) {
+    const Image& image = textures[i];
+    uploads.push_back(
+        {"t_" + scene.textures[i].name, image.width, image.height, image.rgba.data()});
+  }
+  textures_ = sbrt::upload_textures(gl_, program_, uploads);
+  gl_.UseProgram(program_);
+  return true;
+}
+
+void SceneProgram::release_program() {
+  sbrt::delete_textures(gl_, textures_);
+  textures_.clear();
+  if (program_ != 0) gl_.DeleteProgram(program_);
+  program_ = 0;
+}
+
+bool SceneProgram::create_quad(Diagnostics& diags) {
+  std::string error;
+  if (!quad_.create(gl_, &error)) {
+    diags.error({}, error);
+    return false;
+  }
+  has_quad_ = true;
+  return true;
+}
+
+void SceneProgram::apply(const sbrt::FrameState& frame) const {
+  sbrt::apply_frame(gl_, program_, frame);
+}
+
+void SceneProgram::draw() const {
+  quad_.draw(gl_);
+  gl_.Finish();
+}
+
 std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags) {
-  return on_host(RenderHost::Osmesa, request, diags,
+  return on_host(ContextKind::Osmesa, request, diags,
                  [&](const sbrt::GlApi& gl, const ReadFn& read) {
                    return render_with(gl, request, read, diags);
                  });
@@ -260,7 +281,7 @@ std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnost
 
 std::optional<RenderResult> render_egl(const RenderRequest& request, int es_major,
                                        Diagnostics& diags) {
-  RenderHost host = es_major == 2 ? RenderHost::EglGles2 : RenderHost::EglGles3;
+  ContextKind host = es_major == 2 ? ContextKind::EglGles2 : ContextKind::EglGles3;
   return on_host(host, request, diags, [&](const sbrt::GlApi& gl, const ReadFn& read) {
     return render_with(gl, request, read, diags);
   });
@@ -268,8 +289,8 @@ std::optional<RenderResult> render_egl(const RenderRequest& request, int es_majo
 
 std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
                                                 const std::vector<FrameSpec>& frames,
-                                                RenderHost host, Diagnostics& diags) {
-  return on_host(host, request, diags, [&](const sbrt::GlApi& gl, const ReadFn& read) {
+                                                ContextKind context, Diagnostics& diags) {
+  return on_host(context, request, diags, [&](const sbrt::GlApi& gl, const ReadFn& read) {
     return frames_with(gl, request, frames, read, diags);
   });
 }

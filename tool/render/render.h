@@ -10,6 +10,8 @@
 #include "core/diagnostics.h"
 #include "pipeline/preprocess.h"
 #include "render/image.h"
+#include "runtime/frame.h"
+#include "runtime/gl_program.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -55,13 +57,61 @@ struct FrameSpec {
   double time = 0.0;
 };
 
-enum class RenderHost { Osmesa, EglGles2, EglGles3 };
+// Which offscreen context a sweep renders in.
+enum class ContextKind { Osmesa, EglGles2, EglGles3 };
 
 // Compiles request's shaders once in one context and renders every frame from them (the
 // request's view, time and settings are ignored): for sweeps over views and settings, where
 // compiling (and llvmpipe's first-draw JIT) would otherwise dominate.
 std::optional<std::vector<Image>> render_frames(const RenderRequest& request,
                                                 const std::vector<FrameSpec>& frames,
-                                                RenderHost host, Diagnostics& diags);
+                                                ContextKind context, Diagnostics& diags);
+
+// The scene's textures, in the order of scene.textures (generated here, so that callers who
+// time a first frame can leave their generation out of it).
+std::vector<Image> generate_scene_textures(const Scene& scene);
+
+// The uniforms of one frame: the view as a camera, the aspect of width x height, the time, and
+// the scene's live settings with `overrides` applied ("cfg_depth" -> 3).
+sbrt::FrameState scene_frame_state(const Scene& scene, const CameraView& view,
+                                   const std::map<std::string, int>& overrides, int width,
+                                   int height, double time);
+
+// What a program is compiled from: the driver's sources and, where the fragment shader came
+// from the tool, its lines, so that a driver error points at the line the user wrote.
+struct ProgramSources {
+  std::string vertex, fragment;
+  const SourceText* fragment_lines = nullptr;  // null: a rejection is reported as the raw log
+};
+
+// A scene's program with its GL objects in the current context, released together: the program
+// (in use once loaded), the scene's textures and the fullscreen quad every frame is drawn on.
+class SceneProgram {
+ public:
+  explicit SceneProgram(const sbrt::GlApi& gl) : gl_(gl) {}
+  SceneProgram(const SceneProgram&) = delete;
+  SceneProgram& operator=(const SceneProgram&) = delete;
+  ~SceneProgram();
+
+  // Compiles and links (the time goes to *compile_ms, the driver's log to *log), uploads
+  // `textures` (the scene's, in order) and puts the program in use; any program loaded before is
+  // released first. A rejected shader is an error in diags.
+  bool load(const ProgramSources& sources, const Scene& scene, const std::vector<Image>& textures,
+            double* compile_ms, std::string* log, Diagnostics& diags);
+  // The program and its textures, released (the quad stays).
+  void release_program();
+  bool create_quad(Diagnostics& diags);
+  // Sets the uniforms of the frames drawn next.
+  void apply(const sbrt::FrameState& frame) const;
+  // Draws the quad and waits for the driver to finish it (glFinish), so the draw can be timed.
+  void draw() const;
+
+ private:
+  const sbrt::GlApi& gl_;
+  unsigned program_ = 0;
+  std::vector<unsigned> textures_;
+  sbrt::FullscreenQuad quad_;
+  bool has_quad_ = false;
+};
 
 }  // namespace sb

@@ -1,0 +1,56 @@
+// Planning the report's sweep: which scenes and targets the options select, and which programs
+// (the raw baked master, shaderbake's variants, the Khronos CLI baseline) are measured at which
+// frame points. Nothing here compiles or draws.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "devtools/report.h"
+#include "pipeline/target.h"
+#include "scene/scene.h"
+
+namespace sb {
+
+enum class ProgramKind { Raw, Shaderbake, Cli };
+
+// "raw", "shaderbake" or "cli", as results.json writes it.
+const char* program_kind_name(ProgramKind kind);
+
+struct ProgramSpec {
+  const Scene* scene = nullptr;
+  ProgramKind kind = ProgramKind::Raw;
+  Target target = Target::Glsl330;
+  OptLevel opt = OptLevel::Speed;
+  bool mediump = false;
+  std::string id;                   // "pro/glsl330-speed"
+  std::string label;                // "330 speed", for plots
+  std::vector<std::size_t> points;  // indices into the scene's frame points
+};
+
+// The frame points of a scene: the settings grid at the main view (the headline one first),
+// then, in the full sweep, every other named view at the headline settings.
+struct ScenePoints {
+  std::vector<FramePoint> points;
+  std::vector<std::string> keys;  // "front d4 sh1"
+  std::vector<bool> is_view;      // the extra named-view points
+};
+
+struct Sweep {
+  std::vector<std::unique_ptr<Scene>> scenes;
+  std::map<const Scene*, ScenePoints> points;
+  std::map<const Scene*, std::set<Target>> targets;
+  std::vector<ProgramSpec> programs;  // scene by scene, the raw master first in each
+  int width = 0, height = 0;          // of every frame
+};
+
+// Loads the matrix's scenes that the options name and lists their programs; fails when a scene
+// does not load or nothing matches.
+std::optional<Sweep> plan_sweep(const ReportOptions& options, Diagnostics& diags);
+
+}  // namespace sb
