@@ -35,6 +35,7 @@ void sb_finish_hit(inout Hit hit) {
 #endif
 }
 
+#if !SB_HAS_BVH
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
@@ -176,4 +177,5 @@ bool sb_occluded(Ray ray, float max_t) {
 #endif
   return blocked;
 }
+#endif
 #endif

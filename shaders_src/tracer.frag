@@ -8,6 +8,7 @@
 #include "materials.glsl"
 #include "textures.glsl"
 #include "scene.glsl"
+#include "bvh.glsl"
 #include "shading.glsl"
 #include "trace.glsl"
 

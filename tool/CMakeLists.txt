@@ -11,6 +11,7 @@ add_library(shaderbake_core STATIC
   # scene/: the scene file, its layout as rows, the generated textures.
   scene/scene.cpp
   scene/textures.cpp
+  scene/bvh.cpp
   # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
   pipeline/target.cpp
   pipeline/preprocess.cpp

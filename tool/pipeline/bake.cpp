@@ -6,11 +6,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/version.h"
+#include "scene/bvh.h"
 
 namespace sb {
 namespace {
 
 using glm::dvec3;
+using glm::dvec4;
 
 // Spheres per lookup where the tables are functions (a mat4 holds four rows).
 constexpr std::size_t kSphereGroup = 4;
@@ -52,6 +54,12 @@ class SceneBaker {
   void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent);
   void emit_count(const char* name, std::size_t n, const char* flag);
   void collect_objects();
+  void emit_counts();
+  std::vector<BvhPrimitive> bvh_primitives() const;
+  void choose_acceleration();
+  void reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims);
+  double flat_key(const BvhPrimitive& p) const;
+  void emit_hierarchy();
   void emit_geometry();
   void emit_materials();
   void emit_lights_and_glow();
@@ -70,10 +78,14 @@ class SceneBaker {
   FeatureFlags flags_;
   std::vector<SourceLine> lines_;
   std::vector<const Object*> spheres_, moving_, planes_, discs_, tris_, tori_;
+  std::vector<const Object*> glow_spheres_;  // spheres_ in the flat loops' order
+  std::optional<BvhTree> bvh_;
+  std::vector<dvec4> bvh_keys_;  // per leaf: its objects' places in the flat loops' order
   std::vector<std::array<dvec3, 3>> tri_vertices_;
   std::vector<int> tri_materials_;
   std::vector<SourceLoc> tri_locs_;
   std::vector<int> used_textures_;  // scene texture index per sampler slot
+  std::size_t sphere_casters_ = 0, moving_casters_ = 0;
   std::size_t longest_table_ = 0;
 };
 
@@ -156,13 +168,21 @@ void SceneBaker::collect_objects() {
       }
     }
   }
-  std::size_t sphere_casters = spheres_.size(), moving_casters = moving_.size();
+  sphere_casters_ = spheres_.size();
+  moving_casters_ = moving_.size();
   spheres_.insert(spheres_.end(), emissive_spheres.begin(), emissive_spheres.end());
   moving_.insert(moving_.end(), emissive_moving.begin(), emissive_moving.end());
+  glow_spheres_ = spheres_;
+  choose_acceleration();
+  emit_counts();
+}
+
+void SceneBaker::emit_counts() {
+  const std::size_t sphere_casters = sphere_casters_, moving_casters = moving_casters_;
   bool shadows = flags_["SB_SHADOWS"];
   emit_count("SB_NUM_SPHERES", spheres_.size(), "SB_HAS_SPHERES");
   emit_count("SB_NUM_SPHERE_CASTERS", shadows ? sphere_casters : 0, "SB_HAS_SPHERE_CASTERS");
-  if (options_.table_functions) {
+  if (options_.table_functions && !bvh_) {
     auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
     emit_count("SB_NUM_SPHERE_GROUPS", groups(spheres_.size()), "SB_GROUPED_SPHERES");
     // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
@@ -176,6 +196,149 @@ void SceneBaker::collect_objects() {
   emit_count("SB_NUM_DISCS", discs_.size(), "SB_HAS_DISCS");
   emit_count("SB_NUM_TRIANGLES", tri_vertices_.size(), "SB_HAS_TRIANGLES");
   emit_count("SB_NUM_TORI", tori_.size(), "SB_HAS_TORUS");
+}
+
+// The leaf kinds of shaders_src/bvh.glsl (SB_BVH_SPHERE ...): one per table, the emissive
+// spheres apart because they cast no shadow.
+enum BvhKind { kSphere = 1, kEmissiveSphere, kMoving, kEmissiveMoving, kDisc, kTriangle, kTorus };
+
+// Every bounded object, in the flat loops' order, so a primitive's index is its tie-break key.
+std::vector<BvhPrimitive> SceneBaker::bvh_primitives() const {
+  std::vector<BvhPrimitive> prims;
+  auto add = [&](const Aabb& box, int kind, std::size_t row) {
+    prims.push_back({conservative_float_box(box), kind, static_cast<int>(row)});
+  };
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    add(sphere_bounds(spheres_[i]->centre, spheres_[i]->radius),
+        i < sphere_casters_ ? kSphere : kEmissiveSphere, i);
+  }
+  for (std::size_t i = 0; i < moving_.size(); ++i) {
+    add(moving_sphere_bounds(moving_[i]->motion, moving_[i]->radius),
+        i < moving_casters_ ? kMoving : kEmissiveMoving, i);
+  }
+  for (std::size_t i = 0; i < discs_.size(); ++i) {
+    add(disc_bounds(discs_[i]->centre, discs_[i]->normal, discs_[i]->radius), kDisc, i);
+  }
+  for (std::size_t i = 0; i < tri_vertices_.size(); ++i) {
+    add(triangle_bounds(tri_vertices_[i]), kTriangle, i);
+  }
+  for (std::size_t i = 0; i < tori_.size(); ++i) {
+    const Object& t = *tori_[i];
+    add(torus_bounds(t.centre, t.normal, t.major_radius, t.minor_radius), kTorus, i);
+  }
+  return prims;
+}
+
+// Where the flat loops meet an object: spheres, moving spheres, planes, discs, triangles, tori.
+double SceneBaker::flat_key(const BvhPrimitive& p) const {
+  std::size_t base = 0;
+  switch (p.kind) {
+    case kTorus:
+      base += tri_vertices_.size();
+      [[fallthrough]];
+    case kTriangle:
+      base += discs_.size();
+      [[fallthrough]];
+    case kDisc:
+      base += planes_.size() + moving_.size();
+      [[fallthrough]];
+    case kMoving:
+    case kEmissiveMoving:
+      base += spheres_.size();
+      break;
+    default:
+      break;
+  }
+  return static_cast<double>(base + p.row);
+}
+
+void SceneBaker::emit_hierarchy() {
+  if (!bvh_) return;
+  const SourceLoc at = or_scene(scene_.acceleration.loc);
+  line("const int SB_BVH_NODES = " + std::to_string(bvh_->nodes.size()) + ";", at);
+  line("const int SB_BVH_PLANE_KEY = " + std::to_string(spheres_.size() + moving_.size()) + ";",
+       at);
+  Table nodes{"mat3", "sb_bvh_node", {}}, keys{"vec4", "sb_bvh_keys", {}};
+  int leaf = 0;
+  for (const BvhNode& n : bvh_->nodes) {
+    int code = n.count == 0 ? 0 : n.count + 8 * n.kind + 64 * leaf++;
+    nodes.rows.push_back({"mat3(" + vec3_literal(n.box.lo) + ", " + vec3_literal(n.box.hi) +
+                              ", vec3(" + std::to_string(n.skip) + ".0, " +
+                              std::to_string(n.first) + ".0, " + std::to_string(code) + ".0))",
+                          at});
+  }
+  for (const dvec4& k : bvh_keys_) keys.rows.push_back({vec4_literal(dvec3(k), k.w), at});
+  emit_table(nodes);
+  emit_table(keys);
+}
+
+// "auto" takes the hierarchy where its expected cost per ray (SAH) is well below the flat
+// loops' (bvh_pays_off); "bvh" and "none" force the choice.
+void SceneBaker::choose_acceleration() {
+  std::vector<BvhPrimitive> prims = bvh_primitives();
+  Acceleration mode = scene_.acceleration.value;
+  if (mode != Acceleration::None && !prims.empty()) {
+    BvhTree tree = build_bvh(prims);
+    if (mode == Acceleration::Bvh || bvh_pays_off(tree, prims.size())) {
+      reorder_for(tree, prims);
+      bvh_ = std::move(tree);
+    }
+  }
+  flags_["SB_HAS_BVH"] = bvh_.has_value();
+  out_.acceleration = bvh_ ? "bvh" : "flat";
+  out_.bvh_nodes = bvh_ ? static_cast<int>(bvh_->nodes.size()) : 0;
+}
+
+// The tables are rewritten in leaf order, so that a leaf's objects are consecutive rows of
+// their table; a leaf's `first` becomes its first row there.
+void SceneBaker::reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims) {
+  std::vector<const Object*> spheres, moving, discs, tori;
+  std::vector<std::array<dvec3, 3>> tri_vertices;
+  std::vector<int> tri_materials;
+  std::vector<SourceLoc> tri_locs;
+  auto append = [&](const BvhPrimitive& p) -> std::size_t {
+    switch (p.kind) {
+      case kSphere:
+      case kEmissiveSphere:
+        spheres.push_back(spheres_[p.row]);
+        return spheres.size() - 1;
+      case kMoving:
+      case kEmissiveMoving:
+        moving.push_back(moving_[p.row]);
+        return moving.size() - 1;
+      case kDisc:
+        discs.push_back(discs_[p.row]);
+        return discs.size() - 1;
+      case kTriangle:
+        tri_vertices.push_back(tri_vertices_[p.row]);
+        tri_materials.push_back(tri_materials_[p.row]);
+        tri_locs.push_back(tri_locs_[p.row]);
+        return tri_vertices.size() - 1;
+      default:
+        tori.push_back(tori_[p.row]);
+        return tori.size() - 1;
+    }
+  };
+  for (BvhNode& n : tree.nodes) {
+    if (n.count == 0) continue;
+    dvec4 keys(0.0);
+    int first_row = 0;
+    for (int k = 0; k < n.count; ++k) {
+      int p = tree.order[n.first + k];
+      std::size_t row = append(prims[p]);
+      if (k == 0) first_row = static_cast<int>(row);
+      keys[k] = flat_key(prims[p]);
+    }
+    n.first = first_row;
+    bvh_keys_.push_back(keys);
+  }
+  spheres_ = spheres;
+  moving_ = moving;
+  discs_ = discs;
+  tri_vertices_ = tri_vertices;
+  tri_materials_ = tri_materials;
+  tri_locs_ = tri_locs;
+  tori_ = tori;
 }
 
 void SceneBaker::emit_geometry() {
@@ -313,7 +476,7 @@ void SceneBaker::emit_lights_and_glow() {
 
   Table gs{"vec4", "sb_glow_sphere", {}}, gc{"vec4", "sb_glow_color", {}};
   if (flags_["SB_GLOW_ON"]) {
-    for (const Object* o : spheres_) {
+    for (const Object* o : glow_spheres_) {
       const Material& m = scene_.materials[o->material];
       if (!m.glow) continue;
       gs.rows.push_back({vec4_literal(o->centre, o->radius), o->loc});
@@ -424,6 +587,7 @@ std::vector<SourceLine> SceneBaker::generate() {
     out_.uniforms.push_back({"u_time", "float", "time"});
   }
   emit_geometry();
+  emit_hierarchy();
   emit_materials();
   emit_lights_and_glow();
   emit_textures();
@@ -472,6 +636,7 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
   out.features = baker.flags();
   out.trace_steps = trace_steps(out.features, out.max_depth);
   out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));
+  out.max_loop_trips = std::max(out.max_loop_trips, out.bvh_nodes);
   if (options.table_functions) {
     // The scene loops stay loops too; their bound is the longest table's length.
     out.max_loop_trips = std::max(out.max_loop_trips, baker.longest_table());

@@ -35,6 +35,10 @@ struct BakedShader {
   int max_depth = 8;       // the deepest ray level the shader can trace
   int trace_steps = 8;     // the trace loop's constant bound
   int max_loop_trips = 8;  // the largest bound of a loop that is never unrolled
+  // How the shader finds hits ("bvh" or "flat", the scene's "acceleration" resolved) and the
+  // size of the hierarchy it walks (0 when flat).
+  std::string acceleration = "flat";
+  int bvh_nodes = 0;
 };
 
 struct BakeOptions {

@@ -60,6 +60,62 @@ bool hoist_continue_copies(std::vector<std::string>& lines, std::size_t header,
   return true;
 }
 
+// The body of the loop whose header is lines[header]: the lines strictly between its braces
+// at the header's indent, or false when it has a `continue` (code put at its end would be
+// skipped) or no braces of its own.
+bool loop_body(const std::vector<std::string>& lines, std::size_t header, const std::string& indent,
+               std::size_t* open, std::size_t* close) {
+  *open = header + 1;
+  if (*open >= lines.size() || lines[*open] != indent + "{") return false;
+  for (*close = *open + 1; *close < lines.size() && lines[*close] != indent + "}"; ++*close) {
+    if (lines[*close].find("continue;") != std::string::npos) return false;
+  }
+  return *close < lines.size();
+}
+
+// Two loop shapes SPIRV-Cross writes for loops with more than one loop-carried int (the BVH
+// walks' node index beside their step counter), put into the shapes canonicalise_loops takes:
+// `for (int i = 0, n = 0; ...)` declares n before the loop; `for (; n < 4; copies, n++)`
+// (n declared earlier) becomes `for (;;)` testing n at the top of its body and stepping it at
+// the bottom, exact because the body has no `continue`.
+bool split_loop_headers(std::vector<std::string>& lines, Diagnostics& diags, const char* target) {
+  static const std::regex kExtraInit(
+      R"(^(\s*)for \(int (\w+ = -?\d+), ((?:\w+ = -?\d+, )*\w+ = -?\d+); (.*)$)");
+  static const std::regex kNoInit(
+      R"(^(\s*)for \(; (\w+) (<|<=|>|>=|!=) (-?\d+); ((?:\w+ = \w+, )*)\2\+\+\)\s*$)");
+  bool ok = true;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    std::string line = lines[i];
+    if (std::regex_match(line, m, kExtraInit)) {
+      std::string indent = m[1].str(), extra = m[3].str();
+      lines[i] = indent + "for (int " + m[2].str() + "; " + m[4].str();
+      lines.insert(lines.begin() + static_cast<long>(i), indent + "int " + extra + ";");
+      ++i;
+    } else if (std::regex_match(line, m, kNoInit)) {
+      std::string indent = m[1].str(), var = m[2].str(), copies = m[5].str();
+      std::size_t open, close;
+      if (!loop_body(lines, i, indent, &open, &close)) {
+        diags.error({}, std::string(target) + ": emitted line " + std::to_string(i + 1) +
+                            ": loop without an initialiser cannot be made canonical: " + line);
+        ok = false;
+        continue;
+      }
+      std::vector<std::string> tail;
+      for (std::size_t c = 0, e; c < copies.size(); c = e + 2) {
+        e = copies.find(", ", c);
+        tail.push_back(indent + "    " + copies.substr(c, e - c) + ";");
+      }
+      tail.push_back(indent + "    " + var + "++;");
+      lines.insert(lines.begin() + static_cast<long>(close), tail.begin(), tail.end());
+      lines.insert(lines.begin() + static_cast<long>(open) + 1,
+                   indent + "    if (!(" + var + " " + m[3].str() + " " + m[4].str() + ")) break;");
+      lines[i] = indent + "for (;;)";
+    }
+  }
+  return ok;
+}
+
 // GLSL ES 1.00 (Appendix A) allows only `for (int i = C; i < C; i++)`-shaped loops. After
 // unrolling, the loops left are the master's constant-bound loops (the trace loop, the light
 // loop); SPIRV-Cross writes them as `for (;;)` with the exit test inside, because their
@@ -141,7 +197,8 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
   });
   if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines, ctx.force_mediump);
   if (ctx.target == Target::Glsl100es &&
-      !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
+      (!split_loop_headers(lines, diags, info.name) ||
+       !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name))) {
     return std::nullopt;
   }
   return join_lines(lines);

@@ -97,6 +97,7 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"live_settings", live_settings(scene, v.baked)},
           {"features", kept_features(v.baked)},
           {"max_depth", v.baked.max_depth},
+          {"acceleration", {{"mode", v.baked.acceleration}, {"nodes", v.baked.bvh_nodes}}},
           {"views", views_json(scene)},
           {"origin", {scene.origin.x, scene.origin.y, scene.origin.z}},
           {"options",

@@ -167,6 +167,7 @@ class SceneParser {
   std::optional<Scene> parse();
 
  private:
+  void parse_acceleration(const Node& n);
   void parse_camera(const Node& n, CameraView* view);
   void parse_settings(const Node& n);
   void parse_textures(const Node& n);
@@ -190,8 +191,9 @@ class SceneParser {
 std::optional<Scene> SceneParser::parse() {
   Node root{&doc_.root, ""};
   scene_.file = doc_.file;
-  if (!r_.expect_object(root, {"$schema", "name", "camera", "views", "settings", "textures",
-                               "materials", "lights", "objects", "sky", "ambient", "origin"})) {
+  if (!r_.expect_object(root,
+                        {"$schema", "name", "camera", "views", "settings", "textures", "materials",
+                         "lights", "objects", "sky", "ambient", "origin", "acceleration"})) {
     if (!root.value->is_object()) return std::nullopt;
   }
   r_.read_string(root, "name", &scene_.name, true);
@@ -231,7 +233,21 @@ std::optional<Scene> SceneParser::parse() {
     }
   }
   set_origin(scene_, origin);
+  if (auto n = r_.field(root, "acceleration", false)) parse_acceleration(*n);
   return scene_;
+}
+
+void SceneParser::parse_acceleration(const Node& n) {
+  static const std::pair<const char*, Acceleration> kNames[] = {
+      {"auto", Acceleration::Auto}, {"bvh", Acceleration::Bvh}, {"none", Acceleration::None}};
+  scene_.acceleration.loc = r_.loc(n);
+  for (const auto& [name, value] : kNames) {
+    if (n.value->is_string() && *n.value == name) {
+      scene_.acceleration.value = value;
+      return;
+    }
+  }
+  r_.fail(n.pointer, "acceleration must be \"auto\", \"bvh\" or \"none\"");
 }
 
 void SceneParser::parse_camera(const Node& n, CameraView* view) {

@@ -16,6 +16,9 @@ enum class MaterialKind { Diffuse = 0, Mirror = 1, Glass = 2, Metal = 3, Emissiv
 enum class ObjectType { Sphere, Plane, Disc, Triangle, Box, Torus };
 enum class MotionType { None, Orbit, Bob };
 enum class ColorMode { RGB = 0, BRB = 1, BRR = 2, RBB = 3, GGR = 4 };
+// How the shader finds hits: a bounding volume hierarchy (scene/bvh.h), the flat loops over
+// every object, or whichever the baker's cost model expects to be faster.
+enum class Acceleration { Auto, Bvh, None };
 
 std::string_view color_mode_name(ColorMode m);
 std::optional<ColorMode> color_mode_from_name(std::string_view name);
@@ -128,6 +131,7 @@ struct Scene {
   // the world origin keeps float32's precision where the camera looks ("origin": "camera" |
   // "world" | [x, y, z] in the scene file).
   glm::dvec3 origin{0.0};
+  Setting<Acceleration> acceleration{Acceleration::Auto, false, {}};
 
   const CameraView* find_view(std::string_view name) const;
 };

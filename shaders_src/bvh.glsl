@@ -1,0 +1,260 @@
+// The scene loops through a baked bounding volume hierarchy (tool/scene/bvh.h), in place of
+// scene.glsl's flat loops over the bounded objects; planes have no box and stay a flat loop.
+//
+// Nodes are in depth-first order with skip links, so a walk is one forward loop over node
+// indices: a hit box goes on to the next node (its first child), a missed box or a tested leaf
+// jumps to its skip link, and the walk ends past the last node. The loop's bound is the node
+// count and the index only grows, which is all GLSL ES 1.00 (Appendix A) allows; the node is
+// read through the baked sb_bvh_node_at(i) accessor like every other table.
+//
+// sb_bvh_node_at(i): mat3(box min, box max, vec3(skip, first row, leaf code)); leaf code 0 is
+// an interior node, else count + 8 * kind + 64 * leaf (the leaf's row in sb_bvh_keys).
+// sb_bvh_keys_at(leaf): the flat loops' order of the leaf's objects. The flat loops keep the
+// first object of equal t (strict <); the walk visits objects in another order, so it keeps
+// the smallest (t, key) instead and finds the very same hit.
+
+#if SB_HAS_BVH
+const int SB_BVH_SPHERE = 1;  // rows of sb_sphere that cast shadows
+const int SB_BVH_EMISSIVE_SPHERE = 2;
+const int SB_BVH_MOVING = 3;
+const int SB_BVH_EMISSIVE_MOVING = 4;
+const int SB_BVH_DISC = 5;
+const int SB_BVH_TRIANGLE = 6;
+const int SB_BVH_TORUS = 7;
+const int SB_BVH_MAX_LEAF = 4;  // the builder's BvhOptions::max_leaf
+
+struct BvhLeaf {
+  int kind;
+  int count;
+  int first;
+  vec4 keys;
+};
+
+// 1 / dir with no infinities (a zero component becomes 1e30 of its sign), so the slab test
+// never multiplies 0 by infinity.
+vec3 sb_bvh_inverse(vec3 dir) {
+  vec3 s = vec3(dir.x < 0.0 ? -1.0 : 1.0, dir.y < 0.0 ? -1.0 : 1.0, dir.z < 0.0 ? -1.0 : 1.0);
+  return s / max(abs(dir), vec3(1.0e-30));
+}
+
+// The boxes are baked widened and rounded outwards (conservative_float_box), so a ray that hits
+// an object always hits every box around it; max_t is inclusive for the same reason.
+bool sb_bvh_box_hit(Ray ray, vec3 inv, mat3 node, float max_t) {
+  vec3 a = (node[0] - ray.origin) * inv, b = (node[1] - ray.origin) * inv;
+  vec3 near = min(a, b), far = max(a, b);
+  float t0 = max(max(near.x, near.y), near.z), t1 = min(min(far.x, far.y), far.z);
+  return t0 <= t1 && t1 >= 0.0 && t0 <= max_t;
+}
+
+BvhLeaf sb_bvh_leaf(mat3 node) {
+  int code = int(node[2].z);
+  int leaf = code / 64;
+  int rest = code - 64 * leaf;
+  int kind = rest / 8;
+  return BvhLeaf(kind, rest - 8 * kind, int(node[2].y), sb_bvh_keys_at(leaf));
+}
+
+// True when (t, key) comes before the hit so far in the flat loops' order.
+bool sb_bvh_closer(float t, float key, float hit_t, float hit_key) {
+  return t < hit_t || (t == hit_t && t < SB_INF && key < hit_key);
+}
+
+// The closest hit so far as the flat loops would leave it: the object's table and row, so
+// its material is looked up once, after the walk.
+struct BvhClosest {
+  Hit hit;
+  float key;
+  int kind;
+  int row;
+};
+
+void sb_bvh_take(inout BvhClosest c, float key, int kind, int row) {
+  c.key = key;
+  c.kind = kind;
+  c.row = row;
+}
+
+void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
+  SB_UNROLL for (int k = 0; k < SB_BVH_MAX_LEAF; k++) {
+    if (k < leaf.count) {
+      int row = leaf.first + k;
+      float key = leaf.keys[k];
+#if SB_HAS_SPHERES
+      if (leaf.kind == SB_BVH_SPHERE || leaf.kind == SB_BVH_EMISSIVE_SPHERE) {
+        vec4 sphere = sb_sphere_at(row);
+        float t = sb_hit_sphere(ray, sphere, 0.0);
+        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+          sb_record_sphere(c.hit, ray, t, sphere, 0);
+          sb_bvh_take(c, key, leaf.kind, row);
+        }
+      }
+#endif
+#if SB_HAS_MOVING
+      if (leaf.kind == SB_BVH_MOVING || leaf.kind == SB_BVH_EMISSIVE_MOVING) {
+        vec4 sphere = sb_moving_sphere(row);
+        float t = sb_hit_sphere(ray, sphere, 0.0);
+        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+          sb_record_sphere(c.hit, ray, t, sphere, 0);
+          sb_bvh_take(c, key, leaf.kind, row);
+        }
+      }
+#endif
+#if SB_HAS_DISCS
+      if (leaf.kind == SB_BVH_DISC) {
+        vec3 n = sb_disc_n_at(row);
+        float t = sb_hit_disc(ray, sb_disc_at(row), n, 0.0);
+        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+          sb_record(c.hit, t, n, 0, vec2(0.0), vec3(1.0, 0.0, 0.0));
+          sb_bvh_take(c, key, leaf.kind, row);
+        }
+      }
+#endif
+#if SB_HAS_TRIANGLES
+      if (leaf.kind == SB_BVH_TRIANGLE) {
+        mat3 tri = sb_tri_at(row);
+        float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0);
+        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+          sb_record(c.hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+          sb_bvh_take(c, key, leaf.kind, row);
+        }
+      }
+#endif
+#if SB_HAS_TORUS
+      if (leaf.kind == SB_BVH_TORUS) {
+        vec3 centre = sb_torus_centre_at(row);
+        mat3 frame = sb_torus_frame_at(row);
+        vec2 radii = sb_torus_radii_at(row);
+        float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, 0.0);
+        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+          vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
+          sb_record(c.hit, t, n, 0, vec2(0.0), vec3(1.0, 0.0, 0.0));
+          sb_bvh_take(c, key, leaf.kind, row);
+        }
+      }
+#endif
+    }
+  }
+}
+
+int sb_bvh_material(int kind, int row) {
+  int m = 0;
+#if SB_HAS_SPHERES
+  if (kind == SB_BVH_SPHERE || kind == SB_BVH_EMISSIVE_SPHERE) m = sb_sphere_mat_at(row);
+#endif
+#if SB_HAS_MOVING
+  if (kind == SB_BVH_MOVING || kind == SB_BVH_EMISSIVE_MOVING) m = sb_moving_mat_at(row);
+#endif
+#if SB_HAS_DISCS
+  if (kind == SB_BVH_DISC) m = sb_disc_mat_at(row);
+#endif
+#if SB_HAS_TRIANGLES
+  if (kind == SB_BVH_TRIANGLE) m = sb_tri_mat_at(row);
+#endif
+#if SB_HAS_TORUS
+  if (kind == SB_BVH_TORUS) m = sb_torus_mat_at(row);
+#endif
+  return m;
+}
+
+Hit sb_find_closest(Ray ray) {
+  BvhClosest c = BvhClosest(sb_no_hit(), 0.0, 0, 0);
+  vec3 inv = sb_bvh_inverse(ray.dir);
+  int node = 0;
+  for (int step = 0; step < SB_BVH_NODES; step++) {
+    if (node >= SB_BVH_NODES) break;
+    mat3 n = sb_bvh_node_at(node);
+    int next = int(n[2].x);
+    if (sb_bvh_box_hit(ray, inv, n, c.hit.t)) {
+      if (n[2].z == 0.0) {
+        next = node + 1;
+      } else {
+        sb_bvh_test_leaf(ray, sb_bvh_leaf(n), c);
+      }
+    }
+    node = next;
+  }
+#if SB_HAS_PLANES
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    vec4 plane = sb_plane_at(i);
+    float t = sb_hit_plane(ray, plane, 0.0);
+    float key = float(SB_BVH_PLANE_KEY + i);
+    if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+      vec3 p = ray.origin + t * ray.dir;
+      vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
+      vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
+      sb_record(c.hit, t, plane.xyz, sb_plane_mat_at(i), uv, normalize(pu.xyz));
+      sb_bvh_take(c, key, 0, 0);
+    }
+  }
+#endif
+  if (c.kind > 0) c.hit.material = sb_bvh_material(c.kind, c.row);
+  sb_finish_hit(c.hit);
+  return c.hit;
+}
+
+#if SB_SHADOWS
+bool sb_bvh_leaf_blocks(Ray ray, BvhLeaf leaf, float max_t) {
+  bool blocked = false;
+  SB_UNROLL for (int k = 0; k < SB_BVH_MAX_LEAF; k++) {
+    if (k < leaf.count) {
+      int row = leaf.first + k;
+#if SB_HAS_SPHERES
+      if (leaf.kind == SB_BVH_SPHERE) {
+        blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(row), 0.0) < max_t;
+      }
+#endif
+#if SB_HAS_MOVING
+      if (leaf.kind == SB_BVH_MOVING) {
+        blocked = blocked || sb_hit_sphere_shadow(ray, sb_moving_sphere(row), 0.0) < max_t;
+      }
+#endif
+#if SB_HAS_DISCS
+      if (leaf.kind == SB_BVH_DISC) {
+        blocked = blocked || sb_hit_disc(ray, sb_disc_at(row), sb_disc_n_at(row), 0.0) < max_t;
+      }
+#endif
+#if SB_HAS_TRIANGLES
+      if (leaf.kind == SB_BVH_TRIANGLE) {
+        mat3 tri = sb_tri_at(row);
+        blocked = blocked || sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+      }
+#endif
+#if SB_HAS_TORUS
+      if (leaf.kind == SB_BVH_TORUS) {
+        vec2 radii = sb_torus_radii_at(row);
+        blocked = blocked || sb_hit_torus(ray, sb_torus_centre_at(row), sb_torus_frame_at(row),
+                                          radii.x, radii.y, 0.0) < max_t;
+      }
+#endif
+    }
+  }
+  return blocked;
+}
+
+// Any hit, leaving at the first: emissive objects are their own leaves and cast no shadow.
+bool sb_occluded(Ray ray, float max_t) {
+  bool blocked = false;
+#if SB_HAS_PLANES
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
+    blocked = blocked || sb_hit_plane(ray, sb_plane_at(i), 0.0) < max_t;
+  }
+#endif
+  vec3 inv = sb_bvh_inverse(ray.dir);
+  int node = 0;
+  for (int step = 0; step < SB_BVH_NODES; step++) {
+    if (blocked || node >= SB_BVH_NODES) break;
+    mat3 n = sb_bvh_node_at(node);
+    int next = int(n[2].x);
+    if (sb_bvh_box_hit(ray, inv, n, max_t)) {
+      if (n[2].z == 0.0) {
+        next = node + 1;
+      } else {
+        blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
+      }
+    }
+    node = next;
+  }
+  return blocked;
+}
+#endif
+#endif

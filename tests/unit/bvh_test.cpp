@@ -1,0 +1,130 @@
+// The BVH builder: every box holds what is under it, every primitive is in exactly one leaf of
+// one kind, the skip links walk the tree in depth-first order, and the same input gives the
+// same tree. The shader's traversal relies on each of these.
+#include "scene/bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace sb {
+namespace {
+
+using glm::dvec3;
+
+// Random spheres and triangles, some coincident (the builder's fallback splits).
+std::vector<BvhPrimitive> random_primitives(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-20.0, 20.0), size(0.05, 2.0);
+  std::vector<BvhPrimitive> prims;
+  for (int i = 0; i < n; ++i) {
+    dvec3 c(pos(rng), pos(rng), pos(rng));
+    if (i % 7 == 3) c = dvec3(1.0, 2.0, 3.0);  // a stack of objects in one place
+    int kind = static_cast<int>(rng() % 3);
+    Aabb box = kind == 0
+                   ? sphere_bounds(c, size(rng))
+                   : triangle_bounds({c, c + dvec3(size(rng), 0, 0), c + dvec3(0, size(rng), 0)});
+    prims.push_back({box, kind, i});
+  }
+  return prims;
+}
+
+// The subtree of `node` ends at its skip link; its children are node + 1 and the next node
+// after that child's subtree.
+void check_subtree(const BvhTree& tree, const std::vector<BvhPrimitive>& prims, int node,
+                   std::vector<int>& seen) {
+  const BvhNode& n = tree.nodes[node];
+  ASSERT_GT(n.skip, node);
+  ASSERT_LE(n.skip, static_cast<int>(tree.nodes.size()));
+  if (n.count > 0) {
+    EXPECT_EQ(n.skip, node + 1);
+    EXPECT_LE(n.count, BvhOptions{}.max_leaf);
+    for (int i = n.first; i < n.first + n.count; ++i) {
+      const BvhPrimitive& p = prims[tree.order[i]];
+      EXPECT_EQ(p.kind, n.kind) << "a leaf mixes kinds";
+      EXPECT_TRUE(n.box.contains(p.box)) << "leaf " << node << " does not hold primitive " << i;
+      ++seen[tree.order[i]];
+    }
+    return;
+  }
+  int left = node + 1, right = tree.nodes[left].skip;
+  ASSERT_LT(right, n.skip) << "interior node " << node << " has one child";
+  EXPECT_EQ(tree.nodes[right].skip, n.skip);
+  for (int child : {left, right}) {
+    EXPECT_TRUE(n.box.contains(tree.nodes[child].box)) << node << " -> " << child;
+    check_subtree(tree, prims, child, seen);
+  }
+}
+
+TEST(BvhTest, BoxesHoldTheirPrimitivesAndEachIsInOneLeaf) {
+  for (int n : {1, 2, 5, 64, 1000}) {
+    auto prims = random_primitives(7u + n, n);
+    BvhTree tree = build_bvh(prims);
+    ASSERT_FALSE(tree.nodes.empty());
+    std::vector<int> seen(prims.size(), 0);
+    check_subtree(tree, prims, 0, seen);
+    EXPECT_EQ(tree.nodes[0].skip, static_cast<int>(tree.nodes.size()));
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+      EXPECT_EQ(seen[i], 1) << "primitive " << i << " of " << n;
+    }
+  }
+}
+
+TEST(BvhTest, SameInputSameTree) {
+  auto prims = random_primitives(42u, 500);
+  BvhTree a = build_bvh(prims), b = build_bvh(prims);
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.order, b.order);
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+    EXPECT_EQ(a.nodes[i].skip, b.nodes[i].skip);
+    EXPECT_EQ(a.nodes[i].first, b.nodes[i].first);
+    EXPECT_EQ(a.nodes[i].box.lo, b.nodes[i].box.lo);
+    EXPECT_EQ(a.nodes[i].box.hi, b.nodes[i].box.hi);
+  }
+}
+
+TEST(BvhTest, SahCostFarBelowFlatForALattice) {
+  std::vector<BvhPrimitive> prims;
+  for (int x = 0; x < 10; ++x) {
+    for (int z = 0; z < 10; ++z)
+      prims.push_back({sphere_bounds(dvec3(x, 0.5, z), 0.4), 0, x * 10 + z});
+  }
+  BvhTree tree = build_bvh(prims);
+  double flat = 100 * BvhOptions{}.primitive_cost;
+  EXPECT_LT(tree.sah_cost, 0.25 * flat);
+}
+
+// A point on an object's surface is inside its box, give or take double rounding.
+bool holds(const Aabb& box, const dvec3& p) {
+  return box.contains(Aabb{p + dvec3(1e-12), p - dvec3(1e-12)});
+}
+
+TEST(BvhTest, BoundsHoldTheirObjects) {
+  // A moving sphere's box holds it at every time; a tilted torus's and disc's boxes hold
+  // points sampled on them.
+  Motion m{MotionType::Orbit, dvec3(1, 2, 3), dvec3(2, 0, 1), dvec3(0, 1.5, 0), 0.7, 0.3};
+  Aabb moving = moving_sphere_bounds(m, 0.5);
+  dvec3 axis = glm::normalize(dvec3(1, 2, 0.5)),
+        x = glm::normalize(glm::cross(axis, dvec3(0, 0, 1)));
+  dvec3 y = glm::cross(axis, x);
+  Aabb torus = torus_bounds(dvec3(0), axis, 2.0, 0.5), disc = disc_bounds(dvec3(0), axis, 2.0);
+  for (int i = 0; i < 360; ++i) {
+    double a = i * M_PI / 180.0;
+    Aabb at = sphere_bounds(m.at(a * 3.0), 0.5);
+    EXPECT_TRUE(moving.contains(at)) << a;
+    for (int j = 0; j < 36; ++j) {
+      double b = j * M_PI / 18.0;
+      dvec3 ring = x * std::cos(a) + y * std::sin(a);
+      dvec3 p = ring * (2.0 + 0.5 * std::cos(b)) + axis * (0.5 * std::sin(b));
+      EXPECT_TRUE(holds(torus, p));
+    }
+    dvec3 rim = (x * std::cos(a) + y * std::sin(a)) * 2.0;
+    EXPECT_TRUE(holds(disc, rim));
+  }
+  Aabb box{dvec3(1e4, -3, 0.1), dvec3(1e4 + 1e-3, 3, 0.2)};
+  EXPECT_TRUE(conservative_float_box(box).contains(box));
+}
+
+}  // namespace
+}  // namespace sb
