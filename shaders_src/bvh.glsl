@@ -1,3 +1,4 @@
+#if SB_HAS_BVH
 // The scene loops through a baked bounding volume hierarchy (tool/scene/bvh.h), in place of
 // scene.glsl's flat loops over the bounded objects; planes have no box and stay a flat loop.
 //
@@ -13,7 +14,6 @@
 // first object of equal t (strict <); the walk visits objects in another order, so it keeps
 // the smallest (t, key) instead and finds the very same hit.
 
-#if SB_HAS_BVH
 const int SB_BVH_SPHERE = 1;  // rows of sb_sphere that cast shadows
 const int SB_BVH_EMISSIVE_SPHERE = 2;
 const int SB_BVH_MOVING = 3;

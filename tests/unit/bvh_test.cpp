@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include "pipeline/bake.h"
+
 namespace sb {
 namespace {
 
@@ -93,6 +95,8 @@ TEST(BvhTest, SahCostFarBelowFlatForALattice) {
   BvhTree tree = build_bvh(prims);
   double flat = 100 * BvhOptions{}.primitive_cost;
   EXPECT_LT(tree.sah_cost, 0.25 * flat);
+  EXPECT_TRUE(bvh_pays_off(tree, prims.size(), flat));
+  EXPECT_FALSE(bvh_pays_off(tree, prims.size(), 1.5 * tree.sah_cost));
 }
 
 // A point on an object's surface is inside its box, give or take double rounding.
@@ -124,6 +128,24 @@ TEST(BvhTest, BoundsHoldTheirObjects) {
   }
   Aabb box{dvec3(1e4, -3, 0.1), dvec3(1e4 + 1e-3, 3, 0.2)};
   EXPECT_TRUE(conservative_float_box(box).contains(box));
+}
+
+// "auto" keeps lite flat (13 objects) and pro flat (a torus in every leaf test); "bvh" forces
+// the walk, whose size the baked shader reports.
+TEST(BvhTest, AccelerationSettingChoosesTheWalk) {
+  for (auto [name, mode, expect] : {std::tuple{"lite", Acceleration::Auto, "flat"},
+                                    std::tuple{"pro", Acceleration::Auto, "flat"},
+                                    std::tuple{"pro", Acceleration::Bvh, "bvh"}}) {
+    Diagnostics diags;
+    auto scene = load_scene(std::string(SB_SOURCE_DIR) + "/variants/" + name + ".json", diags);
+    ASSERT_TRUE(scene) << format_diagnostics(diags);
+    scene->acceleration.value = mode;
+    auto baked = bake_scene(*scene, BakeOptions{default_shader_dir()}, diags);
+    ASSERT_TRUE(baked) << format_diagnostics(diags);
+    EXPECT_EQ(baked->acceleration, expect) << name;
+    EXPECT_EQ(baked->features.at("SB_HAS_BVH"), std::string(expect) == "bvh");
+    EXPECT_EQ(baked->bvh_nodes > 0, std::string(expect) == "bvh");
+  }
 }
 
 }  // namespace

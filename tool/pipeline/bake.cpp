@@ -272,14 +272,44 @@ void SceneBaker::emit_hierarchy() {
   emit_table(keys);
 }
 
+// Relative cost of one intersection test per leaf kind (a sphere test is 1): the torus solves a
+// quartic. SIMD rasterisers (llvmpipe, SwiftShader) run every kind's branch of a leaf test
+// for every leaf a ray reaches, so a leaf costs the sum over the kinds in the hierarchy; the
+// flat loops pay each object's own test. Measured: pro (a torus among 110 spheres) renders
+// 3.5x slower through a BVH at glsl330, lattice100 2.5x faster.
+double kind_cost(int kind) {
+  switch (kind) {
+    case kTriangle:
+      return 1.5;
+    case kTorus:
+      return 16.0;
+    default:
+      return 1.0;
+  }
+}
+
 // "auto" takes the hierarchy where its expected cost per ray (SAH) is well below the flat
 // loops' (bvh_pays_off); "bvh" and "none" force the choice.
 void SceneBaker::choose_acceleration() {
   std::vector<BvhPrimitive> prims = bvh_primitives();
   Acceleration mode = scene_.acceleration.value;
   if (mode != Acceleration::None && !prims.empty()) {
-    BvhTree tree = build_bvh(prims);
-    if (mode == Acceleration::Bvh || bvh_pays_off(tree, prims.size())) {
+    double flat_cost = 0.0;
+    std::vector<bool> present(kTorus + 1, false);
+    BvhOptions options;
+    options.primitive_cost = 0.0;
+    for (const BvhPrimitive& p : prims) {
+      flat_cost += kind_cost(p.kind);
+      if (!present[p.kind]) options.primitive_cost += kind_cost(p.kind);
+      present[p.kind] = true;
+    }
+    BvhTree tree = build_bvh(prims, options);
+    // The SAH weighs boxes as if rays came from outside the root box; from a camera inside it
+    // (pro) it underrates the leaves, and with a torus in the hierarchy every leaf pays the
+    // quartic: pro measured 3.5x slower through the BVH, so "auto" keeps such scenes flat.
+    bool torus_in_leaves = present[kTorus];
+    if (mode == Acceleration::Bvh ||
+        (!torus_in_leaves && bvh_pays_off(tree, prims.size(), flat_cost))) {
       reorder_for(tree, prims);
       bvh_ = std::move(tree);
     }

@@ -164,11 +164,10 @@ BvhTree build_bvh(const std::vector<BvhPrimitive>& prims, const BvhOptions& opti
   return Builder(prims, options).run();
 }
 
-bool bvh_pays_off(const BvhTree& tree, std::size_t primitives, const BvhOptions& options) {
+bool bvh_pays_off(const BvhTree& tree, std::size_t primitives, double flat_cost) {
   // Below this many objects the flat loops are a few tests and always win (lite has 13).
   constexpr std::size_t kMinPrimitives = 24;
-  double flat = static_cast<double>(primitives) * options.primitive_cost;
-  return primitives >= kMinPrimitives && tree.sah_cost < 0.5 * flat;
+  return primitives >= kMinPrimitives && tree.sah_cost < 0.5 * flat_cost;
 }
 
 Aabb sphere_bounds(const dvec3& centre, double radius) {

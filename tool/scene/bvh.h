@@ -65,9 +65,10 @@ struct BvhOptions {
 BvhTree build_bvh(const std::vector<BvhPrimitive>& prims, const BvhOptions& options = {});
 
 // The cost model behind "acceleration": "auto": the walk pays for itself when its expected
-// tests per ray (SAH) are well below the flat loops' one test per object, and the scene has
-// enough objects that the walk's fixed cost (its loop, node reads) does not dominate.
-bool bvh_pays_off(const BvhTree& tree, std::size_t primitives, const BvhOptions& options = {});
+// cost per ray (SAH, tree built with primitive_cost = the leaf test's cost) is under half the
+// flat loops' (flat_cost, in the same units), and the scene has enough objects that the walk's
+// fixed cost (its loop, node reads) does not dominate.
+bool bvh_pays_off(const BvhTree& tree, std::size_t primitives, double flat_cost);
 
 // Boxes of the scene's bounded objects (planes have none), in the scene's coordinates.
 Aabb sphere_bounds(const glm::dvec3& centre, double radius);
