@@ -74,24 +74,26 @@ void sb_bvh_take(inout BvhClosest c, float key, int kind, int row) {
   c.row = row;
 }
 
+// A static or moving sphere (both kinds of leaf hold sphere rows, of different tables).
+vec4 sb_bvh_sphere(int kind, int row) {
+  vec4 s = vec4(0.0);
+#if SB_HAS_SPHERES
+  if (kind <= SB_BVH_EMISSIVE_SPHERE) s = sb_sphere_at(row);
+#endif
+#if SB_HAS_MOVING
+  if (kind >= SB_BVH_MOVING) s = sb_moving_sphere(row);
+#endif
+  return s;
+}
+
 void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
   SB_UNROLL for (int k = 0; k < SB_BVH_MAX_LEAF; k++) {
     if (k < leaf.count) {
       int row = leaf.first + k;
       float key = leaf.keys[k];
-#if SB_HAS_SPHERES
-      if (leaf.kind == SB_BVH_SPHERE || leaf.kind == SB_BVH_EMISSIVE_SPHERE) {
-        vec4 sphere = sb_sphere_at(row);
-        float t = sb_hit_sphere(ray, sphere, 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
-          sb_record_sphere(c.hit, ray, t, sphere, 0);
-          sb_bvh_take(c, key, leaf.kind, row);
-        }
-      }
-#endif
-#if SB_HAS_MOVING
-      if (leaf.kind == SB_BVH_MOVING || leaf.kind == SB_BVH_EMISSIVE_MOVING) {
-        vec4 sphere = sb_moving_sphere(row);
+#if SB_HAS_SPHERES || SB_HAS_MOVING
+      if (leaf.kind <= SB_BVH_EMISSIVE_MOVING) {
+        vec4 sphere = sb_bvh_sphere(leaf.kind, row);
         float t = sb_hit_sphere(ray, sphere, 0.0);
         if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
           sb_record_sphere(c.hit, ray, t, sphere, 0);
