@@ -3,10 +3,14 @@
 const float SB_PI = 3.14159265358979;
 const float SB_INF = 1.0e30;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
-// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest coordinate of the hit
-// point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
-// so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
-// the scene moved to 1e2..1e5).
+// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
+// computed from: its coordinates, those of the ray that found it (the hit point's rounding
+// grows with both |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius,
+// since a point on it is known only to float32's spacing at |p - centre| = r, so a ray leaving
+// a planet-sized ground must clear that much to leave it). No acne and no leaks far out or on
+// huge objects, without a gap that shows (tests/stability: acne, leaks, the scene moved to
+// 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two hits apart
+// (sb_nearer in scene.glsl).
 #if SB_MEDIUMP
 // A mediump-only variant (GLSL ES's minimum is a 10-bit mantissa; fp16 on real hardware and in
 // llvmpipe): the same rule at fp16's spacing, 2^-7 (8 fp16 ulps) of the coordinate.
@@ -29,13 +33,16 @@ struct Ray {
   vec3 dir;
 };
 
-// The closest hit found so far. uv and tangent are only meaningful for textured objects.
+// The closest hit found so far. uv and tangent are only meaningful for textured objects;
+// scale is the size of the object's own numbers that the hit point's precision follows
+// (sb_offset_origin): a sphere's radius, 0 for flat objects.
 struct Hit {
   float t;
   vec3 normal;
   int material;
   vec2 uv;
   vec3 tangent;
+  float scale;
 };
 
 // Settings are pinned (const bool) or live (uniform int: SPIR-V has no bool uniforms).
@@ -43,10 +50,10 @@ bool sb_on(bool pinned) { return pinned; }
 bool sb_on(int live) { return live != 0; }
 
 Hit sb_no_hit() {
-  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
+  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
   vec3 m = max(abs(p), abs(from));
-  return p + n * max(SB_EPS, SB_EPS_REL * max(m.x, max(m.y, m.z)));
+  return p + n * max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
 }

@@ -129,87 +129,10 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
 }
 
 #if SB_HAS_TORUS
-// Torus around the local z axis (major radius R, minor radius r), solved as a quartic
-// after Inigo Quilez. The ray origin is first moved to the entry point of the bounding
-// sphere (radius R + 2r), so the quartic's coefficients stay small for far cameras; t is
-// shifted back at the end.
-float sb_torus_quartic(vec3 ro, vec3 rd, float big_r, float small_r) {
-  float po = 1.0;
-  float big_r2 = big_r * big_r;
-  float small_r2 = small_r * small_r;
-  float m = dot(ro, ro);
-  float n = dot(ro, rd);
-  float k = (m - small_r2 - big_r2) * 0.5;
-  float k3 = n;
-  float k2 = n * n + big_r2 * rd.z * rd.z + k;
-  float k1 = k * n + big_r2 * ro.z * rd.z;
-  float k0 = k * k + big_r2 * ro.z * ro.z - big_r2 * small_r2;
-  // Keep |c1| away from zero by solving for 1/t instead.
-  if (abs(k3 * (k3 * k3 - k2) + k1) < 0.01) {
-    po = -1.0;
-    float tmp = k1;
-    k1 = k3;
-    k3 = tmp;
-    k0 = 1.0 / k0;
-    k1 = k1 * k0;
-    k2 = k2 * k0;
-    k3 = k3 * k0;
-  }
-  float c2 = (2.0 * k2 - 3.0 * k3 * k3) / 3.0;
-  float c1 = 2.0 * (k3 * (k3 * k3 - k2) + k1);
-  float c0 = (k3 * (k3 * (-3.0 * k3 * k3 + 4.0 * k2) - 8.0 * k1) + 4.0 * k0) / 3.0;
-  float qq = c2 * c2 + c0;
-  float rr = 3.0 * c0 * c2 - c2 * c2 * c2 - c1 * c1;
-  float h = rr * rr - qq * qq * qq;
-  float z = 0.0;
-  if (h < 0.0) {
-    float sq = sqrt(qq);
-    z = 2.0 * sq * cos(acos(clamp(rr / (sq * qq), -1.0, 1.0)) / 3.0);
-  } else {
-    float sq = pow(sqrt(h) + abs(rr), 1.0 / 3.0);
-    z = (rr >= 0.0 ? 1.0 : -1.0) * abs(sq + qq / sq);
-  }
-  z = c2 - z;
-  float d1 = z - 3.0 * c2;
-  float d2 = z * z - 3.0 * c0;
-  float result = SB_INF;
-  bool valid = true;
-  if (abs(d1) < 1.0e-4) {
-    valid = d2 >= 0.0;
-    d2 = sqrt(max(d2, 0.0));
-  } else {
-    valid = d1 >= 0.0;
-    d1 = sqrt(max(d1, 0.0) * 0.5);
-    d2 = d1 != 0.0 ? c1 / d1 : 0.0;
-  }
-  if (valid) {
-    float h1 = d1 * d1 - z + d2;
-    if (h1 > 0.0) {
-      h1 = sqrt(h1);
-      float t1 = -d1 - h1 - k3;
-      float t2 = -d1 + h1 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = t1;
-      if (t2 > 0.0) result = min(result, t2);
-    }
-    float h2 = d1 * d1 - z - d2;
-    if (h2 > 0.0) {
-      h2 = sqrt(h2);
-      float t1 = d1 - h2 - k3;
-      float t2 = d1 + h2 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = min(result, t1);
-      if (t2 > 0.0) result = min(result, t2);
-    }
-  }
-  return result;
-}
-
 // One Newton step on the torus's implicit quartic along the ray,
 // f(t) = (|p|^2 + R^2 - r^2)^2 - 4 R^2 |p.xy|^2 with p = ro + t rd: the analytic solver's
-// roots carry its cancellation; one step takes t to nearly float32's own precision.
+// roots carry its cancellation; sb_torus_take's two steps take t to nearly float32's own
+// precision, even from a root of a close pair (a ray leaving the tube at a grazing angle).
 float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t) {
   vec3 p = ro + t * rd;
   float big_r2 = big_r * big_r;
@@ -220,10 +143,28 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t) {
   return abs(dt) < 0.1 * small_r ? t - dt : t;
 }
 
+// The nearer of `best` and root t (refined) beyond t_min. Every root is refined before it is
+// judged: a ray that starts on the tube (a reflection, a shadow ray) has a root at about
+// -offset, which the solver's error may put on either side of 0; refined, it lands where it
+// belongs, behind the origin, and the next root is taken (no self-hit; tests/stability).
+float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t,
+                    float t_min) {
+  float tr = t;
+  if (t < SB_INF) {
+    tr = sb_torus_newton(ro, rd, big_r, small_r, t);
+    tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
+  }
+  return tr > t_min ? min(best, tr) : best;
+}
+
 // A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
 // The ray origin moves to the bounding sphere's entry point (radius R + 2r) before the
-// quartic: f + shift dir, computed by sb_ray_point so that the shifted origin
-// is a small vector exact to its own precision, and rotating it into the frame loses nothing.
+// quartic, forwards for a far origin and backwards for one inside the sphere: the quartic is
+// then always solved from a point at least r from the tube. From an origin on the tube (every
+// secondary ray the torus spawns) one root is about 0 and Quilez's solver loses the others in
+// float32 (6% of such rays misclassified, tests/stability). f + shift dir is computed by
+// sb_ray_point so that the shifted origin is a small vector exact to its own precision, and
+// rotating it into the frame loses nothing.
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min) {
   vec3 f = ray.origin - centre;
   float bound = big_r + 2.0 * small_r;
@@ -233,19 +174,17 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
   float t = SB_INF;
   if (disc > 0.0) {
     float sq = sqrt(disc);
-    float shift = max(0.0, -b - sq);
-    vec3 ro = (shift > 0.0 ? sb_ray_point(f, ray.dir, shift) : f) * frame;
+    float shift = -b - sq;
+    vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
     vec3 rd = ray.dir * frame;
-    float tl = sb_torus_quartic(ro, rd, big_r, small_r);
-    if (tl < SB_INF) tl = sb_torus_newton(ro, rd, big_r, small_r, tl);
-    t = tl < SB_INF && tl + shift > t_min ? tl + shift : SB_INF;
+    vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
+    float tl_min = t_min - shift;
+    float tl = sb_torus_take(SB_INF, ro, rd, big_r, small_r, roots.x, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
+    t = tl < SB_INF ? tl + shift : SB_INF;
   }
   return t;
-}
-
-vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
-  vec3 p = (p_world - centre) * frame;
-  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
-  return normalize(frame * n);
 }
 #endif

@@ -17,6 +17,18 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
   hit.material = material;
   hit.uv = uv;
   hit.tangent = tangent;
+  hit.scale = 0.0;
+}
+
+// Coincident surfaces (a box's bottom in the floor plane, touching objects): a candidate
+// replaces the hit so far only when it is nearer by more than SB_EPS_REL (64 float32 ulps) of
+// the larger of that hit's t and the ray origin's largest coordinate, the same spacing
+// sb_offset_origin treats as one point. Within it the earlier object wins, in the loops'
+// fixed order: spheres, moving spheres, planes, discs, triangles, tori, each table in scene
+// order. float32 and the float64 reference apply the same rule, so both pick the same surface
+// instead of whichever rounding puts in front, pixel by pixel.
+bool sb_nearer(float t, float best_t, float origin_scale) {
+  return t < best_t - SB_EPS_REL * max(best_t, origin_scale);
 }
 
 // Sphere texture coordinates come from the normal, so they are computed once for the
@@ -24,6 +36,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
   vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+  hit.scale = sphere.w;
 }
 
 void sb_finish_hit(inout Hit hit) {
@@ -38,6 +51,8 @@ void sb_finish_hit(inout Hit hit) {
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
+  vec3 ao = abs(ray.origin);
+  float origin_scale = max(ao.x, max(ao.y, ao.z));
 #if SB_HAS_SPHERES
   // The material is looked up once, after the loop: where the tables are functions (GLSL ES
   // 1.00) a lookup is a tree of comparisons, and one in the loop body would run every time.
@@ -49,7 +64,7 @@ Hit sb_find_closest(Ray ray) {
     mat4 group = sb_sphere_group_at(g);
     SB_UNROLL for (int k = 0; k < 4; k++) {
       float t = sb_hit_sphere(ray, group[k], t_min);
-      if (t < hit.t) {
+      if (sb_nearer(t, hit.t, origin_scale)) {
         sb_record_sphere(hit, ray, t, group[k], 0);
         sphere_hit = 4 * g + k;
       }
@@ -59,7 +74,7 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
     vec4 sphere = sb_sphere_at(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record_sphere(hit, ray, t, sphere, 0);
       sphere_hit = i;
     }
@@ -72,14 +87,14 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
   }
 #endif
 #if SB_HAS_PLANES
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
     vec4 plane = sb_plane_at(i);
     float t = sb_hit_plane(ray, plane, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 p = ray.origin + t * ray.dir;
       vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
       vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
@@ -91,7 +106,7 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
     vec3 n = sb_disc_n_at(i);
     float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
-    if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
 #endif
 #if SB_HAS_TRIANGLES
@@ -100,7 +115,7 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
     mat3 tri = sb_tri_at(i);
     float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record(hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
       tri_hit = i;
     }
@@ -114,9 +129,10 @@ Hit sb_find_closest(Ray ray) {
     mat3 frame = sb_torus_frame_at(i);
     vec2 radii = sb_torus_radii_at(i);
     float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
       sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+      hit.scale = radii.x + radii.y;
     }
   }
 #endif

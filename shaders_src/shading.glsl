@@ -8,7 +8,7 @@ vec3 sb_background(vec3 dir) {
 #endif
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
@@ -20,7 +20,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
     if (ndl > 0.0) {
       float visible = 1.0;
 #if SB_SHADOWS
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin), l), dist)) visible = 0.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist)) visible = 0.0;
 #endif
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);

@@ -47,7 +47,7 @@ vec3 sb_trace(Ray primary) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
 #endif
-      color += coeff * sb_shade(ray, p, n, m, albedo);
+      color += coeff * sb_shade(ray, p, n, hit.scale, m, albedo);
       float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
       if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
         alive = true;
@@ -63,7 +63,7 @@ vec3 sb_trace(Ray primary) {
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin), normalize(refracted)),
+            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo, level);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -77,7 +77,7 @@ vec3 sb_trace(Ray primary) {
 #if SB_HAS_METAL
         if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
 #endif
-        ray = Ray(sb_offset_origin(p, n, ray.origin), normalize(reflected));
+        ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
       }
     }
     if (!alive) {

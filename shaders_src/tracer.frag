@@ -4,6 +4,7 @@
 #include "sb:scene"
 #include "common.glsl"
 #include "camera.glsl"
+#include "torus.glsl"
 #include "intersect.glsl"
 #include "materials.glsl"
 #include "textures.glsl"

@@ -110,13 +110,15 @@ struct TorusFigures {
 // How far the ray stays from the torus surface: min |signed distance| along the ray inside
 // the bounding sphere (the clearance of a miss, the depth a hit cuts into the tube), by dense
 // sampling and a golden-section refinement around the best sample.
+// Only t >= t_lo counts (a ray leaving the surface: its own origin is no clearance).
 double torus_clearance(const sb::ref::Ray& r, const dvec3& centre, const dmat3& frame, double big_r,
-                       double small_r) {
+                       double small_r, double t_lo = -1e30) {
   dvec3 f = r.origin - centre;
   double b = glm::dot(f, r.dir);
   double disc = (big_r + small_r) * (big_r + small_r) - glm::dot(f - b * r.dir, f - b * r.dir);
   if (disc <= 0.0) return 1e30;
-  double t0 = -b - std::sqrt(disc), t1 = -b + std::sqrt(disc);
+  double t0 = std::max(t_lo, -b - std::sqrt(disc)), t1 = -b + std::sqrt(disc);
+  if (t0 >= t1) return 1e30;
   auto sd = [&](double t) {
     return sb::ref::torus_signed_distance(r.origin + t * r.dir, centre, frame, big_r, small_r);
   };
@@ -201,6 +203,99 @@ TEST(StabilityTorus, FromDistanceD) {
     EXPECT_EQ(robust.misclassified_resolved, 0) << name;
     EXPECT_LE(robust.p99_distance, limit) << name;
     EXPECT_GT(robust.hits, 1000) << name << ": the rays should mostly hit the torus";
+  }
+}
+
+// Rays that start on the tube: trace.glsl's reflections and shadow rays, from points all over
+// a torus with any axis, their origins offset as sb_offset_origin does and rounded to float32.
+// The thesis formulas (fixed 1e-4 offset, the nearest positive root) find their own surface
+// again; the robust ones (torus.glsl's roots, each refined by Newton) must not.
+struct TorusSurfaceFigures {
+  int rays = 0, self_hits = 0, wrong = 0, wrong_resolved = 0;
+};
+
+TorusSurfaceFigures torus_surface_case(Formulas f, const dvec3& axis_in, bool shadow) {
+  const double big_r = 0.8, small_r = 0.3;
+  dvec3 axis = glm::normalize(axis_in);
+  dvec3 x =
+      glm::normalize(glm::cross(std::abs(axis.y) < 0.9 ? dvec3(0, 1, 0) : dvec3(1, 0, 0), axis));
+  dmat3 frame(x, glm::cross(axis, x), axis);
+  dvec3 centre(0.2, -0.1, -0.3), eye(0.0, 0.4, 2.0);
+  Rng rng(17);
+  std::vector<ProbeRay> rays;
+  while (rays.size() < 8192) {
+    double u = rng.uniform(0.0, 2.0 * 3.14159265358979),
+           v = rng.uniform(0.0, 2.0 * 3.14159265358979);
+    dvec3 local_n(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v));
+    dvec3 local_p = dvec3(std::cos(u), std::sin(u), 0.0) * big_r + local_n * small_r;
+    dvec3 p = centre + frame * local_p, n = frame * local_n;
+    // A shadow ray leaves towards any light above the surface; a reflection is the eye's ray
+    // mirrored, at a point the eye sees from outside.
+    dvec3 d = rng.unit(), in = glm::normalize(p - eye);
+    if (glm::dot(d, n) < 0.0) d = -d;
+    if (!shadow) d = glm::reflect(in, n);
+    if (glm::dot(d, n) < 0.02 || (!shadow && glm::dot(in, n) >= 0.0)) continue;
+    double scale = f == Formulas::Robust ? big_r + small_r : 0.0;
+    dvec3 o = f == Formulas::Robust ? sb::ref::offset_origin(p, n, eye, scale) : p + n * 1e-4;
+    rays.push_back(to_float(o, d));
+  }
+  ProbeParams p;
+  p.mode = ProbeMode::Torus;
+  p.a = vec4(vec3(centre), 0.0f);
+  p.b = vec4(static_cast<float>(big_r), static_cast<float>(small_r), 0.0f, 0.0f);
+  p.v0 = vec3(frame[0]);
+  p.e1 = vec3(frame[1]);
+  p.e2 = vec3(frame[2]);
+  auto out = probe(f, rays, p);
+  TorusSurfaceFigures fig;
+  fig.rays = static_cast<int>(rays.size());
+  const double band = 64.0 * std::ldexp(1.0, -24) * (big_r + small_r);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    sb::ref::Ray r = widen(rays[i]);
+    double truth = sb::ref::hit_torus_exact(r, centre, frame, big_r, small_r, 0.0);
+    double t = out[i].x;
+    if (is_hit(t) && t < 1e-2 * small_r && !(is_hit(truth) && truth < 2e-2 * small_r))
+      ++fig.self_hits;
+    if (is_hit(t) != is_hit(truth)) {
+      ++fig.wrong;
+      if (std::getenv("SB_DEBUG_TORUS") && fig.wrong < 6)
+        std::printf("torus wrong %s: t32 %.7g truth %.7g quartic64 %.7g clearance %.3g\n",
+                    formulas_name(f), t, truth,
+                    sb::ref::hit_torus(r, centre, frame, big_r, small_r, 0.0),
+                    torus_clearance(r, centre, frame, big_r, small_r, 0.0));
+      if (torus_clearance(r, centre, frame, big_r, small_r, 0.0) > band) ++fig.wrong_resolved;
+    }
+  }
+  return fig;
+}
+
+TEST(StabilityTorus, RaysFromTheSurfaceAnyAxis) {
+  const dvec3 axes[] = {dvec3(0, 0, 1), dvec3(0.3, 1, 0.2), dvec3(0.5, 1, -0.35), dvec3(1, 0, 0),
+                        dvec3(-0.7, 0.1, 0.7)};
+  for (const dvec3& axis : axes) {
+    for (bool shadow : {false, true}) {
+      TorusSurfaceFigures fig[2];
+      for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+        fig[f == Formulas::Robust] = torus_surface_case(f, axis, shadow);
+      }
+      char name[96];
+      std::snprintf(name, sizeof name, "torus surface %s, axis (%g, %g, %g)",
+                    shadow ? "shadow rays" : "reflections", axis.x, axis.y, axis.z);
+      const TorusSurfaceFigures& th = fig[0];
+      const TorusSurfaceFigures& ro = fig[1];
+      double share[2] = {static_cast<double>(th.wrong) / th.rays,
+                         static_cast<double>(ro.wrong) / ro.rays};
+      print_row(name, "self-hits (t < 1e-2 r) of " + std::to_string(ro.rays), th.self_hits,
+                ro.self_hits, "== 0", ro.self_hits == 0);
+      print_row(name, "misclassified share", share[0], share[1], "<= 1e-4", share[1] <= 1e-4);
+      print_row(name, "misclassified, clearance > 64*2^-24*(R+r)", th.wrong_resolved,
+                ro.wrong_resolved, "== 0", ro.wrong_resolved == 0);
+      EXPECT_EQ(ro.self_hits, 0) << name;
+      EXPECT_LE(share[1], 1e-4) << name;
+      EXPECT_EQ(ro.wrong_resolved, 0) << name;
+      // The table's claim about the thesis: its formulas do hit their own surface.
+      EXPECT_GT(th.self_hits + th.wrong, 0) << name << ": the thesis formulas should fail here";
+    }
   }
 }
 
@@ -355,45 +450,84 @@ TEST(StabilitySphere, CameraInside) {
 }
 
 // A ray origin on a surface: the secondary rays trace.glsl spawns at a sphere hit. The
-// reflected ray must leave (any hit is acne), the refracted one must reach the far side.
+// reflected ray must leave (any hit is acne, in the closest-hit and the shadow test), the
+// refracted one must reach the far side. Rays come from a camera `camera` away from points on
+// the sphere (within `patch` of its top, or anywhere for patch = 0).
+struct SurfaceFigures {
+  int acne[2] = {0, 0}, leaks[2] = {0, 0}, n = 0;
+};
+
+SurfaceFigures surface_case(const dvec3& centre, double radius, double camera, double patch) {
+  Rng rng(11);
+  std::vector<ProbeRay> rays;
+  for (int i = 0; i < 8192; ++i) {
+    dvec3 target = centre + rng.unit() * (radius * 0.999 * std::sqrt(rng.uniform()));
+    if (patch > 0.0) {
+      dvec3 top = centre + dvec3(0.0, radius, 0.0);
+      target = top + dvec3(rng.uniform(-patch, patch), 0.0, rng.uniform(-patch, patch));
+    }
+    dvec3 d = rng.unit();
+    if (patch > 0.0 && d.y > -0.05) d = glm::normalize(dvec3(d.x, -0.05 - std::abs(d.y), d.z));
+    rays.push_back(to_float(target - d * rng.uniform(0.3, 1.0) * camera, d));
+  }
+  ProbeParams p;
+  p.mode = ProbeMode::Secondary;
+  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  SurfaceFigures fig;
+  for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+    auto out = probe(f, rays, p);
+    int k = f == Formulas::Robust;
+    fig.n = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      if (!is_hit(out[i].x)) continue;
+      if (is_hit(out[i].y) || is_hit(out[i].w)) ++fig.acne[k];
+      ++fig.n;
+      // The refracted chord is at least a few percent of r for these rays; a miss or a
+      // t within 1e-3 r is the ray escaping through (or stuck on) the surface it left.
+      if (!is_hit(out[i].z) || out[i].z < 1e-3 * radius) ++fig.leaks[k];
+    }
+  }
+  return fig;
+}
+
+void report_surface(const std::string& name, const SurfaceFigures& fig) {
+  print_row(name, "reflected rays hitting their own sphere (acne), of " + std::to_string(fig.n),
+            fig.acne[0], fig.acne[1], "== 0", fig.acne[1] == 0);
+  print_row(name, "refracted rays not reaching the far side", fig.leaks[0], fig.leaks[1], "== 0",
+            fig.leaks[1] == 0);
+  EXPECT_EQ(fig.acne[1], 0) << name;
+  EXPECT_EQ(fig.leaks[1], 0) << name;
+  EXPECT_GT(fig.n, 4000) << name << ": most rays should hit the sphere";
+}
+
 TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
   const std::pair<double, double> cases[] = {{0.0, 10.0},     {100.0, 10.0}, {1000.0, 10.0},
                                              {10000.0, 10.0}, {0.0, 1000.0}, {100.0, 1000.0}};
   for (auto [offset, camera] : cases) {
-    Rng rng(11);
-    const double radius = 1.0;
     dvec3 centre = dvec3(0.5, 1.0, -1.5) + glm::normalize(dvec3(1.0, 0.3, -0.7)) * offset;
-    std::vector<ProbeRay> rays;
-    for (int i = 0; i < 8192; ++i) {
-      dvec3 target = centre + rng.unit() * (radius * 0.999 * std::sqrt(rng.uniform()));
-      dvec3 d = rng.unit();
-      rays.push_back(to_float(target - d * rng.uniform(0.3, 1.0) * camera, d));
+    report_surface("sphere surface rays, offset " + std::to_string(static_cast<int>(offset)) +
+                       ", camera " + std::to_string(static_cast<int>(camera)) + " away",
+                   surface_case(centre, 1.0, camera, 0.0));
+  }
+}
+
+// Spheres from 1e-3 to 1e5 of the scene's size, seen from a camera a metre away: a planet
+// used as the ground (its top at the camera-relative origin, the rays from 0.3..1 above,
+// looking down at a 10 m patch of it) and small ones seen whole. With a fixed offset, rays leaving
+// a sphere of radius 5000 start within float32's spacing of its surface (2^-24 * 5000 = 3e-4) and
+// find it again: shadow acne across the whole ground.
+TEST(StabilitySphere, SurfaceRaysRadius1em3To1e5) {
+  for (double radius : {1e-3, 1e-1, 1e1, 1e3, 5e3, 1e5}) {
+    double patch = radius >= 10.0 ? 5.0 : 0.0;  // a small sphere is seen whole
+    dvec3 centre(0.2, -radius, -0.4);
+    char name[96];
+    std::snprintf(name, sizeof name, "sphere radius %g, surface rays, camera 1 above", radius);
+    SurfaceFigures fig = surface_case(centre, radius, 1.0, patch);
+    report_surface(name, fig);
+    // Beyond ~2000 float32's spacing at r exceeds the thesis's fixed 1e-4 offset.
+    if (radius >= 5e3) {
+      EXPECT_GT(fig.acne[0], 0) << name << ": the thesis's fixed offset should fail here";
     }
-    ProbeParams p;
-    p.mode = ProbeMode::Secondary;
-    p.a = vec4(vec3(centre), static_cast<float>(radius));
-    int acne[2] = {0, 0}, leaks[2] = {0, 0}, n_refract = 0;
-    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      auto out = probe(f, rays, p);
-      n_refract = 0;
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        if (!is_hit(out[i].x)) continue;
-        if (is_hit(out[i].y)) ++acne[f == Formulas::Robust];
-        ++n_refract;
-        // The refracted chord is at least a few percent of r for these rays; a miss or a
-        // t within 1e-3 r is the ray escaping through (or stuck on) the surface it left.
-        if (!is_hit(out[i].z) || out[i].z < 1e-3 * radius) ++leaks[f == Formulas::Robust];
-      }
-    }
-    std::string name = "sphere surface rays, offset " + std::to_string(static_cast<int>(offset)) +
-                       ", camera " + std::to_string(static_cast<int>(camera)) + " away";
-    print_row(name,
-              "reflected rays hitting their own sphere (acne), of " + std::to_string(n_refract),
-              acne[0], acne[1], "== 0", acne[1] == 0);
-    print_row(name, "refracted rays not reaching the far side", leaks[0], leaks[1], "== 0",
-              leaks[1] == 0);
-    EXPECT_EQ(acne[1], 0) << name;
-    EXPECT_EQ(leaks[1], 0) << name;
   }
 }
 
@@ -654,7 +788,7 @@ TEST(StabilityMirrors, InfinityMirrorAtDepth8) {
           pos = r.origin + t * r.dir;
           dvec3 n = glm::dot(r.dir, normal) < 0.0 ? normal : -normal;
           ++hits;
-          dvec3 o2 = k ? sb::ref::offset_origin(pos, n, r.origin) : pos + n * 1e-4;
+          dvec3 o2 = k ? sb::ref::offset_origin(pos, n, r.origin, 0.0) : pos + n * 1e-4;
           r = {o2, glm::normalize(glm::reflect(r.dir, n))};
         }
         if (static_cast<int>(out[i].w) != hits) {

@@ -85,12 +85,13 @@ void main() {
       bool entering = dot(ray.dir, normal) < 0.0;
       vec3 n = entering ? normal : -normal;
       hits += 1.0;
-      ray = Ray(SB_PROBE_OFFSET(p, n), normalize(reflect(ray.dir, n)));
+      ray = Ray(SB_PROBE_OFFSET(p, n, 0.0), normalize(reflect(ray.dir, n)));
     }
     r = vec4(p, hits);
   } else if (u_mode == 7) {
     // A sphere hit, then trace.glsl's two secondary rays from it: the reflected one (must
-    // leave a convex sphere: any hit is acne) and the refracted one (must reach the far side).
+    // leave a convex sphere: any hit is acne; r.w is the shadow test's answer for it, a shadow
+    // ray leaving the same way) and the refracted one (must reach the far side).
     float t = sb_hit_sphere(ray, u_a, u_tmin);
     r = vec4(t, SB_INF, SB_INF, 0.0);
     if (t < SB_INF) {
@@ -98,10 +99,12 @@ void main() {
       vec3 normal = (p - u_a.xyz) / u_a.w;
       bool entering = dot(ray.dir, normal) < 0.0;
       vec3 n = entering ? normal : -normal;
-      r.y = sb_hit_sphere(Ray(SB_PROBE_OFFSET(p, n), normalize(reflect(ray.dir, n))), u_a, 0.0);
+      Ray reflected = Ray(SB_PROBE_OFFSET(p, n, u_a.w), normalize(reflect(ray.dir, n)));
+      r.y = sb_hit_sphere(reflected, u_a, 0.0);
+      r.w = sb_hit_sphere_shadow(reflected, u_a, 0.0);
       vec3 refracted = refract(ray.dir, n, entering ? 1.0 / 1.5 : 1.5);
       if (dot(refracted, refracted) > 0.0) {
-        r.z = sb_hit_sphere(Ray(SB_PROBE_OFFSET(p, -n), normalize(refracted)), u_a, 0.0);
+        r.z = sb_hit_sphere(Ray(SB_PROBE_OFFSET(p, -n, u_a.w), normalize(refracted)), u_a, 0.0);
       }
     }
   } else if (u_mode == 8) {
@@ -129,9 +132,11 @@ void main() {
 
 std::string fragment_source(Formulas f) {
   std::string s = "#version 450\n#define SB_HAS_TORUS 1\n";
-  s += f == Formulas::Thesis ? "#define SB_PROBE_OFFSET(p, n) ((p) + (n) * SB_EPS)\n"
-                             : "#define SB_PROBE_OFFSET(p, n) sb_offset_origin(p, n, ray.origin)\n";
+  s += f == Formulas::Thesis
+           ? "#define SB_PROBE_OFFSET(p, n, scale) ((p) + (n) * SB_EPS)\n"
+           : "#define SB_PROBE_OFFSET(p, n, scale) sb_offset_origin(p, n, ray.origin, scale)\n";
   s += read_source("common.glsl");
+  s += read_source("torus.glsl");
   s += read_source(f == Formulas::Thesis ? "intersect_thesis.glsl" : "intersect.glsl");
   s += kProbeMain;
   return s;

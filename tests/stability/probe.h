@@ -23,7 +23,8 @@ enum class ProbeMode {
   Torus = 4,       // r.x = sb_hit_torus(ray, a.xyz, mat3(v0, e1, e2), b.x, b.y, t_min)
   Mirrors = 5,     // trace.glsl's bounce between planes a and b, count times: r = (p, hits)
   Refraction = 6,  // trace.glsl's glass exit: r.x = TIR (0/1), r.y = reflected share (Fresnel)
-  Secondary = 7,   // sphere a hit (r.x), then its reflected (r.y) and refracted (r.z) rays' t
+  Secondary = 7,   // sphere a hit (r.x), then its reflected (r.y, shadow test r.w) and
+                   // refracted (r.z) rays' t
   TrianglesMT = 8  // as Triangles, with the master's former Moller-Trumbore (det > 1e-12)
 };
 

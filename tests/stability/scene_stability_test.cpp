@@ -144,6 +144,57 @@ TEST(StabilityScene, WholeSceneOffset) {
   }
 }
 
+sb::Scene load_file(const std::string& path) {
+  sb::Diagnostics diags;
+  auto scene = sb::load_scene(path, diags);
+  EXPECT_TRUE(scene) << sb::format_diagnostics(diags);
+  return scene ? *scene : sb::Scene{};
+}
+
+// Stiff scenes nobody tuned for (issue 16, tests/data/stiff): a planet-sized ground sphere, a
+// metal torus at the camera, a tilted torus in a glass box on a textured floor (the box's
+// bottom in the floor plane). The raw master must render each like the float64 reference:
+// 40 dB and at most 0.5% of pixels over 2/255. The thesis's intersections are printed beside
+// it, and asserted to fail where the table says they do.
+TEST(StabilityScene, StiffScenesAgainstFloat64) {
+  const int w = 120, h = 90;
+  const struct {
+    const char* name;
+    bool thesis_fails;
+  } cases[] = {{"planet", false}, {"torus_camera", true}, {"torus_glass", true}};
+  for (const auto& c : cases) {
+    sb::Scene scene =
+        load_file(std::string(SB_SOURCE_DIR) + "/tests/data/stiff/" + c.name + ".json");
+    sb::ReferenceRequest req;
+    req.scene = &scene;
+    req.view = scene.camera;
+    req.width = w;
+    req.height = h;
+    sb::Diagnostics diags;
+    auto ref = sb::render_reference(req, diags);
+    ASSERT_TRUE(ref) << sb::format_diagnostics(diags);
+    sb::ImageDiff d[2];
+    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+      sb::Image img = render(scene, with_formulas(bake(scene), f), scene.camera, w, h);
+      std::string error;
+      auto diff = sb::compare_images(img, ref->image, 2, &error);
+      ASSERT_TRUE(diff) << error;
+      d[f == Formulas::Robust] = *diff;
+    }
+    std::string name = std::string("stiff ") + c.name + ", raw vs float64, " + std::to_string(w) +
+                       "x" + std::to_string(h);
+    print_row(name, "PSNR (dB)", d[0].psnr, d[1].psnr, ">= 40", d[1].psnr >= 40.0);
+    print_row(name, "share of pixels > 2/255", d[0].share_over, d[1].share_over, "<= 0.005",
+              d[1].share_over <= 0.005);
+    EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
+    EXPECT_LE(d[1].share_over, 0.005) << name << ": " << sb::format_diff(d[1]);
+    if (c.thesis_fails) {
+      EXPECT_TRUE(d[0].psnr < 40.0 || d[0].share_over > 0.005)
+          << name << ": the thesis formulas should fail here: " << sb::format_diff(d[0]);
+    }
+  }
+}
+
 // A copy of shaders_src/ whose intersect.glsl is the thesis baseline, for compile_variant.
 std::filesystem::path shader_dir(Formulas f) {
   if (f == Formulas::Robust) return kShaderDir;

@@ -51,10 +51,17 @@ double sign_of(double x) {
 // ---- common.glsl ----------------------------------------------------------------------------
 
 // sb_offset_origin
-dvec3 offset_origin(const dvec3& p, const dvec3& n, const dvec3& from) {
+dvec3 offset_origin(const dvec3& p, const dvec3& n, const dvec3& from, double scale) {
   dvec3 m = glm::max(glm::abs(p), glm::abs(from));
-  return p + n * std::max(kEps, kEpsRel * std::max(m.x, std::max(m.y, m.z)));
+  return p + n * std::max(kEps, kEpsRel * std::max(std::max(m.x, std::max(m.y, m.z)), scale));
 }
+
+// scene.glsl: sb_nearer (coincident surfaces: the earlier object wins within 2^-18)
+namespace {
+bool nearer(double t, double best_t, double origin_scale) {
+  return t < best_t - kEpsRel * std::max(best_t, origin_scale);
+}
+}  // namespace
 
 dvec3 refract(const dvec3& i, const dvec3& n, double eta) {
   double ni = glm::dot(n, i);
@@ -169,8 +176,8 @@ double hit_triangle(const Ray& ray, const dvec3& v0, const dvec3& e1, const dvec
 
 namespace {
 
-// sb_torus_quartic
-double torus_quartic(const dvec3& ro, const dvec3& rd, double big_r, double small_r) {
+// torus.glsl: sb_torus_roots
+dvec4 torus_roots(const dvec3& ro, const dvec3& rd, double big_r, double small_r) {
   double po = 1.0;
   double big_r2 = big_r * big_r;
   double small_r2 = small_r * small_r;
@@ -208,7 +215,7 @@ double torus_quartic(const dvec3& ro, const dvec3& rd, double big_r, double smal
   z = c2 - z;
   double d1 = z - 3.0 * c2;
   double d2 = z * z - 3.0 * c0;
-  double result = kRefInf;
+  dvec4 roots(kRefInf);
   bool valid = true;
   if (std::abs(d1) < 1.0e-4) {
     valid = d2 >= 0.0;
@@ -222,25 +229,20 @@ double torus_quartic(const dvec3& ro, const dvec3& rd, double big_r, double smal
     double h1 = d1 * d1 - z + d2;
     if (h1 > 0.0) {
       h1 = std::sqrt(h1);
-      double t1 = -d1 - h1 - k3;
-      double t2 = -d1 + h1 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = t1;
-      if (t2 > 0.0) result = std::min(result, t2);
+      roots.x = -d1 - h1 - k3;
+      roots.y = -d1 + h1 - k3;
     }
     double h2 = d1 * d1 - z - d2;
     if (h2 > 0.0) {
       h2 = std::sqrt(h2);
-      double t1 = d1 - h2 - k3;
-      double t2 = d1 + h2 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = std::min(result, t1);
-      if (t2 > 0.0) result = std::min(result, t2);
+      roots.z = d1 - h2 - k3;
+      roots.w = d1 + h2 - k3;
+    }
+    if (po < 0.0) {
+      for (int i = 0; i < 4; ++i) roots[i] = roots[i] < kRefInf ? 2.0 / roots[i] : kRefInf;
     }
   }
-  return result;
+  return roots;
 }
 
 // GLSL's `v * m` (row vector times matrix): the components of v along m's columns.
@@ -259,6 +261,17 @@ double torus_newton(const dvec3& ro, const dvec3& rd, double big_r, double small
   return std::abs(dt) < 0.1 * small_r ? t - dt : t;
 }
 
+// sb_torus_take
+double torus_take(double best, const dvec3& ro, const dvec3& rd, double big_r, double small_r,
+                  double t, double t_min) {
+  double tr = t;
+  if (t < kRefInf) {
+    tr = torus_newton(ro, rd, big_r, small_r, t);
+    tr = torus_newton(ro, rd, big_r, small_r, tr);
+  }
+  return tr > t_min ? std::min(best, tr) : best;
+}
+
 }  // namespace
 
 // sb_hit_torus
@@ -272,12 +285,14 @@ double hit_torus(const Ray& ray, const dvec3& centre, const dmat3& frame, double
   double t = kRefInf;
   if (disc > 0.0) {
     double sq = std::sqrt(disc);
-    double shift = std::max(0.0, -b - sq);
-    dvec3 ro = to_local(shift > 0.0 ? ray_point(f, ray.dir, shift) : f, frame);
+    double shift = -b - sq;
+    dvec3 ro = to_local(ray_point(f, ray.dir, shift), frame);
     dvec3 rd = to_local(ray.dir, frame);
-    double tl = torus_quartic(ro, rd, big_r, small_r);
-    if (tl < kRefInf) tl = torus_newton(ro, rd, big_r, small_r, tl);
-    t = tl < kRefInf && tl + shift > t_min ? tl + shift : kRefInf;
+    dvec4 roots = torus_roots(ro, rd, big_r, small_r);
+    double tl_min = t_min - shift;
+    double tl = kRefInf;
+    for (int i = 0; i < 4; ++i) tl = torus_take(tl, ro, rd, big_r, small_r, roots[i], tl_min);
+    t = tl < kRefInf ? tl + shift : kRefInf;
   }
   return t;
 }
@@ -348,6 +363,7 @@ struct RefHit {  // common.glsl's Hit
   int material = -1;
   dvec2 uv{0.0};
   dvec3 tangent{1.0, 0.0, 0.0};
+  double scale = 0.0;
 };
 
 struct MovingSphere {
@@ -386,8 +402,8 @@ struct Texture {
   std::vector<std::uint8_t> rgba;
 };
 
-// The scene as bake.cpp lays it out: the same tables in the same order (ties between equal t
-// go to the earlier object, as in the shader's `t < hit.t`).
+// The scene as bake.cpp lays it out: the same tables in the same order (hits within 2^-18
+// of each other go to the earlier object, as in the shader's sb_nearer).
 struct RefScene {
   std::vector<dvec4> spheres;
   std::vector<int> sphere_mat;
@@ -572,7 +588,7 @@ class Tracer {
   bool occluded(const Ray& ray, double max_t) const;
   // shading.glsl
   dvec3 background(const dvec3& dir) const;
-  dvec3 shade(const Ray& ray, const dvec3& p, const dvec3& n, const Material& m,
+  dvec3 shade(const Ray& ray, const dvec3& p, const dvec3& n, double scale, const Material& m,
               const dvec3& albedo) const;
   dvec3 glow(const Ray& ray, double hit_t) const;
   dvec3 sample_texture(int texture, const dvec2& uv) const {
@@ -632,6 +648,8 @@ dvec4 Tracer::moving_sphere(std::size_t i) const {
 RefHit Tracer::find_closest(const Ray& ray) const {
   RefHit hit;
   double t_min = 0.0;
+  dvec3 ao = glm::abs(ray.origin);
+  double origin_scale = std::max(ao.x, std::max(ao.y, ao.z));
   bool sphere_hit = false;
   auto record_sphere = [&](double t, const dvec4& sphere, int material) {
     hit.t = t;
@@ -639,6 +657,7 @@ RefHit Tracer::find_closest(const Ray& ray) const {
     hit.material = material;
     hit.uv = dvec2(-1.0);
     hit.tangent = dvec3(0.0);
+    hit.scale = sphere.w;
     sphere_hit = true;
   };
   auto record = [&](double t, const dvec3& normal, int material, const dvec2& uv,
@@ -648,16 +667,16 @@ RefHit Tracer::find_closest(const Ray& ray) const {
   };
   for (std::size_t i = 0; i < s_.spheres.size(); ++i) {
     double t = ref::hit_sphere(ray, s_.spheres[i], t_min);
-    if (t < hit.t) record_sphere(t, s_.spheres[i], s_.sphere_mat[i]);
+    if (ref::nearer(t, hit.t, origin_scale)) record_sphere(t, s_.spheres[i], s_.sphere_mat[i]);
   }
   for (std::size_t i = 0; i < s_.moving.size(); ++i) {
     dvec4 sphere = moving_sphere(i);
     double t = ref::hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) record_sphere(t, sphere, s_.moving[i].material);
+    if (ref::nearer(t, hit.t, origin_scale)) record_sphere(t, sphere, s_.moving[i].material);
   }
   for (const PlaneRow& pl : s_.planes) {
     double t = ref::hit_plane(ray, pl.plane, t_min);
-    if (t < hit.t) {
+    if (ref::nearer(t, hit.t, origin_scale)) {
       dvec3 p = ray.origin + t * ray.dir;
       dvec2 uv(glm::dot(p, dvec3(pl.u)) + pl.u.w, glm::dot(p, dvec3(pl.v)) + pl.v.w);
       record(t, dvec3(pl.plane), pl.material, uv, glm::normalize(dvec3(pl.u)));
@@ -665,21 +684,23 @@ RefHit Tracer::find_closest(const Ray& ray) const {
   }
   for (const DiscRow& d : s_.discs) {
     double t = ref::hit_disc(ray, d.disc, d.normal, t_min);
-    if (t < hit.t) record(t, d.normal, d.material, dvec2(0.0), dvec3(1.0, 0.0, 0.0));
+    if (ref::nearer(t, hit.t, origin_scale))
+      record(t, d.normal, d.material, dvec2(0.0), dvec3(1.0, 0.0, 0.0));
   }
   for (const TriangleRow& tr : s_.tris) {
     double t = ref::hit_triangle(ray, tr.v0, tr.e1, tr.e2, t_min);
-    if (t < hit.t) {
+    if (ref::nearer(t, hit.t, origin_scale)) {
       dvec3 n = glm::normalize(glm::cross(tr.e1, tr.e2));
       record(t, n, tr.material, dvec2(0.0), glm::normalize(tr.e1));
     }
   }
   for (const TorusRow& to : s_.tori) {
     double t = ref::hit_torus(ray, to.centre, to.frame, to.radii.x, to.radii.y, t_min);
-    if (t < hit.t) {
+    if (ref::nearer(t, hit.t, origin_scale)) {
       dvec3 n =
           ref::torus_normal(ray.origin + t * ray.dir, to.centre, to.frame, to.radii.x, to.radii.y);
       record(t, n, to.material, dvec2(0.0), dvec3(1.0, 0.0, 0.0));
+      hit.scale = to.radii.x + to.radii.y;
     }
   }
   // sb_finish_hit: only scenes with textures compute sphere uv and tangents; without textures
@@ -723,7 +744,7 @@ dvec3 Tracer::background(const dvec3& dir) const {
 }
 
 // shading.glsl: sb_shade
-dvec3 Tracer::shade(const Ray& ray, const dvec3& p, const dvec3& n, const Material& m,
+dvec3 Tracer::shade(const Ray& ray, const dvec3& p, const dvec3& n, double scale, const Material& m,
                     const dvec3& albedo) const {
   if (m.kind == MaterialKind::Emissive) return albedo;
   dvec3 diffuse_weight = m.kind == MaterialKind::Diffuse ? albedo : dvec3(0.0);
@@ -735,7 +756,8 @@ dvec3 Tracer::shade(const Ray& ray, const dvec3& p, const dvec3& n, const Materi
     double ndl = glm::dot(n, l);
     if (ndl > 0.0) {
       double visible = 1.0;
-      if (s_.shadows && occluded(Ray{ref::offset_origin(p, n, ray.origin), l}, dist)) visible = 0.0;
+      if (s_.shadows && occluded(Ray{ref::offset_origin(p, n, ray.origin, scale), l}, dist))
+        visible = 0.0;
       dvec3 h = glm::normalize(l - ray.dir);
       double spec = m.specular * std::pow(std::max(glm::dot(n, h), 0.0), m.shininess);
       color += visible * light.color * (diffuse_weight * ndl + dvec3(spec));
@@ -792,7 +814,7 @@ dvec3 Tracer::trace(Ray primary) const {
       if (s_.normal_maps && m.normal_map >= 0) {
         n = apply_normal_map(n, hit.tangent, sample_texture(m.normal_map, hit.uv));
       }
-      color += coeff * shade(ray, p, n, m, albedo);
+      color += coeff * shade(ray, p, n, hit.scale, m, albedo);
       double cos_i = std::clamp(-glm::dot(ray.dir, n), 0.0, 1.0);
       if (level < s_.depth && m.kind != MaterialKind::Diffuse && m.kind != MaterialKind::Emissive) {
         alive = true;
@@ -807,8 +829,9 @@ dvec3 Tracer::trace(Ray primary) const {
             double cos_f =
                 entering ? cos_i : std::clamp(-glm::dot(glm::normalize(refracted), n), 0.0, 1.0);
             dvec3 fresnel = fresnel_schlick(cos_f, dvec3(f0 * f0));
-            Pending next{Ray{ref::offset_origin(p, -n, ray.origin), glm::normalize(refracted)},
-                         coeff * (dvec3(1.0) - fresnel) * albedo, level};
+            Pending next{
+                Ray{ref::offset_origin(p, -n, ray.origin, hit.scale), glm::normalize(refracted)},
+                coeff * (dvec3(1.0) - fresnel) * albedo, level};
             if (stack_size < s_.stack_size) stack[static_cast<std::size_t>(stack_size)] = next;
             stack_size++;
             coeff *= fresnel;
@@ -816,7 +839,7 @@ dvec3 Tracer::trace(Ray primary) const {
         }
         if (m.kind == MaterialKind::Mirror) coeff *= fresnel_schlick(cos_i, albedo);
         if (m.kind == MaterialKind::Metal) coeff *= fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray{ref::offset_origin(p, n, ray.origin), glm::normalize(reflected)};
+        ray = Ray{ref::offset_origin(p, n, ray.origin, hit.scale), glm::normalize(reflected)};
       }
     }
     if (!alive) {

@@ -76,8 +76,10 @@ double torus_signed_distance(const glm::dvec3& p_world, const glm::dvec3& centre
 
 // GLSL's refract(I, N, eta): the zero vector on total internal reflection.
 glm::dvec3 refract(const glm::dvec3& i, const glm::dvec3& n, double eta);
-// sb_offset_origin of common.glsl: p moved along n; `from` is the origin of the ray that hit p.
-glm::dvec3 offset_origin(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& from);
+// sb_offset_origin of common.glsl: p moved along n; `from` is the origin of the ray that hit p,
+// `scale` the hit's own scale (a sphere's radius, else 0).
+glm::dvec3 offset_origin(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& from,
+                         double scale);
 
 }  // namespace ref
 }  // namespace sb
