@@ -179,10 +179,14 @@ const int SB_TRACE_STEPS = 255;
 const float SB_PI = 3.14159265358979;
 const float SB_INF = 1.0e30;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
-// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest coordinate of the hit
-// point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
-// so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
-// the scene moved to 1e2..1e5).
+// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
+// computed from: its coordinates, those of the ray that found it (the hit point's rounding
+// grows with both |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius,
+// since a point on it is known only to float32's spacing at |p - centre| = r, so a ray leaving
+// a planet-sized ground must clear that much to leave it). No acne and no leaks far out or on
+// huge objects, without a gap that shows (tests/stability: acne, leaks, the scene moved to
+// 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two hits apart
+// (sb_nearer in scene.glsl).
 const float SB_EPS = 1.0e-4;
 const float SB_EPS_REL = 3.814697265625e-06;
 
@@ -198,13 +202,16 @@ struct Ray {
   vec3 dir;
 };
 
-// The closest hit found so far. uv and tangent are only meaningful for textured objects.
+// The closest hit found so far. uv and tangent are only meaningful for textured objects;
+// scale is the size of the object's own numbers that the hit point's precision follows
+// (sb_offset_origin): a sphere's radius, 0 for flat objects.
 struct Hit {
   float t;
   vec3 normal;
   int material;
   vec2 uv;
   vec3 tangent;
+  float scale;
 };
 
 // Settings are pinned (const bool) or live (uniform int: SPIR-V has no bool uniforms).
@@ -212,12 +219,12 @@ bool sb_on(bool pinned) { return pinned; }
 bool sb_on(int live) { return live != 0; }
 
 Hit sb_no_hit() {
-  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
+  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
   vec3 m = max(abs(p), abs(from));
-  return p + n * max(SB_EPS, SB_EPS_REL * max(m.x, max(m.y, m.z)));
+  return p + n * max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
 }
 // The primary ray. The vertex shader interpolates the ray through the canvas
 // (forward * focal + right * ratio * x + up * y, the thesis's 3.3 model), so the fragment
@@ -226,6 +233,10 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
 Ray sb_camera_ray(vec3 canvas_ray) {
   return Ray(u_eye, normalize(canvas_ray));
 }
+// The torus's quartic solver and normal, shared by intersect.glsl and the thesis baseline
+// intersect_thesis.glsl (the two differ in where the ray origin is put and in which root they
+// take, not in the solver).
+
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
 // Rays are normalised (|dir| = 1).
 
@@ -437,6 +448,18 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
   hit.material = material;
   hit.uv = uv;
   hit.tangent = tangent;
+  hit.scale = 0.0;
+}
+
+// Coincident surfaces (a box's bottom in the floor plane, touching objects): a candidate
+// replaces the hit so far only when it is nearer by more than SB_EPS_REL (64 float32 ulps) of
+// the larger of that hit's t and the ray origin's largest coordinate, the same spacing
+// sb_offset_origin treats as one point. Within it the earlier object wins, in the loops'
+// fixed order: spheres, moving spheres, planes, discs, triangles, tori, each table in scene
+// order. float32 and the float64 reference apply the same rule, so both pick the same surface
+// instead of whichever rounding puts in front, pixel by pixel.
+bool sb_nearer(float t, float best_t, float origin_scale) {
+  return t < best_t - SB_EPS_REL * max(best_t, origin_scale);
 }
 
 // Sphere texture coordinates come from the normal, so they are computed once for the
@@ -444,6 +467,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
   vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+  hit.scale = sphere.w;
 }
 
 void sb_finish_hit(inout Hit hit) {
@@ -456,13 +480,15 @@ void sb_finish_hit(inout Hit hit) {
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
+  vec3 ao = abs(ray.origin);
+  float origin_scale = max(ao.x, max(ao.y, ao.z));
   // The material is looked up once, after the loop: where the tables are functions (GLSL ES
   // 1.00) a lookup is a tree of comparisons, and one in the loop body would run every time.
   int sphere_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
     vec4 sphere = sb_sphere_at(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record_sphere(hit, ray, t, sphere, 0);
       sphere_hit = i;
     }
@@ -472,19 +498,19 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
     vec3 n = sb_disc_n_at(i);
     float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
-    if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
   // A triangle is one row (v0, e1, e2); its material is looked up after the loop, as above.
   int tri_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
     mat3 tri = sb_tri_at(i);
     float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record(hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
       tri_hit = i;
     }
@@ -520,7 +546,7 @@ vec3 sb_background(vec3 dir) {
   return sb_sample_sky(sb_direction_uv(dir));
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
@@ -531,7 +557,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
     float ndl = dot(n, l);
     if (ndl > 0.0) {
       float visible = 1.0;
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin), l), dist)) visible = 0.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist)) visible = 0.0;
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
       color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
@@ -596,7 +622,7 @@ vec3 sb_trace(Ray primary) {
       if (sb_on(cfg_normal_maps) && m.normal_map >= 0) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
-      color += coeff * sb_shade(ray, p, n, m, albedo);
+      color += coeff * sb_shade(ray, p, n, hit.scale, m, albedo);
       float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
       if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
         alive = true;
@@ -611,7 +637,7 @@ vec3 sb_trace(Ray primary) {
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin), normalize(refracted)),
+            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo, level);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -622,7 +648,7 @@ vec3 sb_trace(Ray primary) {
         }
         if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
         if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray(sb_offset_origin(p, n, ray.origin), normalize(reflected));
+        ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
       }
     }
     if (!alive) {

@@ -447,10 +447,14 @@ const int SB_TRACE_STEPS = 255;
 const float SB_PI = 3.14159265358979;
 const float SB_INF = 1.0e30;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
-// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest coordinate of the hit
-// point or of the ray that found it (the hit point's rounding grows with both |origin| and t),
-// so no acne and no leaks far out, without a gap that shows (tests/stability: acne, leaks and
-// the scene moved to 1e2..1e5).
+// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
+// computed from: its coordinates, those of the ray that found it (the hit point's rounding
+// grows with both |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius,
+// since a point on it is known only to float32's spacing at |p - centre| = r, so a ray leaving
+// a planet-sized ground must clear that much to leave it). No acne and no leaks far out or on
+// huge objects, without a gap that shows (tests/stability: acne, leaks, the scene moved to
+// 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two hits apart
+// (sb_nearer in scene.glsl).
 const float SB_EPS = 1.0e-4;
 const float SB_EPS_REL = 3.814697265625e-06;
 
@@ -466,13 +470,16 @@ struct Ray {
   vec3 dir;
 };
 
-// The closest hit found so far. uv and tangent are only meaningful for textured objects.
+// The closest hit found so far. uv and tangent are only meaningful for textured objects;
+// scale is the size of the object's own numbers that the hit point's precision follows
+// (sb_offset_origin): a sphere's radius, 0 for flat objects.
 struct Hit {
   float t;
   vec3 normal;
   int material;
   vec2 uv;
   vec3 tangent;
+  float scale;
 };
 
 // Settings are pinned (const bool) or live (uniform int: SPIR-V has no bool uniforms).
@@ -480,12 +487,12 @@ bool sb_on(bool pinned) { return pinned; }
 bool sb_on(int live) { return live != 0; }
 
 Hit sb_no_hit() {
-  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0));
+  return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
   vec3 m = max(abs(p), abs(from));
-  return p + n * max(SB_EPS, SB_EPS_REL * max(m.x, max(m.y, m.z)));
+  return p + n * max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
 }
 // The primary ray. The vertex shader interpolates the ray through the canvas
 // (forward * focal + right * ratio * x + up * y, the thesis's 3.3 model), so the fragment
@@ -493,6 +500,87 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from) {
 
 Ray sb_camera_ray(vec3 canvas_ray) {
   return Ray(u_eye, normalize(canvas_ray));
+}
+// The torus's quartic solver and normal, shared by intersect.glsl and the thesis baseline
+// intersect_thesis.glsl (the two differ in where the ray origin is put and in which root they
+// take, not in the solver).
+
+// The real roots t of |ro + t rd| on the torus around the local z axis (major radius R,
+// minor radius r), solved analytically after Inigo Quilez; SB_INF where a pair of roots is
+// complex. Roots of either sign are returned: the caller decides which it may take.
+vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r) {
+  float po = 1.0;
+  float big_r2 = big_r * big_r;
+  float small_r2 = small_r * small_r;
+  float m = dot(ro, ro);
+  float n = dot(ro, rd);
+  float k = (m - small_r2 - big_r2) * 0.5;
+  float k3 = n;
+  float k2 = n * n + big_r2 * rd.z * rd.z + k;
+  float k1 = k * n + big_r2 * ro.z * rd.z;
+  float k0 = k * k + big_r2 * ro.z * ro.z - big_r2 * small_r2;
+  // Keep |c1| away from zero by solving for 1/t instead.
+  if (abs(k3 * (k3 * k3 - k2) + k1) < 0.01) {
+    po = -1.0;
+    float tmp = k1;
+    k1 = k3;
+    k3 = tmp;
+    k0 = 1.0 / k0;
+    k1 = k1 * k0;
+    k2 = k2 * k0;
+    k3 = k3 * k0;
+  }
+  float c2 = (2.0 * k2 - 3.0 * k3 * k3) / 3.0;
+  float c1 = 2.0 * (k3 * (k3 * k3 - k2) + k1);
+  float c0 = (k3 * (k3 * (-3.0 * k3 * k3 + 4.0 * k2) - 8.0 * k1) + 4.0 * k0) / 3.0;
+  float qq = c2 * c2 + c0;
+  float rr = 3.0 * c0 * c2 - c2 * c2 * c2 - c1 * c1;
+  float h = rr * rr - qq * qq * qq;
+  float z = 0.0;
+  if (h < 0.0) {
+    float sq = sqrt(qq);
+    z = 2.0 * sq * cos(acos(clamp(rr / (sq * qq), -1.0, 1.0)) / 3.0);
+  } else {
+    float sq = pow(sqrt(h) + abs(rr), 1.0 / 3.0);
+    z = (rr >= 0.0 ? 1.0 : -1.0) * abs(sq + qq / sq);
+  }
+  z = c2 - z;
+  float d1 = z - 3.0 * c2;
+  float d2 = z * z - 3.0 * c0;
+  vec4 roots = vec4(SB_INF);
+  bool valid = true;
+  if (abs(d1) < 1.0e-4) {
+    valid = d2 >= 0.0;
+    d2 = sqrt(max(d2, 0.0));
+  } else {
+    valid = d1 >= 0.0;
+    d1 = sqrt(max(d1, 0.0) * 0.5);
+    d2 = d1 != 0.0 ? c1 / d1 : 0.0;
+  }
+  if (valid) {
+    float h1 = d1 * d1 - z + d2;
+    if (h1 > 0.0) {
+      h1 = sqrt(h1);
+      roots.xy = vec2(-d1 - h1 - k3, -d1 + h1 - k3);
+    }
+    float h2 = d1 * d1 - z - d2;
+    if (h2 > 0.0) {
+      h2 = sqrt(h2);
+      roots.zw = vec2(d1 - h2 - k3, d1 + h2 - k3);
+    }
+    // Solved for 1/t: back to t (a pair left at SB_INF stays there).
+    if (po < 0.0) roots = vec4(roots.x < SB_INF ? 2.0 / roots.x : SB_INF,
+                               roots.y < SB_INF ? 2.0 / roots.y : SB_INF,
+                               roots.z < SB_INF ? 2.0 / roots.z : SB_INF,
+                               roots.w < SB_INF ? 2.0 / roots.w : SB_INF);
+  }
+  return roots;
+}
+
+vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
+  vec3 p = (p_world - centre) * frame;
+  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
+  return normalize(frame * n);
 }
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
 // Rays are normalised (|dir| = 1).
@@ -624,87 +712,10 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
   return t;
 }
 
-// Torus around the local z axis (major radius R, minor radius r), solved as a quartic
-// after Inigo Quilez. The ray origin is first moved to the entry point of the bounding
-// sphere (radius R + 2r), so the quartic's coefficients stay small for far cameras; t is
-// shifted back at the end.
-float sb_torus_quartic(vec3 ro, vec3 rd, float big_r, float small_r) {
-  float po = 1.0;
-  float big_r2 = big_r * big_r;
-  float small_r2 = small_r * small_r;
-  float m = dot(ro, ro);
-  float n = dot(ro, rd);
-  float k = (m - small_r2 - big_r2) * 0.5;
-  float k3 = n;
-  float k2 = n * n + big_r2 * rd.z * rd.z + k;
-  float k1 = k * n + big_r2 * ro.z * rd.z;
-  float k0 = k * k + big_r2 * ro.z * ro.z - big_r2 * small_r2;
-  // Keep |c1| away from zero by solving for 1/t instead.
-  if (abs(k3 * (k3 * k3 - k2) + k1) < 0.01) {
-    po = -1.0;
-    float tmp = k1;
-    k1 = k3;
-    k3 = tmp;
-    k0 = 1.0 / k0;
-    k1 = k1 * k0;
-    k2 = k2 * k0;
-    k3 = k3 * k0;
-  }
-  float c2 = (2.0 * k2 - 3.0 * k3 * k3) / 3.0;
-  float c1 = 2.0 * (k3 * (k3 * k3 - k2) + k1);
-  float c0 = (k3 * (k3 * (-3.0 * k3 * k3 + 4.0 * k2) - 8.0 * k1) + 4.0 * k0) / 3.0;
-  float qq = c2 * c2 + c0;
-  float rr = 3.0 * c0 * c2 - c2 * c2 * c2 - c1 * c1;
-  float h = rr * rr - qq * qq * qq;
-  float z = 0.0;
-  if (h < 0.0) {
-    float sq = sqrt(qq);
-    z = 2.0 * sq * cos(acos(clamp(rr / (sq * qq), -1.0, 1.0)) / 3.0);
-  } else {
-    float sq = pow(sqrt(h) + abs(rr), 1.0 / 3.0);
-    z = (rr >= 0.0 ? 1.0 : -1.0) * abs(sq + qq / sq);
-  }
-  z = c2 - z;
-  float d1 = z - 3.0 * c2;
-  float d2 = z * z - 3.0 * c0;
-  float result = SB_INF;
-  bool valid = true;
-  if (abs(d1) < 1.0e-4) {
-    valid = d2 >= 0.0;
-    d2 = sqrt(max(d2, 0.0));
-  } else {
-    valid = d1 >= 0.0;
-    d1 = sqrt(max(d1, 0.0) * 0.5);
-    d2 = d1 != 0.0 ? c1 / d1 : 0.0;
-  }
-  if (valid) {
-    float h1 = d1 * d1 - z + d2;
-    if (h1 > 0.0) {
-      h1 = sqrt(h1);
-      float t1 = -d1 - h1 - k3;
-      float t2 = -d1 + h1 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = t1;
-      if (t2 > 0.0) result = min(result, t2);
-    }
-    float h2 = d1 * d1 - z - d2;
-    if (h2 > 0.0) {
-      h2 = sqrt(h2);
-      float t1 = d1 - h2 - k3;
-      float t2 = d1 + h2 - k3;
-      t1 = po < 0.0 ? 2.0 / t1 : t1;
-      t2 = po < 0.0 ? 2.0 / t2 : t2;
-      if (t1 > 0.0) result = min(result, t1);
-      if (t2 > 0.0) result = min(result, t2);
-    }
-  }
-  return result;
-}
-
 // One Newton step on the torus's implicit quartic along the ray,
 // f(t) = (|p|^2 + R^2 - r^2)^2 - 4 R^2 |p.xy|^2 with p = ro + t rd: the analytic solver's
-// roots carry its cancellation; one step takes t to nearly float32's own precision.
+// roots carry its cancellation; sb_torus_take's two steps take t to nearly float32's own
+// precision, even from a root of a close pair (a ray leaving the tube at a grazing angle).
 float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t) {
   vec3 p = ro + t * rd;
   float big_r2 = big_r * big_r;
@@ -715,10 +726,28 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t) {
   return abs(dt) < 0.1 * small_r ? t - dt : t;
 }
 
+// The nearer of `best` and root t (refined) beyond t_min. Every root is refined before it is
+// judged: a ray that starts on the tube (a reflection, a shadow ray) has a root at about
+// -offset, which the solver's error may put on either side of 0; refined, it lands where it
+// belongs, behind the origin, and the next root is taken (no self-hit; tests/stability).
+float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t,
+                    float t_min) {
+  float tr = t;
+  if (t < SB_INF) {
+    tr = sb_torus_newton(ro, rd, big_r, small_r, t);
+    tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
+  }
+  return tr > t_min ? min(best, tr) : best;
+}
+
 // A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
 // The ray origin moves to the bounding sphere's entry point (radius R + 2r) before the
-// quartic: f + shift dir, computed by sb_ray_point so that the shifted origin
-// is a small vector exact to its own precision, and rotating it into the frame loses nothing.
+// quartic, forwards for a far origin and backwards for one inside the sphere: the quartic is
+// then always solved from a point at least r from the tube. From an origin on the tube (every
+// secondary ray the torus spawns) one root is about 0 and Quilez's solver loses the others in
+// float32 (6% of such rays misclassified, tests/stability). f + shift dir is computed by
+// sb_ray_point so that the shifted origin is a small vector exact to its own precision, and
+// rotating it into the frame loses nothing.
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min) {
   vec3 f = ray.origin - centre;
   float bound = big_r + 2.0 * small_r;
@@ -728,20 +757,18 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
   float t = SB_INF;
   if (disc > 0.0) {
     float sq = sqrt(disc);
-    float shift = max(0.0, -b - sq);
-    vec3 ro = (shift > 0.0 ? sb_ray_point(f, ray.dir, shift) : f) * frame;
+    float shift = -b - sq;
+    vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
     vec3 rd = ray.dir * frame;
-    float tl = sb_torus_quartic(ro, rd, big_r, small_r);
-    if (tl < SB_INF) tl = sb_torus_newton(ro, rd, big_r, small_r, tl);
-    t = tl < SB_INF && tl + shift > t_min ? tl + shift : SB_INF;
+    vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
+    float tl_min = t_min - shift;
+    float tl = sb_torus_take(SB_INF, ro, rd, big_r, small_r, roots.x, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
+    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
+    t = tl < SB_INF ? tl + shift : SB_INF;
   }
   return t;
-}
-
-vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
-  vec3 p = (p_world - centre) * frame;
-  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
-  return normalize(frame * n);
 }
 // Materials: read from the baked tables through their NAME_at(id) accessors (a function of
 // constants on GLSL ES 1.00, which may not index arrays by a computed id).
@@ -824,6 +851,18 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
   hit.material = material;
   hit.uv = uv;
   hit.tangent = tangent;
+  hit.scale = 0.0;
+}
+
+// Coincident surfaces (a box's bottom in the floor plane, touching objects): a candidate
+// replaces the hit so far only when it is nearer by more than SB_EPS_REL (64 float32 ulps) of
+// the larger of that hit's t and the ray origin's largest coordinate, the same spacing
+// sb_offset_origin treats as one point. Within it the earlier object wins, in the loops'
+// fixed order: spheres, moving spheres, planes, discs, triangles, tori, each table in scene
+// order. float32 and the float64 reference apply the same rule, so both pick the same surface
+// instead of whichever rounding puts in front, pixel by pixel.
+bool sb_nearer(float t, float best_t, float origin_scale) {
+  return t < best_t - SB_EPS_REL * max(best_t, origin_scale);
 }
 
 // Sphere texture coordinates come from the normal, so they are computed once for the
@@ -831,6 +870,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
   vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+  hit.scale = sphere.w;
 }
 
 void sb_finish_hit(inout Hit hit) {
@@ -843,13 +883,15 @@ void sb_finish_hit(inout Hit hit) {
 Hit sb_find_closest(Ray ray) {
   Hit hit = sb_no_hit();
   float t_min = 0.0;
+  vec3 ao = abs(ray.origin);
+  float origin_scale = max(ao.x, max(ao.y, ao.z));
   // The material is looked up once, after the loop: where the tables are functions (GLSL ES
   // 1.00) a lookup is a tree of comparisons, and one in the loop body would run every time.
   int sphere_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERES; i++) {
     vec4 sphere = sb_sphere_at(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record_sphere(hit, ray, t, sphere, 0);
       sphere_hit = i;
     }
@@ -859,12 +901,12 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING; i++) {
     vec4 sphere = sb_moving_sphere(i);
     float t = sb_hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record_sphere(hit, ray, t, sphere, sb_moving_mat_at(i));
   }
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
     vec4 plane = sb_plane_at(i);
     float t = sb_hit_plane(ray, plane, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 p = ray.origin + t * ray.dir;
       vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
       vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
@@ -874,14 +916,14 @@ Hit sb_find_closest(Ray ray) {
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_DISCS; i++) {
     vec3 n = sb_disc_n_at(i);
     float t = sb_hit_disc(ray, sb_disc_at(i), n, t_min);
-    if (t < hit.t) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+    if (sb_nearer(t, hit.t, origin_scale)) sb_record(hit, t, n, sb_disc_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
   }
   // A triangle is one row (v0, e1, e2); its material is looked up after the loop, as above.
   int tri_hit = -1;
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TRIANGLES; i++) {
     mat3 tri = sb_tri_at(i);
     float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       sb_record(hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
       tri_hit = i;
     }
@@ -893,9 +935,10 @@ Hit sb_find_closest(Ray ray) {
     mat3 frame = sb_torus_frame_at(i);
     vec2 radii = sb_torus_radii_at(i);
     float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
-    if (t < hit.t) {
+    if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
       sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+      hit.scale = radii.x + radii.y;
     }
   }
   sb_finish_hit(hit);
@@ -935,7 +978,7 @@ vec3 sb_background(vec3 dir) {
   return sb_sample_sky(sb_direction_uv(dir));
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
@@ -946,7 +989,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, Material m, vec3 albedo) {
     float ndl = dot(n, l);
     if (ndl > 0.0) {
       float visible = 1.0;
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin), l), dist)) visible = 0.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist)) visible = 0.0;
       vec3 h = normalize(l - ray.dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
       color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
@@ -1011,7 +1054,7 @@ vec3 sb_trace(Ray primary) {
       if (sb_on(cfg_normal_maps) && m.normal_map >= 0) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
-      color += coeff * sb_shade(ray, p, n, m, albedo);
+      color += coeff * sb_shade(ray, p, n, hit.scale, m, albedo);
       float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
       if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
         alive = true;
@@ -1026,7 +1069,7 @@ vec3 sb_trace(Ray primary) {
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin), normalize(refracted)),
+            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo, level);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -1037,7 +1080,7 @@ vec3 sb_trace(Ray primary) {
         }
         if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
         if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray(sb_offset_origin(p, n, ray.origin), normalize(reflected));
+        ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
       }
     }
     if (!alive) {
