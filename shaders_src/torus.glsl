@@ -1,8 +1,7 @@
+#if SB_HAS_TORUS
 // The torus's quartic solver and normal, shared by intersect.glsl and the thesis baseline
 // intersect_thesis.glsl (the two differ in where the ray origin is put and in which root they
-// take, not in the solver).
-
-#if SB_HAS_TORUS
+// take, not in the solver). Inside the #if: a scene without a torus bakes none of it.
 // The real roots t of |ro + t rd| on the torus around the local z axis (major radius R,
 // minor radius r), solved analytically after Inigo Quilez; SB_INF where a pair of roots is
 // complex. Roots of either sign are returned: the caller decides which it may take.

@@ -233,10 +233,6 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
 Ray sb_camera_ray(vec3 canvas_ray) {
   return Ray(u_eye, normalize(canvas_ray));
 }
-// The torus's quartic solver and normal, shared by intersect.glsl and the thesis baseline
-// intersect_thesis.glsl (the two differ in where the ray origin is put and in which root they
-// take, not in the solver).
-
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
 // Rays are normalised (|dir| = 1).
 
