@@ -4,10 +4,12 @@
 #include "sb:scene"
 #include "common.glsl"
 #include "camera.glsl"
+#include "torus.glsl"
 #include "intersect.glsl"
 #include "materials.glsl"
 #include "textures.glsl"
 #include "scene.glsl"
+#include "bvh.glsl"
 #include "shading.glsl"
 #include "trace.glsl"
 
