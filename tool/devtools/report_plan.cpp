@@ -116,15 +116,8 @@ void add_programs(const Scene* s, const std::set<Target>& targets,
 }  // namespace
 
 const char* program_kind_name(ProgramKind kind) {
-  switch (kind) {
-    case ProgramKind::Raw:
-      return "raw";
-    case ProgramKind::Cli:
-      return "cli";
-    case ProgramKind::Shaderbake:
-      break;
-  }
-  return "shaderbake";
+  static const char* const kNames[] = {"raw", "shaderbake", "cli"};  // in ProgramKind's order
+  return kNames[static_cast<int>(kind)];
 }
 
 std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
