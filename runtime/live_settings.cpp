@@ -42,6 +42,10 @@ const char* setting_name(Setting s) {
   return "?";
 }
 
+std::string depth_range() {
+  return std::to_string(kMinDepth) + ".." + std::to_string(kMaxDepth);
+}
+
 const char* setting_uniform(Setting s) {
   switch (s) {
     case Setting::kDepth:

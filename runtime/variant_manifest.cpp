@@ -14,6 +14,8 @@
 #include <set>
 #include <sstream>
 
+#include "runtime/live_settings.h"
+
 namespace sbrt {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -369,7 +371,7 @@ void read_variant(Reader& r, const json& v, const std::string& ptr, ManifestVari
                                read_setting(r, s, p, item);
                              });
   r.strings(v, ptr, "features", &out->features);
-  r.int32(v, ptr, "max_depth", 1, 8, &out->max_depth);
+  r.int32(v, ptr, "max_depth", kMinDepth, kMaxDepth, &out->max_depth);
   read_views(r, v, ptr, out);
   // Optional (manifests before it are camera-relative to nothing): the world position of the
   // scene's (0, 0, 0).

@@ -4,6 +4,7 @@
 
 #include "core/json_source.h"
 #include "core/version.h"
+#include "runtime/live_settings.h"
 #include "runtime/variant_manifest.h"
 
 namespace sb {
@@ -24,20 +25,27 @@ nlohmann::json vec3_json(const glm::dvec3& v) {
 }
 
 nlohmann::json live_settings(const Scene& scene, const BakedShader& baked) {
+  using sbrt::Setting;
   const Settings& s = scene.settings;
+  auto is = [](const std::string& name, Setting which) {
+    return name == sbrt::setting_uniform(which);
+  };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& name : baked.live_settings) {
     nlohmann::json e = {{"name", name}};
-    if (name == "cfg_depth") {
-      e.update({{"type", "int"}, {"default", s.max_depth.value}, {"min", 1}, {"max", 8}});
-    } else if (name == "cfg_color_mode") {
+    if (is(name, Setting::kDepth)) {
+      e.update({{"type", "int"},
+                {"default", s.max_depth.value},
+                {"min", sbrt::kMinDepth},
+                {"max", sbrt::kMaxDepth}});
+    } else if (is(name, Setting::kColorMode)) {
       e.update({{"type", "int"},
                 {"default", static_cast<int>(s.color_mode.value)},
                 {"values", {"RGB", "BRB", "BRR", "RBB", "GGR"}}});
     } else {
-      bool v = name == "cfg_shadows" ? s.shadows.value
-               : name == "cfg_glow"  ? s.glow.value
-                                     : s.normal_maps.value;
+      bool v = is(name, Setting::kShadows) ? s.shadows.value
+               : is(name, Setting::kGlow)  ? s.glow.value
+                                           : s.normal_maps.value;
       e.update({{"type", "bool"}, {"default", v}});
     }
     out.push_back(e);

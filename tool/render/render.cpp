@@ -11,6 +11,7 @@
 #include "runtime/gl_program.h"
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
+#include "runtime/live_settings.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -45,13 +46,17 @@ std::vector<Image> scene_textures(const Scene& scene) {
 }  // namespace
 
 std::map<std::string, int> scene_setting_values(const Scene& scene) {
+  using sbrt::Setting;
   const Settings& s = scene.settings;
   std::map<std::string, int> out;
-  if (s.max_depth.live) out["cfg_depth"] = s.max_depth.value;
-  if (s.shadows.live) out["cfg_shadows"] = s.shadows.value ? 1 : 0;
-  if (s.glow.live) out["cfg_glow"] = s.glow.value ? 1 : 0;
-  if (s.normal_maps.live) out["cfg_normal_maps"] = s.normal_maps.value ? 1 : 0;
-  if (s.color_mode.live) out["cfg_color_mode"] = static_cast<int>(s.color_mode.value);
+  auto add = [&](const auto& setting, Setting which, int value) {
+    if (setting.live) out[sbrt::setting_uniform(which)] = value;
+  };
+  add(s.max_depth, Setting::kDepth, s.max_depth.value);
+  add(s.shadows, Setting::kShadows, s.shadows.value ? 1 : 0);
+  add(s.glow, Setting::kGlow, s.glow.value ? 1 : 0);
+  add(s.normal_maps, Setting::kNormalMaps, s.normal_maps.value ? 1 : 0);
+  add(s.color_mode, Setting::kColorMode, static_cast<int>(s.color_mode.value));
   return out;
 }
 
@@ -63,18 +68,16 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
     return false;
   }
   std::string key = text.substr(0, eq), val = text.substr(eq + 1);
-  static const std::map<std::string, std::string> kNames = {
-      {"depth", "cfg_depth"}, {"max_depth", "cfg_depth"},         {"shadows", "cfg_shadows"},
-      {"glow", "cfg_glow"},   {"normal_maps", "cfg_normal_maps"}, {"color_mode", "cfg_color_mode"}};
-  auto it = kNames.find(key);
-  if (it == kNames.end()) {
+  // The runtime's names, so that --set takes what the viewer's --set takes.
+  const auto setting = sbrt::setting_from_name(key);
+  if (!setting) {
     *error = "unknown setting \"" + key +
              "\" (expected depth, shadows, glow, normal_maps or "
              "color_mode)";
     return false;
   }
-  *name = it->second;
-  if (key == "color_mode") {
+  *name = sbrt::setting_uniform(*setting);
+  if (*setting == sbrt::Setting::kColorMode) {
     auto mode = color_mode_from_name(val);
     if (!mode) {
       *error = "unknown colour mode \"" + val + "\" (expected RGB, BRB, BRR, RBB or GGR)";
@@ -93,8 +96,8 @@ bool parse_setting_override(const std::string& text, std::string* name, int* val
     *error = "setting \"" + key + "\" needs an integer or on/off, got \"" + val + "\"";
     return false;
   }
-  if (*name == "cfg_depth" && (*value < 1 || *value > 8)) {
-    *error = "depth must be in 1..8, got " + val;
+  if (*setting == sbrt::Setting::kDepth && !sbrt::depth_in_range(*value)) {
+    *error = "depth must be in " + sbrt::depth_range() + ", got " + val;
     return false;
   }
   return true;

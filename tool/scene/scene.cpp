@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/json_source.h"
+#include "runtime/live_settings.h"
 
 namespace sb {
 namespace {
@@ -278,8 +279,9 @@ void SceneParser::parse_settings(const Node& n) {
   parse_setting(n, "max_depth", &scene_.settings.max_depth, [this](const Node& v, int* out) {
     auto d = r_.number(v);
     if (!d) return;
-    if (*d != std::floor(*d) || *d < 1 || *d > 8) {
-      r_.fail(v.pointer, "max_depth must be an integer in 1..8, got " + Reader::format(*d));
+    if (*d != std::floor(*d) || !sbrt::depth_in_range(*d)) {
+      r_.fail(v.pointer, "max_depth must be an integer in " + sbrt::depth_range() + ", got " +
+                             Reader::format(*d));
       return;
     }
     *out = static_cast<int>(*d);
