@@ -10,9 +10,11 @@ add_library(shaderbake_core STATIC
   core/json_source.cpp
   # scene/: the scene file, its layout as rows, the generated textures.
   scene/scene.cpp
+  scene/scene_layout.cpp
   scene/textures.cpp
   # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
   pipeline/target.cpp
+  pipeline/features.cpp
   pipeline/preprocess.cpp
   pipeline/bake.cpp
   pipeline/source_map.cpp

@@ -40,7 +40,7 @@ sb::BakedShader with_formulas(sb::BakedShader baked, Formulas f) {
   if (f == Formulas::Robust) return baked;
   sb::Diagnostics diags;
   auto thesis = sb::preprocess(
-      kShaderDir / "intersect_thesis.glsl", baked.features,
+      kShaderDir / "intersect_thesis.glsl", baked.features.flags(),
       [](const std::string&) { return std::nullopt; }, diags);
   EXPECT_TRUE(thesis) << sb::format_diagnostics(diags);
   if (!thesis) return baked;

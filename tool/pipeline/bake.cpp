@@ -6,11 +6,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/version.h"
+#include "runtime/live_settings.h"
+#include "scene/scene_layout.h"
 
 namespace sb {
 namespace {
 
 using glm::dvec3;
+using glm::dvec4;
 
 // Spheres per lookup where the tables are functions (a mat4 holds four rows).
 constexpr std::size_t kSphereGroup = 4;
@@ -24,11 +27,12 @@ std::string vec4_literal(const dvec3& v, double w) {
          glsl_float(w) + ")";
 }
 
-// Two unit vectors spanning the plane orthogonal to n.
-void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
-  dvec3 helper = std::abs(n.y) < 0.9 ? dvec3(0.0, 1.0, 0.0) : dvec3(1.0, 0.0, 0.0);
-  *u = glm::normalize(glm::cross(helper, n));
-  *v = glm::cross(n, *u);
+std::string vec4_literal(const dvec4& v) {
+  return vec4_literal(dvec3(v), v.w);
+}
+
+std::string mat3_literal(const dvec3& a, const dvec3& b, const dvec3& c) {
+  return "mat3(" + vec3_literal(a) + ", " + vec3_literal(b) + ", " + vec3_literal(c) + ")";
 }
 
 // One constant table: `const TYPE NAME[N] = TYPE[](rows);`, each row keeping its origin.
@@ -38,41 +42,53 @@ struct Table {
   std::vector<SourceLine> rows;
 };
 
+// A table with one row per layout row: `text` prints the row, which keeps its object's origin.
+template <typename Row, typename Text>
+Table table_of(const char* type, const char* name, const std::vector<Row>& rows, Text text) {
+  Table t{type, name, {}};
+  for (const Row& r : rows) t.rows.push_back({text(r), r.loc});
+  return t;
+}
+
+template <typename Row>
+Table material_table(const char* name, const std::vector<Row>& rows) {
+  return table_of("int", name, rows, [](const Row& r) { return std::to_string(r.material); });
+}
+
 class SceneBaker {
  public:
-  SceneBaker(const Scene& scene, const BakeOptions& options, BakedShader& out)
-      : scene_(scene), options_(options), out_(out) {}
+  SceneBaker(const Scene& scene, const SceneLayout& layout, const BakeOptions& options,
+             BakedShader& out)
+      : scene_(scene), layout_(layout), options_(options), out_(out) {}
   std::vector<SourceLine> generate();
-  FeatureFlags flags() const { return flags_; }
+  const FeatureSet& features() const { return features_; }
   int longest_table() const { return static_cast<int>(longest_table_); }
 
  private:
   void line(const std::string& text, const SourceLoc& loc) { lines_.push_back({text, loc}); }
   void emit_table(const Table& t);
   void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent);
-  void emit_count(const char* name, std::size_t n, const char* flag);
-  void collect_objects();
-  void emit_geometry();
+  void emit_count(const char* name, std::size_t n);
+  void emit_count(const char* name, std::size_t n, Feature feature);
+  void emit_counts();
+  void emit_spheres();
+  void emit_surfaces();
   void emit_materials();
   void emit_lights_and_glow();
   void emit_settings();
   void emit_textures();
   void emit_color_mode();
-  bool material_casts(int m) const { return scene_.materials[m].kind != MaterialKind::Emissive; }
   int texture_slot(int texture);
   SourceLoc scene_loc() const { return SourceLoc{scene_.file, 1, 0}; }
   // A defaulted setting was not written anywhere: its lines come from the scene file as a whole.
   SourceLoc or_scene(const SourceLoc& loc) const { return loc.file.empty() ? scene_loc() : loc; }
 
   const Scene& scene_;
+  const SceneLayout& layout_;
   const BakeOptions& options_;
   BakedShader& out_;
-  FeatureFlags flags_;
+  FeatureSet features_;
   std::vector<SourceLine> lines_;
-  std::vector<const Object*> spheres_, moving_, planes_, discs_, tris_, tori_;
-  std::vector<std::array<dvec3, 3>> tri_vertices_;
-  std::vector<int> tri_materials_;
-  std::vector<SourceLoc> tri_locs_;
   std::vector<int> used_textures_;  // scene texture index per sampler slot
   std::size_t longest_table_ = 0;
 };
@@ -115,128 +131,41 @@ void SceneBaker::emit_table_tree(const Table& t, std::size_t lo, std::size_t hi,
   emit_table_tree(t, mid, hi, indent);
 }
 
-void SceneBaker::emit_count(const char* name, std::size_t n, const char* flag) {
-  if (flag != nullptr) flags_[flag] = n > 0;
+void SceneBaker::emit_count(const char* name, std::size_t n) {
   if (n > 0) line("const int " + std::string(name) + " = " + std::to_string(n) + ";", scene_loc());
 }
 
-void SceneBaker::collect_objects() {
-  // Emissive objects go last in each table so shadow loops can stop before them.
-  std::vector<const Object*> emissive_spheres, emissive_moving;
-  for (const auto& o : scene_.objects) {
-    switch (o.type) {
-      case ObjectType::Sphere: {
-        bool moving = o.motion.type != MotionType::None;
-        auto& list = material_casts(o.material) ? (moving ? moving_ : spheres_)
-                                                : (moving ? emissive_moving : emissive_spheres);
-        list.push_back(&o);
-        break;
-      }
-      case ObjectType::Plane:
-        planes_.push_back(&o);
-        break;
-      case ObjectType::Disc:
-        discs_.push_back(&o);
-        break;
-      case ObjectType::Torus:
-        tori_.push_back(&o);
-        break;
-      case ObjectType::Triangle:
-        tri_vertices_.push_back(o.vertices);
-        tri_materials_.push_back(o.material);
-        tri_locs_.push_back(o.loc);
-        break;
-      case ObjectType::Box: {
-        for (const auto& tri : box_triangles(o)) {
-          tri_vertices_.push_back(tri);
-          tri_materials_.push_back(o.material);
-          tri_locs_.push_back(o.loc);
-        }
-        break;
-      }
-    }
-  }
-  std::size_t sphere_casters = spheres_.size(), moving_casters = moving_.size();
-  spheres_.insert(spheres_.end(), emissive_spheres.begin(), emissive_spheres.end());
-  moving_.insert(moving_.end(), emissive_moving.begin(), emissive_moving.end());
-  bool shadows = flags_["SB_SHADOWS"];
-  emit_count("SB_NUM_SPHERES", spheres_.size(), "SB_HAS_SPHERES");
-  emit_count("SB_NUM_SPHERE_CASTERS", shadows ? sphere_casters : 0, "SB_HAS_SPHERE_CASTERS");
-  if (options_.table_functions) {
-    auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
-    emit_count("SB_NUM_SPHERE_GROUPS", groups(spheres_.size()), "SB_GROUPED_SPHERES");
-    // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
-    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(sphere_casters) : 0, nullptr);
-  } else {
-    flags_["SB_GROUPED_SPHERES"] = false;
-  }
-  emit_count("SB_NUM_MOVING", moving_.size(), "SB_HAS_MOVING");
-  emit_count("SB_NUM_MOVING_CASTERS", shadows ? moving_casters : 0, "SB_HAS_MOVING_CASTERS");
-  emit_count("SB_NUM_PLANES", planes_.size(), "SB_HAS_PLANES");
-  emit_count("SB_NUM_DISCS", discs_.size(), "SB_HAS_DISCS");
-  emit_count("SB_NUM_TRIANGLES", tri_vertices_.size(), "SB_HAS_TRIANGLES");
-  emit_count("SB_NUM_TORI", tori_.size(), "SB_HAS_TORUS");
+void SceneBaker::emit_count(const char* name, std::size_t n, Feature feature) {
+  features_.set(feature, n > 0);
+  emit_count(name, n);
 }
 
-void SceneBaker::emit_geometry() {
-  Table sphere{"vec4", "sb_sphere", {}}, sphere_mat{"int", "sb_sphere_mat", {}};
-  for (const Object* o : spheres_) {
-    sphere.rows.push_back({vec4_literal(o->centre, o->radius), o->loc});
-    sphere_mat.rows.push_back({std::to_string(o->material), o->loc});
+void SceneBaker::emit_counts() {
+  const SceneLayout& l = layout_;
+  // Shadow loops stop at the casters (the emissives come after them in each table).
+  bool shadows = features_.has(Feature::kShadows);
+  emit_count("SB_NUM_SPHERES", l.spheres.size(), Feature::kSpheres);
+  emit_count("SB_NUM_SPHERE_CASTERS", shadows ? l.sphere_casters : 0, Feature::kSphereCasters);
+  if (options_.table_functions) {
+    auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
+    emit_count("SB_NUM_SPHERE_GROUPS", groups(l.spheres.size()), Feature::kGroupedSpheres);
+    // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
+    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(l.sphere_casters) : 0);
   }
-  Table mb{"vec4", "sb_moving_base", {}}, mu{"vec4", "sb_moving_u", {}},
-      mv{"vec4", "sb_moving_v", {}}, mm{"int", "sb_moving_mat", {}};
-  for (const Object* o : moving_) {
-    mb.rows.push_back({vec4_literal(o->motion.base, o->radius), o->loc});
-    mu.rows.push_back({vec4_literal(o->motion.u, o->motion.omega), o->loc});
-    mv.rows.push_back({vec4_literal(o->motion.v, o->motion.phase), o->loc});
-    mm.rows.push_back({std::to_string(o->material), o->loc});
-  }
-  Table plane{"vec4", "sb_plane", {}}, pu{"vec4", "sb_plane_u", {}}, pv{"vec4", "sb_plane_v", {}},
-      pm{"int", "sb_plane_mat", {}};
-  for (const Object* o : planes_) {
-    dvec3 u, v;
-    orthonormal_basis(o->normal, &u, &v);
-    plane.rows.push_back({vec4_literal(o->normal, glm::dot(o->normal, o->point)), o->loc});
-    // Texture coordinates are measured from the plane's point, so they move with the scene
-    // (and do not depend on where its origin is).
-    pu.rows.push_back(
-        {vec4_literal(u * o->uv_scale, -glm::dot(u, o->point) * o->uv_scale), o->loc});
-    pv.rows.push_back(
-        {vec4_literal(v * o->uv_scale, -glm::dot(v, o->point) * o->uv_scale), o->loc});
-    pm.rows.push_back({std::to_string(o->material), o->loc});
-  }
-  Table disc{"vec4", "sb_disc", {}}, dn{"vec3", "sb_disc_n", {}}, dm{"int", "sb_disc_mat", {}};
-  for (const Object* o : discs_) {
-    disc.rows.push_back({vec4_literal(o->centre, o->radius), o->loc});
-    dn.rows.push_back({vec3_literal(o->normal), o->loc});
-    dm.rows.push_back({std::to_string(o->material), o->loc});
-  }
-  // A triangle is one row, mat3(v0, e1, e2): one lookup per triangle.
-  Table tri{"mat3", "sb_tri", {}}, tm{"int", "sb_tri_mat", {}};
-  for (std::size_t i = 0; i < tri_vertices_.size(); ++i) {
-    const auto& v = tri_vertices_[i];
-    tri.rows.push_back({"mat3(" + vec3_literal(v[0]) + ", " + vec3_literal(v[1] - v[0]) + ", " +
-                            vec3_literal(v[2] - v[0]) + ")",
-                        tri_locs_[i]});
-    tm.rows.push_back({std::to_string(tri_materials_[i]), tri_locs_[i]});
-  }
-  Table tc{"vec3", "sb_torus_centre", {}}, tf{"mat3", "sb_torus_frame", {}},
-      tr{"vec2", "sb_torus_radii", {}}, tom{"int", "sb_torus_mat", {}};
-  for (const Object* o : tori_) {
-    dvec3 x, y;
-    orthonormal_basis(o->normal, &x, &y);
-    tc.rows.push_back({vec3_literal(o->centre), o->loc});
-    tf.rows.push_back(
-        {"mat3(" + vec3_literal(x) + ", " + vec3_literal(y) + ", " + vec3_literal(o->normal) + ")",
-         o->loc});
-    tr.rows.push_back(
-        {"vec2(" + glsl_float(o->major_radius) + ", " + glsl_float(o->minor_radius) + ")", o->loc});
-    tom.rows.push_back({std::to_string(o->material), o->loc});
-  }
+  emit_count("SB_NUM_MOVING", l.moving.size(), Feature::kMoving);
+  emit_count("SB_NUM_MOVING_CASTERS", shadows ? l.moving_casters : 0, Feature::kMovingCasters);
+  emit_count("SB_NUM_PLANES", l.planes.size(), Feature::kPlanes);
+  emit_count("SB_NUM_DISCS", l.discs.size(), Feature::kDiscs);
+  emit_count("SB_NUM_TRIANGLES", l.triangles.size(), Feature::kTriangles);
+  emit_count("SB_NUM_TORI", l.tori.size(), Feature::kTorus);
+}
+
+void SceneBaker::emit_spheres() {
+  Table sphere = table_of("vec4", "sb_sphere", layout_.spheres,
+                          [](const SphereRow& r) { return vec4_literal(r.sphere); });
   // Where the tables are functions, the spheres are also read four rows per lookup.
   Table sphere_group{"mat4", "sb_sphere_group", {}};
-  if (flags_["SB_GROUPED_SPHERES"]) {
+  if (features_.has(Feature::kGroupedSpheres)) {
     const std::size_t n = sphere.rows.size();
     for (std::size_t g = 0; g * kSphereGroup < n; ++g) {
       std::string row = "mat4(";
@@ -247,10 +176,54 @@ void SceneBaker::emit_geometry() {
       sphere_group.rows.push_back({row, sphere.rows[g * kSphereGroup].origin});
     }
   }
-  for (const Table* t :
-       {&sphere, &sphere_group, &sphere_mat, &mb, &mu,  &mv, &mm, &plane, &pu, &pv,
-        &pm,     &disc,         &dn,         &dm, &tri, &tm, &tc, &tf,    &tr, &tom}) {
-    emit_table(*t);
+  using M = MovingSphereRow;
+  for (const Table& t : {
+           sphere,
+           sphere_group,
+           material_table("sb_sphere_mat", layout_.spheres),
+           table_of("vec4", "sb_moving_base", layout_.moving,
+                    [](const M& r) { return vec4_literal(r.base); }),
+           table_of("vec4", "sb_moving_u", layout_.moving,
+                    [](const M& r) { return vec4_literal(r.u); }),
+           table_of("vec4", "sb_moving_v", layout_.moving,
+                    [](const M& r) { return vec4_literal(r.v); }),
+           material_table("sb_moving_mat", layout_.moving),
+       }) {
+    emit_table(t);
+  }
+}
+
+void SceneBaker::emit_surfaces() {
+  const SceneLayout& l = layout_;
+  auto radii = [](const TorusRow& r) {
+    return "vec2(" + glsl_float(r.radii.x) + ", " + glsl_float(r.radii.y) + ")";
+  };
+  for (const Table& t : {
+           table_of("vec4", "sb_plane", l.planes,
+                    [](const PlaneRow& r) { return vec4_literal(r.plane); }),
+           table_of("vec4", "sb_plane_u", l.planes,
+                    [](const PlaneRow& r) { return vec4_literal(r.u); }),
+           table_of("vec4", "sb_plane_v", l.planes,
+                    [](const PlaneRow& r) { return vec4_literal(r.v); }),
+           material_table("sb_plane_mat", l.planes),
+           table_of("vec4", "sb_disc", l.discs,
+                    [](const DiscRow& r) { return vec4_literal(r.disc); }),
+           table_of("vec3", "sb_disc_n", l.discs,
+                    [](const DiscRow& r) { return vec3_literal(r.normal); }),
+           material_table("sb_disc_mat", l.discs),
+           // A triangle is one row, mat3(v0, e1, e2): one lookup per triangle.
+           table_of("mat3", "sb_tri", l.triangles,
+                    [](const TriangleRow& r) { return mat3_literal(r.v0, r.e1, r.e2); }),
+           material_table("sb_tri_mat", l.triangles),
+           table_of("vec3", "sb_torus_centre", l.tori,
+                    [](const TorusRow& r) { return vec3_literal(r.centre); }),
+           table_of(
+               "mat3", "sb_torus_frame", l.tori,
+               [](const TorusRow& r) { return mat3_literal(r.frame[0], r.frame[1], r.frame[2]); }),
+           table_of("vec2", "sb_torus_radii", l.tori, radii),
+           material_table("sb_torus_mat", l.tori),
+       }) {
+    emit_table(t);
   }
 }
 
@@ -264,17 +237,14 @@ int SceneBaker::texture_slot(int texture) {
 }
 
 void SceneBaker::emit_materials() {
-  bool normal_maps = flags_["SB_NORMAL_MAPS_ON"];
+  bool normal_maps = features_.has(Feature::kNormalMapsOn);
   bool any_normal_map = false;
   Table albedo{"vec4", "sb_mat_albedo", {}}, spec{"vec4", "sb_mat_spec", {}},
       n{"vec4", "sb_mat_n", {}}, k{"vec4", "sb_mat_k", {}};
-  bool glass = false, metal = false;
   for (const auto& m : scene_.materials) {
     int tex = texture_slot(m.texture);
     int nmap = normal_maps ? texture_slot(m.normal_map) : -1;
     any_normal_map = any_normal_map || nmap >= 0;
-    glass = glass || m.kind == MaterialKind::Glass;
-    metal = metal || m.kind == MaterialKind::Metal;
     albedo.rows.push_back({vec4_literal(m.color, static_cast<double>(m.kind)), m.loc});
     spec.rows.push_back({"vec4(" + glsl_float(m.specular) + ", " + glsl_float(m.shininess) + ", " +
                              glsl_float(m.ior) + ", 0.0)",
@@ -282,10 +252,10 @@ void SceneBaker::emit_materials() {
     n.rows.push_back({vec4_literal(m.n, tex), m.loc});
     k.rows.push_back({vec4_literal(m.k, nmap), m.loc});
   }
-  flags_["SB_HAS_GLASS"] = glass;
-  flags_["SB_HAS_METAL"] = metal;
-  flags_["SB_HAS_NORMAL_MAPS"] = any_normal_map;
-  flags_["SB_HAS_TEXTURES"] = !used_textures_.empty();
+  features_.set(Feature::kGlass, uses_material(scene_, MaterialKind::Glass));
+  features_.set(Feature::kMetal, uses_material(scene_, MaterialKind::Metal));
+  features_.set(Feature::kNormalMaps, any_normal_map);
+  features_.set(Feature::kTextures, !used_textures_.empty());
   line("const int SB_NUM_MATERIALS = " + std::to_string(scene_.materials.size()) + ";",
        scene_loc());
   for (const Table* t : {&albedo, &spec, &n, &k}) emit_table(*t);
@@ -312,41 +282,39 @@ void SceneBaker::emit_lights_and_glow() {
   line("const vec3 SB_BACKGROUND = " + vec3_literal(scene_.sky.color) + ";", scene_loc());
 
   Table gs{"vec4", "sb_glow_sphere", {}}, gc{"vec4", "sb_glow_color", {}};
-  if (flags_["SB_GLOW_ON"]) {
-    for (const Object* o : spheres_) {
-      const Material& m = scene_.materials[o->material];
-      if (!m.glow) continue;
-      gs.rows.push_back({vec4_literal(o->centre, o->radius), o->loc});
-      gc.rows.push_back({vec4_literal(m.glow->color, m.glow->extent), m.loc});
-    }
+  for (const GlowRow& g : layout_.glows) {
+    gs.rows.push_back({vec4_literal(g.sphere), g.sphere_loc});
+    gc.rows.push_back({vec4_literal(g.color), g.color_loc});
   }
-  emit_count("SB_NUM_GLOWS", gs.rows.size(), "SB_HAS_GLOW");
+  emit_count("SB_NUM_GLOWS", gs.rows.size(), Feature::kGlow);
   emit_table(gs);
   emit_table(gc);
 }
 
 void SceneBaker::emit_settings() {
   const Settings& s = scene_.settings;
-  auto boolean = [&](const Setting<bool>& setting, const char* name, const char* flag) {
-    flags_[flag] = setting.live || setting.value;
+  auto boolean = [&](const Setting<bool>& setting, sbrt::Setting which, Feature feature) {
+    const std::string name = sbrt::setting_uniform(which);
+    features_.set(feature, setting.live || setting.value);
     if (setting.live) {
-      line(std::string("uniform int ") + name + ";  // 0 or 1", or_scene(setting.loc));
+      line("uniform int " + name + ";  // 0 or 1", or_scene(setting.loc));
       out_.live_settings.push_back(name);
       out_.uniforms.push_back({name, "int", "setting"});
     } else if (setting.value) {
-      line(std::string("const bool ") + name + " = true;", or_scene(setting.loc));
+      line("const bool " + name + " = true;", or_scene(setting.loc));
     }
   };
-  boolean(s.shadows, "cfg_shadows", "SB_SHADOWS");
-  boolean(s.glow, "cfg_glow", "SB_GLOW_ON");
-  boolean(s.normal_maps, "cfg_normal_maps", "SB_NORMAL_MAPS_ON");
-  out_.max_depth = s.max_depth.live ? 8 : s.max_depth.value;
+  boolean(s.shadows, sbrt::Setting::kShadows, Feature::kShadows);
+  boolean(s.glow, sbrt::Setting::kGlow, Feature::kGlowOn);
+  boolean(s.normal_maps, sbrt::Setting::kNormalMaps, Feature::kNormalMapsOn);
+  out_.max_depth = layout_.stack_size;
+  const std::string depth = sbrt::setting_uniform(sbrt::Setting::kDepth);
   if (s.max_depth.live) {
-    line("uniform int cfg_depth;", or_scene(s.max_depth.loc));
-    out_.live_settings.push_back("cfg_depth");
-    out_.uniforms.push_back({"cfg_depth", "int", "setting"});
+    line("uniform int " + depth + ";", or_scene(s.max_depth.loc));
+    out_.live_settings.push_back(depth);
+    out_.uniforms.push_back({depth, "int", "setting"});
   } else {
-    line("const int cfg_depth = " + std::to_string(s.max_depth.value) + ";",
+    line("const int " + depth + " = " + std::to_string(s.max_depth.value) + ";",
          or_scene(s.max_depth.loc));
   }
   line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";",
@@ -356,8 +324,8 @@ void SceneBaker::emit_settings() {
 void SceneBaker::emit_textures() {
   std::size_t material_slots = used_textures_.size();
   int sky_slot = texture_slot(scene_.sky.texture);
-  flags_["SB_HAS_SKY_TEXTURE"] = sky_slot >= 0;
-  flags_["SB_MEDIUMP"] = options_.mediump;
+  features_.set(Feature::kSkyTexture, sky_slot >= 0);
+  features_.set(Feature::kMediump, options_.mediump);
   for (std::size_t i = 0; i < used_textures_.size(); ++i) {
     const TextureDef& t = scene_.textures[used_textures_[i]];
     std::string uniform = "t_" + t.name;
@@ -370,7 +338,7 @@ void SceneBaker::emit_textures() {
              scene_.textures[scene_.sky.texture].name + ", uv).rgb; }",
          scene_.textures[scene_.sky.texture].loc);
   }
-  if (!flags_["SB_HAS_TEXTURES"]) return;
+  if (!features_.has(Feature::kTextures)) return;
   // A sampler cannot be indexed in GLSL ES 1.00 / 1.20: select it by a constant chain.
   line("vec3 sb_sample_texture(int slot, vec2 uv) {", scene_loc());
   line("  vec3 c = vec3(1.0);", scene_loc());
@@ -393,13 +361,14 @@ void SceneBaker::emit_color_mode() {
          mode.loc);
     return;
   }
-  line("uniform int cfg_color_mode;", mode.loc);
-  out_.live_settings.push_back("cfg_color_mode");
-  out_.uniforms.push_back({"cfg_color_mode", "int", "setting"});
+  const std::string uniform = sbrt::setting_uniform(sbrt::Setting::kColorMode);
+  line("uniform int " + uniform + ";", mode.loc);
+  out_.live_settings.push_back(uniform);
+  out_.uniforms.push_back({uniform, "int", "setting"});
   line("vec3 sb_apply_color_mode(vec3 c) {", mode.loc);
   line("  vec3 r = c;", mode.loc);
   for (int i = 1; i < 5; ++i) {
-    line("  if (cfg_color_mode == " + std::to_string(i) + ") r = c." + kSwizzles[i] + ";",
+    line("  if (" + uniform + " == " + std::to_string(i) + ") r = c." + kSwizzles[i] + ";",
          mode.loc);
   }
   line("  return r;", mode.loc);
@@ -418,22 +387,18 @@ std::vector<SourceLine> SceneBaker::generate() {
   line("uniform vec3 u_eye;", scene_.camera.loc);
   out_.uniforms.push_back({"u_eye", "vec3", "camera"});
   emit_settings();
-  collect_objects();
-  if (flags_["SB_HAS_MOVING"]) {
+  emit_counts();
+  if (features_.has(Feature::kMoving)) {
     line("uniform float u_time;", at);
     out_.uniforms.push_back({"u_time", "float", "time"});
   }
-  emit_geometry();
+  emit_spheres();
+  emit_surfaces();
   emit_materials();
   emit_lights_and_glow();
   emit_textures();
   emit_color_mode();
   return lines_;
-}
-
-int trace_steps(const FeatureFlags& flags, int max_depth) {
-  // A ray tree of depth D has at most 2^D - 1 segments when surfaces split rays.
-  return flags.at("SB_HAS_GLASS") ? (1 << max_depth) - 1 : max_depth;
 }
 
 }  // namespace
@@ -467,10 +432,11 @@ std::string glsl_float(double v) {
 std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,
                                       Diagnostics& diags) {
   BakedShader out;
-  SceneBaker baker(scene, options, out);
+  const SceneLayout layout = layout_scene(scene);
+  SceneBaker baker(scene, layout, options, out);
   std::vector<SourceLine> generated = baker.generate();
-  out.features = baker.flags();
-  out.trace_steps = trace_steps(out.features, out.max_depth);
+  out.features = baker.features();
+  out.trace_steps = layout.trace_steps;
   out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));
   if (options.table_functions) {
     // The scene loops stay loops too; their bound is the longest table's length.
@@ -483,8 +449,9 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
     if (name == "scene") return generated;
     return std::nullopt;
   };
-  auto frag = preprocess(options.shader_dir / "tracer.frag", out.features, vi, diags);
-  auto vert = preprocess(options.shader_dir / "quad.vert", out.features, vi, diags);
+  const FeatureFlags flags = out.features.flags();
+  auto frag = preprocess(options.shader_dir / "tracer.frag", flags, vi, diags);
+  auto vert = preprocess(options.shader_dir / "quad.vert", flags, vi, diags);
   if (!frag || !vert) return std::nullopt;
   SourceLoc version_loc{(options.shader_dir / "tracer.frag").string(), 1, 0};
   out.fragment.lines.push_back({"#version 450", version_loc});

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "pipeline/features.h"
 #include "pipeline/preprocess.h"
 #include "scene/scene.h"
 
@@ -28,7 +29,7 @@ struct SamplerBinding {
 struct BakedShader {
   SourceText fragment;  // #version 450, OpenGL semantics
   SourceText vertex;
-  FeatureFlags features;
+  FeatureSet features;
   std::vector<UniformInfo> uniforms;  // both stages, in binding order
   std::vector<SamplerBinding> samplers;
   std::vector<std::string> live_settings;

@@ -103,20 +103,7 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
 }
 
 std::vector<std::string> kept_features(const BakedShader& baked) {
-  static const std::pair<const char*, const char*> kNames[] = {
-      {"SB_HAS_SPHERES", "spheres"},     {"SB_HAS_MOVING", "moving_objects"},
-      {"SB_HAS_PLANES", "planes"},       {"SB_HAS_DISCS", "discs"},
-      {"SB_HAS_TRIANGLES", "triangles"}, {"SB_HAS_TORUS", "torus"},
-      {"SB_HAS_TEXTURES", "textures"},   {"SB_HAS_NORMAL_MAPS", "normal_maps"},
-      {"SB_HAS_SKY_TEXTURE", "skybox"},  {"SB_HAS_GLASS", "glass"},
-      {"SB_HAS_METAL", "metal"},         {"SB_HAS_GLOW", "glow"},
-      {"SB_SHADOWS", "shadows"}};
-  std::vector<std::string> out;
-  for (const auto& [flag, name] : kNames) {
-    auto it = baked.features.find(flag);
-    if (it != baked.features.end() && it->second) out.push_back(name);
-  }
-  return out;
+  return baked.features.manifest_names();
 }
 
 }  // namespace sb

@@ -29,6 +29,8 @@
 #include "core/fsutil.h"
 #include "render/render.h"
 #include "runtime/camera.h"
+#include "runtime/live_settings.h"
+#include "scene/scene_layout.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -350,73 +352,24 @@ struct RefHit {  // common.glsl's Hit
   dvec3 tangent{1.0, 0.0, 0.0};
 };
 
-struct MovingSphere {
-  dvec4 base;  // centre, radius
-  dvec4 u;     // axis, omega
-  dvec4 v;     // axis, phase
-  int material;
-};
-
-struct PlaneRow {
-  dvec4 plane;
-  dvec4 u, v;
-  int material;
-};
-
-struct DiscRow {
-  dvec4 disc;
-  dvec3 normal;
-  int material;
-};
-
-struct TriangleRow {
-  dvec3 v0, e1, e2;
-  int material;
-};
-
-struct TorusRow {
-  dvec3 centre;
-  dmat3 frame;
-  dvec2 radii;
-  int material;
-};
-
 struct Texture {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
 };
 
-// The scene as bake.cpp lays it out: the same tables in the same order (ties between equal t
-// go to the earlier object, as in the shader's `t < hit.t`).
+// The scene as the baker lays it out (layout_scene: the same rows in the same order), its
+// textures, and its settings.
 struct RefScene {
-  std::vector<dvec4> spheres;
-  std::vector<int> sphere_mat;
-  std::size_t sphere_casters = 0;
-  std::vector<MovingSphere> moving;
-  std::size_t moving_casters = 0;
-  std::vector<PlaneRow> planes;
-  std::vector<DiscRow> discs;
-  std::vector<TriangleRow> tris;
-  std::vector<TorusRow> tori;
-  std::vector<dvec4> glow_sphere, glow_color;
+  SceneLayout layout;
   const Scene* scene = nullptr;
   std::vector<Texture> textures;  // by scene texture index; empty when unused
   // Settings, resolved as the baked shader resolves them: pinned values, or the live
   // uniform's value.
   bool shadows = true, glow = true, normal_maps = true;
-  int depth = 8;
-  int stack_size = 8;
-  int trace_steps = 8;
+  int depth = sbrt::kMaxDepth;
   ColorMode color_mode = ColorMode::RGB;
   double time = 0.0;
 };
-
-// bake.cpp's orthonormal_basis.
-void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
-  dvec3 helper = std::abs(n.y) < 0.9 ? dvec3(0.0, 1.0, 0.0) : dvec3(1.0, 0.0, 0.0);
-  *u = glm::normalize(glm::cross(helper, n));
-  *v = glm::cross(n, *u);
-}
 
 // Generating the demo textures takes longer than a small reference render: keep them.
 const Image& cached_texture(TextureKind kind, int width, int height) {
@@ -429,110 +382,55 @@ const Image& cached_texture(TextureKind kind, int width, int height) {
   return it->second;
 }
 
-RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overrides, double time) {
-  RefScene s;
-  s.scene = &scene;
-  s.time = time;
-  auto casts = [&](int m) { return scene.materials[m].kind != MaterialKind::Emissive; };
-  std::vector<const Object*> spheres, emissive, moving, moving_emissive;
-  for (const auto& o : scene.objects) {
-    switch (o.type) {
-      case ObjectType::Sphere: {
-        bool is_moving = o.motion.type != MotionType::None;
-        auto& list = casts(o.material) ? (is_moving ? moving : spheres)
-                                       : (is_moving ? moving_emissive : emissive);
-        list.push_back(&o);
-        break;
-      }
-      case ObjectType::Plane: {
-        dvec3 u, v;
-        orthonormal_basis(o.normal, &u, &v);
-        s.planes.push_back({dvec4(o.normal, glm::dot(o.normal, o.point)),
-                            dvec4(u * o.uv_scale, -glm::dot(u, o.point) * o.uv_scale),
-                            dvec4(v * o.uv_scale, -glm::dot(v, o.point) * o.uv_scale), o.material});
-        break;
-      }
-      case ObjectType::Disc:
-        s.discs.push_back({dvec4(o.centre, o.radius), o.normal, o.material});
-        break;
-      case ObjectType::Torus: {
-        dvec3 x, y;
-        orthonormal_basis(o.normal, &x, &y);
-        s.tori.push_back(
-            {o.centre, dmat3(x, y, o.normal), dvec2(o.major_radius, o.minor_radius), o.material});
-        break;
-      }
-      case ObjectType::Triangle:
-        s.tris.push_back({o.vertices[0], o.vertices[1] - o.vertices[0],
-                          o.vertices[2] - o.vertices[0], o.material});
-        break;
-      case ObjectType::Box: {
-        for (const auto& t : box_triangles(o)) {
-          s.tris.push_back({t[0], t[1] - t[0], t[2] - t[0], o.material});
-        }
-        break;
-      }
-    }
-  }
-  s.sphere_casters = spheres.size();
-  s.moving_casters = moving.size();
-  spheres.insert(spheres.end(), emissive.begin(), emissive.end());
-  moving.insert(moving.end(), moving_emissive.begin(), moving_emissive.end());
-  for (const Object* o : spheres) {
-    s.spheres.push_back(dvec4(o->centre, o->radius));
-    s.sphere_mat.push_back(o->material);
-  }
-  for (const Object* o : moving) {
-    s.moving.push_back({dvec4(o->motion.base, o->radius), dvec4(o->motion.u, o->motion.omega),
-                        dvec4(o->motion.v, o->motion.phase), o->material});
-  }
-
+// The settings as the baked shader resolves them: the pinned value, or the live uniform's (the
+// scene's value unless the request overrides it).
+void resolve_settings(const Scene& scene, const std::map<std::string, int>& overrides,
+                      RefScene* s) {
   const Settings& st = scene.settings;
   std::map<std::string, int> live = scene_setting_values(scene);
   for (const auto& [k, v] : overrides) {
     if (live.count(k)) live[k] = v;
   }
-  auto boolean = [&](const Setting<bool>& setting, const char* name) {
-    return setting.live ? live[name] != 0 : setting.value;
+  auto uniform = [&](sbrt::Setting which) { return live[sbrt::setting_uniform(which)]; };
+  auto boolean = [&](const Setting<bool>& setting, sbrt::Setting which) {
+    return setting.live ? uniform(which) != 0 : setting.value;
   };
-  s.shadows = boolean(st.shadows, "cfg_shadows");
-  bool glow_feature = st.glow.live || st.glow.value;
-  s.glow = boolean(st.glow, "cfg_glow");
-  bool normal_map_feature = st.normal_maps.live || st.normal_maps.value;
-  s.normal_maps = boolean(st.normal_maps, "cfg_normal_maps");
-  s.depth = st.max_depth.live ? live["cfg_depth"] : st.max_depth.value;
-  s.stack_size = st.max_depth.live ? 8 : st.max_depth.value;
-  s.color_mode =
-      st.color_mode.live ? static_cast<ColorMode>(live["cfg_color_mode"]) : st.color_mode.value;
-  bool glass = false;
-  for (const auto& m : scene.materials) glass = glass || m.kind == MaterialKind::Glass;
-  s.trace_steps = glass ? (1 << s.stack_size) - 1 : s.stack_size;
+  s->shadows = boolean(st.shadows, sbrt::Setting::kShadows);
+  s->glow = boolean(st.glow, sbrt::Setting::kGlow);
+  s->normal_maps = boolean(st.normal_maps, sbrt::Setting::kNormalMaps);
+  s->depth = st.max_depth.live ? uniform(sbrt::Setting::kDepth) : st.max_depth.value;
+  s->color_mode = st.color_mode.live ? static_cast<ColorMode>(uniform(sbrt::Setting::kColorMode))
+                                     : st.color_mode.value;
+}
 
-  if (glow_feature) {
-    for (const Object* o : spheres) {
-      const Material& m = scene.materials[o->material];
-      if (!m.glow) continue;
-      s.glow_sphere.push_back(dvec4(o->centre, o->radius));
-      s.glow_color.push_back(dvec4(m.glow->color, m.glow->extent));
-    }
-  }
-
-  // The textures the shader samples: materials' colour maps, normal maps when the feature is
-  // in, and the sky.
+// The textures the shader samples: materials' colour maps, normal maps when the feature is
+// in, and the sky.
+void load_textures(const Scene& scene, RefScene* s) {
+  const Setting<bool>& normal_maps = scene.settings.normal_maps;
+  const bool normal_map_feature = normal_maps.live || normal_maps.value;
   std::vector<bool> used(scene.textures.size(), false);
   for (const auto& m : scene.materials) {
     if (m.texture >= 0) used[m.texture] = true;
     if (normal_map_feature && m.normal_map >= 0) used[m.normal_map] = true;
   }
   if (scene.sky.texture >= 0) used[scene.sky.texture] = true;
-  s.textures.resize(scene.textures.size());
+  s->textures.resize(scene.textures.size());
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     if (!used[i]) continue;
     auto kind = texture_kind_from_name(scene.textures[i].generator);
     if (!kind) continue;
     const Image& img = cached_texture(*kind, scene.textures[i].width, scene.textures[i].height);
-    s.textures[i] = {img.width, img.height, img.rgba};
+    s->textures[i] = {img.width, img.height, img.rgba};
   }
+}
+
+RefScene build_scene(const Scene& scene, const std::map<std::string, int>& overrides, double time) {
+  RefScene s;
+  s.layout = layout_scene(scene);
+  s.scene = &scene;
+  s.time = time;
+  resolve_settings(scene, overrides, &s);
+  load_textures(scene, &s);
   return s;
 }
 
@@ -561,7 +459,7 @@ dvec3 sample_bilinear(const Texture& t, const dvec2& uv) {
 
 class Tracer {
  public:
-  explicit Tracer(const RefScene& s) : s_(s) {}
+  explicit Tracer(const RefScene& s) : s_(s), l_(s.layout) {}
   dvec3 trace(Ray primary) const;
   dvec3 apply_color_mode(const dvec3& c) const;
 
@@ -579,6 +477,7 @@ class Tracer {
     return sample_bilinear(s_.textures[texture], uv);
   }
   const RefScene& s_;
+  const SceneLayout& l_;
 };
 
 // textures.glsl: sb_direction_uv
@@ -622,7 +521,7 @@ dvec3 fresnel_conductor(double cos_theta, const dvec3& n, const dvec3& k) {
 
 // scene.glsl: sb_moving_sphere
 dvec4 Tracer::moving_sphere(std::size_t i) const {
-  const MovingSphere& m = s_.moving[i];
+  const MovingSphereRow& m = l_.moving[i];
   double angle = m.u.w * s_.time + m.v.w;
   return dvec4(dvec3(m.base) + dvec3(m.u) * std::cos(angle) + dvec3(m.v) * std::sin(angle),
                m.base.w);
@@ -646,16 +545,16 @@ RefHit Tracer::find_closest(const Ray& ray) const {
     hit = RefHit{t, normal, material, uv, tangent};
     sphere_hit = false;
   };
-  for (std::size_t i = 0; i < s_.spheres.size(); ++i) {
-    double t = ref::hit_sphere(ray, s_.spheres[i], t_min);
-    if (t < hit.t) record_sphere(t, s_.spheres[i], s_.sphere_mat[i]);
+  for (const SphereRow& sp : l_.spheres) {
+    double t = ref::hit_sphere(ray, sp.sphere, t_min);
+    if (t < hit.t) record_sphere(t, sp.sphere, sp.material);
   }
-  for (std::size_t i = 0; i < s_.moving.size(); ++i) {
+  for (std::size_t i = 0; i < l_.moving.size(); ++i) {
     dvec4 sphere = moving_sphere(i);
     double t = ref::hit_sphere(ray, sphere, t_min);
-    if (t < hit.t) record_sphere(t, sphere, s_.moving[i].material);
+    if (t < hit.t) record_sphere(t, sphere, l_.moving[i].material);
   }
-  for (const PlaneRow& pl : s_.planes) {
+  for (const PlaneRow& pl : l_.planes) {
     double t = ref::hit_plane(ray, pl.plane, t_min);
     if (t < hit.t) {
       dvec3 p = ray.origin + t * ray.dir;
@@ -663,18 +562,18 @@ RefHit Tracer::find_closest(const Ray& ray) const {
       record(t, dvec3(pl.plane), pl.material, uv, glm::normalize(dvec3(pl.u)));
     }
   }
-  for (const DiscRow& d : s_.discs) {
+  for (const DiscRow& d : l_.discs) {
     double t = ref::hit_disc(ray, d.disc, d.normal, t_min);
     if (t < hit.t) record(t, d.normal, d.material, dvec2(0.0), dvec3(1.0, 0.0, 0.0));
   }
-  for (const TriangleRow& tr : s_.tris) {
+  for (const TriangleRow& tr : l_.triangles) {
     double t = ref::hit_triangle(ray, tr.v0, tr.e1, tr.e2, t_min);
     if (t < hit.t) {
       dvec3 n = glm::normalize(glm::cross(tr.e1, tr.e2));
       record(t, n, tr.material, dvec2(0.0), glm::normalize(tr.e1));
     }
   }
-  for (const TorusRow& to : s_.tori) {
+  for (const TorusRow& to : l_.tori) {
     double t = ref::hit_torus(ray, to.centre, to.frame, to.radii.x, to.radii.y, t_min);
     if (t < hit.t) {
       dvec3 n =
@@ -694,22 +593,22 @@ RefHit Tracer::find_closest(const Ray& ray) const {
 // scene.glsl: sb_occluded
 bool Tracer::occluded(const Ray& ray, double max_t) const {
   bool blocked = false;
-  for (std::size_t i = 0; i < s_.sphere_casters; ++i) {
-    blocked = blocked || ref::hit_sphere(ray, s_.spheres[i], 0.0) < max_t;
+  for (std::size_t i = 0; i < l_.sphere_casters; ++i) {
+    blocked = blocked || ref::hit_sphere(ray, l_.spheres[i].sphere, 0.0) < max_t;
   }
-  for (std::size_t i = 0; i < s_.moving_casters; ++i) {
+  for (std::size_t i = 0; i < l_.moving_casters; ++i) {
     blocked = blocked || ref::hit_sphere(ray, moving_sphere(i), 0.0) < max_t;
   }
-  for (const PlaneRow& pl : s_.planes) {
+  for (const PlaneRow& pl : l_.planes) {
     blocked = blocked || ref::hit_plane(ray, pl.plane, 0.0) < max_t;
   }
-  for (const DiscRow& d : s_.discs) {
+  for (const DiscRow& d : l_.discs) {
     blocked = blocked || ref::hit_disc(ray, d.disc, d.normal, 0.0) < max_t;
   }
-  for (const TriangleRow& tr : s_.tris) {
+  for (const TriangleRow& tr : l_.triangles) {
     blocked = blocked || ref::hit_triangle(ray, tr.v0, tr.e1, tr.e2, 0.0) < max_t;
   }
-  for (const TorusRow& to : s_.tori) {
+  for (const TorusRow& to : l_.tori) {
     blocked =
         blocked || ref::hit_torus(ray, to.centre, to.frame, to.radii.x, to.radii.y, 0.0) < max_t;
   }
@@ -747,9 +646,9 @@ dvec3 Tracer::shade(const Ray& ray, const dvec3& p, const dvec3& n, const Materi
 // shading.glsl: sb_glow
 dvec3 Tracer::glow(const Ray& ray, double hit_t) const {
   dvec3 g(0.0);
-  for (std::size_t i = 0; i < s_.glow_sphere.size(); ++i) {
-    const dvec4& gs = s_.glow_sphere[i];
-    const dvec4& gc = s_.glow_color[i];
+  for (const GlowRow& row : l_.glows) {
+    const dvec4& gs = row.sphere;
+    const dvec4& gc = row.color;
     dvec3 to_centre = dvec3(gs) - ray.origin;
     double t_close = glm::dot(to_centre, ray.dir);
     if (t_close > 0.0 && t_close < hit_t + gs.w) {
@@ -773,10 +672,10 @@ dvec3 Tracer::trace(Ray primary) const {
   Ray ray = primary;
   dvec3 coeff(1.0);
   int level = 1;
-  std::vector<Pending> stack(static_cast<std::size_t>(s_.stack_size),
+  std::vector<Pending> stack(static_cast<std::size_t>(l_.stack_size),
                              Pending{Ray{}, dvec3(0.0), 0});
   int stack_size = 0;
-  for (int step = 0; step < s_.trace_steps; step++) {
+  for (int step = 0; step < l_.trace_steps; step++) {
     bool alive = false;
     RefHit hit = find_closest(ray);
     if (s_.glow) color += coeff * glow(ray, hit.t);
@@ -809,7 +708,7 @@ dvec3 Tracer::trace(Ray primary) const {
             dvec3 fresnel = fresnel_schlick(cos_f, dvec3(f0 * f0));
             Pending next{Ray{ref::offset_origin(p, -n, ray.origin), glm::normalize(refracted)},
                          coeff * (dvec3(1.0) - fresnel) * albedo, level};
-            if (stack_size < s_.stack_size) stack[static_cast<std::size_t>(stack_size)] = next;
+            if (stack_size < l_.stack_size) stack[static_cast<std::size_t>(stack_size)] = next;
             stack_size++;
             coeff *= fresnel;
           }
@@ -822,7 +721,7 @@ dvec3 Tracer::trace(Ray primary) const {
     if (!alive) {
       if (stack_size == 0) break;
       stack_size--;
-      if (stack_size < s_.stack_size) {
+      if (stack_size < l_.stack_size) {
         const Pending& top = stack[static_cast<std::size_t>(stack_size)];
         ray = top.ray;
         coeff = top.coeff;
@@ -864,8 +763,9 @@ std::optional<ReferenceResult> render_reference(const ReferenceRequest& request,
     return std::nullopt;
   }
   for (const auto& [name, value] : request.settings) {
-    if (name == "cfg_depth" && (value < 1 || value > 8)) {
-      diags.error({}, "reference: depth must be in 1..8, got " + std::to_string(value));
+    if (name == sbrt::setting_uniform(sbrt::Setting::kDepth) && !sbrt::depth_in_range(value)) {
+      diags.error({}, "reference: depth must be in " + sbrt::depth_range() + ", got " +
+                          std::to_string(value));
       return std::nullopt;
     }
   }

@@ -1,0 +1,134 @@
+#include "scene/scene_layout.h"
+
+#include <cmath>
+
+#include "runtime/live_settings.h"
+
+namespace sb {
+namespace {
+
+using glm::dvec3;
+using glm::dvec4;
+
+bool casts_shadow(const Scene& scene, const Object& o) {
+  return scene.materials[o.material].kind != MaterialKind::Emissive;
+}
+
+// Rows for the objects matching `keep`, casters first; returns the number of casters.
+template <typename Row, typename Keep, typename MakeRow>
+std::size_t casters_first(const Scene& scene, Keep keep, MakeRow make_row, std::vector<Row>* rows) {
+  std::vector<Row> emissive;
+  for (const Object& o : scene.objects) {
+    if (!keep(o)) continue;
+    (casts_shadow(scene, o) ? *rows : emissive).push_back(make_row(o));
+  }
+  std::size_t casters = rows->size();
+  rows->insert(rows->end(), emissive.begin(), emissive.end());
+  return casters;
+}
+
+void add_spheres(const Scene& scene, SceneLayout* out) {
+  auto is_static = [](const Object& o) {
+    return o.type == ObjectType::Sphere && o.motion.type == MotionType::None;
+  };
+  auto is_moving = [](const Object& o) {
+    return o.type == ObjectType::Sphere && o.motion.type != MotionType::None;
+  };
+  out->sphere_casters = casters_first(
+      scene, is_static,
+      [](const Object& o) {
+        return SphereRow{dvec4(o.centre, o.radius), o.material, o.loc};
+      },
+      &out->spheres);
+  out->moving_casters = casters_first(
+      scene, is_moving,
+      [](const Object& o) {
+        const Motion& m = o.motion;
+        return MovingSphereRow{dvec4(m.base, o.radius), dvec4(m.u, m.omega), dvec4(m.v, m.phase),
+                               o.material, o.loc};
+      },
+      &out->moving);
+}
+
+PlaneRow plane_row(const Object& o) {
+  dvec3 u, v;
+  orthonormal_basis(o.normal, &u, &v);
+  return {dvec4(o.normal, glm::dot(o.normal, o.point)),
+          dvec4(u * o.uv_scale, -glm::dot(u, o.point) * o.uv_scale),
+          dvec4(v * o.uv_scale, -glm::dot(v, o.point) * o.uv_scale), o.material, o.loc};
+}
+
+TorusRow torus_row(const Object& o) {
+  dvec3 x, y;
+  orthonormal_basis(o.normal, &x, &y);
+  return {o.centre, glm::dmat3(x, y, o.normal), glm::dvec2(o.major_radius, o.minor_radius),
+          o.material, o.loc};
+}
+
+TriangleRow triangle_row(const std::array<dvec3, 3>& v, const Object& o) {
+  return {v[0], v[1] - v[0], v[2] - v[0], o.material, o.loc};
+}
+
+// Planes, discs, triangles (boxes as theirs) and tori, in scene order.
+void add_surfaces(const Scene& scene, SceneLayout* out) {
+  for (const Object& o : scene.objects) {
+    switch (o.type) {
+      case ObjectType::Sphere:
+        break;
+      case ObjectType::Plane:
+        out->planes.push_back(plane_row(o));
+        break;
+      case ObjectType::Disc:
+        out->discs.push_back({dvec4(o.centre, o.radius), o.normal, o.material, o.loc});
+        break;
+      case ObjectType::Triangle:
+        out->triangles.push_back(triangle_row(o.vertices, o));
+        break;
+      case ObjectType::Box:
+        for (const auto& tri : box_triangles(o)) out->triangles.push_back(triangle_row(tri, o));
+        break;
+      case ObjectType::Torus:
+        out->tori.push_back(torus_row(o));
+        break;
+    }
+  }
+}
+
+void add_glows(const Scene& scene, SceneLayout* out) {
+  const Setting<bool>& glow = scene.settings.glow;
+  if (!glow.live && !glow.value) return;
+  for (const SphereRow& s : out->spheres) {
+    const Material& m = scene.materials[s.material];
+    if (m.glow)
+      out->glows.push_back({s.sphere, dvec4(m.glow->color, m.glow->extent), s.loc, m.loc});
+  }
+}
+
+}  // namespace
+
+bool uses_material(const Scene& scene, MaterialKind kind) {
+  for (const Material& m : scene.materials) {
+    if (m.kind == kind) return true;
+  }
+  return false;
+}
+
+void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
+  dvec3 helper = std::abs(n.y) < 0.9 ? dvec3(0.0, 1.0, 0.0) : dvec3(1.0, 0.0, 0.0);
+  *u = glm::normalize(glm::cross(helper, n));
+  *v = glm::cross(n, *u);
+}
+
+SceneLayout layout_scene(const Scene& scene) {
+  SceneLayout out;
+  add_spheres(scene, &out);
+  add_surfaces(scene, &out);
+  add_glows(scene, &out);
+  const Setting<int>& depth = scene.settings.max_depth;
+  out.stack_size = depth.live ? sbrt::kMaxDepth : depth.value;
+  out.trace_steps =
+      uses_material(scene, MaterialKind::Glass) ? (1 << out.stack_size) - 1 : out.stack_size;
+  return out;
+}
+
+}  // namespace sb

@@ -1,0 +1,106 @@
+// The scene as the tracer reads it: one row of double-precision numbers per object and per
+// kind, in the order the shader's loops visit them. The baker prints these rows as GLSL
+// constants (rounded to float32 there) and the float64 reference traces them as they are, so
+// both see the same objects in the same order (ties between equal t go to the earlier row,
+// as in the shader's `t < hit.t`). A new primitive gets its row here, once.
+//
+// The layout is a plain struct of per-kind row vectors so that a later stage (a BVH) may
+// reorder the rows; within spheres and moving spheres it must keep the casters first.
+#pragma once
+
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "scene/scene.h"
+
+namespace sb {
+
+// A sphere: (centre, radius).
+struct SphereRow {
+  glm::dvec4 sphere{0.0};
+  int material = 0;
+  SourceLoc loc;
+};
+
+// A sphere on a path: centre(t) = base.xyz + u.xyz cos(u.w t + v.w) + v.xyz sin(u.w t + v.w).
+struct MovingSphereRow {
+  glm::dvec4 base{0.0};  // path centre, radius
+  glm::dvec4 u{0.0};     // first axis, omega
+  glm::dvec4 v{0.0};     // second axis, phase
+  int material = 0;
+  SourceLoc loc;
+};
+
+// A plane dot(n, p) = d as (n, d), and its texture axes: uv = (dot(p, u.xyz) + u.w,
+// dot(p, v.xyz) + v.w), scaled by the plane's uv_scale and measured from its point, so the
+// coordinates move with the scene (and do not depend on where its origin is).
+struct PlaneRow {
+  glm::dvec4 plane{0.0};
+  glm::dvec4 u{0.0}, v{0.0};
+  int material = 0;
+  SourceLoc loc;
+};
+
+struct DiscRow {
+  glm::dvec4 disc{0.0};  // centre, radius
+  glm::dvec3 normal{0.0, 1.0, 0.0};
+  int material = 0;
+  SourceLoc loc;
+};
+
+// A triangle as its first vertex and two edges (v1 - v0, v2 - v0); boxes arrive here as the
+// 12 triangles of box_triangles().
+struct TriangleRow {
+  glm::dvec3 v0{0.0}, e1{0.0}, e2{0.0};
+  int material = 0;
+  SourceLoc loc;
+};
+
+struct TorusRow {
+  glm::dvec3 centre{0.0};
+  glm::dmat3 frame{1.0};        // columns: local x, local y, symmetry axis
+  glm::dvec2 radii{1.0, 0.25};  // major, minor
+  int material = 0;
+  SourceLoc loc;
+};
+
+// A glowing static sphere's halo: the sphere, and its glow colour and extent.
+struct GlowRow {
+  glm::dvec4 sphere{0.0};
+  glm::dvec4 color{0.0};  // colour, extent
+  SourceLoc sphere_loc;   // the object
+  SourceLoc color_loc;    // its material
+};
+
+struct SceneLayout {
+  // Casters (non-emissive) first, emissives after them: shadow loops stop at the count.
+  std::vector<SphereRow> spheres;
+  std::size_t sphere_casters = 0;
+  std::vector<MovingSphereRow> moving;
+  std::size_t moving_casters = 0;
+  std::vector<PlaneRow> planes;
+  std::vector<DiscRow> discs;
+  std::vector<TriangleRow> triangles;
+  std::vector<TorusRow> tori;
+  // In static-sphere order; none when the scene pins glow off.
+  std::vector<GlowRow> glows;
+  // The deepest ray level the shader can trace (the trace stack's size): a live depth may be
+  // raised up to the runtime's limit, so it needs the largest stack.
+  int stack_size = 8;
+  // The trace loop's bound: a ray tree of depth D has at most 2^D - 1 segments when surfaces
+  // split rays (glass), D otherwise.
+  int trace_steps = 8;
+};
+
+SceneLayout layout_scene(const Scene& scene);
+
+// Whether any material of the scene is of this kind.
+bool uses_material(const Scene& scene, MaterialKind kind);
+
+// Two unit vectors spanning the plane orthogonal to the unit vector n (a plane's texture
+// axes, a torus's local x and y).
+void orthonormal_basis(const glm::dvec3& n, glm::dvec3* u, glm::dvec3* v);
+
+}  // namespace sb
