@@ -140,7 +140,7 @@ void set_origin(Scene& scene, const glm::dvec3& world_origin);
 std::optional<Scene> load_scene(const std::filesystem::path& path, Diagnostics& diags);
 
 // A box as the 12 triangles the tracer draws (two per face, wound outwards), vertices in
-// order. The baker and the float64 reference both use it, so they trace the same triangles.
+// order. The scene layout's triangle rows come from it (scene_layout.h).
 std::array<std::array<glm::dvec3, 3>, 12> box_triangles(const Object& box);
 std::optional<Scene> parse_scene(const std::string& text, const std::string& file,
                                  Diagnostics& diags);
