@@ -12,6 +12,7 @@ add_library(shaderbake_core STATIC
   scene/scene.cpp
   scene/scene_layout.cpp
   scene/textures.cpp
+  scene/bvh.cpp
   # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
   pipeline/target.cpp
   pipeline/features.cpp

@@ -7,6 +7,7 @@
 
 #include "core/version.h"
 #include "runtime/live_settings.h"
+#include "scene/bvh.h"
 #include "scene/scene_layout.h"
 
 namespace sb {
@@ -71,6 +72,11 @@ class SceneBaker {
   void emit_count(const char* name, std::size_t n);
   void emit_count(const char* name, std::size_t n, Feature feature);
   void emit_counts();
+  std::vector<BvhPrimitive> bvh_primitives() const;
+  void choose_acceleration();
+  void reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims);
+  double flat_key(const BvhPrimitive& p) const;
+  void emit_hierarchy();
   void emit_spheres();
   void emit_surfaces();
   void emit_materials();
@@ -84,11 +90,13 @@ class SceneBaker {
   SourceLoc or_scene(const SourceLoc& loc) const { return loc.file.empty() ? scene_loc() : loc; }
 
   const Scene& scene_;
-  const SceneLayout& layout_;
+  SceneLayout layout_;  // a copy: a BVH reorders its rows into leaf order
   const BakeOptions& options_;
   BakedShader& out_;
   FeatureSet features_;
   std::vector<SourceLine> lines_;
+  std::optional<BvhTree> bvh_;
+  std::vector<dvec4> bvh_keys_;     // per leaf: its objects' places in the flat loops' order
   std::vector<int> used_textures_;  // scene texture index per sampler slot
   std::size_t longest_table_ = 0;
 };
@@ -146,7 +154,7 @@ void SceneBaker::emit_counts() {
   bool shadows = features_.has(Feature::kShadows);
   emit_count("SB_NUM_SPHERES", l.spheres.size(), Feature::kSpheres);
   emit_count("SB_NUM_SPHERE_CASTERS", shadows ? l.sphere_casters : 0, Feature::kSphereCasters);
-  if (options_.table_functions) {
+  if (options_.table_functions && !bvh_) {
     auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
     emit_count("SB_NUM_SPHERE_GROUPS", groups(l.spheres.size()), Feature::kGroupedSpheres);
     // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
@@ -158,6 +166,182 @@ void SceneBaker::emit_counts() {
   emit_count("SB_NUM_DISCS", l.discs.size(), Feature::kDiscs);
   emit_count("SB_NUM_TRIANGLES", l.triangles.size(), Feature::kTriangles);
   emit_count("SB_NUM_TORI", l.tori.size(), Feature::kTorus);
+}
+
+// The leaf kinds of shaders_src/bvh.glsl (SB_BVH_SPHERE ...): one per table, the emissive
+// spheres apart because they cast no shadow.
+enum BvhKind { kSphere = 1, kEmissiveSphere, kMoving, kEmissiveMoving, kDisc, kTriangle, kTorus };
+
+// Every bounded object, in the flat loops' order, so a primitive's index is its tie-break key.
+std::vector<BvhPrimitive> SceneBaker::bvh_primitives() const {
+  const SceneLayout& l = layout_;
+  std::vector<BvhPrimitive> prims;
+  auto add = [&](const Aabb& box, int kind, std::size_t row) {
+    prims.push_back({conservative_float_box(box), kind, static_cast<int>(row)});
+  };
+  for (std::size_t i = 0; i < l.spheres.size(); ++i) {
+    const dvec4& s = l.spheres[i].sphere;
+    add(sphere_bounds(dvec3(s), s.w), i < l.sphere_casters ? kSphere : kEmissiveSphere, i);
+  }
+  for (std::size_t i = 0; i < l.moving.size(); ++i) {
+    const MovingSphereRow& m = l.moving[i];
+    Motion path;
+    path.base = dvec3(m.base);
+    path.u = dvec3(m.u);
+    path.v = dvec3(m.v);
+    add(moving_sphere_bounds(path, m.base.w), i < l.moving_casters ? kMoving : kEmissiveMoving, i);
+  }
+  for (std::size_t i = 0; i < l.discs.size(); ++i) {
+    const DiscRow& d = l.discs[i];
+    add(disc_bounds(dvec3(d.disc), d.normal, d.disc.w), kDisc, i);
+  }
+  for (std::size_t i = 0; i < l.triangles.size(); ++i) {
+    const TriangleRow& t = l.triangles[i];
+    add(triangle_bounds({t.v0, t.v0 + t.e1, t.v0 + t.e2}), kTriangle, i);
+  }
+  for (std::size_t i = 0; i < l.tori.size(); ++i) {
+    const TorusRow& t = l.tori[i];
+    add(torus_bounds(t.centre, t.frame[2], t.radii.x, t.radii.y), kTorus, i);
+  }
+  return prims;
+}
+
+// Where the flat loops meet an object: spheres, moving spheres, planes, discs, triangles, tori.
+double SceneBaker::flat_key(const BvhPrimitive& p) const {
+  const SceneLayout& l = layout_;
+  std::size_t base = 0;
+  switch (p.kind) {
+    case kTorus:
+      base += l.triangles.size();
+      [[fallthrough]];
+    case kTriangle:
+      base += l.discs.size();
+      [[fallthrough]];
+    case kDisc:
+      base += l.planes.size() + l.moving.size();
+      [[fallthrough]];
+    case kMoving:
+    case kEmissiveMoving:
+      base += l.spheres.size();
+      break;
+    default:
+      break;
+  }
+  return static_cast<double>(base + p.row);
+}
+
+void SceneBaker::emit_hierarchy() {
+  if (!bvh_) return;
+  const SourceLoc at = or_scene(scene_.acceleration.loc);
+  line("const int SB_BVH_NODES = " + std::to_string(bvh_->nodes.size()) + ";", at);
+  line("const int SB_BVH_PLANE_KEY = " +
+           std::to_string(layout_.spheres.size() + layout_.moving.size()) + ";",
+       at);
+  Table nodes{"mat3", "sb_bvh_node", {}}, keys{"vec4", "sb_bvh_keys", {}};
+  int leaf = 0;
+  for (const BvhNode& n : bvh_->nodes) {
+    int code = n.count == 0 ? 0 : n.count + 8 * n.kind + 64 * leaf++;
+    nodes.rows.push_back({"mat3(" + vec3_literal(n.box.lo) + ", " + vec3_literal(n.box.hi) +
+                              ", vec3(" + std::to_string(n.skip) + ".0, " +
+                              std::to_string(n.first) + ".0, " + std::to_string(code) + ".0))",
+                          at});
+  }
+  for (const dvec4& k : bvh_keys_) keys.rows.push_back({vec4_literal(k), at});
+  emit_table(nodes);
+  emit_table(keys);
+}
+
+// Relative cost of one intersection test per leaf kind (a sphere test is 1): the torus solves a
+// quartic. SIMD rasterisers (llvmpipe, SwiftShader) run every kind's branch of a leaf test
+// for every leaf a ray reaches, so a leaf costs the sum over the kinds in the hierarchy; the
+// flat loops pay each object's own test. Measured: pro (a torus among 110 spheres) renders
+// 3.5x slower through a BVH at glsl330, lattice100 2.5x faster.
+double kind_cost(int kind) {
+  switch (kind) {
+    case kTriangle:
+      return 1.5;
+    case kTorus:
+      return 16.0;
+    default:
+      return 1.0;
+  }
+}
+
+// "auto" takes the hierarchy where its expected cost per ray (SAH) is well below the flat
+// loops' (bvh_pays_off); "bvh" and "none" force the choice.
+void SceneBaker::choose_acceleration() {
+  std::vector<BvhPrimitive> prims = bvh_primitives();
+  Acceleration mode = scene_.acceleration.value;
+  if (mode != Acceleration::None && !prims.empty()) {
+    double flat_cost = 0.0;
+    std::vector<bool> present(kTorus + 1, false);
+    BvhOptions options;
+    options.primitive_cost = 0.0;
+    for (const BvhPrimitive& p : prims) {
+      flat_cost += kind_cost(p.kind);
+      if (!present[p.kind]) options.primitive_cost += kind_cost(p.kind);
+      present[p.kind] = true;
+    }
+    BvhTree tree = build_bvh(prims, options);
+    // The SAH weighs boxes as if rays came from outside the root box; from a camera inside it
+    // (pro) it underrates the leaves, and with a torus in the hierarchy every leaf pays the
+    // quartic: pro measured 3.5x slower through the BVH, so "auto" keeps such scenes flat.
+    bool torus_in_leaves = present[kTorus];
+    if (mode == Acceleration::Bvh ||
+        (!torus_in_leaves && bvh_pays_off(tree, prims.size(), flat_cost))) {
+      reorder_for(tree, prims);
+      bvh_ = std::move(tree);
+    }
+  }
+  features_.set(Feature::kBvh, bvh_.has_value());
+  out_.acceleration = bvh_ ? "bvh" : "flat";
+  out_.bvh_nodes = bvh_ ? static_cast<int>(bvh_->nodes.size()) : 0;
+}
+
+// The tables are rewritten in leaf order, so that a leaf's objects are consecutive rows of
+// their table; a leaf's `first` becomes its first row there. (The glow rows stay as they are:
+// they are their own table.)
+void SceneBaker::reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims) {
+  SceneLayout& l = layout_;
+  SceneLayout sorted;
+  auto append = [&](const BvhPrimitive& p) -> std::size_t {
+    auto take = [&](auto& to, const auto& from) {
+      to.push_back(from[p.row]);
+      return to.size() - 1;
+    };
+    switch (p.kind) {
+      case kSphere:
+      case kEmissiveSphere:
+        return take(sorted.spheres, l.spheres);
+      case kMoving:
+      case kEmissiveMoving:
+        return take(sorted.moving, l.moving);
+      case kDisc:
+        return take(sorted.discs, l.discs);
+      case kTriangle:
+        return take(sorted.triangles, l.triangles);
+      default:
+        return take(sorted.tori, l.tori);
+    }
+  };
+  for (BvhNode& n : tree.nodes) {
+    if (n.count == 0) continue;
+    dvec4 keys(0.0);
+    int first_row = 0;
+    for (int k = 0; k < n.count; ++k) {
+      int p = tree.order[n.first + k];
+      std::size_t row = append(prims[p]);
+      if (k == 0) first_row = static_cast<int>(row);
+      keys[k] = flat_key(prims[p]);
+    }
+    n.first = first_row;
+    bvh_keys_.push_back(keys);
+  }
+  l.spheres = std::move(sorted.spheres);
+  l.moving = std::move(sorted.moving);
+  l.discs = std::move(sorted.discs);
+  l.triangles = std::move(sorted.triangles);
+  l.tori = std::move(sorted.tori);
 }
 
 void SceneBaker::emit_spheres() {
@@ -387,6 +571,7 @@ std::vector<SourceLine> SceneBaker::generate() {
   line("uniform vec3 u_eye;", scene_.camera.loc);
   out_.uniforms.push_back({"u_eye", "vec3", "camera"});
   emit_settings();
+  choose_acceleration();
   emit_counts();
   if (features_.has(Feature::kMoving)) {
     line("uniform float u_time;", at);
@@ -394,6 +579,7 @@ std::vector<SourceLine> SceneBaker::generate() {
   }
   emit_spheres();
   emit_surfaces();
+  emit_hierarchy();
   emit_materials();
   emit_lights_and_glow();
   emit_textures();
@@ -438,6 +624,7 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
   out.features = baker.features();
   out.trace_steps = layout.trace_steps;
   out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));
+  out.max_loop_trips = std::max(out.max_loop_trips, out.bvh_nodes);
   if (options.table_functions) {
     // The scene loops stay loops too; their bound is the longest table's length.
     out.max_loop_trips = std::max(out.max_loop_trips, baker.longest_table());

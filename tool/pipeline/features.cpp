@@ -21,6 +21,9 @@ const std::array<FeatureInfo, kFeatureCount>& feature_table() {
       {Feature::kSphereCasters, "SB_HAS_SPHERE_CASTERS", nullptr},
       {Feature::kGroupedSpheres, "SB_GROUPED_SPHERES", nullptr},
       {Feature::kMovingCasters, "SB_HAS_MOVING_CASTERS", nullptr},
+      // The bounded objects are found through a baked BVH (shaders_src/bvh.glsl); the manifest
+      // records the choice as its own field, "acceleration".
+      {Feature::kBvh, "SB_HAS_BVH", nullptr},
       // The glow and normal-map settings can be on (pinned on, or live).
       {Feature::kGlowOn, "SB_GLOW_ON", nullptr},
       {Feature::kNormalMapsOn, "SB_NORMAL_MAPS_ON", nullptr},

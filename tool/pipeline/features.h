@@ -32,6 +32,7 @@ enum class Feature {
   kSphereCasters,
   kGroupedSpheres,
   kMovingCasters,
+  kBvh,
   kGlowOn,
   kNormalMapsOn,
   kMediump,
