@@ -3,7 +3,7 @@
 #
 #   shaderbake_add_variants(NAME
 #     SCENES scene.json ...          scene files; a variant is named <scene file stem>-<target>
-#     [TARGETS glsl120 ...]          default: glsl120 glsl330 glsl100es glsl300es
+#     [TARGETS glsl120 ...]          default: every target (SB_KNOWN_TARGETS below)
 #     [OUTPUT_DIR dir]               default: ${CMAKE_CURRENT_BINARY_DIR}/NAME
 #     [OPT none|size|speed]          default: speed
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
@@ -29,13 +29,19 @@ function(shaderbake_add_variants NAME)
   if(NOT SB_SCENES)
     message(FATAL_ERROR "shaderbake_add_variants(${NAME}): SCENES is required")
   endif()
+  # The tool's target table (tool/pipeline/target.cpp), in its order; target_test.cpp fails
+  # when the two disagree.
+  set(SB_KNOWN_TARGETS glsl120 glsl330 glsl100es glsl300es)
   if(NOT SB_TARGETS)
-    set(SB_TARGETS glsl120 glsl330 glsl100es glsl300es)
+    set(SB_TARGETS ${SB_KNOWN_TARGETS})
   endif()
   foreach(target IN LISTS SB_TARGETS)
-    if(NOT target MATCHES "^(glsl120|glsl330|glsl100es|glsl300es)$")
+    if(NOT target IN_LIST SB_KNOWN_TARGETS)
+      set(known ${SB_KNOWN_TARGETS})
+      list(POP_BACK known last)
+      list(JOIN known ", " known)
       message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown target \"${target}\" "
-                          "(expected glsl120, glsl330, glsl100es or glsl300es)")
+                          "(expected ${known} or ${last})")
     endif()
   endforeach()
   if(NOT SB_OUTPUT_DIR)

@@ -79,9 +79,7 @@ TEST_P(EveryTarget, LiteOutputIsValidatedAndRendersLikeTheRawMaster) {
   EXPECT_GE(d->psnr, 50.0) << format_diff(*d);
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget,
-                         ::testing::Values(Target::Glsl120, Target::Glsl330, Target::Glsl100es,
-                                           Target::Glsl300es),
+INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget, ::testing::ValuesIn(all_targets()),
                          [](const auto& info) {
                            return std::string(target_info(info.param).name);
                          });

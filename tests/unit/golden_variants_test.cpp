@@ -84,9 +84,7 @@ TEST_P(GoldenVariantsTest, GoldenPassesTheTargetsRules) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, GoldenVariantsTest,
                          ::testing::Combine(::testing::Values("lite", "pro"),
-                                            ::testing::Values(Target::Glsl120, Target::Glsl330,
-                                                              Target::Glsl100es,
-                                                              Target::Glsl300es)),
+                                            ::testing::ValuesIn(all_targets())),
                          [](const auto& info) {
                            std::string n = variant_name(info.param);
                            for (char& c : n) c = c == '-' ? '_' : c;

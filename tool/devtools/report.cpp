@@ -371,7 +371,7 @@ std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
     add(ProgramKind::Raw, Target::Glsl330, OptLevel::None, false);
     for (Target t : sw.targets[s]) {
       for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, false);
-      if (t == Target::Glsl100es) {
+      if (target_info(t).mediump_hosts) {
         for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, true);
       }
     }

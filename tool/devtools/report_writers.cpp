@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "pipeline/target.h"
+
 namespace sb {
 namespace {
 
@@ -57,11 +59,6 @@ const json* headline_config(const json& doc, const std::string& program) {
   return nullptr;
 }
 
-const std::pair<const char*, const char*> kPlatforms[] = {{"GL 2.1", "glsl120"},
-                                                          {"GL 3.3", "glsl330"},
-                                                          {"WebGL 1 / GLES 2", "glsl100es"},
-                                                          {"WebGL 2 / GLES 3", "glsl300es"}};
-
 std::vector<std::string> scene_names(const json& doc) {
   std::vector<std::string> out;
   for (const auto& p : doc["programs"]) {
@@ -99,7 +96,9 @@ std::string html_escape(const std::string& s) {
 void add_report_conclusions(json& doc) {
   json headline = json::array();
   for (const std::string& scene : scene_names(doc)) {
-    for (const auto& [platform, target] : kPlatforms) {
+    for (Target t : all_targets()) {
+      const char* platform = target_info(t).platform;
+      const char* target = target_info(t).name;
       bool in_sweep = false;
       for (const auto& p : doc["programs"]) {
         in_sweep = in_sweep || (p["scene"] == scene && p["target"] == target);

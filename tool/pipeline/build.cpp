@@ -167,9 +167,8 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       auto target = t.is_string() ? target_from_name(t.get<std::string>()) : std::nullopt;
       std::string tptr = ptr + "/targets/" + std::to_string(k);
       if (!target) {
-        diags.error(doc->loc(tptr), tptr +
-                                        ": unknown target (expected glsl120, glsl330, "
-                                        "glsl100es or glsl300es)");
+        diags.error(doc->loc(tptr),
+                    tptr + ": unknown target (expected " + target_names_text() + ")");
         return std::nullopt;
       }
       out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt});

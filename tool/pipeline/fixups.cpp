@@ -133,15 +133,17 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
                                                Diagnostics& diags) {
   const TargetInfo& info = target_info(ctx.target);
   std::string text = glsl;
-  bool legacy = ctx.target == Target::Glsl120 || ctx.target == Target::Glsl100es;
-  if (legacy && ctx.stage == Stage::Fragment) replace_all(text, "gl_FragData[0]", "gl_FragColor");
+  if (info.fragment_output == FragmentOutput::GlFragColor && ctx.stage == Stage::Fragment) {
+    replace_all(text, "gl_FragData[0]", "gl_FragColor");
+  }
   std::vector<std::string> lines = split_lines(text);
   std::erase_if(lines, [](const std::string& l) {
     return l.rfind("#extension GL_ARB_shading_language_420pack", 0) == 0;
   });
-  if (info.es && ctx.stage == Stage::Fragment) precision_fallback(lines, ctx.force_mediump);
-  if (ctx.target == Target::Glsl100es &&
-      !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
+  if (info.precision_block && ctx.stage == Stage::Fragment) {
+    precision_fallback(lines, ctx.force_mediump);
+  }
+  if (!info.general_loops && !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
     return std::nullopt;
   }
   return join_lines(lines);

@@ -86,7 +86,7 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
             {"version", version},
             {"glsl", info.version},
             {"extensions", nlohmann::json::array()},
-            {"fragment_precision", !info.es ? "default"
+            {"fragment_precision", !info.precision_block ? "default"
                                    : force_mediump
                                        ? "mediump"
                                        : "highp when GL_FRAGMENT_PRECISION_HIGH, else mediump"}}},

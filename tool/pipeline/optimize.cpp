@@ -25,10 +25,10 @@ const std::vector<std::string> kToSsa = {
     "--ssa-rewrite",
 };
 
-// Full unrolling of the loops marked [[unroll]] (GLSL ES 1.00 only: the trace stack's select
-// loops): afterwards the stack is indexed by constants and scalar replacement turns it into
-// scalars, which GLSL ES 1.00 needs (no dynamic indexing of local arrays). Scene tables are not
-// unrolled there: the baker writes them as accessor functions (bake.h, table_functions).
+// Full unrolling of the loops marked [[unroll]], for targets without dynamic indexing of local
+// arrays (GLSL ES 1.00: the trace stack's select loops): afterwards the stack is indexed by
+// constants and scalar replacement turns it into scalars. Scene tables are not unrolled there:
+// without constant arrays the baker writes them as accessor functions (bake.h, table_functions).
 const std::vector<std::string> kUnroll = {
     "--loop-unroll",
     "--ccp",
@@ -89,12 +89,12 @@ void append(std::vector<std::string>& out, const std::vector<std::string>& passe
 
 std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   std::vector<std::string> passes;
-  bool es100 = target == Target::Glsl100es;
-  // GLSL ES 1.00 needs inlining and unrolling even without optimisation: they are what make
-  // the scene tables legal there.
-  if (level == OptLevel::None && !es100) return passes;
+  // Without dynamic indexing (GLSL ES 1.00) inlining and unrolling run even without
+  // optimisation: they are what make the trace stack's indices constant there.
+  bool unroll = !target_info(target).dynamic_indexing;
+  if (level == OptLevel::None && !unroll) return passes;
   append(passes, kToSsa);
-  if (es100) append(passes, kUnroll);
+  if (unroll) append(passes, kUnroll);
   if (level == OptLevel::None) return passes;
   append(passes, kFold);
   if (level == OptLevel::Speed) append(passes, kSpeed);

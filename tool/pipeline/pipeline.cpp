@@ -32,7 +32,7 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
                                          CompiledVariant& v, Diagnostics& diags) {
   const char* label = stage_name(stage);
   SpirvCompileOptions spv;
-  spv.unroll_scene_loops = options.target == Target::Glsl100es;
+  spv.unroll_scene_loops = !target_info(options.target).dynamic_indexing;
   std::optional<SpirvModule> module;
   {
     StageTimer t(v.stage_ms, "glslang");
@@ -79,8 +79,8 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
   {
     StageTimer t(v.stage_ms, "bake");
     BakeOptions bake_options{options.shader_dir};
-    // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
-    bake_options.table_functions = options.target == Target::Glsl100es;
+    // Without constant arrays, tables become functions so that scene loops stay loops.
+    bake_options.table_functions = !target_info(options.target).constant_arrays;
     bake_options.mediump = options.force_mediump;
     baked = bake_scene(scene, bake_options, diags);
   }

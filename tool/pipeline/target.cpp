@@ -3,11 +3,69 @@
 namespace sb {
 namespace {
 
+// One row per target, in the enum's order. GLSL ES 1.00 is the odd one: its Appendix A
+// removes constant arrays, loops of any shape and dynamic indexing.
 const TargetInfo kTargets[] = {
-    {Target::Glsl120, "glsl120", 120, false, "opengl", 2, 1},
-    {Target::Glsl330, "glsl330", 330, false, "opengl", 3, 3},
-    {Target::Glsl100es, "glsl100es", 100, true, "gles", 2, 0},
-    {Target::Glsl300es, "glsl300es", 300, true, "gles", 3, 0},
+    {.target = Target::Glsl120,
+     .name = "glsl120",
+     .platform = "GL 2.1",
+     .version = 120,
+     .es = false,
+     .api = "opengl",
+     .api_major = 2,
+     .api_minor = 1,
+     .constant_arrays = true,
+     .dynamic_indexing = true,
+     .general_loops = true,
+     .appendix_a_limits = false,
+     .fragment_output = FragmentOutput::GlFragColor,
+     .precision_block = false,
+     .mediump_hosts = false},
+    {.target = Target::Glsl330,
+     .name = "glsl330",
+     .platform = "GL 3.3",
+     .version = 330,
+     .es = false,
+     .api = "opengl",
+     .api_major = 3,
+     .api_minor = 3,
+     .constant_arrays = true,
+     .dynamic_indexing = true,
+     .general_loops = true,
+     .appendix_a_limits = false,
+     .fragment_output = FragmentOutput::OutVariable,
+     .precision_block = false,
+     .mediump_hosts = false},
+    {.target = Target::Glsl100es,
+     .name = "glsl100es",
+     .platform = "WebGL 1 / GLES 2",
+     .version = 100,
+     .es = true,
+     .api = "gles",
+     .api_major = 2,
+     .api_minor = 0,
+     .constant_arrays = false,
+     .dynamic_indexing = false,
+     .general_loops = false,
+     .appendix_a_limits = true,
+     .fragment_output = FragmentOutput::GlFragColor,
+     .precision_block = true,
+     .mediump_hosts = true},
+    {.target = Target::Glsl300es,
+     .name = "glsl300es",
+     .platform = "WebGL 2 / GLES 3",
+     .version = 300,
+     .es = true,
+     .api = "gles",
+     .api_major = 3,
+     .api_minor = 0,
+     .constant_arrays = true,
+     .dynamic_indexing = true,
+     .general_loops = true,
+     .appendix_a_limits = false,
+     .fragment_output = FragmentOutput::OutVariable,
+     .precision_block = true,
+     .mediump_hosts = false},
 };
 
 }  // namespace
@@ -24,9 +82,22 @@ std::optional<Target> target_from_name(std::string_view name) {
 }
 
 const std::vector<Target>& all_targets() {
-  static const std::vector<Target> kAll = {Target::Glsl120, Target::Glsl330, Target::Glsl100es,
-                                           Target::Glsl300es};
+  static const std::vector<Target> kAll = [] {
+    std::vector<Target> all;
+    for (const auto& t : kTargets) all.push_back(t.target);
+    return all;
+  }();
   return kAll;
+}
+
+std::string target_names_text() {
+  std::string text;
+  const std::size_t n = std::size(kTargets);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) text += i + 1 == n ? " or " : ", ";
+    text += kTargets[i].name;
+  }
+  return text;
 }
 
 std::optional<OptLevel> opt_level_from_name(std::string_view name) {

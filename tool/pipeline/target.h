@@ -1,4 +1,6 @@
-// The GLSL dialects a variant can be emitted for.
+// The GLSL dialects a variant can be emitted for, and everything a stage needs to know about
+// one: the stages ask these traits, never which target it is, so a new target is one row of
+// the table in target.cpp.
 #pragma once
 
 #include <optional>
@@ -12,18 +14,48 @@ enum class Target { Glsl120, Glsl330, Glsl100es, Glsl300es };
 enum class OptLevel { None, Size, Speed };
 enum class Stage { Vertex, Fragment };
 
+// How a fragment shader writes its colour.
+enum class FragmentOutput {
+  GlFragColor,  // the built-in (GLSL 1.20, ES 1.00); SPIRV-Cross writes gl_FragData[0]
+  OutVariable,  // a declared `out vec4` (GLSL 1.30+, ES 3.00)
+};
+
 struct TargetInfo {
   Target target;
-  const char* name;  // "glsl120"
-  int version;       // 120
+  const char* name;      // "glsl120": variant names, manifests, the CLI and the CMake function
+  const char* platform;  // "GL 2.1": what the report calls the hosts it serves
+  // The language: #version and whether it is GLSL ES.
+  int version;  // 120
   bool es;
-  const char* api;           // "opengl" or "gles"
-  int api_major, api_minor;  // the oldest context that runs it
+  // The oldest context that runs it.
+  const char* api;  // "opengl" or "gles"
+  int api_major, api_minor;
+  // Constant arrays exist; without them (ES 1.00) the baker writes scene tables as functions.
+  bool constant_arrays;
+  // Local arrays may be indexed by a loop variable. Without it (Appendix A) the loops the
+  // master marks SB_UNROLL are unrolled so that every index is constant, and inlining and
+  // unrolling run at every optimisation level.
+  bool dynamic_indexing;
+  // Any loop shape. Without it (Appendix A) the fix-ups rewrite what SPIRV-Cross emits into
+  // `for (int i = C; i < C; i++)` form and refuse what they cannot.
+  bool general_loops;
+  // Validation runs glslang under the ES 1.00 Appendix A resource limits.
+  bool appendix_a_limits;
+  FragmentOutput fragment_output;
+  // The fragment shader declares its precision: highp where GL_FRAGMENT_PRECISION_HIGH says
+  // the host has it, else mediump.
+  bool precision_block;
+  // Hosts may lack highp in fragment shaders (ES 1.00; ES 3.00 requires it): the report also
+  // measures the variant compiled mediump, which is what such a host shows.
+  bool mediump_hosts;
 };
 
 const TargetInfo& target_info(Target t);
 std::optional<Target> target_from_name(std::string_view name);
+// Every target, in the table's order.
 const std::vector<Target>& all_targets();
+// "glsl120, glsl330, glsl100es or glsl300es", for messages listing what is accepted.
+std::string target_names_text();
 
 std::optional<OptLevel> opt_level_from_name(std::string_view name);
 std::string_view opt_level_name(OptLevel level);

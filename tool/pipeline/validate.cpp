@@ -101,7 +101,8 @@ bool validate_with_driver(const std::string& vertex, const std::string& fragment
 bool validate_with_glslang(const std::string& vertex, const std::string& fragment, Target target,
                            Diagnostics& diags) {
   initialize_glslang();
-  TBuiltInResource res = target == Target::Glsl100es ? appendix_a_limits() : *GetDefaultResources();
+  TBuiltInResource res =
+      target_info(target).appendix_a_limits ? appendix_a_limits() : *GetDefaultResources();
   glslang::TShader vs(EShLangVertex), fs(EShLangFragment);
   if (!parse_stage(vs, vertex, res, "vertex", diags) ||
       !parse_stage(fs, fragment, res, "fragment", diags)) {
