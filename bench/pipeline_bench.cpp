@@ -27,23 +27,20 @@
 #include "pipeline/build.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"
+#include "runtime/clock.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
-
+using sbrt::Clock;
+using sbrt::ms_since;
 struct Args {
   fs::path out = fs::path(SB_SOURCE_DIR) / "bench/results";
   int reps = 5;
   int width = 200, height = 150;
   int jobs = 2;
 };
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 std::string fmt(double v, int digits = 1) {
   char buf[64];

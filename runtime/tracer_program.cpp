@@ -3,20 +3,14 @@
 #include <stb_image.h>
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
+#include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/variant_select.h"
 
 namespace sbrt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 struct StbiFree {
   void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }

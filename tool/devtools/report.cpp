@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
 #include "render/render.h"
+#include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/osmesa_host.h"
@@ -29,12 +29,9 @@ namespace sb {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using sbrt::Clock;
+using sbrt::ms_since;
 
 sbrt::FrameState frame_state(const Scene& scene, const FramePoint& p, int w, int h, double time) {
   sbrt::FrameState s;

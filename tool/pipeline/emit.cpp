@@ -4,8 +4,7 @@
 
 namespace sb {
 
-std::optional<std::string> emit_glsl(const SpirvModule& module, Target target, Stage stage,
-                                     Diagnostics& diags) {
+std::optional<std::string> emit_glsl(const SpirvModule& module, Target target, Diagnostics& diags) {
   const TargetInfo& info = target_info(target);
   try {
     spirv_cross::CompilerGLSL compiler(module.words);
@@ -22,8 +21,7 @@ std::optional<std::string> emit_glsl(const SpirvModule& module, Target target, S
     options.fragment.default_int_precision = spirv_cross::CompilerGLSL::Options::Highp;
     options.separate_shader_objects = false;
     compiler.set_common_options(options);
-    // Varyings are matched by name on GL 2.1 / ES 2.0: keep the source names.
-    (void)stage;
+    // Varyings are matched by name on GL 2.1 / ES 2.0: SPIRV-Cross keeps the source names.
     return compiler.compile();
   } catch (const std::exception& e) {
     diags.error({}, std::string("SPIRV-Cross (") + info.name + "): " + e.what());

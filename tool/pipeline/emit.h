@@ -10,7 +10,6 @@
 
 namespace sb {
 
-std::optional<std::string> emit_glsl(const SpirvModule& module, Target target, Stage stage,
-                                     Diagnostics& diags);
+std::optional<std::string> emit_glsl(const SpirvModule& module, Target target, Diagnostics& diags);
 
 }  // namespace sb

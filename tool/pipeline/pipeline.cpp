@@ -1,36 +1,31 @@
 #include "pipeline/pipeline.h"
 
-#include <chrono>
-
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
 #include "pipeline/optimize.h"
 #include "pipeline/spirv_compile.h"
+#include "runtime/clock.h"
 
 namespace sb {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
+// Adds the time from its construction to its end to out[name].
 class StageTimer {
  public:
   StageTimer(std::map<std::string, double>& out, const char* name)
-      : out_(out), name_(name), start_(Clock::now()) {}
-  ~StageTimer() {
-    out_[name_] += std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
-  }
+      : out_(out), name_(name), start_(sbrt::Clock::now()) {}
+  ~StageTimer() { out_[name_] += sbrt::ms_since(start_); }
 
  private:
   std::map<std::string, double>& out_;
   const char* name_;
-  Clock::time_point start_;
+  sbrt::Clock::time_point start_;
 };
 
 // Runs glslang -> spirv-opt -> SPIRV-Cross -> fix-ups for one stage.
 std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
                                          const CompileOptions& options, int max_loop_trips,
                                          CompiledVariant& v, Diagnostics& diags) {
-  const char* label = stage_name(stage);
   SpirvCompileOptions spv;
   spv.unroll_scene_loops = !target_info(options.target).dynamic_indexing;
   std::optional<SpirvModule> module;
@@ -48,7 +43,7 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   std::optional<std::string> glsl;
   {
     StageTimer t(v.stage_ms, "spirv-cross");
-    glsl = emit_glsl(*optimized, options.target, stage, diags);
+    glsl = emit_glsl(*optimized, options.target, diags);
   }
   if (!glsl) return std::nullopt;
   std::optional<std::string> fixed;
@@ -66,7 +61,6 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
     set("3-optimized.spvasm", disassemble_spirv(*optimized));
     set("4-spirv-cross.glsl", *glsl);
   }
-  (void)label;
   return fixed;
 }
 

@@ -1,12 +1,12 @@
 #include "render/render.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <type_traits>
 
 #include "pipeline/source_map.h"
+#include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/egl_host.h"
@@ -16,12 +16,8 @@
 namespace sb {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
+using sbrt::Clock;
+using sbrt::ms_since;
 sbrt::FrameState frame_state(const RenderRequest& r) {
   sbrt::FrameState s;
   s.camera = sbrt::camera_look_at(glm::vec3(r.view.position), glm::vec3(r.view.target),
