@@ -59,6 +59,7 @@ add_executable(shaderbake
   cli/commands.cpp
   cli/bake_command.cpp
   cli/cli_args.cpp
+  cli/command_context.cpp
   cli/render_command.cpp
   cli/compile_command.cpp
   cli/build_command.cpp

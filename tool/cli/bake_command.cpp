@@ -1,7 +1,7 @@
 // `shaderbake bake --scene S -o OUT.frag`: the baked master (#version 450) and its source map.
-#include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/bake.h"
@@ -11,11 +11,6 @@
 namespace sb {
 namespace {
 
-int report(const Diagnostics& diags) {
-  std::cerr << format_diagnostics(diags);
-  return diags.has_errors() ? 1 : 0;
-}
-
 struct BakeArgs {
   std::string scene;
   std::string output;
@@ -23,21 +18,20 @@ struct BakeArgs {
 };
 
 int run_bake(const BakeArgs& a) {
-  Diagnostics diags;
-  auto scene = load_scene(a.scene, diags);
-  if (!scene) return report(diags);
+  CommandContext ctx;
+  auto scene = load_scene(a.scene, ctx.diags);
+  if (!scene) return ctx.report();
   BakeOptions options{a.shader_dir.empty() ? default_shader_dir()
                                            : std::filesystem::path(a.shader_dir)};
-  auto baked = bake_scene(*scene, options, diags);
-  if (!baked) return report(diags);
+  auto baked = bake_scene(*scene, options, ctx.diags);
+  if (!baked) return ctx.report();
   std::string error;
   // The source map first: a baked shader without its map could not report errors properly.
   if (!write_file_atomic(a.output + ".map.json", source_map_json(baked->fragment), &error) ||
       !write_file_atomic(a.output, baked->fragment.str(), &error)) {
-    diags.error(SourceLoc{a.output}, error);
-    return report(diags);
+    ctx.diags.error(SourceLoc{a.output}, error);
   }
-  return report(diags);
+  return ctx.report();
 }
 
 }  // namespace

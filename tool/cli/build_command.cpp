@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "pipeline/build.h"
 
@@ -20,13 +21,9 @@ struct BuildArgs {
 };
 
 int run_build(const BuildArgs& a) {
-  Diagnostics diags;
-  auto print = [&] {
-    std::cerr << format_diagnostics(diags);
-    return diags.has_errors() ? 1 : 0;
-  };
-  auto matrix = load_variant_matrix(a.matrix, diags);
-  if (!matrix) return print();
+  CommandContext ctx;
+  auto matrix = load_variant_matrix(a.matrix, ctx.diags);
+  if (!matrix) return ctx.report();
   std::vector<VariantRequest> selected;
   for (const auto& r : *matrix) {
     std::string stem = std::filesystem::path(r.scene_file).stem().string();
@@ -36,8 +33,7 @@ int run_build(const BuildArgs& a) {
     if (wanted) selected.push_back(r);
   }
   if (selected.empty()) {
-    diags.error({}, "no variant matches the names given");
-    return print();
+    return ctx.fail("no variant matches the names given");
   }
   BuildOptions options;
   options.output_dir = a.output;
@@ -45,8 +41,8 @@ int run_build(const BuildArgs& a) {
   options.depfile = a.depfile;
   options.jobs = a.jobs;
   options.validation.driver = !a.no_driver;
-  auto built = build_variants(selected, options, diags);
-  if (!built) return print();
+  auto built = build_variants(selected, options, ctx.diags);
+  if (!built) return ctx.report();
   for (const auto& v : built->variants) {
     std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes)";
     if (a.timings) {
@@ -56,7 +52,7 @@ int run_build(const BuildArgs& a) {
   }
   std::cout << built->variants.size() << " variants in " << built->wall_ms << " ms -> " << a.output
             << "/manifest.json\n";
-  return print();
+  return ctx.report();
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <sstream>
 
+#include "render/render.h"
+
 namespace sb {
+namespace {
 
 bool parse_size(const std::string& text, int* width, int* height) {
   char x = 0;
@@ -26,28 +29,59 @@ bool parse_camera(std::string text, CameraView* view) {
   return (in >> std::ws).eof();
 }
 
-std::optional<CameraView> choose_view(const Scene& scene, const std::string& view,
-                                      const std::string& camera, std::string* error) {
-  CameraView chosen = scene.camera;
-  if (!view.empty()) {
-    const CameraView* v = scene.find_view(view);
-    if (!v) {
-      *error = "the scene has no view \"" + view + "\"";
-      return std::nullopt;
+}  // namespace
+
+void add_frame_options(CLI::App* cmd, FrameArgs* args) {
+  cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
+  auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
+  cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
+  cmd->add_option("--time", args->time, "Scene time in seconds");
+  cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
+}
+
+bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error) {
+  if (parse_size(args.size, width, height)) return true;
+  *error = "--size must be WxH, e.g. 800x600";
+  return false;
+}
+
+bool resolve_camera(const FrameArgs& args, CameraView* camera, std::string* error) {
+  if (args.camera.empty() || parse_camera(args.camera, camera)) return true;
+  *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
+  return false;
+}
+
+bool resolve_view(const Scene& scene, const FrameArgs& args, CameraView* view, std::string* error) {
+  *view = scene.camera;
+  if (!args.view.empty()) {
+    const CameraView* named = scene.find_view(args.view);
+    if (!named) {
+      *error = "the scene has no view \"" + args.view + "\"";
+      return false;
     }
-    chosen = *v;
+    *view = *named;
   }
-  if (!camera.empty()) {
-    if (!parse_camera(camera, &chosen)) {
-      *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
-      return std::nullopt;
-    }
-    // --camera is given in world coordinates, as the scene file writes them; the loaded scene
-    // is measured from its origin (see set_origin).
-    chosen.position -= scene.origin;
-    chosen.target -= scene.origin;
+  if (args.camera.empty()) return true;
+  if (!resolve_camera(args, view, error)) return false;
+  view->position -= scene.origin;
+  view->target -= scene.origin;
+  return true;
+}
+
+bool resolve_size_and_view(const Scene& scene, const FrameArgs& args, int* width, int* height,
+                           CameraView* view, std::string* error) {
+  return resolve_size(args, width, height, error) && resolve_view(scene, args, view, error);
+}
+
+bool resolve_settings(const FrameArgs& args, std::map<std::string, int>* settings,
+                      std::string* error) {
+  for (const auto& s : args.sets) {
+    std::string name;
+    int value = 0;
+    if (!parse_setting_override(s, &name, &value, error)) return false;
+    (*settings)[name] = value;
   }
-  return chosen;
+  return true;
 }
 
 }  // namespace sb

@@ -1,20 +1,41 @@
-// Arguments several subcommands share: image sizes, cameras and the scene view to render.
+// Arguments several subcommands share: what frame of a scene to draw (size, camera, time, live
+// settings), as `render` and `reference` take it. Each resolve_* returns false and says why in
+// *error on a bad value, with the message the user sees.
 #pragma once
 
-#include <optional>
+#include <CLI/CLI.hpp>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
 namespace sb {
 
-// "800x600": both sides 1..8192.
-bool parse_size(const std::string& text, int* width, int* height);
-// "PX,PY,PZ:TX,TY,TZ" (':' or ',' between the two points): eye position and target.
-bool parse_camera(std::string text, CameraView* view);
-// The camera to render: --camera when given, else the named --view, else the scene's camera.
-// On a bad value returns std::nullopt and says why in *error.
-std::optional<CameraView> choose_view(const Scene& scene, const std::string& view,
-                                      const std::string& camera, std::string* error);
+struct FrameArgs {
+  std::string size = "800x600";
+  std::string view;
+  std::string camera;
+  double time = 0.0;
+  std::vector<std::string> sets;  // "shadows=off", "depth=3"
+};
+
+// Registers --size, --view, --camera, --time and --set, in that order.
+void add_frame_options(CLI::App* cmd, FrameArgs* args);
+
+// --size: "800x600", both sides 1..8192.
+bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error);
+// --camera, "PX,PY,PZ:TX,TY,TZ" (':' or ',' between the two points), in world coordinates as
+// the scene file writes them. Leaves *camera alone when --camera is not given.
+bool resolve_camera(const FrameArgs& args, CameraView* camera, std::string* error);
+// The camera to render: --camera when given, else the named --view, else the scene's camera;
+// in the loaded scene's coordinates (measured from its origin, see set_origin).
+bool resolve_view(const Scene& scene, const FrameArgs& args, CameraView* view, std::string* error);
+// resolve_size, then resolve_view.
+bool resolve_size_and_view(const Scene& scene, const FrameArgs& args, int* width, int* height,
+                           CameraView* view, std::string* error);
+// Every --set into *settings (uniform name -> value).
+bool resolve_settings(const FrameArgs& args, std::map<std::string, int>* settings,
+                      std::string* error);
 
 }  // namespace sb

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "render/image.h"
 
@@ -17,22 +18,16 @@ struct CompareArgs {
 };
 
 int run_compare(const CompareArgs& args) {
+  CommandContext ctx;
   std::string error;
   auto a = read_png(args.a, &error);
   auto b = a ? read_png(args.b, &error) : std::nullopt;
-  if (!a || !b) {
-    std::cerr << "error: " << error << "\n";
-    return 1;
-  }
+  if (!a || !b) return ctx.fail(error);
   auto d = compare_images(*a, *b, args.threshold, &error);
-  if (!d) {
-    std::cerr << "error: " << error << "\n";
-    return 1;
-  }
+  if (!d) return ctx.fail(error);
   std::cout << format_diff(*d) << "\n";
   if (!args.diff.empty() && !write_png_atomic(args.diff, diff_image(*a, *b), &error)) {
-    std::cerr << "error: " << error << "\n";
-    return 1;
+    return ctx.fail(error);
   }
   bool ok = (args.max_share < 0 || d->share_over <= args.max_share) &&
             (args.min_psnr < 0 || d->psnr >= args.min_psnr);

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/build.h"
@@ -24,25 +25,17 @@ struct CompileArgs {
 };
 
 int run_compile(const CompileArgs& a) {
-  Diagnostics diags;
-  auto print = [&] {
-    std::cerr << format_diagnostics(diags);
-    return diags.has_errors() ? 1 : 0;
-  };
+  CommandContext ctx;
   auto target = target_from_name(a.target);
   if (!target) {
-    diags.error({}, "unknown target \"" + a.target +
-                        "\" (expected glsl120, glsl330, glsl100es or glsl300es)");
-    return print();
+    return ctx.fail("unknown target \"" + a.target + "\" (expected " + target_names_text() + ")");
   }
   auto opt = opt_level_from_name(a.opt);
   if (!opt) {
-    diags.error({}, "unknown --opt \"" + a.opt + "\" (expected none, size or speed)");
-    return print();
+    return ctx.fail("unknown --opt \"" + a.opt + "\" (expected none, size or speed)");
   }
   if (a.precision != "highp" && a.precision != "mediump") {
-    diags.error({}, "unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
-    return print();
+    return ctx.fail("unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
   }
   VariantRequest request{a.scene, *target, *opt, a.precision == "mediump"};
   BuildOptions options;
@@ -53,13 +46,13 @@ int run_compile(const CompileArgs& a) {
   options.shader_dir = a.shader_dir;
   options.validation.driver = !a.no_driver;
   options.jobs = 1;
-  auto built = build_variants({request}, options, diags);
-  if (!built) return print();
+  auto built = build_variants({request}, options, ctx.diags);
+  if (!built) return ctx.report();
   for (const auto& v : built->variants) {
     std::cout << "compiled " << v.name << ": " << v.fragment_file << " (" << v.fragment_bytes
               << " bytes), " << v.vertex_file << "\n";
   }
-  return print();
+  return ctx.report();
 }
 
 }  // namespace
@@ -68,7 +61,7 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   auto args = std::make_shared<CompileArgs>();
   auto* cmd = app.add_subcommand("compile", "Compile one scene for one target into DIR");
   cmd->add_option("--scene", args->scene, "Scene file")->required();
-  cmd->add_option("--target", args->target, "glsl120, glsl330, glsl100es or glsl300es")->required();
+  cmd->add_option("--target", args->target, target_names_text())->required();
   cmd->add_option("--opt", args->opt, "none, size or speed")->capture_default_str();
   cmd->add_option("--precision", args->precision,
                   "ES fragment precision: highp (where the host has it) or mediump")

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/manifest.h"
@@ -17,15 +18,14 @@ struct ManifestArgs {
 };
 
 int run_manifest(const ManifestArgs& a) {
-  Diagnostics diags;
+  CommandContext ctx;
   std::vector<std::filesystem::path> parts(a.parts.begin(), a.parts.end());
-  auto merged = merge_manifests(parts, diags);
+  auto merged = merge_manifests(parts, ctx.diags);
   std::string error;
   if (merged && !write_file_atomic(a.output, merged->dump(2) + "\n", &error)) {
-    diags.error(SourceLoc{a.output}, error);
+    ctx.diags.error(SourceLoc{a.output}, error);
   }
-  std::cerr << format_diagnostics(diags);
-  if (diags.has_errors()) return 1;
+  if (ctx.report() != 0) return 1;
   std::cout << "merged " << (*merged)["variants"].size() << " variants -> " << a.output << "\n";
   return 0;
 }

@@ -1,19 +1,19 @@
 // `shaderbake render`: draws a baked shader under OSMesa and writes a PNG; or, given a variant
 // directory, lets the runtime pick (or takes) a variant for an OSMesa or EGL host and draws it.
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "cli/cli_args.h"
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/bake.h"
 #include "pipeline/source_map.h"
 #include "render/render.h"
+#include "runtime/clock.h"
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 #include "runtime/tracer_program.h"
@@ -26,11 +26,7 @@ struct RenderArgs {
   std::string shader;
   std::string scene;
   std::string vertex;
-  std::string size = "800x600";
-  std::string view;
-  std::string camera;
-  double time = 0.0;
-  std::vector<std::string> sets;
+  FrameArgs frame;
   std::string output;
   int frames = 0;
   // Variant directories only.
@@ -39,64 +35,43 @@ struct RenderArgs {
   std::string api;
 };
 
-int run_render(RenderArgs a) {
-  Diagnostics diags;
+int run_render(const RenderArgs& a) {
+  CommandContext ctx;
   if (a.scene.empty()) {
-    diags.error({}, "rendering a shader file needs --scene (a variant directory does not)");
-    std::cerr << format_diagnostics(diags);
-    return 1;
+    return ctx.fail("rendering a shader file needs --scene (a variant directory does not)");
   }
-  auto fail = [&](const std::string& message) {
-    diags.error({}, message);
-    std::cerr << format_diagnostics(diags);
-    return 1;
-  };
-  auto scene = load_scene(a.scene, diags);
-  if (!scene) {
-    std::cerr << format_diagnostics(diags);
-    return 1;
-  }
+  auto scene = load_scene(a.scene, ctx.diags);
+  if (!scene) return ctx.fail("");
   RenderRequest request;
   request.scene = &*scene;
-  if (!parse_size(a.size, &request.width, &request.height)) {
-    return fail("--size must be WxH, e.g. 800x600");
-  }
-  std::string view_error;
-  auto view = choose_view(*scene, a.view, a.camera, &view_error);
-  if (!view) return fail(view_error);
-  request.view = *view;
-  request.time = a.time;
-  request.frames = a.frames;
-  for (const auto& s : a.sets) {
-    std::string name, error;
-    int value = 0;
-    if (!parse_setting_override(s, &name, &value, &error)) return fail(error);
-    request.settings[name] = value;
-  }
   std::string error;
+  if (!resolve_size_and_view(*scene, a.frame, &request.width, &request.height, &request.view,
+                             &error) ||
+      !resolve_settings(a.frame, &request.settings, &error)) {
+    return ctx.fail(error);
+  }
+  request.time = a.frame.time;
+  request.frames = a.frames;
   auto frag = read_file(a.shader, &error);
-  if (!frag) return fail(error);
+  if (!frag) return ctx.fail(error);
   std::string map_error;
   request.fragment =
       load_mapped_source(a.shader, *frag, read_file(a.shader + ".map.json", &map_error));
   std::string vertex_path =
       a.vertex.empty() ? (default_shader_dir() / "quad.vert").string() : a.vertex;
   auto vert = read_file(vertex_path, &error);
-  if (!vert) return fail(error);
+  if (!vert) return ctx.fail(error);
   request.vertex = load_mapped_source(vertex_path, *vert, std::nullopt);
-  auto result = render_osmesa(request, diags);
-  if (!result) {
-    std::cerr << format_diagnostics(diags);
-    return 1;
-  }
-  if (!write_png_atomic(a.output, result->image, &error)) return fail(error);
+  auto result = render_osmesa(request, ctx.diags);
+  if (!result) return ctx.fail("");
+  if (!write_png_atomic(a.output, result->image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << request.width << "x" << request.height
             << ", OpenGL " << result->gl_version << "): compile+link " << result->compile_link_ms
             << " ms, first frame " << result->first_frame_ms << " ms";
   if (a.frames > 0)
     std::cout << ", frame " << result->frame_ms << " ms (median of " << a.frames << ")";
   std::cout << "\n";
-  std::cerr << format_diagnostics(diags);
+  ctx.report();
   return 0;
 }
 
@@ -167,20 +142,53 @@ std::string scene_name(const std::string& scene, Diagnostics& diags, bool* ok) {
   return loaded ? loaded->name : std::string();
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+// --view (default: "default") among the variant's views, moved to --camera when given.
+bool variant_view(const sbrt::ManifestVariant& variant, const FrameArgs& args,
+                  sbrt::ManifestView* chosen, std::string* error) {
+  const std::string view_name = args.view.empty() ? "default" : args.view;
+  const sbrt::ManifestView* view = variant.find_view(view_name);
+  if (view == nullptr) {
+    *error = "variant " + variant.name + " has no view \"" + view_name + "\"";
+    return false;
+  }
+  *chosen = *view;
+  if (args.camera.empty()) return true;
+  CameraView camera;
+  if (!resolve_camera(args, &camera, error)) return false;
+  // World coordinates, as the scene file writes them; the variant's are relative to origin.
+  chosen->position = glm::vec3(camera.position - variant.origin);
+  chosen->target = glm::vec3(camera.target - variant.origin);
+  return true;
+}
+
+struct FrameTimes {
+  double first_frame_ms = 0;  // from `start`, through the first frame
+  std::vector<double> frame_ms;
+};
+
+// Draws the frame, then `frames` more, each timed. llvmpipe generates the shader's machine code
+// at the first draw, so that one is timed apart.
+FrameTimes draw_frames(const sbrt::GlApi& gl, sbrt::TracerProgram& tracer,
+                       const sbrt::CameraBasis& basis, const RenderArgs& a, int width, int height,
+                       sbrt::Clock::time_point start) {
+  FrameTimes t;
+  tracer.draw(basis, a.frame.time, width, height);
+  gl.Finish();
+  t.first_frame_ms = sbrt::ms_since(start);
+  for (int i = 0; i < a.frames; ++i) {
+    const auto frame_start = sbrt::Clock::now();
+    tracer.draw(basis, a.frame.time, width, height);
+    gl.Finish();
+    t.frame_ms.push_back(sbrt::ms_since(frame_start));
+  }
+  return t;
 }
 
 int run_render_dir(const RenderArgs& a) {
-  Diagnostics diags;
-  auto fail = [&](const std::string& message) {
-    if (!message.empty()) diags.error({}, message);
-    std::cerr << format_diagnostics(diags);
-    return 1;
-  };
+  CommandContext ctx;
   int width = 0, height = 0;
-  if (!parse_size(a.size, &width, &height)) return fail("--size must be WxH, e.g. 800x600");
+  std::string error;
+  if (!resolve_size(a.frame, &width, &height, &error)) return ctx.fail(error);
   std::vector<std::string> errors;
   auto manifest = sbrt::load_variant_manifest(a.shader, &errors);
   if (!manifest) {
@@ -188,17 +196,16 @@ int run_render_dir(const RenderArgs& a) {
     return 1;
   }
   bool scene_ok = true;
-  const std::string scene = scene_name(a.scene, diags, &scene_ok);
-  if (!scene_ok) return fail("");
-  std::string error;
+  const std::string scene = scene_name(a.scene, ctx.diags, &scene_ok);
+  if (!scene_ok) return ctx.fail("");
   const std::string kind = pick_host(a, *manifest, &error);
-  if (kind.empty()) return fail(error);
+  if (kind.empty()) return ctx.fail(error);
   RenderHost host;
-  if (!create_host(kind, width, height, &host, &error)) return fail(error);
+  if (!create_host(kind, width, height, &host, &error)) return ctx.fail(error);
   const sbrt::GlApi& gl = host.gl();
   const sbrt::ContextInfo info = sbrt::query_context(gl);
   std::vector<std::string> log;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = sbrt::Clock::now();
   auto tracer = sbrt::TracerProgram::load(gl, *manifest, info, {scene, a.variant}, &log, &error);
   for (const auto& line : log) std::cerr << line << "\n";
   if (!tracer) {
@@ -206,46 +213,26 @@ int run_render_dir(const RenderArgs& a) {
     return 1;
   }
   std::cout << tracer->choice() << "\n";
-  for (const auto& s : a.sets) {
-    if (!tracer->settings().apply_override(s, &error)) return fail("--set " + s + ": " + error);
+  for (const auto& s : a.frame.sets) {
+    if (!tracer->settings().apply_override(s, &error)) return ctx.fail("--set " + s + ": " + error);
   }
-  const std::string view_name = a.view.empty() ? "default" : a.view;
-  const sbrt::ManifestView* view = tracer->variant().find_view(view_name);
-  if (view == nullptr) {
-    return fail("variant " + tracer->variant().name + " has no view \"" + view_name + "\"");
-  }
-  sbrt::ManifestView chosen = *view;
-  if (!a.camera.empty()) {
-    CameraView camera;
-    if (!parse_camera(a.camera, &camera)) return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
-    // World coordinates, as the scene file writes them; the variant's are relative to origin.
-    chosen.position = glm::vec3(camera.position - tracer->variant().origin);
-    chosen.target = glm::vec3(camera.target - tracer->variant().origin);
-  }
-  const sbrt::CameraBasis basis = sbrt::camera_from_view(chosen);
-  tracer->draw(basis, a.time, width, height);
-  gl.Finish();
-  // llvmpipe generates the shader's machine code at the first draw, so that is timed apart.
-  const double first_frame_ms = ms_since(start);
-  std::vector<double> times;
-  for (int i = 0; i < a.frames; ++i) {
-    const auto t = std::chrono::steady_clock::now();
-    tracer->draw(basis, a.time, width, height);
-    gl.Finish();
-    times.push_back(ms_since(t));
-  }
+  sbrt::ManifestView view;
+  if (!variant_view(tracer->variant(), a.frame, &view, &error)) return ctx.fail(error);
+  FrameTimes times =
+      draw_frames(gl, *tracer, sbrt::camera_from_view(view), a, width, height, start);
   Image image;
   image.width = width;
   image.height = height;
   image.rgba = host.read_rgba();
-  if (image.rgba.empty()) return fail("reading the frame back raised a GL error");
-  if (!write_png_atomic(a.output, image, &error)) return fail(error);
+  if (image.rgba.empty()) return ctx.fail("reading the frame back raised a GL error");
+  if (!write_png_atomic(a.output, image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << width << "x" << height << ", " << info.version
             << "): compile+link " << tracer->compile_link_ms() << " ms, textures "
-            << tracer->texture_ms() << " ms, first frame " << first_frame_ms << " ms";
-  if (!times.empty()) {
-    std::sort(times.begin(), times.end());
-    std::cout << ", frame " << times[times.size() / 2] << " ms (median of " << times.size() << ")";
+            << tracer->texture_ms() << " ms, first frame " << times.first_frame_ms << " ms";
+  if (!times.frame_ms.empty()) {
+    std::sort(times.frame_ms.begin(), times.frame_ms.end());
+    std::cout << ", frame " << times.frame_ms[times.frame_ms.size() / 2] << " ms (median of "
+              << times.frame_ms.size() << ")";
   }
   std::cout << "\n";
   return 0;
@@ -254,8 +241,8 @@ int run_render_dir(const RenderArgs& a) {
 int run_render_any(const RenderArgs& a) {
   if (std::filesystem::is_directory(a.shader)) return run_render_dir(a);
   if (!a.variant.empty() || a.host != "auto" || !a.api.empty()) {
-    std::cerr << "error: --variant, --host and --api need a variant directory, not a shader file\n";
-    return 1;
+    return CommandContext().fail(
+        "--variant, --host and --api need a variant directory, not a shader file");
   }
   return run_render(a);
 }
@@ -278,11 +265,7 @@ void register_render_command(CLI::App& app, CommandRunners& runners) {
                   "Directory: auto (OSMesa, or EGL for an ES variant), osmesa or egl")
       ->capture_default_str();
   cmd->add_option("--api", args->api, "Directory: gl (OSMesa) or gles (EGL)");
-  cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
-  auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
-  cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
-  cmd->add_option("--time", args->time, "Scene time in seconds");
-  cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
+  add_frame_options(cmd, &args->frame);
   cmd->add_option("--frames", args->frames, "Extra frames to draw and time");
   cmd->add_option("-o,--output", args->output, "PNG to write")->required();
   runners["render"] = [args] { return run_render_any(*args); };

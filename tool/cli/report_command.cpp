@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "devtools/report.h"
 
@@ -22,11 +23,7 @@ struct ReportArgs {
 };
 
 int run_report_command(const ReportArgs& a) {
-  Diagnostics diags;
-  auto print = [&] {
-    std::cerr << format_diagnostics(diags);
-    return diags.has_errors() ? 1 : 0;
-  };
+  CommandContext ctx;
   ReportOptions o;
   o.output_dir = a.output;
   o.variants = a.variants;
@@ -39,28 +36,25 @@ int run_report_command(const ReportArgs& a) {
   } else if (a.sweep == "full") {
     o.sweep = SweepSize::Full;
   } else {
-    diags.error({}, "unknown --sweep \"" + a.sweep + "\" (expected quick or full)");
-    return print();
+    return ctx.fail("unknown --sweep \"" + a.sweep + "\" (expected quick or full)");
   }
   if (!a.size.empty()) {
     std::istringstream in(a.size);
     char x = 0;
     if (!(in >> o.width >> x >> o.height) || x != 'x' || !in.eof() || o.width < 8 || o.height < 8 ||
         o.width > 4096 || o.height > 4096) {
-      diags.error({}, "--size must be WxH between 8x8 and 4096x4096, e.g. 320x240");
-      return print();
+      return ctx.fail("--size must be WxH between 8x8 and 4096x4096, e.g. 320x240");
     }
   }
   if (a.frames < 10 || a.first_frame_reps < 5) {
-    diags.error({}, "--frames must be at least 10 and --first-frame-reps at least 5");
-    return print();
+    return ctx.fail("--frames must be at least 10 and --first-frame-reps at least 5");
   }
-  auto summary = run_report(o, diags);
-  if (!summary) return print();
+  auto summary = run_report(o, ctx.diags);
+  if (!summary) return ctx.report();
   std::cout << "report: " << summary->programs << " programs, " << summary->configurations
             << " configurations (" << summary->failed << " programs failed) in " << summary->wall_s
             << " s -> " << a.output << "/index.html, report.md, results.json\n";
-  return print();
+  return ctx.report();
 }
 
 }  // namespace

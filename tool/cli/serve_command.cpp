@@ -7,6 +7,7 @@
 #include <memory>
 #include <thread>
 
+#include "cli/command_context.h"
 #include "cli/commands.h"
 #include "devtools/serve.h"
 
@@ -30,15 +31,15 @@ int run_serve(const ServeArgs& a) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  Diagnostics diags;
+  CommandContext ctx;
   ServeOptions options;
   options.variants_dir = a.dir;
   options.web_dir = a.web_root;
   options.host = a.host;
   options.port = a.port;
   options.log_requests = !a.quiet;
-  auto server = StaticServer::create(options, diags);
-  std::cerr << format_diagnostics(diags);
+  auto server = StaticServer::create(options, ctx.diags);
+  ctx.report();
   if (!server) return 1;
   std::cout << "serving " << server->url() << " (viewer from " << a.web_root << ", " << a.dir
             << " at " << server->url() << "variants/), port " << server->port() << "; Ctrl-C stops"
