@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "runtime/json_text.h"
+#include "runtime/live_settings.h"
 
 namespace sbrt {
 namespace fs = std::filesystem;
@@ -349,7 +350,7 @@ void read_variant(Reader& r, const json& v, const std::string& ptr, ManifestVari
                                read_setting(r, s, p, item);
                              });
   r.strings(v, ptr, "features", &out->features);
-  r.int32(v, ptr, "max_depth", 1, 8, &out->max_depth);
+  r.int32(v, ptr, "max_depth", kMinDepth, kMaxDepth, &out->max_depth);
   read_views(r, v, ptr, out);
   // Optional (manifests before it are camera-relative to nothing): the world position of the
   // scene's (0, 0, 0).

@@ -10,10 +10,12 @@ add_library(shaderbake_core STATIC
   core/json_source.cpp
   # scene/: the scene file, its layout as rows, the generated textures.
   scene/scene.cpp
+  scene/scene_layout.cpp
   scene/textures.cpp
   scene/bvh.cpp
   # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
   pipeline/target.cpp
+  pipeline/features.cpp
   pipeline/preprocess.cpp
   pipeline/bake.cpp
   pipeline/source_map.cpp
@@ -64,6 +66,7 @@ add_executable(shaderbake
   cli/commands.cpp
   cli/bake_command.cpp
   cli/cli_args.cpp
+  cli/command_context.cpp
   cli/render_command.cpp
   cli/compile_command.cpp
   cli/build_command.cpp

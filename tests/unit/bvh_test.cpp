@@ -143,7 +143,7 @@ TEST(BvhTest, AccelerationSettingChoosesTheWalk) {
     auto baked = bake_scene(*scene, BakeOptions{default_shader_dir()}, diags);
     ASSERT_TRUE(baked) << format_diagnostics(diags);
     EXPECT_EQ(baked->acceleration, expect) << name;
-    EXPECT_EQ(baked->features.at("SB_HAS_BVH"), std::string(expect) == "bvh");
+    EXPECT_EQ(baked->features.has(Feature::kBvh), std::string(expect) == "bvh");
     EXPECT_EQ(baked->bvh_nodes > 0, std::string(expect) == "bvh");
   }
 }

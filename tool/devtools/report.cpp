@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -17,17 +16,15 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
+#include "runtime/clock.h"
 
 namespace sb {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using sbrt::Clock;
+using sbrt::ms_since;
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n')) +

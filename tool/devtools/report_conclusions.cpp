@@ -6,17 +6,13 @@
 
 #include "devtools/report_format.h"
 #include "devtools/report_writers.h"
+#include "pipeline/target.h"
 
 namespace sb {
 
 using nlohmann::json;
 
 namespace {
-
-const std::pair<const char*, const char*> kPlatforms[] = {{"GL 2.1", "glsl120"},
-                                                          {"GL 3.3", "glsl330"},
-                                                          {"WebGL 1 / GLES 2", "glsl100es"},
-                                                          {"WebGL 2 / GLES 3", "glsl300es"}};
 
 // The fastest of shaderbake's highp variants of this target that rendered and match raw, with
 // its configuration at the headline point; null when there is none.
@@ -90,7 +86,9 @@ void describe_shipped(const json& doc, const json& p, const json& c, json& h) {
 json headline(const json& doc) {
   json headline = json::array();
   for (const std::string& scene : scene_names(doc)) {
-    for (const auto& [platform, target] : kPlatforms) {
+    for (Target t : all_targets()) {
+      const char* platform = target_info(t).platform;
+      const char* target = target_info(t).name;
       bool in_sweep = false;
       for (const auto& p : doc["programs"]) {
         in_sweep = in_sweep || (p["scene"] == scene && p["target"] == target);

@@ -1,22 +1,19 @@
 #include "devtools/report_measure.h"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
+#include "runtime/clock.h"
 #include "runtime/hosts/osmesa_host.h"
 
 namespace sb {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using sbrt::Clock;
+using sbrt::ms_since;
 
 std::string gl_string(const sbrt::GlApi& gl, unsigned name) {
   return reinterpret_cast<const char*>(gl.GetString(name));

@@ -96,7 +96,7 @@ ProgramSpec make_program(const Scene* s, ProgramKind kind, Target t, OptLevel op
 }
 
 // A scene's programs: the raw master, shaderbake's variants per target and level (mediump too
-// where the target may lack highp), then the Khronos CLI baseline per target.
+// where the target's hosts may lack highp), then the Khronos CLI baseline per target.
 void add_programs(const Scene* s, const std::set<Target>& targets,
                   const std::vector<OptLevel>& opts, const ScenePoints& sp,
                   std::vector<ProgramSpec>* out) {
@@ -106,7 +106,7 @@ void add_programs(const Scene* s, const std::set<Target>& targets,
   add(ProgramKind::Raw, Target::Glsl330, OptLevel::None, false);
   for (Target t : targets) {
     for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, false);
-    if (t == Target::Glsl100es) {
+    if (target_info(t).mediump_hosts) {
       for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, true);
     }
   }

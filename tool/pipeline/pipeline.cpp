@@ -1,38 +1,33 @@
 #include "pipeline/pipeline.h"
 
-#include <chrono>
-
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
 #include "pipeline/optimize.h"
 #include "pipeline/spirv_compile.h"
+#include "runtime/clock.h"
 
 namespace sb {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
+// Adds the time from its construction to its end to out[name].
 class StageTimer {
  public:
   StageTimer(std::map<std::string, double>& out, const char* name)
-      : out_(out), name_(name), start_(Clock::now()) {}
-  ~StageTimer() {
-    out_[name_] += std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
-  }
+      : out_(out), name_(name), start_(sbrt::Clock::now()) {}
+  ~StageTimer() { out_[name_] += sbrt::ms_since(start_); }
 
  private:
   std::map<std::string, double>& out_;
   const char* name_;
-  Clock::time_point start_;
+  sbrt::Clock::time_point start_;
 };
 
 // Runs glslang -> spirv-opt -> SPIRV-Cross -> fix-ups for one stage.
 std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
                                          const CompileOptions& options, int max_loop_trips,
                                          CompiledVariant& v, Diagnostics& diags) {
-  const char* label = stage_name(stage);
   SpirvCompileOptions spv;
-  spv.unroll_scene_loops = options.target == Target::Glsl100es;
+  spv.unroll_scene_loops = !target_info(options.target).dynamic_indexing;
   std::optional<SpirvModule> module;
   {
     StageTimer t(v.stage_ms, "glslang");
@@ -48,7 +43,7 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   std::optional<std::string> glsl;
   {
     StageTimer t(v.stage_ms, "spirv-cross");
-    glsl = emit_glsl(*optimized, options.target, stage, diags);
+    glsl = emit_glsl(*optimized, options.target, diags);
   }
   if (!glsl) return std::nullopt;
   std::optional<std::string> fixed;
@@ -66,7 +61,6 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
     set("3-optimized.spvasm", disassemble_spirv(*optimized));
     set("4-spirv-cross.glsl", *glsl);
   }
-  (void)label;
   return fixed;
 }
 
@@ -79,8 +73,8 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
   {
     StageTimer t(v.stage_ms, "bake");
     BakeOptions bake_options{options.shader_dir};
-    // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
-    bake_options.table_functions = options.target == Target::Glsl100es;
+    // Without constant arrays, tables become functions so that scene loops stay loops.
+    bake_options.table_functions = !target_info(options.target).constant_arrays;
     bake_options.mediump = options.force_mediump;
     baked = bake_scene(scene, bake_options, diags);
   }
@@ -103,20 +97,7 @@ std::optional<CompiledVariant> compile_variant(const Scene& scene, const Compile
 }
 
 std::vector<std::string> kept_features(const BakedShader& baked) {
-  static const std::pair<const char*, const char*> kNames[] = {
-      {"SB_HAS_SPHERES", "spheres"},     {"SB_HAS_MOVING", "moving_objects"},
-      {"SB_HAS_PLANES", "planes"},       {"SB_HAS_DISCS", "discs"},
-      {"SB_HAS_TRIANGLES", "triangles"}, {"SB_HAS_TORUS", "torus"},
-      {"SB_HAS_TEXTURES", "textures"},   {"SB_HAS_NORMAL_MAPS", "normal_maps"},
-      {"SB_HAS_SKY_TEXTURE", "skybox"},  {"SB_HAS_GLASS", "glass"},
-      {"SB_HAS_METAL", "metal"},         {"SB_HAS_GLOW", "glow"},
-      {"SB_SHADOWS", "shadows"}};
-  std::vector<std::string> out;
-  for (const auto& [flag, name] : kNames) {
-    auto it = baked.features.find(flag);
-    if (it != baked.features.end() && it->second) out.push_back(name);
-  }
-  return out;
+  return baked.features.manifest_names();
 }
 
 }  // namespace sb
