@@ -1,6 +1,7 @@
 # The runtime: loads and runs variants on a host. It links GL hosts and GLM only, never the
 # compiler libraries, so an application shipping pre-built variants stays small.
 add_library(shaderbake_runtime STATIC
+  file_input.cpp
   gl_api.cpp
   gl_program.cpp
   camera.cpp

@@ -14,6 +14,9 @@
 #include <set>
 #include <sstream>
 
+#include "runtime/file_input.h"
+#include "runtime/limits.h"
+
 namespace sbrt {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -79,9 +82,16 @@ class Reader {
   Reader(std::string file, std::vector<std::string>* errors)
       : file_(std::move(file)), errors_(errors) {}
 
+  // Past kMaxErrorsReported, errors are counted, not kept: a broken manifest of a million
+  // variants must not print millions of lines.
   void error(const std::string& ptr, const std::string& message) {
-    errors_->push_back(file_ + ": error: " + (ptr.empty() ? "(root)" : ptr) + ": " + message);
     ++count_;
+    if (count_ <= static_cast<int>(kMaxErrorsReported)) {
+      errors_->push_back(file_ + ": error: " + (ptr.empty() ? "(root)" : ptr) + ": " + message);
+    } else if (count_ == static_cast<int>(kMaxErrorsReported) + 1) {
+      errors_->push_back(file_ + ": error: more errors not shown (the limit is " +
+                         std::to_string(kMaxErrorsReported) + ")");
+    }
   }
   int count() const { return count_; }
 
@@ -319,6 +329,11 @@ void read_list(Reader& r, const json& obj, const std::string& ptr, const char* k
                std::vector<T>* out, ReadOne read_one) {
   const json* list = r.array(obj, ptr, key);
   if (list == nullptr) return;
+  if (list->size() > kMaxVariants) {
+    r.error(child(ptr, key), std::to_string(list->size()) + " entries is over the limit of " +
+                                 std::to_string(kMaxVariants));
+    return;
+  }
   for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string p = child(child(ptr, key), i);
     if (!(*list)[i].is_object()) {
@@ -573,19 +588,18 @@ std::optional<VariantManifest> load_variant_manifest(const fs::path& dir,
                       "not a directory)");
     return std::nullopt;
   }
-  std::ifstream in(m.manifest_path, std::ios::binary);
-  if (!in) {
-    errors->push_back(file + ": error: cannot open the manifest (is " + dir.string() +
-                      " a directory written by `shaderbake build`?)");
+  std::string error;
+  const auto text = read_input_file(m.manifest_path, &error);
+  if (!text) {
+    errors->push_back(file + ": error: cannot open the manifest (" + error + "; is " +
+                      dir.string() + " a directory written by `shaderbake build`?)");
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   json root;
   try {
-    root = json::parse(text.str());
+    root = json::parse(*text);
   } catch (const json::parse_error& e) {
-    errors->push_back(file + ":" + line_col(text.str(), e.byte) +
+    errors->push_back(file + ":" + line_col(*text, e.byte) +
                       ": error: not valid JSON: " + e.what());
     return std::nullopt;
   } catch (const json::exception& e) {

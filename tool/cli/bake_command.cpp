@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/bake.h"
@@ -24,18 +25,24 @@ struct BakeArgs {
 
 int run_bake(const BakeArgs& a) {
   Diagnostics diags;
+  const std::string map_file = a.output + ".map.json";
+  std::string error;
+  // Both outputs are checked before either is written, so a refusal leaves nothing behind.
+  if (!check_output_file(a.output, &error) || !check_output_file(map_file, &error)) {
+    diags.error(SourceLoc{}, error);
+    return report(diags);
+  }
   auto scene = load_scene(a.scene, diags);
   if (!scene) return report(diags);
   BakeOptions options{a.shader_dir.empty() ? default_shader_dir()
                                            : std::filesystem::path(a.shader_dir)};
   auto baked = bake_scene(*scene, options, diags);
   if (!baked) return report(diags);
-  std::string error;
   // The source map first: a baked shader without its map could not report errors properly.
-  if (!write_file_atomic(a.output + ".map.json", source_map_json(baked->fragment), &error) ||
+  if (!write_file_atomic(map_file, source_map_json(baked->fragment), &error) ||
       !write_file_atomic(a.output, baked->fragment.str(), &error)) {
-    diags.error(SourceLoc{a.output}, error);
-    return report(diags);
+    diags.error(SourceLoc{}, error);
+    std::filesystem::remove(map_file);  // the map of a shader that was not written
   }
   return report(diags);
 }
@@ -48,7 +55,9 @@ void register_bake_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--scene", args->scene, "Scene file (JSON)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", args->output, "Baked fragment shader to write")->required();
+  cmd->add_option("-o,--output", args->output, "Baked fragment shader to write")
+      ->required()
+      ->check(output_file({".map.json"}));
   cmd->add_option("--shader-dir", args->shader_dir, "Master shader directory");
   runners["bake"] = [args] { return run_bake(*args); };
 }

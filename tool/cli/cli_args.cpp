@@ -1,9 +1,47 @@
 #include "cli/cli_args.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
+#include "core/fsutil.h"
+
 namespace sb {
+
+CLI::Validator output_file(std::vector<std::string> sidecars) {
+  return CLI::Validator(
+      [sidecars](std::string& path) {
+        std::string error;
+        if (!check_output_file(path, &error)) return error;
+        for (const auto& suffix : sidecars) {
+          if (!check_output_file(path + suffix, &error)) return error;
+        }
+        return std::string();
+      },
+      "OUTPUT");
+}
+
+CLI::Validator output_dir() {
+  return CLI::Validator(
+      [](std::string& path) {
+        std::string error;
+        return check_output_dir(path, &error) ? std::string() : error;
+      },
+      "DIR");
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) && end != text.c_str() && *end == '\0'
+                   ? std::string()
+                   : "must be a finite number, got \"" + text + "\"";
+      },
+      "NUMBER");
+}
 
 bool parse_size(const std::string& text, int* width, int* height) {
   char x = 0;
@@ -21,9 +59,12 @@ bool parse_camera(std::string text, CameraView* view) {
     if (!(in >> v[i])) return false;
     if (i < 5 && !(in >> comma && comma == ',')) return false;
   }
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
   view->position = {v[0], v[1], v[2]};
   view->target = {v[3], v[4], v[5]};
-  return (in >> std::ws).eof();
+  return (in >> std::ws).eof() && glm::length(view->target - view->position) >= 1e-9;
 }
 
 std::optional<CameraView> choose_view(const Scene& scene, const std::string& view,
@@ -39,7 +80,7 @@ std::optional<CameraView> choose_view(const Scene& scene, const std::string& vie
   }
   if (!camera.empty()) {
     if (!parse_camera(camera, &chosen)) {
-      *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
+      *error = kCameraError;
       return std::nullopt;
     }
     // --camera is given in world coordinates, as the scene file writes them; the loaded scene

@@ -13,8 +13,16 @@ int main(int argc, char** argv) {
   sb::register_commands(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // As every other error is printed, and exit 2 (a usage error) instead of CLI11's codes.
+    std::cerr << "error: " << e.what() << "\nRun with --help for more information.\n";
+    return 2;
   }
   return sb::run_selected_command(app);
 }

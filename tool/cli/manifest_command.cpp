@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
 #include "pipeline/manifest.h"
@@ -37,7 +38,9 @@ void register_manifest_command(CLI::App& app, CommandRunners& runners) {
   auto* cmd = app.add_subcommand("manifest", "Merge per-variant manifests into one manifest.json");
   cmd->add_option("parts", args->parts, "Manifests to merge (paths relative to one directory)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "The merged manifest")->required();
+  cmd->add_option("-o,--output", args->output, "The merged manifest")
+      ->required()
+      ->check(output_file());
   runners["manifest"] = [args] { return run_manifest(*args); };
 }
 

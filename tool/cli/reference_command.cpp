@@ -40,7 +40,7 @@ int run_reference(const ReferenceArgs& a) {
   request.scene = &*scene;
   request.threads = a.threads;
   if (!parse_size(a.size, &request.width, &request.height)) {
-    return fail("--size must be WxH, e.g. 800x600");
+    return fail(kSizeError);
   }
   std::string view_error;
   auto view = choose_view(*scene, a.view, a.camera, &view_error);
@@ -85,12 +85,13 @@ void register_reference_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
   auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
   cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
-  cmd->add_option("--time", args->time, "Scene time in seconds");
+  cmd->add_option("--time", args->time, "Scene time in seconds")->check(finite_number());
   cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
   cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "PNG to write")->required();
+  cmd->add_option("-o,--output", args->output, "PNG to write")->required()->check(output_file());
   cmd->add_option("--raw", args->raw,
-                  "Also write the float output: OUT.pfm (PFM) or OUT.f32 (raw, top row first)");
+                  "Also write the float output: OUT.pfm (PFM) or OUT.f32 (raw, top row first)")
+      ->check(output_file());
   runners["reference"] = [args] { return run_reference(*args); };
 }
 

@@ -59,7 +59,7 @@ int run_render(RenderArgs a) {
   RenderRequest request;
   request.scene = &*scene;
   if (!parse_size(a.size, &request.width, &request.height)) {
-    return fail("--size must be WxH, e.g. 800x600");
+    return fail(kSizeError);
   }
   std::string view_error;
   auto view = choose_view(*scene, a.view, a.camera, &view_error);
@@ -180,7 +180,7 @@ int run_render_dir(const RenderArgs& a) {
     return 1;
   };
   int width = 0, height = 0;
-  if (!parse_size(a.size, &width, &height)) return fail("--size must be WxH, e.g. 800x600");
+  if (!parse_size(a.size, &width, &height)) return fail(kSizeError);
   std::vector<std::string> errors;
   auto manifest = sbrt::load_variant_manifest(a.shader, &errors);
   if (!manifest) {
@@ -217,7 +217,7 @@ int run_render_dir(const RenderArgs& a) {
   sbrt::ManifestView chosen = *view;
   if (!a.camera.empty()) {
     CameraView camera;
-    if (!parse_camera(a.camera, &camera)) return fail("--camera must be PX,PY,PZ:TX,TY,TZ");
+    if (!parse_camera(a.camera, &camera)) return fail(kCameraError);
     // World coordinates, as the scene file writes them; the variant's are relative to origin.
     chosen.position = glm::vec3(camera.position - tracer->variant().origin);
     chosen.target = glm::vec3(camera.target - tracer->variant().origin);
@@ -281,10 +281,10 @@ void register_render_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
   auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
   cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
-  cmd->add_option("--time", args->time, "Scene time in seconds");
+  cmd->add_option("--time", args->time, "Scene time in seconds")->check(finite_number());
   cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
   cmd->add_option("--frames", args->frames, "Extra frames to draw and time");
-  cmd->add_option("-o,--output", args->output, "PNG to write")->required();
+  cmd->add_option("-o,--output", args->output, "PNG to write")->required()->check(output_file());
   runners["render"] = [args] { return run_render_any(*args); };
 }
 

@@ -1,5 +1,7 @@
 #include "core/diagnostics.h"
 
+#include "core/limits.h"
+
 namespace sb {
 
 void Diagnostics::error(SourceLoc loc, std::string message) {
@@ -49,7 +51,20 @@ std::string format_diagnostic(const Diagnostic& d) {
 
 std::string format_diagnostics(const Diagnostics& d) {
   std::string out;
-  for (const auto& item : d.all()) out += format_diagnostic(item) + "\n";
+  std::size_t printed = 0, errors_left = 0;
+  for (const auto& item : d.all()) {
+    if (printed < kMaxErrorsReported) {
+      out += format_diagnostic(item) + "\n";
+      ++printed;
+    } else if (item.severity == Severity::Error) {
+      ++errors_left;
+    }
+  }
+  if (printed < d.all().size()) {
+    out += "note: " + std::to_string(d.all().size() - printed) + " more diagnostics (" +
+           std::to_string(errors_left) + " errors) not shown: the limit is " +
+           std::to_string(kMaxErrorsReported) + "\n";
+  }
   return out;
 }
 

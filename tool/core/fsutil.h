@@ -1,15 +1,32 @@
-// Output files are written whole or not at all: to a temporary file beside the target, then
-// renamed over it, so an error never leaves a half-written output behind.
+// The one way the tool touches files. Outputs are written whole or not at all: to a temporary
+// file beside the target, then renamed over it, so an error never leaves a half-written output
+// behind; an existing target that is not a regular file (a directory, a device, a fifo) is
+// refused, never replaced. Inputs are read from regular files only, up to a size cap, so that
+// `--scene /dev/zero` is an error rather than a read until memory runs out.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include "core/limits.h"
+#include "runtime/file_input.h"
+
 namespace sb {
+
+// Whether `path` may be written as an output file: absent or a regular file, in a folder that
+// exists (or, with `folder_created`, that check_output_dir accepts because the command creates
+// it). Commands check every output before writing any, so a refusal leaves nothing behind.
+bool check_output_file(const std::filesystem::path& path, std::string* error,
+                       bool folder_created = false);
+// Whether `dir` is a directory or can be created as one (its nearest existing ancestor is).
+bool check_output_dir(const std::filesystem::path& dir, std::string* error);
+bool make_output_dir(const std::filesystem::path& dir, std::string* error);
 
 bool write_file_atomic(const std::filesystem::path& path, const std::string& content,
                        std::string* error);
-std::optional<std::string> read_file(const std::filesystem::path& path, std::string* error);
+std::optional<std::string> read_file(const std::filesystem::path& path, std::string* error,
+                                     std::uintmax_t max_bytes = kMaxInputBytes);
 
 }  // namespace sb

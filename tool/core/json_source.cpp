@@ -1,47 +1,279 @@
 #include "core/json_source.h"
 
-#include <fstream>
-#include <sstream>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/fsutil.h"
+#include "core/limits.h"
 
 namespace sb {
 namespace {
 
-// Walks text that nlohmann::json has already accepted and records where each value starts.
-class PositionScanner {
+using nlohmann::json;
+
+struct SyntaxError {
+  std::size_t offset;
+  std::string message;
+};
+
+// A JSON parser (RFC 8259) that records where each value starts as it reads it, so every error
+// position comes from the parse itself. Nesting is bounded by kMaxJsonDepth, which also bounds
+// the recursion and the length of the JSON pointers kept for positions.
+class JsonParser {
  public:
-  PositionScanner(const std::string& text, JsonDocument& doc) : text_(text), doc_(doc) {}
-  void scan() { value(""); }
+  JsonParser(const std::string& text, JsonDocument& doc) : text_(text), doc_(doc) {}
+
+  void parse() {
+    doc_.root = value("", 0);
+    skip_ws();
+    if (pos_ < text_.size()) fail("syntax error: unexpected text after the document");
+  }
 
  private:
+  [[noreturn]] void fail(const std::string& message) const { throw SyntaxError{pos_, message}; }
+  [[noreturn]] void fail_at(std::size_t at, const std::string& message) const {
+    throw SyntaxError{at, message};
+  }
+  std::string got() const {
+    if (pos_ >= text_.size()) return "the end of the file";
+    const unsigned char c = static_cast<unsigned char>(text_[pos_]);
+    if (c < 0x20 || c >= 0x7f) return "byte " + std::to_string(c);
+    return std::string("'") + text_[pos_] + "'";
+  }
   void skip_ws() {
     while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' ||
                                    text_[pos_] == '\n' || text_[pos_] == '\r')) {
-      advance();
+      ++pos_;
     }
   }
-  void advance() {
-    if (text_[pos_] == '\n') {
-      ++line_;
-      col_ = 1;
-    } else {
-      ++col_;
+  void expect(char c, const char* where) {
+    skip_ws();
+    if (pos_ >= text_.size() || text_[pos_] != c) {
+      fail(std::string("syntax error: expected '") + c + "' " + where + ", got " + got());
     }
     ++pos_;
   }
-  std::string string_token() {
-    std::string out;
-    advance();  // opening quote
-    while (pos_ < text_.size() && text_[pos_] != '"') {
-      if (text_[pos_] == '\\') {
-        advance();
-        if (pos_ >= text_.size()) break;
+  bool literal(const char* word) {
+    const std::size_t n = std::char_traits<char>::length(word);
+    if (text_.compare(pos_, n, word) != 0) return false;
+    pos_ += n;
+    return true;
+  }
+
+  json value(const std::string& pointer, int depth) {
+    skip_ws();
+    doc_.locations[pointer] = offset_to_loc(pos_);
+    if (pos_ >= text_.size()) fail("syntax error: expected a value, got the end of the file");
+    const char c = text_[pos_];
+    if (c == '{' || c == '[') {
+      if (depth >= kMaxJsonDepth) {
+        fail("nesting deeper than the limit of " + std::to_string(kMaxJsonDepth) +
+             " arrays and objects");
       }
-      out += text_[pos_];
-      advance();
+      return c == '{' ? object(pointer, depth + 1) : array(pointer, depth + 1);
     }
-    if (pos_ < text_.size()) advance();  // closing quote
+    if (c == '"') return string();
+    if (c == '-' || (c >= '0' && c <= '9')) return number();
+    if (literal("true")) return true;
+    if (literal("false")) return false;
+    if (literal("null")) return nullptr;
+    fail("syntax error: expected a value, got " + got());
+  }
+
+  json object(const std::string& pointer, int depth) {
+    json out = json::object();
+    ++pos_;  // '{'
+    skip_ws();
+    if (pos_ < text_.size() && text_[pos_] == '}') {
+      ++pos_;
+      return out;
+    }
+    while (true) {
+      skip_ws();
+      const std::size_t key_at = pos_;
+      if (pos_ >= text_.size() || text_[pos_] != '"') {
+        fail("syntax error: expected a member name in quotes, got " + got());
+      }
+      std::string key = string();
+      if (out.contains(key)) fail_at(key_at, "duplicate member \"" + key + "\"");
+      expect(':', "after a member name");
+      out[key] = value(pointer + "/" + escape_pointer(key), depth);
+      skip_ws();
+      if (pos_ < text_.size() && text_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      expect('}', "or ',' after an object member");
+      return out;
+    }
+  }
+
+  json array(const std::string& pointer, int depth) {
+    json out = json::array();
+    ++pos_;  // '['
+    skip_ws();
+    if (pos_ < text_.size() && text_[pos_] == ']') {
+      ++pos_;
+      return out;
+    }
+    while (true) {
+      out.push_back(value(pointer + "/" + std::to_string(out.size()), depth));
+      skip_ws();
+      if (pos_ < text_.size() && text_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      expect(']', "or ',' after an array element");
+      return out;
+    }
+  }
+
+  unsigned hex4() {
+    if (pos_ + 4 > text_.size()) fail("syntax error: \\u needs four hex digits");
+    unsigned v = 0;
+    for (int i = 0; i < 4; ++i, ++pos_) {
+      const char h = text_[pos_];
+      const int d = std::isdigit(static_cast<unsigned char>(h))        ? h - '0'
+                    : (h >= 'a' && h <= 'f') || (h >= 'A' && h <= 'F') ? (h | 0x20) - 'a' + 10
+                                                                       : -1;
+      if (d < 0) fail("syntax error: \\u needs four hex digits, got " + got());
+      v = v * 16 + static_cast<unsigned>(d);
+    }
+    return v;
+  }
+  static void append_utf8(unsigned cp, std::string& out) {
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+      out += static_cast<char>(0xc0 | (cp >> 6));
+      out += static_cast<char>(0x80 | (cp & 0x3f));
+    } else if (cp < 0x10000) {
+      out += static_cast<char>(0xe0 | (cp >> 12));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (cp & 0x3f));
+    } else {
+      out += static_cast<char>(0xf0 | (cp >> 18));
+      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3f));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (cp & 0x3f));
+    }
+  }
+  void escape(std::string& out) {
+    ++pos_;  // '\'
+    if (pos_ >= text_.size()) fail("syntax error: unterminated string");
+    const char e = text_[pos_];
+    static const std::string kFrom = "\"\\/bfnrt", kTo = "\"\\/\b\f\n\r\t";
+    if (auto k = kFrom.find(e); k != std::string::npos) {
+      out += kTo[k];
+      ++pos_;
+      return;
+    }
+    if (e != 'u') fail("syntax error: unknown escape \\" + std::string(1, e));
+    ++pos_;
+    unsigned cp = hex4();
+    if (cp >= 0xd800 && cp < 0xdc00) {  // a high surrogate: its low half must follow
+      if (!literal("\\u")) fail("syntax error: a UTF-16 surrogate pair is incomplete");
+      const unsigned low = hex4();
+      if (low < 0xdc00 || low >= 0xe000) fail("syntax error: invalid UTF-16 surrogate pair");
+      cp = 0x10000 + ((cp - 0xd800) << 10) + (low - 0xdc00);
+    } else if (cp >= 0xdc00 && cp < 0xe000) {
+      fail("syntax error: invalid UTF-16 surrogate pair");
+    }
+    append_utf8(cp, out);
+  }
+  // The length of a well-formed UTF-8 sequence at pos_, or 0 (nlohmann::json refuses to dump
+  // invalid UTF-8, so none may enter a document).
+  std::size_t utf8_length() const {
+    const auto at = [&](std::size_t i) {
+      return pos_ + i < text_.size() ? static_cast<unsigned char>(text_[pos_ + i]) : 0u;
+    };
+    const unsigned c = at(0);
+    const auto cont = [&](std::size_t i, unsigned lo = 0x80, unsigned hi = 0xbf) {
+      return at(i) >= lo && at(i) <= hi;
+    };
+    if (c >= 0xc2 && c <= 0xdf) return cont(1) ? 2 : 0;
+    if (c >= 0xe0 && c <= 0xef) {
+      const bool second = c == 0xe0 ? cont(1, 0xa0) : c == 0xed ? cont(1, 0x80, 0x9f) : cont(1);
+      return second && cont(2) ? 3 : 0;
+    }
+    if (c >= 0xf0 && c <= 0xf4) {
+      const bool second = c == 0xf0 ? cont(1, 0x90) : c == 0xf4 ? cont(1, 0x80, 0x8f) : cont(1);
+      return second && cont(2) && cont(3) ? 4 : 0;
+    }
+    return 0;
+  }
+  std::string string() {
+    std::string out;
+    ++pos_;  // opening quote
+    while (true) {
+      if (pos_ >= text_.size()) fail("syntax error: unterminated string");
+      const unsigned char c = static_cast<unsigned char>(text_[pos_]);
+      if (c == '"') break;
+      if (c == '\\') {
+        escape(out);
+      } else if (c < 0x20) {
+        fail("syntax error: control character (byte " + std::to_string(c) + ") in a string");
+      } else if (c < 0x80) {
+        out += static_cast<char>(c);
+        ++pos_;
+      } else {
+        const std::size_t n = utf8_length();
+        if (n == 0) fail("syntax error: invalid UTF-8 in a string");
+        out.append(text_, pos_, n);
+        pos_ += n;
+      }
+    }
+    ++pos_;  // closing quote
     return out;
   }
+
+  json number() {
+    const std::size_t start = pos_;
+    const auto digits = [&] {
+      const std::size_t from = pos_;
+      while (pos_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+      return pos_ > from;
+    };
+    if (text_[pos_] == '-') ++pos_;
+    if (pos_ < text_.size() && text_[pos_] == '0') {
+      ++pos_;
+    } else if (!digits()) {
+      fail("syntax error: expected a digit, got " + got());
+    }
+    bool integer = true;
+    if (pos_ < text_.size() && text_[pos_] == '.') {
+      ++pos_;
+      integer = false;
+      if (!digits()) fail("syntax error: expected a digit after '.', got " + got());
+    }
+    if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+      ++pos_;
+      integer = false;
+      if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
+      if (!digits()) fail("syntax error: expected a digit in the exponent, got " + got());
+    }
+    const std::string token = text_.substr(start, pos_ - start);
+    // As nlohmann::json reads numbers: integers exactly where they fit, doubles otherwise.
+    if (integer) {
+      errno = 0;
+      char* end = nullptr;
+      if (token[0] == '-') {
+        const long long v = std::strtoll(token.c_str(), &end, 10);
+        if (errno == 0) return static_cast<std::int64_t>(v);
+      } else {
+        const unsigned long long v = std::strtoull(token.c_str(), &end, 10);
+        if (errno == 0) return static_cast<std::uint64_t>(v);
+      }
+    }
+    const double v = std::strtod(token.c_str(), nullptr);
+    if (!std::isfinite(v)) {
+      fail_at(start, "number is not finite (" + token + " overflows a double)");
+    }
+    return v;
+  }
+
   static std::string escape_pointer(const std::string& key) {
     std::string out;
     for (char c : key) {
@@ -54,51 +286,22 @@ class PositionScanner {
     }
     return out;
   }
-  void value(const std::string& pointer) {
-    skip_ws();
-    if (pos_ >= text_.size()) return;
-    doc_.locations[pointer] = SourceLoc{doc_.file, line_, col_};
-    char c = text_[pos_];
-    if (c == '{') {
-      advance();
-      skip_ws();
-      while (pos_ < text_.size() && text_[pos_] != '}') {
-        std::string key = string_token();
-        skip_ws();
-        advance();  // ':'
-        value(pointer + "/" + escape_pointer(key));
-        skip_ws();
-        if (pos_ < text_.size() && text_[pos_] == ',') advance();
-        skip_ws();
-      }
-      if (pos_ < text_.size()) advance();
-    } else if (c == '[') {
-      advance();
-      skip_ws();
-      int index = 0;
-      while (pos_ < text_.size() && text_[pos_] != ']') {
-        value(pointer + "/" + std::to_string(index++));
-        skip_ws();
-        if (pos_ < text_.size() && text_[pos_] == ',') advance();
-        skip_ws();
-      }
-      if (pos_ < text_.size()) advance();
-    } else if (c == '"') {
-      string_token();
-    } else {
-      while (pos_ < text_.size() && text_[pos_] != ',' && text_[pos_] != '}' &&
-             text_[pos_] != ']' && text_[pos_] != ' ' && text_[pos_] != '\n' &&
-             text_[pos_] != '\r' && text_[pos_] != '\t') {
-        advance();
+  // Lines are counted incrementally: positions are asked for in increasing order.
+  SourceLoc offset_to_loc(std::size_t offset) {
+    for (; line_pos_ < offset && line_pos_ < text_.size(); ++line_pos_) {
+      if (text_[line_pos_] == '\n') {
+        ++line_;
+        line_start_ = line_pos_ + 1;
       }
     }
+    return SourceLoc{doc_.file, line_, static_cast<int>(offset - line_start_) + 1};
   }
 
   const std::string& text_;
   JsonDocument& doc_;
   std::size_t pos_ = 0;
+  std::size_t line_pos_ = 0, line_start_ = 0;
   int line_ = 1;
-  int col_ = 1;
 };
 
 }  // namespace
@@ -131,39 +334,22 @@ std::optional<JsonDocument> parse_json(const std::string& text, const std::strin
   JsonDocument doc;
   doc.file = file;
   try {
-    doc.root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-    std::string what = e.what();
-    auto colon = what.find("syntax error");
-    diags.error(offset_to_loc(text, offset, file),
-                "invalid JSON: " + (colon != std::string::npos ? what.substr(colon) : what));
-    return std::nullopt;
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number too large for a double (1e999): not finite. Point at the literal.
-    std::string what = e.what();
-    auto quote = what.find('\'');
-    std::string literal =
-        quote != std::string::npos ? what.substr(quote + 1, what.rfind('\'') - quote - 1) : "";
-    std::size_t at = literal.empty() ? 0 : text.find(literal);
-    diags.error(offset_to_loc(text, at == std::string::npos ? 0 : at, file),
-                "number is not finite (" + (literal.empty() ? what : literal) + " overflows)");
+    JsonParser(text, doc).parse();
+  } catch (const SyntaxError& e) {
+    diags.error(offset_to_loc(text, e.offset, file), "invalid JSON: " + e.message);
     return std::nullopt;
   }
-  PositionScanner(text, doc).scan();
   return doc;
 }
 
 std::optional<JsonDocument> load_json(const std::filesystem::path& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error(SourceLoc{path.string()}, "cannot open file");
+  std::string error;
+  auto text = read_file(path, &error);
+  if (!text) {
+    diags.error(SourceLoc{}, error);
     return std::nullopt;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_json(buffer.str(), path.string(), diags);
+  return parse_json(*text, path.string(), diags);
 }
 
 }  // namespace sb

@@ -24,6 +24,14 @@ std::string vec4_literal(const dvec3& v, double w) {
          glsl_float(w) + ")";
 }
 
+// User text inside a `//` comment: printable ASCII without '\\' (a line continuation), so it
+// cannot end the comment and become code, whatever the parser let through.
+std::string comment_text(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c >= 0x20 && c < 0x7f && c != '\\') ? c : '?';
+  return out;
+}
+
 // Two unit vectors spanning the plane orthogonal to n.
 void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
   dvec3 helper = std::abs(n.y) < 0.9 ? dvec3(0.0, 1.0, 0.0) : dvec3(1.0, 0.0, 0.0);
@@ -408,7 +416,9 @@ void SceneBaker::emit_color_mode() {
 
 std::vector<SourceLine> SceneBaker::generate() {
   SourceLoc at = scene_loc();
-  line("// Scene \"" + scene_.name + "\", baked by shaderbake " + std::string(kVersion) + ".", at);
+  line("// Scene \"" + comment_text(scene_.name) + "\", baked by shaderbake " +
+           std::string(kVersion) + ".",
+       at);
   // The compile stage defines SB_UNROLL for targets that need the scene loops unrolled.
   line("#ifndef SB_UNROLL", at);
   line("#define SB_UNROLL", at);

@@ -9,6 +9,7 @@
 
 #include "core/fsutil.h"
 #include "core/json_source.h"
+#include "core/limits.h"
 #include "pipeline/manifest.h"
 #include "pipeline/spirv_compile.h"
 #include "render/image.h"
@@ -58,11 +59,85 @@ void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
   for (auto& t : threads) t.join();
 }
 
+std::string texture_file(const TextureDef& def) {
+  return "textures/" + def.generator + "-" + std::to_string(def.width) + "x" +
+         std::to_string(def.height) + ".png";
+}
+
+const TextureDef& texture_def(const Scene& scene, const std::string& name) {
+  for (const auto& t : scene.textures) {
+    if (t.name == name) return t;
+  }
+  return scene.textures.at(0);  // the baker only samples textures the scene defines
+}
+
+// "lite-glsl330.spirv.frag.txt" for the stage "spirv.txt".
+fs::path dump_file(const fs::path& dir, const std::string& name, const std::string& stage,
+                   const char* shader) {
+  std::string ext = stage.substr(stage.find('.'));
+  std::string base = stage.substr(0, stage.find('.'));
+  return dir / (name + "." + base + "." + shader + ext);
+}
+
+bool fail_on(const fs::path& path, const std::string& error, Diagnostics& diags) {
+  diags.error(SourceLoc{}, error.empty() ? "cannot write " + path.string() : error);
+  return false;
+}
+
+// The locations the options name, checked before any work: a directory that cannot be
+// created, a manifest or depfile that cannot be written. The depfile's folder must exist or be
+// one this build creates (the output directory, the manifest's folder).
+bool check_locations(const BuildOptions& options, const fs::path& manifest, Diagnostics& diags) {
+  std::string error;
+  if (!check_output_dir(options.output_dir, &error))
+    return fail_on(options.output_dir, error, diags);
+  if (!options.dump_dir.empty() && !check_output_dir(options.dump_dir, &error)) {
+    return fail_on(options.dump_dir, error, diags);
+  }
+  if (!check_output_file(manifest, &error, true)) return fail_on(manifest, error, diags);
+  if (options.depfile.empty()) return true;
+  const fs::path folder = options.depfile.parent_path();
+  const bool created = folder.lexically_normal() == options.output_dir.lexically_normal() ||
+                       folder.lexically_normal() == manifest.parent_path().lexically_normal();
+  if (!check_output_file(options.depfile, &error, created)) {
+    return fail_on(options.depfile, error, diags);
+  }
+  return true;
+}
+
+std::string output_name(const Job& job) {
+  std::string name = variant_name(*job.scene, job.request->target);
+  return job.request->force_mediump ? name + "-mediump" : name;
+}
+
+// Every file the build is about to write, checked before the first is written, so that a
+// refused one (a directory or device in the way) leaves nothing behind.
+bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diagnostics& diags) {
+  std::vector<fs::path> files;
+  for (const Job& job : jobs) {
+    const std::string name = output_name(job);
+    files.push_back(options.output_dir / (name + ".vert"));
+    files.push_back(options.output_dir / (name + ".frag"));
+    for (const auto& s : job.result->baked.samplers) {
+      files.push_back(options.output_dir / texture_file(texture_def(*job.scene, s.texture)));
+    }
+    if (options.dump_dir.empty()) continue;
+    for (const auto& [stage, text] : job.result->intermediates) {
+      files.push_back(dump_file(options.dump_dir, name, stage, "vert"));
+      files.push_back(dump_file(options.dump_dir, name, stage, "frag"));
+    }
+  }
+  std::string error;
+  for (const auto& f : files) {
+    if (!check_output_file(f, &error, true)) return fail_on(f, error, diags);
+  }
+  return true;
+}
+
 bool write_output(const fs::path& path, const std::string& text, Diagnostics& diags) {
   std::string error;
   if (write_file_atomic(path, text, &error)) return true;
-  diags.error(SourceLoc{path.string()}, error);
-  return false;
+  return fail_on(path, error, diags);
 }
 
 // Textures a set of variants samples, generated once each: name -> manifest file entry.
@@ -72,20 +147,15 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
   std::map<std::string, ManifestFile> written;  // file path -> entry
   for (const Job& job : jobs) {
     for (const auto& s : job.result->baked.samplers) {
-      const TextureDef* def = nullptr;
-      for (const auto& t : job.scene->textures) {
-        if (t.name == s.texture) def = &t;
-      }
-      std::string rel = "textures/" + def->generator + "-" + std::to_string(def->width) + "x" +
-                        std::to_string(def->height) + ".png";
+      const TextureDef* def = &texture_def(*job.scene, s.texture);
+      std::string rel = texture_file(*def);
       if (!written.count(rel)) {
         auto kind = texture_kind_from_name(def->generator);
         Image image = generate_texture(*kind, def->width, def->height);
         std::string error;
-        fs::create_directories(dir / "textures");
-        if (!write_png_atomic(dir / rel, image, &error)) {
-          diags.error(SourceLoc{(dir / rel).string()}, error);
-          return false;
+        if (!make_output_dir(dir / "textures", &error) ||
+            !write_png_atomic(dir / rel, image, &error)) {
+          return fail_on(dir / rel, error, diags);
         }
         std::string bytes = read_file(dir / rel, &error).value_or("");
         written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
@@ -102,14 +172,16 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
   return true;
 }
 
-void write_dumps(const Job& job, const std::string& name, const fs::path& dir, Diagnostics& diags) {
-  fs::create_directories(dir);
+bool write_dumps(const Job& job, const std::string& name, const fs::path& dir, Diagnostics& diags) {
+  std::string error;
+  if (!make_output_dir(dir, &error)) return fail_on(dir, error, diags);
   for (const auto& [stage, text] : job.result->intermediates) {
-    std::string ext = stage.substr(stage.find('.'));
-    std::string base = stage.substr(0, stage.find('.'));
-    write_output(dir / (name + "." + base + ".vert" + ext), text.vertex, diags);
-    write_output(dir / (name + "." + base + ".frag" + ext), text.fragment, diags);
+    if (!write_output(dump_file(dir, name, stage, "vert"), text.vertex, diags) ||
+        !write_output(dump_file(dir, name, stage, "frag"), text.fragment, diags)) {
+      return false;
+    }
   }
+  return true;
 }
 
 std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
@@ -172,6 +244,11 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
                                         "glsl100es or glsl300es)");
         return std::nullopt;
       }
+      if (out.size() == kMaxVariants) {
+        diags.error(doc->loc(tptr),
+                    tptr + ": more variants than the limit of " + std::to_string(kMaxVariants));
+        return std::nullopt;
+      }
       out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt});
     }
   }
@@ -181,6 +258,9 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
 std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& requests,
                                           const BuildOptions& options, Diagnostics& diags) {
   auto start = Clock::now();
+  const fs::path manifest =
+      options.manifest_path.empty() ? options.output_dir / "manifest.json" : options.manifest_path;
+  if (!check_locations(options, manifest, diags)) return std::nullopt;
   std::map<std::string, std::optional<Scene>> scenes;
   for (const auto& r : requests) {
     if (!scenes.count(r.scene_file)) scenes[r.scene_file] = load_scene(r.scene_file, diags);
@@ -197,13 +277,11 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     diags.append(job.diags);
     ok = ok && job.result.has_value();
   }
-  if (!ok) return std::nullopt;
-
-  std::error_code ec;
-  fs::create_directories(options.output_dir, ec);
-  if (ec || !fs::is_directory(options.output_dir)) {
-    diags.error(SourceLoc{options.output_dir.string()},
-                "cannot create output directory: " + ec.message());
+  if (!ok || !check_files(jobs, options, diags)) return std::nullopt;
+  std::string error;
+  if (!make_output_dir(options.output_dir, &error) ||
+      (manifest.has_parent_path() && !make_output_dir(manifest.parent_path(), &error))) {
+    fail_on(options.output_dir, error, diags);
     return std::nullopt;
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
@@ -215,23 +293,21 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   nlohmann::json entries = nlohmann::json::array();
   for (const Job& job : jobs) {
     const CompiledVariant& v = *job.result;
-    std::string name = variant_name(*job.scene, job.request->target);
-    if (job.request->force_mediump) name += "-mediump";
+    const std::string name = output_name(job);
     ManifestFile vert{name + ".vert", sha256_hex(v.vertex), v.vertex.size()};
     ManifestFile frag{name + ".frag", sha256_hex(v.fragment), v.fragment.size()};
     if (!write_output(options.output_dir / vert.path, v.vertex, diags) ||
         !write_output(options.output_dir / frag.path, v.fragment, diags)) {
       return std::nullopt;
     }
-    if (!options.dump_dir.empty()) write_dumps(job, name, options.dump_dir, diags);
+    if (!options.dump_dir.empty() && !write_dumps(job, name, options.dump_dir, diags)) {
+      return std::nullopt;
+    }
     entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
                                              job.request->opt, job.request->force_mediump, v, vert,
                                              frag, textures[job.scene]));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
   }
-  fs::path manifest =
-      options.manifest_path.empty() ? options.output_dir / "manifest.json" : options.manifest_path;
-  if (!options.manifest_path.empty()) fs::create_directories(manifest.parent_path(), ec);
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;
   }

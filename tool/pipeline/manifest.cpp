@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/json_source.h"
+#include "core/limits.h"
 #include "core/version.h"
 #include "runtime/variant_manifest.h"
 
@@ -135,6 +136,11 @@ std::optional<nlohmann::json> merge_manifests(const std::vector<std::filesystem:
                              : "";
       if (name.empty()) {
         diags.error(doc->loc(ptr), ptr + ": a variant without a name");
+        return std::nullopt;
+      }
+      if (variants.size() == kMaxVariants) {
+        diags.error(doc->loc(ptr),
+                    ptr + ": more variants than the limit of " + std::to_string(kMaxVariants));
         return std::nullopt;
       }
       if (!variants.emplace(name, v).second) {

@@ -1,8 +1,10 @@
 #include "pipeline/preprocess.h"
 
 #include <cctype>
-#include <fstream>
 #include <sstream>
+
+#include "core/fsutil.h"
+#include "core/limits.h"
 
 namespace sb {
 namespace {
@@ -54,9 +56,23 @@ class FlagExpression {
     return v;
   }
   bool unary() {
-    if (eat("!")) return !unary();
+    // Each '!' and '(' recurses: bounded, so that a hostile #if cannot exhaust the stack.
+    if (depth_ >= kMaxExpressionDepth) {
+      fail("nesting deeper than the limit of " + std::to_string(kMaxExpressionDepth) +
+           " parentheses and '!' at column " + std::to_string(pos_ + 1) + " of the expression");
+      pos_ = s_.size();
+      return false;
+    }
+    if (eat("!")) {
+      ++depth_;
+      bool v = !unary();
+      --depth_;
+      return v;
+    }
     if (eat("(")) {
+      ++depth_;
       bool v = or_expr();
+      --depth_;
       if (!eat(")")) fail("expected ')'");
       return v;
     }
@@ -86,6 +102,7 @@ class FlagExpression {
   const std::string& s_;
   const FeatureFlags& flags_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
   std::string error_;
 };
 
@@ -98,8 +115,9 @@ struct Conditional {
 
 class Preprocessor {
  public:
-  Preprocessor(const FeatureFlags& flags, const VirtualInclude& vi, Diagnostics& diags)
-      : flags_(flags), virtual_include_(vi), diags_(diags) {}
+  Preprocessor(const FeatureFlags& flags, const VirtualInclude& vi, Diagnostics& diags,
+               std::vector<std::filesystem::path> roots)
+      : flags_(flags), virtual_include_(vi), diags_(diags), roots_(std::move(roots)) {}
 
   bool include_file(const std::filesystem::path& path, const SourceLoc& from);
   SourceText take() { return std::move(out_); }
@@ -111,13 +129,28 @@ class Preprocessor {
                  const std::filesystem::path& dir, std::vector<Conditional>& stack);
   std::optional<bool> condition(const std::string& expr, const SourceLoc& loc);
   bool include(const std::string& rest, const SourceLoc& loc, const std::filesystem::path& dir);
+  // Whether `path` (written `name`) lies inside one of roots_, symbolic links resolved.
+  bool confined(const std::string& name, const std::filesystem::path& path) const;
 
   const FeatureFlags& flags_;
   const VirtualInclude& virtual_include_;
   Diagnostics& diags_;
+  std::vector<std::filesystem::path> roots_;  // canonical folders includes may come from
   SourceText out_;
   std::vector<std::string> include_stack_;
 };
+
+bool Preprocessor::confined(const std::string& name, const std::filesystem::path& path) const {
+  if (std::filesystem::path(name).is_absolute()) return false;
+  std::error_code ec;
+  const auto real = std::filesystem::weakly_canonical(path, ec);
+  if (ec) return false;
+  for (const auto& root : roots_) {
+    auto rel = real.lexically_relative(root);
+    if (!rel.empty() && *rel.begin() != "..") return true;
+  }
+  return false;
+}
 
 bool Preprocessor::include_file(const std::filesystem::path& path, const SourceLoc& from) {
   std::string name = path.lexically_normal().string();
@@ -127,11 +160,18 @@ bool Preprocessor::include_file(const std::filesystem::path& path, const SourceL
       return false;
     }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags_.error(from, "cannot open include file \"" + name + "\"");
+  if (include_stack_.size() >= static_cast<std::size_t>(kMaxIncludeDepth)) {
+    diags_.error(from, "#include nested deeper than the limit of " +
+                           std::to_string(kMaxIncludeDepth) + " files");
     return false;
   }
+  std::string error;
+  auto text = read_file(path, &error);
+  if (!text) {
+    diags_.error(from, "cannot open include file \"" + name + "\" (" + error + ")");
+    return false;
+  }
+  std::istringstream in(*text);
   out_.dependencies.insert(std::filesystem::absolute(path).lexically_normal().string());
   include_stack_.push_back(name);
   std::vector<Conditional> stack;
@@ -233,6 +273,11 @@ bool Preprocessor::include(const std::string& rest, const SourceLoc& loc,
     out_.lines.insert(out_.lines.end(), lines->begin(), lines->end());
     return true;
   }
+  if (!confined(name, dir / name)) {
+    diags_.error(loc, "#include \"" + name +
+                          "\" is outside the shader folder and the include folders given");
+    return false;
+  }
   return include_file(dir / name, loc);
 }
 
@@ -255,8 +300,14 @@ SourceLoc SourceText::origin(int line, int column) const {
 }
 
 std::optional<SourceText> preprocess(const std::filesystem::path& file, const FeatureFlags& flags,
-                                     const VirtualInclude& virtual_include, Diagnostics& diags) {
-  Preprocessor pp(flags, virtual_include, diags);
+                                     const VirtualInclude& virtual_include, Diagnostics& diags,
+                                     const std::vector<std::filesystem::path>& include_dirs) {
+  std::vector<std::filesystem::path> roots;
+  std::error_code ec;
+  for (const auto& dir : include_dirs) roots.push_back(std::filesystem::weakly_canonical(dir, ec));
+  auto folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  roots.push_back(std::filesystem::weakly_canonical(folder, ec));
+  Preprocessor pp(flags, virtual_include, diags, std::move(roots));
   if (!pp.include_file(file, SourceLoc{file.string()})) return std::nullopt;
   return pp.take();
 }

@@ -2,19 +2,18 @@
 
 #include <stb_image.h>
 #include <stb_image_write.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <system_error>
 #include <utility>
+
+#include "core/fsutil.h"
 
 // The stb implementations live in the system libstb (link -lstb); defining
 // STB_IMAGE_IMPLEMENTATION here would duplicate them.
@@ -67,33 +66,6 @@ bool encode_png(const Image& image, std::vector<std::uint8_t>* png, std::string*
   return true;
 }
 
-// The pid and a per-process counter keep concurrent writers (other processes, other threads)
-// from sharing a temporary file; the leading dot hides it from globs like *.png.
-std::filesystem::path temp_path_for(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  const std::string name = "." + path.filename().string() + ".tmp." +
-                           std::to_string(static_cast<long>(::getpid())) + "." +
-                           std::to_string(counter.fetch_add(1));
-  return path.parent_path() / name;
-}
-
-bool write_file(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
-                std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    set_error(error, "cannot create " + path.string());
-    return false;
-  }
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) {
-    set_error(error, "cannot write " + path.string());
-    return false;
-  }
-  return true;
-}
-
 struct StbiFree {
   void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
 };
@@ -136,38 +108,52 @@ bool write_png_atomic(const std::filesystem::path& path, const Image& image, std
   if (!check_writable(image, error)) return false;
   std::vector<std::uint8_t> png;
   if (!encode_png(image, &png, error)) return false;
-  const std::filesystem::path temp = temp_path_for(path);
-  std::error_code ec;
-  if (!write_file(temp, png, error)) {
-    std::filesystem::remove(temp, ec);
-    return false;
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    set_error(error,
-              "cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message());
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    return false;
-  }
-  return true;
+  std::string message;
+  if (write_file_atomic(path, std::string(png.begin(), png.end()), &message)) return true;
+  set_error(error, message);
+  return false;
 }
 
-std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {
+std::optional<Image> decode_png(const std::string& bytes, std::string* error) {
   int width = 0;
   int height = 0;
   int channels_in_file = 0;
-  std::unique_ptr<stbi_uc, StbiFree> pixels(
-      stbi_load(path.string().c_str(), &width, &height, &channels_in_file, 4));
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
+    set_error(error, "image file too large");
+    return std::nullopt;
+  }
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  // Refuse before decoding what would not fit in memory: stb trusts the header's size.
+  if (stbi_info_from_memory(data, static_cast<int>(bytes.size()), &width, &height,
+                            &channels_in_file) &&
+      (width > kMaxImageSide || height > kMaxImageSide)) {
+    set_error(error, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         ", over the limit of " + std::to_string(kMaxImageSide) + " per side");
+    return std::nullopt;
+  }
+  std::unique_ptr<stbi_uc, StbiFree> pixels(stbi_load_from_memory(
+      data, static_cast<int>(bytes.size()), &width, &height, &channels_in_file, 4));
   if (!pixels) {
     const char* reason = stbi_failure_reason();
-    set_error(error, "cannot read " + path.string() + ": " + (reason ? reason : "unknown error"));
+    set_error(error, reason ? reason : "unknown error");
     return std::nullopt;
   }
   Image image;
   image.width = width;
   image.height = height;
   image.rgba.assign(pixels.get(), pixels.get() + pixel_bytes(width, height));
+  return image;
+}
+
+std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {
+  std::string message;
+  auto bytes = read_file(path, &message);
+  if (!bytes) {
+    set_error(error, message);
+    return std::nullopt;
+  }
+  auto image = decode_png(*bytes, &message);
+  if (!image) set_error(error, "cannot read " + path.string() + ": " + message);
   return image;
 }
 

@@ -21,10 +21,15 @@ struct Image {
 // sets *error (when error is not null), and leaves no file behind.
 bool write_png_atomic(const std::filesystem::path& path, const Image& image, std::string* error);
 
+// The largest image side read or written; stb would otherwise trust a header's 2^31 x 2^31.
+inline constexpr int kMaxImageSide = 16384;
+
 // Reads a PNG (or any format stb_image understands). Always returns 4 channels; images with
 // fewer channels are expanded (grey to RGB, alpha 255). On failure returns std::nullopt and sets
 // *error (when error is not null).
 std::optional<Image> read_png(const std::filesystem::path& path, std::string* error);
+// The same from the file's bytes (the fuzz target's entry point).
+std::optional<Image> decode_png(const std::string& bytes, std::string* error);
 
 struct ImageDiff {
   std::int64_t pixels = 0;

@@ -1,11 +1,15 @@
 #include "scene/scene.h"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
+#include "core/fsutil.h"
 #include "core/json_source.h"
+#include "core/limits.h"
 
 namespace sb {
 namespace {
@@ -13,6 +17,46 @@ namespace {
 using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
+
+// What a number may be once baked. Every value is a float32 in the shader: finite, and zero or
+// normal (a denormal like 1e-320 flushes to zero on GPUs). A coordinate or length is also
+// squared there (ray-sphere tests, distances), so its magnitude stays below kMaxCoordinate,
+// where a squared difference of two still fits a float32.
+enum class Range { Float32, Coordinate };
+constexpr double kMaxCoordinate = 1e18;
+
+std::string float32_problem(double v, Range range) {
+  const double a = std::fabs(v);
+  if (a > std::numeric_limits<float>::max()) return "overflows float32 (the shader's precision)";
+  if (a != 0 && a < std::numeric_limits<float>::min()) {
+    return "is too small for float32 (the shader's precision): use 0 or a magnitude of at least "
+           "1.2e-38";
+  }
+  if (range == Range::Coordinate && a > kMaxCoordinate) {
+    return "is beyond the coordinate limit of 1e18 (the shader squares coordinates and lengths "
+           "in float32)";
+  }
+  return {};
+}
+
+// Scene names become file names and a shader comment; texture keys become GLSL identifiers
+// (t_KEY), so both are restricted rather than escaped.
+bool is_scene_name(const std::string& s) {
+  if (s.empty() || s.size() > kMaxNameBytes || !std::isalnum(static_cast<unsigned char>(s[0]))) {
+    return false;
+  }
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  }
+  return true;
+}
+bool is_texture_key(const std::string& s) {
+  if (s.empty() || s.size() > 32 || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return s.find("__") == std::string::npos;  // GLSL reserves identifiers holding "__"
+}
 
 // A value in the document with its JSON pointer, for error messages.
 struct Node {
@@ -57,7 +101,7 @@ class Reader {
     return std::nullopt;
   }
 
-  std::optional<double> number(const Node& n) {
+  std::optional<double> number(const Node& n, Range range = Range::Float32) {
     if (!n.value->is_number()) {
       fail(n.pointer, "expected a number, got " + type_name(*n.value));
       return std::nullopt;
@@ -67,22 +111,28 @@ class Reader {
       fail(n.pointer, "number is not finite");
       return std::nullopt;
     }
+    if (auto problem = float32_problem(v, range); !problem.empty()) {
+      fail(n.pointer, format(v) + " " + problem);
+      return std::nullopt;
+    }
     return v;
   }
 
   // Reads `key` into *out when present; a missing required field is an error.
-  bool read_number(const Node& n, const char* key, double* out, bool required) {
+  bool read_number(const Node& n, const char* key, double* out, bool required,
+                   Range range = Range::Float32) {
     auto f = field(n, key, required);
     if (!f) return !required;
-    auto v = number(*f);
+    auto v = number(*f, range);
     if (v) *out = *v;
     return v.has_value();
   }
 
-  bool read_positive(const Node& n, const char* key, double* out, bool required) {
+  bool read_positive(const Node& n, const char* key, double* out, bool required,
+                     Range range = Range::Float32) {
     auto f = field(n, key, required);
     if (!f) return !required;
-    auto v = number(*f);
+    auto v = number(*f, range);
     if (!v) return false;
     if (*v <= 0.0) {
       fail(f->pointer, std::string(key) + " must be positive, got " + format(*v));
@@ -92,24 +142,25 @@ class Reader {
     return true;
   }
 
-  std::optional<glm::dvec3> vec3(const Node& n) {
+  std::optional<glm::dvec3> vec3(const Node& n, Range range = Range::Float32) {
     if (!n.value->is_array() || n.value->size() != 3) {
       fail(n.pointer, "expected an array of 3 numbers");
       return std::nullopt;
     }
     glm::dvec3 out(0.0);
     for (int i = 0; i < 3; ++i) {
-      auto v = number(Node{&(*n.value)[i], n.pointer + "/" + std::to_string(i)});
+      auto v = number(Node{&(*n.value)[i], n.pointer + "/" + std::to_string(i)}, range);
       if (!v) return std::nullopt;
       out[i] = *v;
     }
     return out;
   }
 
-  bool read_vec3(const Node& n, const char* key, glm::dvec3* out, bool required) {
+  bool read_vec3(const Node& n, const char* key, glm::dvec3* out, bool required,
+                 Range range = Range::Float32) {
     auto f = field(n, key, required);
     if (!f) return !required;
-    auto v = vec3(*f);
+    auto v = vec3(*f, range);
     if (v) *out = *v;
     return v.has_value();
   }
@@ -139,6 +190,14 @@ class Reader {
     auto v = string(*f);
     if (v) *out = *v;
     return v.has_value();
+  }
+
+  // An array or object of at most `limit` entries (see core/limits.h).
+  bool within_limit(const Node& n, std::size_t limit, const char* what) {
+    if (n.value->size() <= limit) return true;
+    fail(n.pointer, std::to_string(n.value->size()) + " " + what + " is over the limit of " +
+                        std::to_string(limit));
+    return false;
   }
 
   static std::string type_name(const json& v) {
@@ -194,7 +253,11 @@ std::optional<Scene> SceneParser::parse() {
                                "materials", "lights", "objects", "sky", "ambient", "origin"})) {
     if (!root.value->is_object()) return std::nullopt;
   }
-  r_.read_string(root, "name", &scene_.name, true);
+  if (r_.read_string(root, "name", &scene_.name, true) && !is_scene_name(scene_.name)) {
+    r_.fail("/name", "a scene name is 1.." + std::to_string(kMaxNameBytes) +
+                         " letters, digits, '_' and '-', starting with a letter or digit (it "
+                         "names files and shader code)");
+  }
   if (auto cam = r_.field(root, "camera", true)) {
     scene_.camera.name = "default";
     parse_camera(*cam, &scene_.camera);
@@ -203,6 +266,7 @@ std::optional<Scene> SceneParser::parse() {
     if (!views->value->is_object()) {
       r_.fail(views->pointer, "expected an object of named views");
     } else {
+      if (!r_.within_limit(*views, kMaxViews, "views")) return std::nullopt;
       for (auto it = views->value->begin(); it != views->value->end(); ++it) {
         CameraView view = scene_.camera;
         view.name = it.key();
@@ -226,7 +290,7 @@ std::optional<Scene> SceneParser::parse() {
       origin = glm::dvec3(0.0);
     } else if (n->value->is_string()) {
       r_.fail(n->pointer, "origin must be \"camera\", \"world\" or a position [x, y, z]");
-    } else if (auto v = r_.vec3(*n)) {
+    } else if (auto v = r_.vec3(*n, Range::Coordinate)) {
       origin = *v;
     }
   }
@@ -237,8 +301,8 @@ std::optional<Scene> SceneParser::parse() {
 void SceneParser::parse_camera(const Node& n, CameraView* view) {
   if (!r_.expect_object(n, {"position", "target", "fov_y"})) return;
   view->loc = r_.loc(n);
-  r_.read_vec3(n, "position", &view->position, view->name == "default");
-  r_.read_vec3(n, "target", &view->target, view->name == "default");
+  r_.read_vec3(n, "position", &view->position, view->name == "default", Range::Coordinate);
+  r_.read_vec3(n, "target", &view->target, view->name == "default", Range::Coordinate);
   double fov = view->fov_y_deg;
   if (r_.read_positive(n, "fov_y", &fov, false)) {
     if (fov >= 179.0) r_.fail(n.pointer + "/fov_y", "fov_y must be below 179 degrees");
@@ -306,12 +370,19 @@ void SceneParser::parse_textures(const Node& n) {
     r_.fail(n.pointer, "expected an object of named textures");
     return;
   }
+  if (!r_.within_limit(n, kMaxTextures, "textures")) return;
+  std::uint64_t bytes = 0;
   static const std::set<std::string> kGenerators = {"earth", "earth_normal", "moon",  "moon_normal",
                                                     "sky",   "checker",      "marble"};
   for (auto it = n.value->begin(); it != n.value->end(); ++it) {
     Node t{&it.value(), n.pointer + "/" + it.key()};
     TextureDef def;
     def.name = it.key();
+    if (!is_texture_key(def.name)) {
+      r_.fail(t.pointer,
+              "a texture name is 1..32 letters, digits and single '_', starting with a "
+              "letter (it becomes the GLSL sampler t_NAME)");
+    }
     def.loc = r_.loc(t);
     if (!r_.expect_object(t, {"generator", "width", "height"})) continue;
     if (r_.read_string(t, "generator", &def.generator, true) && !kGenerators.count(def.generator)) {
@@ -334,6 +405,13 @@ void SceneParser::parse_textures(const Node& n) {
     }
     def.width = static_cast<int>(w);
     def.height = static_cast<int>(h);
+    bytes += static_cast<std::uint64_t>(def.width) * static_cast<std::uint64_t>(def.height) * 4;
+    if (bytes > kMaxTextureBytes) {
+      r_.fail(t.pointer, "the textures up to this one take " + std::to_string(bytes >> 20) +
+                             " MiB, over the limit of " + std::to_string(kMaxTextureBytes >> 20) +
+                             " MiB of RGBA for all of a scene's textures");
+      return;
+    }
     scene_.textures.push_back(def);
   }
 }
@@ -355,6 +433,7 @@ void SceneParser::parse_materials(const Node& n) {
     r_.fail(n.pointer, "expected a non-empty object of named materials");
     return;
   }
+  if (!r_.within_limit(n, kMaxMaterials, "materials")) return;
   for (auto it = n.value->begin(); it != n.value->end(); ++it) {
     Material m;
     m.name = it.key();
@@ -408,7 +487,7 @@ void SceneParser::parse_material(const Node& n, Material* m) {
     if (r_.expect_object(*g, {"color", "extent"})) {
       Glow glow;
       r_.read_vec3(*g, "color", &glow.color, false);
-      r_.read_positive(*g, "extent", &glow.extent, true);
+      r_.read_positive(*g, "extent", &glow.extent, true, Range::Coordinate);
       m->glow = glow;
     }
   }
@@ -419,12 +498,13 @@ void SceneParser::parse_lights(const Node& n) {
     r_.fail(n.pointer, "expected a non-empty array of point lights");
     return;
   }
+  if (!r_.within_limit(n, kMaxLights, "lights")) return;
   for (std::size_t i = 0; i < n.value->size(); ++i) {
     Node l{&(*n.value)[i], n.pointer + "/" + std::to_string(i)};
     Light light;
     light.loc = r_.loc(l);
     if (!r_.expect_object(l, {"position", "color"})) continue;
-    r_.read_vec3(l, "position", &light.position, true);
+    r_.read_vec3(l, "position", &light.position, true, Range::Coordinate);
     r_.read_vec3(l, "color", &light.color, false);
     scene_.lights.push_back(light);
   }
@@ -453,6 +533,7 @@ void SceneParser::parse_objects(const Node& n) {
     r_.fail(n.pointer, "expected an array of objects");
     return;
   }
+  if (!r_.within_limit(n, kMaxObjects, "objects")) return;
   for (std::size_t i = 0; i < n.value->size(); ++i) {
     parse_object(Node{&(*n.value)[i], n.pointer + "/" + std::to_string(i)});
   }
@@ -470,21 +551,27 @@ void SceneParser::parse_object(const Node& n) {
   if (type == "sphere") {
     o.type = ObjectType::Sphere;
     r_.expect_object(n, {"type", "material", "centre", "radius", "motion"});
-    r_.read_vec3(n, "centre", &o.centre, true);
-    r_.read_positive(n, "radius", &o.radius, true);
+    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
+    r_.read_positive(n, "radius", &o.radius, true, Range::Coordinate);
     if (auto m = r_.field(n, "motion", false)) parse_motion(*m, &o);
   } else if (type == "plane") {
     o.type = ObjectType::Plane;
     r_.expect_object(n, {"type", "material", "point", "normal", "uv_scale"});
-    r_.read_vec3(n, "point", &o.point, true);
+    r_.read_vec3(n, "point", &o.point, true, Range::Coordinate);
     r_.read_direction(n, "normal", &o.normal, true);
-    r_.read_positive(n, "uv_scale", &o.uv_scale, false);
+    // Baked as the texture plane's offset, dot(u, point) * uv_scale: a coordinate too.
+    if (r_.read_positive(n, "uv_scale", &o.uv_scale, false) &&
+        !float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate).empty()) {
+      r_.fail(n.pointer + "/uv_scale",
+              "uv_scale times the distance of point from the origin " +
+                  float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate));
+    }
   } else if (type == "disc") {
     o.type = ObjectType::Disc;
     r_.expect_object(n, {"type", "material", "centre", "normal", "radius"});
-    r_.read_vec3(n, "centre", &o.centre, true);
+    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
     r_.read_direction(n, "normal", &o.normal, true);
-    r_.read_positive(n, "radius", &o.radius, true);
+    r_.read_positive(n, "radius", &o.radius, true, Range::Coordinate);
   } else if (type == "triangle") {
     o.type = ObjectType::Triangle;
     r_.expect_object(n, {"type", "material", "vertices"});
@@ -493,7 +580,8 @@ void SceneParser::parse_object(const Node& n) {
         r_.fail(v->pointer, "expected an array of 3 vertices");
       } else {
         for (int i = 0; i < 3; ++i) {
-          auto p = r_.vec3(Node{&(*v->value)[i], v->pointer + "/" + std::to_string(i)});
+          auto p = r_.vec3(Node{&(*v->value)[i], v->pointer + "/" + std::to_string(i)},
+                           Range::Coordinate);
           if (p) o.vertices[i] = *p;
         }
         glm::dvec3 c = glm::cross(o.vertices[1] - o.vertices[0], o.vertices[2] - o.vertices[0]);
@@ -503,19 +591,19 @@ void SceneParser::parse_object(const Node& n) {
   } else if (type == "box") {
     o.type = ObjectType::Box;
     r_.expect_object(n, {"type", "material", "centre", "size"});
-    r_.read_vec3(n, "centre", &o.centre, true);
-    if (r_.read_vec3(n, "size", &o.size, true) &&
+    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
+    if (r_.read_vec3(n, "size", &o.size, true, Range::Coordinate) &&
         (o.size.x <= 0 || o.size.y <= 0 || o.size.z <= 0)) {
       r_.fail(n.pointer + "/size", "box size must be positive in every axis");
     }
   } else if (type == "torus") {
     o.type = ObjectType::Torus;
     r_.expect_object(n, {"type", "material", "centre", "axis", "major_radius", "minor_radius"});
-    r_.read_vec3(n, "centre", &o.centre, true);
+    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
     o.normal = glm::dvec3(0.0, 0.0, 1.0);
     r_.read_direction(n, "axis", &o.normal, false);
-    r_.read_positive(n, "major_radius", &o.major_radius, true);
-    r_.read_positive(n, "minor_radius", &o.minor_radius, true);
+    r_.read_positive(n, "major_radius", &o.major_radius, true, Range::Coordinate);
+    r_.read_positive(n, "minor_radius", &o.minor_radius, true, Range::Coordinate);
     if (o.minor_radius >= o.major_radius) {
       r_.fail(n.pointer + "/minor_radius", "minor_radius must be below major_radius");
     }
@@ -533,7 +621,12 @@ void SceneParser::parse_motion(const Node& n, Object* o) {
   std::string type;
   if (!r_.read_string(n, "type", &type, true)) return;
   double period = 10.0, phase = 0.0;
-  r_.read_positive(n, "period", &period, true);
+  if (r_.read_positive(n, "period", &period, true) &&
+      !float32_problem(2.0 * kPi / period, Range::Float32).empty()) {
+    r_.fail(n.pointer + "/period", "period " + Reader::format(period) +
+                                       " is too short: the angular speed 2*pi/period " +
+                                       float32_problem(2.0 * kPi / period, Range::Float32));
+  }
   r_.read_number(n, "phase", &phase, false);
   glm::dvec3 axis(0.0, 1.0, 0.0);
   r_.read_direction(n, "axis", &axis, false);
@@ -543,7 +636,7 @@ void SceneParser::parse_motion(const Node& n, Object* o) {
   if (type == "orbit") {
     // Rotation of the centre about the axis through `around`.
     glm::dvec3 around(0.0);
-    r_.read_vec3(n, "around", &around, true);
+    r_.read_vec3(n, "around", &around, true, Range::Coordinate);
     glm::dvec3 rel = o->centre - around;
     glm::dvec3 along = axis * glm::dot(rel, axis);
     m.type = MotionType::Orbit;
@@ -552,7 +645,7 @@ void SceneParser::parse_motion(const Node& n, Object* o) {
     m.v = glm::cross(axis, m.u);
   } else if (type == "bob") {
     double amplitude = 1.0;
-    r_.read_number(n, "amplitude", &amplitude, true);
+    r_.read_number(n, "amplitude", &amplitude, true, Range::Coordinate);
     m.type = MotionType::Bob;
     m.base = o->centre;
     m.u = glm::dvec3(0.0);
@@ -646,14 +739,13 @@ std::optional<Scene> parse_scene(const std::string& text, const std::string& fil
 }
 
 std::optional<Scene> load_scene(const std::filesystem::path& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error(SourceLoc{path.string()}, "cannot open scene file");
+  std::string error;
+  auto text = read_file(path, &error);
+  if (!text) {
+    diags.error(SourceLoc{}, error);
     return std::nullopt;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_scene(buffer.str(), path.string(), diags);
+  return parse_scene(*text, path.string(), diags);
 }
 
 }  // namespace sb

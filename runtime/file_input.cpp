@@ -1,0 +1,63 @@
+#include "runtime/file_input.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace sbrt {
+namespace {
+
+// Closes the descriptor on every return path.
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+bool read_all(int fd, std::string* out) {
+  std::size_t done = 0;
+  while (done < out->size()) {
+    ssize_t n = ::read(fd, out->data() + done, out->size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) break;  // the file shrank while read: what was there
+    done += static_cast<std::size_t>(n);
+  }
+  out->resize(done);
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::string> read_input_file(const std::filesystem::path& path, std::string* error,
+                                           std::uintmax_t max_bytes) {
+  const std::string prefix = "cannot read " + path.string() + ": ";
+  // O_NONBLOCK: opening a fifo must not wait for a writer; it is refused below.
+  Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  struct stat st {};
+  if (f.fd < 0 || ::fstat(f.fd, &st) != 0) {
+    *error = prefix + std::strerror(errno);
+    return std::nullopt;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    *error = prefix + (S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
+    return std::nullopt;
+  }
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    *error = prefix + std::to_string(st.st_size) + " bytes is over the input limit of " +
+             std::to_string(max_bytes) + " bytes";
+    return std::nullopt;
+  }
+  std::string out(static_cast<std::size_t>(st.st_size), '\0');
+  if (!read_all(f.fd, &out)) {
+    *error = prefix + std::strerror(errno);
+    return std::nullopt;
+  }
+  return out;
+}
+
+}  // namespace sbrt

@@ -1,0 +1,17 @@
+// The limits the runtime shares with the tool (tool/core/limits.h holds the tool's own);
+// docs/scene-format.md ("Limits") lists them all for users.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace sbrt {
+
+// The largest file read as input (a scene, a shader, a manifest, a PNG).
+inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;
+// Variants (and textures) in one build, one variants file or one manifest.
+inline constexpr std::size_t kMaxVariants = 1024;
+// Errors reported for one input; the rest are counted in one line.
+inline constexpr std::size_t kMaxErrorsReported = 100;
+
+}  // namespace sbrt

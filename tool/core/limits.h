@@ -1,0 +1,36 @@
+// Every limit the tool puts on its input, in one place; docs/scene-format.md ("Limits") lists
+// them for users. Each is far above what a real scene needs and low enough that a hostile or
+// broken input is refused quickly, naming the limit, instead of exhausting time or memory.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "runtime/limits.h"
+
+namespace sb {
+
+// Shared with the runtime: input file size, variants per manifest, diagnostics printed.
+using sbrt::kMaxErrorsReported;
+using sbrt::kMaxInputBytes;
+using sbrt::kMaxVariants;
+
+// Arrays and objects inside one another in a JSON document (a scene nests 5 deep).
+inline constexpr int kMaxJsonDepth = 64;
+// Objects in a scene (each becomes shader code: more take minutes to compile).
+inline constexpr std::size_t kMaxObjects = 256;
+// Lights, materials, named views and textures in a scene.
+inline constexpr std::size_t kMaxLights = 16;
+inline constexpr std::size_t kMaxMaterials = 256;
+inline constexpr std::size_t kMaxViews = 64;
+inline constexpr std::size_t kMaxTextures = 16;
+// RGBA bytes of all a scene's textures together (eight 2048x2048 textures).
+inline constexpr std::uint64_t kMaxTextureBytes = 128ull << 20;
+// Bytes of a scene's name.
+inline constexpr std::size_t kMaxNameBytes = 64;
+// Parentheses inside one another in a preprocessor #if expression.
+inline constexpr int kMaxExpressionDepth = 64;
+// #include inside one another.
+inline constexpr int kMaxIncludeDepth = 32;
+
+}  // namespace sb
