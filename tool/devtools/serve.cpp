@@ -2,9 +2,15 @@
 
 #include <arpa/inet.h>
 #include <httplib.h>
+#include <poll.h>
+#include <sys/socket.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -99,6 +105,185 @@ int http_status(ServeStatus s) {
   return 500;
 }
 
+using Clock = std::chrono::steady_clock;
+
+Clock::time_point after(double seconds) {
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// Request text in the log: printable ASCII, anything else (escape sequences, newlines) as \xHH,
+// so a request cannot rewrite the terminal or forge log lines.
+std::string escape_for_log(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+// A connection as BoundedServer reads it: each request gets a deadline for all its reads and
+// writes (httplib's own timeouts restart with every byte, so a client sending one byte a
+// second held a worker for ever).
+class BoundedStream : public httplib::Stream {
+ public:
+  // Waits until a request starts arriving (true) or `until` passes.
+  virtual bool wait_request(Clock::time_point until) = 0;
+  void set_deadline(Clock::time_point t) { deadline_ = t; }
+
+ protected:
+  Clock::time_point deadline_ = Clock::now();
+};
+
+class SocketStream : public BoundedStream {
+ public:
+  explicit SocketStream(int fd) : fd_(fd) {}
+  bool wait_request(Clock::time_point until) override {
+    deadline_ = until;
+    return wait(POLLIN);
+  }
+  bool is_readable() const override { return wait(POLLIN); }
+  bool is_writable() const override { return wait(POLLOUT); }
+  ssize_t read(char* ptr, size_t size) override {
+    return wait(POLLIN) ? ::recv(fd_, ptr, size, 0) : -1;
+  }
+  ssize_t write(const char* ptr, size_t size) override {
+    return wait(POLLOUT) ? ::send(fd_, ptr, size, MSG_NOSIGNAL) : -1;
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    address(::getpeername, ip, port);
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    address(::getsockname, ip, port);
+  }
+  socket_t socket() const override { return fd_; }
+
+ private:
+  bool wait(short events) const {
+    while (true) {
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
+      if (left <= 0) return false;
+      pollfd p{fd_, events, 0};
+      const int n = ::poll(&p, 1, static_cast<int>(left));
+      if (n < 0 && errno == EINTR) continue;
+      return n > 0;
+    }
+  }
+  void address(int (*get)(int, sockaddr*, socklen_t*), std::string& ip, int& port) const {
+    sockaddr_storage addr{};
+    socklen_t len = sizeof addr;
+    char text[INET6_ADDRSTRLEN] = "";
+    port = 0;
+    if (get(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0) return;
+    if (addr.ss_family == AF_INET) {
+      const auto* a = reinterpret_cast<const sockaddr_in*>(&addr);
+      inet_ntop(AF_INET, &a->sin_addr, text, sizeof text);
+      port = ntohs(a->sin_port);
+    } else if (addr.ss_family == AF_INET6) {
+      const auto* a = reinterpret_cast<const sockaddr_in6*>(&addr);
+      inet_ntop(AF_INET6, &a->sin6_addr, text, sizeof text);
+      port = ntohs(a->sin6_port);
+    }
+    ip = text;
+  }
+
+  int fd_;
+};
+
+// Bytes received, bytes answered: the same request path without a socket.
+class MemoryStream : public BoundedStream {
+ public:
+  explicit MemoryStream(const std::string& in) : in_(in) {}
+  bool wait_request(Clock::time_point) override { return pos_ < in_.size(); }
+  bool is_readable() const override { return pos_ < in_.size(); }
+  bool is_writable() const override { return true; }
+  ssize_t read(char* ptr, size_t size) override {
+    const std::size_t n = std::min(size, in_.size() - pos_);
+    std::memcpy(ptr, in_.data() + pos_, n);
+    pos_ += n;
+    return static_cast<ssize_t>(n);
+  }
+  ssize_t write(const char* ptr, size_t size) override {
+    out_.append(ptr, size);
+    return static_cast<ssize_t>(size);
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    ip = "127.0.0.1";
+    port = 0;
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    get_remote_ip_and_port(ip, port);
+  }
+  socket_t socket() const override { return INVALID_SOCKET; }
+  const std::string& output() const { return out_; }
+
+ private:
+  const std::string& in_;
+  std::size_t pos_ = 0;
+  std::string out_;
+};
+
+// httplib's server with the connection handling replaced (process_and_close_socket is its
+// hook): a connection limit, an idle limit between requests, a deadline per request and a
+// keep-alive count, from ServeLimits.
+class BoundedServer : public httplib::Server {
+ public:
+  BoundedServer() {
+    // The workers answer `connections` clients and, beyond that, a few more with 503.
+    new_task_queue = [this] { return new httplib::ThreadPool(limits_.connections + 4); };
+    // SO_REUSEADDR only: httplib's default SO_REUSEPORT let a second server share the port.
+    set_socket_options([](socket_t sock) {
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
+    set_payload_max_length(64 << 10);
+  }
+  void set_limits(const ServeLimits& limits) { limits_ = limits; }
+
+  void serve_connection(BoundedStream& strm, bool on_socket) {
+    bool closed = false;
+    for (int i = 0; i < limits_.requests_per_connection && !closed; ++i) {
+      if (on_socket && svr_sock_ == INVALID_SOCKET) break;  // the server is stopping
+      if (!strm.wait_request(after(limits_.idle_seconds))) break;
+      strm.set_deadline(after(limits_.request_seconds));
+      const bool last = i + 1 == limits_.requests_per_connection;
+      // Range requests are answered with the whole file (200): httplib's own ranges answered
+      // 200 with a partial body, and 200 ranges of one file made a 100 MB response.
+      if (!process_request(strm, last, closed, [](httplib::Request& req) { req.ranges.clear(); })) {
+        break;
+      }
+    }
+  }
+
+ private:
+  bool process_and_close_socket(socket_t sock) override {
+    SocketStream strm(sock);
+    if (active_.fetch_add(1) < limits_.connections) {
+      serve_connection(strm, true);
+    } else {
+      static const char kBusy[] =
+          "HTTP/1.1 503 Service Unavailable\r\nConnection: close\r\nRetry-After: 1\r\n"
+          "Content-Length: 0\r\n\r\n";
+      strm.set_deadline(after(1));
+      strm.write(kBusy, sizeof kBusy - 1);
+    }
+    --active_;
+    ::shutdown(sock, SHUT_RDWR);
+    ::close(sock);
+    return true;
+  }
+
+  ServeLimits limits_;
+  std::atomic<int> active_{0};
+};
+
 }  // namespace
 
 ResolvedFile resolve_request(const std::vector<ServeMount>& mounts, std::string_view raw_target) {
@@ -187,15 +372,15 @@ std::string content_type_for(const fs::path& file) {
 struct StaticServer::Impl {
   ServeOptions options;
   std::vector<ServeMount> mounts;
-  httplib::Server server;
+  BoundedServer server;
   int port = 0;
   std::mutex log_mutex;
 
   void log(const httplib::Request& req, int status, const std::string& reason) {
     if (!options.log_requests) return;
     std::lock_guard<std::mutex> lock(log_mutex);
-    std::cerr << status << " " << req.method << " " << req.target;
-    if (!reason.empty()) std::cerr << " (" << reason << ")";
+    std::cerr << status << " " << escape_for_log(req.method) << " " << escape_for_log(req.target);
+    if (!reason.empty()) std::cerr << " (" << escape_for_log(reason) << ")";
     std::cerr << "\n";
   }
 
@@ -220,8 +405,14 @@ struct StaticServer::Impl {
   void install_handlers() {
     server.set_default_headers({{"X-Content-Type-Options", "nosniff"},
                                 {"Cache-Control", "no-cache"},
-                                {"Cross-Origin-Resource-Policy", "same-origin"}});
+                                {"Cross-Origin-Resource-Policy", "same-origin"},
+                                {"Accept-Ranges", "none"}});
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      // Two Host headers: which one a proxy or a browser believed is unknowable.
+      if (req.get_header_value_count("Host") != 1) {
+        refuse(req, res, 400, "a request needs exactly one Host header");
+        return httplib::Server::HandlerResponse::Handled;
+      }
       if (!is_loopback_host_header(req.get_header_value("Host"))) {
         refuse(req, res, 403, "the Host header must name a loopback address");
         return httplib::Server::HandlerResponse::Handled;
@@ -284,18 +475,21 @@ std::unique_ptr<StaticServer> StaticServer::create(const ServeOptions& options,
   }
   auto impl = std::make_unique<Impl>();
   impl->options = options;
+  impl->server.set_limits(options.limits);
   impl->mounts = {{"/variants/", options.variants_dir}, {"/", options.web_dir}};
   impl->install_handlers();
   std::string host = options.host == "localhost" ? "127.0.0.1" : options.host;
   impl->options.host = host;
-  if (options.port == 0) {
+  if (!options.bind) {
+    impl->port = 0;
+  } else if (options.port == 0) {
     impl->port = impl->server.bind_to_any_port(host);
   } else if (impl->server.bind_to_port(host, options.port)) {
     impl->port = options.port;
   } else {
     impl->port = -1;
   }
-  if (impl->port <= 0) {
+  if (options.bind && impl->port <= 0) {
     diags.error(
         {}, "cannot listen on " + host + ":" + std::to_string(options.port) + " (port in use?)");
     return nullptr;
@@ -319,6 +513,12 @@ bool StaticServer::run() {
 
 void StaticServer::stop() {
   impl_->server.stop();
+}
+
+std::string StaticServer::respond(const std::string& raw) {
+  MemoryStream strm(raw);
+  impl_->server.serve_connection(strm, false);
+  return strm.output();
 }
 
 }  // namespace sb

@@ -45,12 +45,22 @@ bool is_loopback_host_header(std::string_view host_header);
 // application/octet-stream.
 std::string content_type_for(const std::filesystem::path& file);
 
+// What one client may hold: slow or idle clients are cut off, so they cannot starve others.
+struct ServeLimits {
+  int connections = 32;               // served at once; more are answered 503 and closed
+  int requests_per_connection = 100;  // keep-alive requests before the server closes
+  double idle_seconds = 2;            // waiting for a request (first or next) before closing
+  double request_seconds = 10;        // reading one request and writing its response, in all
+};
+
 struct ServeOptions {
   std::filesystem::path variants_dir;
   std::filesystem::path web_dir;
   std::string host = "127.0.0.1";
   int port = 8080;  // 0: any free port
   bool log_requests = true;
+  bool bind = true;  // false: no socket, only respond() (tests and the fuzz target)
+  ServeLimits limits;
 };
 
 class StaticServer {
@@ -66,6 +76,9 @@ class StaticServer {
   // Serves until stop() is called from another thread; false if the listener failed.
   bool run();
   void stop();
+  // The bytes the server answers to `raw` bytes received on one connection (keep-alive
+  // requests included): the socket path without a socket, for tests and fuzzing.
+  std::string respond(const std::string& raw);
 
  private:
   struct Impl;
