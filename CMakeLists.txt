@@ -23,6 +23,16 @@ if(SHADERBAKE_SANITIZE)
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
+# libFuzzer targets (fuzz/): clang only, in a build directory of its own, e.g.
+#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DSHADERBAKE_FUZZ=ON
+#     -DSHADERBAKE_TESTS=OFF && ninja -C build-fuzz fuzz_scene   (bench/fuzz.sh does this)
+# Everything is instrumented for coverage and sanitized; the Debian libraries stay GCC-built.
+option(SHADERBAKE_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(SHADERBAKE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glslang CONFIG REQUIRED)
@@ -72,3 +82,5 @@ if(SHADERBAKE_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# Fuzz targets: libFuzzer with SHADERBAKE_FUZZ, else plain drivers the tests run on the seeds.
+add_subdirectory(fuzz)

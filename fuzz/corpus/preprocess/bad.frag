@@ -1,0 +1,4 @@
+#if !!(SB_A && (SB_B || (1)))
+#endif
+#include "/etc/passwd"
+#ifdef X
