@@ -82,15 +82,28 @@ class JsonParser {
     fail("syntax error: expected a value, got " + got());
   }
 
-  json object(const std::string& pointer, int depth) {
-    json out = json::object();
-    ++pos_;  // '{'
+  // The members of an object or the elements of an array: `each` reads one, then a comma
+  // continues and `close` ends the sequence.
+  template <typename Each>
+  void sequence(char close, const char* after, Each each) {
+    ++pos_;  // the opening bracket
     skip_ws();
-    if (pos_ < text_.size() && text_[pos_] == '}') {
+    if (pos_ < text_.size() && text_[pos_] == close) {
       ++pos_;
-      return out;
+      return;
     }
     while (true) {
+      each();
+      skip_ws();
+      if (pos_ >= text_.size() || text_[pos_] != ',') break;
+      ++pos_;
+    }
+    expect(close, after);
+  }
+
+  json object(const std::string& pointer, int depth) {
+    json out = json::object();
+    sequence('}', "or ',' after an object member", [&] {
       skip_ws();
       const std::size_t key_at = pos_;
       if (pos_ >= text_.size() || text_[pos_] != '"') {
@@ -100,34 +113,15 @@ class JsonParser {
       if (out.contains(key)) fail_at(key_at, "duplicate member \"" + key + "\"");
       expect(':', "after a member name");
       out[key] = value(pointer + "/" + escape_pointer(key), depth);
-      skip_ws();
-      if (pos_ < text_.size() && text_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      expect('}', "or ',' after an object member");
-      return out;
-    }
+    });
+    return out;
   }
 
   json array(const std::string& pointer, int depth) {
     json out = json::array();
-    ++pos_;  // '['
-    skip_ws();
-    if (pos_ < text_.size() && text_[pos_] == ']') {
-      ++pos_;
-      return out;
-    }
-    while (true) {
-      out.push_back(value(pointer + "/" + std::to_string(out.size()), depth));
-      skip_ws();
-      if (pos_ < text_.size() && text_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      expect(']', "or ',' after an array element");
-      return out;
-    }
+    sequence(']', "or ',' after an array element",
+             [&] { out.push_back(value(pointer + "/" + std::to_string(out.size()), depth)); });
+    return out;
   }
 
   unsigned hex4() {
