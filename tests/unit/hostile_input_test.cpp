@@ -1,0 +1,357 @@
+// Hostile and broken input (issue 13): one test per class of problem. No input may crash the
+// tool, hang it, clobber a file that is not an output, or become shader code; every refusal
+// names the limit or the reason and where it was hit.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "core/fsutil.h"
+#include "core/json_source.h"
+#include "core/limits.h"
+#include "devtools/serve.h"
+#include "pipeline/manifest.h"
+#include "pipeline/preprocess.h"
+#include "runtime_test_support.h"
+#include "scene/scene.h"
+
+namespace {
+
+using sbrt_test::cli;
+using sbrt_test::read_all;
+using sbrt_test::run;
+using sbrt_test::TempDir;
+namespace fs = std::filesystem;
+
+const std::string kScene = R"({
+  "name": "t",
+  "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
+  "materials": {"m": {"type": "diffuse"}},
+  "lights": [{"position": [0, 5, 0]}],
+  "objects": [
+    {"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}
+  ]
+})";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: " << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// The first error of parsing `text` as a scene; fails the test when it is accepted.
+sb::Diagnostic scene_error(const std::string& text) {
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_scene(text, "s.json", diags)) << "accepted";
+  EXPECT_TRUE(diags.has_errors());
+  return diags.all().empty() ? sb::Diagnostic{} : diags.all()[0];
+}
+
+void expect_at(const sb::Diagnostic& d, int line, int column, const std::string& text) {
+  EXPECT_EQ(d.loc.line, line) << d.message;
+  EXPECT_EQ(d.loc.column, column) << d.message;
+  EXPECT_NE(d.message.find(text), std::string::npos) << d.message;
+}
+
+// ---- one output writer --------------------------------------------------------------------
+
+TEST(HostileOutput, NonRegularTargetsAreRefusedNeverReplaced) {
+  TempDir dir("out");
+  const fs::path fifo = dir.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string error;
+  EXPECT_FALSE(sb::write_file_atomic(fifo, "x", &error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the fifo was replaced";
+  EXPECT_FALSE(sb::write_file_atomic(dir.path(), "x", &error));
+  EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
+  EXPECT_FALSE(sb::write_file_atomic(dir.path() / "no" / "x", "x", &error));
+  EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+  EXPECT_TRUE(sb::write_file_atomic(dir.path() / "ok", "x", &error)) << error;
+  // Nothing but the fifo and the one file written: no temporary left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
+}
+
+TEST(HostileOutput, BakeOntoADirectoryWritesNothing) {
+  TempDir dir("bake");
+  write(dir.path() / "s.json", kScene);
+  fs::create_directory(dir.path() / "taken");
+  auto r = run(cli() + " bake --scene " + (dir.path() / "s.json").string() + " -o " +
+               (dir.path() / "taken").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "taken.map.json")) << "the sidecar was written";
+}
+
+TEST(HostileOutput, CompileChecksDepfileAndDumpBeforeWriting) {
+  TempDir dir("compile");
+  write(dir.path() / "s.json", kScene);
+  write(dir.path() / "file", "a regular file");
+  const std::string base = cli() + " compile --no-driver-check --target glsl330 --scene " +
+                           (dir.path() / "s.json").string() + " -o " +
+                           (dir.path() / "out").string();
+  auto r = run(base + " --depfile " + (dir.path() / "missing" / "x.d").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "outputs left behind";
+  r = run(base + " --dump " + (dir.path() / "file" / "dumps").string());
+  EXPECT_EQ(r.status, 1) << "an uncaught filesystem_error exits 134: " << r.err;
+  EXPECT_NE(r.err.find("is not a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "outputs left behind";
+}
+
+// ---- one input reader ---------------------------------------------------------------------
+
+TEST(HostileInput, DevicesFifosAndHugeFilesAreRefused) {
+  std::string error;
+  EXPECT_FALSE(sb::read_file("/dev/zero", &error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  TempDir dir("in");
+  const fs::path fifo = dir.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(sb::read_file(fifo, &error)) << "a fifo must not block the reader";
+  write(dir.path() / "big", std::string(100, 'x'));
+  EXPECT_FALSE(sb::read_file(dir.path() / "big", &error, 99));
+  EXPECT_NE(error.find("over the input limit of 99 bytes"), std::string::npos) << error;
+  EXPECT_FALSE(sb::read_file(dir.path() / "none", &error));
+  EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+  auto r = run(cli() + " bake --scene /dev/zero -o " + (dir.path() / "x.frag").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/dev/zero: not a regular file"), std::string::npos) << r.err;
+}
+
+// ---- parser limits and positions ----------------------------------------------------------
+
+TEST(HostileParse, DeepNestingIsRefusedAtTheLimitQuickly) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json(deep, "d.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  expect_at(diags.all()[0], 1, sb::kMaxJsonDepth + 1, "limit of 64");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST(HostileParse, PositionsComeFromTheParser) {
+  // The overflowing literal is the number, not the same text inside a string before it.
+  auto d = scene_error(replaced(replaced(kScene, "\"t\"", "\"t\", \"$schema\": \"1e999\""),
+                                "\"radius\": 1", "\"radius\": 1e999"));
+  expect_at(d, 7, 55, "1e999 overflows");
+  // An escaped key is the key it spells: "\u0072adius" is radius, "\u0072aduis" is unknown.
+  sb::Diagnostics diags;
+  EXPECT_TRUE(sb::parse_scene(replaced(kScene, "\"radius\"", "\"\\u0072adius\""), "s", diags))
+      << sb::format_diagnostics(diags);
+  d = scene_error(replaced(kScene, "\"radius\": 1", "\"\\u0072aduis\": 1"));
+  EXPECT_EQ(d.message.rfind("/objects/0/raduis: unknown field", 0), 0u) << d.message;
+  expect_at(d, 7, 60, "raduis");
+}
+
+TEST(HostileParse, CountsAreLimited) {
+  std::string objects;
+  for (std::size_t i = 0; i <= sb::kMaxObjects; ++i) {
+    objects += std::string(i ? "," : "") +
+               R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})";
+  }
+  auto d = scene_error(replaced(
+      kScene, R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", objects));
+  expect_at(d, 6, 14, "257 objects is over the limit of 256");
+  std::string textures;
+  for (int i = 0; i < 9; ++i) {
+    textures += std::string(i ? "," : "") + "\"t" + std::to_string(i) +
+                R"(": {"generator": "checker", "width": 2048, "height": 2048})";
+  }
+  d = scene_error(
+      replaced(kScene, "\"name\": \"t\",", "\"name\": \"t\", \"textures\": {" + textures + "},"));
+  EXPECT_NE(d.message.find("over the limit of 128 MiB"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("/textures/t8"), std::string::npos) << d.message;
+}
+
+TEST(HostileParse, DiagnosticsPrintedAreLimited) {
+  sb::Diagnostics diags;
+  for (int i = 0; i < 150; ++i) diags.error({}, "e" + std::to_string(i));
+  const std::string text = sb::format_diagnostics(diags);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 101);
+  EXPECT_NE(text.find("50 more diagnostics (50 errors) not shown: the limit is 100"),
+            std::string::npos);
+}
+
+TEST(HostileParse, MergedManifestVariantsAreLimited) {
+  TempDir dir("merge");
+  nlohmann::json variants = nlohmann::json::array();
+  for (std::size_t i = 0; i <= sb::kMaxVariants; ++i) {
+    variants.push_back({{"name", "v" + std::to_string(i)}});
+  }
+  write(dir.path() / "m.json", nlohmann::json{{"format", "shaderbake-manifest"},
+                                              {"variants", variants},
+                                              {"textures", nlohmann::json::array()}}
+                                   .dump());
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::merge_manifests({dir.path() / "m.json"}, diags));
+  EXPECT_NE(sb::format_diagnostics(diags).find("limit of 1024"), std::string::npos);
+}
+
+// ---- the preprocessor ---------------------------------------------------------------------
+
+std::string preprocess_error(const fs::path& dir, const std::string& shader) {
+  write(dir / "main.frag", shader);
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::preprocess(dir / "main.frag", {{"SB_A", true}}, nullptr, diags));
+  return sb::format_diagnostics(diags);
+}
+
+TEST(HostilePreprocess, DeepConditionsAndEscapingIncludesAreErrors) {
+  TempDir dir("pp");
+  fs::create_directory(dir.path() / "shader");
+  const fs::path shader = dir.path() / "shader";
+  const std::string deep = "#if " + std::string(30000, '(') + "SB_A" + std::string(30000, ')');
+  EXPECT_NE(preprocess_error(shader, deep + "\n#endif\n").find("limit of 64"), std::string::npos);
+  write(dir.path() / "outside.glsl", "secret");
+  for (std::string name : {"/etc/passwd", "../outside.glsl", "../../../../etc/passwd"}) {
+    const std::string e = preprocess_error(shader, "#include \"" + name + "\"\n");
+    EXPECT_NE(e.find("main.frag:1:1: error: #include \"" + name + "\" is outside"),
+              std::string::npos)
+        << e;
+  }
+  fs::create_directory_symlink(dir.path(), shader / "up");
+  EXPECT_NE(preprocess_error(shader, "#include \"up/outside.glsl\"\n").find("is outside"),
+            std::string::npos);
+  // An include folder given explicitly is allowed.
+  write(shader / "main.frag", "#include \"../outside.glsl\"\n");
+  sb::Diagnostics diags;
+  auto text = sb::preprocess(shader / "main.frag", {}, nullptr, diags, {dir.path()});
+  ASSERT_TRUE(text) << sb::format_diagnostics(diags);
+  EXPECT_EQ(text->str(), "secret\n");
+}
+
+// ---- no injected code ---------------------------------------------------------------------
+
+TEST(HostileNames, NamesThatReachGlslAreRestricted) {
+  auto d = scene_error(replaced(kScene, "\"t\"", "\"t\\n#define SB_INF 0.0\""));
+  expect_at(d, 2, 11, "/name: a scene name is 1..64 letters");
+  d = scene_error(replaced(kScene, "\"name\": \"t\",",
+                           "\"name\": \"t\", \"textures\": {\"a;b\": {\"generator\": \"sky\"}},"));
+  EXPECT_NE(d.message.find("/textures/a;b: a texture name"), std::string::npos) << d.message;
+  d = scene_error(replaced(kScene, "\"t\"", "\"" + std::string(65, 'n') + "\""));
+  EXPECT_NE(d.message.find("1..64"), std::string::npos);
+}
+
+// ---- float32 range ------------------------------------------------------------------------
+
+TEST(HostileNumbers, EveryBakedValueFitsFloat32AtItsField) {
+  const std::string sphere =
+      R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})";
+  auto object = [&](const std::string& text) { return replaced(kScene, sphere, text); };
+  expect_at(scene_error(replaced(kScene, "\"centre\": [0, 0, 0]", "\"centre\": [0, 1e39, 0]")), 7,
+            38, "1e+39 overflows float32");
+  expect_at(scene_error(replaced(kScene, "\"radius\": 1", "\"radius\": 1e308")), 7, 55,
+            "overflows float32");
+  expect_at(scene_error(replaced(kScene, "\"radius\": 1", "\"radius\": 1e19")), 7, 55,
+            "coordinate limit of 1e18");
+  expect_at(scene_error(object(R"({"type": "plane", "point": [0, 0, 0], )"
+                               R"("normal": [1e200, 1e200, 0], "material": "m"})")),
+            7, 54, "overflows float32");
+  const std::string moving = R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, )"
+                             R"("material": "m", "motion": {"type": "bob", "amplitude": 1, )";
+  expect_at(scene_error(object(moving + R"("period": 1e-320}})")), 7, 127, "too small");
+  expect_at(scene_error(object(moving + R"("period": 1.5e-38}})")), 7, 127,
+            "angular speed 2*pi/period overflows float32");
+}
+
+// ---- serve --------------------------------------------------------------------------------
+
+class HostileServe : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(dir_.path() / "variants");
+    write(dir_.path() / "variants" / "manifest.json", "0123456789");
+    options_.variants_dir = dir_.path() / "variants";
+    options_.web_dir = dir_.path() / "variants";
+    options_.log_requests = false;
+    options_.bind = false;
+  }
+  std::unique_ptr<sb::StaticServer> server() {
+    sb::Diagnostics diags;
+    auto s = sb::StaticServer::create(options_, diags);
+    EXPECT_NE(s, nullptr) << sb::format_diagnostics(diags);
+    return s;
+  }
+  TempDir dir_{"serve"};
+  sb::ServeOptions options_;
+};
+
+TEST_F(HostileServe, RangesAreIgnoredAndDuplicateHostRefused) {
+  auto s = server();
+  const std::string ranged = s->respond(
+      "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-1,3-4,6-7\r\n"
+      "Connection: close\r\n\r\n");
+  EXPECT_EQ(ranged.rfind("HTTP/1.1 200", 0), 0u) << ranged;
+  EXPECT_NE(ranged.find("\r\n\r\n0123456789"), std::string::npos) << "the whole file";
+  EXPECT_NE(ranged.find("Accept-Ranges: none"), std::string::npos);
+  const std::string twice =
+      s->respond("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n\r\n");
+  EXPECT_EQ(twice.rfind("HTTP/1.1 400", 0), 0u) << twice;
+}
+
+TEST_F(HostileServe, LogLinesAreEscaped) {
+  options_.log_requests = true;
+  auto s = server();
+  std::stringstream log;
+  auto* old = std::cerr.rdbuf(log.rdbuf());
+  s->respond("GET /\x1b[2J\x1b[31mforged HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  std::cerr.rdbuf(old);
+  EXPECT_EQ(log.str().find('\x1b'), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("\\x1b[2J"), std::string::npos) << log.str();
+}
+
+int connect_to(int port) {
+  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  return ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 ? fd : -1;
+}
+
+TEST_F(HostileServe, PortInUseAndSlowClients) {
+  options_.bind = true;
+  options_.port = 0;
+  options_.limits.request_seconds = 0.5;
+  options_.limits.idle_seconds = 0.5;
+  auto first = server();
+  ASSERT_NE(first, nullptr);
+  std::thread t([&] { first->run(); });
+  // A second server on the same port is an error, not a share of the connections.
+  options_.port = first->port();
+  sb::Diagnostics diags;
+  EXPECT_EQ(sb::StaticServer::create(options_, diags), nullptr);
+  EXPECT_NE(sb::format_diagnostics(diags).find("port in use"), std::string::npos);
+  // A client that sends a header line and then nothing is cut off at the request deadline.
+  int fd = -1;
+  for (int i = 0; i < 100 && fd < 0; ++i) {
+    fd = connect_to(first->port());
+    if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GE(fd, 0);
+  const auto start = std::chrono::steady_clock::now();
+  (void)!::send(fd, "GET / HTTP/1.1\r\n", 16, 0);
+  char buf[256];
+  while (::recv(fd, buf, sizeof buf, 0) > 0) {
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
+  ::close(fd);
+  first->stop();
+  t.join();
+}
+
+}  // namespace
