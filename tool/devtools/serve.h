@@ -60,7 +60,7 @@ struct ServeOptions {
   int port = 8080;  // 0: any free port
   bool log_requests = true;
   bool bind = true;  // false: no socket, only respond() (tests and the fuzz target)
-  ServeLimits limits;
+  ServeLimits limits{};
 };
 
 class StaticServer {
