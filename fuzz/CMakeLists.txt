@@ -9,7 +9,8 @@ if(SHADERBAKE_FUZZ)
   # fuzzed byte reaches. A link error here means an entry point reaches a new file: add it.
   set(tool ${PROJECT_SOURCE_DIR}/tool)
   add_library(sb_fuzz_core STATIC ${tool}/core/diagnostics.cpp ${tool}/core/fsutil.cpp
-    ${tool}/core/json_source.cpp ${tool}/scene/scene.cpp ${tool}/pipeline/preprocess.cpp
+    ${tool}/core/json_source.cpp ${tool}/scene/scene.cpp ${tool}/scene/bvh.cpp
+    ${tool}/pipeline/preprocess.cpp
     ${tool}/pipeline/bake.cpp ${tool}/render/image.cpp ${PROJECT_SOURCE_DIR}/runtime/file_input.cpp
     ${PROJECT_SOURCE_DIR}/runtime/variant_manifest.cpp)
   target_include_directories(sb_fuzz_core PUBLIC ${tool} ${PROJECT_BINARY_DIR}/tool

@@ -165,7 +165,9 @@ TEST(HostileParse, CountsAreLimited) {
   }
   auto d = scene_error(replaced(
       kScene, R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", objects));
-  expect_at(d, 6, 14, "257 objects is over the limit of 256");
+  expect_at(d, 6, 14,
+            std::to_string(sb::kMaxObjects + 1) + " objects is over the limit of " +
+                std::to_string(sb::kMaxObjects));
   std::string textures;
   for (int i = 0; i < 9; ++i) {
     textures += std::string(i ? "," : "") + "\"t" + std::to_string(i) +

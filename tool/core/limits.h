@@ -17,8 +17,9 @@ using sbrt::kMaxVariants;
 
 // Arrays and objects inside one another in a JSON document (a scene nests 5 deep).
 inline constexpr int kMaxJsonDepth = 64;
-// Objects in a scene (each becomes shader code: more take minutes to compile).
-inline constexpr std::size_t kMaxObjects = 256;
+// Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
+// and compile before any refusal.
+inline constexpr std::size_t kMaxObjects = 16384;
 // Lights, materials, named views and textures in a scene.
 inline constexpr std::size_t kMaxLights = 16;
 inline constexpr std::size_t kMaxMaterials = 256;
