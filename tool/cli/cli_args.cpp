@@ -1,11 +1,49 @@
 #include "cli/cli_args.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
+#include "core/fsutil.h"
 #include "render/render.h"
 
 namespace sb {
+
+CLI::Validator output_file(std::vector<std::string> sidecars) {
+  return CLI::Validator(
+      [sidecars](std::string& path) {
+        std::string error;
+        if (!check_output_file(path, &error)) return error;
+        for (const auto& suffix : sidecars) {
+          if (!check_output_file(path + suffix, &error)) return error;
+        }
+        return std::string();
+      },
+      "OUTPUT");
+}
+
+CLI::Validator output_dir() {
+  return CLI::Validator(
+      [](std::string& path) {
+        std::string error;
+        return check_output_dir(path, &error) ? std::string() : error;
+      },
+      "DIR");
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) && end != text.c_str() && *end == '\0'
+                   ? std::string()
+                   : "must be a finite number, got \"" + text + "\"";
+      },
+      "NUMBER");
+}
+
 namespace {
 
 bool parse_size(const std::string& text, int* width, int* height) {
@@ -24,9 +62,12 @@ bool parse_camera(std::string text, CameraView* view) {
     if (!(in >> v[i])) return false;
     if (i < 5 && !(in >> comma && comma == ',')) return false;
   }
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
   view->position = {v[0], v[1], v[2]};
   view->target = {v[3], v[4], v[5]};
-  return (in >> std::ws).eof();
+  return (in >> std::ws).eof() && glm::length(view->target - view->position) >= 1e-9;
 }
 
 }  // namespace
@@ -35,19 +76,19 @@ void add_frame_options(CLI::App* cmd, FrameArgs* args) {
   cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
   auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
   cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
-  cmd->add_option("--time", args->time, "Scene time in seconds");
+  cmd->add_option("--time", args->time, "Scene time in seconds")->check(finite_number());
   cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
 }
 
 bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error) {
   if (parse_size(args.size, width, height)) return true;
-  *error = "--size must be WxH, e.g. 800x600";
+  *error = kSizeError;
   return false;
 }
 
 bool resolve_camera(const FrameArgs& args, CameraView* camera, std::string* error) {
   if (args.camera.empty() || parse_camera(args.camera, camera)) return true;
-  *error = "--camera must be PX,PY,PZ:TX,TY,TZ";
+  *error = kCameraError;
   return false;
 }
 

@@ -5,12 +5,28 @@
 
 #include <CLI/CLI.hpp>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scene/scene.h"
 
 namespace sb {
+
+// An output option's check, run while the arguments are parsed so that a refused output (a
+// directory, a device, a missing folder: see check_output_file) stops the command before it
+// writes anything. `sidecars` are suffixes of files written beside it ("OUT.map.json").
+CLI::Validator output_file(std::vector<std::string> sidecars = {});
+// The same for an output directory (created when missing).
+CLI::Validator output_dir();
+
+// A number option that must be finite (--time): "nan" and "inf" parse as doubles.
+CLI::Validator finite_number();
+
+inline constexpr const char* kSizeError =
+    "--size must be WxH with both sides in 1..8192, e.g. 800x600";
+inline constexpr const char* kCameraError =
+    "--camera must be PX,PY,PZ:TX,TY,TZ: six finite numbers, the position apart from the target";
 
 struct FrameArgs {
   std::string size = "800x600";
