@@ -1,7 +1,8 @@
-// Output files are written whole or not at all: to a temporary file beside the target, then
-// renamed over it, so that a reader never sees half a file and an error leaves none behind. The
-// runtime's screenshots and every output of the tool (which stands on the runtime) go through
-// here.
+// The one output writer of the runtime and the tool (tool/core/fsutil re-exports it): a file is
+// written whole or not at all, to a temporary file beside the target, then renamed over it, so
+// that a reader never sees half a file and an error leaves none behind; an existing target that
+// is not a regular file (a directory, a device, a fifo) is refused, never replaced. The viewer's
+// screenshots and every output of the tool go through here.
 #ifndef SHADERBAKE_RUNTIME_FILE_OUTPUT_H_
 #define SHADERBAKE_RUNTIME_FILE_OUTPUT_H_
 
@@ -11,6 +12,11 @@
 #include <string_view>
 
 namespace sbrt {
+
+// Whether `path` may be replaced: absent or a regular file.
+bool check_output_kind(const std::filesystem::path& path, std::string* error);
+// Whether `path` may be written now: check_output_kind, in a folder that exists.
+bool check_output_file(const std::filesystem::path& path, std::string* error);
 
 // On failure returns false and sets *error (when error is not null), naming `path`.
 bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes,

@@ -60,9 +60,10 @@ void register_reference_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--scene", args->scene, "Scene file (JSON)")->required();
   add_frame_options(cmd, &args->frame);
   cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "PNG to write")->required();
+  cmd->add_option("-o,--output", args->output, "PNG to write")->required()->check(output_file());
   cmd->add_option("--raw", args->raw,
-                  "Also write the float output: OUT.pfm (PFM) or OUT.f32 (raw, top row first)");
+                  "Also write the float output: OUT.pfm (PFM) or OUT.f32 (raw, top row first)")
+      ->check(output_file());
   runners["reference"] = [args] { return run_reference(*args); };
 }
 

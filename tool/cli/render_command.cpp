@@ -267,7 +267,7 @@ void register_render_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--api", args->api, "Directory: gl (OSMesa) or gles (EGL)");
   add_frame_options(cmd, &args->frame);
   cmd->add_option("--frames", args->frames, "Extra frames to draw and time");
-  cmd->add_option("-o,--output", args->output, "PNG to write")->required();
+  cmd->add_option("-o,--output", args->output, "PNG to write")->required()->check(output_file());
   runners["render"] = [args] { return run_render_any(*args); };
 }
 

@@ -36,6 +36,14 @@ std::string mat3_literal(const dvec3& a, const dvec3& b, const dvec3& c) {
   return "mat3(" + vec3_literal(a) + ", " + vec3_literal(b) + ", " + vec3_literal(c) + ")";
 }
 
+// User text inside a `//` comment: printable ASCII without '\\' (a line continuation), so it
+// cannot end the comment and become code, whatever the parser let through.
+std::string comment_text(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c >= 0x20 && c < 0x7f && c != '\\') ? c : '?';
+  return out;
+}
+
 // One constant table: `const TYPE NAME[N] = TYPE[](rows);`, each row keeping its origin.
 struct Table {
   std::string type;
@@ -561,7 +569,9 @@ void SceneBaker::emit_color_mode() {
 
 std::vector<SourceLine> SceneBaker::generate() {
   SourceLoc at = scene_loc();
-  line("// Scene \"" + scene_.name + "\", baked by shaderbake " + std::string(kVersion) + ".", at);
+  line("// Scene \"" + comment_text(scene_.name) + "\", baked by shaderbake " +
+           std::string(kVersion) + ".",
+       at);
   // The compile stage defines SB_UNROLL for targets that need the scene loops unrolled.
   line("#ifndef SB_UNROLL", at);
   line("#define SB_UNROLL", at);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <utility>
 
+#include "core/fsutil.h"
 #include "runtime/file_output.h"
 
 // The stb implementations live in the system libstb (link -lstb); defining
@@ -90,21 +91,46 @@ bool write_png_atomic(const std::filesystem::path& path, const Image& image, std
   return sbrt::write_png_atomic(path, image.width, image.height, image.rgba.data(), error);
 }
 
-std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {
+std::optional<Image> decode_png(const std::string& bytes, std::string* error) {
   int width = 0;
   int height = 0;
   int channels_in_file = 0;
-  std::unique_ptr<stbi_uc, StbiFree> pixels(
-      stbi_load(path.string().c_str(), &width, &height, &channels_in_file, 4));
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
+    set_error(error, "image file too large");
+    return std::nullopt;
+  }
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  // Refuse before decoding what would not fit in memory: stb trusts the header's size.
+  if (stbi_info_from_memory(data, static_cast<int>(bytes.size()), &width, &height,
+                            &channels_in_file) &&
+      (width > kMaxImageSide || height > kMaxImageSide)) {
+    set_error(error, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         ", over the limit of " + std::to_string(kMaxImageSide) + " per side");
+    return std::nullopt;
+  }
+  std::unique_ptr<stbi_uc, StbiFree> pixels(stbi_load_from_memory(
+      data, static_cast<int>(bytes.size()), &width, &height, &channels_in_file, 4));
   if (!pixels) {
     const char* reason = stbi_failure_reason();
-    set_error(error, "cannot read " + path.string() + ": " + (reason ? reason : "unknown error"));
+    set_error(error, reason ? reason : "unknown error");
     return std::nullopt;
   }
   Image image;
   image.width = width;
   image.height = height;
   image.rgba.assign(pixels.get(), pixels.get() + pixel_bytes(width, height));
+  return image;
+}
+
+std::optional<Image> read_png(const std::filesystem::path& path, std::string* error) {
+  std::string message;
+  auto bytes = read_file(path, &message);
+  if (!bytes) {
+    set_error(error, message);
+    return std::nullopt;
+  }
+  auto image = decode_png(*bytes, &message);
+  if (!image) set_error(error, "cannot read " + path.string() + ": " + message);
   return image;
 }
 
