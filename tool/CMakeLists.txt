@@ -14,12 +14,14 @@ add_library(shaderbake_core STATIC
   # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
   pipeline/target.cpp
   pipeline/preprocess.cpp
+  pipeline/glsl_literal.cpp
   pipeline/bake.cpp
   pipeline/source_map.cpp
   pipeline/spirv_compile.cpp
   pipeline/optimize.cpp
   pipeline/emit.cpp
   pipeline/fixups.cpp
+  pipeline/compact.cpp
   pipeline/validate.cpp
   pipeline/pipeline.cpp
   pipeline/manifest.cpp

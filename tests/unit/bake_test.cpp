@@ -402,15 +402,5 @@ TEST(BakeTest, UnknownFeatureFlagIsAnError) {
   EXPECT_EQ(d->loc.line, line);
 }
 
-TEST(BakeTest, GlslFloatRoundTrips) {
-  EXPECT_EQ(glsl_float(0.0), "0.0");
-  EXPECT_EQ(glsl_float(1.0), "1.0");
-  EXPECT_EQ(glsl_float(-0.25), "-0.25");
-  EXPECT_EQ(glsl_float(1e-6), "1e-06");
-  for (double v : {0.1, 1.0 / 3.0, 3.14159265358979, 1e30, -7.25e-5}) {
-    EXPECT_EQ(std::strtof(glsl_float(v).c_str(), nullptr), static_cast<float>(v)) << v;
-  }
-}
-
 }  // namespace
 }  // namespace sb

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/version.h"
+#include "pipeline/glsl_literal.h"
 
 namespace sb {
 namespace {
@@ -449,19 +449,6 @@ std::filesystem::path default_shader_dir() {
     if (std::filesystem::is_regular_file(installed / "tracer.frag", ec)) return installed;
   }
   return SHADERBAKE_SOURCE_SHADER_DIR;
-}
-
-std::string glsl_float(double v) {
-  float f = static_cast<float>(v);
-  if (f == 0.0f) return "0.0";
-  char buf[48];
-  for (int precision = 6; precision <= 9; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, static_cast<double>(f));
-    if (std::strtof(buf, nullptr) == f) break;
-  }
-  std::string s = buf;
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
 }
 
 std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,

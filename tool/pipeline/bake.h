@@ -54,7 +54,4 @@ std::filesystem::path default_shader_dir();
 std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& options,
                                       Diagnostics& diags);
 
-// A float as a GLSL literal that reads back to the same float32 ("1.0", "-0.25", "1e-06").
-std::string glsl_float(double v);
-
 }  // namespace sb

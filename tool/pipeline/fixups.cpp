@@ -4,6 +4,9 @@
 #include <sstream>
 #include <vector>
 
+#include "pipeline/compact.h"
+#include "pipeline/glsl_literal.h"
+
 namespace sb {
 namespace {
 
@@ -132,7 +135,9 @@ void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
 std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,
                                                Diagnostics& diags) {
   const TargetInfo& info = target_info(ctx.target);
-  std::string text = glsl;
+  // SPIRV-Cross writes 32 significant digits per float; the shortest exact form reads back to
+  // the same float32, so the shader computes exactly what it did.
+  std::string text = shorten_float_literals(glsl);
   bool legacy = ctx.target == Target::Glsl120 || ctx.target == Target::Glsl100es;
   if (legacy && ctx.stage == Stage::Fragment) replace_all(text, "gl_FragData[0]", "gl_FragColor");
   std::vector<std::string> lines = split_lines(text);
@@ -144,6 +149,7 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
       !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name)) {
     return std::nullopt;
   }
+  compact_glsl(lines);
   return join_lines(lines);
 }
 

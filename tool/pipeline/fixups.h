@@ -1,5 +1,6 @@
 // Stage: target fix-ups on the emitted GLSL, for what SPIRV-Cross leaves outside a target's
-// rules. Each rewrite is checked: text it does not recognise is an error, never passed on.
+// rules; then the exact size rewrites (shortest float literals, compact.h). Each target rewrite
+// is checked: text it does not recognise is an error, never passed on.
 #pragma once
 
 #include <optional>

@@ -4,7 +4,7 @@
 //
 // Where it cannot be the same:
 // - The scene's constants are the scene file's doubles; the baked shader has them rounded to
-//   float32 (bake.cpp's glsl_float). That rounding is part of the float32 error we measure.
+//   float32 (glsl_literal.h's glsl_float). That rounding is part of the float32 error we measure.
 // - The camera is the float32 one the runtime uploads (sbrt::camera_look_at, as render.cpp
 //   does), widened to double: both tracers trace the same primary rays.
 // - Textures are sampled bilinearly with REPEAT and no mipmaps, as GL_LINEAR does, from the
