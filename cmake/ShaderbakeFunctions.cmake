@@ -8,12 +8,15 @@
 #     [OPT none|size|speed]          default: speed
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
 #     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
-#     [NO_DRIVER_CHECK])             validate with glslang only, not with Mesa
+#     [NO_DRIVER_CHECK]              validate with glslang only, not with Mesa
+#     [CACHE_DIR dir | NO_CACHE])    the tool's content-addressed cache (`--cache`); default:
+#                                    ${CMAKE_BINARY_DIR}/shaderbake-cache, shared by every call
 #
 # Creates the target NAME (built by default), whose output is OUTPUT_DIR/manifest.json, and sets
 # NAME_OUTPUT_DIR in the caller's scope. Each variant's command writes a depfile listing the
 # scene and every shader include it read, so editing one include rebuilds its dependants only,
-# and a build with nothing changed runs the tool zero times.
+# and a build with nothing changed runs the tool zero times. A variant whose inputs come back
+# (a branch switched back, a clean build) is restored from the cache instead of recompiled.
 
 # Functions record the policies in effect where they are defined: depfile paths are rewritten
 # for the generator (CMP0116), and DEPFILE works with Make as well as Ninja (CMake >= 3.20).
@@ -21,8 +24,8 @@ cmake_policy(PUSH)
 cmake_policy(VERSION 3.20)
 
 function(shaderbake_add_variants NAME)
-  cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK"
-    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION" "SCENES;TARGETS")
+  cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE"
+    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR" "SCENES;TARGETS")
   if(SB_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown arguments: ${SB_UNPARSED_ARGUMENTS}")
   endif()
@@ -61,6 +64,13 @@ function(shaderbake_add_variants NAME)
   endif()
   if(SB_NO_DRIVER_CHECK)
     list(APPEND extra --no-driver-check)
+  endif()
+  if(NOT SB_NO_CACHE)
+    if(NOT SB_CACHE_DIR)
+      set(SB_CACHE_DIR ${CMAKE_BINARY_DIR}/shaderbake-cache)
+    endif()
+    get_filename_component(cache_dir "${SB_CACHE_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+    list(APPEND extra --cache ${cache_dir})
   endif()
 
   # Per-variant manifests and depfiles live in a hidden folder that install() leaves out.

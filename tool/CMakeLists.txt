@@ -26,6 +26,7 @@ add_library(shaderbake_core STATIC
   pipeline/pipeline.cpp
   pipeline/manifest.cpp
   pipeline/build.cpp
+  pipeline/cache.cpp
   # render/: a shader on an OSMesa or EGL host, and the images it gives.
   render/image.cpp
   render/render.cpp

@@ -56,6 +56,9 @@ fi
 sleep 1  # file times must move forward for the build tool to see the edits below
 touch "$work/scenes/lite.json"
 step scene-edit "$per_scene"   # lite's variants only, pro untouched
+# The files were touched, not changed: the function's default cache restores those variants.
+cached=$(grep -c "(cached)" "$work/scene-edit.log" || true)
+[ "$cached" -eq "$per_scene" ] || { cat "$work/scene-edit.log"; fail "scene-edit: $cached of $per_scene variants came from the cache"; }
 touch "$work/shaders_src/intersect.glsl"
 step include-edit $((2 * per_scene))  # an include every variant reads (known through the depfiles only)
 step no-op-again 0

@@ -14,6 +14,7 @@ struct BuildArgs {
   std::string output;
   std::string dump;
   std::string depfile;
+  std::string cache;
   int jobs = 0;
   bool no_driver = false;
   bool timings = false;
@@ -43,12 +44,14 @@ int run_build(const BuildArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
+  options.cache_dir = a.cache;
   options.jobs = a.jobs;
   options.validation.driver = !a.no_driver;
   auto built = build_variants(selected, options, diags);
   if (!built) return print();
   for (const auto& v : built->variants) {
-    std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes)";
+    std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes"
+              << (v.from_cache ? ", cached)" : ")");
     if (a.timings) {
       for (const auto& [stage, ms] : v.stage_ms) std::cout << " " << stage << "=" << ms << "ms";
     }
@@ -71,6 +74,7 @@ void register_build_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-j,--jobs", args->jobs, "Parallel jobs (default: one per core)");
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
   cmd->add_flag("--timings", args->timings, "Print each variant's time per stage");
   runners["build"] = [args] { return run_build(*args); };

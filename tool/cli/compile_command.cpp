@@ -18,6 +18,7 @@ struct CompileArgs {
   std::string output;
   std::string dump;
   std::string depfile;
+  std::string cache;
   std::string manifest;
   std::string shader_dir;
   bool no_driver = false;
@@ -49,6 +50,7 @@ int run_compile(const CompileArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
+  options.cache_dir = a.cache;
   options.manifest_path = a.manifest;
   options.shader_dir = a.shader_dir;
   options.validation.driver = !a.no_driver;
@@ -57,7 +59,7 @@ int run_compile(const CompileArgs& a) {
   if (!built) return print();
   for (const auto& v : built->variants) {
     std::cout << "compiled " << v.name << ": " << v.fragment_file << " (" << v.fragment_bytes
-              << " bytes), " << v.vertex_file << "\n";
+              << " bytes), " << v.vertex_file << (v.from_cache ? " (cached)" : "") << "\n";
   }
   return print();
 }
@@ -76,6 +78,7 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
   cmd->add_option("--manifest", args->manifest,
                   "Write the manifest here instead of DIR/manifest.json (paths stay relative "
                   "to DIR; merge several with `shaderbake manifest`)");

@@ -9,6 +9,7 @@
 
 #include "core/fsutil.h"
 #include "core/json_source.h"
+#include "pipeline/cache.h"
 #include "pipeline/manifest.h"
 #include "pipeline/spirv_compile.h"
 #include "render/image.h"
@@ -24,6 +25,7 @@ struct Job {
   const VariantRequest* request = nullptr;
   const Scene* scene = nullptr;
   std::optional<CompiledVariant> result;
+  bool from_cache = false;
   Diagnostics diags;
 };
 
@@ -47,7 +49,11 @@ void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
       co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
-      job.result = compile_variant(*job.scene, co, job.diags);
+      // The cache keeps outputs only; --dump needs every stage run.
+      job.result = options.cache_dir.empty() || co.keep_intermediates
+                       ? compile_variant(*job.scene, co, job.diags)
+                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
+                                                job.diags);
     }
   };
   std::vector<std::thread> threads;
@@ -227,7 +233,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
                                              job.request->opt, job.request->force_mediump, v, vert,
                                              frag, textures[job.scene]));
-    result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
+    result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
   }
   fs::path manifest =
       options.manifest_path.empty() ? options.output_dir / "manifest.json" : options.manifest_path;

@@ -26,6 +26,7 @@ struct BuildOptions {
   std::filesystem::path shader_dir;  // empty: the default master shader directory
   std::filesystem::path dump_dir;    // empty: no intermediates
   std::filesystem::path depfile;     // empty: none
+  std::filesystem::path cache_dir;   // empty: no cache (pipeline/cache.h); unused with dump_dir
   // Where the manifest goes (its paths are relative to output_dir); empty:
   // output_dir/manifest.json. The CMake function writes one manifest per variant and merges them
   // with `shaderbake manifest`.
@@ -38,6 +39,7 @@ struct BuiltVariant {
   std::string name;  // "lite-glsl330"
   std::string vertex_file, fragment_file;
   std::size_t fragment_bytes = 0;
+  bool from_cache = false;
   std::map<std::string, double> stage_ms;
 };
 

@@ -72,17 +72,21 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
 
 }  // namespace
 
+BakeOptions bake_options(const CompileOptions& options) {
+  BakeOptions out{options.shader_dir};
+  // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
+  out.table_functions = options.target == Target::Glsl100es;
+  out.mediump = options.force_mediump;
+  return out;
+}
+
 std::optional<CompiledVariant> compile_variant(const Scene& scene, const CompileOptions& options,
                                                Diagnostics& diags) {
   CompiledVariant v;
   std::optional<BakedShader> baked;
   {
     StageTimer t(v.stage_ms, "bake");
-    BakeOptions bake_options{options.shader_dir};
-    // GLSL ES 1.00 has no constant arrays: tables become functions so scene loops stay loops.
-    bake_options.table_functions = options.target == Target::Glsl100es;
-    bake_options.mediump = options.force_mediump;
-    baked = bake_scene(scene, bake_options, diags);
+    baked = bake_scene(scene, bake_options(options), diags);
   }
   if (!baked) return std::nullopt;
   v.baked = std::move(*baked);

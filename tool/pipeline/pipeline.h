@@ -38,6 +38,9 @@ struct CompiledVariant {
   ValidationReport validation;
 };
 
+// How compile_variant bakes the scene for these options.
+BakeOptions bake_options(const CompileOptions& options);
+
 std::optional<CompiledVariant> compile_variant(const Scene& scene, const CompileOptions& options,
                                                Diagnostics& diags);
 

@@ -1,0 +1,120 @@
+// The content-addressed cache (--cache): a hit gives exactly a miss's outputs, anything in the
+// key that changes (an include, an option) is a miss, and processes filling one cache at once
+// agree and leave it valid.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/fsutil.h"
+#include "pipeline/build.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = SB_SOURCE_DIR;
+
+fs::path temp_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("sb_cache_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& file) {
+  std::string error;
+  return read_file(file, &error).value_or("<" + error + ">");
+}
+
+struct Cached {
+  fs::path cache, shaders;
+  // Builds lite for `target` into `out`; returns how many variants came from the cache.
+  int build(const fs::path& out, Target target, OptLevel opt = OptLevel::Speed) const {
+    BuildOptions options;
+    options.output_dir = out;
+    options.shader_dir = shaders;
+    options.cache_dir = cache;
+    options.validation.driver = false;
+    Diagnostics diags;
+    VariantRequest request{(kSourceDir / "variants/lite.json").string(), target, opt};
+    auto built = build_variants({request}, options, diags);
+    EXPECT_TRUE(built) << format_diagnostics(diags);
+    int hits = 0;
+    for (const auto& v : built ? built->variants : std::vector<BuiltVariant>{})
+      hits += v.from_cache;
+    return hits;
+  }
+};
+
+TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
+  fs::path dir = temp_dir("hit");
+  Cached c{dir / "cache", kSourceDir / "shaders_src"};
+  EXPECT_EQ(c.build(dir / "miss", Target::Glsl330), 0);
+  EXPECT_EQ(c.build(dir / "hit", Target::Glsl330), 1);
+  for (const char* file : {"lite-glsl330.frag", "lite-glsl330.vert", "manifest.json"}) {
+    EXPECT_EQ(slurp(dir / "hit" / file), slurp(dir / "miss" / file)) << file;
+  }
+}
+
+TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
+  fs::path dir = temp_dir("invalidate");
+  fs::copy(kSourceDir / "shaders_src", dir / "shaders", fs::copy_options::recursive);
+  Cached c{dir / "cache", dir / "shaders"};
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Size), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
+  // An include the master pulls in: even a comment is a different input.
+  std::string error;
+  fs::path include = dir / "shaders" / "intersect.glsl";
+  ASSERT_TRUE(write_file_atomic(include, slurp(include) + "// edited\n", &error)) << error;
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+}
+
+TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {
+  fs::path dir = temp_dir("damaged");
+  Cached c{dir / "cache", kSourceDir / "shaders_src"};
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
+  int entries = 0;
+  for (const auto& e : fs::recursive_directory_iterator(c.cache)) {
+    if (!e.is_regular_file()) continue;
+    std::string text = slurp(e.path());
+    std::string error;
+    ASSERT_TRUE(write_file_atomic(e.path(), text.substr(0, text.size() / 2), &error)) << error;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(c.build(dir / "b", Target::Glsl330), 0);
+  EXPECT_EQ(slurp(dir / "b/lite-glsl330.frag"), slurp(dir / "a/lite-glsl330.frag"));
+  EXPECT_EQ(c.build(dir / "c", Target::Glsl330), 1);
+}
+
+// Two tool processes (each with two threads) fill one cache at once: their outputs agree, no
+// temporary file is left, and a third build is served whole from what they left.
+TEST(CacheTest, ConcurrentBuildsAgreeAndLeaveAValidCache) {
+  fs::path dir = temp_dir("concurrent");
+  fs::path cache = dir / "cache";
+  auto build = [&](const std::string& out) {
+    return std::string(SB_SHADERBAKE_EXE) + " build lite-glsl120 lite-glsl330 -j 2 --cache " +
+           cache.string() + " --no-driver-check -o " + (dir / out).string() + " > " +
+           (dir / (out + ".log")).string() + " 2>&1";
+  };
+  std::string both = "(" + build("a") + ") & (" + build("b") + ") & wait";
+  ASSERT_EQ(std::system(both.c_str()), 0) << slurp(dir / "a.log") << slurp(dir / "b.log");
+  ASSERT_EQ(std::system(build("c").c_str()), 0) << slurp(dir / "c.log");
+  EXPECT_NE(slurp(dir / "c.log").find("lite-glsl120 ("), std::string::npos);
+  EXPECT_EQ(slurp(dir / "c.log").find("bytes)"), std::string::npos) << "a variant was compiled";
+  for (const char* file : {"lite-glsl120.frag", "lite-glsl330.frag", "manifest.json"}) {
+    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
+    EXPECT_EQ(slurp(dir / "c" / file), slurp(dir / "a" / file)) << file;
+  }
+  for (const auto& e : fs::recursive_directory_iterator(cache)) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+}  // namespace
+}  // namespace sb

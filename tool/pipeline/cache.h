@@ -1,0 +1,38 @@
+// A content-addressed cache of compiled variants (`--cache DIR`). The key is the sha256 of the
+// tool's identity (version and build-ids), the target and options, the scene file's bytes and
+// every include the master pulled in (name and bytes). A hit restores the variant's outputs and
+// its validation result without running glslang, spirv-opt, SPIRV-Cross or the validation.
+//
+// Entries are written to a temporary file in the cache directory and renamed into place, and
+// read back only when whole and consistent, so any number of processes (or machines sharing
+// the directory) can fill one cache at once: there are no locks for a crash to leave behind,
+// and the worst a race costs is the same entry written twice.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/diagnostics.h"
+#include "pipeline/pipeline.h"
+
+namespace sb {
+
+// This build of the tool: its version and the GNU build-ids of the executable and of the
+// compiler libraries it runs (glslang, SPIRV-Tools, SPIRV-Cross), so a rebuilt tool or an
+// upgraded library never reads another's entries.
+const std::string& tool_identity();
+
+// The cache key of one variant, from its scene and the sources its bake read.
+std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
+                                             const CompileOptions& options, std::string* error);
+
+// compile_variant() through the cache in `dir` (created when missing). *hit says whether the
+// result came from it. A cache that cannot be read or written is a warning, never an error:
+// the variant is then compiled as without a cache.
+std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
+                                                      const CompileOptions& options,
+                                                      const std::filesystem::path& dir, bool* hit,
+                                                      Diagnostics& diags);
+
+}  // namespace sb
