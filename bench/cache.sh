@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The cache's cost (issue 15): the whole matrix built into an empty cache (all misses), then
+# rebuilt from it REPS times (all hits) into a fresh output directory each time. Prints the
+# tool's own "N variants in X ms" (build_variants' wall time) and the process's wall time.
+# Usage: bash bench/cache.sh [TOOL] [REPS] [extra build args, e.g. --no-driver-check]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tool=$(realpath "${1:-build/tool/shaderbake}")
+reps=${2:-5}
+shift 2 || shift $#
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export MESA_SHADER_CACHE_DISABLE=true
+
+run() {  # run LABEL OUT_DIR [build args]
+  local label=$1 out=$2 start end
+  shift 2
+  start=$(date +%s%N)
+  "$tool" build -o "$out" --cache "$work/cache" "$@" > "$work/log" 2>&1 || { cat "$work/log"; exit 1; }
+  end=$(date +%s%N)
+  local hits; hits=$(grep -c ", cached)" "$work/log" || true)
+  echo "$label: $(tail -1 "$work/log" | sed 's/ ->.*//'), process $(( (end - start) / 1000000 )) ms, $hits cached"
+}
+run miss "$work/out0" "$@"
+for i in $(seq 1 "$reps"); do run "hit $i" "$work/out$i" "$@"; done
