@@ -53,9 +53,14 @@ TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
   Cached c{dir / "cache", kSourceDir / "shaders_src"};
   EXPECT_EQ(c.build(dir / "miss", Target::Glsl330), 0);
   EXPECT_EQ(c.build(dir / "hit", Target::Glsl330), 1);
-  for (const char* file : {"lite-glsl330.frag", "lite-glsl330.vert", "manifest.json"}) {
-    EXPECT_EQ(slurp(dir / "hit" / file), slurp(dir / "miss" / file)) << file;
+  int files = 0;  // the variant, its manifest and the textures it samples (copied from the cache)
+  for (const auto& e : fs::recursive_directory_iterator(dir / "miss")) {
+    if (!e.is_regular_file()) continue;
+    fs::path rel = e.path().lexically_relative(dir / "miss");
+    EXPECT_EQ(slurp(dir / "hit" / rel), slurp(e.path())) << rel;
+    ++files;
   }
+  EXPECT_GE(files, 4);
 }
 
 TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {

@@ -72,7 +72,8 @@ bool write_output(const fs::path& path, const std::string& text, Diagnostics& di
 }
 
 // Textures a set of variants samples, generated once each: name -> manifest file entry.
-bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
+// With a cache, a texture it holds is copied from it rather than generated.
+bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs::path& cache_dir,
                     std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
                     nlohmann::json& listing, Diagnostics& diags) {
   std::map<std::string, ManifestFile> written;  // file path -> entry
@@ -85,15 +86,20 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
       std::string rel = "textures/" + def->generator + "-" + std::to_string(def->width) + "x" +
                         std::to_string(def->height) + ".png";
       if (!written.count(rel)) {
-        auto kind = texture_kind_from_name(def->generator);
-        Image image = generate_texture(*kind, def->width, def->height);
         std::string error;
         fs::create_directories(dir / "textures");
-        if (!write_png_atomic(dir / rel, image, &error)) {
-          diags.error(SourceLoc{(dir / rel).string()}, error);
-          return false;
+        auto cached = cache_dir.empty() ? std::nullopt : load_cached_file(cache_dir, rel);
+        if (cached && !write_output(dir / rel, *cached, diags)) return false;
+        if (!cached) {
+          auto kind = texture_kind_from_name(def->generator);
+          Image image = generate_texture(*kind, def->width, def->height);
+          if (!write_png_atomic(dir / rel, image, &error)) {
+            diags.error(SourceLoc{(dir / rel).string()}, error);
+            return false;
+          }
         }
-        std::string bytes = read_file(dir / rel, &error).value_or("");
+        std::string bytes = cached ? *cached : read_file(dir / rel, &error).value_or("");
+        if (!cached && !cache_dir.empty()) store_cached_file(cache_dir, rel, bytes, diags);
         written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
         listing.push_back({{"path", rel},
                            {"sha256", written[rel].sha256},
@@ -214,7 +220,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, options.output_dir, textures, texture_listing, diags)) {
+  if (!write_textures(jobs, options.output_dir, options.cache_dir, textures, texture_listing,
+                      diags)) {
     return std::nullopt;
   }
   BuildResult result;

@@ -190,4 +190,32 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
   return v;
 }
 
+// A file entry is one line "FORMAT SHA256-OF-BYTES" and the bytes, checked when read.
+std::optional<std::string> load_cached_file(const fs::path& dir, const std::string& name) {
+  std::string key = sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
+  std::string error;
+  auto text = read_file(dir / key.substr(0, 2) / (key + ".file"), &error);
+  if (!text) return std::nullopt;
+  std::size_t eol = text->find('\n');
+  if (eol == std::string::npos) return std::nullopt;
+  std::string bytes = text->substr(eol + 1);
+  if (text->substr(0, eol) != std::string(kCacheFormat) + " " + sha256_hex(bytes)) {
+    return std::nullopt;
+  }
+  return bytes;
+}
+
+void store_cached_file(const fs::path& dir, const std::string& name, const std::string& bytes,
+                       Diagnostics& diags) {
+  std::string key = sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
+  fs::path path = dir / key.substr(0, 2) / (key + ".file");
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  std::string error;
+  if (!write_file_atomic(path, std::string(kCacheFormat) + " " + sha256_hex(bytes) + "\n" + bytes,
+                         &error)) {
+    diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
+  }
+}
+
 }  // namespace sb

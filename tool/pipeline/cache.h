@@ -35,4 +35,12 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const std::filesystem::path& dir, bool* hit,
                                                       Diagnostics& diags);
 
+// A generated output file through the cache in `dir`: the bytes this tool stored under `name`
+// (e.g. "textures/earth-1024x512.png"), or std::nullopt. Generated textures depend only on
+// their name and the tool, so they need no other key.
+std::optional<std::string> load_cached_file(const std::filesystem::path& dir,
+                                            const std::string& name);
+void store_cached_file(const std::filesystem::path& dir, const std::string& name,
+                       const std::string& bytes, Diagnostics& diags);
+
 }  // namespace sb
