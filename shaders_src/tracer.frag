@@ -9,6 +9,7 @@
 #include "materials.glsl"
 #include "textures.glsl"
 #include "scene.glsl"
+#include "bvh.glsl"
 #include "shading.glsl"
 #include "trace.glsl"
 
