@@ -89,11 +89,12 @@ TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {
     std::string text = slurp(e.path());
     std::string error;
     ASSERT_TRUE(write_file_atomic(e.path(), text.substr(0, text.size() / 2), &error)) << error;
-    ++entries;
+    entries += e.path().extension() == ".json";  // the variant; the others are its textures
   }
   EXPECT_EQ(entries, 1);
   EXPECT_EQ(c.build(dir / "b", Target::Glsl330), 0);
   EXPECT_EQ(slurp(dir / "b/lite-glsl330.frag"), slurp(dir / "a/lite-glsl330.frag"));
+  EXPECT_EQ(slurp(dir / "b/manifest.json"), slurp(dir / "a/manifest.json"));  // texture hashes
   EXPECT_EQ(c.build(dir / "c", Target::Glsl330), 1);
 }
 
