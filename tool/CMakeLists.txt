@@ -17,16 +17,19 @@ add_library(shaderbake_core STATIC
   pipeline/target.cpp
   pipeline/features.cpp
   pipeline/preprocess.cpp
+  pipeline/glsl_literal.cpp
   pipeline/bake.cpp
   pipeline/source_map.cpp
   pipeline/spirv_compile.cpp
   pipeline/optimize.cpp
   pipeline/emit.cpp
   pipeline/fixups.cpp
+  pipeline/compact.cpp
   pipeline/validate.cpp
   pipeline/pipeline.cpp
   pipeline/manifest.cpp
   pipeline/build.cpp
+  pipeline/cache.cpp
   # render/: a shader on an OSMesa or EGL host, and the images it gives.
   render/image.cpp
   render/render.cpp

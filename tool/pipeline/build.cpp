@@ -10,6 +10,7 @@
 #include "core/fsutil.h"
 #include "core/json_source.h"
 #include "core/limits.h"
+#include "pipeline/cache.h"
 #include "pipeline/manifest.h"
 #include "pipeline/spirv_compile.h"
 #include "render/image.h"
@@ -25,6 +26,7 @@ struct Job {
   const VariantRequest* request = nullptr;
   const Scene* scene = nullptr;
   std::optional<CompiledVariant> result;
+  bool from_cache = false;
   Diagnostics diags;
 };
 
@@ -48,7 +50,11 @@ void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
       co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
-      job.result = compile_variant(*job.scene, co, job.diags);
+      // The cache keeps outputs only; --dump needs every stage run.
+      job.result = options.cache_dir.empty() || co.keep_intermediates
+                       ? compile_variant(*job.scene, co, job.diags)
+                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
+                                                job.diags);
     }
   };
   std::vector<std::thread> threads;
@@ -141,7 +147,8 @@ bool write_output(const fs::path& path, const std::string& text, Diagnostics& di
 }
 
 // Textures a set of variants samples, generated once each: name -> manifest file entry.
-bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
+// With a cache, a texture it holds is copied from it rather than generated.
+bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs::path& cache_dir,
                     std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
                     nlohmann::json& listing, Diagnostics& diags) {
   std::map<std::string, ManifestFile> written;  // file path -> entry
@@ -150,14 +157,17 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir,
       const TextureDef* def = &texture_def(*job.scene, s.texture);
       std::string rel = texture_file(*def);
       if (!written.count(rel)) {
-        auto kind = texture_kind_from_name(def->generator);
-        Image image = generate_texture(*kind, def->width, def->height);
         std::string error;
-        if (!make_output_dir(dir / "textures", &error) ||
-            !write_png_atomic(dir / rel, image, &error)) {
-          return fail_on(dir / rel, error, diags);
+        if (!make_output_dir(dir / "textures", &error)) return fail_on(dir / rel, error, diags);
+        auto cached = cache_dir.empty() ? std::nullopt : load_cached_file(cache_dir, rel);
+        if (cached && !write_output(dir / rel, *cached, diags)) return false;
+        if (!cached) {
+          auto kind = texture_kind_from_name(def->generator);
+          Image image = generate_texture(*kind, def->width, def->height);
+          if (!write_png_atomic(dir / rel, image, &error)) return fail_on(dir / rel, error, diags);
         }
-        std::string bytes = read_file(dir / rel, &error).value_or("");
+        std::string bytes = cached ? *cached : read_file(dir / rel, &error).value_or("");
+        if (!cached && !cache_dir.empty()) store_cached_file(cache_dir, rel, bytes, diags);
         written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
         listing.push_back({{"path", rel},
                            {"sha256", written[rel].sha256},
@@ -285,7 +295,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, options.output_dir, textures, texture_listing, diags)) {
+  if (!write_textures(jobs, options.output_dir, options.cache_dir, textures, texture_listing,
+                      diags)) {
     return std::nullopt;
   }
   BuildResult result;
@@ -305,7 +316,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
                                              job.request->opt, job.request->force_mediump, v, vert,
                                              frag, textures[job.scene]));
-    result.variants.push_back({name, vert.path, frag.path, frag.bytes, v.stage_ms});
+    result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
   }
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;

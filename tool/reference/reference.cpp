@@ -2,9 +2,12 @@
 // function it transcribes, and the statements follow the GLSL ones in order, so that a
 // difference between this image and a variant's is float32 rounding, not a different tracer.
 //
+// The mirroring is deliberate: it is the one repetition the tree keeps (docs/architecture.md);
+// `duplicates` pairs these functions with the GLSL ones they transcribe.
+//
 // Where it cannot be the same:
 // - The scene's constants are the scene file's doubles; the baked shader has them rounded to
-//   float32 (bake.cpp's glsl_float). That rounding is part of the float32 error we measure.
+//   float32 (glsl_literal.h's glsl_float). That rounding is part of the float32 error we measure.
 // - The camera is the float32 one the runtime uploads (sbrt::camera_look_at, as render.cpp
 //   does), widened to double: both tracers trace the same primary rays.
 // - Textures are sampled bilinearly with REPEAT and no mipmaps, as GL_LINEAR does, from the
