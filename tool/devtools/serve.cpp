@@ -388,6 +388,10 @@ struct StaticServer::Impl {
               const std::string& reason) {
     res.status = status;
     res.set_content(reason + "\n", "text/plain; charset=utf-8");
+    // A refused request's body may be unread (httplib reads none for DELETE or OPTIONS, and
+    // none before the pre-routing checks): the connection ends here, so its bytes cannot be
+    // parsed as the next request on a kept-alive socket.
+    res.set_header("Connection", "close");
     log(req, status, reason);
   }
 
