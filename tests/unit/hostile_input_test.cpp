@@ -21,6 +21,7 @@
 #include "pipeline/preprocess.h"
 #include "runtime_test_support.h"
 #include "scene/scene.h"
+#include "test_scenes.h"
 
 namespace {
 
@@ -30,15 +31,7 @@ using sbrt_test::run;
 using sbrt_test::TempDir;
 namespace fs = std::filesystem;
 
-const std::string kScene = R"({
-  "name": "t",
-  "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
-  "materials": {"m": {"type": "diffuse"}},
-  "lights": [{"position": [0, 5, 0]}],
-  "objects": [
-    {"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}
-  ]
-})";
+const std::string& kScene = sb_test::kMinimalScene;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/diagnostics.h"
+#include "test_scenes.h"
 
 namespace sb {
 namespace {
@@ -148,15 +149,7 @@ TEST(SceneTest, MotionFollowsTheDocumentedFormula) {
 // Bad input. Every case starts from this scene and changes one thing on one line, so the
 // expected positions are easy to check by eye: line 7 is the sphere, column 55 its radius.
 
-const std::string kBase = R"({
-  "name": "t",
-  "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
-  "materials": {"m": {"type": "diffuse"}},
-  "lights": [{"position": [0, 5, 0]}],
-  "objects": [
-    {"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}
-  ]
-})";
+const std::string& kBase = sb_test::kMinimalScene;
 
 std::string replace_once(std::string text, std::string_view from, std::string_view to) {
   auto at = text.find(from);
