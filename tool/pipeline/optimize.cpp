@@ -1,7 +1,11 @@
 #include "pipeline/optimize.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <set>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
+#include <spirv_cross/spirv.hpp>
 
 namespace sb {
 namespace {
@@ -85,7 +89,96 @@ void append(std::vector<std::string>& out, const std::vector<std::string>& passe
   out.insert(out.end(), passes.begin(), passes.end());
 }
 
+// Instructions of the module's first sections: capabilities, extensions, the memory model,
+// entry points, debug names and annotations. The types and everything after follow them.
+bool is_preamble(std::uint32_t op) {
+  static const std::set<std::uint32_t> kPreamble = {spv::OpSourceContinued,
+                                                    spv::OpSource,
+                                                    spv::OpSourceExtension,
+                                                    spv::OpName,
+                                                    spv::OpMemberName,
+                                                    spv::OpString,
+                                                    spv::OpExtension,
+                                                    spv::OpExtInstImport,
+                                                    spv::OpMemoryModel,
+                                                    spv::OpEntryPoint,
+                                                    spv::OpExecutionMode,
+                                                    spv::OpCapability,
+                                                    spv::OpDecorate,
+                                                    spv::OpMemberDecorate,
+                                                    spv::OpDecorationGroup,
+                                                    spv::OpGroupDecorate,
+                                                    spv::OpGroupMemberDecorate,
+                                                    spv::OpModuleProcessed,
+                                                    spv::OpDecorateId};
+  return kPreamble.count(op) != 0;
+}
+
+// Float arithmetic whose result the optimiser's folding rules may reassociate or merge:
+// (x * c1) * c2 -> x * (c1 * c2), x + c1 - c2 -> x + (c1 - c2), -(-x), a / c -> a * (1 / c).
+// Each of these rounds differently from the source's order, so the optimised variant would
+// stop rendering bit-identically to the raw master (it did on a tilted torus seen through glass,
+// issue 16). OpFNegate .. OpDot: the float arithmetic opcodes, in one range.
+bool is_float_arithmetic(std::uint32_t op) {
+  return op >= 127 && op <= 148;
+}
+
+struct Instruction {
+  std::size_t at;  // word index
+  std::uint32_t opcode, count;
+};
+
+std::vector<Instruction> instructions(const std::vector<std::uint32_t>& words) {
+  std::vector<Instruction> out;
+  for (std::size_t i = 5; i < words.size();) {
+    std::uint32_t count = words[i] >> 16;
+    if (count == 0 || i + count > words.size()) break;
+    out.push_back({i, words[i] & 0xffffu, count});
+    i += count;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::uint32_t> mark_float_arithmetic_exact(const std::vector<std::uint32_t>& words) {
+  std::vector<Instruction> insts = instructions(words);
+  std::set<std::uint32_t> float_types;
+  std::vector<std::uint32_t> results;
+  std::size_t types_start = words.size();
+  for (const Instruction& in : insts) {
+    const std::uint32_t* w = &words[in.at];
+    if (types_start == words.size() && !is_preamble(in.opcode)) types_start = in.at;
+    if (in.opcode == spv::OpTypeFloat && in.count >= 3) float_types.insert(w[1]);
+    if ((in.opcode == spv::OpTypeVector || in.opcode == spv::OpTypeMatrix) && in.count >= 4 &&
+        float_types.count(w[2])) {
+      float_types.insert(w[1]);
+    }
+    if (is_float_arithmetic(in.opcode) && in.count >= 3 && float_types.count(w[1])) {
+      results.push_back(w[2]);
+    }
+  }
+  std::vector<std::uint32_t> out(words.begin(), words.begin() + types_start);
+  for (std::uint32_t id : results) {
+    out.insert(out.end(), {(3u << 16) | spv::OpDecorate, id, spv::DecorationNoContraction});
+  }
+  out.insert(out.end(), words.begin() + types_start, words.end());
+  return out;
+}
+
+std::vector<std::uint32_t> strip_no_contraction(const std::vector<std::uint32_t>& words) {
+  std::vector<std::uint32_t> out(words.begin(),
+                                 words.begin() + std::min<std::size_t>(5, words.size()));
+  for (const Instruction& in : instructions(words)) {
+    bool no_contraction = in.opcode == spv::OpDecorate && in.count == 3 &&
+                          words[in.at + 2] == spv::DecorationNoContraction;
+    if (!no_contraction)
+      out.insert(out.end(), words.begin() + in.at, words.begin() + in.at + in.count);
+  }
+  return out;
+}
+
+namespace {}  // namespace
 
 std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   std::vector<std::string> passes;
@@ -121,10 +214,16 @@ std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target targ
   SpirvModule out;
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
-  if (!optimizer.Run(module.words.data(), module.words.size(), &out.words, options) || failed) {
+  // Folding stays exact: float arithmetic is marked NoContraction while the passes run (the
+  // folding rules leave such instructions in the source's order), and the marks are removed
+  // again before SPIRV-Cross, which would otherwise print `precise` or extra temporaries. The
+  // master uses no `precise` of its own, so every NoContraction in the result is ours.
+  std::vector<std::uint32_t> marked = mark_float_arithmetic_exact(module.words);
+  if (!optimizer.Run(marked.data(), marked.size(), &out.words, options) || failed) {
     diags.error({}, "spirv-opt failed");
     return std::nullopt;
   }
+  out.words = strip_no_contraction(out.words);
   return out;
 }
 

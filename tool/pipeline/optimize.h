@@ -1,6 +1,7 @@
 // Stage: the SPIRV-Tools optimiser, with the pass list as one explicit recipe.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,11 @@ std::vector<std::string> optimizer_passes(Target target, OptLevel level);
 
 std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
                                           Diagnostics& diags);
+
+// The exactness guard around the optimiser: every float arithmetic result marked NoContraction,
+// and those marks removed again (module words in, module words out).
+std::vector<std::uint32_t> mark_float_arithmetic_exact(const std::vector<std::uint32_t>& words);
+std::vector<std::uint32_t> strip_no_contraction(const std::vector<std::uint32_t>& words);
 
 std::string disassemble_spirv(const SpirvModule& module);
 
