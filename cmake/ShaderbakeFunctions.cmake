@@ -6,6 +6,7 @@
 #     [TARGETS glsl120 ...]          default: every target (SB_KNOWN_TARGETS below)
 #     [OUTPUT_DIR dir]               default: ${CMAKE_CURRENT_BINARY_DIR}/NAME
 #     [OPT none|size|speed]          default: speed
+#     [MINIFY]                       minified output (`--minify`: for the web)
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
 #     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
 #     [NO_DRIVER_CHECK]              validate with glslang only, not with Mesa
@@ -24,7 +25,7 @@ cmake_policy(PUSH)
 cmake_policy(VERSION 3.20)
 
 function(shaderbake_add_variants NAME)
-  cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE"
+  cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE;MINIFY"
     "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR" "SCENES;TARGETS")
   if(SB_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown arguments: ${SB_UNPARSED_ARGUMENTS}")
@@ -70,6 +71,9 @@ function(shaderbake_add_variants NAME)
   endif()
   if(SB_NO_DRIVER_CHECK)
     list(APPEND extra --no-driver-check)
+  endif()
+  if(SB_MINIFY)
+    list(APPEND extra --minify)
   endif()
   if(NOT SB_NO_CACHE)
     if(NOT SB_CACHE_DIR)

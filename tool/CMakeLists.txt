@@ -25,6 +25,8 @@ add_library(shaderbake_core STATIC
   pipeline/emit.cpp
   pipeline/fixups.cpp
   pipeline/compact.cpp
+  pipeline/glsl_lexer.cpp
+  pipeline/minify.cpp
   pipeline/validate.cpp
   pipeline/pipeline.cpp
   pipeline/manifest.cpp

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "pipeline/build.h"
@@ -19,6 +20,7 @@ struct BuildArgs {
   int jobs = 0;
   bool no_driver = false;
   bool timings = false;
+  bool minify = false;
 };
 
 int run_build(const BuildArgs& a) {
@@ -32,6 +34,7 @@ int run_build(const BuildArgs& a) {
     bool wanted = a.variants.empty();
     for (const auto& v : a.variants) wanted = wanted || v == name || v == stem;
     if (wanted) selected.push_back(r);
+    if (wanted && a.minify) selected.back().minify = true;
   }
   if (selected.empty()) {
     return ctx.fail("no variant matches the names given");
@@ -73,6 +76,7 @@ void register_build_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
   cmd->add_flag("--timings", args->timings, "Print each variant's time per stage");
+  cmd->add_flag("--minify", args->minify, kMinifyHelp);
   runners["build"] = [args] { return run_build(*args); };
 }
 

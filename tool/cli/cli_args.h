@@ -28,6 +28,11 @@ inline constexpr const char* kSizeError =
 inline constexpr const char* kCameraError =
     "--camera must be PX,PY,PZ:TX,TY,TZ: six finite numbers, the position apart from the target";
 
+// `compile` and `build`: --minify (pipeline/minify.h says what it does).
+inline constexpr const char* kMinifyHelp =
+    "Minified output for the web: no comments or spare whitespace, locals renamed (uniforms, "
+    "attributes and varyings keep their names)";
+
 struct FrameArgs {
   std::string size = "800x600";
   std::string view;

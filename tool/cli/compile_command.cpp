@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
@@ -23,6 +24,7 @@ struct CompileArgs {
   std::string manifest;
   std::string shader_dir;
   bool no_driver = false;
+  bool minify = false;
 };
 
 int run_compile(const CompileArgs& a) {
@@ -38,7 +40,7 @@ int run_compile(const CompileArgs& a) {
   if (a.precision != "highp" && a.precision != "mediump") {
     return ctx.fail("unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
   }
-  VariantRequest request{a.scene, *target, *opt, a.precision == "mediump"};
+  VariantRequest request{a.scene, *target, *opt, a.precision == "mediump", a.minify};
   BuildOptions options;
   options.output_dir = a.output;
   options.dump_dir = a.dump;
@@ -78,6 +80,7 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--shader-dir", args->shader_dir,
                   "The master shader's directory (default: the installed one)");
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
+  cmd->add_flag("--minify", args->minify, kMinifyHelp);
   runners["compile"] = [args] { return run_compile(*args); };
 }
 

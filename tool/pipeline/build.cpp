@@ -47,6 +47,7 @@ void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
       co.target = job.request->target;
       co.opt = job.request->opt;
       co.force_mediump = job.request->force_mediump;
+      co.minify = job.request->minify;
       co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
@@ -244,6 +245,11 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       }
       opt = *o;
     }
+    if (v.contains("minify") && !v["minify"].is_boolean()) {
+      diags.error(doc->loc(ptr + "/minify"), ptr + "/minify: expected true or false");
+      return std::nullopt;
+    }
+    const bool minify = v.value("minify", false);
     for (std::size_t k = 0; k < v["targets"].size(); ++k) {
       const auto& t = v["targets"][k];
       auto target = t.is_string() ? target_from_name(t.get<std::string>()) : std::nullopt;
@@ -258,7 +264,8 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
                     tptr + ": more variants than the limit of " + std::to_string(kMaxVariants));
         return std::nullopt;
       }
-      out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt});
+      out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt,
+                     false, minify});
     }
   }
   return out;
@@ -313,9 +320,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     if (!options.dump_dir.empty() && !write_dumps(job, name, options.dump_dir, diags)) {
       return std::nullopt;
     }
-    entries.push_back(manifest_variant_entry(name, *job.scene, job.request->target,
-                                             job.request->opt, job.request->force_mediump, v, vert,
-                                             frag, textures[job.scene]));
+    entries.push_back(
+        manifest_variant_entry(name, *job.scene, *job.request, v, vert, frag, textures[job.scene]));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
   }
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {

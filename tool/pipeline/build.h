@@ -19,6 +19,7 @@ struct VariantRequest {
   Target target = Target::Glsl330;
   OptLevel opt = OptLevel::Speed;
   bool force_mediump = false;  // ES targets: mediump fragment precision even where highp exists
+  bool minify = false;         // the minified form (pipeline/minify.h)
 };
 
 struct BuildOptions {

@@ -144,8 +144,8 @@ std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShad
   std::string material = std::string(kCacheFormat) + "\n" + tool_identity() + "\n";
   material += std::string("target ") + target_info(options.target).name + " opt " +
               std::string(opt_level_name(options.opt)) + " mediump " +
-              (options.force_mediump ? "1" : "0") + " driver " +
-              (options.validation.driver ? "1" : "0") + "\n";
+              (options.force_mediump ? "1" : "0") + " minify " + (options.minify ? "1" : "0") +
+              " driver " + (options.validation.driver ? "1" : "0") + "\n";
   auto add_file = [&](const std::string& label, const fs::path& file) {
     auto bytes = read_file(file, error);
     if (!bytes) return false;

@@ -76,4 +76,29 @@ std::string shorten_float_literals(const std::string& text) {
   return out;
 }
 
+std::string tightest_float_literal(const std::string& literal) {
+  bool is_float = false;
+  if (literal.empty() || scan_number(literal, 0, &is_float) != literal.size() || !is_float) {
+    return literal;
+  }
+  const std::size_t e = literal.find_first_of("eE");
+  std::string mantissa = literal.substr(0, e);
+  std::string exponent = e == std::string::npos ? "" : literal.substr(e + 1);
+  const std::size_t dot = mantissa.find('.');
+  if (dot != std::string::npos) {
+    std::string whole = mantissa.substr(0, dot), fraction = mantissa.substr(dot + 1);
+    while (whole.size() > 0 && whole[0] == '0') whole.erase(0, 1);
+    while (!fraction.empty() && fraction.back() == '0') fraction.pop_back();
+    mantissa = (whole.empty() && fraction.empty() ? "0" : whole) + "." + fraction;
+  }
+  if (exponent.empty()) return mantissa;
+  std::string sign = exponent[0] == '-' ? "-" : "";
+  if (exponent[0] == '-' || exponent[0] == '+') exponent.erase(0, 1);
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  if (exponent == "0") return dot == std::string::npos ? mantissa + "." : mantissa;
+  if (mantissa.size() > 1 && mantissa.back() == '.')
+    mantissa.pop_back();  // the exponent says float
+  return mantissa + "e" + sign + exponent;
+}
+
 }  // namespace sb

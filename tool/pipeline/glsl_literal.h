@@ -15,4 +15,10 @@ std::string glsl_float(double v);
 // identifiers are left as they are; signs are separate tokens in GLSL, so they stay too.
 std::string shorten_float_literals(const std::string& text);
 
+// A decimal float literal in its fewest characters, same text value: no trailing zeros in the
+// fraction nor leading zeros before it, no '+' or leading zeros in the exponent ("1.0" -> "1.",
+// "0.25" -> ".25", "1e-06" -> "1e-6", "1.0e5" -> "1e5", "0.0" -> "0."; GLSL ES 1.00 and GLSL 1.10
+// both take `1.` and `.5`). Anything else (integers, hex, suffixed literals) comes back as it is.
+std::string tightest_float_literal(const std::string& literal);
+
 }  // namespace sb

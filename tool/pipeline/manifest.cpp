@@ -68,11 +68,12 @@ nlohmann::json views_json(const Scene& scene) {
 
 }  // namespace
 
-nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, bool force_mediump, const CompiledVariant& v,
+nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene,
+                                      const VariantRequest& request, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures) {
-  const TargetInfo& info = target_info(target);
+  const TargetInfo& info = target_info(request.target);
+  const bool force_mediump = request.force_mediump;
   nlohmann::json uniforms = nlohmann::json::array();
   for (const auto& u : v.baked.uniforms) {
     if (u.type != "sampler2D")
@@ -110,7 +111,9 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"views", views_json(scene)},
           {"origin", {scene.origin.x, scene.origin.y, scene.origin.z}},
           {"options",
-           {{"opt", opt_level_name(opt)}, {"precision", force_mediump ? "mediump" : "highp"}}}};
+           {{"opt", opt_level_name(request.opt)},
+            {"precision", force_mediump ? "mediump" : "highp"},
+            {"minified", request.minify}}}};
 }
 
 nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "pipeline/build.h"
 #include "pipeline/pipeline.h"
 #include "scene/scene.h"
 
@@ -22,8 +23,9 @@ struct ManifestFile {
 
 std::string sha256_hex(const std::string& data);
 
-nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene, Target target,
-                                      OptLevel opt, bool force_mediump, const CompiledVariant& v,
+// The entry of one variant, built as `request` asks (target and options).
+nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene,
+                                      const VariantRequest& request, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
                                       const std::map<std::string, ManifestFile>& textures);
 

@@ -2,6 +2,7 @@
 
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
+#include "pipeline/minify.h"
 #include "pipeline/optimize.h"
 #include "pipeline/spirv_compile.h"
 #include "runtime/clock.h"
@@ -22,7 +23,7 @@ class StageTimer {
   sbrt::Clock::time_point start_;
 };
 
-// Runs glslang -> spirv-opt -> SPIRV-Cross -> fix-ups for one stage.
+// Runs glslang -> spirv-opt -> SPIRV-Cross -> fix-ups (-> the minifier) for one stage.
 std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
                                          const CompileOptions& options, int max_loop_trips,
                                          CompiledVariant& v, Diagnostics& diags) {
@@ -52,16 +53,23 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
     fixed = apply_target_fixups(
         *glsl, {options.target, stage, max_loop_trips, options.force_mediump}, diags);
   }
+  auto set = [&](const char* key, const std::string& text) {
+    (stage == Stage::Vertex ? v.intermediates[key].vertex : v.intermediates[key].fragment) = text;
+  };
   if (options.keep_intermediates) {
-    auto set = [&](const char* key, const std::string& text) {
-      (stage == Stage::Vertex ? v.intermediates[key].vertex : v.intermediates[key].fragment) = text;
-    };
     set("1-baked.glsl", source.str());
     set("2-spirv.spvasm", disassemble_spirv(*module));
     set("3-optimized.spvasm", disassemble_spirv(*optimized));
     set("4-spirv-cross.glsl", *glsl);
   }
-  return fixed;
+  if (!fixed || !options.minify) return fixed;
+  if (options.keep_intermediates) set("5-unminified.glsl", *fixed);
+  StageTimer t(v.stage_ms, "minify");
+  const std::string file = std::string(target_info(options.target).name) + " " + stage_name(stage) +
+                           " shader (fixed up)";
+  auto minified = minify_glsl(*fixed, file, diags);
+  if (!minified) return std::nullopt;
+  return std::move(minified->text);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // One variant, start to end: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups ->
-// validation. Each stage takes the previous stage's result; nothing is written here.
+// (minify) -> validation. Each stage takes the previous stage's result; nothing is written here.
 #pragma once
 
 #include <map>
@@ -22,6 +22,7 @@ struct CompileOptions {
   ValidationOptions validation;
   bool keep_intermediates = false;  // for --dump
   bool force_mediump = false;       // ES fragment shaders: mediump even where highp exists
+  bool minify = false;              // --minify: the smallest equivalent text (minify.h)
 };
 
 struct StageOutput {
