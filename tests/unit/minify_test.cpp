@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/fsutil.h"
+#include "pipeline/build.h"
 #include "pipeline/glsl_lexer.h"
 #include "pipeline/glsl_literal.h"
 #include "pipeline/pipeline.h"
@@ -201,6 +204,47 @@ TEST(MinifyTest, AnUnknownCharacterIsAnErrorAtItsLineAndColumn) {
       minify_glsl("#version 100\nvoid main() {\n  float a = 1.0 @ 2.0;\n}\n", "x.frag", diags));
   EXPECT_NE(format_diagnostics(diags).find("x.frag:3:17: error:"), std::string::npos)
       << format_diagnostics(diags);
+}
+
+// The variants file's "minify" reaches the build, and the manifest says so.
+TEST(MinifyTest, VariantsFileAndManifestCarryTheOption) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sb_minify_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = std::string(SB_SOURCE_DIR) + "/variants/lite.json";
+  std::string error;
+  ASSERT_TRUE(write_file_atomic(dir / "variants.json",
+                                "{\"variants\": [{\"scene\": \"" + scene +
+                                    "\", \"targets\": [\"glsl330\"], \"minify\": true}]}",
+                                &error));
+  ASSERT_TRUE(write_file_atomic(
+      dir / "bad.json",
+      "{\"variants\": [\n  {\"scene\": \"a.json\", \"targets\": [], \"minify\": \"yes\"}]}",
+      &error));
+  Diagnostics diags;
+  auto matrix = load_variant_matrix(dir / "variants.json", diags);
+  ASSERT_TRUE(matrix) << format_diagnostics(diags);
+  ASSERT_EQ(matrix->size(), 1u);
+  EXPECT_TRUE(matrix->front().minify);
+  EXPECT_FALSE(load_variant_matrix(dir / "bad.json", diags));
+  EXPECT_NE(format_diagnostics(diags).find("bad.json:2:"), std::string::npos)
+      << format_diagnostics(diags);
+  EXPECT_NE(format_diagnostics(diags).find("/variants/0/minify: expected true or false"),
+            std::string::npos);
+
+  diags = Diagnostics{};
+  BuildOptions options;
+  options.output_dir = dir / "out";
+  options.validation.driver = false;
+  ASSERT_TRUE(build_variants(*matrix, options, diags)) << format_diagnostics(diags);
+  auto manifest = read_file(options.output_dir / "manifest.json", &error);
+  ASSERT_TRUE(manifest) << error;
+  const auto v = nlohmann::json::parse(*manifest)["variants"][0];
+  EXPECT_EQ(v["options"]["minified"], true);
+  auto frag = read_file(options.output_dir / "lite-glsl330.frag", &error);
+  ASSERT_TRUE(frag) << error;
+  EXPECT_EQ(frag->find("    "), std::string::npos);
 }
 
 // ---- the shipped variants ----------------------------------------------------------------
