@@ -17,7 +17,7 @@ bytes() { wc -c < "$1" | tr -d ' '; }
 indent_bytes() { awk '{ match($0, /^ */); n += RLENGTH } END { print n + 0 }' "$1"; }
 compile() {  # compile TOOL TAG SCENE TARGET OPT [--minify]
   "$1" compile --scene "variants/$3.json" --target "$4" --opt "$5" --no-driver-check \
-    -o "$work/$2-$5$6" --dump "$work/$2-$5$6-dump" ${6:+"$6"} > /dev/null
+    -o "$work/$2-$5${6:-}" --dump "$work/$2-$5${6:-}-dump" ${6:+"$6"} > /dev/null
 }
 ratio() { awk -v a="$1" -v r="$2" 'BEGIN { printf "×%.2f", a / r }'; }
 

@@ -250,8 +250,8 @@ TEST(MinifyTest, VariantsFileAndManifestCarryTheOption) {
 // ---- the shipped variants ----------------------------------------------------------------
 
 struct Case {
-  const char* scene;
-  Target target;
+  const char* scene = "";
+  Target target = Target::Glsl330;
 };
 void PrintTo(const Case& c, std::ostream* out) {
   *out << c.scene << "-" << target_info(c.target).name;
