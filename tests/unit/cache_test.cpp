@@ -31,14 +31,16 @@ std::string slurp(const fs::path& file) {
 struct Cached {
   fs::path cache, shaders;
   // Builds lite for `target` into `out`; returns how many variants came from the cache.
-  int build(const fs::path& out, Target target, OptLevel opt = OptLevel::Speed) const {
+  int build(const fs::path& out, Target target, OptLevel opt = OptLevel::Speed,
+            bool minify = false) const {
     BuildOptions options;
     options.output_dir = out;
     options.shader_dir = shaders;
     options.cache_dir = cache;
     options.validation.driver = false;
     Diagnostics diags;
-    VariantRequest request{(kSourceDir / "variants/lite.json").string(), target, opt};
+    VariantRequest request{(kSourceDir / "variants/lite.json").string(), target, opt, false,
+                           minify};
     auto built = build_variants({request}, options, diags);
     EXPECT_TRUE(built) << format_diagnostics(diags);
     int hits = 0;
@@ -70,6 +72,8 @@ TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Size), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Speed, true), 0);  // --minify
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Speed, true), 1);
   EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
   // An include the master pulls in: even a comment is a different input.
   std::string error;
