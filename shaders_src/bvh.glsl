@@ -10,9 +10,10 @@
 //
 // sb_bvh_node_at(i): mat3(box min, box max, vec3(skip, first row, leaf code)); leaf code 0 is
 // an interior node, else count + 8 * kind + 64 * leaf (the leaf's row in sb_bvh_keys).
-// sb_bvh_keys_at(leaf): the flat loops' order of the leaf's objects. The flat loops keep the
-// first object of equal t (strict <); the walk visits objects in another order, so it keeps
-// the smallest (t, key) instead and finds the very same hit.
+// sb_bvh_keys_at(leaf): the flat loops' order of the leaf's objects. The flat loops settle
+// coincident hits by their order (sb_nearer: a later object must be nearer by the margin); the
+// walk visits objects in another order, so it applies the order-free form of the same rule
+// (sb_bvh_closer) and finds the very same hit.
 
 const int SB_BVH_SPHERE = 1;  // rows of sb_sphere that cast shadows
 const int SB_BVH_EMISSIVE_SPHERE = 2;
@@ -54,9 +55,17 @@ BvhLeaf sb_bvh_leaf(mat3 node) {
   return BvhLeaf(kind, rest - 8 * kind, int(node[2].y), sb_bvh_keys_at(leaf));
 }
 
-// True when (t, key) comes before the hit so far in the flat loops' order.
-bool sb_bvh_closer(float t, float key, float hit_t, float hit_key) {
-  return t < hit_t || (t == hit_t && t < SB_INF && key < hit_key);
+// The margin within which two hits count as one surface (sb_nearer's).
+float sb_bvh_margin(float hit_t, float origin_scale) {
+  return SB_EPS_REL * max(hit_t, origin_scale);
+}
+
+// True when (t, key) wins over the hit so far as the flat loops would decide: nearer by more
+// than the margin, or within it and earlier in the flat loops' order. For any two hits this
+// gives the flat loops' answer whichever comes first, so the walk's order does not matter.
+bool sb_bvh_closer(float t, float key, float hit_t, float hit_key, float origin_scale) {
+  float margin = sb_bvh_margin(hit_t, origin_scale);
+  return t < hit_t - margin || (t <= hit_t + margin && t < SB_INF && key < hit_key);
 }
 
 // The closest hit so far as the flat loops would leave it: the object's table and row, so
@@ -86,7 +95,7 @@ vec4 sb_bvh_sphere(int kind, int row) {
   return s;
 }
 
-void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
+void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, float origin_scale, inout BvhClosest c) {
   SB_UNROLL for (int k = 0; k < SB_BVH_MAX_LEAF; k++) {
     if (k < leaf.count) {
       int row = leaf.first + k;
@@ -95,7 +104,7 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
       if (leaf.kind <= SB_BVH_EMISSIVE_MOVING) {
         vec4 sphere = sb_bvh_sphere(leaf.kind, row);
         float t = sb_hit_sphere(ray, sphere, 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+        if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
           sb_record_sphere(c.hit, ray, t, sphere, 0);
           sb_bvh_take(c, key, leaf.kind, row);
         }
@@ -105,7 +114,7 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
       if (leaf.kind == SB_BVH_DISC) {
         vec3 n = sb_disc_n_at(row);
         float t = sb_hit_disc(ray, sb_disc_at(row), n, 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+        if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
           sb_record(c.hit, t, n, 0, vec2(0.0), vec3(1.0, 0.0, 0.0));
           sb_bvh_take(c, key, leaf.kind, row);
         }
@@ -115,7 +124,7 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
       if (leaf.kind == SB_BVH_TRIANGLE) {
         mat3 tri = sb_tri_at(row);
         float t = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+        if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
           sb_record(c.hit, t, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
           sb_bvh_take(c, key, leaf.kind, row);
         }
@@ -127,9 +136,10 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, inout BvhClosest c) {
         mat3 frame = sb_torus_frame_at(row);
         vec2 radii = sb_torus_radii_at(row);
         float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+        if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
           vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
           sb_record(c.hit, t, n, 0, vec2(0.0), vec3(1.0, 0.0, 0.0));
+          c.hit.scale = radii.x + radii.y;  // as the flat loop: offsets follow the torus's size
           sb_bvh_take(c, key, leaf.kind, row);
         }
       }
@@ -161,16 +171,19 @@ int sb_bvh_material(int kind, int row) {
 Hit sb_find_closest(Ray ray) {
   BvhClosest c = BvhClosest(sb_no_hit(), 0.0, 0, 0);
   vec3 inv = sb_bvh_inverse(ray.dir);
+  vec3 ao = abs(ray.origin);
+  float origin_scale = max(ao.x, max(ao.y, ao.z));
   int node = 0;
   for (int step = 0; step < SB_BVH_NODES; step++) {
     if (node >= SB_BVH_NODES) break;
     mat3 n = sb_bvh_node_at(node);
     int next = int(n[2].x);
-    if (sb_bvh_box_hit(ray, inv, n, c.hit.t)) {
+    // A box just beyond the hit so far can still hold an earlier object within the margin.
+    if (sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale))) {
       if (n[2].z == 0.0) {
         next = node + 1;
       } else {
-        sb_bvh_test_leaf(ray, sb_bvh_leaf(n), c);
+        sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
       }
     }
     node = next;
@@ -180,7 +193,7 @@ Hit sb_find_closest(Ray ray) {
     vec4 plane = sb_plane_at(i);
     float t = sb_hit_plane(ray, plane, 0.0);
     float key = float(SB_BVH_PLANE_KEY + i);
-    if (sb_bvh_closer(t, key, c.hit.t, c.key)) {
+    if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
       vec3 p = ray.origin + t * ray.dir;
       vec4 pu = sb_plane_u_at(i), pv = sb_plane_v_at(i);
       vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
