@@ -141,7 +141,9 @@ TEST(StabilityScene, WholeSceneOffset) {
         EXPECT_LE(d[1].share_over, 0.01) << name << ": " << sb::format_diff(d[1]);
       }
       // The README's claim: camera-relative, a scene modelled far away renders exactly as at 0.
-      if (camera_relative) EXPECT_EQ(d[1].max_diff, 0) << name << ": " << sb::format_diff(d[1]);
+      if (camera_relative) {
+        EXPECT_EQ(d[1].max_diff, 0) << name << ": " << sb::format_diff(d[1]);
+      }
     }
   }
 }

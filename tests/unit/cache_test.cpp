@@ -8,6 +8,7 @@
 
 #include "core/fsutil.h"
 #include "pipeline/build.h"
+#include "temp_dir.h"
 
 namespace sb {
 namespace {
@@ -17,10 +18,7 @@ namespace fs = std::filesystem;
 const fs::path kSourceDir = SB_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("sb_cache_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return sb::test::fresh_temp_dir("sb_cache_test_" + name);
 }
 
 std::string slurp(const fs::path& file) {

@@ -15,6 +15,7 @@
 #include "pipeline/validate.h"
 #include "render/image.h"
 #include "render/render.h"
+#include "temp_dir.h"
 
 namespace sb {
 namespace {
@@ -44,10 +45,7 @@ CompiledVariant compile(const Scene& scene, Target target, bool driver = true) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("sb_compile_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return sb::test::fresh_temp_dir("sb_compile_test_" + name);
 }
 
 class EveryTarget : public ::testing::TestWithParam<Target> {};

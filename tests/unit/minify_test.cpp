@@ -18,6 +18,7 @@
 #include "pipeline/validate.h"
 #include "render/image.h"
 #include "render/render.h"
+#include "temp_dir.h"
 
 namespace sb {
 namespace {
@@ -209,9 +210,7 @@ TEST(MinifyTest, AnUnknownCharacterIsAnErrorAtItsLineAndColumn) {
 // The variants file's "minify" reaches the build, and the manifest says so.
 TEST(MinifyTest, VariantsFileAndManifestCarryTheOption) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "sb_minify_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = sb::test::fresh_temp_dir("sb_minify_test");
   const std::string scene = std::string(SB_SOURCE_DIR) + "/variants/lite.json";
   std::string error;
   ASSERT_TRUE(write_file_atomic(dir / "variants.json",

@@ -16,6 +16,7 @@
 #include "pipeline/bake.h"
 #include "render/render.h"
 #include "scene/scene.h"
+#include "temp_dir.h"
 
 namespace sb {
 namespace {
@@ -168,7 +169,8 @@ TEST(Reference, BadRequestsAreErrors) {
 }
 
 std::string run(const std::string& args, int* rc) {
-  std::string out = (fs::temp_directory_path() / "sb_reference_cli.txt").string();
+  // Each run its own output file: the two ReferenceCli tests may run at once.
+  std::string out = (sb::test::fresh_temp_dir("sb_reference_cli_out") / "out.txt").string();
   std::string cmd =
       std::string("'") + SB_SHADERBAKE_EXE + "' reference " + args + " > '" + out + "' 2>&1";
   *rc = std::system(cmd.c_str());
@@ -177,9 +179,7 @@ std::string run(const std::string& args, int* rc) {
 }
 
 TEST(ReferenceCli, WritesPngAndRawFloats) {
-  fs::path dir = fs::temp_directory_path() / "sb_reference_cli";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  fs::path dir = sb::test::fresh_temp_dir("sb_reference_cli");
   std::string scene = (kSourceDir / "variants" / "lite.json").string();
   int rc = 0;
   std::string out = run("--scene '" + scene + "' --view gold --size 24x18 --set shadows=off -o '" +
@@ -214,9 +214,7 @@ TEST(ReferenceCli, WritesPngAndRawFloats) {
 }
 
 TEST(ReferenceCli, BadInputIsAnErrorAndWritesNothing) {
-  fs::path dir = fs::temp_directory_path() / "sb_reference_cli_bad";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  fs::path dir = sb::test::fresh_temp_dir("sb_reference_cli_bad");
   std::string scene = (kSourceDir / "variants" / "lite.json").string();
   std::string png = (dir / "x.png").string();
   struct Case {

@@ -15,6 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What the file outside the served folder holds: text that appears in no response unless the
+// file itself is served.
+constexpr const char* kSecret = "contents-of-the-file-outside-the-root";
+
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
@@ -34,7 +38,7 @@ class ServeTest : public ::testing::Test {
     write(variants_ / ".hidden", "hidden");
     write(web_ / "index.html", "<!doctype html>");
     write(web_ / "viewer.js", "//");
-    write(base_ / "secret.txt", "secret");
+    write(base_ / "secret.txt", kSecret);
     fs::create_symlink(base_ / "secret.txt", variants_ / "out.txt");
     fs::create_symlink(base_, variants_ / "up");
     fs::create_symlink(variants_ / "manifest.json", variants_ / "inside.json");
@@ -170,7 +174,7 @@ TEST_F(ServeTest, RealRequests) {
 
   std::string up = get("GET", "/variants/%2e%2e/secret.txt");
   EXPECT_EQ(up.rfind("HTTP/1.1 403", 0), 0u) << up;
-  EXPECT_EQ(up.find("secret\n"), std::string::npos);
+  EXPECT_EQ(up.find(kSecret), std::string::npos);
   EXPECT_EQ(get("GET", "/variants/out.txt").rfind("HTTP/1.1 403", 0), 0u);
   for (const char* method : {"POST", "PUT", "DELETE", "PATCH", "OPTIONS", "TRACE"}) {
     std::string r = get(method, "/variants/manifest.json");

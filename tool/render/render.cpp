@@ -116,6 +116,7 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
                                         const ReadFn& read, Diagnostics& diags) {
   RenderResult result;
   result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  result.gl_renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
   auto start = Clock::now();
   SceneProgram p(gl);
   if (!prepare(gl, request, &p, &result.compile_link_ms, &result.driver_log, diags)) {
