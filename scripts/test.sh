@@ -22,6 +22,7 @@ cmake --build build-asan -j "$jobs"
 # Leak checking is off: Mesa's llvmpipe JIT keeps process-lifetime allocations that LSan
 # reports; ASan's memory errors and UBSan stay fatal. The consumer-project tests (label cmake)
 # check the build system, not memory safety, and ran in the normal build above; so do the
-# Chromium rendering tests (label browser), whose server web.serve checks here.
+# Chromium rendering tests (label browser), whose server web.serve checks here. Of the
+# generated scenes the first ten seeds run here (tests/gensuite/gensuite_test.cpp).
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'cmake|browser'
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'cmake|browser' -E 'MoreSeeds/'

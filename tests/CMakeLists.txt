@@ -26,6 +26,26 @@ target_link_libraries(shaderbake_stability PRIVATE shaderbake_core GTest::gtest 
 add_dependencies(shaderbake_stability shaderbake)
 gtest_discover_tests(shaderbake_stability DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS stability)
 
+# The generated-scene suite (tests/gensuite/): seeded random scenes, each rendered raw and per
+# target and compared (optimised against raw: maximum difference 0). The library is shared with
+# shaderbake_gensweep, the bench program that runs thousands of seeds (bench/gensuite.sh).
+add_library(shaderbake_gensuite STATIC gensuite/scene_gen.cpp gensuite/check.cpp)
+target_compile_options(shaderbake_gensuite PRIVATE ${SB_WARNINGS})
+target_include_directories(shaderbake_gensuite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shaderbake_gensuite PUBLIC shaderbake_core)
+add_executable(shaderbake_gensuite_tests gensuite/gensuite_test.cpp)
+target_compile_options(shaderbake_gensuite_tests PRIVATE ${SB_WARNINGS})
+target_compile_definitions(shaderbake_gensuite_tests PRIVATE
+  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(shaderbake_gensuite_tests PRIVATE shaderbake_gensuite GTest::gtest
+  GTest::gtest_main Threads::Threads)
+gtest_discover_tests(shaderbake_gensuite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+  LABELS gensuite)
+add_executable(shaderbake_gensweep gensuite/sweep_main.cpp)
+target_compile_options(shaderbake_gensweep PRIVATE ${SB_WARNINGS})
+target_compile_definitions(shaderbake_gensweep PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shaderbake_gensweep PRIVATE shaderbake_gensuite)
+
 # The report's page opens in headless Chromium without console errors and shows its plots.
 add_test(NAME report.html
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)

@@ -1,0 +1,287 @@
+#include "gensuite/check.h"
+
+#include <algorithm>
+#include <regex>
+
+#include "pipeline/bake.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/target.h"
+#include "reference/reference.h"
+
+namespace sb::gen {
+namespace {
+
+SourceText text(const std::string& s) {
+  SourceText t;
+  t.lines.push_back({s, {}});
+  return t;
+}
+
+// The master with `precise` on every local variable declaration (GLSL 4.00+), which forbids
+// the driver to fuse or reorder the arithmetic that computes them.
+SourceText with_precise(const SourceText& master) {
+  static const std::regex kDecl(
+      R"(^(\s*)((?:float|vec2|vec3|vec4|mat3|mat4) [A-Za-z_0-9]+(?: *, *[A-Za-z_0-9]+)* *[=;]))");
+  SourceText out = master;
+  bool in_struct = false;  // members take no qualifiers
+  for (SourceLine& line : out.lines) {
+    if (line.text.rfind("struct ", 0) == 0) in_struct = true;
+    if (!in_struct) line.text = std::regex_replace(line.text, kDecl, "$1precise $2");
+    if (line.text.find("};") != std::string::npos) in_struct = false;
+  }
+  return out;
+}
+
+bool moves(const Scene& scene) {
+  return std::any_of(scene.objects.begin(), scene.objects.end(),
+                     [](const Object& o) { return o.motion.type != MotionType::None; });
+}
+
+struct Renderer {
+  const Scene& scene;
+  const CheckOptions& options;
+  const std::vector<FrameSpec>& frames;
+  std::string* error;
+
+  std::vector<Image> render(const SourceText& vertex, const SourceText& fragment,
+                            ContextKind context, const std::string& what) const {
+    RenderRequest r;
+    r.scene = &scene;
+    r.vertex = vertex;
+    r.fragment = fragment;
+    r.width = options.width;
+    r.height = options.height;
+    Diagnostics diags;
+    auto images = render_frames(r, frames, context, diags);
+    if (!images) {
+      if (error->empty()) *error = what + ": " + format_diagnostics(diags);
+      return {};
+    }
+    return *images;
+  }
+};
+
+}  // namespace
+
+std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>* labels) {
+  std::vector<FrameSpec> out;
+  std::vector<const CameraView*> views = {&scene.camera};
+  for (const CameraView& v : scene.views) {
+    if (views.size() < 3) views.push_back(&v);
+  }
+  std::vector<double> times = {0.0};
+  if (moves(scene)) times.push_back(1.7);
+  for (const CameraView* v : views) {
+    for (double t : times) {
+      FrameSpec f;
+      f.view = *v;
+      f.time = t;
+      out.push_back(f);
+      labels->push_back("view " + (v->name.empty() ? std::string("camera") : v->name) +
+                        " t=" + (t == 0.0 ? "0" : "1.7"));
+    }
+  }
+  // Each live setting at another value than the scene's, on the first view.
+  const Settings& s = scene.settings;
+  std::vector<std::pair<std::string, int>> other;
+  if (s.max_depth.live) other.push_back({"cfg_depth", s.max_depth.value == 8 ? 1 : 8});
+  if (s.shadows.live) other.push_back({"cfg_shadows", s.shadows.value ? 0 : 1});
+  if (s.glow.live) other.push_back({"cfg_glow", s.glow.value ? 0 : 1});
+  if (s.normal_maps.live) other.push_back({"cfg_normal_maps", s.normal_maps.value ? 0 : 1});
+  if (s.color_mode.live) {
+    other.push_back({"cfg_color_mode", (static_cast<int>(s.color_mode.value) + 1) % 5});
+  }
+  for (const auto& [name, value] : other) {
+    FrameSpec f;
+    f.view = scene.camera;
+    f.settings[name] = value;
+    out.push_back(f);
+    labels->push_back("view camera t=0 " + name + "=" + std::to_string(value));
+  }
+  return out;
+}
+
+SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
+  SceneReport report;
+  std::vector<std::string> labels;
+  std::vector<FrameSpec> frames = scene_frames(scene, &labels);
+  report.frames = static_cast<int>(frames.size());
+  Renderer renderer{scene, options, frames, &report.error};
+
+  Diagnostics diags;
+  auto raw = bake_scene(scene, BakeOptions{options.shader_dir}, diags);
+  if (!raw) {
+    report.error = "bake: " + format_diagnostics(diags);
+    return report;
+  }
+  report.acceleration = raw->acceleration;
+  auto wanted = [&](const std::string& what) {
+    return options.only.empty() || options.only == what;
+  };
+  std::vector<Image> master =
+      renderer.render(raw->vertex, raw->fragment, ContextKind::Osmesa, "raw master");
+  if (master.empty()) return report;
+
+  auto compare = [&](const std::vector<Image>& expected, const std::vector<Image>& actual,
+                     const std::string& what, Owed owed) {
+    for (std::size_t i = 0; i < expected.size() && i < actual.size(); ++i) {
+      std::string error;
+      auto d = compare_images(expected[i], actual[i], 2, &error);
+      Comparison c;
+      c.what = what;
+      c.frame = labels[i];
+      c.owed = owed;
+      if (!d) {
+        report.error = what + ": " + error;
+        return;
+      }
+      c.diff = *d;
+      if (!within_bound(c)) {
+        c.expected = expected[i];
+        c.actual = actual[i];
+      }
+      report.comparisons.push_back(std::move(c));
+    }
+  };
+
+  // The same scene through different code: the driver's freedom to fuse a * b + c into one
+  // fma where the text allows it (every GLSL without `precise`; llvmpipe fuses a product that
+  // has one use) makes two shapes of the same arithmetic round an ulp apart. With `precise` on
+  // every local of the #version 450 masters that freedom is gone, and the two must agree bit
+  // for bit: that is owed. Without it, the difference is bounded (within_bound, DriverShape).
+  std::vector<Image> master_precise;
+  auto compare_shapes = [&](const BakedShader& other, const std::string& what) {
+    compare(master, renderer.render(other.vertex, other.fragment, ContextKind::Osmesa, what), what,
+            Owed::DriverShape);
+    if (master_precise.empty()) {
+      master_precise = renderer.render(raw->vertex, with_precise(raw->fragment),
+                                       ContextKind::Osmesa, "raw master (precise)");
+    }
+    compare(master_precise,
+            renderer.render(other.vertex, with_precise(other.fragment), ContextKind::Osmesa,
+                            what + " (precise)"),
+            what + ", precise", Owed::Identical);
+  };
+
+  // The hierarchy against the flat loops: the same scene baked with "acceleration": "none".
+  if (raw->acceleration == "bvh" && wanted("bvh vs flat (raw)")) {
+    Scene flat = scene;
+    flat.acceleration.value = Acceleration::None;
+    auto flat_baked = bake_scene(flat, BakeOptions{options.shader_dir}, diags);
+    if (!flat_baked) {
+      report.error = "bake (flat): " + format_diagnostics(diags);
+      return report;
+    }
+    compare_shapes(*flat_baked, "bvh vs flat (raw)");
+  }
+
+  struct Job {
+    Target target;
+    OptLevel opt;
+  };
+  std::vector<Job> jobs;
+  for (Target t : all_targets()) jobs.push_back({t, OptLevel::Speed});
+  if (options.opt_levels) {
+    jobs.push_back({Target::Glsl330, OptLevel::Size});
+    jobs.push_back({Target::Glsl330, OptLevel::None});
+  }
+  for (const Job& job : jobs) {
+    CompileOptions co;
+    co.target = job.target;
+    co.opt = job.opt;
+    co.shader_dir = options.shader_dir;
+    co.validation.driver = false;  // the renders below compile it with Mesa
+    std::string name = std::string(target_info(job.target).name);
+    if (job.opt != OptLevel::Speed) name += " --opt " + std::string(opt_level_name(job.opt));
+    bool egl = options.egl && target_info(job.target).es && job.opt == OptLevel::Speed;
+    // The target's own bake: GLSL ES 1.00 writes the tables as functions (bake.h), which is
+    // another shape of the same master.
+    BakeOptions bo = bake_options(co);
+    bool own_bake = bo.table_functions || bo.mediump;
+    std::string what = name + " vs its bake (OSMesa)";
+    std::string bake_what = name + "'s bake vs raw";
+    if (!wanted(what) && !(egl && wanted(name + " EGL GLES vs OSMesa")) &&
+        !(own_bake && (wanted(bake_what) || wanted(bake_what + ", precise")))) {
+      continue;
+    }
+    auto v = compile_variant(scene, co, diags);
+    if (!v) {
+      report.error = "compile " + name + ": " + format_diagnostics(diags);
+      return report;
+    }
+    std::vector<Image> baked = master;
+    if (own_bake) {
+      if (job.opt == OptLevel::Speed) compare_shapes(v->baked, bake_what);
+      baked = renderer.render(v->baked.vertex, v->baked.fragment, ContextKind::Osmesa,
+                              name + "'s bake");
+    }
+    std::vector<Image> images =
+        renderer.render(text(v->vertex), text(v->fragment), ContextKind::Osmesa, name);
+    if (images.empty()) return report;
+    compare(baked, images, what, Owed::Identical);
+    if (egl) {
+      std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
+                                               ContextKind::EglGles3, name + " (EGL)");
+      if (egl.empty()) return report;
+      compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Bounded);
+    }
+  }
+
+  if (options.reference && wanted("raw vs float64")) {
+    std::vector<Image> ref;
+    for (const FrameSpec& f : frames) {
+      ReferenceRequest r;
+      r.scene = &scene;
+      r.view = f.view;
+      r.width = options.width;
+      r.height = options.height;
+      r.time = f.time;
+      r.settings = f.settings;
+      auto result = render_reference(r, diags);
+      if (!result) {
+        report.error = "reference: " + format_diagnostics(diags);
+        return report;
+      }
+      ref.push_back(result->image);
+    }
+    compare(ref, master, "raw vs float64", Owed::Measured);
+  }
+  return report;
+}
+
+bool within_bound(const Comparison& c) {
+  switch (c.owed) {
+    case Owed::Identical:
+      return c.diff.max_diff == 0;
+    case Owed::DriverShape:
+      // Another shape of the same arithmetic on the same driver: a last-bit difference that
+      // a reflection or refraction can carry further, so a few pixels off by more than 2/255
+      // (bench/gensuite.sh measures it; the README states it).
+      return c.diff.share_over <= 0.005;
+    case Owed::Bounded:
+      // EGL GLES against OSMesa on the same llvmpipe: see the README's fidelity section for the
+      // measured distribution (bench/gensuite.sh). The bound: at most 1% of a frame's pixels
+      // over 2/255.
+      return c.diff.share_over <= 0.01;
+    case Owed::Measured:
+      return true;
+  }
+  return true;
+}
+
+std::string write_failure_images(const Comparison& c, const std::filesystem::path& dir,
+                                 const std::string& stem) {
+  std::string out;
+  if (c.expected.width == 0) return out;
+  std::string error;
+  auto put = [&](const std::string& suffix, const Image& image) {
+    std::filesystem::path p = dir / (stem + "-" + suffix + ".png");
+    if (write_png_atomic(p, image, &error)) out += "  " + p.string() + "\n";
+  };
+  put("expected", c.expected);
+  put("actual", c.actual);
+  put("diff", diff_image(c.expected, c.actual));
+  return out;
+}
+
+}  // namespace sb::gen
