@@ -9,6 +9,8 @@ namespace sbrt {
 
 // The largest file read as input (a scene, a shader, a manifest, a PNG).
 inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;
+// Arrays and objects inside one another in a JSON document (a scene nests 5 deep, a manifest 6).
+inline constexpr int kMaxJsonDepth = 64;
 // Variants (and textures) in one build, one variants file or one manifest.
 inline constexpr std::size_t kMaxVariants = 1024;
 // Errors reported for one input; the rest are counted in one line.

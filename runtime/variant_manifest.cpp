@@ -74,14 +74,36 @@ class Reader {
   // variants must not print millions of lines.
   void error(const std::string& ptr, const std::string& message) {
     ++count_;
-    if (count_ <= static_cast<int>(kMaxErrorsReported)) {
-      errors_->push_back(file_ + ": error: " + (ptr.empty() ? "(root)" : ptr) + ": " + message);
-    } else if (count_ == static_cast<int>(kMaxErrorsReported) + 1) {
-      errors_->push_back(file_ + ": error: more errors not shown (the limit is " +
-                         std::to_string(kMaxErrorsReported) + ")");
-    }
+    if (count_ <= static_cast<int>(kMaxErrorsReported)) problems_.push_back({ptr, message});
   }
   int count() const { return count_; }
+
+  // Appends the problems to *errors, each "FILE:LINE:COL: error: /pointer: message" at the
+  // value the pointer names, or at the object that lacks it. The positions come from parsing
+  // `text` again, recording only those pointers: a manifest that loads pays nothing for them.
+  void report(const std::string& text) {
+    if (problems_.empty()) return;
+    std::set<std::string> wanted;
+    for (const auto& p : problems_) wanted.insert(p.ptr);
+    JsonSyntaxError ignored;  // the text parsed once already
+    const auto doc = parse_located_json(text, kMaxJsonDepth, &ignored,
+                                        [&](const std::string& p) { return wanted.count(p) > 0; });
+    for (const auto& p : problems_) {
+      TextPosition at;
+      if (doc) {
+        const auto it = doc->positions.find(p.ptr);
+        if (it != doc->positions.end()) at = it->second;
+      }
+      errors_->push_back(file_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                         ": error: " + (p.ptr.empty() ? "(root)" : p.ptr) + ": " + p.message);
+    }
+    if (count_ > static_cast<int>(kMaxErrorsReported)) {
+      errors_->push_back(file_ + ": error: " + std::to_string(count_ - kMaxErrorsReported) +
+                         " more errors not shown (the limit is " +
+                         std::to_string(kMaxErrorsReported) + ")");
+    }
+    problems_.clear();
+  }
 
   const json* member(const json& obj, const std::string& ptr, const char* key) {
     auto it = obj.find(key);
@@ -189,16 +211,14 @@ class Reader {
   }
 
  private:
+  struct Problem {
+    std::string ptr, message;
+  };
   std::string file_;
   std::vector<std::string>* errors_;
+  std::vector<Problem> problems_;
   int count_ = 0;
 };
-
-// "LINE:COL" (1-based) of nlohmann's 1-based byte position of a parse error.
-std::string line_col(const std::string& text, std::size_t byte) {
-  const TextPosition at = text_position(text, byte > 0 ? byte - 1 : 0);
-  return std::to_string(at.line) + ":" + std::to_string(at.column);
-}
 
 bool is_sha256(const std::string& s) {
   if (s.size() != 64) return false;
@@ -516,10 +536,14 @@ void check_variant_refs(Reader& r, const VariantManifest& m, const ManifestVaria
   }
 }
 
-// The parsed manifest.json of a variant directory; nullopt (with one error) when the directory
-// or the file is missing or the file is not JSON.
-std::optional<json> parse_manifest_json(const fs::path& dir, const fs::path& path,
-                                        std::vector<std::string>* errors) {
+// The text and parsed manifest.json of a variant directory; nullopt (with one error) when the
+// directory or the file is missing or the file is not JSON.
+struct ManifestText {
+  std::string text;
+  json root;
+};
+std::optional<ManifestText> parse_manifest_json(const fs::path& dir, const fs::path& path,
+                                                std::vector<std::string>* errors) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
@@ -529,21 +553,23 @@ std::optional<json> parse_manifest_json(const fs::path& dir, const fs::path& pat
     return std::nullopt;
   }
   std::string error;
-  const auto text = read_input_file(path, &error);
+  auto text = read_input_file(path, &error);
   if (!text) {
     errors->push_back(file + ": error: cannot open the manifest (" + error + "; is " +
                       dir.string() + " a directory written by `shaderbake build`?)");
     return std::nullopt;
   }
-  try {
-    return json::parse(*text);
-  } catch (const json::parse_error& e) {
-    errors->push_back(file + ":" + line_col(*text, e.byte) +
-                      ": error: not valid JSON: " + e.what());
-  } catch (const json::exception& e) {
-    errors->push_back(file + ": error: not valid JSON: " + e.what());
+  JsonSyntaxError syntax;
+  // No positions yet: they are wanted only for errors (Reader::report).
+  auto doc =
+      parse_located_json(*text, kMaxJsonDepth, &syntax, [](const std::string&) { return false; });
+  if (!doc) {
+    const TextPosition at = text_position(*text, syntax.offset);
+    errors->push_back(file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                      ": error: not valid JSON: " + syntax.message);
+    return std::nullopt;
   }
-  return std::nullopt;
+  return ManifestText{std::move(*text), std::move(doc->root)};
 }
 
 // The manifest's structure and types: its format, the textures and the variants.
@@ -650,18 +676,22 @@ std::optional<VariantManifest> load_variant_manifest(const fs::path& dir,
   VariantManifest m;
   m.dir = dir;
   m.manifest_path = dir / "manifest.json";
-  const std::optional<json> root = parse_manifest_json(dir, m.manifest_path, errors);
-  if (!root) return std::nullopt;
+  const std::optional<ManifestText> parsed = parse_manifest_json(dir, m.manifest_path, errors);
+  if (!parsed) return std::nullopt;
+  const json& root = parsed->root;
   Reader r(m.manifest_path.string(), errors);
-  if (!root->is_object()) {
-    r.error("", std::string("expected an object, got ") + type_name(*root));
+  if (!root.is_object()) {
+    r.error("", std::string("expected an object, got ") + type_name(root));
+    r.report(parsed->text);
     return std::nullopt;
   }
-  read_manifest(r, *root, &m);
+  read_manifest(r, root, &m);
   // The files are checked only once the structure is sound: every pointer below is valid.
-  if (r.count() > 0) return std::nullopt;
-  check_manifest_files(r, m, check);
-  if (r.count() > 0) return std::nullopt;
+  if (r.count() == 0) check_manifest_files(r, m, check);
+  if (r.count() > 0) {
+    r.report(parsed->text);
+    return std::nullopt;
+  }
   return m;
 }
 

@@ -101,7 +101,8 @@ struct ManifestCheck {
 };
 
 // Reads dir/manifest.json. On any problem returns nullopt and appends one line per problem to
-// *errors, each "PATH/manifest.json: error: /json/pointer: what is wrong"; never throws.
+// *errors, each "PATH/manifest.json:LINE:COL: error: /json/pointer: what is wrong" at the value
+// the pointer names (a missing member: at the object that lacks it); never throws.
 std::optional<VariantManifest> load_variant_manifest(const std::filesystem::path& dir,
                                                      std::vector<std::string>* errors,
                                                      const ManifestCheck& check = {});

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -94,7 +95,8 @@ class Tampered : public ::testing::Test {
     EXPECT_FALSE(m) << "the tampered manifest was accepted";
     EXPECT_FALSE(errors.empty());
     const std::string text = joined(errors);
-    EXPECT_NE(text.find((dir_ / "manifest.json").string() + ": error: "), std::string::npos)
+    // Every error is at a line and column of the manifest.
+    EXPECT_TRUE(std::regex_search(text, std::regex("manifest\\.json:[0-9]+:[0-9]+: error: ")))
         << text;
     return text;
   }
@@ -206,6 +208,35 @@ TEST_F(Tampered, DuplicateNameAndNewerFormat) {
   EXPECT_HAS(e, "/format_version: this runtime reads format_version 1");
 }
 
+// An error is at the line and column of the value its pointer names, or of the object that
+// lacks a member; positions come from the parser, so an equal text elsewhere does not mislead.
+TEST_F(Tampered, ErrorsAreAtTheirLineAndColumn) {
+  const fs::path file = dir_ / "manifest.json";
+  std::ofstream(file, std::ios::binary) << "{\n"
+                                           "  \"format\": \"shaderbake-manifest\",\n"
+                                           "  \"tool\": {\"name\": \"7\", \"version\": 7},\n"
+                                           "  \"format_\\u0076ersion\": 7\n"
+                                           "}\n";
+  std::vector<std::string> errors;
+  EXPECT_FALSE(sbrt::load_variant_manifest(dir_.path(), &errors));
+  const std::string f = file.string();
+  EXPECT_EQ(joined(errors),
+            f + ":4:26: error: /format_version: this runtime reads format_version 1, the " +
+                "manifest has 7\n" + f +
+                ":3:36: error: /tool/version: expected a string, got an integer\n" + f +
+                ":1:1: error: (root): missing required member \"textures\"\n" + f +
+                ":1:1: error: (root): missing required member \"variants\"\n");
+}
+
+TEST_F(Tampered, DuplicateMemberIsNotJson) {
+  std::ofstream(dir_ / "manifest.json") << "{\"format\": 1,\n \"format\": 2}\n";
+  std::vector<std::string> errors;
+  EXPECT_FALSE(sbrt::load_variant_manifest(dir_.path(), &errors));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], (dir_ / "manifest.json").string() +
+                           ":2:2: error: not valid JSON: duplicate member \"format\"");
+}
+
 TEST_F(Tampered, NotJson) {
   std::ofstream(dir_ / "manifest.json") << "{\n  \"format\": \"shaderbake-manifest\",\n  oops\n}\n";
   std::vector<std::string> errors;
@@ -231,7 +262,9 @@ TEST_F(Tampered, RenderRefusesIt) {
   auto r = sbrt_test::run(sbrt_test::cli() + " render " + dir_.path().string() +
                           " --size 32x24 -o " + out.string());
   EXPECT_NE(r.status, 0);
-  EXPECT_HAS(r.err, "manifest.json: error: /variants/1/files/fragment/sha256");
+  EXPECT_TRUE(std::regex_search(
+      r.err, std::regex("manifest\\.json:[0-9]+:[0-9]+: error: /variants/1/files/fragment/sha256")))
+      << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

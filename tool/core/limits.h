@@ -10,13 +10,12 @@
 
 namespace sb {
 
-// Shared with the runtime: input file size, variants per manifest, diagnostics printed.
+// Shared with the runtime: input file size, JSON nesting, variants per manifest, diagnostics
+// printed.
 using sbrt::kMaxErrorsReported;
 using sbrt::kMaxInputBytes;
+using sbrt::kMaxJsonDepth;
 using sbrt::kMaxVariants;
-
-// Arrays and objects inside one another in a JSON document (a scene nests 5 deep).
-inline constexpr int kMaxJsonDepth = 64;
 // Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
 // and compile before any refusal.
 inline constexpr std::size_t kMaxObjects = 16384;
