@@ -252,6 +252,55 @@ TEST(CompileErrorTest, SyntaxErrorInAnIncludeIsReportedAtTheInclude) {
   EXPECT_EQ(d.loc.line, line_of(dir / "intersect.glsl", "ray.dir) +;"));
 }
 
+// glslang names a line only; the column is where its quoted token is in what the user wrote.
+TEST(CompileErrorTest, GlslangErrorCarriesTheTokensColumn) {
+  const std::string broken = "float denom = dot(plane.xyz, ray.dirr);";
+  fs::path dir = broken_shader_dir("column", "intersect.glsl",
+                                   "float denom = dot(plane.xyz, ray.dir);", broken);
+  CompileOptions options;
+  options.shader_dir = dir;
+  Diagnostics diags;
+  EXPECT_FALSE(compile_variant(load("lite"), options, diags));
+  ASSERT_TRUE(diags.has_errors());
+  const int line = line_of(dir / "intersect.glsl", broken);
+  std::ifstream in(dir / "intersect.glsl");
+  std::string text;
+  for (int n = 0; n < line; ++n) std::getline(in, text);
+  const int column = static_cast<int>(text.find("dirr")) + 1;
+  const std::string expected = (dir / "intersect.glsl").string() + ":" + std::to_string(line) +
+                               ":" + std::to_string(column) + ": error: glslang: 'dirr' :";
+  EXPECT_EQ(format_diagnostic(diags.all().front()).rfind(expected, 0), 0u)
+      << format_diagnostics(diags) << "expected to start with " << expected;
+}
+
+// The token's column when it occurs once in the line; column 1 when it is absent or repeated,
+// rather than a guess; Mesa's own column is kept.
+TEST(CompileErrorTest, CompilerLogColumns) {
+  SourceText source;
+  source.lines = {{"  vec3 p = q;", SourceLoc{"a.glsl", 7, 0}},
+                  {"  p = p + p;", SourceLoc{"a.glsl", 8, 0}},
+                  {"  x = 1;", SourceLoc{"scene.json", 3, 12}}};
+  Diagnostics diags;
+  EXPECT_TRUE(
+      add_compiler_log("ERROR: 0:1: 'q' : undeclared identifier\n"
+                       "ERROR: 0:2: 'p' : some error\n"
+                       "ERROR: 0:2: '' : compilation terminated\n"
+                       "ERROR: 0:3: 'x' : undeclared identifier\n"
+                       "ERROR: 0:99999999999: 'x' : far away\n"
+                       "0:1(8): error: from Mesa\n",
+                       source, diags, "glslang: "));
+  ASSERT_EQ(diags.all().size(), 6u);
+  EXPECT_EQ(format_diagnostic(diags.all()[0]),
+            "a.glsl:7:12: error: glslang: 'q' : undeclared identifier");
+  EXPECT_EQ(format_diagnostic(diags.all()[1]), "a.glsl:8:1: error: glslang: 'p' : some error");
+  EXPECT_EQ(diags.all()[2].loc.column, 1);
+  // A line generated from a scene value keeps that value's position.
+  EXPECT_EQ(format_diagnostic(diags.all()[3]),
+            "scene.json:3:12: error: glslang: 'x' : undeclared identifier");
+  EXPECT_TRUE(diags.all()[4].loc.file.empty());
+  EXPECT_EQ(format_diagnostic(diags.all()[5]), "a.glsl:7:8: error: glslang: from Mesa");
+}
+
 TEST(CompileErrorTest, IncludeCycleAndMissingInclude) {
   fs::path cycle = broken_shader_dir("cycle", "camera.glsl", "Ray sb_camera_ray",
                                      "#include \"tracer.frag\"\nRay sb_camera_ray");

@@ -49,6 +49,42 @@ SourceText load_mapped_source(const std::string& shader_path, const std::string&
   return out;
 }
 
+namespace {
+
+// A line or column number from a compiler log; 0 (no location) when it does not fit an int.
+int log_number(const std::string& digits) {
+  if (digits.size() > 9) return 0;
+  return std::stoi(digits);
+}
+
+// The 1-based column of glslang's quoted token in the line it names. glslang reports only a
+// line ("ERROR: 0:12: 'foo' : undeclared identifier"), so the column is where the token occurs
+// in that line when it occurs there exactly once; when it does not (no token, an empty one, one
+// glslang rewrote, or several copies), column 1, so as never to point at the wrong copy.
+int glslang_token_column(const std::string& message, const std::string& line_text) {
+  if (message.size() < 2 || message[0] != '\'') return 1;
+  const std::size_t close = message.find("' :", 1);
+  if (close == std::string::npos || close == 1) return 1;
+  const std::string token = message.substr(1, close - 1);
+  const std::size_t first = line_text.find(token);
+  if (first == std::string::npos || line_text.find(token, first + 1) != std::string::npos) {
+    return 1;
+  }
+  return static_cast<int>(first) + 1;
+}
+
+// glslang's location: the origin of baked line `line`, with the token's column when the origin
+// is a whole line copied from a shader file (column 0). A line generated from a scene value
+// keeps that value's own line and column: the baked text is not what the user wrote there.
+SourceLoc glslang_origin(const SourceText& source, int line, const std::string& message) {
+  SourceLoc loc = source.origin(line);
+  if (loc.file.empty() || loc.column > 0) return loc;
+  loc.column = glslang_token_column(message, source.lines[line - 1].text);
+  return loc;
+}
+
+}  // namespace
+
 bool add_compiler_log(const std::string& log, const SourceText& source, Diagnostics& diags,
                       const std::string& prefix) {
   // glslang: "ERROR: 0:12: msg"; Mesa: "0:12(5): error: msg".
@@ -62,11 +98,11 @@ bool add_compiler_log(const std::string& log, const SourceText& source, Diagnost
     std::smatch m;
     if (std::regex_match(line, m, kGlslang)) {
       Severity sev = m[1] == "ERROR" ? Severity::Error : Severity::Warning;
-      diags.add({sev, source.origin(std::stoi(m[3])), prefix + m[4].str()});
+      diags.add({sev, glslang_origin(source, log_number(m[3]), m[4].str()), prefix + m[4].str()});
       any = any || sev == Severity::Error;
     } else if (std::regex_match(line, m, kMesa)) {
       Severity sev = m[3] == "error" ? Severity::Error : Severity::Warning;
-      diags.add({sev, source.origin(std::stoi(m[1]), std::stoi(m[2])), prefix + m[4].str()});
+      diags.add({sev, source.origin(log_number(m[1]), log_number(m[2])), prefix + m[4].str()});
       any = any || sev == Severity::Error;
     }
   }
