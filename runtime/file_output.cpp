@@ -2,10 +2,13 @@
 
 #include <fcntl.h>
 #include <stb_image_write.h>
+#include <sys/random.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <system_error>
 #include <vector>
@@ -26,14 +29,45 @@ fs::path folder_of(const fs::path& path) {
   return path.parent_path().empty() ? fs::path(".") : path.parent_path();
 }
 
-// The pid and a per-process counter keep concurrent writers (other processes, other threads)
-// from sharing a temporary file; the leading dot hides it from globs like *.png.
-fs::path temp_path_for(const fs::path& path) {
-  static std::atomic<unsigned> counter{0};
-  std::string name = "." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                     std::to_string(counter++);
-  return path.parent_path() / name;
+// This machine's name, cut to what is safe and short in a file name.
+std::string host_part() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) return "host";
+  std::string out;
+  for (const char* c = host; *c != '\0' && out.size() < 32; ++c) {
+    const bool safe = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') ||
+                      (*c >= '0' && *c <= '9') || *c == '-';
+    out += safe ? *c : '_';
+  }
+  return out.empty() ? "host" : out;
 }
+
+// 64 bits from the kernel's random source; a clock and a counter only if that fails.
+std::string random_part() {
+  std::uint64_t bits = 0;
+  if (::getrandom(&bits, sizeof bits, 0) != static_cast<ssize_t>(sizeof bits)) {
+    static std::atomic<std::uint64_t> counter{0};
+    bits = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
+           (counter++ << 48);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(bits));
+  return hex;
+}
+
+}  // namespace
+
+// The host, the pid and 64 random bits keep concurrent writers apart: other threads, other
+// processes, and other machines sharing the folder (a cache on a network file system), where
+// pids repeat. The target's name is cut to 64 bytes so that the temporary name stays under
+// NAME_MAX; the leading dot hides it from globs like *.png.
+fs::path temporary_path_for(const fs::path& path) {
+  const std::string name = path.filename().string().substr(0, 64);
+  return path.parent_path() / ("." + name + ".tmp." + host_part() + "." +
+                               std::to_string(::getpid()) + "." + random_part());
+}
+
+namespace {
 
 bool write_all(int fd, std::string_view content) {
   std::size_t done = 0;
@@ -83,7 +117,7 @@ bool check_output_file(const fs::path& path, std::string* error) {
 
 bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string* error) {
   if (!check_output_file(path, error)) return false;
-  fs::path tmp = temp_path_for(path);
+  fs::path tmp = temporary_path_for(path);
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
     set_error(error, reason("write", path, errno));

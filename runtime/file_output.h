@@ -22,6 +22,11 @@ bool check_output_file(const std::filesystem::path& path, std::string* error);
 bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes,
                        std::string* error);
 
+// The temporary file write_file_atomic writes before its rename: beside `path`, named after it,
+// this host, this process and random bits, so that writers on machines sharing a folder never
+// pick the same name. Each call gives a new name.
+std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
 // 8-bit RGBA, tightly packed, top row first, as a PNG written atomically. The caller checks the
 // size (rgba holds width * height * 4 bytes).
 bool write_png_atomic(const std::filesystem::path& path, int width, int height,

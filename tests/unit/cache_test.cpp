@@ -2,12 +2,16 @@
 // key that changes (an include, an option) is a miss, and processes filling one cache at once
 // agree and leave it valid.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
+#include <set>
 
 #include "core/fsutil.h"
 #include "pipeline/build.h"
+#include "runtime/file_output.h"
 
 namespace sb {
 namespace {
@@ -120,6 +124,27 @@ TEST(CacheTest, ConcurrentBuildsAgreeAndLeaveAValidCache) {
   for (const auto& e : fs::recursive_directory_iterator(cache)) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   }
+}
+
+// Machines sharing a cache folder (a network file system) repeat pids, so an entry's temporary
+// name also holds the host and 64 random bits: no two writers pick the same name, and a long
+// target name is cut so that the temporary name still fits a file name.
+TEST(CacheTest, TemporaryNamesHoldHostPidAndRandomBits) {
+  char host[256] = {};
+  ASSERT_EQ(::gethostname(host, sizeof host - 1), 0);
+  const std::string host_part =
+      std::regex_replace(std::string(host).substr(0, 32), std::regex("[^A-Za-z0-9-]"), "_");
+  const std::regex shape("\\.entry\\.tmp\\." + host_part + "\\." + std::to_string(::getpid()) +
+                         "\\.[0-9a-f]{16}");
+  std::set<std::string> names;
+  for (int i = 0; i < 1000; ++i) {
+    const fs::path tmp = sbrt::temporary_path_for(fs::path("cache") / "entry");
+    EXPECT_EQ(tmp.parent_path(), "cache");
+    EXPECT_TRUE(std::regex_match(tmp.filename().string(), shape)) << tmp;
+    names.insert(tmp.filename().string());
+  }
+  EXPECT_EQ(names.size(), 1000u);
+  EXPECT_LE(sbrt::temporary_path_for(std::string(255, 'x')).filename().string().size(), 255u);
 }
 
 }  // namespace
