@@ -293,9 +293,35 @@ TEST_F(HostileServe, RangesAreIgnoredAndDuplicateHostRefused) {
   EXPECT_EQ(ranged.rfind("HTTP/1.1 200", 0), 0u) << ranged;
   EXPECT_NE(ranged.find("\r\n\r\n0123456789"), std::string::npos) << "the whole file";
   EXPECT_NE(ranged.find("Accept-Ranges: none"), std::string::npos);
+  // 200 ranges of one file in a short request: one copy of the file, not 200.
+  std::string many = "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-9";
+  for (int i = 1; i < 200; ++i) many += ",0-9";
+  const std::string answer = s->respond(many + "\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(answer.rfind("HTTP/1.1 200", 0), 0u) << answer;
+  EXPECT_LT(answer.size(), 1024u) << answer;
   const std::string twice =
       s->respond("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n\r\n");
   EXPECT_EQ(twice.rfind("HTTP/1.1 400", 0), 0u) << twice;
+  EXPECT_NE(twice.find("Connection: close"), std::string::npos) << twice;
+}
+
+// A kept-alive connection serves at most requests_per_connection requests; the last response
+// says it closes.
+TEST_F(HostileServe, KeepAliveRequestsAreCounted) {
+  options_.limits.requests_per_connection = 5;
+  auto s = server();
+  std::string pipelined;
+  for (int i = 0; i < 8; ++i) pipelined += "GET /manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  const std::string out = s->respond(pipelined);
+  std::size_t answers = 0;
+  for (auto at = out.find("HTTP/1.1 200"); at != std::string::npos;
+       at = out.find("HTTP/1.1 200", at + 1)) {
+    ++answers;
+  }
+  EXPECT_EQ(answers, 5u) << out;
+  const std::size_t last = out.rfind("HTTP/1.1 200");
+  EXPECT_NE(out.find("Connection: close", last), std::string::npos) << out;
+  EXPECT_EQ(out.substr(0, last).find("Connection: close"), std::string::npos) << out;
 }
 
 TEST_F(HostileServe, LogLinesAreEscaped) {
@@ -315,7 +341,160 @@ int connect_to(int port) {
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  return ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 ? fd : -1;
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) {
+    // Generous: a test that waits this long has failed, whatever the machine's load.
+    timeval limit{30, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
+    return fd;
+  }
+  ::close(fd);
+  return -1;
+}
+
+void send_text(int fd, const std::string& text) {
+  (void)!::send(fd, text.data(), text.size(), MSG_NOSIGNAL);
+}
+
+// Reads until the server closes the connection (or 30 s pass: then "" and `closed` false).
+std::string read_to_close(int fd, bool* closed = nullptr) {
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  if (closed != nullptr) *closed = n == 0;
+  return out;
+}
+
+// Reads one response whose body is `body_bytes` long, leaving the connection open.
+std::string read_response(int fd, std::size_t body_bytes) {
+  std::string out;
+  char buf[4096];
+  while (out.find("\r\n\r\n") == std::string::npos ||
+         out.size() < out.find("\r\n\r\n") + 4 + body_bytes) {
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+const std::string kGet = "GET /manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\n";
+
+// A server on a free port, running on its own thread until the fixture's end.
+class HostileServeSocket : public HostileServe {
+ protected:
+  void start() {
+    options_.bind = true;
+    options_.port = 0;
+    server_ = server();
+    ASSERT_NE(server_, nullptr);
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  void TearDown() override {
+    for (int fd : fds_) ::close(fd);
+    if (server_) server_->stop();
+    if (thread_.joinable()) thread_.join();
+  }
+  // A connection closed at the end of the test (the listener may need a moment to start).
+  int open() {
+    int fd = -1;
+    for (int i = 0; i < 250 && fd < 0; ++i) {
+      fd = connect_to(server_->port());
+      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_GE(fd, 0);
+    fds_.push_back(fd);
+    return fd;
+  }
+  // One complete request on a connection of its own; the whole response.
+  std::string get() {
+    const int fd = open();
+    send_text(fd, kGet + "Connection: close\r\n\r\n");
+    return read_to_close(fd);
+  }
+  // Retries get() until it is answered 200, for up to about 30 s.
+  std::string get_until_served() {
+    std::string r;
+    for (int i = 0; i < 300 && r.rfind("HTTP/1.1 200", 0) != 0; ++i) {
+      if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      r = get();
+    }
+    return r;
+  }
+
+  std::unique_ptr<sb::StaticServer> server_;
+  std::thread thread_;
+  std::vector<int> fds_;
+};
+
+// Eight clients each stuck in the middle of a request (a header line at a time) do not keep a
+// ninth from being served: the deadline is long here, so a served ninth proves they do not
+// hold the workers it needs (before, eight such clients stopped all service).
+TEST_F(HostileServeSocket, SlowClientsDoNotBlockOthers) {
+  options_.limits.request_seconds = 120;
+  start();
+  std::vector<int> slow;
+  for (int i = 0; i < 8; ++i) {
+    slow.push_back(open());
+    send_text(slow.back(), "GET / HTTP/1.1\r\nX-Slow: 1\r\n");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (int fd : slow) send_text(fd, "X-Slower: 2\r\n");
+  const std::string r = get();
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  EXPECT_NE(r.find("\r\n\r\n0123456789"), std::string::npos) << r;
+}
+
+// Beyond the connection limit a client is answered 503 at once, not queued; once a held
+// connection ends, service resumes.
+TEST_F(HostileServeSocket, ConnectionLimit) {
+  options_.limits.connections = 2;
+  options_.limits.idle_seconds = 120;
+  start();
+  // Two kept-alive connections, each answered once, so both are surely held.
+  std::vector<int> held;
+  for (int i = 0; i < 2; ++i) {
+    held.push_back(open());
+    send_text(held.back(), kGet + "\r\n");
+    const std::string r = read_response(held.back(), 10);
+    EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  }
+  // The answer comes on accepting, before any request: a third client need not send one.
+  const std::string busy = read_to_close(open());
+  EXPECT_EQ(busy.rfind("HTTP/1.1 503", 0), 0u) << busy;
+  EXPECT_NE(busy.find("Retry-After: 1"), std::string::npos) << busy;
+  ::close(held[0]);
+  fds_.erase(std::find(fds_.begin(), fds_.end(), held[0]));
+  const std::string served = get_until_served();
+  EXPECT_EQ(served.rfind("HTTP/1.1 200", 0), 0u) << served;
+}
+
+// A hundred connections that never send a byte are closed after idle_seconds, and do not keep
+// a real client from being served (before, they stopped all service while they stayed).
+TEST_F(HostileServeSocket, IdleConnectionsAreClosedAndDoNotStarveOthers) {
+  options_.limits.idle_seconds = 1;
+  start();
+  std::vector<int> idle;
+  for (int i = 0; i < 100; ++i) idle.push_back(open());
+  const std::string r = get_until_served();
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  for (int fd : idle) {
+    bool closed = false;
+    read_to_close(fd, &closed);
+    EXPECT_TRUE(closed) << "an idle connection was left open";
+  }
+}
+
+// A kept-alive connection with no next request is closed after idle_seconds.
+TEST_F(HostileServeSocket, IdleKeepAliveIsClosed) {
+  options_.limits.idle_seconds = 1;
+  start();
+  const int fd = open();
+  send_text(fd, kGet + "\r\n");
+  bool closed = false;
+  const std::string r = read_to_close(fd, &closed);
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  EXPECT_TRUE(closed) << "the server kept an idle connection open";
 }
 
 TEST_F(HostileServe, PortInUseAndSlowClients) {
@@ -343,7 +522,8 @@ TEST_F(HostileServe, PortInUseAndSlowClients) {
   char buf[256];
   while (::recv(fd, buf, sizeof buf, 0) > 0) {
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
+  // The deadline is 0.5 s; without it the read would last until connect_to's 30 s limit.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));
   ::close(fd);
   first->stop();
   t.join();

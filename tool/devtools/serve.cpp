@@ -273,6 +273,11 @@ class BoundedServer : public httplib::Server {
           "Content-Length: 0\r\n\r\n";
       strm.set_deadline(after(1));
       strm.write(kBusy, sizeof kBusy - 1);
+      // What the client already sent is read (without waiting): closing a socket with unread
+      // bytes sends a reset, which may destroy the 503 before the client reads it.
+      char discard[4096];
+      for (int i = 0; i < 16 && ::recv(sock, discard, sizeof discard, MSG_DONTWAIT) > 0; ++i) {
+      }
     }
     --active_;
     ::shutdown(sock, SHUT_RDWR);
