@@ -10,13 +10,14 @@ namespace {
 
 using nlohmann::json;
 
-// See parse_located_json. Nesting is bounded by max_depth, which also bounds the recursion and
-// the length of the JSON pointers kept for positions.
+// See parse_located_json. Nesting is bounded by limits.depth, which also bounds the recursion
+// and the length of the JSON pointers kept for positions; the count of values by
+// limits.values, which bounds the memory (about 300 bytes a value with positions).
 class JsonParser {
  public:
-  JsonParser(const std::string& text, int max_depth, const JsonPointerFilter& record,
+  JsonParser(const std::string& text, const JsonLimits& limits, const JsonPointerFilter& record,
              LocatedJson& doc)
-      : text_(text), max_depth_(max_depth), record_(record), doc_(doc) {}
+      : text_(text), limits_(limits), record_(record), doc_(doc) {}
 
   void parse() {
     doc_.root = value("", 0);
@@ -57,12 +58,15 @@ class JsonParser {
 
   json value(const std::string& pointer, int depth) {
     skip_ws();
+    if (++values_ > limits_.values) {
+      fail("more values than the limit of " + std::to_string(limits_.values) + " in one document");
+    }
     if (!record_ || record_(pointer)) doc_.positions[pointer] = position(pos_);
     if (pos_ >= text_.size()) fail("syntax error: expected a value, got the end of the file");
     const char c = text_[pos_];
     if (c == '{' || c == '[') {
-      if (depth >= max_depth_) {
-        fail("nesting deeper than the limit of " + std::to_string(max_depth_) +
+      if (depth >= limits_.depth) {
+        fail("nesting deeper than the limit of " + std::to_string(limits_.depth) +
              " arrays and objects");
       }
       return c == '{' ? object(pointer, depth + 1) : array(pointer, depth + 1);
@@ -273,7 +277,8 @@ class JsonParser {
   }
 
   const std::string& text_;
-  const int max_depth_;
+  const JsonLimits limits_;
+  std::size_t values_ = 0;
   const JsonPointerFilter& record_;
   LocatedJson& doc_;
   std::size_t pos_ = 0;
@@ -310,12 +315,12 @@ TextPosition text_position(const std::string& text, std::size_t offset) {
   return at;
 }
 
-std::optional<LocatedJson> parse_located_json(const std::string& text, int max_depth,
+std::optional<LocatedJson> parse_located_json(const std::string& text, const JsonLimits& limits,
                                               JsonSyntaxError* error,
                                               const JsonPointerFilter& record) {
   LocatedJson doc;
   try {
-    JsonParser(text, max_depth, record, doc).parse();
+    JsonParser(text, limits, record, doc).parse();
   } catch (const JsonSyntaxError& e) {
     *error = e;
     return std::nullopt;

@@ -14,6 +14,8 @@
 #include <optional>
 #include <string>
 
+#include "runtime/limits.h"
+
 namespace sbrt {
 
 // A member name as one JSON pointer token (RFC 6901: "~" becomes "~0", "/" becomes "~1").
@@ -37,11 +39,17 @@ struct JsonSyntaxError {
 // Which pointers to keep positions for; an empty filter keeps all.
 using JsonPointerFilter = std::function<bool(const std::string& pointer)>;
 
+// How large a document parse_located_json accepts.
+struct JsonLimits {
+  int depth = kMaxJsonDepth;            // arrays and objects inside one another
+  std::size_t values = kMaxJsonValues;  // values of any kind, containers included
+};
+
 // Parses JSON (RFC 8259) and records where each value starts as it reads it, so that every
 // error position comes from the parse, never from a text search. Stricter than nlohmann::json:
-// a duplicate member name is an error, strings must be valid UTF-8, and arrays and objects may
-// nest at most max_depth deep. On failure returns nullopt and sets *error.
-std::optional<LocatedJson> parse_located_json(const std::string& text, int max_depth,
+// a duplicate member name is an error, strings must be valid UTF-8, and `limits` bound the
+// nesting and the number of values. On failure returns nullopt and sets *error.
+std::optional<LocatedJson> parse_located_json(const std::string& text, const JsonLimits& limits,
                                               JsonSyntaxError* error,
                                               const JsonPointerFilter& record = {});
 

@@ -11,6 +11,9 @@ namespace sbrt {
 inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;
 // Arrays and objects inside one another in a JSON document (a scene nests 5 deep, a manifest 6).
 inline constexpr int kMaxJsonDepth = 64;
+// Values (numbers, strings, arrays, ...) in one JSON document: 16384 triangles are about 270k.
+// Without it a 64 MiB file of zeros took about 10 GB to parse with positions.
+inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 20;
 // Variants (and textures) in one build, one variants file or one manifest.
 inline constexpr std::size_t kMaxVariants = 1024;
 // Errors reported for one input; the rest are counted in one line.

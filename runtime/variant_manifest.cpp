@@ -86,7 +86,7 @@ class Reader {
     std::set<std::string> wanted;
     for (const auto& p : problems_) wanted.insert(p.ptr);
     JsonSyntaxError ignored;  // the text parsed once already
-    const auto doc = parse_located_json(text, kMaxJsonDepth, &ignored,
+    const auto doc = parse_located_json(text, JsonLimits{}, &ignored,
                                         [&](const std::string& p) { return wanted.count(p) > 0; });
     for (const auto& p : problems_) {
       TextPosition at;
@@ -562,7 +562,7 @@ std::optional<ManifestText> parse_manifest_json(const fs::path& dir, const fs::p
   JsonSyntaxError syntax;
   // No positions yet: they are wanted only for errors (Reader::report).
   auto doc =
-      parse_located_json(*text, kMaxJsonDepth, &syntax, [](const std::string&) { return false; });
+      parse_located_json(*text, JsonLimits{}, &syntax, [](const std::string&) { return false; });
   if (!doc) {
     const TextPosition at = text_position(*text, syntax.offset);
     errors->push_back(file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +

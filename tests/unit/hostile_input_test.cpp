@@ -136,6 +136,21 @@ TEST(HostileParse, DeepNestingIsRefusedAtTheLimitQuickly) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
+// A file of small values cost about 150 bytes of memory per byte of input (a 8 MiB array of
+// zeros took 1.25 GB and 10 s): the count of values is limited, at the value past the limit.
+TEST(HostileParse, ValuesAreLimited) {
+  std::string many = "{\"objects\": [0";
+  for (std::size_t i = 1; i < sb::kMaxJsonValues + 10; ++i) many += ",0";
+  many += "]}";
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json(many, "m.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  // Value number kMaxJsonValues + 1 is the array's element kMaxJsonValues - 2 (the object and
+  // the array count too), at column 14 + 2 * (kMaxJsonValues - 2).
+  expect_at(diags.all()[0], 1, 14 + 2 * static_cast<int>(sb::kMaxJsonValues - 2),
+            "more values than the limit of 1048576");
+}
+
 TEST(HostileParse, PositionsComeFromTheParser) {
   // The overflowing literal is the number, not the same text inside a string before it.
   auto d = scene_error(replaced(replaced(kScene, "\"t\"", "\"t\", \"$schema\": \"1e999\""),

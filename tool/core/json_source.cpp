@@ -24,7 +24,7 @@ SourceLoc JsonDocument::loc(const std::string& pointer) const {
 std::optional<JsonDocument> parse_json(const std::string& text, const std::string& file,
                                        Diagnostics& diags) {
   sbrt::JsonSyntaxError error;
-  auto parsed = sbrt::parse_located_json(text, kMaxJsonDepth, &error);
+  auto parsed = sbrt::parse_located_json(text, sbrt::JsonLimits{}, &error);
   if (!parsed) {
     diags.error(offset_to_loc(text, error.offset, file), "invalid JSON: " + error.message);
     return std::nullopt;

@@ -10,11 +10,12 @@
 
 namespace sb {
 
-// Shared with the runtime: input file size, JSON nesting, variants per manifest, diagnostics
-// printed.
+// Shared with the runtime: input file size, JSON nesting and values, variants per manifest,
+// diagnostics printed.
 using sbrt::kMaxErrorsReported;
 using sbrt::kMaxInputBytes;
 using sbrt::kMaxJsonDepth;
+using sbrt::kMaxJsonValues;
 using sbrt::kMaxVariants;
 // Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
 // and compile before any refusal.
