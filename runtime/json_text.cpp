@@ -11,8 +11,10 @@ namespace {
 using nlohmann::json;
 
 // See parse_located_json. Nesting is bounded by limits.depth, which also bounds the recursion
-// and the length of the JSON pointers kept for positions; the count of values by
-// limits.values, which bounds the memory (about 300 bytes a value with positions).
+// and, with limits.pointer_bytes, the length of the JSON pointer kept for each value's
+// position; the count of values by limits.values. Together they bound the memory: about
+// 150 bytes a value plus its pointer (a 1 MB member name above a million values would
+// otherwise have asked for a terabyte).
 class JsonParser {
  public:
   JsonParser(const std::string& text, const JsonLimits& limits, const JsonPointerFilter& record,
@@ -58,6 +60,11 @@ class JsonParser {
 
   json value(const std::string& pointer, int depth) {
     skip_ws();
+    if (pointer.size() > limits_.pointer_bytes) {
+      fail("the JSON pointer of this value is " + std::to_string(pointer.size()) +
+           " bytes, over the limit of " + std::to_string(limits_.pointer_bytes) +
+           " (member names too long)");
+    }
     if (++values_ > limits_.values) {
       fail("more values than the limit of " + std::to_string(limits_.values) + " in one document");
     }

@@ -41,14 +41,16 @@ using JsonPointerFilter = std::function<bool(const std::string& pointer)>;
 
 // How large a document parse_located_json accepts.
 struct JsonLimits {
-  int depth = kMaxJsonDepth;            // arrays and objects inside one another
-  std::size_t values = kMaxJsonValues;  // values of any kind, containers included
+  int depth = kMaxJsonDepth;                         // arrays and objects inside one another
+  std::size_t values = kMaxJsonValues;               // values of any kind, containers included
+  std::size_t pointer_bytes = kMaxJsonPointerBytes;  // a value's JSON pointer
 };
 
 // Parses JSON (RFC 8259) and records where each value starts as it reads it, so that every
 // error position comes from the parse, never from a text search. Stricter than nlohmann::json:
 // a duplicate member name is an error, strings must be valid UTF-8, and `limits` bound the
-// nesting and the number of values. On failure returns nullopt and sets *error.
+// nesting, the number of values and the length of a value's pointer. On failure returns nullopt and
+// sets *error.
 std::optional<LocatedJson> parse_located_json(const std::string& text, const JsonLimits& limits,
                                               JsonSyntaxError* error,
                                               const JsonPointerFilter& record = {});

@@ -14,6 +14,9 @@ inline constexpr int kMaxJsonDepth = 64;
 // Values (numbers, strings, arrays, ...) in one JSON document: 16384 triangles are about 270k.
 // Without it a 64 MiB file of zeros took about 10 GB to parse with positions.
 inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 20;
+// Bytes of a value's JSON pointer ("/materials/NAME/albedo/0"), that is of the member names on
+// its path: each value's position is kept under its pointer.
+inline constexpr std::size_t kMaxJsonPointerBytes = 256;
 // Variants (and textures) in one build, one variants file or one manifest.
 inline constexpr std::size_t kMaxVariants = 1024;
 // Errors reported for one input; the rest are counted in one line.

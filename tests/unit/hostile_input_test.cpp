@@ -151,6 +151,19 @@ TEST(HostileParse, ValuesAreLimited) {
             "more values than the limit of 1048576");
 }
 
+// Each value's position is kept under its JSON pointer: a long member name above many values
+// would multiply into gigabytes, so a pointer's length is limited, at the value.
+TEST(HostileParse, LongPointersAreLimited) {
+  const std::string key(300, 'k');
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json("{\n  \"" + key + "\": [0, 0]}", "k.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  expect_at(diags.all()[0], 2, 7 + static_cast<int>(key.size()), "over the limit of 256");
+  sb::Diagnostics fine;
+  EXPECT_TRUE(sb::parse_json("{\"" + std::string(200, 'k') + "\": [0, 0]}", "k.json", fine))
+      << sb::format_diagnostics(fine);
+}
+
 TEST(HostileParse, PositionsComeFromTheParser) {
   // The overflowing literal is the number, not the same text inside a string before it.
   auto d = scene_error(replaced(replaced(kScene, "\"t\"", "\"t\", \"$schema\": \"1e999\""),

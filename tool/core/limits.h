@@ -15,6 +15,7 @@ namespace sb {
 using sbrt::kMaxErrorsReported;
 using sbrt::kMaxInputBytes;
 using sbrt::kMaxJsonDepth;
+using sbrt::kMaxJsonPointerBytes;
 using sbrt::kMaxJsonValues;
 using sbrt::kMaxVariants;
 // Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
