@@ -246,6 +246,12 @@ class BoundedServer : public httplib::Server {
     set_payload_max_length(64 << 10);
   }
   void set_limits(const ServeLimits& limits) { limits_ = limits; }
+  // httplib listens with a backlog of 5 (compiled into Debian's library): a burst of a few
+  // dozen connections then waited seconds on SYN retries before the server even saw them.
+  // listen() again on the bound socket only widens the queue.
+  void widen_backlog() {
+    if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, 128);
+  }
 
   void serve_connection(BoundedStream& strm, bool on_socket) {
     bool closed = false;
@@ -503,6 +509,7 @@ std::unique_ptr<StaticServer> StaticServer::create(const ServeOptions& options,
         {}, "cannot listen on " + host + ":" + std::to_string(options.port) + " (port in use?)");
     return nullptr;
   }
+  if (options.bind) impl->server.widen_backlog();
   return std::unique_ptr<StaticServer>(new StaticServer(std::move(impl)));
 }
 
