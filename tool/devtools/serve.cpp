@@ -246,6 +246,12 @@ class BoundedServer : public httplib::Server {
     set_payload_max_length(64 << 10);
   }
   void set_limits(const ServeLimits& limits) { limits_ = limits; }
+  // httplib listens with a backlog of 5 (compiled into Debian's library): a burst of a few
+  // dozen connections then waited seconds on SYN retries before the server even saw them.
+  // listen() again on the bound socket only widens the queue.
+  void widen_backlog() {
+    if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, 128);
+  }
 
   void serve_connection(BoundedStream& strm, bool on_socket) {
     bool closed = false;
@@ -273,6 +279,11 @@ class BoundedServer : public httplib::Server {
           "Content-Length: 0\r\n\r\n";
       strm.set_deadline(after(1));
       strm.write(kBusy, sizeof kBusy - 1);
+      // What the client already sent is read (without waiting): closing a socket with unread
+      // bytes sends a reset, which may destroy the 503 before the client reads it.
+      char discard[4096];
+      for (int i = 0; i < 16 && ::recv(sock, discard, sizeof discard, MSG_DONTWAIT) > 0; ++i) {
+      }
     }
     --active_;
     ::shutdown(sock, SHUT_RDWR);
@@ -498,6 +509,7 @@ std::unique_ptr<StaticServer> StaticServer::create(const ServeOptions& options,
         {}, "cannot listen on " + host + ":" + std::to_string(options.port) + " (port in use?)");
     return nullptr;
   }
+  if (options.bind) impl->server.widen_backlog();
   return std::unique_ptr<StaticServer>(new StaticServer(std::move(impl)));
 }
 
