@@ -1,11 +1,11 @@
 // runtime/camera.cpp against bases worked out by hand: the float64 reference uses the same
 // camera, so a mistake there would cancel in every image comparison; these cases do not.
+#include "runtime/camera.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <glm/glm.hpp>
-
-#include "runtime/camera.h"
 
 namespace {
 

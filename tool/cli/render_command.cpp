@@ -67,8 +67,8 @@ int run_render(const RenderArgs& a) {
   if (!write_png_atomic(a.output, result->image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << request.width << "x" << request.height
             << ", OpenGL " << result->gl_version << ", " << result->gl_renderer
-            << "): compile+link " << result->compile_link_ms
-            << " ms, first frame " << result->first_frame_ms << " ms";
+            << "): compile+link " << result->compile_link_ms << " ms, first frame "
+            << result->first_frame_ms << " ms";
   if (a.frames > 0)
     std::cout << ", frame " << result->frame_ms << " ms (median of " << a.frames << ")";
   std::cout << "\n";

@@ -32,7 +32,7 @@ struct RenderResult {
   Image image;
   std::string gl_version;
   std::string gl_renderer;  // GL_RENDERER: "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", ...
-  std::string driver_log;  // compile and link info logs
+  std::string driver_log;   // compile and link info logs
   double compile_link_ms = 0;
   double first_frame_ms = 0;  // compile + link + first draw (llvmpipe compiles at first draw)
   double frame_ms = 0;        // median of the frames after the first
