@@ -68,6 +68,8 @@ def icosphere(subdivisions):
 
 
 def main():
+    if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
+        sys.exit("usage: bench/bvh_scenes.py OUT_DIR")
     out = Path(sys.argv[1])
     out.mkdir(parents=True, exist_ok=True)
     scenes = {f"lattice{100 * h}": lattice(h) for h in (1, 4, 10)}
