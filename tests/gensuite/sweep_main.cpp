@@ -4,7 +4,8 @@
 // written to --shrink-dir, ready to be kept in tests/data/gensuite/ as a regression test.
 //
 //   shaderbake_gensweep --first 0 --count 1000 [--size 40x30] [--no-egl] [--no-reference]
-//                       [--shrink-dir DIR] [--source-dir DIR]
+//                       [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]
+// --scene-dir writes every seed's scene there (genSEED.json), to render or inspect one.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +30,7 @@ namespace {
 struct Args {
   int first = 0, count = 100, width = 40, height = 30;
   bool egl = true, reference = true;
-  fs::path shrink_dir, source_dir = SB_SOURCE_DIR;
+  fs::path shrink_dir, scene_dir, source_dir = SB_SOURCE_DIR;
 };
 
 // The owed checks that fail, by name ("glsl330 vs raw (OSMesa)"), or the error.
@@ -120,6 +121,8 @@ bool parse_args(int argc, char** argv, Args* a) {
       a->reference = false;
     } else if (s == "--shrink-dir") {
       a->shrink_dir = value();
+    } else if (s == "--scene-dir") {
+      a->scene_dir = value();
     } else if (s == "--source-dir") {
       a->source_dir = value();
     } else {
@@ -141,7 +144,7 @@ int main(int argc, char** argv) {
   if (!parse_args(argc, argv, &args)) {
     std::fprintf(stderr,
                  "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
-                 "[--no-reference] [--shrink-dir DIR] [--source-dir DIR]\n");
+                 "[--no-reference] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]\n");
     return 2;
   }
   CheckOptions options;
@@ -158,6 +161,15 @@ int main(int argc, char** argv) {
   for (int seed = args.first; seed < args.first + args.count; ++seed) {
     SceneTraits traits;
     json scene = generate_scene(static_cast<std::uint64_t>(seed), &traits);
+    if (!args.scene_dir.empty()) {
+      std::string error;
+      fs::create_directories(args.scene_dir);
+      fs::path out = args.scene_dir / ("gen" + std::to_string(seed) + ".json");
+      if (!write_file_atomic(out, scene.dump(2) + "\n", &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return 1;
+      }
+    }
     SceneReport report;
     std::vector<std::string> fails = failures(scene, options, &report);
     frames += report.frames;
