@@ -218,7 +218,12 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     std::vector<Image> images =
         renderer.render(text(v->vertex), text(v->fragment), ContextKind::Osmesa, name);
     if (images.empty()) return report;
-    compare(baked, images, what, Owed::Identical);
+    // GLSL ES 1.00's pipeline must unroll loops (no dynamic indexing), at every --opt level:
+    // another shape of the code, which the driver may round differently (seed 101: one pixel,
+    // 1/255, at --opt none as at speed). Every other target keeps the master's loops and
+    // owes identity.
+    compare(baked, images, what,
+            target_info(job.target).dynamic_indexing ? Owed::Identical : Owed::DriverShape);
     if (egl) {
       std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
                                                ContextKind::EglGles3, name + " (EGL)");

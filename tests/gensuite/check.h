@@ -1,11 +1,12 @@
 // One scene through every check the generated suite makes (issue 16):
 //  - each target's optimised variant against the master it was compiled from (the raw baked
 //    master; for GLSL ES 1.00 its bake with the tables as functions), same driver (OSMesa,
-//    llvmpipe), every frame: owed bit-identity, a maximum difference of 0;
+//    llvmpipe), every frame: owed bit-identity, a maximum difference of 0; except GLSL ES
+//    1.00, whose pipeline must unroll loops: another shape of the code, bounded as below;
 //  - glsl330 at the other optimisation levels (size, none), the same;
 //  - other shapes of the same master (the bounding volume hierarchy against the flat loops,
 //    the table functions against the arrays): identical with `precise` on every local, and
-//    within one 8-bit step without it (the driver fuses multiply-adds by the code's shape);
+//    within a measured bound without it (the driver fuses multiply-adds by the code's shape);
 //  - the ES variants under EGL GLES against the same variant under OSMesa: a measured bound;
 //  - the raw master against the float64 reference: measured and reported.
 // A frame is one view at one time with one combination of the live settings.
