@@ -17,6 +17,7 @@
 #include "gensuite/check.h"
 #include "gensuite/scene_gen.h"
 #include "scene/scene.h"
+#include "unit/temp_dir.h"
 
 namespace sb::gen {
 namespace {
@@ -48,11 +49,8 @@ void expect_passes(const Scene& scene, const std::string& label, bool opt_levels
     }
     if (c.owed == Owed::Measured) worst_ref = std::min(worst_ref, c.diff.psnr);
     if (within_bound(c)) continue;
-    std::string dir_template = (fs::temp_directory_path() / "shaderbake_gensuite_XXXXXX").string();
-    std::vector<char> buf(dir_template.begin(), dir_template.end());
-    buf.push_back('\0');
-    std::string images;
-    if (mkdtemp(buf.data())) images = write_failure_images(c, buf.data(), "failure");
+    fs::path dir = sb::test::fresh_temp_dir("shaderbake_gensuite");
+    std::string images = dir.empty() ? "" : write_failure_images(c, dir, "failure");
     ADD_FAILURE() << label << ": " << c.what << ", " << c.frame << ": " << format_diff(c.diff)
                   << "\n"
                   << images;

@@ -26,6 +26,7 @@
 #include "render/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
+#include "temp_dir.h"
 
 namespace sb {
 namespace {
@@ -166,12 +167,7 @@ CompiledVariant compile(const std::string& name, Target target) {
 
 // One fresh folder per test process (mkdtemp), so that clones and parallel runs never share it.
 fs::path failure_dir() {
-  static const fs::path dir = [] {
-    std::string t = (fs::temp_directory_path() / "shaderbake_equivalence_XXXXXX").string();
-    std::vector<char> buf(t.begin(), t.end());
-    buf.push_back('\0');
-    return fs::path(mkdtemp(buf.data()) ? buf.data() : t);
-  }();
+  static const fs::path dir = sb::test::fresh_temp_dir("shaderbake_equivalence");
   return dir;
 }
 
