@@ -7,6 +7,7 @@
 #include "torus.glsl"
 #include "intersect.glsl"
 #include "materials.glsl"
+#include "fresnel.glsl"
 #include "textures.glsl"
 #include "scene.glsl"
 #include "bvh.glsl"

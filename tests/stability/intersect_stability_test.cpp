@@ -2,11 +2,13 @@
 // OSMesa (probe.h) on rays rounded to float32, for the thesis's formulas and for the robust
 // ones of shaders_src/intersect.glsl, and judges the float32 answers against float64 truth
 // for the very same (float32) rays. Each case prints its figure for both (a STABILITY row)
-// and asserts its threshold for the robust formulas only.
+// and asserts it (check_row): the robust figure within the threshold, the thesis figure on the
+// side of it that the row claims.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
@@ -189,19 +191,16 @@ TEST(StabilityTorus, FromDistanceD) {
     TorusFigures thesis = torus_case(Formulas::Thesis, d);
     TorusFigures robust = torus_case(Formulas::Robust, d);
     double limit = 64.0 * std::ldexp(1.0, -24) * std::max(d, big_r + small_r);
-    bool ok_class = robust.misclassified <= 1e-4;
-    bool ok_dist = robust.p99_distance <= limit;
     std::string name = "torus D=" + std::to_string(static_cast<int>(d));
-    print_row(name, "misclassified share", thesis.misclassified, robust.misclassified, "<= 1e-4",
-              ok_class);
-    print_row(name, "misclassified share, beyond 64*2^-24*D of the surface",
-              thesis.misclassified_resolved, robust.misclassified_resolved, "== 0",
-              robust.misclassified_resolved == 0);
-    print_row(name, "p99 abs(signed distance)", thesis.p99_distance, robust.p99_distance,
-              "<= " + std::to_string(limit), ok_dist);
-    EXPECT_LE(robust.misclassified, 1e-4) << name;
-    EXPECT_EQ(robust.misclassified_resolved, 0) << name;
-    EXPECT_LE(robust.p99_distance, limit) << name;
+    // The thesis's quartic loses the roots from D = 10 on; its hits are never within float32's
+    // resolution of the surface, even close up.
+    Thesis far = d >= 10.0 ? Thesis::Fails : Thesis::Passes;
+    check_row(name, "misclassified share", thesis.misclassified, robust.misclassified,
+              at_most(1e-4), far);
+    check_row(name, "misclassified share, beyond 64*2^-24*D of the surface",
+              thesis.misclassified_resolved, robust.misclassified_resolved, zero(), far);
+    check_row(name, "p99 abs(signed distance)", thesis.p99_distance, robust.p99_distance,
+              at_most(limit), Thesis::Fails);
     EXPECT_GT(robust.hits, 1000) << name << ": the rays should mostly hit the torus";
   }
 }
@@ -285,16 +284,12 @@ TEST(StabilityTorus, RaysFromTheSurfaceAnyAxis) {
       const TorusSurfaceFigures& ro = fig[1];
       double share[2] = {static_cast<double>(th.wrong) / th.rays,
                          static_cast<double>(ro.wrong) / ro.rays};
-      print_row(name, "self-hits (t < 1e-2 r) of " + std::to_string(ro.rays), th.self_hits,
-                ro.self_hits, "== 0", ro.self_hits == 0);
-      print_row(name, "misclassified share", share[0], share[1], "<= 1e-4", share[1] <= 1e-4);
-      print_row(name, "misclassified, clearance > 64*2^-24*(R+r)", th.wrong_resolved,
-                ro.wrong_resolved, "== 0", ro.wrong_resolved == 0);
-      EXPECT_EQ(ro.self_hits, 0) << name;
-      EXPECT_LE(share[1], 1e-4) << name;
-      EXPECT_EQ(ro.wrong_resolved, 0) << name;
-      // The table's claim about the thesis: its formulas do hit their own surface.
-      EXPECT_GT(th.self_hits + th.wrong, 0) << name << ": the thesis formulas should fail here";
+      // The thesis formulas hit their own surface, for every axis and both kinds of ray.
+      check_row(name, "self-hits (t < 1e-2 r) of " + std::to_string(ro.rays), th.self_hits,
+                ro.self_hits, zero(), Thesis::Fails);
+      check_row(name, "misclassified share", share[0], share[1], at_most(1e-4), Thesis::Fails);
+      check_row(name, "misclassified, clearance > 64*2^-24*(R+r)", th.wrong_resolved,
+                ro.wrong_resolved, zero(), Thesis::Fails);
     }
   }
 }
@@ -366,49 +361,58 @@ TEST(StabilitySphere, SmallSphereFarAway) {
     SphereFigures thesis = far_sphere_case(Formulas::Thesis, d);
     SphereFigures robust = far_sphere_case(Formulas::Robust, d);
     std::string name = "far sphere D=" + std::to_string(static_cast<int>(d));
-    print_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, "== 0",
-              robust.wrong == 0);
-    print_row(name, "misclassified, abs(1-b/r) > 64*2^-24*D/r", thesis.wrong_resolved,
-              robust.wrong_resolved, "== 0", robust.wrong_resolved == 0);
-    EXPECT_EQ(robust.wrong, 0) << name;
-    EXPECT_EQ(robust.wrong_resolved, 0) << name;
+    // The thesis's b*b - c cancels from D = 100 on.
+    Thesis claim = d >= 100.0 ? Thesis::Fails : Thesis::Passes;
+    check_row(name, "misclassified rays of 40000", thesis.wrong, robust.wrong, zero(), claim);
+    check_row(name, "misclassified, abs(1-b/r) > 64*2^-24*D/r", thesis.wrong_resolved,
+              robust.wrong_resolved, zero(), claim);
   }
 }
 
-// Grazing rays: impact parameter b = r (1 - 10^-k).
-TEST(StabilitySphere, GrazingRays) {
+// Rays past a sphere at impact parameter b = r (1 -+ 10^-k): a grazing ray (just inside) must
+// hit, a false hit (a ray just outside) must miss. 16384 rays per row, from 2 to 20 radii away.
+// Only rays whose float32 form still clears the band |1 - b/r| <= 1e-6 are judged: float32
+// places an origin that far out to about 1e-6 of r, so b = r (1 -+ 1e-7) is no longer on the
+// side it was aimed at, and k stops at 6. The thesis's b*b - c decides both wrongly from
+// k = 5 on.
+TEST(StabilitySphere, GrazingAndFalseHitRays) {
   const double radius = 1.0;
   dvec3 centre(0.3, -0.2, 0.1);
-  for (int k = 1; k <= 7; ++k) {
-    Rng rng(1000 + k);
-    std::vector<ProbeRay> rays;
-    for (int i = 0; i < 4096; ++i) {
-      dvec3 d = rng.unit();
-      dvec3 perp = glm::normalize(glm::cross(d, rng.unit()));
-      double along = rng.uniform(2.0, 20.0);
-      rays.push_back(
-          to_float(centre + perp * (radius * (1.0 - std::pow(10.0, -k))) - d * along, d));
-    }
-    ProbeParams p;
-    p.mode = ProbeMode::Sphere;
-    p.a = vec4(vec3(centre), static_cast<float>(radius));
-    int wrong[2] = {0, 0}, judged = 0;
-    for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      auto out = probe(f, rays, p);
-      judged = 0;
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        auto r = widen(rays[i]);
-        dvec3 fo = r.origin - centre;
-        double b = glm::length(fo - glm::dot(fo, r.dir) * r.dir);
-        if (1.0 - b / radius <= 1e-6) continue;
-        ++judged;
-        if (!is_hit(out[i].x)) ++wrong[f == Formulas::Robust];
+  ProbeParams p;
+  p.mode = ProbeMode::Sphere;
+  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  for (double side : {-1.0, 1.0}) {
+    for (int k = 1; k <= 6; ++k) {
+      Rng rng(1000 + k + (side > 0.0 ? 100 : 0));
+      std::vector<ProbeRay> rays;
+      for (int i = 0; i < 16384; ++i) {
+        dvec3 d = rng.unit();
+        dvec3 perp = glm::normalize(glm::cross(d, rng.unit()));
+        double along = rng.uniform(2.0, 20.0);
+        rays.push_back(
+            to_float(centre + perp * (radius * (1.0 + side * std::pow(10.0, -k))) - d * along, d));
       }
+      int wrong[2] = {0, 0}, judged = 0;
+      for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
+        auto out = probe(f, rays, p);
+        judged = 0;
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          auto r = widen(rays[i]);
+          dvec3 fo = r.origin - centre;
+          double b = glm::length(fo - glm::dot(fo, r.dir) * r.dir);
+          if (side * (b / radius - 1.0) <= 1e-6) continue;
+          ++judged;
+          if (is_hit(out[i].x) == (side > 0.0)) ++wrong[f == Formulas::Robust];
+        }
+      }
+      std::string name =
+          std::string(side < 0.0 ? "grazing b=1-1e-" : "false hit b=1+1e-") + std::to_string(k);
+      EXPECT_GT(judged, 8000) << name << ": too few rays to judge";
+      check_row(name,
+                std::string(side < 0.0 ? "misses" : "hits") + " where abs(1-b/r) > 1e-6 (of " +
+                    std::to_string(judged) + ")",
+                wrong[0], wrong[1], zero(), k >= 5 ? Thesis::Fails : Thesis::Passes);
     }
-    std::string name = "grazing b=1-1e-" + std::to_string(k);
-    print_row(name, "misses where 1-b/r > 1e-6 (of " + std::to_string(judged) + ")", wrong[0],
-              wrong[1], "== 0", wrong[1] == 0);
-    EXPECT_EQ(wrong[1], 0) << name;
   }
 }
 
@@ -441,11 +445,9 @@ TEST(StabilitySphere, CameraInside) {
     }
     std::string name = "camera inside sphere, offset " + std::to_string(static_cast<int>(offset));
     double limit = 64.0 * std::ldexp(1.0, -24) * std::max(1.0, offset / radius);
-    print_row(name, "rays without the far root", bad[0], bad[1], "== 0", bad[1] == 0);
-    print_row(name, "max abs(t - t64) / r", worst[0], worst[1], "<= " + std::to_string(limit),
-              worst[1] <= limit);
-    EXPECT_EQ(bad[1], 0) << name;
-    EXPECT_LE(worst[1], limit) << name;
+    // Inside, the far root has no cancellation: the thesis's formula is fine here too.
+    check_row(name, "rays without the far root", bad[0], bad[1], zero(), Thesis::Passes);
+    check_row(name, "max abs(t - t64) / r", worst[0], worst[1], at_most(limit), Thesis::Passes);
   }
 }
 
@@ -490,13 +492,11 @@ SurfaceFigures surface_case(const dvec3& centre, double radius, double camera, d
   return fig;
 }
 
-void report_surface(const std::string& name, const SurfaceFigures& fig) {
-  print_row(name, "reflected rays hitting their own sphere (acne), of " + std::to_string(fig.n),
-            fig.acne[0], fig.acne[1], "== 0", fig.acne[1] == 0);
-  print_row(name, "refracted rays not reaching the far side", fig.leaks[0], fig.leaks[1], "== 0",
-            fig.leaks[1] == 0);
-  EXPECT_EQ(fig.acne[1], 0) << name;
-  EXPECT_EQ(fig.leaks[1], 0) << name;
+void report_surface(const std::string& name, const SurfaceFigures& fig, Thesis claim) {
+  check_row(name, "reflected rays hitting their own sphere (acne), of " + std::to_string(fig.n),
+            fig.acne[0], fig.acne[1], zero(), claim);
+  check_row(name, "refracted rays not reaching the far side", fig.leaks[0], fig.leaks[1], zero(),
+            claim);
   EXPECT_GT(fig.n, 4000) << name << ": most rays should hit the sphere";
 }
 
@@ -505,9 +505,12 @@ TEST(StabilitySphere, SecondaryRaysFromTheSurface) {
                                              {10000.0, 10.0}, {0.0, 1000.0}, {100.0, 1000.0}};
   for (auto [offset, camera] : cases) {
     dvec3 centre = dvec3(0.5, 1.0, -1.5) + glm::normalize(dvec3(1.0, 0.3, -0.7)) * offset;
+    // The thesis's fixed 1e-4 offset fails once float32's spacing at the hit, or the hit's
+    // error from a far camera, outgrows it.
+    Thesis claim = offset >= 1e4 || camera >= 1e3 ? Thesis::Fails : Thesis::Passes;
     report_surface("sphere surface rays, offset " + std::to_string(static_cast<int>(offset)) +
                        ", camera " + std::to_string(static_cast<int>(camera)) + " away",
-                   surface_case(centre, 1.0, camera, 0.0));
+                   surface_case(centre, 1.0, camera, 0.0), claim);
   }
 }
 
@@ -522,12 +525,10 @@ TEST(StabilitySphere, SurfaceRaysRadius1em3To1e5) {
     dvec3 centre(0.2, -radius, -0.4);
     char name[96];
     std::snprintf(name, sizeof name, "sphere radius %g, surface rays, camera 1 above", radius);
-    SurfaceFigures fig = surface_case(centre, radius, 1.0, patch);
-    report_surface(name, fig);
-    // Beyond ~2000 float32's spacing at r exceeds the thesis's fixed 1e-4 offset.
-    if (radius >= 5e3) {
-      EXPECT_GT(fig.acne[0], 0) << name << ": the thesis's fixed offset should fail here";
-    }
+    // Beyond ~2000 float32's spacing at r exceeds the thesis's fixed 1e-4 offset; at 1e-3
+    // the fixed offset is a tenth of the radius and lands refracted rays beyond the surface.
+    Thesis claim = radius >= 5e3 || radius <= 1e-3 ? Thesis::Fails : Thesis::Passes;
+    report_surface(name, surface_case(centre, radius, 1.0, patch), claim);
   }
 }
 
@@ -578,11 +579,10 @@ TEST(StabilityPlane, ParallelAndNearlyParallelRays) {
       std::snprintf(dn_text, sizeof dn_text, "%g", dn);
       std::string name =
           std::string(mode == ProbeMode::Plane ? "plane" : "disc") + " d.n=" + dn_text;
-      print_row(name, "NaN/Inf results of 4096", nonfinite[0], nonfinite[1], "== 0",
-                nonfinite[1] == 0);
-      print_row(name, "differ from float64", mismatch[0], mismatch[1], "== 0", mismatch[1] == 0);
-      EXPECT_EQ(nonfinite[1], 0) << name;
-      EXPECT_EQ(mismatch[1], 0) << name;
+      // The thesis divides by d.n unguarded: exactly parallel rays give NaN and Inf.
+      check_row(name, "NaN/Inf results of 4096", nonfinite[0], nonfinite[1], zero(),
+                dn == 0.0 ? Thesis::Fails : Thesis::Passes);
+      check_row(name, "differ from float64", mismatch[0], mismatch[1], zero(), Thesis::Passes);
     }
   }
 }
@@ -687,11 +687,11 @@ TEST(StabilityTriangle, SharedEdgesDoNotLeak) {
       }
     }
     std::string name = "triangles " + tp.name;
-    print_row(name, "rays through the shared edge (of " + std::to_string(truth_hits) + ")",
-              leaks[0], leaks[1], "== 0", leaks[1] == 0);
-    print_row(name, "the same, former Moller-Trumbore (det > 1e-12) vs watertight", mt_leaks,
-              leaks[1], "== 0", leaks[1] == 0);
-    EXPECT_EQ(leaks[1], 0) << name;
+    // The thesis's Moller-Trumbore (and the master's former one) leak through shared edges.
+    check_row(name, "rays through the shared edge (of " + std::to_string(truth_hits) + ")",
+              leaks[0], leaks[1], zero(), Thesis::Fails);
+    check_row(name, "the same, former Moller-Trumbore (det > 1e-12) vs watertight", mt_leaks,
+              leaks[1], zero(), Thesis::Fails);
   }
 }
 
@@ -736,15 +736,105 @@ TEST(StabilityGlass, TotalInternalReflectionAtTheCriticalAngle) {
         max_jump[k] = std::max(max_jump[k], static_cast<double>(std::abs(out[i].y - out[i - 1].y)));
     }
   }
-  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "decisions differing where abs(k) > 1e-6",
-            disagree[0], disagree[1], "== 0", disagree[1] == 0);
-  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max abs(reflected share - float64)",
-            max_colour[0], max_colour[1], "<= 1/255", max_colour[1] <= 1.0 / 255.0);
-  print_row("TIR n=1.5 at 41.81 deg +- 1e-3 deg", "max jump between neighbouring rays", max_jump[0],
-            max_jump[1], "<= 1/255", max_jump[1] <= 1.0 / 255.0);
-  EXPECT_EQ(disagree[1], 0);
-  EXPECT_LE(max_colour[1], 1.0 / 255.0);
-  EXPECT_LE(max_jump[1], 1.0 / 255.0);
+  // The thesis has no formula of its own here (trace.glsl's refract and Schlick are shared).
+  const std::string name = "TIR n=1.5 at 41.81 deg +- 1e-3 deg";
+  check_row(name, "decisions differing where abs(k) > 1e-6", disagree[0], disagree[1], zero(),
+            Thesis::Passes);
+  Bound colour = at_most(1.0 / 255.0);
+  colour.text = "<= 1/255";
+  check_row(name, "max abs(reflected share - float64)", max_colour[0], max_colour[1], colour,
+            Thesis::Passes);
+  check_row(name, "max jump between neighbouring rays", max_jump[0], max_jump[1], colour,
+            Thesis::Passes);
+}
+
+// ---- Fresnel: the shader's functions against the Fresnel equations ------------------------
+
+// Unpolarised reflectance from the Fresnel equations for light arriving at cos_i from a medium
+// of index 1 onto one of complex relative index eta (eta < 1: leaving glass; no TIR handling,
+// callers stay below the critical angle). Written from the equations, not from fresnel.glsl.
+double fresnel_exact(double cos_i, std::complex<double> eta) {
+  const double sin2 = 1.0 - cos_i * cos_i;
+  const std::complex<double> cos_t = std::sqrt(1.0 - sin2 / (eta * eta));
+  const std::complex<double> rs = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+  const std::complex<double> rp = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+  return 0.5 * (std::norm(rs) + std::norm(rp));
+}
+
+// Fresnel at 0 deg, at grazing and at the critical angle, where the equations give values in
+// closed form, and the approximations' largest error over every angle (Schlick's for glass,
+// the two-term conductor form for gold), measured in float64 as 0.0357 and 0.0069.
+TEST(StabilityFresnel, AgainstTheFresnelEquations) {
+  const double ior = 1.5, f0 = std::pow((ior - 1.0) / (ior + 1.0), 2.0);  // 0.04
+  const dvec3 gold_n(0.143, 0.374, 1.442), gold_k(3.983, 2.385, 1.603);   // variants/lite.json
+  const int n = 4096;
+  std::vector<ProbeRay> rays;
+  for (int i = 0; i <= n; ++i) rays.push_back({vec3(static_cast<float>(i) / n, 0.0f, 0.0f), {}});
+  ProbeParams p;
+  p.mode = ProbeMode::Fresnel;
+  p.a = vec4(vec3(gold_n), static_cast<float>(f0));
+  p.b = vec4(vec3(gold_k), 0.0f);
+  auto out = probe(Formulas::Robust, rays, p);
+  auto report = [](const std::string& name, const std::string& figure, double v, Bound b) {
+    check_row(name, figure, v, v, b, Thesis::Passes);  // one formula: the thesis's too
+  };
+  const double c_exact = 1e-6;  // closed-form points: float32 rounding only
+  report("Fresnel glass n=1.5, 0 deg", "abs(R - ((n-1)/(n+1))^2)", std::abs(out[n].x - f0),
+         at_most(c_exact));
+  report("Fresnel glass n=1.5, 90 deg (grazing)", "abs(R - 1)", std::abs(out[0].x - 1.0),
+         at_most(c_exact));
+  double glass_worst = 0.0;
+  dvec3 gold_worst(0.0), gold_0(0.0), gold_90(0.0);
+  for (int i = 0; i <= n; ++i) {
+    double c = rays[i].origin.x;
+    glass_worst = std::max(glass_worst, std::abs(out[i].x - fresnel_exact(c, ior)));
+    for (int ch = 0; ch < 3; ++ch) {
+      double truth = fresnel_exact(c, {gold_n[ch], gold_k[ch]});
+      gold_worst[ch] = std::max(gold_worst[ch], std::abs(out[i][ch + 1] - truth));
+    }
+  }
+  for (int ch = 0; ch < 3; ++ch) {
+    double nn = gold_n[ch], kk = gold_k[ch];
+    gold_0[ch] = std::abs(out[n][ch + 1] -
+                          ((nn - 1) * (nn - 1) + kk * kk) / ((nn + 1) * (nn + 1) + kk * kk));
+    gold_90[ch] = std::abs(out[0][ch + 1] - 1.0);
+  }
+  report("Fresnel glass n=1.5, every angle", "max abs(Schlick - Fresnel equations)", glass_worst,
+         at_most(0.036));
+  report("Fresnel gold (lite.json), 0 deg", "max abs(R - ((n-1)^2+k^2)/((n+1)^2+k^2)), RGB",
+         std::max({gold_0.x, gold_0.y, gold_0.z}), at_most(c_exact));
+  report("Fresnel gold (lite.json), 90 deg (grazing)", "max abs(R - 1), RGB",
+         std::max({gold_90.x, gold_90.y, gold_90.z}), at_most(c_exact));
+  report("Fresnel gold (lite.json), every angle", "max abs(R - Fresnel equations), RGB",
+         std::max({gold_worst.x, gold_worst.y, gold_worst.z}), at_most(0.0075));
+
+  // Leaving glass (trace.glsl's exit: Schlick at the outside angle): just below the critical
+  // angle the equations give 0.9913 (1e-6 rad below) and the reflected share must follow them
+  // up towards 1; past it everything is reflected.
+  const double critical = std::asin(1.0 / ior);
+  const double below_critical[] = {1e-6, 1e-4, 1e-2, 0.3};
+  std::vector<ProbeRay> exits;
+  for (double d : below_critical) {
+    double th = critical - d;
+    exits.push_back(to_float(dvec3(0.0), dvec3(std::sin(th), std::cos(th), 0.0)));
+  }
+  exits.push_back(
+      to_float(dvec3(0.0), dvec3(std::sin(critical + 1e-4), std::cos(critical + 1e-4), 0.0)));
+  ProbeParams q;
+  q.mode = ProbeMode::Refraction;
+  q.a = vec4(static_cast<float>(ior), 0.0f, 0.0f, 0.0f);
+  q.b = vec4(0.0f, -1.0f, 0.0f, 0.0f);
+  auto exit_out = probe(Formulas::Robust, exits, q);
+  double exit_worst = 0.0;
+  for (std::size_t i = 0; i < std::size(below_critical); ++i) {
+    double cos_i = glm::dot(glm::normalize(dvec3(exits[i].dir)), dvec3(0.0, 1.0, 0.0));
+    exit_worst = std::max(exit_worst, std::abs(exit_out[i].y - fresnel_exact(cos_i, 1.0 / ior)));
+  }
+  report("Fresnel leaving glass, 1e-6..0.3 rad below the critical angle",
+         "max abs(R - Fresnel equations)", exit_worst, at_most(0.036));
+  report("Fresnel leaving glass, 1e-4 rad past the critical angle", "abs(R - 1) (TIR)",
+         std::abs(exit_out.back().y - 1.0), zero());
+  EXPECT_EQ(exit_out.back().x, 1.0f) << "past the critical angle the exit must be TIR";
 }
 
 // ---- two parallel mirrors -------------------------------------------------------------------
@@ -799,18 +889,18 @@ TEST(StabilityMirrors, InfinityMirrorAtDepth8) {
       }
     }
     std::string name = "two mirrors depth 8, offset " + std::to_string(static_cast<int>(offset));
-    print_row(name, "max hit-position drift / spacing", drift[0], drift[1], "< 1e-4",
-              drift[1] < 1e-4
-                  ? std::string("pass")
-                  : std::string(offset <= 100.0 ? "FAIL" : "miss (float32 spacing, not asserted)"));
-    print_row(name, "paths with a different number of bounces", short_paths[0], short_paths[1],
-              "== 0", short_paths[1] == 0);
     // Beyond ~100 units float32's own spacing (2^-24 * offset per coordinate, times the
-    // bounces) exceeds 1e-4 of the spacing: reported, asserted near the origin only.
+    // bounces) exceeds 1e-4 of the spacing: reported, asserted near the origin only. The
+    // thesis's fixed offset drifts no further than the robust one at these distances.
     if (offset <= 100.0) {
-      EXPECT_LT(drift[1], 1e-4) << name;
+      check_row(name, "max hit-position drift / spacing", drift[0], drift[1], below(1e-4),
+                Thesis::Passes);
+    } else {
+      print_row(name, "max hit-position drift / spacing", drift[0], drift[1], "< 1e-4",
+                drift[1] < 1e-4 ? "pass" : "miss (float32 spacing, not asserted)");
     }
-    EXPECT_EQ(short_paths[1], 0) << name;
+    check_row(name, "paths with a different number of bounces", short_paths[0], short_paths[1],
+              zero(), Thesis::Passes);
   }
 }
 

@@ -1,5 +1,8 @@
 #include "probe.h"
 
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -119,12 +122,15 @@ void main() {
     float f0 = (ior - 1.0) / (ior + 1.0);
     if (dot(refracted, refracted) > 0.0) {
       float cos_f = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
-      float m = clamp(1.0 - cos_f, 0.0, 1.0);
-      float m2 = m * m;
-      r = vec4(0.0, f0 * f0 + (1.0 - f0 * f0) * (m2 * m2 * m), 0.0, 0.0);
+      r = vec4(0.0, sb_fresnel_schlick(cos_f, vec3(f0 * f0)).x, 0.0, 0.0);
     } else {
       r = vec4(1.0, 1.0, 0.0, 0.0);
     }
+  } else if (u_mode == 9) {
+    // fresnel.glsl at cos(theta) = the ray origin's x: Schlick with f0 = u_a.w, and the
+    // conductor with n = u_a.xyz, k = u_b.xyz.
+    float c = ray.origin.x;
+    r = vec4(sb_fresnel_schlick(c, vec3(u_a.w)).x, sb_fresnel_conductor(c, u_a.xyz, u_b.xyz));
   }
   o_result = r;
 }
@@ -138,6 +144,7 @@ std::string fragment_source(Formulas f) {
   s += read_source("common.glsl");
   s += read_source("torus.glsl");
   s += read_source(f == Formulas::Thesis ? "intersect_thesis.glsl" : "intersect.glsl");
+  s += read_source("fresnel.glsl");
   s += kProbeMain;
   return s;
 }
@@ -265,16 +272,59 @@ std::vector<glm::vec4> run_probe(Formulas formulas, const std::vector<ProbeRay>&
   return out;
 }
 
-void print_row(const std::string& name, const std::string& figure, double thesis, double robust,
-               const std::string& threshold, const std::string& status) {
-  std::printf("STABILITY | %s | %s | %.6g | %.6g | %s | %s\n", name.c_str(), figure.c_str(), thesis,
-              robust, threshold.c_str(), status.c_str());
+namespace {
+
+std::string format_limit(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+void print_line(const std::string& name, const std::string& figure, double thesis, double robust,
+                const std::string& threshold, const std::string& status, const std::string& claim) {
+  std::printf("STABILITY | %s | %s | %.6g | %.6g | %s | %s | %s\n", name.c_str(), figure.c_str(),
+              thesis, robust, threshold.c_str(), status.c_str(), claim.c_str());
   std::fflush(stdout);
 }
 
+}  // namespace
+
+bool Bound::holds(double v) const {
+  if (std::isnan(v)) return false;
+  if (lower) return strict ? v > limit : v >= limit;
+  return strict ? v < limit : v <= limit;
+}
+
+Bound zero() {
+  return {0.0, false, false, "== 0"};
+}
+Bound at_most(double limit) {
+  return {limit, false, false, "<= " + format_limit(limit)};
+}
+Bound below(double limit) {
+  return {limit, false, true, "< " + format_limit(limit)};
+}
+Bound at_least(double limit) {
+  return {limit, true, false, ">= " + format_limit(limit)};
+}
+
+void check_row(const std::string& name, const std::string& figure, double thesis, double robust,
+               const Bound& bound, Thesis claim) {
+  const bool robust_ok = bound.holds(robust), thesis_ok = bound.holds(thesis);
+  const bool claim_ok = (claim == Thesis::Passes) == thesis_ok;
+  print_line(name, figure, thesis, robust, bound.text, robust_ok ? "pass" : "FAIL",
+             std::string(claim == Thesis::Fails ? "thesis fails" : "thesis passes") +
+                 (claim_ok ? "" : " (CLAIM WRONG)"));
+  EXPECT_TRUE(robust_ok) << name << ", " << figure << ": robust " << robust << ", bound "
+                         << bound.text;
+  EXPECT_TRUE(claim_ok) << name << ", " << figure << ": thesis " << thesis << ", bound "
+                        << bound.text << ", claimed to "
+                        << (claim == Thesis::Fails ? "fail" : "pass");
+}
+
 void print_row(const std::string& name, const std::string& figure, double thesis, double robust,
-               const std::string& threshold, bool pass) {
-  print_row(name, figure, thesis, robust, threshold, std::string(pass ? "pass" : "FAIL"));
+               const std::string& threshold, const std::string& status) {
+  print_line(name, figure, thesis, robust, threshold, status, "not claimed");
 }
 
 }  // namespace sbst

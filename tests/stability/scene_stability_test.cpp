@@ -129,16 +129,17 @@ TEST(StabilityScene, WholeSceneOffset) {
       // spacing at 1e2 is 2^-17 (8e-6) and the image must hold; beyond, the table says how it
       // degrades (the scene's 0.4-unit moon is a few float32 steps wide at 1e5).
       bool asserted = camera_relative || offset <= 1e2;
-      auto status = [&](bool ok) {
-        return std::string(asserted ? (ok ? "pass" : "FAIL") : "report");
-      };
-      print_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, asserted ? ">= 40" : "report",
-                status(d[1].psnr >= 40.0));
-      print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
-                asserted ? "<= 0.01" : "report", status(d[1].share_over <= 0.01));
+      // The thesis's formulas move with the scene as the robust ones do (both lose the same
+      // float32 spacing in world coordinates): no claim that one fails where the other holds.
       if (asserted) {
-        EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
-        EXPECT_LE(d[1].share_over, 0.01) << name << ": " << sb::format_diff(d[1]);
+        check_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, at_least(40.0),
+                  Thesis::Passes);
+        check_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
+                  at_most(0.01), Thesis::Passes);
+      } else {
+        print_row(name, "PSNR vs offset 0 (dB)", d[0].psnr, d[1].psnr, "report", "report");
+        print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
+                  "report", "report");
       }
       // The README's claim: camera-relative, a scene modelled far away renders exactly as at 0.
       if (camera_relative) {
@@ -162,10 +163,16 @@ sb::Scene load_file(const std::string& path) {
 // it, and asserted to fail where the table says they do.
 TEST(StabilityScene, StiffScenesAgainstFloat64) {
   const int w = 120, h = 90;
+  // What the thesis's formulas do on each: the planet renders within the bound with them too
+  // (82 dB), so this scene does not tell them apart (the ray-level rows for a sphere of radius
+  // 5000 do); the torus at the camera is speckled with self-hits; in the glass box 1.3% of
+  // pixels are off, though the PSNR holds.
   const struct {
     const char* name;
-    bool thesis_fails;
-  } cases[] = {{"planet", false}, {"torus_camera", true}, {"torus_glass", true}};
+    Thesis psnr, share;
+  } cases[] = {{"planet", Thesis::Passes, Thesis::Passes},
+               {"torus_camera", Thesis::Fails, Thesis::Fails},
+               {"torus_glass", Thesis::Passes, Thesis::Fails}};
   for (const auto& c : cases) {
     sb::Scene scene =
         load_file(std::string(SB_SOURCE_DIR) + "/tests/data/stiff/" + c.name + ".json");
@@ -187,14 +194,12 @@ TEST(StabilityScene, StiffScenesAgainstFloat64) {
     }
     std::string name = std::string("stiff ") + c.name + ", raw vs float64, " + std::to_string(w) +
                        "x" + std::to_string(h);
-    print_row(name, "PSNR (dB)", d[0].psnr, d[1].psnr, ">= 40", d[1].psnr >= 40.0);
-    print_row(name, "share of pixels > 2/255", d[0].share_over, d[1].share_over, "<= 0.005",
-              d[1].share_over <= 0.005);
-    EXPECT_GE(d[1].psnr, 40.0) << name << ": " << sb::format_diff(d[1]);
-    EXPECT_LE(d[1].share_over, 0.005) << name << ": " << sb::format_diff(d[1]);
-    if (c.thesis_fails) {
-      EXPECT_TRUE(d[0].psnr < 40.0 || d[0].share_over > 0.005)
-          << name << ": the thesis formulas should fail here: " << sb::format_diff(d[0]);
+    check_row(name, "PSNR (dB)", d[0].psnr, d[1].psnr, at_least(40.0), c.psnr);
+    check_row(name, "share of pixels > 2/255", d[0].share_over, d[1].share_over, at_most(0.005),
+              c.share);
+    if (::testing::Test::HasFailure()) {
+      std::printf("robust: %s\nthesis: %s\n", sb::format_diff(d[1]).c_str(),
+                  sb::format_diff(d[0]).c_str());
     }
   }
 }
@@ -262,9 +267,9 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
   // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors'
   // and the glass's fine detail and the texture lookups' fp16 rounding (28 dB).
   const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
-  print_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, "report", std::string("report"));
+  print_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, "report", "report");
   print_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, "report",
-            std::string("report"));
+            "report");
 }
 
 // The frame-time cost of the robust forms: pro at 400x300 through the raw master, both ways,

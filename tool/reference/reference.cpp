@@ -521,14 +521,14 @@ dvec3 apply_normal_map(const dvec3& n, const dvec3& tangent, const dvec3& encode
   return glm::normalize(t * m.x + b * m.y + n * m.z);
 }
 
-// materials.glsl: sb_fresnel_schlick
+// fresnel.glsl: sb_fresnel_schlick
 dvec3 fresnel_schlick(double cos_theta, const dvec3& f0) {
   double m = std::clamp(1.0 - cos_theta, 0.0, 1.0);
   double m2 = m * m;
   return f0 + (dvec3(1.0) - f0) * (m2 * m2 * m);
 }
 
-// materials.glsl: sb_fresnel_conductor
+// fresnel.glsl: sb_fresnel_conductor
 dvec3 fresnel_conductor(double cos_theta, const dvec3& n, const dvec3& k) {
   double c = std::clamp(cos_theta, 0.0, 1.0);
   double c2 = c * c;

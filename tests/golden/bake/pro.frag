@@ -793,6 +793,9 @@ Material sb_material(int id) {
   }
   return m;
 }
+// Fresnel reflectance: what share of light a surface reflects at a given angle. Scene-free
+// (no tables), so the stability probe (tests/stability) runs these very functions against
+// analytic values.
 
 // Schlick's approximation for dielectrics and for tinted mirrors (f0 per channel).
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0) {
