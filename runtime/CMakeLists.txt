@@ -20,7 +20,8 @@ target_link_libraries(shaderbake_runtime PUBLIC glm::glm nlohmann_json::nlohmann
 
 # hosts/: offscreen GL contexts (OSMesa, EGL surfaceless) for the tool, the tests and headless
 # renders. A library of its own, so that an SDL or browser application does not link them.
-add_library(shaderbake_hosts STATIC hosts/osmesa_host.cpp hosts/egl_host.cpp)
+add_library(shaderbake_hosts STATIC hosts/osmesa_host.cpp hosts/egl_host.cpp
+  hosts/render_target.cpp)
 target_compile_options(shaderbake_hosts PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake_hosts PUBLIC shaderbake_runtime PkgConfig::OSMESA PkgConfig::EGL)
 

@@ -149,46 +149,7 @@ bool EglHost::create_context(int es_major, std::string* error) {
 bool EglHost::create_target(int width, int height, std::string* error) {
   // Decided by the context actually obtained: an ES 2 request may well yield ES 3.2.
   const ContextInfo info = query_context(gl_);
-  sized_rgba8_ = info.es && info.major >= 3;
-  gl_.GenTextures(1, &color_texture_);
-  gl_.GenFramebuffers(1, &framebuffer_);
-  if (color_texture_ == 0 || framebuffer_ == 0) {
-    *error = "could not create the render target: " + gl_error_string(take_gl_errors(gl_));
-    return false;
-  }
-  gl_.BindTexture(GL_TEXTURE_2D, color_texture_);
-  // ES 2.0 only accepts non-power-of-two textures with clamping and no mipmaps.
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl_.BindTexture(GL_TEXTURE_2D, 0);
-  return allocate_color(width, height, error);
-}
-
-bool EglHost::allocate_color(int width, int height, std::string* error) {
-  take_gl_errors(gl_);
-  gl_.BindTexture(GL_TEXTURE_2D, color_texture_);
-  const GLint internal_format = sized_rgba8_ ? GL_RGBA8 : GL_RGBA;
-  gl_.TexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 nullptr);
-  // Unbound so that the caller's texture calls cannot touch the render target.
-  gl_.BindTexture(GL_TEXTURE_2D, 0);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_, 0);
-  const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  const GLenum gl_error = take_gl_errors(gl_);
-  if (status != GL_FRAMEBUFFER_COMPLETE || gl_error != GL_NO_ERROR) {
-    char code[16] = {};
-    std::snprintf(code, sizeof(code), "0x%04X", status);
-    *error = "render target " + std::to_string(width) + "x" + std::to_string(height) +
-             " is unusable: framebuffer status " + code + ", " + gl_error_string(gl_error);
-    return false;
-  }
-  gl_.Viewport(0, 0, width, height);
-  width_ = width;
-  height_ = height;
-  return true;
+  return target_.create(gl_, width, height, info.es && info.major >= 3, error);
 }
 
 bool EglHost::make_current() {
@@ -198,13 +159,11 @@ bool EglHost::make_current() {
 bool EglHost::resize(int width, int height) {
   std::string ignored;
   if (!check_surface_size(width, height, &ignored)) return false;
-  if (allocate_color(width, height, &ignored)) return true;
-  allocate_color(width_, height_, &ignored);
-  return false;
+  return target_.resize(gl_, width, height, &ignored);
 }
 
 std::vector<uint8_t> EglHost::read_rgba() const {
-  return read_framebuffer_rgba(gl_, width_, height_);
+  return read_framebuffer_rgba(gl_, target_.width(), target_.height());
 }
 
 std::string EglHost::egl_vendor() const {

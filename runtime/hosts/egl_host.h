@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/gl_api.h"
+#include "runtime/hosts/render_target.h"
 
 namespace sbrt {
 
@@ -30,10 +31,10 @@ class EglHost {
   EglHost& operator=(const EglHost&) = delete;
 
   const GlApi& gl() const { return gl_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
+  int width() const { return target_.width(); }
+  int height() const { return target_.height(); }
   // The FBO to bind again after rendering elsewhere; read_rgba() reads whatever is bound.
-  unsigned framebuffer() const { return framebuffer_; }
+  unsigned framebuffer() const { return target_.framebuffer(); }
 
   // Only needed when several hosts share a thread: each create() makes its own context current.
   bool make_current();
@@ -54,15 +55,11 @@ class EglHost {
   explicit EglHost(void* display) : display_(display) {}
   bool create_context(int es_major, std::string* error);
   bool create_target(int width, int height, std::string* error);
-  bool allocate_color(int width, int height, std::string* error);
 
   // EGLDisplay and EGLContext are void* typedefs; spelled out to keep EGL headers private.
   void* display_ = nullptr;
   void* context_ = nullptr;
-  unsigned framebuffer_ = 0;
-  unsigned color_texture_ = 0;
-  bool sized_rgba8_ = false;
-  int width_ = 0, height_ = 0;
+  RenderTarget target_;
   GlApi gl_;
 };
 

@@ -58,12 +58,13 @@ std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std
     return nullptr;
   }
   std::unique_ptr<OsmesaHost> host(new OsmesaHost(context));
-  if (!host->attach_buffer(options.width, options.height)) {
+  if (!host->attach_buffer()) {
     *error = "OSMesaMakeCurrent failed";
     return nullptr;
   }
   if (!load_gl_api(&host->gl_, &osmesa_get_proc, error)) return nullptr;
-  host->gl_.Viewport(0, 0, host->width_, host->height_);
+  // Drawn into an FBO, as EglHost draws: render_target.h says why.
+  if (!host->target_.create(host->gl_, options.width, options.height, true, error)) return nullptr;
   return host;
 }
 
@@ -75,35 +76,25 @@ OsmesaHost::~OsmesaHost() {
 }
 
 bool OsmesaHost::make_current() {
-  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) == GL_TRUE;
+  if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) != GL_TRUE) return false;
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer());
+  return true;
 }
 
-bool OsmesaHost::attach_buffer(int width, int height) {
-  std::vector<uint8_t> pixels(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
-  if (OSMesaMakeCurrent(context_, pixels.data(), GL_UNSIGNED_BYTE, width, height) != GL_TRUE) {
-    return false;
-  }
-  // The old buffer is released only now that Mesa no longer renders into it.
-  buffer_.swap(pixels);
-  width_ = width;
-  height_ = height;
-  return true;
+bool OsmesaHost::attach_buffer() {
+  // OSMesa wants a buffer to make a context current; nothing is drawn into it.
+  buffer_.assign(4, 0);
+  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
 }
 
 bool OsmesaHost::resize(int width, int height) {
   std::string ignored;
   if (!check_surface_size(width, height, &ignored)) return false;
-  if (!attach_buffer(width, height)) {
-    make_current();
-    return false;
-  }
-  // Mesa sizes the viewport only on a context's first MakeCurrent.
-  gl_.Viewport(0, 0, width_, height_);
-  return true;
+  return target_.resize(gl_, width, height, &ignored);
 }
 
 std::vector<uint8_t> OsmesaHost::read_rgba() const {
-  return read_framebuffer_rgba(gl_, width_, height_);
+  return read_framebuffer_rgba(gl_, target_.width(), target_.height());
 }
 
 }  // namespace sbrt

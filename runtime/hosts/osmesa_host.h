@@ -1,4 +1,4 @@
-// An offscreen desktop GL context rendered by Mesa (llvmpipe) into memory the host owns.
+// An offscreen desktop GL context rendered by Mesa (llvmpipe) into an FBO (render_target.h).
 #ifndef SHADERBAKE_RUNTIME_OSMESA_HOST_H_
 #define SHADERBAKE_RUNTIME_OSMESA_HOST_H_
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/gl_api.h"
+#include "runtime/hosts/render_target.h"
 
 // Declared rather than including <GL/osmesa.h>, which drags <GL/gl.h> into every includer.
 struct osmesa_context;
@@ -23,32 +24,36 @@ struct OsmesaOptions {
 
 class OsmesaHost {
  public:
-  // Creates the context, binds a width x height RGBA8 buffer and makes it current.
+  // Creates the context, makes it current and binds an FBO with a width x height RGBA8 colour
+  // texture.
   static std::unique_ptr<OsmesaHost> create(const OsmesaOptions& options, std::string* error);
   ~OsmesaHost();
   OsmesaHost(const OsmesaHost&) = delete;
   OsmesaHost& operator=(const OsmesaHost&) = delete;
 
   const GlApi& gl() const { return gl_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
+  int width() const { return target_.width(); }
+  int height() const { return target_.height(); }
+  // The FBO to bind again after rendering elsewhere; read_rgba() reads whatever is bound.
+  unsigned framebuffer() const { return target_.framebuffer(); }
 
-  // Only needed when several hosts share a thread: each create() makes its own context current.
+  // Only needed when several hosts share a thread: each create() makes its own context current
+  // (and binds its FBO).
   bool make_current();
-  // Replaces the buffer (contents are lost) and sets the viewport to it; on failure the old
-  // buffer stays bound.
+  // Reallocates the colour texture (contents are lost), rebinds the FBO and sets the viewport;
+  // on failure the old size is restored.
   bool resize(int width, int height);
-  // Reads the current framebuffer (the host's buffer unless the caller bound an FBO), top row
+  // Reads the current framebuffer (the host's FBO unless the caller bound another), top row
   // first. Empty on a GL error.
   std::vector<uint8_t> read_rgba() const;
 
  private:
   explicit OsmesaHost(osmesa_context* context) : context_(context) {}
-  bool attach_buffer(int width, int height);
+  bool attach_buffer();
 
   osmesa_context* context_ = nullptr;
-  std::vector<uint8_t> buffer_;
-  int width_ = 0, height_ = 0;
+  std::vector<uint8_t> buffer_;  // the 1x1 buffer OSMesaMakeCurrent requires
+  RenderTarget target_;
   GlApi gl_;
 };
 

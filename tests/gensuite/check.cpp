@@ -228,7 +228,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
       std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
                                                ContextKind::EglGles3, name + " (EGL)");
       if (egl.empty()) return report;
-      compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Bounded);
+      compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Identical);
     }
   }
 
@@ -263,11 +263,6 @@ bool within_bound(const Comparison& c) {
       // a reflection or refraction can carry further, so a few pixels off by more than 2/255
       // (bench/gensuite.sh measures it; the README states it).
       // Worst seen: 1.42% with the camera inside a glass sphere (seed 129), so 2%.
-      return c.diff.share_over <= 0.02;
-    case Owed::Bounded:
-      // EGL GLES against OSMesa on the same llvmpipe: see the README's fidelity section for the
-      // measured distribution (bench/gensuite.sh). Worst over 320 seeds: 1.75% of a frame's
-      // pixels over 2/255 (seed 279); the bound is 2%.
       return c.diff.share_over <= 0.02;
     case Owed::Measured:
       return true;

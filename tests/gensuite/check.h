@@ -7,7 +7,8 @@
 //  - other shapes of the same master (the bounding volume hierarchy against the flat loops,
 //    the table functions against the arrays): identical with `precise` on every local, and
 //    within a measured bound without it (the driver fuses multiply-adds by the code's shape);
-//  - the ES variants under EGL GLES against the same variant under OSMesa: a measured bound;
+//  - the ES variants under EGL GLES against the same variant under OSMesa, the same llvmpipe
+//    (both hosts draw into an FBO: runtime/hosts/render_target.h): owed bit-identity;
 //  - the raw master against the float64 reference: measured and reported.
 // A frame is one view at one time with one combination of the live settings.
 #pragma once
@@ -27,7 +28,6 @@ enum class Owed {
   Identical,    // the same program semantics on the same driver: max difference 0
   DriverShape,  // another shape of the same arithmetic (the BVH, GLSL ES 1.00's table functions)
                 // on the same driver, which may fuse multiply-adds differently: a stated bound
-  Bounded,      // another implementation (EGL GLES): within a stated bound
   Measured,     // reported only
 };
 
@@ -63,8 +63,8 @@ std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>
 
 SceneReport check_scene(const Scene& scene, const CheckOptions& options);
 
-// The bounds a comparison is held to; EGL's is measured by bench/gensuite.sh and stated in
-// the README (tests/gensuite/check.cpp says where the figure comes from).
+// The bounds a comparison is held to; the shape bound is measured by bench/gensuite.sh and
+// stated in the README (tests/gensuite/check.cpp says where the figure comes from).
 bool within_bound(const Comparison& c);
 
 // Writes a failing comparison's images (expected, actual, diff) as PNGs into dir; returns the

@@ -4,8 +4,9 @@
 // the same driver: a maximum difference of 0 in every channel of every pixel. That master is
 // the raw baked master, except for GLSL ES 1.00, whose bake writes the tables as functions;
 // that bake is held to one 8-bit step of the raw master (kDriverShapeBound). Across
-// implementations, with the bounds measured and stated in the README: EGL GLES against OSMesa for
-// the ES targets at every view, softpipe against llvmpipe (proven in use by GL_RENDERER). Every
+// implementations: EGL GLES against OSMesa for the ES targets at every view, identical too (the
+// same llvmpipe, both drawing into an FBO); softpipe against llvmpipe (proven in use by
+// GL_RENDERER), with the bound measured and stated in the README. Every
 // image is also measured against the float64 reference (tool/reference/reference.h) and the figures
 // printed. On failure the images and a diff image are written to a fresh temporary folder and named
 // in the message.
@@ -181,10 +182,14 @@ constexpr Bound kIdentical{0, 0.0};
 // Another shape of the same master on the same driver (GLSL ES 1.00's table functions against
 // the raw master's arrays): the driver fuses multiply-adds by the code's shape, one 8-bit step.
 constexpr Bound kDriverShapeBound{1, 0.0};
-// EGL GLES against OSMesa, the same ES variant on the same llvmpipe.
-constexpr Bound kEglBound{255, 0.01};
-// softpipe against llvmpipe, glsl330 at 32x24 (softpipe interprets, so the image is small).
-constexpr Bound kSoftpipeBound{255, 0.01};
+// EGL GLES against OSMesa, the same ES variant on the same llvmpipe: identical, now that both
+// hosts draw into an FBO (runtime/hosts/render_target.h says why that matters).
+constexpr Bound kEglBound = kIdentical;
+// softpipe against llvmpipe, glsl330 at 32x24 (softpipe interprets, so the image is small):
+// another rasteriser and another shader compiler, one 8-bit step (measured: 61 dB for lite and
+// pro, no pixel over 1/255; it was 1% of pixels at any difference while OSMesa drew into its
+// window-system buffer).
+constexpr Bound kSoftpipeBound{1, 0.0};
 
 std::string safe(std::string s) {
   for (char& c : s) {

@@ -67,7 +67,7 @@ TEST(RuntimeHost, EachEmulatedHostPicksItsVariantAndAllDrawTheSameImage) {
     EXPECT_EQ(r.out.find('\n'), r.out.find("\nrendered ")) << r.out;
   }
   for (const Host& h : kHosts) {
-    sbrt_test::expect_equivalent(out / "gl21.png", out / (std::string(h.name) + ".png"));
+    sbrt_test::expect_identical(out / "gl21.png", out / (std::string(h.name) + ".png"));
   }
 }
 
@@ -80,7 +80,7 @@ TEST(RuntimeHost, ForcedVariantAndSettings) {
   auto es = render(sbrt_test::lite_variants(), "--variant lite-glsl300es", out / "b.png", "");
   ASSERT_EQ(es.status, 0) << es.out << es.err;
   EXPECT_HAS(es.out, "OpenGL ES");
-  sbrt_test::expect_equivalent(out / "a.png", out / "b.png");
+  sbrt_test::expect_identical(out / "a.png", out / "b.png");
   // A live setting changes the picture; an unknown one is refused.
   auto shallow =
       render(sbrt_test::lite_variants(), "--variant lite-glsl120 --set depth=1", out / "c.png", "");
@@ -128,8 +128,8 @@ TEST(RuntimeHost, ADriverRejectionFallsBackToTheNextVariant) {
   EXPECT_HAS(es.out, "chose lite-glsl100es");
   auto good = render(sbrt_test::lite_variants(), "", dir / "good.png", "");
   ASSERT_EQ(good.status, 0) << good.out << good.err;
-  sbrt_test::expect_equivalent(dir / "good.png", dir / "gl.png");
-  sbrt_test::expect_equivalent(dir / "good.png", dir / "es.png");
+  sbrt_test::expect_identical(dir / "good.png", dir / "gl.png");
+  sbrt_test::expect_identical(dir / "good.png", dir / "es.png");
   // With every candidate broken there is nothing to fall back to: an error, no image.
   break_variant(dir / "v", "lite-glsl120");
   auto none = render(dir / "v", "", dir / "none.png", "");
@@ -199,7 +199,7 @@ TEST(RuntimeContext, TracerProgramDrawsInTheCurrentContext) {
   auto r = sbrt_test::run(sbrt_test::cli() + " render " + sbrt_test::lite_variants().string() +
                           " --size 64x48 --view mirror -o " + (dir / "b.png").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  sbrt_test::expect_equivalent(dir / "a.png", dir / "b.png");
+  sbrt_test::expect_identical(dir / "a.png", dir / "b.png");
 }
 
 }  // namespace

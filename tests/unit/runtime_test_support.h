@@ -119,7 +119,23 @@ inline void write_json(const fs::path& p, const nlohmann::json& j) {
   std::ofstream(p, std::ios::binary) << j.dump(2) << "\n";
 }
 
-// The render-equivalence tolerance: at least 99.9% of pixels within 2/255 per channel.
+// The same picture: a maximum difference of 0 in every channel of every pixel. Every host here
+// runs the same llvmpipe into an FBO, and every variant renders like the master it came from.
+inline void expect_identical(const fs::path& a, const fs::path& b) {
+  std::string error;
+  auto ia = sb::read_png(a, &error);
+  ASSERT_TRUE(ia) << error;
+  auto ib = sb::read_png(b, &error);
+  ASSERT_TRUE(ib) << error;
+  auto diff = sb::compare_images(*ia, *ib, 1, &error);
+  ASSERT_TRUE(diff) << error;
+  EXPECT_EQ(diff->max_diff, 0) << a << " vs " << b << ": " << sb::format_diff(*diff);
+}
+
+// A window's picture against an offscreen one: at least 99.9% of pixels within 2/255 per
+// channel. Mesa draws a window-system framebuffer upside down, which rounds each pixel's
+// interpolated ray differently by an ulp (runtime/hosts/render_target.h); on lite's views that
+// leaves a few pixels one step off.
 inline void expect_equivalent(const fs::path& a, const fs::path& b) {
   std::string error;
   auto ia = sb::read_png(a, &error);

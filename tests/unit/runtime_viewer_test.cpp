@@ -113,12 +113,12 @@ TEST_F(RuntimeViewer, DrawsAFrameAndKeysDoWhatTheyAreNamedFor) {
   }
   // The first frame is the scene as the offscreen runtime draws it.
   ASSERT_EQ(offscreen("--view mirror", dir_ / "ref.png").status, 0);
-  sbrt_test::expect_equivalent(dir_ / "ref.png", a);
+  sbrt_test::expect_equivalent(dir_ / "ref.png", a);  // a window against an FBO
   // "1" turned the shadows off, and on again.
   EXPECT_GT(sbrt_test::share_different(a, b), 0.005);
   ASSERT_EQ(offscreen("--view mirror --set shadows=off", dir_ / "ref-noshadow.png").status, 0);
   sbrt_test::expect_equivalent(dir_ / "ref-noshadow.png", b);
-  sbrt_test::expect_equivalent(a, c);
+  sbrt_test::expect_identical(a, c);
   // Two PageDowns took the depth from 4 to 2: the mirror's reflections of mirrors change.
   EXPECT_GT(sbrt_test::share_different(a, d), 0.005);
   ASSERT_EQ(offscreen("--view mirror --set depth=2", dir_ / "ref-depth2.png").status, 0);

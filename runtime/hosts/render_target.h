@@ -1,0 +1,43 @@
+// The colour buffer every offscreen host draws into: an FBO whose colour attachment is a
+// width x height RGBA8 texture (unsized RGBA on ES 2.0 contexts, which lack the sized format).
+//
+// Why OSMesa draws into one too, not into its own buffer: Mesa draws a window-system
+// framebuffer upside down (its viewport transform is flipped) and an FBO upright, so llvmpipe
+// sets up each triangle from mirrored coordinates and rounds the interpolated values (the
+// camera ray of every pixel) differently by an ulp. A ray tracer turns that into whole pixels:
+// lite's gold view differed by 84/255 at one pixel between OSMesa and EGL. With both hosts on
+// an FBO the two render bit for bit alike (tests/unit/equivalence_test.cpp, the generated
+// suite).
+#ifndef SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
+#define SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
+
+#include <string>
+
+#include "runtime/gl_api.h"
+
+namespace sbrt {
+
+class RenderTarget {
+ public:
+  // Creates the texture and FBO on the current context, binds the FBO and sets the viewport.
+  bool create(const GlApi& gl, int width, int height, bool sized_rgba8, std::string* error);
+  // Reallocates the texture (contents are lost), binds the FBO and sets the viewport; on
+  // failure the old size is restored.
+  bool resize(const GlApi& gl, int width, int height, std::string* error);
+
+  unsigned framebuffer() const { return framebuffer_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  bool allocate(const GlApi& gl, int width, int height, std::string* error);
+
+  unsigned framebuffer_ = 0;
+  unsigned color_texture_ = 0;
+  bool sized_rgba8_ = false;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace sbrt
+
+#endif  // SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
