@@ -1,7 +1,7 @@
 // The generated-scene equivalence suite (issue 16): seeded random scenes (tests/gensuite/
 // scene_gen.h), each checked by check_scene (check.h): optimised against raw with a maximum
-// difference of 0, the hierarchy against the flat loops the same, EGL GLES within its measured
-// bound, and the float64 reference measured. The scenes a sweep once found failing, shrunk, are
+// difference of 0, EGL GLES against OSMesa the same, the hierarchy against the flat loops
+// within its measured shape bound, and the float64 reference measured. The scenes a sweep once found failing, shrunk, are
 // kept in tests/data/gensuite/ and run here as well. bench/gensuite.sh runs thousands of seeds.
 #include <gtest/gtest.h>
 
