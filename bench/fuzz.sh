@@ -5,6 +5,8 @@
 # ft) for bench/results/fuzz.md.
 #   bench/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]     (targets: scene bake preprocess
 #   manifest serve png; default all)    FUZZ_RUNS=N bench/fuzz.sh 0 scene: N executions instead
+#   FUZZ_MAX_LEN=N: the largest input libFuzzer makes (default 65536; the inputs' size is what
+#   slows a long run: fuzz_preprocess does 1500 executions a second on the seeds, 200 at 64 KiB)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
@@ -28,7 +30,7 @@ for t in "${targets[@]}"; do
   # -rss_limit_mb: the largest legal input stays far below it; -timeout: a hang (generous: on
   # a loaded machine an ordinary input can take seconds of wall time).
   nice -n 10 "$build/fuzz/fuzz_$t" "${limit[@]}" -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-30}" \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" \
+    -max_len="${FUZZ_MAX_LEN:-65536}" -print_final_stats=1 -artifact_prefix="$crashes/" \
     "$corpus" "$root/fuzz/corpus/${t/bake/scene}" >"$log" 2>&1 || echo "fuzz_$t: stopped with a finding, see $log"
   echo "fuzz_$t: $(grep -E '^#[0-9]+' "$log" | tail -1)"
   grep -E '^stat::number_of_executed_units' "$log" || true
