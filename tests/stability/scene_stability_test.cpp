@@ -158,21 +158,27 @@ sb::Scene load_file(const std::string& path) {
 
 // Stiff scenes nobody tuned for (issue 16, tests/data/stiff): a planet-sized ground sphere, a
 // metal torus at the camera, a tilted torus in a glass box on a textured floor (the box's
-// bottom in the floor plane). The raw master must render each like the float64 reference:
+// bottom in the floor plane), and coplanar, touching and nested surfaces. The raw master must render each like the float64 reference:
 // 40 dB and at most 0.5% of pixels over 2/255. The thesis's intersections are printed beside
 // it, and asserted to fail where the table says they do.
 TEST(StabilityScene, StiffScenesAgainstFloat64) {
   const int w = 120, h = 90;
   // What the thesis's formulas do on each: the planet renders within the bound with them too
-  // (82 dB), so this scene does not tell them apart (the ray-level rows for a sphere of radius
+  // (81 dB), so this scene does not tell them apart (the ray-level rows for a sphere of radius
   // 5000 do); the torus at the camera is speckled with self-hits; in the glass box 1.3% of
-  // pixels are off, though the PSNR holds.
+  // pixels are off, though the PSNR holds. The coincident cases (coplanar: a disc, a triangle
+  // and a box's bottom in the floor, a disc on a box's top; touching spheres, boxes and floor;
+  // nested glass spheres and boxes) are settled by the coincidence rule of scene.glsl, which
+  // both share; behind two layers of glass the thesis's offsets still lose 0.64% of pixels.
   const struct {
     const char* name;
     Thesis psnr, share;
   } cases[] = {{"planet", Thesis::Passes, Thesis::Passes},
                {"torus_camera", Thesis::Fails, Thesis::Fails},
-               {"torus_glass", Thesis::Passes, Thesis::Fails}};
+               {"torus_glass", Thesis::Passes, Thesis::Fails},
+               {"coplanar", Thesis::Passes, Thesis::Passes},
+               {"touching", Thesis::Passes, Thesis::Passes},
+               {"nested", Thesis::Passes, Thesis::Fails}};
   for (const auto& c : cases) {
     sb::Scene scene =
         load_file(std::string(SB_SOURCE_DIR) + "/tests/data/stiff/" + c.name + ".json");
