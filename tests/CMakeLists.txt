@@ -36,14 +36,18 @@ target_link_libraries(shaderbake_gensuite PUBLIC shaderbake_core)
 add_executable(shaderbake_gensuite_tests gensuite/gensuite_test.cpp)
 target_compile_options(shaderbake_gensuite_tests PRIVATE ${SB_WARNINGS})
 target_compile_definitions(shaderbake_gensuite_tests PRIVATE
-  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
+add_dependencies(shaderbake_gensuite_tests shaderbake)
 target_link_libraries(shaderbake_gensuite_tests PRIVATE shaderbake_gensuite GTest::gtest
   GTest::gtest_main Threads::Threads)
 gtest_discover_tests(shaderbake_gensuite_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
   LABELS gensuite)
 add_executable(shaderbake_gensweep gensuite/sweep_main.cpp)
 target_compile_options(shaderbake_gensweep PRIVATE ${SB_WARNINGS})
-target_compile_definitions(shaderbake_gensweep PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(shaderbake_gensweep PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
+add_dependencies(shaderbake_gensweep shaderbake)
 target_link_libraries(shaderbake_gensweep PRIVATE shaderbake_gensuite)
 
 # The report's page opens in headless Chromium without console errors and shows its plots.

@@ -1,12 +1,17 @@
 #include "gensuite/check.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
 #include "reference/reference.h"
+#include "unit/temp_dir.h"
 
 namespace sb::gen {
 namespace {
@@ -60,6 +65,67 @@ struct Renderer {
     return *images;
   }
 };
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The frames (views and times; not the live-setting overrides) rendered by softpipe through the
+// CLI in a child process, one per frame: Mesa reads GALLIUM_DRIVER once, when it loads. Each
+// child's GL_RENDERER must name softpipe, so a silent fall-back to llvmpipe cannot pass.
+std::vector<Image> render_softpipe(const CheckOptions& options, const std::string& vertex,
+                                   const std::string& fragment,
+                                   const std::vector<FrameSpec>& frames, std::string* error) {
+  namespace fs = std::filesystem;
+  const fs::path dir = sb::test::fresh_temp_dir("shaderbake_softpipe");
+  if (dir.empty()) {
+    *error = "softpipe: no temporary folder";
+    return {};
+  }
+  std::vector<Image> out;
+  auto put = [&](const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+  };
+  put(dir / "scene.json", options.scene_text);
+  put(dir / "v.vert", vertex);
+  put(dir / "v.frag", fragment);
+  for (std::size_t i = 0; i < frames.size() && error->empty(); ++i) {
+    const FrameSpec& f = frames[i];
+    const fs::path png = dir / ("f" + std::to_string(i) + ".png"), log = dir / "log.txt";
+    char time[40];
+    std::snprintf(time, sizeof time, "%.17g", f.time);
+    std::string cmd =
+        "GALLIUM_DRIVER=softpipe MESA_SHADER_CACHE_DISABLE=true " +
+        quoted(options.softpipe_cli.string()) + " render " + quoted((dir / "v.frag").string()) +
+        " --vertex " + quoted((dir / "v.vert").string()) + " --scene " +
+        quoted((dir / "scene.json").string()) + " --size " + std::to_string(options.width) + "x" +
+        std::to_string(options.height) + " --time " + time;
+    if (!f.view.name.empty()) cmd += " --view " + quoted(f.view.name);
+    cmd += " -o " + quoted(png.string()) + " > " + quoted(log.string()) + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string text = read_text(log);
+    if (status != 0) {
+      *error = "softpipe render failed: " + text;
+    } else if (text.find("softpipe") == std::string::npos) {
+      *error = "softpipe was not in use (GL_RENDERER): " + text;
+    } else if (auto image = read_png(png, error)) {
+      out.push_back(*image);
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (!error->empty()) out.clear();
+  return out;
+}
 
 }  // namespace
 
@@ -185,6 +251,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     jobs.push_back({Target::Glsl330, OptLevel::Size});
     jobs.push_back({Target::Glsl330, OptLevel::None});
   }
+  std::pair<std::string, std::string> glsl330;  // the speed variant's vertex and fragment text
+  std::vector<Image> glsl330_images;
   for (const Job& job : jobs) {
     CompileOptions co;
     co.target = job.target;
@@ -224,12 +292,35 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     // owes identity.
     compare(baked, images, what,
             target_info(job.target).dynamic_indexing ? Owed::Identical : Owed::DriverShape);
+    if (job.target == Target::Glsl330 && job.opt == OptLevel::Speed) {
+      glsl330 = {v->vertex, v->fragment};
+      glsl330_images = images;
+    }
     if (egl) {
       std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
                                                ContextKind::EglGles3, name + " (EGL)");
       if (egl.empty()) return report;
       compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Identical);
     }
+  }
+
+  const std::string softpipe_what = "glsl330 softpipe vs llvmpipe";
+  if (!options.softpipe_cli.empty() && !glsl330_images.empty() && wanted(softpipe_what)) {
+    std::vector<FrameSpec> plain;  // views and times: the CLI renders a shader file's defaults
+    std::vector<Image> llvmpipe;
+    std::vector<std::string> plain_labels;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (!frames[i].settings.empty()) continue;
+      plain.push_back(frames[i]);
+      llvmpipe.push_back(glsl330_images[i]);
+      plain_labels.push_back(labels[i]);
+    }
+    std::vector<Image> softpipe =
+        render_softpipe(options, glsl330.first, glsl330.second, plain, &report.error);
+    if (softpipe.empty()) return report;
+    std::swap(labels, plain_labels);  // compare() labels frames by index
+    compare(llvmpipe, softpipe, softpipe_what, Owed::OtherDriver);
+    std::swap(labels, plain_labels);
   }
 
   if (options.reference && wanted("raw vs float64")) {
@@ -254,6 +345,9 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   return report;
 }
 
+// softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed.
+constexpr double kSoftpipeShare = 0.02;
+
 bool within_bound(const Comparison& c) {
   switch (c.owed) {
     case Owed::Identical:
@@ -264,6 +358,10 @@ bool within_bound(const Comparison& c) {
       // (bench/gensuite.sh measures it; the README states it).
       // Worst seen: 1.42% with the camera inside a glass sphere (seed 129), so 2%.
       return c.diff.share_over <= 0.02;
+    case Owed::OtherDriver:
+      // softpipe against llvmpipe, glsl330: another rasteriser and shader compiler. Measured
+      // by bench/gensuite.sh --softpipe (bench/results/gensuite.md), stated in the README.
+      return c.diff.share_over <= kSoftpipeShare;
     case Owed::Measured:
       return true;
   }

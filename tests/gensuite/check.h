@@ -9,6 +9,8 @@
 //    within a measured bound without it (the driver fuses multiply-adds by the code's shape);
 //  - the ES variants under EGL GLES against the same variant under OSMesa, the same llvmpipe
 //    (both hosts draw into an FBO: runtime/hosts/render_target.h): owed bit-identity;
+//  - glsl330 under softpipe (another rasteriser and shader compiler, in a child process)
+//    against the same variant under llvmpipe, at each view and time: a measured bound;
 //  - the raw master against the float64 reference: measured and reported.
 // A frame is one view at one time with one combination of the live settings.
 #pragma once
@@ -28,6 +30,7 @@ enum class Owed {
   Identical,    // the same program semantics on the same driver: max difference 0
   DriverShape,  // another shape of the same arithmetic (the BVH, GLSL ES 1.00's table functions)
                 // on the same driver, which may fuse multiply-adds differently: a stated bound
+  OtherDriver,  // the same variant on another implementation (softpipe): a stated bound
   Measured,     // reported only
 };
 
@@ -46,6 +49,10 @@ struct CheckOptions {
   bool egl = true;         // the ES variants under EGL GLES too
   bool reference = true;   // the float64 reference
   bool opt_levels = true;  // glsl330 at size and none as well as speed
+  // softpipe against llvmpipe as well, when set: this shaderbake executable renders in a child
+  // process (Mesa reads GALLIUM_DRIVER once, when it loads) the scene file's text below.
+  std::filesystem::path softpipe_cli;
+  std::string scene_text;
   // Only the comparison with this name (Comparison::what), when not empty: for shrinking.
   std::string only;
 };

@@ -1,8 +1,9 @@
 // The generated-scene equivalence suite (issue 16): seeded random scenes (tests/gensuite/
 // scene_gen.h), each checked by check_scene (check.h): optimised against raw with a maximum
 // difference of 0, EGL GLES against OSMesa the same, the hierarchy against the flat loops
-// within its measured shape bound, and the float64 reference measured. The scenes a sweep once found failing, shrunk, are
-// kept in tests/data/gensuite/ and run here as well. bench/gensuite.sh runs thousands of seeds.
+// within its measured shape bound, and the float64 reference measured. The scenes a sweep once
+// found failing, shrunk, are kept in tests/data/gensuite/ and run here as well. bench/gensuite.sh
+// runs thousands of seeds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,10 +33,17 @@ constexpr int kSeeds = 50;
 
 // Each failing comparison fails the test, named with its frame and with its images written to
 // a fresh temporary folder.
-void expect_passes(const Scene& scene, const std::string& label, bool opt_levels) {
+// scene_text: the scene file's text, for the softpipe check (a child process renders it); empty
+// to leave that check out.
+void expect_passes(const Scene& scene, const std::string& label, bool opt_levels,
+                   const std::string& scene_text = "") {
   CheckOptions options;
   options.shader_dir = kSourceDir / "shaders_src";
   options.opt_levels = opt_levels;
+  if (!scene_text.empty()) {
+    options.softpipe_cli = SB_SHADERBAKE_EXE;
+    options.scene_text = scene_text;
+  }
   SceneReport report = check_scene(scene, options);
   ASSERT_TRUE(report.error.empty()) << label << ": " << report.error;
   std::int64_t pixels = 0;
@@ -70,8 +78,10 @@ TEST_P(Generated, OptimisedRendersLikeRaw) {
   Diagnostics diags;
   auto scene = parse_scene(text, "gen" + std::to_string(seed) + ".json", diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags) << "\n" << text;
-  // glsl330 at --opt size and none for every fifth seed (bench/gensuite.sh: every seed).
-  expect_passes(*scene, "seed " + std::to_string(seed), seed % 5 == 0);
+  // glsl330 at --opt size and none for every fifth seed, softpipe for every tenth
+  // (bench/gensuite.sh: every seed).
+  expect_passes(*scene, "seed " + std::to_string(seed), seed % 5 == 0,
+                seed % 10 == 0 ? text : std::string());
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Generated, ::testing::Range(0, kFirstSeeds));

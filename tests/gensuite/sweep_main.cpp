@@ -4,7 +4,8 @@
 // written to --shrink-dir, ready to be kept in tests/data/gensuite/ as a regression test.
 //
 //   shaderbake_gensweep --first 0 --count 1000 [--size 40x30] [--no-egl] [--no-reference]
-//                       [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]
+//                       [--softpipe] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]
+// --softpipe adds glsl330 under softpipe against llvmpipe (a child process per frame).
 // --scene-dir writes every seed's scene there (genSEED.json), to render or inspect one.
 #include <algorithm>
 #include <cstdio>
@@ -29,7 +30,7 @@ namespace {
 
 struct Args {
   int first = 0, count = 100, width = 40, height = 30;
-  bool egl = true, reference = true;
+  bool egl = true, reference = true, softpipe = false;
   fs::path shrink_dir, scene_dir, source_dir = SB_SOURCE_DIR;
 };
 
@@ -37,9 +38,11 @@ struct Args {
 std::vector<std::string> failures(const json& scene_json, const CheckOptions& options,
                                   SceneReport* report_out = nullptr) {
   Diagnostics diags;
-  auto scene = parse_scene(scene_json.dump(), "shrink.json", diags);
+  CheckOptions with_text = options;
+  with_text.scene_text = scene_json.dump();
+  auto scene = parse_scene(with_text.scene_text, "shrink.json", diags);
   if (!scene) return {"invalid: " + format_diagnostics(diags)};
-  SceneReport report = check_scene(*scene, options);
+  SceneReport report = check_scene(*scene, with_text);
   std::vector<std::string> out;
   if (!report.error.empty()) out.push_back("error: " + report.error);
   for (const Comparison& c : report.comparisons) {
@@ -119,6 +122,8 @@ bool parse_args(int argc, char** argv, Args* a) {
       a->egl = false;
     } else if (s == "--no-reference") {
       a->reference = false;
+    } else if (s == "--softpipe") {
+      a->softpipe = true;
     } else if (s == "--shrink-dir") {
       a->shrink_dir = value();
     } else if (s == "--scene-dir") {
@@ -142,9 +147,10 @@ struct Worst {
 int main(int argc, char** argv) {
   Args args;
   if (!parse_args(argc, argv, &args)) {
-    std::fprintf(stderr,
-                 "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
-                 "[--no-reference] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]\n");
+    std::fprintf(
+        stderr,
+        "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
+        "[--no-reference] [--softpipe] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]\n");
     return 2;
   }
   CheckOptions options;
@@ -153,6 +159,7 @@ int main(int argc, char** argv) {
   options.egl = args.egl;
   options.reference = args.reference;
   options.shader_dir = args.source_dir / "shaders_src";
+  if (args.softpipe) options.softpipe_cli = SB_SHADERBAKE_EXE;
 
   long long frames = 0, pixels = 0, owed = 0, identical = 0, bvh_scenes = 0;
   int failed_scenes = 0;
