@@ -1,16 +1,14 @@
 #include "gensuite/check.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
+#include "core/fsutil.h"
 #include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
 #include "reference/reference.h"
+#include "unit/cli_render.h"
 #include "unit/temp_dir.h"
 
 namespace sb::gen {
@@ -66,22 +64,8 @@ struct Renderer {
   }
 };
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The frames (views and times; not the live-setting overrides) rendered by softpipe through the
-// CLI in a child process, one per frame: Mesa reads GALLIUM_DRIVER once, when it loads. Each
-// child's GL_RENDERER must name softpipe, so a silent fall-back to llvmpipe cannot pass.
+// CLI, one child process per frame (unit/cli_render.h).
 std::vector<Image> render_softpipe(const CheckOptions& options, const std::string& vertex,
                                    const std::string& fragment,
                                    const std::vector<FrameSpec>& frames, std::string* error) {
@@ -91,35 +75,23 @@ std::vector<Image> render_softpipe(const CheckOptions& options, const std::strin
     *error = "softpipe: no temporary folder";
     return {};
   }
+  sb::test::CliFrame f;
+  f.cli = options.softpipe_cli;
+  f.driver = "softpipe";
+  f.fragment = dir / "v.frag";
+  f.vertex = dir / "v.vert";
+  f.scene = dir / "scene.json";
+  f.width = options.width;
+  f.height = options.height;
   std::vector<Image> out;
-  auto put = [&](const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-  };
-  put(dir / "scene.json", options.scene_text);
-  put(dir / "v.vert", vertex);
-  put(dir / "v.frag", fragment);
-  for (std::size_t i = 0; i < frames.size() && error->empty(); ++i) {
-    const FrameSpec& f = frames[i];
-    const fs::path png = dir / ("f" + std::to_string(i) + ".png"), log = dir / "log.txt";
-    char time[40];
-    std::snprintf(time, sizeof time, "%.17g", f.time);
-    std::string cmd =
-        "GALLIUM_DRIVER=softpipe MESA_SHADER_CACHE_DISABLE=true " +
-        quoted(options.softpipe_cli.string()) + " render " + quoted((dir / "v.frag").string()) +
-        " --vertex " + quoted((dir / "v.vert").string()) + " --scene " +
-        quoted((dir / "scene.json").string()) + " --size " + std::to_string(options.width) + "x" +
-        std::to_string(options.height) + " --time " + time;
-    if (!f.view.name.empty()) cmd += " --view " + quoted(f.view.name);
-    cmd += " -o " + quoted(png.string()) + " > " + quoted(log.string()) + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    const std::string text = read_text(log);
-    if (status != 0) {
-      *error = "softpipe render failed: " + text;
-    } else if (text.find("softpipe") == std::string::npos) {
-      *error = "softpipe was not in use (GL_RENDERER): " + text;
-    } else if (auto image = read_png(png, error)) {
-      out.push_back(*image);
-    }
+  bool written = write_file_atomic(f.scene, options.scene_text, error) &&
+                 write_file_atomic(f.vertex, vertex, error) &&
+                 write_file_atomic(f.fragment, fragment, error);
+  for (std::size_t i = 0; written && i < frames.size() && error->empty(); ++i) {
+    f.view = frames[i].view.name;
+    f.time = frames[i].time;
+    auto image = sb::test::render_with_driver(f, dir / ("f" + std::to_string(i) + ".png"), error);
+    if (image) out.push_back(*image);
   }
   std::error_code ec;
   fs::remove_all(dir, ec);

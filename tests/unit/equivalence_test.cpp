@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_render.h"
 #include "core/fsutil.h"
 #include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
@@ -345,25 +346,13 @@ TEST(EquivalenceAcross, SoftpipeMatchesLlvmpipe) {
              vert = dir / (std::string(name) + "-glsl330.vert");
     ASSERT_TRUE(write_file_atomic(frag, v.fragment, &error)) << error;
     ASSERT_TRUE(write_file_atomic(vert, v.vertex, &error)) << error;
-    for (const char* driver : {"llvmpipe", "softpipe"}) {
-      std::string out = (dir / (std::string(name) + "-" + driver + ".png")).string();
-      std::string cmd = "env GALLIUM_DRIVER=" + std::string(driver) + " '" + exe + "' render '" +
-                        frag.string() + "' --vertex '" + vert.string() + "' --scene '" +
-                        scene_file + "' --size 32x24 --view front -o '" + out + "'";
-      // The renderer the CLI reports (GL_RENDERER) proves which driver drew: Mesa falls back
-      // to llvmpipe silently when softpipe is not built in.
-      std::string said;
-      FILE* pipe = popen(cmd.c_str(), "r");
-      ASSERT_NE(pipe, nullptr) << cmd;
-      char line[512];
-      while (std::fgets(line, sizeof line, pipe)) said += line;
-      ASSERT_EQ(pclose(pipe), 0) << cmd << "\n" << said;
-      EXPECT_NE(said.find(std::string(", ") + driver), std::string::npos)
-          << "GALLIUM_DRIVER=" << driver << " did not render with " << driver << ": " << said;
-    }
-    auto a = read_png(dir / (std::string(name) + "-llvmpipe.png"), &error);
-    auto b = read_png(dir / (std::string(name) + "-softpipe.png"), &error);
-    ASSERT_TRUE(a && b) << error;
+    // The renderer each child reports (GL_RENDERER) proves which driver drew.
+    sb::test::CliFrame f{exe, "llvmpipe", frag, vert, scene_file, 32, 24, "front", 0.0};
+    auto a = sb::test::render_with_driver(f, dir / (std::string(name) + "-llvmpipe.png"), &error);
+    ASSERT_TRUE(a) << error;
+    f.driver = "softpipe";
+    auto b = sb::test::render_with_driver(f, dir / (std::string(name) + "-softpipe.png"), &error);
+    ASSERT_TRUE(b) << error;
     ImageDiff worst;
     worst.psnr = 1e9;
     expect_equivalent(*a, *b, std::string(name) + "-glsl330 softpipe vs llvmpipe",
