@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -119,17 +120,23 @@ inline void write_json(const fs::path& p, const nlohmann::json& j) {
   std::ofstream(p, std::ios::binary) << j.dump(2) << "\n";
 }
 
+// Two PNGs compared (threshold in 1/255 per channel for share_over); nullopt, with a test
+// failure added, when either cannot be read or they differ in size.
+inline std::optional<sb::ImageDiff> diff_pngs(const fs::path& a, const fs::path& b, int threshold) {
+  std::string error;
+  auto ia = sb::read_png(a, &error);
+  auto ib = ia ? sb::read_png(b, &error) : std::nullopt;
+  auto diff = ib ? sb::compare_images(*ia, *ib, threshold, &error) : std::nullopt;
+  if (!diff) ADD_FAILURE() << a << " vs " << b << ": " << error;
+  return diff;
+}
+
 // The same picture: a maximum difference of 0 in every channel of every pixel. Every host here
 // runs the same llvmpipe into an FBO, and every variant renders like the master it came from.
 inline void expect_identical(const fs::path& a, const fs::path& b) {
-  std::string error;
-  auto ia = sb::read_png(a, &error);
-  ASSERT_TRUE(ia) << error;
-  auto ib = sb::read_png(b, &error);
-  ASSERT_TRUE(ib) << error;
-  auto diff = sb::compare_images(*ia, *ib, 1, &error);
-  ASSERT_TRUE(diff) << error;
-  EXPECT_EQ(diff->max_diff, 0) << a << " vs " << b << ": " << sb::format_diff(*diff);
+  if (auto d = diff_pngs(a, b, 1)) {
+    EXPECT_EQ(d->max_diff, 0) << a << " vs " << b << ": " << sb::format_diff(*d);
+  }
 }
 
 // A window's picture against an offscreen one: at least 99.9% of pixels within 2/255 per
@@ -137,31 +144,15 @@ inline void expect_identical(const fs::path& a, const fs::path& b) {
 // interpolated ray differently by an ulp (runtime/hosts/render_target.h); on lite's views that
 // leaves a few pixels one step off.
 inline void expect_equivalent(const fs::path& a, const fs::path& b) {
-  std::string error;
-  auto ia = sb::read_png(a, &error);
-  ASSERT_TRUE(ia) << error;
-  auto ib = sb::read_png(b, &error);
-  ASSERT_TRUE(ib) << error;
-  auto diff = sb::compare_images(*ia, *ib, 2, &error);
-  ASSERT_TRUE(diff) << error;
-  EXPECT_LE(diff->share_over, 0.001) << a << " vs " << b << ": " << sb::format_diff(*diff);
+  if (auto d = diff_pngs(a, b, 2)) {
+    EXPECT_LE(d->share_over, 0.001) << a << " vs " << b << ": " << sb::format_diff(*d);
+  }
 }
 
 // The share of pixels (0..1) differing by more than 2/255 in some channel.
 inline double share_different(const fs::path& a, const fs::path& b) {
-  std::string error;
-  auto ia = sb::read_png(a, &error);
-  auto ib = sb::read_png(b, &error);
-  if (!ia || !ib) {
-    ADD_FAILURE() << error;
-    return 0;
-  }
-  auto diff = sb::compare_images(*ia, *ib, 2, &error);
-  if (!diff) {
-    ADD_FAILURE() << error;
-    return 0;
-  }
-  return diff->share_over;
+  auto d = diff_pngs(a, b, 2);
+  return d ? d->share_over : 0.0;
 }
 
 }  // namespace sbrt_test
