@@ -318,7 +318,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
 }
 
 // softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed. Measured over
-// seeds 0..239 (bench/results/gensuite.md): at most 0.42%, except seed 62's view v0 (the camera
+// seeds 0..319 (bench/results/gensuite.md): at most 1.75% (seed 279), except seed 62's view v0 (the camera
 // inside a glass box, nested glass), where 13.17% of the pixels differ by 3 or 4 steps, and the
 // float64 reference differs from llvmpipe on the same share there, which points at llvmpipe.
 constexpr double kSoftpipeShare = 0.15;
