@@ -76,7 +76,7 @@ OsmesaHost::~OsmesaHost() {
 }
 
 bool OsmesaHost::make_current() {
-  if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) != GL_TRUE) return false;
+  if (!attach_buffer()) return false;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer());
   return true;
 }
