@@ -4,8 +4,10 @@
 // written to --shrink-dir, ready to be kept in tests/data/gensuite/ as a regression test.
 //
 //   shaderbake_gensweep --first 0 --count 1000 [--size 40x30] [--no-egl] [--no-reference]
-//                       [--softpipe] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]
-// --softpipe adds glsl330 under softpipe against llvmpipe (a child process per frame).
+//                       [--softpipe] [--softpipe-every N] [--shrink-dir DIR] [--scene-dir DIR]
+//                       [--source-dir DIR]
+// --softpipe adds glsl330 under softpipe against llvmpipe (a child process per frame) on every
+// seed; --softpipe-every N only on seeds that are multiples of N, as the test suite does.
 // --scene-dir writes every seed's scene there (genSEED.json), to render or inspect one.
 #include <algorithm>
 #include <cstdio>
@@ -30,7 +32,8 @@ namespace {
 
 struct Args {
   int first = 0, count = 100, width = 40, height = 30;
-  bool egl = true, reference = true, softpipe = false;
+  bool egl = true, reference = true;
+  int softpipe_every = 0;  // 0: never; 1: every seed
   fs::path shrink_dir, scene_dir, source_dir = SB_SOURCE_DIR;
 };
 
@@ -123,7 +126,10 @@ bool parse_args(int argc, char** argv, Args* a) {
     } else if (s == "--no-reference") {
       a->reference = false;
     } else if (s == "--softpipe") {
-      a->softpipe = true;
+      a->softpipe_every = 1;
+    } else if (s == "--softpipe-every") {
+      a->softpipe_every = std::atoi(value().c_str());
+      if (a->softpipe_every <= 0) return false;
     } else if (s == "--shrink-dir") {
       a->shrink_dir = value();
     } else if (s == "--scene-dir") {
@@ -150,7 +156,8 @@ int main(int argc, char** argv) {
     std::fprintf(
         stderr,
         "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
-        "[--no-reference] [--softpipe] [--shrink-dir DIR] [--scene-dir DIR] [--source-dir DIR]\n");
+        "[--no-reference] [--softpipe] [--softpipe-every N] [--shrink-dir DIR] [--scene-dir DIR] "
+        "[--source-dir DIR]\n");
     return 2;
   }
   CheckOptions options;
@@ -159,7 +166,6 @@ int main(int argc, char** argv) {
   options.egl = args.egl;
   options.reference = args.reference;
   options.shader_dir = args.source_dir / "shaders_src";
-  if (args.softpipe) options.softpipe_cli = SB_SHADERBAKE_EXE;
 
   long long frames = 0, pixels = 0, owed = 0, identical = 0, bvh_scenes = 0;
   int failed_scenes = 0;
@@ -177,6 +183,8 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
+    bool softpipe = args.softpipe_every > 0 && seed % args.softpipe_every == 0;
+    options.softpipe_cli = softpipe ? SB_SHADERBAKE_EXE : "";
     SceneReport report;
     std::vector<std::string> fails = failures(scene, options, &report);
     frames += report.frames;
