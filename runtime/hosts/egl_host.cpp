@@ -12,12 +12,49 @@
 #include <iterator>
 
 #include "runtime/gl_program.h"
+#include "runtime/hosts/host_library.h"
 
 namespace sbrt {
 namespace {
 
+// The EGL entry points the host calls, from libEGL opened on first use (host_library.h).
+struct Egl {
+  decltype(&::eglBindAPI) eglBindAPI = nullptr;
+  decltype(&::eglChooseConfig) eglChooseConfig = nullptr;
+  decltype(&::eglCreateContext) eglCreateContext = nullptr;
+  decltype(&::eglDestroyContext) eglDestroyContext = nullptr;
+  decltype(&::eglGetCurrentContext) eglGetCurrentContext = nullptr;
+  decltype(&::eglGetError) eglGetError = nullptr;
+  decltype(&::eglGetPlatformDisplay) eglGetPlatformDisplay = nullptr;
+  decltype(&::eglGetProcAddress) eglGetProcAddress = nullptr;
+  decltype(&::eglInitialize) eglInitialize = nullptr;
+  decltype(&::eglMakeCurrent) eglMakeCurrent = nullptr;
+  decltype(&::eglQueryString) eglQueryString = nullptr;
+  std::string error;  // empty when every entry point resolved
+};
+
+const Egl& egl() {
+  static const Egl api = [] {
+    static HostLibrary library({"libEGL.so.1", "libEGL.so"});
+    Egl a;
+    bool ok =
+        SB_HOST_RESOLVE(library, a, eglBindAPI) && SB_HOST_RESOLVE(library, a, eglChooseConfig) &&
+        SB_HOST_RESOLVE(library, a, eglCreateContext) &&
+        SB_HOST_RESOLVE(library, a, eglDestroyContext) &&
+        SB_HOST_RESOLVE(library, a, eglGetCurrentContext) &&
+        SB_HOST_RESOLVE(library, a, eglGetError) &&
+        SB_HOST_RESOLVE(library, a, eglGetPlatformDisplay) &&
+        SB_HOST_RESOLVE(library, a, eglGetProcAddress) &&
+        SB_HOST_RESOLVE(library, a, eglInitialize) && SB_HOST_RESOLVE(library, a, eglMakeCurrent) &&
+        SB_HOST_RESOLVE(library, a, eglQueryString);
+    if (!ok) a.error = "cannot load EGL: " + library.error();
+    return a;
+  }();
+  return api;
+}
+
 void* egl_get_proc(const char* name) {
-  return reinterpret_cast<void*>(eglGetProcAddress(name));
+  return reinterpret_cast<void*>(egl().eglGetProcAddress(name));
 }
 
 const char* egl_error_name(EGLint code) {
@@ -35,7 +72,7 @@ const char* egl_error_name(EGLint code) {
 
 // Describes the pending EGL error; names a version override, which caps what Mesa offers.
 std::string egl_error(const std::string& what) {
-  const EGLint code = eglGetError();
+  const EGLint code = egl().eglGetError();
   char hex[16] = {};
   std::snprintf(hex, sizeof(hex), "0x%04X", static_cast<unsigned>(code));
   std::string text = what + " failed: " + egl_error_name(code) + " (" + hex + ")";
@@ -47,7 +84,7 @@ std::string egl_error(const std::string& what) {
 
 // EGL_NO_DISPLAY asks for the client extensions.
 bool egl_has(EGLDisplay display, const char* extension) {
-  return in_extension_list(eglQueryString(display, EGL_EXTENSIONS), extension);
+  return in_extension_list(egl().eglQueryString(display, EGL_EXTENSIONS), extension);
 }
 
 // Every caller gets the same surfaceless display, and eglTerminate is not reference counted:
@@ -60,13 +97,13 @@ EGLDisplay initialise_display(std::string* error) {
     return EGL_NO_DISPLAY;
   }
   EGLDisplay display =
-      eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      egl().eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY) {
     *error = egl_error("eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)");
     return EGL_NO_DISPLAY;
   }
   EGLint major = 0, minor = 0;
-  if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
+  if (egl().eglInitialize(display, &major, &minor) != EGL_TRUE) {
     *error = egl_error("eglInitialize");
     return EGL_NO_DISPLAY;
   }
@@ -81,14 +118,14 @@ EGLConfig choose_config(EGLDisplay display, int es_major) {
                             EGL_SURFACE_TYPE, 0, EGL_NONE};
   EGLConfig config = EGL_NO_CONFIG_KHR;
   EGLint count = 0;
-  if (eglChooseConfig(display, attribs, &config, 1, &count) != EGL_TRUE || count < 1) {
+  if (egl().eglChooseConfig(display, attribs, &config, 1, &count) != EGL_TRUE || count < 1) {
     return EGL_NO_CONFIG_KHR;
   }
   return config;
 }
 
 std::string query(EGLDisplay display, EGLint name) {
-  const char* s = eglQueryString(display, name);
+  const char* s = egl().eglQueryString(display, name);
   return s == nullptr ? std::string() : std::string(s);
 }
 
@@ -98,6 +135,10 @@ std::unique_ptr<EglHost> EglHost::create(const EglOptions& options, std::string*
   if (!check_surface_size(options.width, options.height, error)) return nullptr;
   if (options.es_major != 2 && options.es_major != 3) {
     *error = "es_major must be 2 or 3, not " + std::to_string(options.es_major);
+    return nullptr;
+  }
+  if (!egl().error.empty()) {
+    *error = egl().error;
     return nullptr;
   }
   EGLDisplay display = initialise_display(error);
@@ -112,10 +153,10 @@ std::unique_ptr<EglHost> EglHost::create(const EglOptions& options, std::string*
 EglHost::~EglHost() {
   if (context_ != EGL_NO_CONTEXT) {
     // The GL objects go with the context; unbinding first lets it be destroyed right away.
-    if (eglGetCurrentContext() == context_) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (egl().eglGetCurrentContext() == context_) {
+      egl().eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
-    eglDestroyContext(display_, context_);
+    egl().eglDestroyContext(display_, context_);
   }
 }
 
@@ -124,7 +165,7 @@ bool EglHost::create_context(int es_major, std::string* error) {
     *error = "EGL display lacks EGL_KHR_surfaceless_context";
     return false;
   }
-  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) {
+  if (egl().eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) {
     *error = egl_error("eglBindAPI(EGL_OPENGL_ES_API)");
     return false;
   }
@@ -134,12 +175,12 @@ bool EglHost::create_context(int es_major, std::string* error) {
     return false;
   }
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, es_major, EGL_NONE};
-  context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs);
+  context_ = egl().eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs);
   if (context_ == EGL_NO_CONTEXT) {
     *error = egl_error("eglCreateContext(OpenGL ES " + std::to_string(es_major) + ")");
     return false;
   }
-  if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
+  if (egl().eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
     *error = egl_error("eglMakeCurrent(EGL_NO_SURFACE)");
     return false;
   }
@@ -153,7 +194,7 @@ bool EglHost::create_target(int width, int height, std::string* error) {
 }
 
 bool EglHost::make_current() {
-  return eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
+  return egl().eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
 }
 
 bool EglHost::resize(int width, int height) {
@@ -181,7 +222,7 @@ std::string EglHost::egl_extensions() const {
 std::string EglHost::egl_driver() const {
   if (!egl_has(display_, "EGL_MESA_query_driver")) return {};
   auto driver_name = reinterpret_cast<PFNEGLGETDISPLAYDRIVERNAMEPROC>(
-      eglGetProcAddress("eglGetDisplayDriverName"));
+      egl().eglGetProcAddress("eglGetDisplayDriverName"));
   const char* name = driver_name != nullptr ? driver_name(display_) : nullptr;
   return name == nullptr ? std::string() : std::string(name);
 }

@@ -5,12 +5,38 @@
 #include <cstdlib>
 
 #include "runtime/gl_program.h"
+#include "runtime/hosts/host_library.h"
 
 namespace sbrt {
 namespace {
 
+// The OSMesa entry points the host calls, from libOSMesa opened on first use (host_library.h).
+struct Osmesa {
+  decltype(&::OSMesaCreateContextAttribs) OSMesaCreateContextAttribs = nullptr;
+  decltype(&::OSMesaMakeCurrent) OSMesaMakeCurrent = nullptr;
+  decltype(&::OSMesaGetCurrentContext) OSMesaGetCurrentContext = nullptr;
+  decltype(&::OSMesaDestroyContext) OSMesaDestroyContext = nullptr;
+  decltype(&::OSMesaGetProcAddress) OSMesaGetProcAddress = nullptr;
+  std::string error;  // empty when every entry point resolved
+};
+
+const Osmesa& osmesa() {
+  static const Osmesa api = [] {
+    static HostLibrary library({"libOSMesa.so.8", "libOSMesa.so"});
+    Osmesa a;
+    bool ok = SB_HOST_RESOLVE(library, a, OSMesaCreateContextAttribs) &&
+              SB_HOST_RESOLVE(library, a, OSMesaMakeCurrent) &&
+              SB_HOST_RESOLVE(library, a, OSMesaGetCurrentContext) &&
+              SB_HOST_RESOLVE(library, a, OSMesaDestroyContext) &&
+              SB_HOST_RESOLVE(library, a, OSMesaGetProcAddress);
+    if (!ok) a.error = "cannot load OSMesa: " + library.error();
+    return a;
+  }();
+  return api;
+}
+
 void* osmesa_get_proc(const char* name) {
-  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  return reinterpret_cast<void*>(osmesa().OSMesaGetProcAddress(name));
 }
 
 std::vector<int> context_attribs(const OsmesaOptions& o) {
@@ -51,8 +77,12 @@ std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std
              std::to_string(options.minor);
     return nullptr;
   }
+  if (!osmesa().error.empty()) {
+    *error = osmesa().error;
+    return nullptr;
+  }
   const std::vector<int> attribs = context_attribs(options);
-  OSMesaContext context = OSMesaCreateContextAttribs(attribs.data(), nullptr);
+  OSMesaContext context = osmesa().OSMesaCreateContextAttribs(attribs.data(), nullptr);
   if (context == nullptr) {
     *error = creation_failure(options);
     return nullptr;
@@ -71,8 +101,9 @@ std::unique_ptr<OsmesaHost> OsmesaHost::create(const OsmesaOptions& options, std
 OsmesaHost::~OsmesaHost() {
   // OSMesaDestroyContext does not unbind, and a dangling current context would be reused by
   // the next GL call on this thread.
-  if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(context_);
+  const Osmesa& api = osmesa();
+  if (api.OSMesaGetCurrentContext() == context_) api.OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  api.OSMesaDestroyContext(context_);
 }
 
 bool OsmesaHost::make_current() {
@@ -84,7 +115,7 @@ bool OsmesaHost::make_current() {
 bool OsmesaHost::attach_buffer() {
   // OSMesa wants a buffer to make a context current; nothing is drawn into it.
   buffer_.assign(4, 0);
-  return OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
+  return osmesa().OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
 }
 
 bool OsmesaHost::resize(int width, int height) {

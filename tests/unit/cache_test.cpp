@@ -32,11 +32,14 @@ std::string slurp(const fs::path& file) {
 
 struct Cached {
   fs::path cache, shaders;
-  // Builds lite for `target` into `out`; returns how many variants came from the cache.
+  mutable int bakes = 0;  // how many variants the last build() baked
+  // Builds lite for `target` into `out` (with a depfile, out/deps.d); returns how many variants
+  // came from the cache.
   int build(const fs::path& out, Target target, OptLevel opt = OptLevel::Speed,
             bool minify = false) const {
     BuildOptions options;
     options.output_dir = out;
+    options.depfile = out / "deps.d";
     options.shader_dir = shaders;
     options.cache_dir = cache;
     options.validation.driver = false;
@@ -46,8 +49,11 @@ struct Cached {
     auto built = build_variants({request}, options, diags);
     EXPECT_TRUE(built) << format_diagnostics(diags);
     int hits = 0;
-    for (const auto& v : built ? built->variants : std::vector<BuiltVariant>{})
+    bakes = 0;
+    for (const auto& v : built ? built->variants : std::vector<BuiltVariant>{}) {
       hits += v.from_cache;
+      bakes += v.stage_ms.count("bake") > 0;
+    }
     return hits;
   }
 };
@@ -56,15 +62,21 @@ TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
   fs::path dir = temp_dir("hit");
   Cached c{dir / "cache", kSourceDir / "shaders_src"};
   EXPECT_EQ(c.build(dir / "miss", Target::Glsl330), 0);
+  EXPECT_EQ(c.bakes, 1);
   EXPECT_EQ(c.build(dir / "hit", Target::Glsl330), 1);
+  EXPECT_EQ(c.bakes, 0) << "a hit through the direct key (scene and options) needs no bake";
   int files = 0;  // the variant, its manifest and the textures it samples (copied from the cache)
   for (const auto& e : fs::recursive_directory_iterator(dir / "miss")) {
-    if (!e.is_regular_file()) continue;
+    if (!e.is_regular_file() || e.path().filename() == "deps.d") continue;
     fs::path rel = e.path().lexically_relative(dir / "miss");
     EXPECT_EQ(slurp(dir / "hit" / rel), slurp(e.path())) << rel;
     ++files;
   }
   EXPECT_GE(files, 4);
+  // The depfile names the same inputs (its first line is the target, in the output directory).
+  auto inputs = [](const std::string& depfile) { return depfile.substr(depfile.find('\n')); };
+  EXPECT_EQ(inputs(slurp(dir / "hit/deps.d")), inputs(slurp(dir / "miss/deps.d")));
+  EXPECT_NE(slurp(dir / "hit/deps.d").find("intersect.glsl"), std::string::npos);
 }
 
 TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
@@ -80,9 +92,18 @@ TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   // An include the master pulls in: even a comment is a different input.
   std::string error;
   fs::path include = dir / "shaders" / "intersect.glsl";
-  ASSERT_TRUE(write_file_atomic(include, slurp(include) + "// edited\n", &error)) << error;
+  const std::string original = slurp(include);
+  ASSERT_TRUE(write_file_atomic(include, original + "// edited\n", &error)) << error;
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 0);
+  // Back to the original: the direct entry now names the edited text, so the tool bakes, and
+  // the full key finds the first build's entry, which is still there.
+  ASSERT_TRUE(write_file_atomic(include, original, &error)) << error;
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 1);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 0);
 }
 
 TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {
@@ -95,7 +116,7 @@ TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {
     std::string text = slurp(e.path());
     std::string error;
     ASSERT_TRUE(write_file_atomic(e.path(), text.substr(0, text.size() / 2), &error)) << error;
-    entries += e.path().extension() == ".json";  // the variant; the others are its textures
+    entries += e.path().extension() == ".entry";  // the variant; its direct key and textures
   }
   EXPECT_EQ(entries, 1);
   EXPECT_EQ(c.build(dir / "b", Target::Glsl330), 0);

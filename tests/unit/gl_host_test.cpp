@@ -13,6 +13,7 @@
 #include "runtime/gl_api.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/egl_host.h"
+#include "runtime/hosts/host_library.h"
 #include "runtime/hosts/osmesa_host.h"
 
 // libOSMesa never frees some of what OSMesaMakeCurrent allocates (a bare create, make current,
@@ -202,6 +203,41 @@ TEST_F(LoadGlApiTest, FallsBackToExtFramebufferNames) {
   std::string error;
   EXPECT_TRUE(load_gl_api(&gl, &fake_get_proc, &error)) << error;
   EXPECT_NE(gl.GenFramebuffers, nullptr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// host_library: Mesa is opened when a host is made, not linked
+
+TEST(HostLibraryTest, NamesEveryFileItTriedAndTheMissingSymbol) {
+  HostLibrary none({"libsb-absent-a.so.1", "libsb-absent-b.so"});
+  EXPECT_FALSE(none.loaded());
+  EXPECT_NE(none.error().find("libsb-absent-a.so.1"), std::string::npos) << none.error();
+  EXPECT_NE(none.error().find("libsb-absent-b.so"), std::string::npos) << none.error();
+  void (*fn)() = nullptr;
+  EXPECT_FALSE(none.resolve("OSMesaMakeCurrent", &fn));
+
+  HostLibrary osmesa({"libOSMesa.so.8", "libOSMesa.so"});
+  ASSERT_TRUE(osmesa.loaded()) << osmesa.error();
+  EXPECT_TRUE(osmesa.resolve("OSMesaMakeCurrent", &fn));
+  EXPECT_FALSE(osmesa.resolve("OSMesaNoSuchEntryPoint", &fn));
+  EXPECT_NE(osmesa.error().find("OSMesaNoSuchEntryPoint"), std::string::npos);
+}
+
+// What the lazy loading buys: the tool does not need libOSMesa, libEGL or (through them)
+// libLLVM to start, so a bake or a cache hit never pays for loading them.
+TEST(HostLibraryTest, TheToolDoesNotLinkMesa) {
+  const std::string command = std::string("readelf -d ") + SB_SHADERBAKE_EXE + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
+  ASSERT_TRUE(pipe);
+  std::string needed;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe.get()) != nullptr) {
+    if (std::strstr(line, "(NEEDED)") != nullptr) needed += line;
+  }
+  ASSERT_NE(needed.find("libc.so"), std::string::npos) << needed;
+  for (const char* lib : {"libOSMesa", "libEGL", "libLLVM", "libGL"}) {
+    EXPECT_EQ(needed.find(lib), std::string::npos) << lib << " is linked:\n" << needed;
+  }
 }
 
 TEST(GlErrorStringTest, NamesCodes) {

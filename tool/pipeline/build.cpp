@@ -160,19 +160,21 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs:
       if (!written.count(rel)) {
         std::string error;
         if (!make_output_dir(dir / "textures", &error)) return fail_on(dir / rel, error, diags);
-        auto cached = cache_dir.empty() ? std::nullopt : load_cached_file(cache_dir, rel);
-        if (cached && !write_output(dir / rel, *cached, diags)) return false;
-        if (!cached) {
+        std::string sha256;
+        auto bytes = cache_dir.empty() ? std::nullopt : load_cached_file(cache_dir, rel, &sha256);
+        if (bytes && !write_output(dir / rel, *bytes, diags)) return false;
+        if (!bytes) {
           auto kind = texture_kind_from_name(def->generator);
           Image image = generate_texture(*kind, def->width, def->height);
           if (!write_png_atomic(dir / rel, image, &error)) return fail_on(dir / rel, error, diags);
+          bytes = read_file(dir / rel, &error).value_or("");
+          sha256 = sha256_hex(*bytes);
+          if (!cache_dir.empty()) store_cached_file(cache_dir, rel, *bytes, diags);
         }
-        std::string bytes = cached ? *cached : read_file(dir / rel, &error).value_or("");
-        if (!cached && !cache_dir.empty()) store_cached_file(cache_dir, rel, bytes, diags);
-        written[rel] = ManifestFile{rel, sha256_hex(bytes), bytes.size()};
+        written[rel] = ManifestFile{rel, sha256, bytes->size()};
         listing.push_back({{"path", rel},
-                           {"sha256", written[rel].sha256},
-                           {"bytes", bytes.size()},
+                           {"sha256", sha256},
+                           {"bytes", bytes->size()},
                            {"generator", def->generator},
                            {"width", def->width},
                            {"height", def->height}});

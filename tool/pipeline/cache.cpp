@@ -4,13 +4,15 @@
 #include <link.h>
 #include <sys/stat.h>
 
-#include <chrono>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/fsutil.h"
 #include "core/version.h"
+#include "pipeline/features.h"
 #include "pipeline/manifest.h"
+#include "runtime/clock.h"
 
 namespace sb {
 namespace {
@@ -18,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bumped when an entry's layout or the key's material changes.
-constexpr const char* kCacheFormat = "shaderbake-cache-1";
+constexpr const char* kCacheFormat = "shaderbake-cache-2";
 
 bool is_compiler_library(const std::string& path) {
   std::string base = fs::path(path).filename().string();
@@ -63,54 +65,128 @@ int append_build_ids(dl_phdr_info* info, std::size_t, void* data) {
   return 0;
 }
 
-std::string entry_material(const std::string& key, const std::string& vertex,
-                           const std::string& fragment, const std::string& logs) {
-  return key + "\n" + sha256_hex(vertex) + sha256_hex(fragment) + sha256_hex(logs);
+fs::path entry_path(const fs::path& dir, const std::string& key, const char* extension) {
+  return dir / key.substr(0, 2) / (key + extension);
 }
 
-fs::path entry_path(const fs::path& dir, const std::string& key) {
-  return dir / key.substr(0, 2) / (key + ".json");
+// What the build needs of a bake besides its text (the manifest's fields, the textures to
+// copy), so that a direct hit does not bake.
+nlohmann::json baked_summary(const BakedShader& b) {
+  nlohmann::json features = nlohmann::json::array(), uniforms = nlohmann::json::array(),
+                 samplers = nlohmann::json::array();
+  for (const FeatureInfo& f : feature_table()) {
+    if (b.features.has(f.feature)) features.push_back(f.flag);
+  }
+  for (const auto& u : b.uniforms) uniforms.push_back({u.name, u.type, u.role});
+  for (const auto& t : b.samplers) samplers.push_back({t.uniform, t.texture, t.unit});
+  return {{"features", features},
+          {"uniforms", uniforms},
+          {"samplers", samplers},
+          {"live_settings", b.live_settings},
+          {"max_depth", b.max_depth},
+          {"trace_steps", b.trace_steps},
+          {"max_loop_trips", b.max_loop_trips},
+          {"acceleration", b.acceleration},
+          {"bvh_nodes", b.bvh_nodes}};
+}
+
+// The inverse of baked_summary, for an entry whose check already passed (so well formed).
+bool restore_summary(const nlohmann::json& j, BakedShader* b) {
+  try {
+    for (const FeatureInfo& f : feature_table()) {
+      const auto& on = j.at("features");
+      b->features.set(f.feature, std::find(on.begin(), on.end(), f.flag) != on.end());
+    }
+    for (const auto& u : j.at("uniforms")) b->uniforms.push_back({u.at(0), u.at(1), u.at(2)});
+    for (const auto& t : j.at("samplers")) b->samplers.push_back({t.at(0), t.at(1), t.at(2)});
+    b->live_settings = j.at("live_settings").get<std::vector<std::string>>();
+    b->max_depth = j.at("max_depth");
+    b->trace_steps = j.at("trace_steps");
+    b->max_loop_trips = j.at("max_loop_trips");
+    b->acceleration = j.at("acceleration");
+    b->bvh_nodes = j.at("bvh_nodes");
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  return true;
+}
+
+// An entry is the format line, a one-line JSON header (the key, the three texts' sizes, the
+// bake's summary and a check over all of it) and the texts' bytes as they are: no escaping to
+// undo, so a hit reads a 200 KB shader without parsing it.
+std::string entry_check(const std::string& key, const std::string& vertex,
+                        const std::string& fragment, const std::string& logs,
+                        const nlohmann::json& summary) {
+  return sha256_hex(key + "\n" + sha256_hex(vertex) + sha256_hex(fragment) + sha256_hex(logs) +
+                    summary.dump());
 }
 
 // The entry for `key`, when it is whole and its contents are what it says.
 std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string& key) {
   std::string error;
-  auto text = read_file(entry_path(dir, key), &error);
+  auto text = read_file(entry_path(dir, key, ".entry"), &error);
   if (!text) return std::nullopt;
-  auto doc = nlohmann::json::parse(*text, nullptr, false);
-  if (!doc.is_object()) return std::nullopt;
-  for (const char* field : {"format", "key", "vertex", "fragment", "driver_logs", "check"}) {
-    if (!doc.contains(field) || !doc[field].is_string()) return std::nullopt;
+  const std::size_t line1 = text->find('\n');
+  const std::size_t line2 = line1 == std::string::npos ? line1 : text->find('\n', line1 + 1);
+  if (line2 == std::string::npos || text->compare(0, line1, kCacheFormat) != 0) {
+    return std::nullopt;
   }
+  auto head =
+      nlohmann::json::parse(text->begin() + line1 + 1, text->begin() + line2, nullptr, false);
+  if (!head.is_object()) return std::nullopt;
   CompiledVariant v;
-  v.vertex = doc["vertex"].get<std::string>();
-  v.fragment = doc["fragment"].get<std::string>();
-  v.validation.driver_logs = doc["driver_logs"].get<std::string>();
-  if (doc["format"] != kCacheFormat || doc["key"] != key ||
-      doc["check"] !=
-          sha256_hex(entry_material(key, v.vertex, v.fragment, v.validation.driver_logs))) {
+  try {
+    if (head.at("key") != key) return std::nullopt;
+    std::size_t sizes[3] = {};
+    const char* fields[3] = {"vertex", "fragment", "driver_logs"};
+    const std::size_t at = line2 + 1;
+    std::size_t rest = text->size() - at;
+    for (int i = 0; i < 3; ++i) {
+      const auto& n = head.at(fields[i]);
+      if (!n.is_number_unsigned() || n.get<std::uint64_t>() > rest) return std::nullopt;
+      sizes[i] = n.get<std::size_t>();
+      rest -= sizes[i];
+    }
+    if (rest != 0) return std::nullopt;
+    v.vertex = text->substr(at, sizes[0]);
+    v.fragment = text->substr(at + sizes[0], sizes[1]);
+    v.validation.driver_logs = text->substr(at + sizes[0] + sizes[1]);
+    const nlohmann::json& summary = head.at("baked");
+    if (head.at("check") !=
+            entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, summary) ||
+        !restore_summary(summary, &v.baked)) {
+      return std::nullopt;
+    }
+  } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
   return v;
 }
 
-bool store_entry(const fs::path& dir, const std::string& key, const CompiledVariant& v,
-                 std::string* error) {
-  nlohmann::json doc = {
-      {"format", kCacheFormat},
-      {"key", key},
-      {"vertex", v.vertex},
-      {"fragment", v.fragment},
-      {"driver_logs", v.validation.driver_logs},
-      {"check", sha256_hex(entry_material(key, v.vertex, v.fragment, v.validation.driver_logs))}};
-  fs::path path = entry_path(dir, key);
+bool write_entry(const fs::path& path, const std::string& text, std::string* error) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   if (ec) {
     *error = "cannot create " + path.parent_path().string() + ": " + ec.message();
     return false;
   }
-  return write_file_atomic(path, doc.dump(), error);
+  return write_file_atomic(path, text, error);
+}
+
+bool store_entry(const fs::path& dir, const std::string& key, const CompiledVariant& v,
+                 std::string* error) {
+  nlohmann::json summary = baked_summary(v.baked);
+  nlohmann::json head = {
+      {"key", key},
+      {"vertex", v.vertex.size()},
+      {"fragment", v.fragment.size()},
+      {"driver_logs", v.validation.driver_logs.size()},
+      {"baked", summary},
+      {"check", entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, summary)}};
+  return write_entry(entry_path(dir, key, ".entry"),
+                     std::string(kCacheFormat) + "\n" + head.dump() + "\n" + v.vertex + v.fragment +
+                         v.validation.driver_logs,
+                     error);
 }
 
 // An include's name in the key: relative to the shader directory, so that two checkouts (or
@@ -139,26 +215,93 @@ const std::string& tool_identity() {
   return id;
 }
 
-std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
-                                             const CompileOptions& options, std::string* error) {
-  std::string material = std::string(kCacheFormat) + "\n" + tool_identity() + "\n";
-  material += std::string("target ") + target_info(options.target).name + " opt " +
-              std::string(opt_level_name(options.opt)) + " mediump " +
-              (options.force_mediump ? "1" : "0") + " minify " + (options.minify ? "1" : "0") +
-              " driver " + (options.validation.driver ? "1" : "0") + "\n";
-  auto add_file = [&](const std::string& label, const fs::path& file) {
+namespace {
+
+// The options and the tool, which both keys hold.
+std::string key_preamble(const CompileOptions& options) {
+  return std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + "target " +
+         target_info(options.target).name + " opt " + std::string(opt_level_name(options.opt)) +
+         " mediump " + (options.force_mediump ? "1" : "0") + " minify " +
+         (options.minify ? "1" : "0") + " driver " + (options.validation.driver ? "1" : "0") + "\n";
+}
+
+bool add_file(std::string* material, const std::string& label, const fs::path& file,
+              std::string* error) {
+  auto bytes = read_file(file, error);
+  if (!bytes) return false;
+  *material += label + " " + std::to_string(bytes->size()) + "\n" + *bytes + "\n";
+  return true;
+}
+
+// The direct key (as ccache's direct mode): the options, the tool and the scene's bytes, but
+// not the includes, which are only known after a bake. Its entry names the includes the bake
+// read, with their hashes, and the full key they gave; when every include still hashes the
+// same, the full key is known without baking.
+std::optional<std::string> direct_key(const Scene& scene, const CompileOptions& options,
+                                      std::string* error) {
+  std::string material = key_preamble(options) + "direct\n";
+  if (!add_file(&material, "scene", scene.file, error)) return std::nullopt;
+  return sha256_hex(material);
+}
+
+fs::path include_file(const std::string& name, const fs::path& shader_dir) {
+  fs::path p(name);
+  return p.is_absolute() ? p : (shader_dir / p).lexically_normal();
+}
+
+std::set<std::string> baked_includes(const BakedShader& baked) {
+  std::set<std::string> out(baked.fragment.dependencies.begin(), baked.fragment.dependencies.end());
+  out.insert(baked.vertex.dependencies.begin(), baked.vertex.dependencies.end());
+  return out;
+}
+
+// The full key a direct entry gives, with the includes it names, when they are unchanged.
+std::optional<std::string> lookup_direct(const fs::path& dir, const std::string& direct,
+                                         const fs::path& shader_dir,
+                                         std::set<std::string>* includes) {
+  std::string error;
+  auto text = read_file(entry_path(dir, direct, ".direct"), &error);
+  const std::string format = std::string(kCacheFormat) + " direct\n";
+  if (!text || text->compare(0, format.size(), format) != 0) return std::nullopt;
+  auto doc = nlohmann::json::parse(text->begin() + format.size(), text->end(), nullptr, false);
+  try {
+    if (!doc.is_object() || doc.at("direct") != direct) return std::nullopt;
+    for (const auto& inc : doc.at("includes")) {
+      const fs::path file = include_file(inc.at(0), shader_dir);
+      auto bytes = read_file(file, &error);
+      if (!bytes || sha256_hex(*bytes) != inc.at(1)) return std::nullopt;
+      includes->insert(file.string());
+    }
+    return doc.at("key").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+bool store_direct(const fs::path& dir, const std::string& direct, const std::string& key,
+                  const BakedShader& baked, const fs::path& shader_dir, std::string* error) {
+  nlohmann::json includes = nlohmann::json::array();
+  for (const auto& file : baked_includes(baked)) {
     auto bytes = read_file(file, error);
     if (!bytes) return false;
-    material += label + " " + std::to_string(bytes->size()) + "\n" + *bytes + "\n";
-    return true;
-  };
-  if (!add_file("scene", scene.file)) return std::nullopt;
+    includes.push_back({include_name(file, shader_dir), sha256_hex(*bytes)});
+  }
+  nlohmann::json doc = {{"direct", direct}, {"key", key}, {"includes", includes}};
+  return write_entry(entry_path(dir, direct, ".direct"),
+                     std::string(kCacheFormat) + " direct\n" + doc.dump() + "\n", error);
+}
+
+}  // namespace
+
+std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
+                                             const CompileOptions& options, std::string* error) {
+  std::string material = key_preamble(options);
+  if (!add_file(&material, "scene", scene.file, error)) return std::nullopt;
   const fs::path shader_dir = fs::absolute(options.shader_dir).lexically_normal();
-  std::set<std::string> includes(baked.fragment.dependencies.begin(),
-                                 baked.fragment.dependencies.end());
-  includes.insert(baked.vertex.dependencies.begin(), baked.vertex.dependencies.end());
-  for (const auto& file : includes) {
-    if (!add_file("include " + include_name(file, shader_dir), file)) return std::nullopt;
+  for (const auto& file : baked_includes(baked)) {
+    if (!add_file(&material, "include " + include_name(file, shader_dir), file, error)) {
+      return std::nullopt;
+    }
   }
   return sha256_hex(material);
 }
@@ -167,42 +310,58 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const CompileOptions& options,
                                                       const fs::path& dir, bool* hit,
                                                       Diagnostics& diags) {
-  auto start = std::chrono::steady_clock::now();
+  auto start = sbrt::Clock::now();
   *hit = false;
-  auto baked = bake_scene(scene, bake_options(options), diags);
-  if (!baked) return std::nullopt;
+  const fs::path shader_dir = fs::absolute(options.shader_dir).lexically_normal();
   std::string error;
-  auto key = variant_cache_key(scene, *baked, options, &error);
-  if (key) {
+  auto direct = direct_key(scene, options, &error);
+  std::set<std::string> includes;
+  if (auto key = direct ? lookup_direct(dir, *direct, shader_dir, &includes) : std::nullopt) {
     if (auto v = load_entry(dir, *key)) {
-      v->baked = std::move(*baked);
-      v->stage_ms["cache"] =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
+      v->baked.fragment.dependencies = std::move(includes);  // for the depfile
+      v->stage_ms["cache"] = sbrt::ms_since(start);
       *hit = true;
       return v;
     }
   }
-  auto v = compile_variant(scene, options, diags);
-  if (v && (!key || !store_entry(dir, *key, *v, &error))) {
+  auto bake_start = sbrt::Clock::now();
+  auto baked = bake_scene(scene, bake_options(options), diags);
+  if (!baked) return std::nullopt;
+  error.clear();
+  auto key = variant_cache_key(scene, *baked, options, &error);
+  const double bake_ms = sbrt::ms_since(bake_start);
+  if (auto v = key ? load_entry(dir, *key) : std::nullopt) {
+    v->baked = std::move(*baked);
+    v->stage_ms["bake"] = bake_ms;
+    if (direct) store_direct(dir, *direct, *key, v->baked, shader_dir, &error);
+    v->stage_ms["cache"] = sbrt::ms_since(start);
+    *hit = true;
+    return v;
+  }
+  auto v = compile_baked(std::move(*baked), options, diags);
+  if (!v) return std::nullopt;
+  v->stage_ms["bake"] = bake_ms;
+  if (!key || !store_entry(dir, *key, *v, &error) ||
+      (direct && !store_direct(dir, *direct, *key, v->baked, shader_dir, &error))) {
     diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
   }
   return v;
 }
 
 // A file entry is one line "FORMAT SHA256-OF-BYTES" and the bytes, checked when read.
-std::optional<std::string> load_cached_file(const fs::path& dir, const std::string& name) {
+std::optional<std::string> load_cached_file(const fs::path& dir, const std::string& name,
+                                            std::string* sha256) {
   std::string key = sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
   std::string error;
   auto text = read_file(dir / key.substr(0, 2) / (key + ".file"), &error);
   if (!text) return std::nullopt;
   std::size_t eol = text->find('\n');
   if (eol == std::string::npos) return std::nullopt;
-  std::string bytes = text->substr(eol + 1);
-  if (text->substr(0, eol) != std::string(kCacheFormat) + " " + sha256_hex(bytes)) {
-    return std::nullopt;
-  }
-  return bytes;
+  std::string head = text->substr(0, eol);
+  text->erase(0, eol + 1);
+  *sha256 = sha256_hex(*text);
+  if (head != std::string(kCacheFormat) + " " + *sha256) return std::nullopt;
+  return text;
 }
 
 void store_cached_file(const fs::path& dir, const std::string& name, const std::string& bytes,

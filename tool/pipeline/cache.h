@@ -23,7 +23,9 @@ namespace sb {
 // upgraded library never reads another's entries.
 const std::string& tool_identity();
 
-// The cache key of one variant, from its scene and the sources its bake read.
+// The cache key of one variant, from its scene and the sources its bake read. A second, direct
+// key of the scene and options alone finds it without baking while the sources are unchanged
+// (compile_variant_cached).
 std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
                                              const CompileOptions& options, std::string* error);
 
@@ -36,10 +38,10 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       Diagnostics& diags);
 
 // A generated output file through the cache in `dir`: the bytes this tool stored under `name`
-// (e.g. "textures/earth-1024x512.png"), or std::nullopt. Generated textures depend only on
-// their name and the tool, so they need no other key.
+// (e.g. "textures/earth-1024x512.png") and their sha256 (checked), or std::nullopt. Generated
+// textures depend only on their name and the tool, so they need no other key.
 std::optional<std::string> load_cached_file(const std::filesystem::path& dir,
-                                            const std::string& name);
+                                            const std::string& name, std::string* sha256);
 void store_cached_file(const std::filesystem::path& dir, const std::string& name,
                        const std::string& bytes, Diagnostics& diags);
 

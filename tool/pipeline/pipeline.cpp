@@ -84,14 +84,22 @@ BakeOptions bake_options(const CompileOptions& options) {
 
 std::optional<CompiledVariant> compile_variant(const Scene& scene, const CompileOptions& options,
                                                Diagnostics& diags) {
-  CompiledVariant v;
+  std::map<std::string, double> stage_ms;
   std::optional<BakedShader> baked;
   {
-    StageTimer t(v.stage_ms, "bake");
+    StageTimer t(stage_ms, "bake");
     baked = bake_scene(scene, bake_options(options), diags);
   }
   if (!baked) return std::nullopt;
-  v.baked = std::move(*baked);
+  auto v = compile_baked(std::move(*baked), options, diags);
+  if (v) v->stage_ms.insert(stage_ms.begin(), stage_ms.end());
+  return v;
+}
+
+std::optional<CompiledVariant> compile_baked(BakedShader baked, const CompileOptions& options,
+                                             Diagnostics& diags) {
+  CompiledVariant v;
+  v.baked = std::move(baked);
   auto vertex = compile_stage(v.baked.vertex, Stage::Vertex, options, 0, v, diags);
   auto fragment =
       compile_stage(v.baked.fragment, Stage::Fragment, options, v.baked.max_loop_trips, v, diags);

@@ -44,6 +44,9 @@ BakeOptions bake_options(const CompileOptions& options);
 
 std::optional<CompiledVariant> compile_variant(const Scene& scene, const CompileOptions& options,
                                                Diagnostics& diags);
+// The stages after the bake, for a scene baked with bake_options(options).
+std::optional<CompiledVariant> compile_baked(BakedShader baked, const CompileOptions& options,
+                                             Diagnostics& diags);
 
 // The named feature flags a variant kept ("torus", "shadows", ...), for the manifest.
 std::vector<std::string> kept_features(const BakedShader& baked);
