@@ -31,11 +31,11 @@ struct BvhLeaf {
   vec4 keys;
 };
 
-// 1 / dir with no infinities (a zero component becomes 1e30 of its sign), so the slab test
-// never multiplies 0 by infinity.
+// 1 / dir with no infinities (a zero component becomes 1 / SB_TINY of its sign), so the slab
+// test never multiplies 0 by infinity.
 vec3 sb_bvh_inverse(vec3 dir) {
   vec3 s = vec3(dir.x < 0.0 ? -1.0 : 1.0, dir.y < 0.0 ? -1.0 : 1.0, dir.z < 0.0 ? -1.0 : 1.0);
-  return s / max(abs(dir), vec3(1.0e-30));
+  return s / max(abs(dir), vec3(SB_TINY));
 }
 
 // The boxes are baked widened and rounded outwards (conservative_float_box), so a ray that hits

@@ -1,7 +1,6 @@
 // Types and constants shared by every part of the tracer.
 
 const float SB_PI = 3.14159265358979;
-const float SB_INF = 1.0e30;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
 // computed from: its coordinates, those of the ray that found it (the hit point's rounding
@@ -16,9 +15,16 @@ const float SB_INF = 1.0e30;
 // llvmpipe): the same rule at fp16's spacing, 2^-7 (8 fp16 ulps) of the coordinate.
 const float SB_EPS = 1.0e-2;
 const float SB_EPS_REL = 0.0078125;
+// "No hit" must stay finite: sb_nearer subtracts a share of it from itself, and fp16 turns
+// 1e30 into infinity, infinity - infinity into NaN, and so every hit into a miss (the mediump
+// variant drew nothing but the sky). 2^14 is the largest magnitude GLSL ES promises mediump.
+const float SB_INF = 16384.0;
+const float SB_TINY = 1.0e-4;  // the smallest magnitude kept apart from 0 (fp16: 6.1e-5)
 #else
 const float SB_EPS = 1.0e-4;
 const float SB_EPS_REL = 3.814697265625e-06;
+const float SB_INF = 1.0e30;
+const float SB_TINY = 1.0e-30;
 #endif
 
 // Material kinds, as baked into the w component of sb_mat_albedo.

@@ -158,9 +158,9 @@ sb::Scene load_file(const std::string& path) {
 
 // Stiff scenes nobody tuned for (issue 16, tests/data/stiff): a planet-sized ground sphere, a
 // metal torus at the camera, a tilted torus in a glass box on a textured floor (the box's
-// bottom in the floor plane), and coplanar, touching and nested surfaces. The raw master must render each like the float64 reference:
-// 40 dB and at most 0.5% of pixels over 2/255. The thesis's intersections are printed beside
-// it, and asserted to fail where the table says they do.
+// bottom in the floor plane), and coplanar, touching and nested surfaces. The raw master must
+// render each like the float64 reference: 40 dB and at most 0.5% of pixels over 2/255. The thesis's
+// intersections are printed beside it, and asserted to fail where the table says they do.
 TEST(StabilityScene, StiffScenesAgainstFloat64) {
   const int w = 120, h = 90;
   // What the thesis's formulas do on each: the planet renders within the bound with them too
@@ -267,15 +267,18 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
     ASSERT_TRUE(d) << error;
     diff[f == Formulas::Robust] = *d;
   }
-  // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows:
-  // printed, not asserted. What breaks: with float32's secondary-ray offsets every reflective
-  // surface and the floor's shadows were speckled with self-hits (18 dB); the mediump variant's
-  // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors'
-  // and the glass's fine detail and the texture lookups' fp16 rounding (28 dB).
+  // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows. What
+  // breaks: with float32's secondary-ray offsets every reflective surface and the floor's
+  // shadows are speckled with self-hits (the thesis column, 17.7 dB); the mediump variant's
+  // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors' and
+  // the glass's fine detail and the texture lookups' fp16 rounding (28.2 dB, 13.5% of pixels
+  // over 1/255). The bound is that measurement less a margin: a mediump variant is not a match
+  // for highp, but it draws the scene (with "no hit" at 1e30, fp16's infinity, it drew only the
+  // sky: 10.6 dB, 75% of pixels).
   const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
-  print_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, "report", "report");
-  print_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, "report",
-            "report");
+  check_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, at_least(25.0), Thesis::Fails);
+  check_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, at_most(0.2),
+            Thesis::Fails);
 }
 
 // The frame-time cost of the robust forms: pro at 400x300 through the raw master, both ways,

@@ -177,7 +177,6 @@ const int SB_TRACE_STEPS = 255;
 // Types and constants shared by every part of the tracer.
 
 const float SB_PI = 3.14159265358979;
-const float SB_INF = 1.0e30;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
 // computed from: its coordinates, those of the ray that found it (the hit point's rounding
@@ -189,6 +188,8 @@ const float SB_INF = 1.0e30;
 // (sb_nearer in scene.glsl).
 const float SB_EPS = 1.0e-4;
 const float SB_EPS_REL = 3.814697265625e-06;
+const float SB_INF = 1.0e30;
+const float SB_TINY = 1.0e-30;
 
 // Material kinds, as baked into the w component of sb_mat_albedo.
 const float SB_KIND_DIFFUSE = 0.0;
