@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The cache's cost (issue 15): the whole matrix built into an empty cache (all misses), then
 # rebuilt from it REPS times (all hits) into a fresh output directory each time. Prints the
-# tool's own "N variants in X ms" (build_variants' wall time) and the process's wall time.
+# tool's own "N variants in X ms" (build_variants' wall time), the process's wall time and its
+# CPU time (user + system, all threads), which a busy machine disturbs less than wall time.
 # Usage: bash bench/cache.sh [TOOL] [REPS] [extra build args, e.g. --no-driver-check]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,10 +17,13 @@ run() {  # run LABEL OUT_DIR [build args]
   local label=$1 out=$2 start end
   shift 2
   start=$(date +%s%N)
-  "$tool" build -o "$out" --cache "$work/cache" "$@" > "$work/log" 2>&1 || { cat "$work/log"; exit 1; }
+  /usr/bin/time -f "%U %S" -o "$work/cpu" "$tool" build -o "$out" --cache "$work/cache" "$@" \
+    > "$work/log" 2>&1 || { cat "$work/log"; exit 1; }
   end=$(date +%s%N)
-  local hits; hits=$(grep -c ", cached)" "$work/log" || true)
-  echo "$label: $(tail -1 "$work/log" | sed 's/ ->.*//'), process $(( (end - start) / 1000000 )) ms, $hits cached"
+  local hits cpu
+  hits=$(grep -c ", cached)" "$work/log" || true)
+  cpu=$(awk '{printf "%d", ($1 + $2) * 1000}' "$work/cpu")
+  echo "$label: $(tail -1 "$work/log" | sed 's/ ->.*//'), process $(( (end - start) / 1000000 )) ms wall, $cpu ms CPU, $hits cached"
 }
 run miss "$work/out0" "$@"
 for i in $(seq 1 "$reps"); do run "hit $i" "$work/out$i" "$@"; done
