@@ -171,6 +171,7 @@ int main(int argc, char** argv) {
   int failed_scenes = 0;
   std::map<std::string, Worst> worst_share, worst_max;  // by comparison kind
   std::vector<double> ref_psnr;
+  Worst lowest_ref{1e9, ""};  // the frame with the lowest raw-vs-float64 PSNR
   for (int seed = args.first; seed < args.first + args.count; ++seed) {
     SceneTraits traits;
     json scene = generate_scene(static_cast<std::uint64_t>(seed), &traits);
@@ -199,7 +200,10 @@ int main(int argc, char** argv) {
         identical += c.diff.max_diff == 0;
         kind = "optimised/bvh vs raw (owed identical)";
       }
-      if (c.owed == Owed::Measured) scene_ref = std::min(scene_ref, c.diff.psnr);
+      if (c.owed == Owed::Measured) {
+        scene_ref = std::min(scene_ref, c.diff.psnr);
+        if (c.diff.psnr < lowest_ref.value) lowest_ref = {c.diff.psnr, where};
+      }
       if (c.diff.share_over > worst_share[kind].value)
         worst_share[kind] = {c.diff.share_over, where};
       if (c.diff.max_diff > worst_max[kind].value)
@@ -208,7 +212,8 @@ int main(int argc, char** argv) {
     if (scene_ref < 1e9) ref_psnr.push_back(scene_ref);
     std::string patterns;
     for (const auto& p : traits.patterns) patterns += " " + p;
-    std::printf("seed %d: %s, %d frames, %s%s\n", seed, report.acceleration.c_str(), report.frames,
+    std::printf("seed %d: %s, %d frames, float64 %.1f dB, %s%s\n", seed,
+                report.acceleration.c_str(), report.frames, scene_ref < 1e9 ? scene_ref : 0.0,
                 fails.empty() ? "pass" : ("FAIL: " + fails.front()).c_str(), patterns.c_str());
     std::fflush(stdout);
     if (fails.empty()) continue;
@@ -243,9 +248,9 @@ int main(int argc, char** argv) {
       return ref_psnr[std::min(ref_psnr.size() - 1, std::size_t(q * ref_psnr.size()))];
     };
     std::printf(
-        "FLOAT64 | raw vs float64, each scene's worst frame: min %.1f dB, 10%% %.1f dB, "
+        "FLOAT64 | raw vs float64, each scene's worst frame: min %.1f dB (%s), 10%% %.1f dB, "
         "median %.1f dB\n",
-        ref_psnr.front(), at(0.1), at(0.5));
+        ref_psnr.front(), lowest_ref.where.c_str(), at(0.1), at(0.5));
   }
   return failed_scenes == 0 ? 0 : 1;
 }
