@@ -318,9 +318,9 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
 }
 
 // softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed. Measured over
-// seeds 0..319 (bench/results/gensuite.md): at most 1.75% (seed 279), except seed 62's view v0 (the camera
-// inside a glass box, nested glass), where 13.17% of the pixels differ by 3 or 4 steps, and the
-// float64 reference differs from llvmpipe on the same share there, which points at llvmpipe.
+// seeds 0..319 (bench/results/gensuite.md): at most 1.75% (seed 279), except seed 62's view v0 (the
+// camera inside a glass box, nested glass), where 13.17% of the pixels differ by 3 or 4 steps, and
+// the float64 reference differs from llvmpipe on the same share there, which points at llvmpipe.
 constexpr double kSoftpipeShare = 0.15;
 
 bool within_bound(const Comparison& c) {
