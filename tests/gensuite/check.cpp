@@ -330,9 +330,12 @@ bool within_bound(const Comparison& c) {
     case Owed::DriverShape:
       // Another shape of the same arithmetic on the same driver: a last-bit difference that
       // a reflection or refraction can carry further, so a few pixels off by more than 2/255
-      // (bench/gensuite.sh measures it; the README states it).
-      // Worst seen: 1.42% with the camera inside a glass sphere (seed 129), so 2%.
-      return c.diff.share_over <= 0.02;
+      // (bench/gensuite.sh measures it; the README states it). Two kinds were seen: a few
+      // pixels far off where a ray changes course (seed 129, the camera inside a glass sphere:
+      // 1.42% over 2/255, max 11/255; seed 198: max 79/255), and many pixels a step or three
+      // off where the ulp is large (seed 421, a ground sphere of radius 20000: 2.42% over
+      // 2/255, max 3/255). So at most 2% of pixels over 2/255, or none over 4/255.
+      return c.diff.share_over <= 0.02 || c.diff.max_diff <= 4;
     case Owed::OtherDriver:
       // softpipe against llvmpipe, glsl330: another rasteriser and shader compiler. Measured
       // by bench/gensuite.sh with --softpipe, stated in the README.
