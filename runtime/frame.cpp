@@ -1,5 +1,7 @@
 #include "runtime/frame.h"
 
+#include <string>
+
 namespace sbrt {
 namespace {
 
@@ -11,6 +13,14 @@ void set_vec3(const GlApi& gl, unsigned program, const char* name, const glm::ve
 void set_float(const GlApi& gl, unsigned program, const char* name, float v) {
   int loc = gl.GetUniformLocation(program, name);
   if (loc >= 0) gl.Uniform1f(loc, v);
+}
+
+// The internal format of a float RGBA texture: sized (GL 3.0, ARB_texture_float, ES 3.0)
+// except on OpenGL ES 2.0, whose OES_texture_float takes the unsized RGBA.
+GLint float_internal_format(const GlApi& gl) {
+  const auto* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  const std::string v = version ? version : "";
+  return v.rfind("OpenGL ES 2.", 0) == 0 ? GL_RGBA : GL_RGBA32F;
 }
 
 }  // namespace
@@ -29,12 +39,19 @@ std::vector<unsigned> upload_textures(const GlApi& gl, unsigned program,
     gl.BindTexture(GL_TEXTURE_2D, names[i]);
     // GL's first row is the bottom one; the shaders' v runs from the image top, so upload
     // as is and let v = 0 address row 0.
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                  t.rgba);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    const GLint filter = t.data ? GL_NEAREST : GL_LINEAR;
+    const GLint wrap = t.data ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+    if (t.data) {
+      gl.TexImage2D(GL_TEXTURE_2D, 0, float_internal_format(gl), t.width, t.height, 0, GL_RGBA,
+                    GL_FLOAT, t.data);
+    } else {
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    t.rgba);
+    }
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
     int loc = gl.GetUniformLocation(program, t.uniform.c_str());
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }

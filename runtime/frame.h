@@ -28,10 +28,13 @@ struct TextureUpload {
   int height = 0;
   const std::uint8_t* rgba = nullptr;  // row 0 is the image's top row
   int unit = -1;                       // the texture unit; -1 = its index in the list
+  // A data texture instead (RGBA float, read texel by texel): nearest filtering, clamped.
+  const float* data = nullptr;
 };
 
-// Uploads textures (linear filtering, repeat) and binds them to their units (by default
-// consecutive ones) and their sampler uniforms to those units.
+// Uploads textures (linear filtering, repeat; data textures nearest and clamped, as RGBA32F,
+// or as RGBA of type FLOAT on OpenGL ES 2.0 with OES_texture_float) and binds them to their
+// units (by default consecutive ones) and their sampler uniforms to those units.
 // Returns the GL texture names, for delete_textures().
 std::vector<unsigned> upload_textures(const GlApi& gl, unsigned program,
                                       const std::vector<TextureUpload>& textures);

@@ -3,6 +3,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 
 #include "runtime/clock.h"
@@ -157,9 +158,40 @@ TracerProgram::~TracerProgram() {
 bool TracerProgram::load_textures(const VariantManifest& m, std::string* error) {
   const auto start = Clock::now();
   std::vector<std::unique_ptr<stbi_uc, StbiFree>> pixels;
+  std::vector<std::vector<float>> data;  // data textures' floats, kept until the upload
+  data.reserve(variant_->samplers.size());
   std::vector<TextureUpload> uploads;
   for (const ManifestSampler& s : variant_->samplers) {
     const std::string path = m.resolve(s.file).string();
+    const ManifestTexture* listed = nullptr;
+    for (const ManifestTexture& t : m.textures) {
+      if (t.file.path == s.file) listed = &t;
+    }
+    if (listed != nullptr && listed->is_data()) {
+      std::string read_error;
+      const std::string bytes = read_text(path, &read_error);
+      if (!read_error.empty()) {
+        *error = read_error;
+        return false;
+      }
+      const std::size_t count = static_cast<std::size_t>(listed->width) * listed->height * 4;
+      if (bytes.size() != count * 4) {
+        *error = path + ": error: the data texture is " + std::to_string(bytes.size()) +
+                 " bytes, the manifest's " + std::to_string(listed->width) + "x" +
+                 std::to_string(listed->height) + " needs " + std::to_string(count * 4);
+        return false;
+      }
+      std::vector<float>& floats = data.emplace_back(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        std::uint32_t bits = 0;
+        for (int b = 3; b >= 0; --b) {
+          bits = (bits << 8) | static_cast<unsigned char>(bytes[i * 4 + b]);
+        }
+        std::memcpy(&floats[i], &bits, 4);
+      }
+      uploads.push_back({s.name, listed->width, listed->height, nullptr, s.unit, floats.data()});
+      continue;
+    }
     int width = 0, height = 0, channels = 0;
     pixels.emplace_back(stbi_load(path.c_str(), &width, &height, &channels, 4));
     if (!pixels.back()) {
@@ -167,13 +199,11 @@ bool TracerProgram::load_textures(const VariantManifest& m, std::string* error) 
           path + ": error: cannot decode the texture for " + s.name + ": " + stbi_failure_reason();
       return false;
     }
-    for (const ManifestTexture& t : m.textures) {
-      if (t.file.path == s.file && (t.width != width || t.height != height)) {
-        *error = path + ": error: the texture is " + std::to_string(width) + "x" +
-                 std::to_string(height) + ", the manifest says " + std::to_string(t.width) + "x" +
-                 std::to_string(t.height);
-        return false;
-      }
+    if (listed != nullptr && (listed->width != width || listed->height != height)) {
+      *error = path + ": error: the texture is " + std::to_string(width) + "x" +
+               std::to_string(height) + ", the manifest says " + std::to_string(listed->width) +
+               "x" + std::to_string(listed->height);
+      return false;
     }
     uploads.push_back({s.name, width, height, pixels.back().get(), s.unit});
   }

@@ -589,15 +589,29 @@ void read_manifest(Reader& r, const json& root, VariantManifest* m) {
     r.string(*tool, "/tool", "name", &name);
     r.string(*tool, "/tool", "version", &m->tool_version);
   }
-  read_list<ManifestTexture>(r, root, "", "textures", &m->textures,
-                             [&](const json& t, const std::string& p, ManifestTexture* item) {
-                               read_file_entry(r, t, p, &item->file);
-                               if (t.contains("generator")) {
-                                 r.string(t, p, "generator", &item->name);
-                               }
-                               r.int32(t, p, "width", 1, 16384, &item->width);
-                               r.int32(t, p, "height", 1, 16384, &item->height);
-                             });
+  read_list<ManifestTexture>(
+      r, root, "", "textures", &m->textures,
+      [&](const json& t, const std::string& p, ManifestTexture* item) {
+        read_file_entry(r, t, p, &item->file);
+        if (t.contains("generator")) {
+          r.string(t, p, "generator", &item->name);
+        }
+        r.int32(t, p, "width", 1, 16384, &item->width);
+        r.int32(t, p, "height", 1, 16384, &item->height);
+        if (t.contains("format")) {
+          r.string(t, p, "format", &item->format);
+          if (item->format != "png" && !item->is_data()) {
+            r.error(child(p, "format"), "expected \"png\" or \"rgba32f\"");
+          }
+        }
+        const std::uint64_t texels =
+            static_cast<std::uint64_t>(item->width) * static_cast<std::uint64_t>(item->height);
+        if (item->is_data() && item->file.bytes != texels * 16) {
+          r.error(child(p, "bytes"), "a " + std::to_string(item->width) + "x" +
+                                         std::to_string(item->height) + " rgba32f texture is " +
+                                         std::to_string(texels * 16) + " bytes");
+        }
+      });
   read_list<ManifestVariant>(r, root, "", "variants", &m->variants,
                              [&](const json& v, const std::string& p, ManifestVariant* item) {
                                read_variant(r, v, p, item);

@@ -52,7 +52,9 @@ struct HostRequirement {
   int major = 0, minor = 0;  // "version": "3.3"
   int glsl = 0;              // "glsl": as in #version, e.g. 120, 330, 100, 300
   std::vector<std::string> extensions;
-  std::string fragment_precision;  // informational
+  // "highp" (a data texture's addresses need it) is required of an ES host; anything else
+  // ("highp when GL_FRAGMENT_PRECISION_HIGH, else mediump", "mediump", "default") is not.
+  std::string fragment_precision;
 };
 
 struct ManifestVariant {
@@ -77,6 +79,10 @@ struct ManifestTexture {
   ManifestFile file;
   std::string name;  // the generator / scene texture name, "" if absent
   int width = 0, height = 0;
+  // "png", or "rgba32f": a data texture, width * height RGBA floats, little-endian, row 0
+  // first, sampled nearest (the scene's tables where its geometry is a texture).
+  std::string format = "png";
+  bool is_data() const { return format == "rgba32f"; }
 };
 
 struct VariantManifest {

@@ -80,6 +80,10 @@ std::string host_lacks(const ManifestVariant& variant, const ContextInfo& info) 
   for (const auto& ext : need.extensions) {
     if (!has_extension(info, ext)) return "needs " + ext;
   }
+  // A data texture's addresses need highp: such a variant does not fall back to mediump.
+  if (need.es && need.fragment_precision == "highp" && !info.fragment_highp) {
+    return "needs highp in fragment shaders (its geometry is a data texture)";
+  }
   return {};
 }
 

@@ -21,6 +21,11 @@ using sbrt::kMaxVariants;
 // Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
 // and compile before any refusal.
 inline constexpr std::size_t kMaxObjects = 16384;
+// The data texture that holds a large scene's tables (geometry "texture"): its width, and its
+// most rows, 2048, the smallest GL_MAX_TEXTURE_SIZE that OpenGL ES 3.00 promises. Two million
+// texels: about 400k triangles with their hierarchy.
+inline constexpr int kDataTextureWidth = 1024;
+inline constexpr int kMaxDataTextureRows = 2048;
 // Lights, materials, named views and textures in a scene.
 inline constexpr std::size_t kMaxLights = 16;
 inline constexpr std::size_t kMaxMaterials = 256;

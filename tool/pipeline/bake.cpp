@@ -1,9 +1,12 @@
 #include "pipeline/bake.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/limits.h"
 #include "core/version.h"
 #include "pipeline/glsl_literal.h"
 #include "runtime/live_settings.h"
@@ -18,6 +21,49 @@ using glm::dvec4;
 
 // Spheres per lookup where the tables are functions (a mat4 holds four rows).
 constexpr std::size_t kSphereGroup = 4;
+
+// Bounded objects above which "geometry": "auto" moves the tables into the data texture
+// (bench/results/bvh.md: past this, constants cost more compile time than the texture's
+// reads cost frame time).
+constexpr std::size_t kMaxCodeObjects = 1024;
+
+// The numbers of a row's GLSL text ("mat3(vec3(1.5, 0.0, -2.0), ...)", "7"), in order. The
+// text is the baker's own (glsl_float's shortest round-trip literals), so each parses back to
+// the very float32 the constant would have been.
+std::vector<float> literal_numbers(const std::string& text) {
+  std::vector<float> out;
+  const char* p = text.c_str();
+  while (*p != '\0') {
+    const auto c = static_cast<unsigned char>(*p);
+    if (std::isalpha(c) || c == '_') {
+      while (std::isalnum(static_cast<unsigned char>(*p)) || *p == '_') ++p;
+      continue;
+    }
+    char* end = nullptr;
+    const float v = std::strtof(p, &end);
+    if (end != p && (std::isdigit(c) || c == '-' || c == '.')) {
+      out.push_back(v);
+      p = end;
+    } else {
+      ++p;
+    }
+  }
+  return out;
+}
+
+// Texels per row of a table type in the data texture, and the numbers a row holds.
+int texels_per_row(const std::string& type) {
+  return type == "mat3" ? 3 : type == "mat4" ? 4 : 1;
+}
+
+std::size_t numbers_per_row(const std::string& type) {
+  if (type == "mat3") return 9;
+  if (type == "mat4") return 16;
+  if (type == "vec4") return 4;
+  if (type == "vec3") return 3;
+  if (type == "vec2") return 2;
+  return 1;  // int, float
+}
 
 std::string vec3_literal(const dvec3& v) {
   return "vec3(" + glsl_float(v.x) + ", " + glsl_float(v.y) + ", " + glsl_float(v.z) + ")";
@@ -71,11 +117,17 @@ class SceneBaker {
       : scene_(scene), layout_(layout), options_(options), out_(out) {}
   std::vector<SourceLine> generate();
   const FeatureSet& features() const { return features_; }
+  // Why the scene cannot be baked as asked (empty: it can), and where.
+  const std::string& error() const { return error_; }
+  const SourceLoc& error_loc() const { return error_loc_; }
   int longest_table() const { return static_cast<int>(longest_table_); }
 
  private:
   void line(const std::string& text, const SourceLoc& loc) { lines_.push_back({text, loc}); }
   void emit_table(const Table& t);
+  void choose_geometry();
+  void emit_data_table(const Table& t);
+  void finish_data_texture();
   void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent);
   void emit_count(const char* name, std::size_t n);
   void emit_count(const char* name, std::size_t n, Feature feature);
@@ -107,11 +159,18 @@ class SceneBaker {
   std::vector<dvec4> bvh_keys_;     // per leaf: its objects' places in the flat loops' order
   std::vector<int> used_textures_;  // scene texture index per sampler slot
   std::size_t longest_table_ = 0;
+  bool data_mode_ = false;       // the tables are rows of the data texture
+  std::size_t data_texels_ = 0;  // texels the tables take so far
+  std::size_t data_rows_line_ = 0;
+  std::vector<float> data_;  // their numbers, four per texel
+  std::string error_;
+  SourceLoc error_loc_;
 };
 
 void SceneBaker::emit_table(const Table& t) {
   if (t.rows.empty()) return;
   longest_table_ = std::max(longest_table_, t.rows.size());
+  if (data_mode_) return emit_data_table(t);
   const SourceLoc& at = t.rows.front().origin;
   if (options_.table_functions) {
     line(t.type + " " + t.name + "_at(int i) {", at);
@@ -126,6 +185,107 @@ void SceneBaker::emit_table(const Table& t) {
     line("  " + t.rows[i].text + (i + 1 < t.rows.size() ? "," : ");"), t.rows[i].origin);
   }
   line(t.type + " " + t.name + "_at(int i) { return " + t.name + "[i]; }", at);
+}
+
+// "texture" moves every table into the data texture, and so does "auto" past kMaxCodeObjects
+// bounded objects. The flat loops over 10^4 rows would be unusable, so the hierarchy comes
+// with it.
+void SceneBaker::choose_geometry() {
+  const SceneLayout& l = layout_;
+  const std::size_t bounded =
+      l.spheres.size() + l.moving.size() + l.discs.size() + l.triangles.size() + l.tori.size();
+  const Geometry mode = scene_.geometry.value;
+  data_mode_ = mode == Geometry::Texture || (mode == Geometry::Auto && bounded > kMaxCodeObjects);
+  if (!data_mode_) return;
+  const SourceLoc at = or_scene(scene_.geometry.loc);
+  if (scene_.acceleration.value == Acceleration::None) {
+    error_loc_ = or_scene(scene_.acceleration.loc);
+    error_ = "geometry in a texture needs the BVH, and acceleration is \"none\" (" +
+             std::to_string(bounded) + " bounded objects; up to " +
+             std::to_string(kMaxCodeObjects) + " stay in the code)";
+    return;
+  }
+  if (options_.mediump) {
+    error_loc_ = at;
+    error_ = "geometry in a texture needs highp to address it; a mediump variant cannot";
+    return;
+  }
+  line("uniform sampler2D sb_data;", at);
+  line("const float SB_DATA_W = " + std::to_string(kDataTextureWidth) + ".0;", at);
+  data_rows_line_ = lines_.size();
+  line("", at);  // SB_DATA_H, once the tables' size is known (finish_data_texture)
+  line("vec4 sb_data_at(int i) {", at);
+  line("  float f = float(i);", at);
+  line("  float y = floor(f / SB_DATA_W);", at);
+  line(
+      "  return texture(sb_data, vec2((f - y * SB_DATA_W + 0.5) / SB_DATA_W, "
+      "(y + 0.5) / SB_DATA_H));",
+      at);
+  line("}", at);
+}
+
+// NAME_at(i) reads the table's rows from the texture: one texel per row, three for a mat3.
+void SceneBaker::emit_data_table(const Table& t) {
+  const SourceLoc& at = t.rows.front().origin;
+  const int texels = texels_per_row(t.type);
+  const std::size_t numbers = numbers_per_row(t.type);
+  const std::string base = std::to_string(data_texels_);
+  for (const SourceLine& row : t.rows) {
+    std::vector<float> v = literal_numbers(row.text);
+    v.resize(numbers, 0.0f);
+    if (t.type == "mat3") {
+      for (int c = 0; c < 3; ++c) {
+        data_.insert(data_.end(), v.begin() + 3 * c, v.begin() + 3 * c + 3);
+        data_.push_back(0.0f);
+      }
+    } else {
+      v.resize(static_cast<std::size_t>(texels) * 4, 0.0f);
+      data_.insert(data_.end(), v.begin(), v.end());
+    }
+  }
+  data_texels_ += t.rows.size() * static_cast<std::size_t>(texels);
+  const std::string head = t.type + " " + t.name + "_at(int i) { ";
+  if (t.type == "mat3") {
+    line(head + "int k = " + base + " + 3 * i; return mat3(sb_data_at(k).xyz, " +
+             "sb_data_at(k + 1).xyz, sb_data_at(k + 2).xyz); }",
+         at);
+  } else if (t.type == "mat4") {
+    line(head + "int k = " + base + " + 4 * i; return mat4(sb_data_at(k), sb_data_at(k + 1), " +
+             "sb_data_at(k + 2), sb_data_at(k + 3)); }",
+         at);
+  } else {
+    static const std::pair<const char*, const char*> kRead[] = {
+        {"vec4", ""}, {"vec3", ".xyz"}, {"vec2", ".xy"}, {"float", ".x"}};
+    std::string read = "int(sb_data_at(" + base + " + i).x)";  // int
+    for (const auto& [type, swizzle] : kRead) {
+      if (t.type == type) read = "sb_data_at(" + base + " + i)" + swizzle;
+    }
+    line(head + "return " + read + "; }", at);
+  }
+}
+
+// The texture's size (rows: a power of two, so that every coordinate is exact) and its sampler.
+void SceneBaker::finish_data_texture() {
+  if (!data_mode_ || !error_.empty()) return;
+  const std::size_t w = kDataTextureWidth;
+  std::size_t rows = 1;
+  while (rows * w < data_texels_) rows *= 2;
+  if (rows > static_cast<std::size_t>(kMaxDataTextureRows)) {
+    error_loc_ = or_scene(scene_.geometry.loc);
+    error_ = "the scene's tables need " + std::to_string(data_texels_) +
+             " texels, more than the data texture's " + std::to_string(w) + "x" +
+             std::to_string(kMaxDataTextureRows);
+    return;
+  }
+  lines_[data_rows_line_].text = "const float SB_DATA_H = " + std::to_string(rows) + ".0;";
+  DataTexture& d = out_.data;
+  d.uniform = "sb_data";
+  d.unit = static_cast<int>(out_.samplers.size());
+  d.width = static_cast<int>(w);
+  d.height = static_cast<int>(rows);
+  d.rgba = std::move(data_);
+  d.rgba.resize(w * rows * 4, 0.0f);
+  out_.uniforms.push_back({d.uniform, "sampler2D", "data"});
 }
 
 // Rows lo..hi-1 as comparisons: halves while more than four rows remain, then a short chain.
@@ -295,7 +455,7 @@ void SceneBaker::choose_acceleration() {
     // (pro) it underrates the leaves, and with a torus in the hierarchy every leaf pays the
     // quartic: pro measured 3.5x slower through the BVH, so "auto" keeps such scenes flat.
     bool torus_in_leaves = present[kTorus];
-    if (mode == Acceleration::Bvh ||
+    if (mode == Acceleration::Bvh || data_mode_ ||
         (!torus_in_leaves && bvh_pays_off(tree, prims.size(), flat_cost))) {
       reorder_for(tree, prims);
       bvh_ = std::move(tree);
@@ -581,6 +741,7 @@ std::vector<SourceLine> SceneBaker::generate() {
   line("uniform vec3 u_eye;", scene_.camera.loc);
   out_.uniforms.push_back({"u_eye", "vec3", "camera"});
   emit_settings();
+  choose_geometry();
   choose_acceleration();
   emit_counts();
   if (features_.has(Feature::kMoving)) {
@@ -594,6 +755,7 @@ std::vector<SourceLine> SceneBaker::generate() {
   emit_lights_and_glow();
   emit_textures();
   emit_color_mode();
+  finish_data_texture();
   return lines_;
 }
 
@@ -618,6 +780,10 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
   const SceneLayout layout = layout_scene(scene);
   SceneBaker baker(scene, layout, options, out);
   std::vector<SourceLine> generated = baker.generate();
+  if (!baker.error().empty()) {
+    diags.error(baker.error_loc(), baker.error());
+    return std::nullopt;
+  }
   out.features = baker.features();
   out.trace_steps = layout.trace_steps;
   out.max_loop_trips = std::max(out.trace_steps, static_cast<int>(scene.lights.size()));

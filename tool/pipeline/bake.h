@@ -10,6 +10,7 @@
 #include "core/diagnostics.h"
 #include "pipeline/features.h"
 #include "pipeline/preprocess.h"
+#include "render/image.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -40,6 +41,9 @@ struct BakedShader {
   // size of the hierarchy it walks (0 when flat).
   std::string acceleration = "flat";
   int bvh_nodes = 0;
+  // The tables as rows of a float texture (the scene's "geometry" resolved to "texture");
+  // empty when they are constants in the code.
+  DataTexture data;
 };
 
 struct BakeOptions {

@@ -28,6 +28,9 @@ struct Job {
   std::optional<CompiledVariant> result;
   bool from_cache = false;
   Diagnostics diags;
+  // The data texture's file, where the bake made one: its bytes and manifest entry.
+  std::string data_bytes;
+  ManifestFile data_file;
 };
 
 std::string variant_name(const Scene& scene, Target target) {
@@ -76,6 +79,19 @@ const TextureDef& texture_def(const Scene& scene, const std::string& name) {
     if (t.name == name) return t;
   }
   return scene.textures.at(0);  // the baker only samples textures the scene defines
+}
+
+// The data textures' files, named by their content so that the targets that bake the same
+// tables share one: "data/lattice-0123456789abcdef.rgba32f".
+void name_data_files(std::vector<Job>& jobs) {
+  for (Job& job : jobs) {
+    const DataTexture& d = job.result->baked.data;
+    if (d.empty()) continue;
+    job.data_bytes = data_texture_bytes(d.rgba);
+    const std::string sha = sha256_hex(job.data_bytes);
+    job.data_file = {"data/" + job.scene->name + "-" + sha.substr(0, 16) + ".rgba32f", sha,
+                     job.data_bytes.size()};
+  }
 }
 
 // "lite-glsl330.spirv.frag.txt" for the stage "spirv.txt".
@@ -128,6 +144,7 @@ bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diag
     for (const auto& s : job.result->baked.samplers) {
       files.push_back(options.output_dir / texture_file(texture_def(*job.scene, s.texture)));
     }
+    if (!job.data_bytes.empty()) files.push_back(options.output_dir / job.data_file.path);
     if (options.dump_dir.empty()) continue;
     for (const auto& [stage, text] : job.result->intermediates) {
       files.push_back(dump_file(options.dump_dir, name, stage, "vert"));
@@ -181,6 +198,26 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs:
       }
       out[job.scene][s.texture] = written[rel];
     }
+  }
+  return true;
+}
+
+bool write_data_textures(const std::vector<Job>& jobs, const fs::path& dir, nlohmann::json& listing,
+                         Diagnostics& diags) {
+  std::set<std::string> written;
+  for (const Job& job : jobs) {
+    const ManifestFile& f = job.data_file;
+    if (job.data_bytes.empty() || !written.insert(f.path).second) continue;
+    std::string error;
+    if (!make_output_dir(dir / "data", &error)) return fail_on(dir / f.path, error, diags);
+    if (!write_output(dir / f.path, job.data_bytes, diags)) return false;
+    const DataTexture& d = job.result->baked.data;
+    listing.push_back({{"path", f.path},
+                       {"sha256", f.sha256},
+                       {"bytes", f.bytes},
+                       {"format", "rgba32f"},
+                       {"width", d.width},
+                       {"height", d.height}});
   }
   return true;
 }
@@ -295,7 +332,9 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     diags.append(job.diags);
     ok = ok && job.result.has_value();
   }
-  if (!ok || !check_files(jobs, options, diags)) return std::nullopt;
+  if (!ok) return std::nullopt;
+  name_data_files(jobs);
+  if (!check_files(jobs, options, diags)) return std::nullopt;
   std::string error;
   if (!make_output_dir(options.output_dir, &error) ||
       (manifest.has_parent_path() && !make_output_dir(manifest.parent_path(), &error))) {
@@ -305,7 +344,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
   if (!write_textures(jobs, options.output_dir, options.cache_dir, textures, texture_listing,
-                      diags)) {
+                      diags) ||
+      !write_data_textures(jobs, options.output_dir, texture_listing, diags)) {
     return std::nullopt;
   }
   BuildResult result;
@@ -322,8 +362,9 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     if (!options.dump_dir.empty() && !write_dumps(job, name, options.dump_dir, diags)) {
       return std::nullopt;
     }
-    entries.push_back(
-        manifest_variant_entry(name, *job.scene, *job.request, v, vert, frag, textures[job.scene]));
+    entries.push_back(manifest_variant_entry(name, *job.scene, *job.request, v, vert, frag,
+                                             textures[job.scene],
+                                             job.data_bytes.empty() ? nullptr : &job.data_file));
     result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
   }
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {

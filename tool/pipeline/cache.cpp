@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bumped when an entry's layout or the key's material changes.
-constexpr const char* kCacheFormat = "shaderbake-cache-2";
+constexpr const char* kCacheFormat = "shaderbake-cache-3";
 
 bool is_compiler_library(const std::string& path) {
   std::string base = fs::path(path).filename().string();
@@ -87,7 +87,10 @@ nlohmann::json baked_summary(const BakedShader& b) {
           {"trace_steps", b.trace_steps},
           {"max_loop_trips", b.max_loop_trips},
           {"acceleration", b.acceleration},
-          {"bvh_nodes", b.bvh_nodes}};
+          {"bvh_nodes", b.bvh_nodes},
+          {"data", b.data.empty() ? nlohmann::json(nullptr)
+                                  : nlohmann::json({b.data.uniform, b.data.unit, b.data.width,
+                                                    b.data.height})}};
 }
 
 // The inverse of baked_summary, for an entry whose check already passed (so well formed).
@@ -105,6 +108,12 @@ bool restore_summary(const nlohmann::json& j, BakedShader* b) {
     b->max_loop_trips = j.at("max_loop_trips");
     b->acceleration = j.at("acceleration");
     b->bvh_nodes = j.at("bvh_nodes");
+    if (const auto& d = j.at("data"); !d.is_null()) {
+      b->data.uniform = d.at(0);
+      b->data.unit = d.at(1);
+      b->data.width = d.at(2);
+      b->data.height = d.at(3);
+    }
   } catch (const nlohmann::json::exception&) {
     return false;
   }
@@ -116,9 +125,9 @@ bool restore_summary(const nlohmann::json& j, BakedShader* b) {
 // undo, so a hit reads a 200 KB shader without parsing it.
 std::string entry_check(const std::string& key, const std::string& vertex,
                         const std::string& fragment, const std::string& logs,
-                        const nlohmann::json& summary) {
+                        const std::string& data, const nlohmann::json& summary) {
   return sha256_hex(key + "\n" + sha256_hex(vertex) + sha256_hex(fragment) + sha256_hex(logs) +
-                    summary.dump());
+                    sha256_hex(data) + summary.dump());
 }
 
 // The entry for `key`, when it is whole and its contents are what it says.
@@ -137,11 +146,11 @@ std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string
   CompiledVariant v;
   try {
     if (head.at("key") != key) return std::nullopt;
-    std::size_t sizes[3] = {};
-    const char* fields[3] = {"vertex", "fragment", "driver_logs"};
+    std::size_t sizes[4] = {};
+    const char* fields[4] = {"vertex", "fragment", "driver_logs", "data"};
     const std::size_t at = line2 + 1;
     std::size_t rest = text->size() - at;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 4; ++i) {
       const auto& n = head.at(fields[i]);
       if (!n.is_number_unsigned() || n.get<std::uint64_t>() > rest) return std::nullopt;
       sizes[i] = n.get<std::size_t>();
@@ -150,11 +159,14 @@ std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string
     if (rest != 0) return std::nullopt;
     v.vertex = text->substr(at, sizes[0]);
     v.fragment = text->substr(at + sizes[0], sizes[1]);
-    v.validation.driver_logs = text->substr(at + sizes[0] + sizes[1]);
+    v.validation.driver_logs = text->substr(at + sizes[0] + sizes[1], sizes[2]);
+    const std::string data = text->substr(at + sizes[0] + sizes[1] + sizes[2]);
     const nlohmann::json& summary = head.at("baked");
     if (head.at("check") !=
-            entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, summary) ||
-        !restore_summary(summary, &v.baked)) {
+            entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, data, summary) ||
+        !restore_summary(summary, &v.baked) || !data_texture_floats(data, &v.baked.data.rgba) ||
+        v.baked.data.rgba.size() !=
+            static_cast<std::size_t>(v.baked.data.width) * v.baked.data.height * 4) {
       return std::nullopt;
     }
   } catch (const nlohmann::json::exception&) {
@@ -176,16 +188,18 @@ bool write_entry(const fs::path& path, const std::string& text, std::string* err
 bool store_entry(const fs::path& dir, const std::string& key, const CompiledVariant& v,
                  std::string* error) {
   nlohmann::json summary = baked_summary(v.baked);
+  const std::string data = data_texture_bytes(v.baked.data.rgba);
   nlohmann::json head = {
       {"key", key},
       {"vertex", v.vertex.size()},
       {"fragment", v.fragment.size()},
       {"driver_logs", v.validation.driver_logs.size()},
+      {"data", data.size()},
       {"baked", summary},
-      {"check", entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, summary)}};
+      {"check", entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, data, summary)}};
   return write_entry(entry_path(dir, key, ".entry"),
                      std::string(kCacheFormat) + "\n" + head.dump() + "\n" + v.vertex + v.fragment +
-                         v.validation.driver_logs,
+                         v.validation.driver_logs + data,
                      error);
 }
 

@@ -71,9 +71,16 @@ nlohmann::json views_json(const Scene& scene) {
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene,
                                       const VariantRequest& request, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
-                                      const std::map<std::string, ManifestFile>& textures) {
+                                      const std::map<std::string, ManifestFile>& textures,
+                                      const ManifestFile* data) {
   const TargetInfo& info = target_info(request.target);
   const bool force_mediump = request.force_mediump;
+  // A data texture needs float textures, and highp to address its texels.
+  const bool has_data = data != nullptr && !v.baked.data.empty();
+  nlohmann::json extensions = nlohmann::json::array();
+  if (has_data && *info.float_texture_extension != '\0') {
+    extensions.push_back(info.float_texture_extension);
+  }
   nlohmann::json uniforms = nlohmann::json::array();
   for (const auto& u : v.baked.uniforms) {
     if (u.type != "sampler2D")
@@ -86,6 +93,12 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
                         {"texture", s.texture},
                         {"file", textures.at(s.texture).path}});
   }
+  if (has_data) {
+    samplers.push_back({{"name", v.baked.data.uniform},
+                        {"unit", v.baked.data.unit},
+                        {"texture", "data"},
+                        {"file", data->path}});
+  }
   char version[16];
   std::snprintf(version, sizeof version, "%d.%d", info.api_major, info.api_minor);
   return {{"name", name},
@@ -95,8 +108,9 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
            {{"api", info.api},
             {"version", version},
             {"glsl", info.version},
-            {"extensions", nlohmann::json::array()},
+            {"extensions", extensions},
             {"fragment_precision", !info.precision_block ? "default"
+                                   : has_data            ? "highp"
                                    : force_mediump
                                        ? "mediump"
                                        : "highp when GL_FRAGMENT_PRECISION_HIGH, else mediump"}}},

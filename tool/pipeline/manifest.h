@@ -23,11 +23,13 @@ struct ManifestFile {
 
 std::string sha256_hex(const std::string& data);
 
-// The entry of one variant, built as `request` asks (target and options).
+// The entry of one variant, built as `request` asks (target and options). `data` is the
+// written data texture where the bake made one (else null).
 nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scene,
                                       const VariantRequest& request, const CompiledVariant& v,
                                       const ManifestFile& vertex, const ManifestFile& fragment,
-                                      const std::map<std::string, ManifestFile>& textures);
+                                      const std::map<std::string, ManifestFile>& textures,
+                                      const ManifestFile* data);
 
 nlohmann::json manifest_document(const nlohmann::json& variants, const nlohmann::json& textures);
 

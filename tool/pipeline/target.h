@@ -48,6 +48,9 @@ struct TargetInfo {
   // Hosts may lack highp in fragment shaders (ES 1.00; ES 3.00 requires it): the report also
   // measures the variant compiled mediump, which is what such a host shows.
   bool mediump_hosts;
+  // The extension a host needs to sample a float (RGBA32F) data texture; "" where the version
+  // has them (GL 3.0, ES 3.00). The manifest lists it for variants whose geometry is a texture.
+  const char* float_texture_extension;
 };
 
 const TargetInfo& target_info(Target t);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -193,6 +194,27 @@ std::string format_diff(const ImageDiff& d) {
   std::snprintf(head, sizeof head, "rmse %.3f psnr %s dB max %d over(>%d) %.4f%% (", d.rmse, psnr,
                 d.max_diff, d.threshold, d.share_over * 100);
   return head + group_thousands(d.pixels_over) + " of " + group_thousands(d.pixels) + " px)";
+}
+
+std::string data_texture_bytes(const std::vector<float>& rgba) {
+  std::string bytes(rgba.size() * 4, '\0');
+  for (std::size_t i = 0; i < rgba.size(); ++i) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &rgba[i], 4);
+    for (int b = 0; b < 4; ++b) bytes[i * 4 + b] = static_cast<char>((bits >> (8 * b)) & 0xff);
+  }
+  return bytes;
+}
+
+bool data_texture_floats(const std::string& bytes, std::vector<float>* rgba) {
+  if (bytes.size() % 4 != 0) return false;
+  rgba->resize(bytes.size() / 4);
+  for (std::size_t i = 0; i < rgba->size(); ++i) {
+    std::uint32_t bits = 0;
+    for (int b = 3; b >= 0; --b) bits = (bits << 8) | static_cast<unsigned char>(bytes[i * 4 + b]);
+    std::memcpy(&(*rgba)[i], &bits, 4);
+  }
+  return true;
 }
 
 }  // namespace sb

@@ -16,6 +16,22 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
+// A float RGBA texture that holds the baked scene's tables (geometry "texture"): the shader
+// reads texel i at ((i mod width) + 0.5, (i div width) + 0.5), nearest, no mipmaps. Row 0 first.
+struct DataTexture {
+  std::string uniform;  // the sampler in the shader, "sb_data"; empty: the scene has none
+  int unit = 0;         // the texture unit, after the scene's own textures
+  int width = 0;
+  int height = 0;
+  std::vector<float> rgba;  // width * height * 4
+  bool empty() const { return uniform.empty(); }
+};
+
+// The floats as the file holds them: little-endian, row 0 first (what GL and WebGL upload).
+std::string data_texture_bytes(const std::vector<float>& rgba);
+// The inverse; false when the size is not a whole number of floats.
+bool data_texture_floats(const std::string& bytes, std::vector<float>* rgba);
+
 // Writes a PNG atomically: to a temporary file in the same directory, then
 // std::filesystem::rename, so readers never see a half-written file. On failure returns false,
 // sets *error (when error is not null), and leaves no file behind.

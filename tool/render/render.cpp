@@ -92,7 +92,8 @@ using ReadFn = std::function<std::vector<std::uint8_t>()>;
 // viewport.
 bool prepare(const sbrt::GlApi& gl, const RenderRequest& request, SceneProgram* p,
              double* compile_ms, std::string* log, Diagnostics& diags) {
-  ProgramSources sources{request.vertex.str(), request.fragment.str(), &request.fragment};
+  ProgramSources sources{request.vertex.str(), request.fragment.str(), &request.fragment,
+                         request.data};
   const std::vector<Image> textures = generate_scene_textures(*request.scene);
   if (!p->load(sources, *request.scene, textures, compile_ms, log, diags)) return false;
   if (!p->create_quad(diags)) return false;
@@ -240,6 +241,10 @@ bool SceneProgram::load(const ProgramSources& sources, const Scene& scene,
     const Image& image = textures[i];
     uploads.push_back(
         {"t_" + scene.textures[i].name, image.width, image.height, image.rgba.data()});
+  }
+  if (sources.data && !sources.data->empty()) {
+    const DataTexture& d = *sources.data;
+    uploads.push_back({d.uniform, d.width, d.height, nullptr, -1, d.rgba.data()});
   }
   textures_ = sbrt::upload_textures(gl_, program_, uploads);
   gl_.UseProgram(program_);

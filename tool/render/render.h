@@ -26,6 +26,7 @@ struct RenderRequest {
   double time = 0.0;
   std::map<std::string, int> settings;  // overrides of live settings: "cfg_depth" -> 3
   int frames = 1;                       // frames drawn after the first, for timing
+  const DataTexture* data = nullptr;    // the bake's data texture, where it made one
 };
 
 struct RenderResult {
@@ -83,6 +84,7 @@ sbrt::FrameState scene_frame_state(const Scene& scene, const CameraView& view,
 struct ProgramSources {
   std::string vertex, fragment;
   const SourceText* fragment_lines = nullptr;  // null: a rejection is reported as the raw log
+  const DataTexture* data = nullptr;           // uploaded with the scene's textures
 };
 
 // A scene's program with its GL objects in the current context, released together: the program

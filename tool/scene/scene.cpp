@@ -228,6 +228,7 @@ class SceneParser {
 
  private:
   void parse_acceleration(const Node& n);
+  void parse_geometry(const Node& n);
   void parse_camera(const Node& n, CameraView* view);
   void parse_settings(const Node& n);
   void parse_textures(const Node& n);
@@ -251,9 +252,9 @@ class SceneParser {
 std::optional<Scene> SceneParser::parse() {
   Node root{&doc_.root, ""};
   scene_.file = doc_.file;
-  if (!r_.expect_object(root,
-                        {"$schema", "name", "camera", "views", "settings", "textures", "materials",
-                         "lights", "objects", "sky", "ambient", "origin", "acceleration"})) {
+  if (!r_.expect_object(
+          root, {"$schema", "name", "camera", "views", "settings", "textures", "materials",
+                 "lights", "objects", "sky", "ambient", "origin", "acceleration", "geometry"})) {
     if (!root.value->is_object()) return std::nullopt;
   }
   if (r_.read_string(root, "name", &scene_.name, true) && !is_scene_name(scene_.name)) {
@@ -299,6 +300,7 @@ std::optional<Scene> SceneParser::parse() {
   }
   set_origin(scene_, origin);
   if (auto n = r_.field(root, "acceleration", false)) parse_acceleration(*n);
+  if (auto n = r_.field(root, "geometry", false)) parse_geometry(*n);
   return scene_;
 }
 
@@ -313,6 +315,19 @@ void SceneParser::parse_acceleration(const Node& n) {
     }
   }
   r_.fail(n.pointer, "acceleration must be \"auto\", \"bvh\" or \"none\"");
+}
+
+void SceneParser::parse_geometry(const Node& n) {
+  static const std::pair<const char*, Geometry> kNames[] = {
+      {"auto", Geometry::Auto}, {"code", Geometry::Code}, {"texture", Geometry::Texture}};
+  scene_.geometry.loc = r_.loc(n);
+  for (const auto& [name, value] : kNames) {
+    if (n.value->is_string() && *n.value == name) {
+      scene_.geometry.value = value;
+      return;
+    }
+  }
+  r_.fail(n.pointer, "geometry must be \"auto\", \"code\" or \"texture\"");
 }
 
 void SceneParser::parse_camera(const Node& n, CameraView* view) {

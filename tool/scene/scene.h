@@ -19,6 +19,9 @@ enum class ColorMode { RGB = 0, BRB = 1, BRR = 2, RBB = 3, GGR = 4 };
 // How the shader finds hits: a bounding volume hierarchy (scene/bvh.h), the flat loops over
 // every object, or whichever the baker's cost model expects to be faster.
 enum class Acceleration { Auto, Bvh, None };
+// Where the baked shader keeps its tables: as constants in the code, or as rows of a float
+// data texture (large scenes; docs/scene-format.md "Geometry").
+enum class Geometry { Auto, Code, Texture };
 
 std::string_view color_mode_name(ColorMode m);
 std::optional<ColorMode> color_mode_from_name(std::string_view name);
@@ -132,6 +135,7 @@ struct Scene {
   // "world" | [x, y, z] in the scene file).
   glm::dvec3 origin{0.0};
   Setting<Acceleration> acceleration{Acceleration::Auto, false, {}};
+  Setting<Geometry> geometry{Geometry::Auto, false, {}};
 
   const CameraView* find_view(std::string_view name) const;
 };
