@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The BVH's scaling table (issue 14): for each benchmark scene (bench/bvh_scenes.py) and for
-# lite and pro, flat loops against the baked BVH, per target: frame time (median of --frames),
-# first frame, compile time and fragment shader size, under OSMesa llvmpipe. Writes
-# bench/results/bvh.md.
+# lite and pro, flat loops against the baked BVH in constants ("bvh") and in a data texture
+# ("tex"), per target: frame time (median of --frames), first frame, compile time and fragment
+# shader size, under OSMesa llvmpipe (EGL GLES for the ES targets). Writes bench/results/bvh.md.
 # Usage: bash bench/bvh.sh [BUILD_DIR]   (env: TARGETS="glsl330 glsl100es", SCENES="...",
-#                                         SIZE=160x120, FRAMES=5, OUT=bench/results/bvh.md)
+#                                         MODES="flat bvh tex", SIZE=160x120, FRAMES=5,
+#                                         OUT=bench/results/bvh.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 sb="$build/tool/shaderbake"
 targets=${TARGETS:-"glsl330 glsl100es"}
 scenes=${SCENES:-"lite pro lattice100 lattice400 lattice1000 ico80 ico1280 ico5120"}
+modes=${MODES:-"flat bvh tex"}
 size=${SIZE:-160x120}
 frames=${FRAMES:-5}
 out=${OUT:-bench/results/bvh.md}
@@ -21,11 +23,12 @@ export MESA_SHADER_CACHE_DISABLE=true
 python3 bench/bvh_scenes.py "$work/scenes"
 # The shipped scenes with the choice forced both ways ($schema dropped: it is relative).
 for s in lite pro; do
-  for mode in flat bvh; do
+  for mode in flat bvh tex; do
     accel=$([ $mode = flat ] && echo none || echo bvh)
+    geometry=$([ $mode = tex ] && echo texture || echo code)
     python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("$schema",None);
-d["name"]=sys.argv[3]; d["acceleration"]=sys.argv[2]; print(json.dumps(d))' \
-      "variants/$s.json" "$accel" "$s-$mode" >"$work/scenes/$s-$mode.json"
+d["name"]=sys.argv[3]; d["acceleration"]=sys.argv[2]; d["geometry"]=sys.argv[4];
+print(json.dumps(d))' "variants/$s.json" "$accel" "$s-$mode" "$geometry" >"$work/scenes/$s-$mode.json"
   done
 done
 
@@ -42,7 +45,7 @@ done
 
 for s in $scenes; do
   for t in $targets; do
-    for mode in flat bvh; do
+    for mode in $modes; do
       name="$s-$mode"
       dir="$work/out/$name-$t"
       start=$(date +%s.%N)
@@ -61,11 +64,15 @@ for s in $scenes; do
       printf '| %s | %s | %s | %.2f | %s | %s | %s | %s |\n' "$s" "$t" "$mode" "$compile_s" \
         "$bytes" "$cl" "$ff" "$fr" >>"$out"
     done
-    # The two renders must be the same image (max difference 0).
-    if [ -f "$work/$s-flat-$t.png" ] && [ -f "$work/$s-bvh-$t.png" ]; then
-      same=$("$sb" compare "$work/$s-flat-$t.png" "$work/$s-bvh-$t.png" --threshold 0 2>&1 | tail -1)
-      echo "| $s | $t | flat vs bvh | $same | | | | |" >>"$out"
-    fi
+    # The renders against each other (max difference 0 expected between bvh and tex; flat
+    # and bvh may differ by the driver's fusing, README).
+    for pair in "flat bvh" "bvh tex"; do
+      set -- $pair
+      if [ -f "$work/$s-$1-$t.png" ] && [ -f "$work/$s-$2-$t.png" ]; then
+        same=$("$sb" compare "$work/$s-$1-$t.png" "$work/$s-$2-$t.png" --threshold 0 2>&1 | tail -1)
+        echo "| $s | $t | $1 vs $2 | $same | | | | |" >>"$out"
+      fi
+    done
   done
 done
 echo "wrote $out"

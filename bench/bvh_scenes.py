@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Benchmark scenes for the BVH (issue 14), kept out of the shipped variant matrix.
 
-bench/bvh_scenes.py OUT_DIR writes, for each scene, NAME-flat.json ("acceleration": "none")
-and NAME-bvh.json ("acceleration": "bvh"):
+bench/bvh_scenes.py OUT_DIR writes, for each scene, NAME-flat.json ("acceleration": "none"),
+NAME-bvh.json ("acceleration": "bvh", "geometry": "code": the hierarchy in constants) and
+NAME-tex.json ("geometry": "texture": the hierarchy and the tables in a data texture):
   lattice100, lattice400, lattice1000  10x10 lattices of spheres 1, 4 and 10 high (diffuse,
                                        mirror, glass) on a plane
   ico80, ico1280, ico5120              an icosahedron subdivided 1, 3 and 4 times (triangles)
@@ -75,9 +76,11 @@ def main():
     scenes = {f"lattice{100 * h}": lattice(h) for h in (1, 4, 10)}
     scenes.update({f"ico{20 * 4 ** k}": icosphere(k) for k in (1, 3, 4)})
     for name, (objects, camera) in scenes.items():
-        for mode, accel in (("flat", "none"), ("bvh", "bvh")):
+        for mode, accel, geometry in (("flat", "none", "code"), ("bvh", "bvh", "code"),
+                                      ("tex", "bvh", "texture")):
             s = scene(f"{name}-{mode}", objects, camera)
             s["acceleration"] = accel
+            s["geometry"] = geometry
             (out / f"{name}-{mode}.json").write_text(json.dumps(s) + "\n")
 
 

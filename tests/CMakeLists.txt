@@ -72,8 +72,10 @@ endforeach()
 # runs the server in both builds.
 set(SB_WEB_DIR ${CMAKE_CURRENT_BINARY_DIR}/web)
 find_program(SB_NODE_EXECUTABLE node)
+# The WebGL variants: lite and pro, and grid (tests/web/scenes), whose geometry is a data
+# texture walked through its BVH.
 add_test(NAME web.variants
-  COMMAND shaderbake build lite-glsl100es lite-glsl300es pro-glsl100es pro-glsl300es
+  COMMAND shaderbake build --matrix ${CMAKE_CURRENT_SOURCE_DIR}/web/variants.json
           -o ${SB_WEB_DIR}/variants)
 set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900
   LABELS "web;browser")

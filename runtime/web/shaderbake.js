@@ -324,6 +324,17 @@ export class TracerRenderer extends EventTarget {
     if (!image) {
       const entry = (this.manifest.textures || []).find((t) => t.path === path);
       const bytes = await this.fetchChecked(path, entry);
+      if (entry && entry.format === 'rgba32f') {
+        // A data texture: the scene's tables as little-endian float32 texels, row 0 first.
+        const expected = entry.width * entry.height * 16;
+        if (bytes.byteLength !== expected) {
+          throw new Error(`${path}: ${bytes.byteLength} bytes, a ${entry.width}x${entry.height} ` +
+                          `rgba32f texture is ${expected}`);
+        }
+        image = {data: new Float32Array(bytes), width: entry.width, height: entry.height};
+        this.images.set(path, image);
+        return image;
+      }
       // Pixels exactly as stored: no colour-space conversion, no premultiplication, no flip
       // (row 0 is the image's top row, as the native upload_textures() uploads it).
       image = await createImageBitmap(new Blob([bytes], {type: 'image/png'}), {
@@ -390,6 +401,21 @@ export class TracerRenderer extends EventTarget {
     return {program, ms, log: logs.join('\n')};
   }
 
+  // Why this context cannot run `variant` ("" when it can): an extension the manifest names
+  // (WebGL spells them without "GL_"; WebGL 2 has float textures built in) or highp.
+  hostLacks(variant) {
+    const host = variant.host || {};
+    for (const ext of host.extensions || []) {
+      const name = ext.replace(/^GL_/, '');
+      const builtIn = this.webglVersion === 2 && name === 'OES_texture_float';
+      if (!builtIn && !this.gl.getExtension(name)) return `needs ${name}`;
+    }
+    if (host.fragment_precision === 'highp' && !this.fragmentHighp) {
+      return 'needs highp in fragment shaders (its geometry is a data texture)';
+    }
+    return '';
+  }
+
   // Creates every GL object: the first variant of the ranking (from `first`) that the browser
   // accepts, its textures and the quad. Returns false if the context was lost meanwhile.
   async buildGpu(first) {
@@ -398,6 +424,14 @@ export class TracerRenderer extends EventTarget {
     let compiled = null;
     for (let i = first; i < this.ranked.length && !chosen; ++i) {
       const variant = this.ranked[i];
+      const lacks = this.hostLacks(variant);
+      if (lacks) {
+        if (!this.rejected.some((r) => r.variant === variant.name)) {
+          this.rejected.push({variant: variant.name, reason: lacks});
+        }
+        this.log('warn', `${variant.name} passed over: ${lacks}`);
+        continue;
+      }
       try {
         const sources = await this.variantSources(variant);
         compiled = await this.compileVariant(variant, sources);
@@ -428,6 +462,22 @@ export class TracerRenderer extends EventTarget {
       const texture = gl.createTexture();
       gl.activeTexture(gl.TEXTURE0 + sampler.unit);
       gl.bindTexture(gl.TEXTURE_2D, texture);
+      if (image.data) {
+        // Read texel by texel: nearest, clamped, no mipmaps (float textures need no
+        // OES_texture_float_linear then).
+        const internal = this.webglVersion === 2 ? gl.RGBA32F : gl.RGBA;
+        gl.texImage2D(gl.TEXTURE_2D, 0, internal, image.width, image.height, 0, gl.RGBA, gl.FLOAT,
+                      image.data);
+        for (const [p, v] of [[gl.TEXTURE_MIN_FILTER, gl.NEAREST], [gl.TEXTURE_MAG_FILTER, gl.NEAREST],
+                              [gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE],
+                              [gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE]]) {
+          gl.texParameteri(gl.TEXTURE_2D, p, v);
+        }
+        const loc = gl.getUniformLocation(program, sampler.name);
+        if (loc !== null) gl.uniform1i(loc, sampler.unit);
+        textures.push(texture);
+        continue;
+      }
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, image);
       const pot = (n) => (n & (n - 1)) === 0;
       // WebGL 1 repeats only power-of-two textures; clamp others rather than sample black.

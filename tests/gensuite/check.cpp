@@ -46,10 +46,13 @@ struct Renderer {
   const std::vector<FrameSpec>& frames;
   std::string* error;
 
+  // `data`: the bake's data texture, where its geometry is one.
   std::vector<Image> render(const SourceText& vertex, const SourceText& fragment,
-                            ContextKind context, const std::string& what) const {
+                            ContextKind context, const std::string& what,
+                            const DataTexture* data = nullptr) const {
     RenderRequest r;
     r.scene = &scene;
+    r.data = data;
     r.vertex = vertex;
     r.fragment = fragment;
     r.width = options.width;
@@ -157,7 +160,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     return options.only.empty() || options.only == what;
   };
   std::vector<Image> master =
-      renderer.render(raw->vertex, raw->fragment, ContextKind::Osmesa, "raw master");
+      renderer.render(raw->vertex, raw->fragment, ContextKind::Osmesa, "raw master", &raw->data);
   if (master.empty()) return report;
 
   auto compare = [&](const std::vector<Image>& expected, const std::vector<Image>& actual,
@@ -213,6 +216,22 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     compare_shapes(*flat_baked, "bvh vs flat (raw)");
   }
 
+  // The tables in a data texture against in the code (both walk the hierarchy): the same
+  // float32 values, read through texture() instead of from constants, and the same arithmetic
+  // on them, so the same pixels are owed.
+  if (raw->acceleration == "bvh" && raw->data.empty() && wanted("texture vs code (raw)")) {
+    Scene in_texture = scene;
+    in_texture.geometry.value = Geometry::Texture;
+    auto tex = bake_scene(in_texture, BakeOptions{options.shader_dir}, diags);
+    if (!tex) {
+      report.error = "bake (texture): " + format_diagnostics(diags);
+      return report;
+    }
+    compare(master,
+            renderer.render(tex->vertex, tex->fragment, ContextKind::Osmesa, "texture", &tex->data),
+            "texture vs code (raw)", Owed::Identical);
+  }
+
   struct Job {
     Target target;
     OptLevel opt;
@@ -253,10 +272,10 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     if (own_bake) {
       if (job.opt == OptLevel::Speed) compare_shapes(v->baked, bake_what);
       baked = renderer.render(v->baked.vertex, v->baked.fragment, ContextKind::Osmesa,
-                              name + "'s bake");
+                              name + "'s bake", &v->baked.data);
     }
-    std::vector<Image> images =
-        renderer.render(text(v->vertex), text(v->fragment), ContextKind::Osmesa, name);
+    std::vector<Image> images = renderer.render(text(v->vertex), text(v->fragment),
+                                                ContextKind::Osmesa, name, &v->baked.data);
     if (images.empty()) return report;
     // GLSL ES 1.00's pipeline must unroll loops (no dynamic indexing), at every --opt level:
     // another shape of the code, which the driver may round differently (seed 101: one pixel,
@@ -270,7 +289,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     }
     if (egl) {
       std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
-                                               ContextKind::EglGles3, name + " (EGL)");
+                                               ContextKind::EglGles3, name + " (EGL)",
+                                               &v->baked.data);
       if (egl.empty()) return report;
       compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Identical);
     }

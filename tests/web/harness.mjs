@@ -40,11 +40,17 @@ export async function shaderbake(args, options = {}) {
 }
 
 // Renders one compiled variant under OSMesa: the reference a browser frame must match.
+// A scene's file: the web tests' own (tests/web/scenes) or a shipped one (variants/).
+export function sceneFile(scene) {
+  const own = path.join(SOURCE_DIR, 'tests', 'web', 'scenes', `${scene}.json`);
+  return fs.existsSync(own) ? own : path.join(SOURCE_DIR, 'variants', `${scene}.json`);
+}
+
 export async function renderOsmesa(variantsDir, variant, scene, size, view, out, sets = []) {
   const args = [
     'render', path.join(variantsDir, `${variant}.frag`), '--vertex',
     path.join(variantsDir, `${variant}.vert`), '--scene',
-    path.join(SOURCE_DIR, 'variants', `${scene}.json`), '--size', size, '--view', view, '-o', out
+    sceneFile(scene), '--size', size, '--view', view, '-o', out
   ];
   for (const s of sets) args.push('--set', s);
   await shaderbake(args);

@@ -27,6 +27,10 @@ const CASES = [
   {scene: 'lite', webgl: 1, variant: 'lite-glsl100es', timedFrames: 3},
   {scene: 'pro', webgl: 2, variant: 'pro-glsl300es', timedFrames: 2},
   {scene: 'pro', webgl: 1, variant: 'pro-glsl100es', timedFrames: 1},
+  // 144 spheres and 12 triangles in a data texture, walked through the BVH (WebGL 1 through
+  // OES_texture_float).
+  {scene: 'grid', webgl: 2, variant: 'grid-glsl300es', timedFrames: 2},
+  {scene: 'grid', webgl: 1, variant: 'grid-glsl100es', timedFrames: 2},
 ];
 
 let server;

@@ -62,6 +62,14 @@ int run_render(const RenderArgs& a) {
   auto vert = read_file(vertex_path, &error);
   if (!vert) return ctx.fail(error);
   request.vertex = load_mapped_source(vertex_path, *vert, std::nullopt);
+  // A shader whose geometry is a data texture reads the scene's tables from it: the bake
+  // makes the same texture for every target, so it is baked again here.
+  std::optional<BakedShader> baked;
+  if (frag->find("sb_data") != std::string::npos) {
+    baked = bake_scene(*scene, BakeOptions{default_shader_dir()}, ctx.diags);
+    if (!baked) return ctx.fail("");
+    request.data = &baked->data;
+  }
   auto result = render_osmesa(request, ctx.diags);
   if (!result) return ctx.fail("");
   if (!write_png_atomic(a.output, result->image, &error)) return ctx.fail(error);
