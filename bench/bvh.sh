@@ -47,6 +47,7 @@ for s in $scenes; do
   for t in $targets; do
     for mode in $modes; do
       name="$s-$mode"
+      [ -f "$work/scenes/$name.json" ] || continue  # soup100k: tex only
       dir="$work/out/$name-$t"
       start=$(date +%s.%N)
       if ! "$sb" compile --scene "$work/scenes/$name.json" --target "$t" -o "$dir" \

@@ -7,10 +7,13 @@ NAME-tex.json ("geometry": "texture": the hierarchy and the tables in a data tex
   lattice100, lattice400, lattice1000  10x10 lattices of spheres 1, 4 and 10 high (diffuse,
                                        mirror, glass) on a plane
   ico80, ico1280, ico5120              an icosahedron subdivided 1, 3 and 4 times (triangles)
+  soup100k                             100,000 seeded random small triangles (tex only: the
+                                       code cannot carry them)
 The scenes are the same on every run (no randomness), so results compare across runs.
 """
 import json
 import math
+import random
 import sys
 from pathlib import Path
 
@@ -68,6 +71,20 @@ def icosphere(subdivisions):
     return objects, {"position": [0, 3, 8], "target": [0, 2, 0]}
 
 
+def soup(count, seed):
+    rng = random.Random(seed)
+    objects = []
+    for i in range(count):
+        x, y, z = rng.uniform(-6, 6), rng.uniform(0.2, 4.5), rng.uniform(-6, 6)
+        s = rng.uniform(0.05, 0.25)
+        objects.append({"type": "triangle",
+                        "vertices": [[round(x, 4), round(y, 4), round(z, 4)],
+                                     [round(x + s, 4), round(y, 4), round(z, 4)],
+                                     [round(x, 4), round(y + s, 4), round(z + s, 4)]],
+                        "material": ("red", "blue", "mirror")[i % 3]})
+    return objects, {"position": [0, 3, 12], "target": [0, 2, 0]}
+
+
 def main():
     if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
         sys.exit("usage: bench/bvh_scenes.py OUT_DIR")
@@ -82,6 +99,10 @@ def main():
             s["acceleration"] = accel
             s["geometry"] = geometry
             (out / f"{name}-{mode}.json").write_text(json.dumps(s) + "\n")
+    objects, camera = soup(100000, 14)
+    s = scene("soup100k-tex", objects, camera)
+    s["geometry"] = "texture"
+    (out / "soup100k-tex.json").write_text(json.dumps(s) + "\n")
 
 
 if __name__ == "__main__":

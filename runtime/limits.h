@@ -11,9 +11,10 @@ namespace sbrt {
 inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;
 // Arrays and objects inside one another in a JSON document (a scene nests 5 deep, a manifest 6).
 inline constexpr int kMaxJsonDepth = 64;
-// Values (numbers, strings, arrays, ...) in one JSON document: 16384 triangles are about 270k.
-// Without it a 64 MiB file of zeros took about 10 GB to parse with positions.
-inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 20;
+// Values (numbers, strings, arrays, ...) in one JSON document: 100k triangles are about 1.65M
+// (a scene at the limit parses in about 2 s, about 400 MB). Without it a 64 MiB file of zeros
+// took about 10 GB to parse with positions.
+inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 21;
 // Bytes of a value's JSON pointer ("/materials/NAME/albedo/0"), that is of the member names on
 // its path: each value's position is kept under its pointer.
 inline constexpr std::size_t kMaxJsonPointerBytes = 256;

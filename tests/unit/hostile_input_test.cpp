@@ -148,7 +148,7 @@ TEST(HostileParse, ValuesAreLimited) {
   // Value number kMaxJsonValues + 1 is the array's element kMaxJsonValues - 2 (the object and
   // the array count too), at column 14 + 2 * (kMaxJsonValues - 2).
   expect_at(diags.all()[0], 1, 14 + 2 * static_cast<int>(sb::kMaxJsonValues - 2),
-            "more values than the limit of 1048576");
+            "more values than the limit of " + std::to_string(sb::kMaxJsonValues));
 }
 
 // Each value's position is kept under its JSON pointer: a long member name above many values

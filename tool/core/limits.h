@@ -18,9 +18,9 @@ using sbrt::kMaxJsonDepth;
 using sbrt::kMaxJsonPointerBytes;
 using sbrt::kMaxJsonValues;
 using sbrt::kMaxVariants;
-// Objects in a scene: the BVH benchmark's largest scene has 5120; 100k took minutes to bake
-// and compile before any refusal.
-inline constexpr std::size_t kMaxObjects = 16384;
+// Objects in a scene: past 1024 their tables go into a data texture, whose 1024x2048 texels
+// hold about 400k triangles with their hierarchy; 131072 (2^17) keeps a bake within seconds.
+inline constexpr std::size_t kMaxObjects = std::size_t{1} << 17;
 // The data texture that holds a large scene's tables (geometry "texture"): its width, and its
 // most rows, 2048, the smallest GL_MAX_TEXTURE_SIZE that OpenGL ES 3.00 promises. Two million
 // texels: about 400k triangles with their hierarchy.
