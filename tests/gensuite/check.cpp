@@ -288,9 +288,9 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
       glsl330_images = images;
     }
     if (egl) {
-      std::vector<Image> egl = renderer.render(text(v->vertex), text(v->fragment),
-                                               ContextKind::EglGles3, name + " (EGL)",
-                                               &v->baked.data);
+      std::vector<Image> egl =
+          renderer.render(text(v->vertex), text(v->fragment), ContextKind::EglGles3,
+                          name + " (EGL)", &v->baked.data);
       if (egl.empty()) return report;
       compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Identical);
     }
