@@ -138,18 +138,25 @@ bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string
   return true;
 }
 
-bool write_png_atomic(const fs::path& path, int width, int height, const std::uint8_t* rgba,
-                      std::string* error) {
-  // Encoding into memory first means a failed encode never touches the file system.
+std::optional<std::string> encode_png(int width, int height, const std::uint8_t* rgba) {
   std::vector<std::uint8_t> png;
   if (rgba == nullptr ||
       stbi_write_png_to_func(append_bytes, &png, width, height, 4, rgba, width * 4) == 0 ||
       png.empty()) {
+    return std::nullopt;
+  }
+  return std::string(reinterpret_cast<const char*>(png.data()), png.size());
+}
+
+bool write_png_atomic(const fs::path& path, int width, int height, const std::uint8_t* rgba,
+                      std::string* error) {
+  // Encoding into memory first means a failed encode never touches the file system.
+  const auto png = encode_png(width, height, rgba);
+  if (!png) {
     set_error(error, "PNG encoding failed");
     return false;
   }
-  return write_file_atomic(
-      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), error);
+  return write_file_atomic(path, *png, error);
 }
 
 }  // namespace sbrt

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,9 @@ bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes
 // this host, this process and random bits, so that writers on machines sharing a folder never
 // pick the same name. Each call gives a new name.
 std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
+// 8-bit RGBA, tightly packed, top row first, as PNG bytes; nullopt when encoding fails.
+std::optional<std::string> encode_png(int width, int height, const std::uint8_t* rgba);
 
 // 8-bit RGBA, tightly packed, top row first, as a PNG written atomically. The caller checks the
 // size (rgba holds width * height * 4 bytes).

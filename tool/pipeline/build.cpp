@@ -14,6 +14,7 @@
 #include "pipeline/manifest.h"
 #include "pipeline/spirv_compile.h"
 #include "render/image.h"
+#include "runtime/file_output.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -35,38 +36,6 @@ struct Job {
 
 std::string variant_name(const Scene& scene, Target target) {
   return scene.name + "-" + target_info(target).name;
-}
-
-void run_jobs(std::vector<Job>& jobs, const BuildOptions& options) {
-  int workers = options.jobs > 0
-                    ? options.jobs
-                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  initialize_glslang();
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      Job& job = jobs[i];
-      CompileOptions co;
-      co.target = job.request->target;
-      co.opt = job.request->opt;
-      co.force_mediump = job.request->force_mediump;
-      co.minify = job.request->minify;
-      co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
-      co.validation = options.validation;
-      co.keep_intermediates = !options.dump_dir.empty();
-      // The cache keeps outputs only; --dump needs every stage run.
-      job.result = options.cache_dir.empty() || co.keep_intermediates
-                       ? compile_variant(*job.scene, co, job.diags)
-                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
-                                                job.diags);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 1; i < std::min<int>(workers, static_cast<int>(jobs.size())); ++i) {
-    threads.emplace_back(work);
-  }
-  work();
-  for (auto& t : threads) t.join();
 }
 
 std::string texture_file(const TextureDef& def) {
@@ -92,6 +61,102 @@ void name_data_files(std::vector<Job>& jobs) {
     job.data_file = {"data/" + job.scene->name + "-" + sha.substr(0, 16) + ".rgba32f", sha,
                      job.data_bytes.size()};
   }
+}
+
+// A texture the build writes, made (or read from the cache) by a worker while the variants
+// compile: before, the six textures of lite and pro were generated one after another after
+// every compile, a third of the build.
+struct TextureTask {
+  const TextureDef* def = nullptr;
+  std::string file;   // texture_file(*def)
+  std::string bytes;  // the PNG
+  std::string sha256;
+  Diagnostics diags;
+};
+
+void make_texture(TextureTask& task, const fs::path& cache_dir) {
+  if (!cache_dir.empty()) {
+    if (auto bytes = load_cached_file(cache_dir, task.file, &task.sha256)) {
+      task.bytes = std::move(*bytes);
+      return;
+    }
+  }
+  const auto kind = texture_kind_from_name(task.def->generator);
+  const Image image = generate_texture(*kind, task.def->width, task.def->height);
+  auto png = sbrt::encode_png(image.width, image.height, image.rgba.data());
+  if (!png) {
+    task.diags.error(SourceLoc{}, "PNG encoding failed for " + task.file);
+    return;
+  }
+  task.bytes = std::move(*png);
+  task.sha256 = sha256_hex(task.bytes);
+  if (!cache_dir.empty()) store_cached_file(cache_dir, task.file, task.bytes, task.diags);
+}
+
+// The textures the scenes' variants sample, as a bake of each scene names them (a bake takes
+// a millisecond or two; the variants' own bakes say the same), largest first.
+std::vector<TextureTask> plan_textures(const std::vector<Job>& jobs, const BuildOptions& options) {
+  std::vector<TextureTask> tasks;
+  std::set<const Scene*> seen;
+  for (const Job& job : jobs) {
+    if (!seen.insert(job.scene).second) continue;
+    Diagnostics ignored;  // a scene that does not bake fails in its variants' jobs
+    BakeOptions bo{options.shader_dir.empty() ? default_shader_dir() : options.shader_dir};
+    auto baked = bake_scene(*job.scene, bo, ignored);
+    if (!baked) continue;
+    for (const auto& s : baked->samplers) {
+      const TextureDef& def = texture_def(*job.scene, s.texture);
+      const std::string file = texture_file(def);
+      if (!texture_kind_from_name(def.generator)) continue;
+      bool planned = false;
+      for (const auto& t : tasks) planned = planned || t.file == file;
+      if (!planned) tasks.push_back({&def, file, {}, {}, {}});
+    }
+  }
+  std::stable_sort(tasks.begin(), tasks.end(), [](const TextureTask& a, const TextureTask& b) {
+    return a.def->width * a.def->height > b.def->width * b.def->height;
+  });
+  return tasks;
+}
+
+// The textures and the variants on `options.jobs` threads (default one per core), textures
+// first: the largest take longer than most variants.
+void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
+              const BuildOptions& options) {
+  int workers = options.jobs > 0
+                    ? options.jobs
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  initialize_glslang();
+  std::atomic<std::size_t> next{0};
+  const std::size_t total = textures.size() + jobs.size();
+  auto work = [&] {
+    for (std::size_t i = next++; i < total; i = next++) {
+      if (i < textures.size()) {
+        make_texture(textures[i], options.cache_dir);
+        continue;
+      }
+      Job& job = jobs[i - textures.size()];
+      CompileOptions co;
+      co.target = job.request->target;
+      co.opt = job.request->opt;
+      co.force_mediump = job.request->force_mediump;
+      co.minify = job.request->minify;
+      co.shader_dir = options.shader_dir.empty() ? default_shader_dir() : options.shader_dir;
+      co.validation = options.validation;
+      co.keep_intermediates = !options.dump_dir.empty();
+      // The cache keeps outputs only; --dump needs every stage run.
+      job.result = options.cache_dir.empty() || co.keep_intermediates
+                       ? compile_variant(*job.scene, co, job.diags)
+                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
+                                                job.diags);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < std::min<int>(workers, static_cast<int>(total)); ++i) {
+    threads.emplace_back(work);
+  }
+  work();
+  for (auto& t : threads) t.join();
 }
 
 // "lite-glsl330.spirv.frag.txt" for the stage "spirv.txt".
@@ -164,9 +229,10 @@ bool write_output(const fs::path& path, const std::string& text, Diagnostics& di
   return fail_on(path, error, diags);
 }
 
-// Textures a set of variants samples, generated once each: name -> manifest file entry.
-// With a cache, a texture it holds is copied from it rather than generated.
-bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs::path& cache_dir,
+// Textures a set of variants samples, written once each: name -> manifest file entry. Their
+// bytes come from the workers (TextureTask); one they did not plan is made here.
+bool write_textures(const std::vector<Job>& jobs, std::vector<TextureTask>& tasks,
+                    const fs::path& dir, const fs::path& cache_dir,
                     std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
                     nlohmann::json& listing, Diagnostics& diags) {
   std::map<std::string, ManifestFile> written;  // file path -> entry
@@ -177,21 +243,18 @@ bool write_textures(const std::vector<Job>& jobs, const fs::path& dir, const fs:
       if (!written.count(rel)) {
         std::string error;
         if (!make_output_dir(dir / "textures", &error)) return fail_on(dir / rel, error, diags);
-        std::string sha256;
-        auto bytes = cache_dir.empty() ? std::nullopt : load_cached_file(cache_dir, rel, &sha256);
-        if (bytes && !write_output(dir / rel, *bytes, diags)) return false;
-        if (!bytes) {
-          auto kind = texture_kind_from_name(def->generator);
-          Image image = generate_texture(*kind, def->width, def->height);
-          if (!write_png_atomic(dir / rel, image, &error)) return fail_on(dir / rel, error, diags);
-          bytes = read_file(dir / rel, &error).value_or("");
-          sha256 = sha256_hex(*bytes);
-          if (!cache_dir.empty()) store_cached_file(cache_dir, rel, *bytes, diags);
+        TextureTask* task = nullptr;
+        for (auto& t : tasks) task = t.file == rel ? &t : task;
+        if (task == nullptr) {
+          task = &tasks.emplace_back(TextureTask{def, rel, {}, {}, {}});
+          make_texture(*task, cache_dir);
         }
-        written[rel] = ManifestFile{rel, sha256, bytes->size()};
+        diags.append(task->diags);
+        if (task->bytes.empty() || !write_output(dir / rel, task->bytes, diags)) return false;
+        written[rel] = ManifestFile{rel, task->sha256, task->bytes.size()};
         listing.push_back({{"path", rel},
-                           {"sha256", sha256},
-                           {"bytes", bytes->size()},
+                           {"sha256", task->sha256},
+                           {"bytes", task->bytes.size()},
                            {"generator", def->generator},
                            {"width", def->width},
                            {"height", def->height}});
@@ -326,7 +389,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     jobs[i].request = &requests[i];
     jobs[i].scene = &*scenes[requests[i].scene_file];
   }
-  run_jobs(jobs, options);
+  std::vector<TextureTask> texture_tasks = plan_textures(jobs, options);
+  run_jobs(jobs, texture_tasks, options);
   bool ok = true;
   for (Job& job : jobs) {
     diags.append(job.diags);
@@ -343,8 +407,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, options.output_dir, options.cache_dir, textures, texture_listing,
-                      diags) ||
+  if (!write_textures(jobs, texture_tasks, options.output_dir, options.cache_dir, textures,
+                      texture_listing, diags) ||
       !write_data_textures(jobs, options.output_dir, texture_listing, diags)) {
     return std::nullopt;
   }
