@@ -57,7 +57,8 @@ for s in $scenes; do
       fi
       compile_s=$(echo "$(date +%s.%N) - $start" | bc)
       bytes=$(stat -c %s "$dir/$name-$t.frag")
-      line=$("$sb" render "$dir" --scene "$name" --size "$size" --frames "$frames" \
+      host=$(case $t in *es) echo egl ;; *) echo osmesa ;; esac)
+      line=$("$sb" render "$dir" --scene "$name" --host "$host" --size "$size" --frames "$frames" \
         -o "$work/$name-$t.png" 2>&1 | grep 'first frame' || true)
       cl=$(echo "$line" | sed -n 's/.*compile+link \([0-9.]*\) ms.*/\1/p')
       ff=$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p')

@@ -1,6 +1,8 @@
 #if SB_HAS_BVH
 // The scene loops through a baked bounding volume hierarchy (tool/scene/bvh.h), in place of
-// scene.glsl's flat loops over the bounded objects; planes have no box and stay a flat loop.
+// scene.glsl's flat loops over the bounded objects; planes have no box and stay a flat loop,
+// and so do tori: a SIMD rasteriser runs a leaf's every kind of test whenever one lane needs
+// it, so a torus in the hierarchy made every leaf pay its quartic (pro 3.2x slower than flat).
 //
 // Nodes are in depth-first order with skip links, so a walk is one forward loop over node
 // indices: a hit box goes on to the next node (its first child), a missed box or a tested leaf
@@ -21,7 +23,6 @@ const int SB_BVH_MOVING = 3;
 const int SB_BVH_EMISSIVE_MOVING = 4;
 const int SB_BVH_DISC = 5;
 const int SB_BVH_TRIANGLE = 6;
-const int SB_BVH_TORUS = 7;
 const int SB_BVH_MAX_LEAF = 4;  // the builder's BvhOptions::max_leaf
 
 struct BvhLeaf {
@@ -130,20 +131,6 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, float origin_scale, inout BvhCloses
         }
       }
 #endif
-#if SB_HAS_TORUS
-      if (leaf.kind == SB_BVH_TORUS) {
-        vec3 centre = sb_torus_centre_at(row);
-        mat3 frame = sb_torus_frame_at(row);
-        vec2 radii = sb_torus_radii_at(row);
-        float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, 0.0);
-        if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
-          vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
-          sb_record(c.hit, t, n, 0, vec2(0.0), vec3(1.0, 0.0, 0.0));
-          c.hit.scale = radii.x + radii.y;  // as the flat loop: offsets follow the torus's size
-          sb_bvh_take(c, key, leaf.kind, row);
-        }
-      }
-#endif
     }
   }
 }
@@ -161,9 +148,6 @@ int sb_bvh_material(int kind, int row) {
 #endif
 #if SB_HAS_TRIANGLES
   if (kind == SB_BVH_TRIANGLE) m = sb_tri_mat_at(row);
-#endif
-#if SB_HAS_TORUS
-  if (kind == SB_BVH_TORUS) m = sb_torus_mat_at(row);
 #endif
   return m;
 }
@@ -202,6 +186,21 @@ Hit sb_find_closest(Ray ray) {
     }
   }
 #endif
+#if SB_HAS_TORUS
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec3 centre = sb_torus_centre_at(i);
+    mat3 frame = sb_torus_frame_at(i);
+    vec2 radii = sb_torus_radii_at(i);
+    float t = sb_hit_torus(ray, centre, frame, radii.x, radii.y, 0.0);
+    float key = float(SB_BVH_TORUS_KEY + i);
+    if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
+      vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
+      sb_record(c.hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
+      c.hit.scale = radii.x + radii.y;  // as the flat loop: offsets follow the torus's size
+      sb_bvh_take(c, key, 0, 0);
+    }
+  }
+#endif
   if (c.kind > 0) c.hit.material = sb_bvh_material(c.kind, c.row);
   sb_finish_hit(c.hit);
   return c.hit;
@@ -234,13 +233,6 @@ bool sb_bvh_leaf_blocks(Ray ray, BvhLeaf leaf, float max_t) {
         blocked = blocked || sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
       }
 #endif
-#if SB_HAS_TORUS
-      if (leaf.kind == SB_BVH_TORUS) {
-        vec2 radii = sb_torus_radii_at(row);
-        blocked = blocked || sb_hit_torus(ray, sb_torus_centre_at(row), sb_torus_frame_at(row),
-                                          radii.x, radii.y, 0.0) < max_t;
-      }
-#endif
     }
   }
   return blocked;
@@ -252,6 +244,13 @@ bool sb_occluded(Ray ray, float max_t) {
 #if SB_HAS_PLANES
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
     blocked = blocked || sb_hit_plane(ray, sb_plane_at(i), 0.0) < max_t;
+  }
+#endif
+#if SB_HAS_TORUS
+  SB_SCENE_LOOP for (int i = 0; i < SB_NUM_TORI; i++) {
+    vec2 radii = sb_torus_radii_at(i);
+    blocked = blocked || sb_hit_torus(ray, sb_torus_centre_at(i), sb_torus_frame_at(i), radii.x,
+                                      radii.y, 0.0) < max_t;
   }
 #endif
   vec3 inv = sb_bvh_inverse(ray.dir);

@@ -192,15 +192,16 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   // for bit: that is owed. Without it, the difference is bounded (within_bound, DriverShape).
   std::vector<Image> master_precise;
   auto compare_shapes = [&](const BakedShader& other, const std::string& what) {
-    compare(master, renderer.render(other.vertex, other.fragment, ContextKind::Osmesa, what), what,
-            Owed::DriverShape);
+    compare(master,
+            renderer.render(other.vertex, other.fragment, ContextKind::Osmesa, what, &other.data),
+            what, Owed::DriverShape);
     if (master_precise.empty()) {
       master_precise = renderer.render(raw->vertex, with_precise(raw->fragment),
-                                       ContextKind::Osmesa, "raw master (precise)");
+                                       ContextKind::Osmesa, "raw master (precise)", &raw->data);
     }
     compare(master_precise,
             renderer.render(other.vertex, with_precise(other.fragment), ContextKind::Osmesa,
-                            what + " (precise)"),
+                            what + " (precise)", &other.data),
             what + ", precise", Owed::Identical);
   };
 
@@ -217,8 +218,10 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   }
 
   // The tables in a data texture against in the code (both walk the hierarchy): the same
-  // float32 values, read through texture() instead of from constants, and the same arithmetic
-  // on them, so the same pixels are owed.
+  // float32 values, read through texture() instead of from constants. Another shape of the
+  // same code: a driver may fold and fuse a flat loop's constants (the planes', the tori's)
+  // where a texture read leaves values unknown, so it is held to the shape bound, and owes
+  // the same pixels with `precise`.
   if (raw->acceleration == "bvh" && raw->data.empty() && wanted("texture vs code (raw)")) {
     Scene in_texture = scene;
     in_texture.geometry.value = Geometry::Texture;
@@ -227,9 +230,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
       report.error = "bake (texture): " + format_diagnostics(diags);
       return report;
     }
-    compare(master,
-            renderer.render(tex->vertex, tex->fragment, ContextKind::Osmesa, "texture", &tex->data),
-            "texture vs code (raw)", Owed::Identical);
+    compare_shapes(*tex, "texture vs code (raw)");
   }
 
   struct Job {

@@ -130,8 +130,8 @@ TEST(BvhTest, BoundsHoldTheirObjects) {
   EXPECT_TRUE(conservative_float_box(box).contains(box));
 }
 
-// "auto" keeps lite flat (13 objects) and pro flat (a torus in every leaf test); "bvh" forces
-// the walk, whose size the baked shader reports.
+// "auto" keeps lite flat (13 objects) and pro flat (its camera is inside the hierarchy's box);
+// "bvh" forces the walk, whose size the baked shader reports.
 TEST(BvhTest, AccelerationSettingChoosesTheWalk) {
   for (auto [name, mode, expect] : {std::tuple{"lite", Acceleration::Auto, "flat"},
                                     std::tuple{"pro", Acceleration::Auto, "flat"},

@@ -338,9 +338,10 @@ void SceneBaker::emit_counts() {
 
 // The leaf kinds of shaders_src/bvh.glsl (SB_BVH_SPHERE ...): one per table, the emissive
 // spheres apart because they cast no shadow.
-enum BvhKind { kSphere = 1, kEmissiveSphere, kMoving, kEmissiveMoving, kDisc, kTriangle, kTorus };
+enum BvhKind { kSphere = 1, kEmissiveSphere, kMoving, kEmissiveMoving, kDisc, kTriangle };
 
-// Every bounded object, in the flat loops' order, so a primitive's index is its tie-break key.
+// Every bounded object but the tori, in the flat loops' order, so a primitive's index is its
+// tie-break key. Tori stay a flat loop beside the walk, as planes do (shaders_src/bvh.glsl).
 std::vector<BvhPrimitive> SceneBaker::bvh_primitives() const {
   const SceneLayout& l = layout_;
   std::vector<BvhPrimitive> prims;
@@ -367,10 +368,6 @@ std::vector<BvhPrimitive> SceneBaker::bvh_primitives() const {
     const TriangleRow& t = l.triangles[i];
     add(triangle_bounds({t.v0, t.v0 + t.e1, t.v0 + t.e2}), kTriangle, i);
   }
-  for (std::size_t i = 0; i < l.tori.size(); ++i) {
-    const TorusRow& t = l.tori[i];
-    add(torus_bounds(t.centre, t.frame[2], t.radii.x, t.radii.y), kTorus, i);
-  }
   return prims;
 }
 
@@ -379,9 +376,6 @@ double SceneBaker::flat_key(const BvhPrimitive& p) const {
   const SceneLayout& l = layout_;
   std::size_t base = 0;
   switch (p.kind) {
-    case kTorus:
-      base += l.triangles.size();
-      [[fallthrough]];
     case kTriangle:
       base += l.discs.size();
       [[fallthrough]];
@@ -402,8 +396,13 @@ void SceneBaker::emit_hierarchy() {
   if (!bvh_) return;
   const SourceLoc at = or_scene(scene_.acceleration.loc);
   line("const int SB_BVH_NODES = " + std::to_string(bvh_->nodes.size()) + ";", at);
-  line("const int SB_BVH_PLANE_KEY = " +
-           std::to_string(layout_.spheres.size() + layout_.moving.size()) + ";",
+  const SceneLayout& l = layout_;
+  line("const int SB_BVH_PLANE_KEY = " + std::to_string(l.spheres.size() + l.moving.size()) + ";",
+       at);
+  line("const int SB_BVH_TORUS_KEY = " +
+           std::to_string(l.spheres.size() + l.moving.size() + l.planes.size() + l.discs.size() +
+                          l.triangles.size()) +
+           ";",
        at);
   Table nodes{"mat3", "sb_bvh_node", {}}, keys{"vec4", "sb_bvh_keys", {}};
   int leaf = 0;
@@ -419,20 +418,12 @@ void SceneBaker::emit_hierarchy() {
   emit_table(keys);
 }
 
-// Relative cost of one intersection test per leaf kind (a sphere test is 1): the torus solves a
-// quartic. SIMD rasterisers (llvmpipe, SwiftShader) run every kind's branch of a leaf test
-// for every leaf a ray reaches, so a leaf costs the sum over the kinds in the hierarchy; the
-// flat loops pay each object's own test. Measured: pro (a torus among 110 spheres) renders
-// 3.5x slower through a BVH at glsl330, lattice100 2.5x faster.
+// Relative cost of one intersection test per leaf kind (a sphere test is 1). SIMD rasterisers
+// (llvmpipe, SwiftShader) run every kind's branch of a leaf test for every leaf a ray
+// reaches, so a leaf costs the sum over the kinds in the hierarchy; the flat loops pay each
+// object's own test. (The torus, 16 spheres' worth, stays out of the hierarchy.)
 double kind_cost(int kind) {
-  switch (kind) {
-    case kTriangle:
-      return 1.5;
-    case kTorus:
-      return 16.0;
-    default:
-      return 1.0;
-  }
+  return kind == kTriangle ? 1.5 : 1.0;
 }
 
 // "auto" takes the hierarchy where its expected cost per ray (SAH) is well below the flat
@@ -442,7 +433,7 @@ void SceneBaker::choose_acceleration() {
   Acceleration mode = scene_.acceleration.value;
   if (mode != Acceleration::None && !prims.empty()) {
     double flat_cost = 0.0;
-    std::vector<bool> present(kTorus + 1, false);
+    std::vector<bool> present(kTriangle + 1, false);
     BvhOptions options;
     options.primitive_cost = 0.0;
     for (const BvhPrimitive& p : prims) {
@@ -451,12 +442,14 @@ void SceneBaker::choose_acceleration() {
       present[p.kind] = true;
     }
     BvhTree tree = build_bvh(prims, options);
-    // The SAH weighs boxes as if rays came from outside the root box; from a camera inside it
-    // (pro) it underrates the leaves, and with a torus in the hierarchy every leaf pays the
-    // quartic: pro measured 3.5x slower through the BVH, so "auto" keeps such scenes flat.
-    bool torus_in_leaves = present[kTorus];
+    // The SAH weighs boxes as if rays came from outside the root box. From a camera inside it
+    // (pro) most rays start among the objects: pro's SAH is 0.05 of its flat cost, yet it
+    // measured 1.7x slower through the BVH on llvmpipe (3.2x with its torus in the leaves), so
+    // "auto" keeps such scenes flat.
+    const bool camera_inside = tree.nodes[0].box.contains(
+        Aabb{scene_.camera.position, scene_.camera.position});
     if (mode == Acceleration::Bvh || data_mode_ ||
-        (!torus_in_leaves && bvh_pays_off(tree, prims.size(), flat_cost))) {
+        (!camera_inside && bvh_pays_off(tree, prims.size(), flat_cost))) {
       reorder_for(tree, prims);
       bvh_ = std::move(tree);
     }
@@ -486,10 +479,8 @@ void SceneBaker::reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& pri
         return take(sorted.moving, l.moving);
       case kDisc:
         return take(sorted.discs, l.discs);
-      case kTriangle:
-        return take(sorted.triangles, l.triangles);
       default:
-        return take(sorted.tori, l.tori);
+        return take(sorted.triangles, l.triangles);
     }
   };
   for (BvhNode& n : tree.nodes) {
@@ -509,7 +500,6 @@ void SceneBaker::reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& pri
   l.moving = std::move(sorted.moving);
   l.discs = std::move(sorted.discs);
   l.triangles = std::move(sorted.triangles);
-  l.tori = std::move(sorted.tori);
 }
 
 void SceneBaker::emit_spheres() {
