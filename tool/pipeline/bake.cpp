@@ -446,8 +446,8 @@ void SceneBaker::choose_acceleration() {
     // (pro) most rays start among the objects: pro's SAH is 0.05 of its flat cost, yet it
     // measured 1.7x slower through the BVH on llvmpipe (3.2x with its torus in the leaves), so
     // "auto" keeps such scenes flat.
-    const bool camera_inside = tree.nodes[0].box.contains(
-        Aabb{scene_.camera.position, scene_.camera.position});
+    const bool camera_inside =
+        tree.nodes[0].box.contains(Aabb{scene_.camera.position, scene_.camera.position});
     if (mode == Acceleration::Bvh || data_mode_ ||
         (!camera_inside && bvh_pays_off(tree, prims.size(), flat_cost))) {
       reorder_for(tree, prims);
