@@ -164,6 +164,23 @@ export function rankVariants(manifest, scene, webglVersion, fragmentHighp = true
       .map(({v}) => v);
 }
 
+// Why a context cannot run `variant` ("" when it can): an extension its manifest entry names
+// (WebGL spells them without "GL_"; WebGL 2 has float textures built in) or highp, which a
+// variant whose geometry is a data texture needs. context: {webglVersion, fragmentHighp,
+// hasExtension(name)}.
+export function variantHostLacks(variant, context) {
+  const host = variant.host || {};
+  for (const ext of host.extensions || []) {
+    const name = ext.replace(/^GL_/, '');
+    const builtIn = context.webglVersion === 2 && name === 'OES_texture_float';
+    if (!builtIn && !context.hasExtension(name)) return `needs ${name}`;
+  }
+  if (host.fragment_precision === 'highp' && !context.fragmentHighp) {
+    return 'needs highp in fragment shaders (its geometry is a data texture)';
+  }
+  return '';
+}
+
 async function sha256Hex(buffer) {
   if (!globalThis.crypto || !crypto.subtle) return null;  // not a secure context
   const digest = await crypto.subtle.digest('SHA-256', buffer);
@@ -401,19 +418,12 @@ export class TracerRenderer extends EventTarget {
     return {program, ms, log: logs.join('\n')};
   }
 
-  // Why this context cannot run `variant` ("" when it can): an extension the manifest names
-  // (WebGL spells them without "GL_"; WebGL 2 has float textures built in) or highp.
   hostLacks(variant) {
-    const host = variant.host || {};
-    for (const ext of host.extensions || []) {
-      const name = ext.replace(/^GL_/, '');
-      const builtIn = this.webglVersion === 2 && name === 'OES_texture_float';
-      if (!builtIn && !this.gl.getExtension(name)) return `needs ${name}`;
-    }
-    if (host.fragment_precision === 'highp' && !this.fragmentHighp) {
-      return 'needs highp in fragment shaders (its geometry is a data texture)';
-    }
-    return '';
+    return variantHostLacks(variant, {
+      webglVersion: this.webglVersion,
+      fragmentHighp: this.fragmentHighp,
+      hasExtension: (name) => !!this.gl.getExtension(name),
+    });
   }
 
   // Creates every GL object: the first variant of the ranking (from `first`) that the browser
