@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "runtime/clock.h"
+#include "runtime/file_input.h"
 #include "runtime/frame.h"
 #include "runtime/variant_select.h"
 
@@ -168,12 +169,14 @@ bool TracerProgram::load_textures(const VariantManifest& m, std::string* error) 
       if (t.file.path == s.file) listed = &t;
     }
     if (listed != nullptr && listed->is_data()) {
+      // A regular file within the input limit (64 MiB; the tool writes at most 32 MiB).
       std::string read_error;
-      const std::string bytes = read_text(path, &read_error);
-      if (!read_error.empty()) {
+      const auto read = read_input_file(path, &read_error);
+      if (!read) {
         *error = read_error;
         return false;
       }
+      const std::string& bytes = *read;
       const std::size_t count = static_cast<std::size_t>(listed->width) * listed->height * 4;
       if (bytes.size() != count * 4) {
         *error = path + ": error: the data texture is " + std::to_string(bytes.size()) +
