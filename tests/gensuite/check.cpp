@@ -205,32 +205,33 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
             what + ", precise", Owed::Identical);
   };
 
-  // The hierarchy against the flat loops: the same scene baked with "acceleration": "none".
-  if (raw->acceleration == "bvh" && wanted("bvh vs flat (raw)")) {
-    Scene flat = scene;
-    flat.acceleration.value = Acceleration::None;
-    auto flat_baked = bake_scene(flat, BakeOptions{options.shader_dir}, diags);
-    if (!flat_baked) {
-      report.error = "bake (flat): " + format_diagnostics(diags);
-      return report;
+  // The same scene baked another way: another shape of the same code (compare_shapes).
+  auto compare_rebaked = [&](const std::string& what, const auto& change) {
+    Scene other = scene;
+    change(other);
+    auto baked = bake_scene(other, BakeOptions{options.shader_dir}, diags);
+    if (!baked) {
+      report.error = "bake (" + what + "): " + format_diagnostics(diags);
+      return false;
     }
-    compare_shapes(*flat_baked, "bvh vs flat (raw)");
+    compare_shapes(*baked, what);
+    return true;
+  };
+  // The hierarchy against the flat loops: the same scene baked with "acceleration": "none".
+  if (raw->acceleration == "bvh" && wanted("bvh vs flat (raw)") &&
+      !compare_rebaked("bvh vs flat (raw)",
+                       [](Scene& s) { s.acceleration.value = Acceleration::None; })) {
+    return report;
   }
-
   // The tables in a data texture against in the code (both walk the hierarchy): the same
   // float32 values, read through texture() instead of from constants. Another shape of the
   // same code: a driver may fold and fuse a flat loop's constants (the planes', the tori's)
   // where a texture read leaves values unknown, so it is held to the shape bound, and owes
   // the same pixels with `precise`.
-  if (raw->acceleration == "bvh" && raw->data.empty() && wanted("texture vs code (raw)")) {
-    Scene in_texture = scene;
-    in_texture.geometry.value = Geometry::Texture;
-    auto tex = bake_scene(in_texture, BakeOptions{options.shader_dir}, diags);
-    if (!tex) {
-      report.error = "bake (texture): " + format_diagnostics(diags);
-      return report;
-    }
-    compare_shapes(*tex, "texture vs code (raw)");
+  if (raw->acceleration == "bvh" && raw->data.empty() && wanted("texture vs code (raw)") &&
+      !compare_rebaked("texture vs code (raw)",
+                       [](Scene& s) { s.geometry.value = Geometry::Texture; })) {
+    return report;
   }
 
   struct Job {

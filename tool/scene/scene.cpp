@@ -229,6 +229,19 @@ class SceneParser {
  private:
   void parse_acceleration(const Node& n);
   void parse_geometry(const Node& n);
+  // A setting that is one of a few names: the value named, or `message` at the node.
+  template <typename E>
+  void parse_choice(const Node& n, std::initializer_list<std::pair<const char*, E>> names,
+                    Setting<E>* setting, const char* message) {
+    setting->loc = r_.loc(n);
+    for (const auto& [name, value] : names) {
+      if (n.value->is_string() && *n.value == name) {
+        setting->value = value;
+        return;
+      }
+    }
+    r_.fail(n.pointer, message);
+  }
   void parse_camera(const Node& n, CameraView* view);
   void parse_settings(const Node& n);
   void parse_textures(const Node& n);
@@ -305,29 +318,15 @@ std::optional<Scene> SceneParser::parse() {
 }
 
 void SceneParser::parse_acceleration(const Node& n) {
-  static const std::pair<const char*, Acceleration> kNames[] = {
-      {"auto", Acceleration::Auto}, {"bvh", Acceleration::Bvh}, {"none", Acceleration::None}};
-  scene_.acceleration.loc = r_.loc(n);
-  for (const auto& [name, value] : kNames) {
-    if (n.value->is_string() && *n.value == name) {
-      scene_.acceleration.value = value;
-      return;
-    }
-  }
-  r_.fail(n.pointer, "acceleration must be \"auto\", \"bvh\" or \"none\"");
+  parse_choice(
+      n, {{"auto", Acceleration::Auto}, {"bvh", Acceleration::Bvh}, {"none", Acceleration::None}},
+      &scene_.acceleration, "acceleration must be \"auto\", \"bvh\" or \"none\"");
 }
 
 void SceneParser::parse_geometry(const Node& n) {
-  static const std::pair<const char*, Geometry> kNames[] = {
-      {"auto", Geometry::Auto}, {"code", Geometry::Code}, {"texture", Geometry::Texture}};
-  scene_.geometry.loc = r_.loc(n);
-  for (const auto& [name, value] : kNames) {
-    if (n.value->is_string() && *n.value == name) {
-      scene_.geometry.value = value;
-      return;
-    }
-  }
-  r_.fail(n.pointer, "geometry must be \"auto\", \"code\" or \"texture\"");
+  parse_choice(n,
+               {{"auto", Geometry::Auto}, {"code", Geometry::Code}, {"texture", Geometry::Texture}},
+               &scene_.geometry, "geometry must be \"auto\", \"code\" or \"texture\"");
 }
 
 void SceneParser::parse_camera(const Node& n, CameraView* view) {
