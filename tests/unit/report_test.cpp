@@ -1,8 +1,8 @@
 // `shaderbake report` on a tiny sweep (lite, glsl330 and glsl100es, 48x36): results.json has
 // every configuration of the sweep, the optimised variants match the raw master within the
 // equivalence tolerance, every ratio is the quotient of two figures of the same run, the
-// Khronos CLI baseline is measured (and its ES 1.00 output found illegal), and everything the
-// report wrote is inside its directory.
+// Khronos CLI baseline is measured (and its ES 1.00 output found illegal), flat loops are
+// measured against the BVH, and everything the report wrote is inside its directory.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -76,7 +76,7 @@ void CheckRunsAndWritesItsThreeFiles() {
   EXPECT_TRUE(fs::is_regular_file(*R::dir_ / "index.html"));
   EXPECT_TRUE(fs::is_regular_file(*R::dir_ / "report.md"));
   // Progress went to the console, config by config.
-  EXPECT_NE(R::output_->find("config 6 of 6"), std::string::npos) << *R::output_;
+  EXPECT_NE(R::output_->find("config 8 of 8"), std::string::npos) << *R::output_;
 }
 
 void CheckHasEveryConfigurationOfTheSweep() {
@@ -85,6 +85,8 @@ void CheckHasEveryConfigurationOfTheSweep() {
                                           "lite/glsl330-speed",
                                           "lite/glsl100es-speed",
                                           "lite/glsl100es-speed-mediump",
+                                          "lite/glsl330-speed-bvh",
+                                          "lite/glsl100es-speed-bvh",
                                           "lite/cli-glsl330",
                                           "lite/cli-glsl100es"};
   std::set<std::string> programs, configured;
@@ -190,6 +192,42 @@ void CheckNamesTheMachineAndAnswersTheQuestion() {
   EXPECT_NE(text.find("GPU: "), std::string::npos);
 }
 
+// lite ships flat loops; each target's shipped variant has a twin forced through the BVH, both
+// render what raw renders, and the flat-against-BVH table divides figures of the same run.
+void CheckFlatAgainstBvhIsMeasured() {
+  ASSERT_FALSE(R::doc_->is_discarded());
+  const json& walks = (*R::doc_)["walks"];
+  ASSERT_EQ(walks.size(), 2u) << walks.dump();
+  for (const auto& w : walks) {
+    const std::string t = w["target"];
+    EXPECT_EQ(w["ships"], "flat");
+    const json* flat = R::program("lite/" + t + "-speed");
+    const json* bvh = R::program("lite/" + t + "-speed-bvh");
+    ASSERT_TRUE(flat && bvh);
+    EXPECT_EQ((*flat)["walk"], "flat");
+    EXPECT_EQ((*bvh)["walk"], "bvh");
+    EXPECT_TRUE((*bvh)["walk_forced"].get<bool>());
+    ASSERT_EQ((*bvh)["status"], "ok") << bvh->dump();
+    EXPECT_TRUE((*R::config_of("lite/" + t + "-speed-bvh"))["equivalent_to_raw"].get<bool>());
+    EXPECT_NEAR(w["frame_ratio"].get<double>(),
+                w["bvh"]["frame_ms"]["median"].get<double>() /
+                    w["flat"]["frame_ms"]["median"].get<double>(),
+                1e-9);
+    EXPECT_NEAR(w["size_ratio"].get<double>(),
+                (*bvh)["fragment_bytes"].get<double>() / (*flat)["fragment_bytes"].get<double>(),
+                1e-9);
+  }
+  // The headline ships what the build ships, never the forced twin, and gives its minified size.
+  for (const auto& h : (*R::doc_)["headline"]) {
+    EXPECT_EQ(h["ship"].get<std::string>().find("-bvh"), std::string::npos) << h.dump();
+    ASSERT_TRUE(h.contains("minified_bytes")) << h.dump();
+    EXPECT_LT(h["minified_bytes"].get<int>(), h["fragment_bytes"].get<int>());
+  }
+  std::ifstream md(*R::dir_ / "report.md");
+  std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("## Flat loops against the BVH"), std::string::npos);
+}
+
 void CheckWritesNothingOutsideItsDirectoryAndLeavesNoTemporaries() {
   ASSERT_FALSE(R::doc_->is_discarded());
   for (const auto& e : fs::recursive_directory_iterator(*R::dir_)) {
@@ -232,6 +270,10 @@ TEST(Report, TinySweep) {
   {
     SCOPED_TRACE("NamesTheMachineAndAnswersTheQuestion");
     CheckNamesTheMachineAndAnswersTheQuestion();
+  }
+  {
+    SCOPED_TRACE("FlatAgainstBvhIsMeasured");
+    CheckFlatAgainstBvhIsMeasured();
   }
   {
     SCOPED_TRACE("WritesNothingOutsideItsDirectoryAndLeavesNoTemporaries");

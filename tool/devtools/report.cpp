@@ -13,6 +13,7 @@
 #include "devtools/report_plan.h"
 #include "devtools/report_writers.h"
 #include "pipeline/bake.h"
+#include "pipeline/minify.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
@@ -102,6 +103,7 @@ struct Built {
   std::string vertex, fragment;
   std::map<std::string, double> tool_ms;
   json extra = json::object();
+  std::string walk;  // "flat" or "bvh": how the program finds hits (the raw master's for the CLI)
 };
 
 std::optional<Built> build_by_cli(const ProgramSpec& p, const BakedShader& baked,
@@ -109,7 +111,7 @@ std::optional<Built> build_by_cli(const ProgramSpec& p, const BakedShader& baked
   CliBaselineRequest req{baked.vertex.str(), baked.fragment.str(), p.target, work};
   auto cli = run_cli_baseline(req, diags);
   if (!cli) return std::nullopt;
-  Built b{cli->vertex, cli->fragment, cli->stage_ms};
+  Built b{cli->vertex, cli->fragment, cli->stage_ms, json::object(), baked.acceleration};
   b.extra["cli_valid"] = cli->valid;
   b.extra["cli_validation_error"] = cli->validation_error;
   json procs = json::array();
@@ -127,7 +129,7 @@ std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& bake
                                    const ReportOptions& o, const fs::path& work,
                                    Diagnostics& diags) {
   if (p.kind == ProgramKind::Raw) {
-    Built b{baked.vertex.str(), baked.fragment.str(), {}};
+    Built b{baked.vertex.str(), baked.fragment.str(), {}, json::object(), baked.acceleration};
     b.tool_ms["bake"] = bake_ms;
     return b;
   }
@@ -137,9 +139,23 @@ std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& bake
   co.opt = p.opt;
   co.force_mediump = p.mediump;
   co.shader_dir = shader_dir(o);
-  auto v = compile_variant(*p.scene, co, diags);
+  std::optional<CompiledVariant> v;
+  if (p.walk) {
+    Scene forced = *p.scene;
+    forced.acceleration.value = *p.walk;
+    v = compile_variant(forced, co, diags);
+  } else {
+    v = compile_variant(*p.scene, co, diags);
+  }
   if (!v) return std::nullopt;
-  return Built{v->vertex, v->fragment, v->stage_ms};
+  Built b{v->vertex, v->fragment, v->stage_ms, json::object(), v->baked.acceleration};
+  // What the web's --minify makes of the shipped variant: its size only (MinifyRenderTest proves it
+  // renders bit-identically).
+  if (p.opt == OptLevel::Speed && !p.mediump && !p.walk) {
+    Diagnostics md;
+    if (auto m = minify_glsl(b.fragment, p.id, md)) b.extra["minified_bytes"] = m->text.size();
+  }
+  return b;
 }
 
 int count_configurations(const Sweep& sweep) {
@@ -220,6 +236,7 @@ json program_json(const ProgramSpec& p) {
   pj["opt"] = p.kind == ProgramKind::Raw ? "none" : std::string(opt_level_name(p.opt));
   if (p.kind == ProgramKind::Cli) pj["opt"] = "spirv-opt -O";
   pj["precision"] = p.mediump ? "mediump" : "highp";
+  pj["walk_forced"] = p.walk.has_value();
   return pj;
 }
 
@@ -233,6 +250,7 @@ bool record_build(ReportRun& run, const ProgramSpec& p, const Built& built, json
   pj["fragment_bytes"] = built.fragment.size();
   pj["fragment_lines"] = count_lines(built.fragment);
   pj["vertex_bytes"] = built.vertex.size();
+  pj["walk"] = built.walk;
   pj.update(built.extra);
   if (p.kind == ProgramKind::Raw) return true;
   const fs::path dir = run.o.output_dir / "shaders";

@@ -22,7 +22,7 @@ std::pair<const json*, const json*> fastest_equivalent(const json& doc, const st
   const json* best_config = nullptr;
   for (const auto& p : doc["programs"]) {
     if (p["scene"] != scene || p["kind"] != "shaderbake" || p["target"] != target ||
-        p["precision"] != "highp" || p["status"] != "ok") {
+        p["precision"] != "highp" || p["status"] != "ok" || p.value("walk_forced", false)) {
       continue;
     }
     const json* c = headline_config(doc, p["id"]);
@@ -67,6 +67,8 @@ void describe_shipped(const json& doc, const json& p, const json& c, json& h) {
   h["first_frame_ms"] = p["first_frame_ms"];
   h["compile_link_ms"] = p["compile_link_ms"];
   h["fragment_bytes"] = p["fragment_bytes"];
+  h["walk"] = p["walk"];
+  if (p.contains("minified_bytes")) h["minified_bytes"] = p["minified_bytes"];
   // Ratios only where the raw master of the same run rendered.
   if (c.contains("frame_ratio")) h["frame_ratio"] = c["frame_ratio"];
   for (const char* k : {"first_frame_ratio", "size_ratio"}) {
@@ -109,6 +111,51 @@ json headline(const json& doc) {
   return headline;
 }
 
+// One walk's costs at the scene's headline point; null where the program did not run.
+json walk_costs(const json& doc, const json& p) {
+  json w = {{"program", p["id"]}, {"status", p["status"]}};
+  if (p["status"] != "ok") return w;
+  for (const char* k : {"first_frame_ms", "compile_link_ms", "fragment_bytes", "tool_total_ms"}) {
+    w[k] = p[k];
+  }
+  if (const json* c = headline_config(doc, p["id"]); c && (*c)["status"] == "ok") {
+    w["frame_ms"] = (*c)["frame_ms"];
+    w["vs_raw"] = c->value("vs_raw", json());
+  }
+  return w;
+}
+
+// Flat loops against the BVH: per scene and target, the shipped variant beside its twin that
+// walks the other way, and the BVH's cost as a multiple of the flat loops'.
+json walks(const json& doc) {
+  json out = json::array();
+  for (const auto& twin : doc["programs"]) {
+    if (!twin.value("walk_forced", false)) continue;
+    std::string id = twin["id"];
+    const json* shipped = find_program(doc, id.substr(0, id.rfind('-')));
+    if (!shipped || (*shipped)["status"] != "ok") continue;
+    json w = {{"scene", twin["scene"]}, {"target", twin["target"]}, {"ships", (*shipped)["walk"]}};
+    bool ships_bvh = (*shipped)["walk"] == "bvh";
+    w["flat"] = walk_costs(doc, ships_bvh ? twin : *shipped);
+    w["bvh"] = walk_costs(doc, ships_bvh ? *shipped : twin);
+    const json &f = w["flat"], &b = w["bvh"];
+    const std::pair<const char*, const char*> ratios[] = {
+        {"frame_ms", "frame_ratio"},
+        {"first_frame_ms", "first_frame_ratio"},
+        {"compile_link_ms", "compile_link_ratio"}};
+    for (const auto& [k, ratio] : ratios) {
+      if (f.contains(k) && b.contains(k)) {
+        w[ratio] = b[k]["median"].get<double>() / f[k]["median"].get<double>();
+      }
+    }
+    if (f.contains("fragment_bytes") && b.contains("fragment_bytes")) {
+      w["size_ratio"] = b["fragment_bytes"].get<double>() / f["fragment_bytes"].get<double>();
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+
 using AddTarget = std::function<void(const std::string&, bool, const std::string&)>;
 
 // pro's optimised variants: time to first frame and frame time against raw.
@@ -118,7 +165,8 @@ void add_speed_targets(const json& doc, const AddTarget& add) {
   bool frame_met = true;
   for (const auto& p : doc["programs"]) {
     if (p["scene"] != "pro" || p["kind"] != "shaderbake" || p["opt"] == "none" ||
-        p["precision"] != "highp" || p["status"] != "ok" || !p.contains("first_frame_ratio")) {
+        p["precision"] != "highp" || p["status"] != "ok" || !p.contains("first_frame_ratio") ||
+        p.value("walk_forced", false)) {
       continue;
     }
     any = true;
@@ -162,6 +210,27 @@ void add_equivalence_target(const json& doc, const AddTarget& add) {
       std::to_string(n - bad) + " of " + std::to_string(n) + " within; worst " + worst);
 }
 
+// Issue 14's targets for pro through the BVH: frame <= 0.5x flat, first frame <= 1.2x flat.
+void add_walk_targets(const json& doc, const AddTarget& add) {
+  std::string frame, first;
+  bool frame_met = true, first_met = true, any = false;
+  for (const auto& w : doc["walks"]) {
+    if (w["scene"] != "pro" || !w.contains("frame_ratio") || !w.contains("first_frame_ratio")) {
+      continue;
+    }
+    any = true;
+    double fr = w["frame_ratio"].get<double>(), ff = w["first_frame_ratio"].get<double>();
+    frame_met = frame_met && fr <= 0.5;
+    first_met = first_met && ff <= 1.2;
+    std::string t = w["target"];
+    frame += (frame.empty() ? "" : ", ") + t + " ×" + fmt(fr, 2);
+    first += (first.empty() ? "" : ", ") + t + " ×" + fmt(ff, 2);
+  }
+  if (!any) return;
+  add("pro through the BVH: frame time <= 0.5 x flat", frame_met, frame);
+  add("pro through the BVH: time to first frame <= 1.2 x flat", first_met, first);
+}
+
 // The shipped variants (speed, highp) against float64, at their headline point and named views.
 void add_accuracy_target(const json& doc, const AddTarget& add) {
   int n = 0, bad = 0;
@@ -197,12 +266,14 @@ void add_accuracy_target(const json& doc, const AddTarget& add) {
 
 void add_report_conclusions(json& doc) {
   doc["headline"] = headline(doc);
+  doc["walks"] = walks(doc);
   // The issue's targets, each with the numbers that decide it.
   json targets = json::array();
   AddTarget add = [&](const std::string& name, bool met, const std::string& detail) {
     targets.push_back({{"target", name}, {"met", met}, {"detail", detail}});
   };
   add_speed_targets(doc, add);
+  add_walk_targets(doc, add);
   add_equivalence_target(doc, add);
   add_accuracy_target(doc, add);
   doc["targets"] = targets;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "pipeline/bake.h"
 #include "pipeline/build.h"
 
 namespace sb {
@@ -73,8 +74,8 @@ bool load_scenes(const ReportOptions& o, Sweep* sw, Diagnostics& diags) {
 }
 
 ProgramSpec make_program(const Scene* s, ProgramKind kind, Target t, OptLevel opt, bool mediump,
-                         const ScenePoints& sp) {
-  ProgramSpec p{s, kind, t, opt, mediump, "", "", {}};
+                         const ScenePoints& sp, std::optional<Acceleration> walk = {}) {
+  ProgramSpec p{s, kind, t, opt, mediump, walk, "", "", {}};
   std::string tn = target_info(t).name, on(opt_level_name(opt));
   if (kind == ProgramKind::Raw) {
     p.id = s->name + "/raw";
@@ -85,21 +86,37 @@ ProgramSpec make_program(const Scene* s, ProgramKind kind, Target t, OptLevel op
   } else {
     p.id = s->name + "/" + tn + "-" + on + (mediump ? "-mediump" : "");
     p.label = short_target(t) + " " + on + (mediump ? " mp" : "");
+    if (walk) {
+      const char* w = *walk == Acceleration::Bvh ? "bvh" : "flat";
+      p.id += std::string("-") + w;
+      p.label += std::string(" ") + w;
+    }
   }
   // The named views are drawn by what ships (speed, highp) and by the raw master.
   bool views = kind == ProgramKind::Raw ||
-               (kind == ProgramKind::Shaderbake && opt == OptLevel::Speed && !mediump);
+               (kind == ProgramKind::Shaderbake && opt == OptLevel::Speed && !mediump && !walk);
   for (std::size_t i = 0; i < sp.points.size(); ++i) {
     if (views || !sp.is_view[i]) p.points.push_back(i);
   }
   return p;
 }
 
+// How the scene's shipped variants walk it: the bake's resolved "acceleration", or nothing
+// where the walk cannot change (the bake fails, or the geometry is in a texture).
+std::optional<std::string> shipped_walk(const Scene& s, const ReportOptions& o) {
+  Diagnostics ignored;  // the run bakes again and records any error with the programs
+  BakeOptions bo{o.shader_dir.empty() ? default_shader_dir() : o.shader_dir};
+  auto baked = bake_scene(s, bo, ignored);
+  if (!baked || !baked->data.empty()) return std::nullopt;
+  return baked->acceleration;
+}
+
 // A scene's programs: the raw master, shaderbake's variants per target and level (mediump too
-// where the target's hosts may lack highp), then the Khronos CLI baseline per target.
+// where the target's hosts may lack highp), the shipped variant walking the other way (flat
+// against BVH), then the Khronos CLI baseline per target.
 void add_programs(const Scene* s, const std::set<Target>& targets,
                   const std::vector<OptLevel>& opts, const ScenePoints& sp,
-                  std::vector<ProgramSpec>* out) {
+                  const std::optional<std::string>& walk, std::vector<ProgramSpec>* out) {
   auto add = [&](ProgramKind kind, Target t, OptLevel opt, bool mediump) {
     out->push_back(make_program(s, kind, t, opt, mediump, sp));
   };
@@ -108,6 +125,11 @@ void add_programs(const Scene* s, const std::set<Target>& targets,
     for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, false);
     if (target_info(t).mediump_hosts) {
       for (OptLevel opt : opts) add(ProgramKind::Shaderbake, t, opt, true);
+    }
+    if (walk) {
+      Acceleration other = *walk == "bvh" ? Acceleration::None : Acceleration::Bvh;
+      out->push_back(
+          make_program(s, ProgramKind::Shaderbake, t, OptLevel::Speed, false, sp, other));
     }
   }
   for (Target t : targets) add(ProgramKind::Cli, t, OptLevel::Speed, false);
@@ -131,7 +153,9 @@ std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
   for (const auto& scene : sw.scenes) {
     const Scene* s = scene.get();
     sw.points[s] = scene_points(*s, o.sweep);
-    add_programs(s, sw.targets[s], opts, sw.points[s], &sw.programs);
+    std::optional<std::string> walk = shipped_walk(*s, o);
+    if (walk) sw.shipped_walk[s] = *walk;
+    add_programs(s, sw.targets[s], opts, sw.points[s], walk, &sw.programs);
   }
   return sw;
 }

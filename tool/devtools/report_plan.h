@@ -28,7 +28,10 @@ struct ProgramSpec {
   Target target = Target::Glsl330;
   OptLevel opt = OptLevel::Speed;
   bool mediump = false;
-  std::string id;                   // "pro/glsl330-speed"
+  // Set for the twin of a shipped variant that walks the scene the other way: the BVH where
+  // the scene ships flat loops, flat loops where it ships the BVH ("acceleration" forced).
+  std::optional<Acceleration> walk;
+  std::string id;                   // "pro/glsl330-speed", "pro/glsl330-speed-bvh"
   std::string label;                // "330 speed", for plots
   std::vector<std::size_t> points;  // indices into the scene's frame points
 };
@@ -45,12 +48,15 @@ struct Sweep {
   std::vector<std::unique_ptr<Scene>> scenes;
   std::map<const Scene*, ScenePoints> points;
   std::map<const Scene*, std::set<Target>> targets;
+  // How each scene's shipped variants walk it, as the bake resolves "acceleration" ("flat" or
+  // "bvh"); absent where the bake failed or the walk cannot change (geometry in a texture).
+  std::map<const Scene*, std::string> shipped_walk;
   std::vector<ProgramSpec> programs;  // scene by scene, the raw master first in each
   int width = 0, height = 0;          // of every frame
 };
 
-// Loads the matrix's scenes that the options name and lists their programs; fails when a scene
-// does not load or nothing matches.
+// Loads the matrix's scenes that the options name, bakes each once to learn how it ships, and
+// lists their programs; fails when a scene does not load or nothing matches.
 std::optional<Sweep> plan_sweep(const ReportOptions& options, Diagnostics& diags);
 
 }  // namespace sb

@@ -69,11 +69,12 @@ void md_headline_row(const json& h, std::ostringstream& md) {
     md << "**none**: " << h["note"].get<std::string>() << " | | | | | | | | |\n";
     return;
   }
-  md << "`" << h["ship"].get<std::string>() << "` | " << fmt_ms(h["frame_ms"]) << " | "
-     << fmt_ratio(h, "frame_ratio") << " | " << fmt_ms(h["first_frame_ms"]) << " | "
-     << fmt_ratio(h, "first_frame_ratio") << " | " << h["fragment_bytes"] << " ("
-     << fmt_ratio(h, "size_ratio") << ") | " << fmt_psnr(h["vs_reference"]) << " | "
-     << fmt_psnr(h["vs_raw"]) << " | ";
+  md << "`" << h["ship"].get<std::string>() << "` (" << h.value("walk", "?") << ") | "
+     << fmt_ms(h["frame_ms"]) << " | " << fmt_ratio(h, "frame_ratio") << " | "
+     << fmt_ms(h["first_frame_ms"]) << " | " << fmt_ratio(h, "first_frame_ratio") << " | "
+     << h["fragment_bytes"] << " (" << fmt_ratio(h, "size_ratio") << ")";
+  if (h.contains("minified_bytes")) md << ", minified " << h["minified_bytes"];
+  md << " | " << fmt_psnr(h["vs_reference"]) << " | " << fmt_psnr(h["vs_raw"]) << " | ";
   if (h.contains("cli")) {
     const json& c = h["cli"];
     md << (c["valid"].get<bool>() ? "legal" : "**illegal** for the target");
@@ -118,6 +119,33 @@ void md_targets(const json& doc, std::ostringstream& md) {
   }
   md << "- The whole eight-variant build (<= 1 s wall, <= 1/3 of the CLI pipeline, < 300 MB): "
         "measured by bench/pipeline_bench, see bench/results/pipeline.md.\n";
+}
+
+// "12.3 / 45.6 (×3.71)": flat, then the BVH and its multiple of flat.
+std::string flat_bvh(const json& w, const char* key, const char* ratio) {
+  auto cell = [&](const json& side) {
+    if (!side.contains(key)) return std::string("–");
+    const json& v = side[key];
+    return v.is_object() ? fmt(v["median"].get<double>(), 1) : v.dump();
+  };
+  return cell(w["flat"]) + " / " + cell(w["bvh"]) + " (" + fmt_ratio(w, ratio) + ")";
+}
+
+void md_walks(const json& doc, std::ostringstream& md) {
+  if (!doc.contains("walks") || doc["walks"].empty()) return;
+  md << "\n## Flat loops against the BVH\n\nEach shipped variant (speed, highp) beside its twin "
+        "with \"acceleration\" forced the other way; each cell is flat / BVH (BVH × flat), at "
+        "the headline point.\n\n| Scene | Target | Ships | Frame ms | First frame ms | "
+        "Compile+link ms | Fragment bytes | Both vs raw |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& w : doc["walks"]) {
+    md << "| " << w["scene"].get<std::string>() << " | " << w["target"].get<std::string>() << " | "
+       << w["ships"].get<std::string>() << " | " << flat_bvh(w, "frame_ms", "frame_ratio") << " | "
+       << flat_bvh(w, "first_frame_ms", "first_frame_ratio") << " | "
+       << flat_bvh(w, "compile_link_ms", "compile_link_ratio") << " | "
+       << flat_bvh(w, "fragment_bytes", "size_ratio") << " | "
+       << fmt_psnr(w["flat"].value("vs_raw", json())) << " / "
+       << fmt_psnr(w["bvh"].value("vs_raw", json())) << " |\n";
+  }
 }
 
 void md_programs(const json& doc, std::ostringstream& md) {
@@ -183,6 +211,7 @@ std::string report_markdown(const json& doc) {
   md_method(doc, md);
   md_headline(doc, md);
   md_targets(doc, md);
+  md_walks(doc, md);
   md_programs(doc, md);
   md_configurations(doc, md);
   md_references(doc, md);
