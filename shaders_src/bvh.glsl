@@ -10,6 +10,12 @@
 // count and the index only grows, which is all GLSL ES 1.00 (Appendix A) allows; the node is
 // read through the baked sb_bvh_node_at(i) accessor like every other table.
 //
+// With SB_BVH_ORDERED the nodes are stored six times (tool/scene/bvh.h, bvh_walk_order): one per
+// dominant axis and sign of the ray's direction, each with the nearer child first, so the walk
+// meets near objects early and the far boxes fail the hit-so-far test. (One copy where more
+// would cost: ES 1.00's constants are read through comparison trees.) Each copy's skip links
+// count from its own start, so the loop index still only grows.
+//
 // sb_bvh_node_at(i): mat3(box min, box max, vec3(skip, first row, leaf code)); leaf code 0 is
 // an interior node, else count + 8 * kind + 64 * leaf (the leaf's row in sb_bvh_keys).
 // sb_bvh_keys_at(leaf): the flat loops' order of the leaf's objects. The flat loops settle
@@ -31,6 +37,22 @@ struct BvhLeaf {
   int first;
   vec4 keys;
 };
+
+// The first node of the copy ordered for this direction: 0 for +x, then -x, +y, -y, +z, -z.
+int sb_bvh_order(vec3 dir) {
+#if SB_BVH_ORDERED
+  vec3 a = abs(dir);
+  int order = dir.z < 0.0 ? 5 : 4;
+  if (a.x >= a.y && a.x >= a.z) {
+    order = dir.x < 0.0 ? 1 : 0;
+  } else if (a.y >= a.z) {
+    order = dir.y < 0.0 ? 3 : 2;
+  }
+  return order * SB_BVH_NODES;
+#else
+  return 0;
+#endif
+}
 
 // 1 / dir with no infinities (a zero component becomes 1 / SB_TINY of its sign), so the slab
 // test never multiplies 0 by infinity.
@@ -157,10 +179,11 @@ Hit sb_find_closest(Ray ray) {
   vec3 inv = sb_bvh_inverse(ray.dir);
   vec3 ao = abs(ray.origin);
   float origin_scale = max(ao.x, max(ao.y, ao.z));
+  int base = sb_bvh_order(ray.dir);
   int node = 0;
   for (int step = 0; step < SB_BVH_NODES; step++) {
     if (node >= SB_BVH_NODES) break;
-    mat3 n = sb_bvh_node_at(node);
+    mat3 n = sb_bvh_node_at(base + node);
     int next = int(n[2].x);
     // A box just beyond the hit so far can still hold an earlier object within the margin.
     if (sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale))) {
@@ -254,10 +277,11 @@ bool sb_occluded(Ray ray, float max_t) {
   }
 #endif
   vec3 inv = sb_bvh_inverse(ray.dir);
+  int base = sb_bvh_order(ray.dir);
   int node = 0;
   for (int step = 0; step < SB_BVH_NODES; step++) {
     if (blocked || node >= SB_BVH_NODES) break;
-    mat3 n = sb_bvh_node_at(node);
+    mat3 n = sb_bvh_node_at(base + node);
     int next = int(n[2].x);
     if (sb_bvh_box_hit(ray, inv, n, max_t)) {
       if (n[2].z == 0.0) {

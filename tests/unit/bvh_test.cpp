@@ -73,6 +73,40 @@ TEST(BvhTest, BoxesHoldTheirPrimitivesAndEachIsInOneLeaf) {
   }
 }
 
+// Each walk order threads the same tree: a permutation of its nodes whose skip links are a
+// valid depth-first threading (check_subtree), with each interior node's nearer child first
+// along the order's direction.
+TEST(BvhTest, WalkOrdersThreadTheSameTreeNearerChildFirst) {
+  auto prims = random_primitives(11u, 300);
+  BvhTree tree = build_bvh(prims);
+  for (int order = 0; order < kBvhWalkOrders; ++order) {
+    SCOPED_TRACE("order " + std::to_string(order));
+    std::vector<int> original;
+    BvhTree walk{bvh_walk_order(tree, order, &original), tree.order, 0.0};
+    ASSERT_EQ(walk.nodes.size(), tree.nodes.size());
+    ASSERT_EQ(original.size(), tree.nodes.size());
+    std::vector<int> hits(tree.nodes.size(), 0);
+    for (std::size_t i = 0; i < original.size(); ++i) {
+      ++hits[original[i]];
+      const BvhNode &a = walk.nodes[i], &b = tree.nodes[original[i]];
+      EXPECT_EQ(a.count, b.count);
+      EXPECT_EQ(a.first, b.first);
+      EXPECT_EQ(a.box.lo, b.box.lo);
+    }
+    EXPECT_EQ(hits, std::vector<int>(tree.nodes.size(), 1)) << "not a permutation";
+    std::vector<int> seen(prims.size(), 0);
+    check_subtree(walk, prims, 0, seen);
+    EXPECT_EQ(seen, std::vector<int>(prims.size(), 1));
+    const int axis = order / 2;
+    const double sign = order % 2 == 1 ? -1.0 : 1.0;
+    for (std::size_t i = 0; i < walk.nodes.size(); ++i) {
+      if (walk.nodes[i].count > 0) continue;
+      const BvhNode &near = walk.nodes[i + 1], &far = walk.nodes[near.skip];
+      EXPECT_LE(sign * near.box.centre()[axis], sign * far.box.centre()[axis]) << "node " << i;
+    }
+  }
+}
+
 TEST(BvhTest, SameInputSameTree) {
   auto prims = random_primitives(42u, 500);
   BvhTree a = build_bvh(prims), b = build_bvh(prims);

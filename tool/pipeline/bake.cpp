@@ -133,6 +133,7 @@ class SceneBaker {
   void emit_count(const char* name, std::size_t n, Feature feature);
   void emit_counts();
   std::vector<BvhPrimitive> bvh_primitives() const;
+  int walk_orders() const;
   void choose_acceleration();
   void reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims);
   double flat_key(const BvhPrimitive& p) const;
@@ -392,6 +393,17 @@ double SceneBaker::flat_key(const BvhPrimitive& p) const {
   return static_cast<double>(base + p.row);
 }
 
+// How many walk orders the nodes are stored in (bvh.h, kBvhWalkOrders): six in a data texture,
+// unless the copies would fill it past half its limit; one in constants, where the copies cost
+// more than they save (bench/results/bvh.md: pro's first frame x2.1 on glsl330, and llvmpipe
+// took minutes over lattice1000's 4000-row array; in a texture the walk is 15-28% faster).
+int SceneBaker::walk_orders() const {
+  if (!data_mode_) return 1;
+  const std::size_t texels = bvh_->nodes.size() * kBvhWalkOrders * texels_per_row("mat3");
+  const std::size_t limit = static_cast<std::size_t>(kDataTextureWidth) * kMaxDataTextureRows;
+  return texels > limit / 2 ? 1 : kBvhWalkOrders;
+}
+
 void SceneBaker::emit_hierarchy() {
   if (!bvh_) return;
   const SourceLoc at = or_scene(scene_.acceleration.loc);
@@ -404,14 +416,26 @@ void SceneBaker::emit_hierarchy() {
                           l.triangles.size()) +
            ";",
        at);
+  // A leaf's row in sb_bvh_keys: its place among the leaves of the tree's own order.
+  std::vector<int> leaf_of(bvh_->nodes.size(), 0);
+  for (std::size_t i = 0, leaf = 0; i < bvh_->nodes.size(); ++i) {
+    if (bvh_->nodes[i].count > 0) leaf_of[i] = static_cast<int>(leaf++);
+  }
+  const int orders = walk_orders();
   Table nodes{"mat3", "sb_bvh_node", {}}, keys{"vec4", "sb_bvh_keys", {}};
-  int leaf = 0;
-  for (const BvhNode& n : bvh_->nodes) {
-    int code = n.count == 0 ? 0 : n.count + 8 * n.kind + 64 * leaf++;
-    nodes.rows.push_back({"mat3(" + vec3_literal(n.box.lo) + ", " + vec3_literal(n.box.hi) +
-                              ", vec3(" + std::to_string(n.skip) + ".0, " +
-                              std::to_string(n.first) + ".0, " + std::to_string(code) + ".0))",
-                          at});
+  for (int order = 0; order < orders; ++order) {
+    std::vector<int> original(bvh_->nodes.size());
+    for (std::size_t i = 0; i < original.size(); ++i) original[i] = static_cast<int>(i);
+    std::vector<BvhNode> threaded =
+        orders == 1 ? bvh_->nodes : bvh_walk_order(*bvh_, order, &original);
+    for (std::size_t i = 0; i < threaded.size(); ++i) {
+      const BvhNode& n = threaded[i];
+      int code = n.count == 0 ? 0 : n.count + 8 * n.kind + 64 * leaf_of[original[i]];
+      nodes.rows.push_back({"mat3(" + vec3_literal(n.box.lo) + ", " + vec3_literal(n.box.hi) +
+                                ", vec3(" + std::to_string(n.skip) + ".0, " +
+                                std::to_string(n.first) + ".0, " + std::to_string(code) + ".0))",
+                            at});
+    }
   }
   for (const dvec4& k : bvh_keys_) keys.rows.push_back({vec4_literal(k), at});
   emit_table(nodes);
@@ -455,6 +479,7 @@ void SceneBaker::choose_acceleration() {
     }
   }
   features_.set(Feature::kBvh, bvh_.has_value());
+  features_.set(Feature::kBvhOrdered, bvh_ && walk_orders() > 1);
   out_.acceleration = bvh_ ? "bvh" : "flat";
   out_.bvh_nodes = bvh_ ? static_cast<int>(bvh_->nodes.size()) : 0;
 }

@@ -24,6 +24,7 @@ const std::array<FeatureInfo, kFeatureCount>& feature_table() {
       // The bounded objects are found through a baked BVH (shaders_src/bvh.glsl); the manifest
       // records the choice as its own field, "acceleration".
       {Feature::kBvh, "SB_HAS_BVH", nullptr},
+      {Feature::kBvhOrdered, "SB_BVH_ORDERED", nullptr},
       // The glow and normal-map settings can be on (pinned on, or live).
       {Feature::kGlowOn, "SB_GLOW_ON", nullptr},
       {Feature::kNormalMapsOn, "SB_NORMAL_MAPS_ON", nullptr},

@@ -33,6 +33,7 @@ enum class Feature {
   kGroupedSpheres,
   kMovingCasters,
   kBvh,
+  kBvhOrdered,
   kGlowOn,
   kNormalMapsOn,
   kMediump,

@@ -148,7 +148,32 @@ dvec3 circle_reach(const dvec3& axis) {
   return glm::sqrt(glm::max(dvec3(1.0) - n * n, dvec3(0.0)));
 }
 
+// Appends the subtree at `node` of the depth-first `nodes`, nearer child first along `axis`
+// (towards -axis when `negative`).
+void thread(const std::vector<BvhNode>& nodes, int node, int axis, bool negative,
+            std::vector<BvhNode>* out, std::vector<int>* original) {
+  const int index = static_cast<int>(out->size());
+  out->push_back(nodes[node]);
+  original->push_back(node);
+  if (nodes[node].count == 0) {
+    int a = node + 1, b = nodes[a].skip;
+    double ca = nodes[a].box.centre()[axis], cb = nodes[b].box.centre()[axis];
+    if (negative ? cb > ca : cb < ca) std::swap(a, b);
+    thread(nodes, a, axis, negative, out, original);
+    thread(nodes, b, axis, negative, out, original);
+  }
+  (*out)[index].skip = static_cast<int>(out->size());
+}
+
 }  // namespace
+
+std::vector<BvhNode> bvh_walk_order(const BvhTree& tree, int order, std::vector<int>* original) {
+  std::vector<BvhNode> out;
+  out.reserve(tree.nodes.size());
+  original->clear();
+  if (!tree.nodes.empty()) thread(tree.nodes, 0, order / 2, order % 2 == 1, &out, original);
+  return out;
+}
 
 double Aabb::area() const {
   dvec3 d = glm::max(hi - lo, dvec3(0.0));

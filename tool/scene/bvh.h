@@ -64,6 +64,16 @@ struct BvhOptions {
 // Binned SAH; deterministic (no hashing, no parallelism, ties settled by input order).
 BvhTree build_bvh(const std::vector<BvhPrimitive>& prims, const BvhOptions& options = {});
 
+// The walk orders: rays are sorted by their dominant axis and its sign (+x, -x, +y, -y, +z,
+// -z), and each order threads the same tree depth-first with the nearer child first along that
+// direction, so a walk meets near boxes first and skips the far ones its hit has passed.
+inline constexpr int kBvhWalkOrders = 6;
+
+// The tree's nodes threaded for one walk order (0 .. kBvhWalkOrders - 1): the same nodes,
+// depth-first with the nearer child first, skip links renumbered. `original` receives each
+// node's index in tree.nodes.
+std::vector<BvhNode> bvh_walk_order(const BvhTree& tree, int order, std::vector<int>* original);
+
 // The cost model behind "acceleration": "auto": the walk pays for itself when its expected
 // cost per ray (SAH, tree built with primitive_cost = the leaf test's cost) is under half the
 // flat loops' (flat_cost, in the same units), and the scene has enough objects that the walk's
