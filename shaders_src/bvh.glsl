@@ -16,8 +16,9 @@
 // would cost: ES 1.00's constants are read through comparison trees.) Each copy's skip links
 // count from its own start, so the loop index still only grows.
 //
-// sb_bvh_node_at(i): mat3(box min, box max, vec3(skip, first row, leaf code)); leaf code 0 is
-// an interior node, else count + 8 * kind + 64 * leaf (the leaf's row in sb_bvh_keys).
+// sb_bvh_node_at(i): mat3(box min, box max, vec3(link, leaf code, 0)); leaf code 0 is an
+// interior node, whose link is its skip; else count + 8 * kind + 64 * leaf (the leaf's row in
+// sb_bvh_keys), and the link is the leaf's first row (a leaf's skip is always the next node).
 // sb_bvh_keys_at(leaf): the flat loops' order of the leaf's objects. The flat loops settle
 // coincident hits by their order (sb_nearer: a later object must be nearer by the margin); the
 // walk visits objects in another order, so it applies the order-free form of the same rule
@@ -71,11 +72,17 @@ bool sb_bvh_box_hit(Ray ray, vec3 inv, mat3 node, float max_t) {
 }
 
 BvhLeaf sb_bvh_leaf(mat3 node) {
-  int code = int(node[2].z);
+  int code = int(node[2].y);
   int leaf = code / 64;
   int rest = code - 64 * leaf;
   int kind = rest / 8;
-  return BvhLeaf(kind, rest - 8 * kind, int(node[2].y), sb_bvh_keys_at(leaf));
+  return BvhLeaf(kind, rest - 8 * kind, int(node[2].x), sb_bvh_keys_at(leaf));
+}
+
+// Where the walk goes after a node: into it (the next node) when its box is hit, past its
+// subtree (its skip) when missed; a leaf's subtree ends at the next node either way.
+int sb_bvh_next(int node, mat3 n, bool hit) {
+  return hit || n[2].y != 0.0 ? node + 1 : int(n[2].x);
 }
 
 // The margin within which two hits count as one surface (sb_nearer's).
@@ -184,16 +191,10 @@ Hit sb_find_closest(Ray ray) {
   for (int step = 0; step < SB_BVH_NODES; step++) {
     if (node >= SB_BVH_NODES) break;
     mat3 n = sb_bvh_node_at(base + node);
-    int next = int(n[2].x);
     // A box just beyond the hit so far can still hold an earlier object within the margin.
-    if (sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale))) {
-      if (n[2].z == 0.0) {
-        next = node + 1;
-      } else {
-        sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
-      }
-    }
-    node = next;
+    bool hit = sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale));
+    if (hit && n[2].y != 0.0) sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
+    node = sb_bvh_next(node, n, hit);
   }
 #if SB_HAS_PLANES
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_PLANES; i++) {
@@ -282,15 +283,9 @@ bool sb_occluded(Ray ray, float max_t) {
   for (int step = 0; step < SB_BVH_NODES; step++) {
     if (blocked || node >= SB_BVH_NODES) break;
     mat3 n = sb_bvh_node_at(base + node);
-    int next = int(n[2].x);
-    if (sb_bvh_box_hit(ray, inv, n, max_t)) {
-      if (n[2].z == 0.0) {
-        next = node + 1;
-      } else {
-        blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
-      }
-    }
-    node = next;
+    bool hit = sb_bvh_box_hit(ray, inv, n, max_t);
+    if (hit && n[2].y != 0.0) blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
+    node = sb_bvh_next(node, n, hit);
   }
   return blocked;
 }

@@ -51,8 +51,14 @@ std::vector<float> literal_numbers(const std::string& text) {
   return out;
 }
 
-// Texels per row of a table type in the data texture, and the numbers a row holds.
-int texels_per_row(const std::string& type) {
+// The BVH's node table: mat3(box min, box max, vec3(skip or first row, leaf code, 0)), whose
+// last column's z is always 0, so that a node takes two texels in the data texture (its
+// third column in their w), not three: one texture read less per node the walk visits.
+const char* const kNodeTable = "sb_bvh_node";
+
+// Texels per row of a table in the data texture, and the numbers a row holds.
+int texels_per_row(const std::string& type, const std::string& name = "") {
+  if (name == kNodeTable) return 2;
   return type == "mat3" ? 3 : type == "mat4" ? 4 : 1;
 }
 
@@ -228,13 +234,16 @@ void SceneBaker::choose_geometry() {
 // NAME_at(i) reads the table's rows from the texture: one texel per row, three for a mat3.
 void SceneBaker::emit_data_table(const Table& t) {
   const SourceLoc& at = t.rows.front().origin;
-  const int texels = texels_per_row(t.type);
+  const int texels = texels_per_row(t.type, t.name);
   const std::size_t numbers = numbers_per_row(t.type);
   const std::string base = std::to_string(data_texels_);
+  const bool nodes = t.name == kNodeTable;
   for (const SourceLine& row : t.rows) {
     std::vector<float> v = literal_numbers(row.text);
     v.resize(numbers, 0.0f);
-    if (t.type == "mat3") {
+    if (nodes) {
+      data_.insert(data_.end(), {v[0], v[1], v[2], v[6], v[3], v[4], v[5], v[7]});
+    } else if (t.type == "mat3") {
       for (int c = 0; c < 3; ++c) {
         data_.insert(data_.end(), v.begin() + 3 * c, v.begin() + 3 * c + 3);
         data_.push_back(0.0f);
@@ -246,7 +255,11 @@ void SceneBaker::emit_data_table(const Table& t) {
   }
   data_texels_ += t.rows.size() * static_cast<std::size_t>(texels);
   const std::string head = t.type + " " + t.name + "_at(int i) { ";
-  if (t.type == "mat3") {
+  if (nodes) {
+    line(head + "int k = " + base + " + 2 * i; vec4 a = sb_data_at(k), b = sb_data_at(k + 1); " +
+             "return mat3(a.xyz, b.xyz, vec3(a.w, b.w, 0.0)); }",
+         at);
+  } else if (t.type == "mat3") {
     line(head + "int k = " + base + " + 3 * i; return mat3(sb_data_at(k).xyz, " +
              "sb_data_at(k + 1).xyz, sb_data_at(k + 2).xyz); }",
          at);
@@ -399,7 +412,7 @@ double SceneBaker::flat_key(const BvhPrimitive& p) const {
 // took minutes over lattice1000's 4000-row array; in a texture the walk is 15-28% faster).
 int SceneBaker::walk_orders() const {
   if (!data_mode_) return 1;
-  const std::size_t texels = bvh_->nodes.size() * kBvhWalkOrders * texels_per_row("mat3");
+  const std::size_t texels = bvh_->nodes.size() * kBvhWalkOrders * texels_per_row("mat3", kNodeTable);
   const std::size_t limit = static_cast<std::size_t>(kDataTextureWidth) * kMaxDataTextureRows;
   return texels > limit / 2 ? 1 : kBvhWalkOrders;
 }
@@ -422,7 +435,7 @@ void SceneBaker::emit_hierarchy() {
     if (bvh_->nodes[i].count > 0) leaf_of[i] = static_cast<int>(leaf++);
   }
   const int orders = walk_orders();
-  Table nodes{"mat3", "sb_bvh_node", {}}, keys{"vec4", "sb_bvh_keys", {}};
+  Table nodes{"mat3", kNodeTable, {}}, keys{"vec4", "sb_bvh_keys", {}};
   for (int order = 0; order < orders; ++order) {
     std::vector<int> original(bvh_->nodes.size());
     for (std::size_t i = 0; i < original.size(); ++i) original[i] = static_cast<int>(i);
@@ -430,10 +443,12 @@ void SceneBaker::emit_hierarchy() {
         orders == 1 ? bvh_->nodes : bvh_walk_order(*bvh_, order, &original);
     for (std::size_t i = 0; i < threaded.size(); ++i) {
       const BvhNode& n = threaded[i];
+      // A leaf's skip is always the next node, so its slot holds the leaf's first row.
       int code = n.count == 0 ? 0 : n.count + 8 * n.kind + 64 * leaf_of[original[i]];
+      int link = n.count == 0 ? n.skip : n.first;
       nodes.rows.push_back({"mat3(" + vec3_literal(n.box.lo) + ", " + vec3_literal(n.box.hi) +
-                                ", vec3(" + std::to_string(n.skip) + ".0, " +
-                                std::to_string(n.first) + ".0, " + std::to_string(code) + ".0))",
+                                ", vec3(" + std::to_string(link) + ".0, " + std::to_string(code) +
+                                ".0, 0.0))",
                             at});
     }
   }
