@@ -412,7 +412,8 @@ double SceneBaker::flat_key(const BvhPrimitive& p) const {
 // took minutes over lattice1000's 4000-row array; in a texture the walk is 15-28% faster).
 int SceneBaker::walk_orders() const {
   if (!data_mode_) return 1;
-  const std::size_t texels = bvh_->nodes.size() * kBvhWalkOrders * texels_per_row("mat3", kNodeTable);
+  const std::size_t texels =
+      bvh_->nodes.size() * kBvhWalkOrders * texels_per_row("mat3", kNodeTable);
   const std::size_t limit = static_cast<std::size_t>(kDataTextureWidth) * kMaxDataTextureRows;
   return texels > limit / 2 ? 1 : kBvhWalkOrders;
 }
