@@ -153,9 +153,7 @@ std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
   for (const auto& scene : sw.scenes) {
     const Scene* s = scene.get();
     sw.points[s] = scene_points(*s, o.sweep);
-    std::optional<std::string> walk = shipped_walk(*s, o);
-    if (walk) sw.shipped_walk[s] = *walk;
-    add_programs(s, sw.targets[s], opts, sw.points[s], walk, &sw.programs);
+    add_programs(s, sw.targets[s], opts, sw.points[s], shipped_walk(*s, o), &sw.programs);
   }
   return sw;
 }

@@ -48,9 +48,6 @@ struct Sweep {
   std::vector<std::unique_ptr<Scene>> scenes;
   std::map<const Scene*, ScenePoints> points;
   std::map<const Scene*, std::set<Target>> targets;
-  // How each scene's shipped variants walk it, as the bake resolves "acceleration" ("flat" or
-  // "bvh"); absent where the bake failed or the walk cannot change (geometry in a texture).
-  std::map<const Scene*, std::string> shipped_walk;
   std::vector<ProgramSpec> programs;  // scene by scene, the raw master first in each
   int width = 0, height = 0;          // of every frame
 };
