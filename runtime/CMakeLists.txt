@@ -16,7 +16,7 @@ add_library(shaderbake_runtime STATIC
 target_include_directories(shaderbake_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(shaderbake_runtime PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake_runtime PUBLIC glm::glm nlohmann_json::nlohmann_json
-  OpenSSL::Crypto PkgConfig::STB)
+  OpenSSL::Crypto PkgConfig::STB PNG::PNG)
 
 # hosts/: offscreen GL contexts (OSMesa, EGL surfaceless) for the tool, the tests and headless
 # renders. A library of its own, so that an SDL or browser application does not link them.

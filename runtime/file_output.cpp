@@ -1,7 +1,7 @@
 #include "runtime/file_output.h"
 
 #include <fcntl.h>
-#include <stb_image_write.h>
+#include <png.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -80,12 +80,6 @@ bool write_all(int fd, std::string_view content) {
   return true;
 }
 
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
-}
-
 }  // namespace
 
 bool check_output_kind(const fs::path& path, std::string* error) {
@@ -138,14 +132,49 @@ bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string
   return true;
 }
 
+namespace {
+
+void append_png_bytes(png_structp png, png_bytep data, png_size_t size) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  out->append(reinterpret_cast<const char*>(data), size);
+}
+
+// libpng reports errors by longjmp: nothing here has a destructor to skip but `out`, which
+// lives in the caller. zlib level 3 with libpng's adaptive filters: measured on the scenes'
+// textures it writes them 1.8x faster than stb_image_write did and 24% smaller
+// (bench/results/pipeline.md).
+bool encode_png_into(int width, int height, const std::uint8_t* rgba, std::string* out) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, out, append_png_bytes, nullptr);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 3);
+  png_write_info(png, info);
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(rgba + row * static_cast<std::size_t>(y)));
+  }
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
 std::optional<std::string> encode_png(int width, int height, const std::uint8_t* rgba) {
-  std::vector<std::uint8_t> png;
-  if (rgba == nullptr ||
-      stbi_write_png_to_func(append_bytes, &png, width, height, 4, rgba, width * 4) == 0 ||
+  std::string png;
+  if (rgba == nullptr || width < 1 || height < 1 || !encode_png_into(width, height, rgba, &png) ||
       png.empty()) {
     return std::nullopt;
   }
-  return std::string(reinterpret_cast<const char*>(png.data()), png.size());
+  return png;
 }
 
 bool write_png_atomic(const fs::path& path, int width, int height, const std::uint8_t* rgba,

@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git python3
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross
   libglm-dev libosmesa6-dev libegl-dev libegl1-mesa-dev libgles-dev libgl-dev
-  nlohmann-json3-dev libstb-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   libssl-dev libsdl2-dev xvfb ccache
   libcpp-httplib-dev chromium
 )

@@ -164,25 +164,29 @@ TEST(CompileTest, BuildIsByteIdenticalWhateverTheJobCount) {
                           OptLevel::Speed});
     }
   }
-  auto build = [&](int jobs, const std::string& dir) {
+  auto build = [&](int jobs, bool driver, const std::string& dir) {
     BuildOptions options;
     options.output_dir = temp_dir(dir);
     options.jobs = jobs;
-    options.validation.driver = false;
+    options.validation.driver = driver;
     Diagnostics diags;
     EXPECT_TRUE(build_variants(requests, options, diags)) << format_diagnostics(diags);
     return options.output_dir;
   };
-  fs::path a = build(1, "j1"), b = build(2, "j2");
-  int files = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(a)) {
-    if (!entry.is_regular_file()) continue;
-    std::string error;
-    auto rel = fs::relative(entry.path(), a);
-    EXPECT_EQ(read_file(entry.path(), &error), read_file(b / rel, &error)) << rel;
-    ++files;
+  // The last build checks every variant with Mesa on four threads at once (validate.cpp), and
+  // shares spirv-opt's results between the targets that bake alike (optimize.cpp).
+  fs::path a = build(1, false, "j1");
+  for (const fs::path& b : {build(2, false, "j2"), build(4, true, "j4-driver")}) {
+    int files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(a)) {
+      if (!entry.is_regular_file()) continue;
+      std::string error;
+      auto rel = fs::relative(entry.path(), a);
+      EXPECT_EQ(read_file(entry.path(), &error), read_file(b / rel, &error)) << rel;
+      ++files;
+    }
+    EXPECT_GE(files, 17);  // 8 x 2 shaders + manifest (+ textures)
   }
-  EXPECT_GE(files, 17);  // 8 x 2 shaders + manifest (+ textures)
 }
 
 TEST(CompileTest, ManifestDescribesEveryVariant) {

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "pipeline/spirv_compile.h"
 
@@ -52,6 +55,47 @@ TEST(OptimizeGuard, FoldingKeepsTheSourcesOrderOfOperations) {
   std::string text = disassemble_spirv(*optimized);
   EXPECT_EQ(count(text, "OpFMul"), 2) << text;
   EXPECT_EQ(count(text, "NoContraction"), 0) << text;
+}
+
+// The optimiser's results are shared between requests for the same module and pass list,
+// including requests made at the same moment on other threads: each gets the words a lone run
+// gives, and a different pass list (another level) is not served another level's result.
+TEST(OptimizeMemo, SameModuleFromManyThreadsGetsTheSameWords) {
+  SpirvModule m = compile(
+      "float a = 1.0; if (u > 0.5) a = 3.0; for (int i = 0; i < 4; ++i) a += u * float(i);"
+      "o = vec4(a, a * a, 0, 1);");
+  std::vector<std::optional<SpirvModule>> results(8);
+  {
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      threads.emplace_back([&, i] {
+        Diagnostics diags;
+        results[i] =
+            optimize_spirv(m, Target::Glsl330, i % 2 ? OptLevel::Speed : OptLevel::Size, diags);
+      });
+    }
+    for (auto& t : threads) t.join();
+  }
+  Diagnostics diags;
+  auto speed = optimize_spirv(m, Target::Glsl330, OptLevel::Speed, diags);
+  auto size = optimize_spirv(m, Target::Glsl330, OptLevel::Size, diags);
+  ASSERT_TRUE(speed && size) << format_diagnostics(diags);
+  EXPECT_NE(speed->words, size->words);  // --if-conversion made the `if` a select
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    ASSERT_TRUE(results[i]);
+    EXPECT_EQ(results[i]->words, (i % 2 ? speed : size)->words) << i;
+  }
+}
+
+// A module spirv-opt rejects reports its errors to every request, not only the first.
+TEST(OptimizeMemo, FailuresAreReportedToEveryRequest) {
+  SpirvModule broken = compile("o = vec4(u);");
+  broken.words.resize(broken.words.size() / 2);  // cut in the middle of the functions
+  for (int i = 0; i < 2; ++i) {
+    Diagnostics diags;
+    EXPECT_FALSE(optimize_spirv(broken, Target::Glsl330, OptLevel::Speed, diags));
+    EXPECT_TRUE(diags.has_errors()) << i;
+  }
 }
 
 }  // namespace

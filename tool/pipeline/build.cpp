@@ -6,6 +6,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "core/fsutil.h"
 #include "core/json_source.h"
@@ -119,6 +120,23 @@ std::vector<TextureTask> plan_textures(const std::vector<Job>& jobs, const Build
   return tasks;
 }
 
+// The order the variants start in. Targets that bake alike (the same tables, the same
+// unrolling) reach spirv-opt with the same module, which runs once (optimize.cpp); so one
+// variant of each such group starts first, and its twins after the groups' firsts, when
+// their optimiser result is ready instead of being waited for on another thread.
+std::vector<std::size_t> start_order(const std::vector<Job>& jobs) {
+  std::vector<std::size_t> firsts, twins;
+  std::set<std::tuple<const Scene*, bool, bool, bool, OptLevel>> groups;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const TargetInfo& info = target_info(jobs[i].request->target);
+    auto group = std::make_tuple(jobs[i].scene, info.constant_arrays, info.dynamic_indexing,
+                                 jobs[i].request->force_mediump, jobs[i].request->opt);
+    (groups.insert(group).second ? firsts : twins).push_back(i);
+  }
+  firsts.insert(firsts.end(), twins.begin(), twins.end());
+  return firsts;
+}
+
 // The textures and the variants on `options.jobs` threads (default one per core), textures
 // first: the largest take longer than most variants.
 void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
@@ -129,13 +147,14 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
   initialize_glslang();
   std::atomic<std::size_t> next{0};
   const std::size_t total = textures.size() + jobs.size();
+  const std::vector<std::size_t> order = start_order(jobs);
   auto work = [&] {
     for (std::size_t i = next++; i < total; i = next++) {
       if (i < textures.size()) {
         make_texture(textures[i], options.cache_dir);
         continue;
       }
-      Job& job = jobs[i - textures.size()];
+      Job& job = jobs[order[i - textures.size()]];
       CompileOptions co;
       co.target = job.request->target;
       co.opt = job.request->opt;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <future>
+#include <list>
+#include <mutex>
 #include <set>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
@@ -178,8 +181,6 @@ std::vector<std::uint32_t> strip_no_contraction(const std::vector<std::uint32_t>
   return out;
 }
 
-namespace {}  // namespace
-
 std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   std::vector<std::string> passes;
   // Without dynamic indexing (GLSL ES 1.00) inlining and unrolling run even without
@@ -194,36 +195,87 @@ std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   return passes;
 }
 
-std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
-                                          Diagnostics& diags) {
-  std::vector<std::string> passes = optimizer_passes(target, level);
-  if (passes.empty()) return module;
+namespace {
+
+// One optimiser run: the module's words, or nothing and spirv-opt's errors.
+struct OptimizerRun {
+  std::optional<std::vector<std::uint32_t>> words;
+  std::vector<std::string> errors;
+};
+
+OptimizerRun run_optimizer(const std::vector<std::uint32_t>& words,
+                           const std::vector<std::string>& passes) {
+  OptimizerRun run;
   spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
-  bool failed = false;
   optimizer.SetMessageConsumer(
       [&](spv_message_level_t severity, const char*, const spv_position_t&, const char* message) {
-        if (severity <= SPV_MSG_ERROR) {
-          diags.error({}, std::string("spirv-opt: ") + message);
-          failed = true;
-        }
+        if (severity <= SPV_MSG_ERROR) run.errors.push_back(std::string("spirv-opt: ") + message);
       });
   if (!optimizer.RegisterPassesFromFlags(passes)) {
-    diags.error({}, "spirv-opt: a pass flag was not recognised");
-    return std::nullopt;
+    run.errors.push_back("spirv-opt: a pass flag was not recognised");
+    return run;
   }
-  SpirvModule out;
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
   // Folding stays exact: float arithmetic is marked NoContraction while the passes run (the
   // folding rules leave such instructions in the source's order), and the marks are removed
   // again before SPIRV-Cross, which would otherwise print `precise` or extra temporaries. The
   // master uses no `precise` of its own, so every NoContraction in the result is ours.
-  std::vector<std::uint32_t> marked = mark_float_arithmetic_exact(module.words);
-  if (!optimizer.Run(marked.data(), marked.size(), &out.words, options) || failed) {
-    diags.error({}, "spirv-opt failed");
-    return std::nullopt;
+  std::vector<std::uint32_t> marked = mark_float_arithmetic_exact(words);
+  std::vector<std::uint32_t> out;
+  if (!optimizer.Run(marked.data(), marked.size(), &out, options) || !run.errors.empty()) {
+    run.errors.push_back("spirv-opt failed");
+    return run;
   }
-  out.words = strip_no_contraction(out.words);
+  run.words = strip_no_contraction(out);
+  return run;
+}
+
+// The optimiser is deterministic, and the variants of one scene for targets that bake alike
+// (glsl120, glsl330 and glsl300es bake the same text) reach it with the same module and pass
+// list: a build or report runs each distinct pair once. A second thread asking for a pair in
+// flight waits for the first's result instead of repeating it. Keyed by the words and passes
+// themselves (no hash to collide); the few most recent pairs are kept.
+class OptimizerMemo {
+ public:
+  std::shared_future<OptimizerRun> get(const std::vector<std::uint32_t>& words,
+                                       const std::vector<std::string>& passes) {
+    std::string key(reinterpret_cast<const char*>(words.data()), words.size() * sizeof words[0]);
+    for (const std::string& pass : passes) key += '\0' + pass;
+    std::promise<OptimizerRun> promise;
+    std::shared_future<OptimizerRun> future = promise.get_future().share();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->first != key) continue;
+        entries_.splice(entries_.begin(), entries_, it);  // most recent first
+        return entries_.front().second;
+      }
+      entries_.emplace_front(std::move(key), future);
+      if (entries_.size() > kEntries) entries_.pop_back();
+    }
+    promise.set_value(run_optimizer(words, passes));
+    return future;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 8;
+  std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_future<OptimizerRun>>> entries_;
+};
+
+}  // namespace
+
+std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
+                                          Diagnostics& diags) {
+  std::vector<std::string> passes = optimizer_passes(target, level);
+  if (passes.empty()) return module;
+  static OptimizerMemo memo;
+  const OptimizerRun& run = memo.get(module.words, passes).get();
+  for (const std::string& error : run.errors) diags.error({}, error);
+  if (!run.words) return std::nullopt;
+  SpirvModule out;
+  out.words = *run.words;
   return out;
 }
 

@@ -111,6 +111,7 @@ std::optional<CompiledVariant> compile_baked(BakedShader baked, const CompileOpt
       return std::nullopt;
     }
   }
+  for (const auto& [part, ms] : v.validation.ms) v.stage_ms["validate:" + part] = ms;
   v.vertex = std::move(*vertex);
   v.fragment = std::move(*fragment);
   return v;

@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 #include <memory>
-#include <mutex>
 
 #include "pipeline/spirv_compile.h"
+#include "runtime/clock.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
@@ -45,12 +45,9 @@ bool parse_stage(glslang::TShader& shader, const std::string& text, const TBuilt
 // warnings checked below; it must be off before the first context of the process.
 const bool kCacheDisabled = [] { return setenv("MESA_SHADER_CACHE_DISABLE", "true", 0) == 0; }();
 
-// Mesa is driven from one thread at a time: OSMesa and EGL contexts are made current here.
-std::mutex& driver_mutex() {
-  static std::mutex m;
-  return m;
-}
-
+// Mesa is called from several build threads at once: each check makes its own context,
+// current on its own thread only (GL's current context is per thread), and gallium's screens
+// are shared safely between contexts. bench/pipeline.sh and ParallelBuildMatchesSerial run it.
 bool check_driver_log(const std::string& log, const char* host, Diagnostics& diags) {
   if (log.find("used uninitialized") != std::string::npos) {
     diags.error({}, std::string(host) + ": the driver reports an uninitialised value:\n" + log);
@@ -71,29 +68,29 @@ bool compile_on(const sbrt::GlApi& gl, const std::string& vertex, const std::str
   return check_driver_log(result.log, host, diags);
 }
 
+// Each target on the host kind that loads it (runtime/variant_select.cpp never gives an ES
+// variant to desktop GL, nor a desktop one to ES): desktop targets on OSMesa, ES targets on a
+// GLES context of their version through EGL.
 bool validate_with_driver(const std::string& vertex, const std::string& fragment, Target target,
                           ValidationReport* report, Diagnostics& diags) {
-  std::lock_guard<std::mutex> lock(driver_mutex());
   std::string error;
-  auto osmesa = sbrt::OsmesaHost::create({}, &error);
-  if (!osmesa) {
-    diags.error({}, "OSMesa: " + error);
-    return false;
-  }
-  bool ok = compile_on(osmesa->gl(), vertex, fragment, "Mesa (OSMesa)", report, diags);
-  osmesa.reset();
   const TargetInfo& info = target_info(target);
-  if (info.es) {
-    sbrt::EglOptions options;
-    options.es_major = info.api_major;
-    auto egl = sbrt::EglHost::create(options, &error);
-    if (!egl) {
-      diags.error({}, "EGL: " + error);
+  if (!info.es) {
+    auto osmesa = sbrt::OsmesaHost::create({}, &error);
+    if (!osmesa) {
+      diags.error({}, "OSMesa: " + error);
       return false;
     }
-    ok = compile_on(egl->gl(), vertex, fragment, "Mesa (EGL GLES)", report, diags) && ok;
+    return compile_on(osmesa->gl(), vertex, fragment, "Mesa (OSMesa)", report, diags);
   }
-  return ok;
+  sbrt::EglOptions options;
+  options.es_major = info.api_major;
+  auto egl = sbrt::EglHost::create(options, &error);
+  if (!egl) {
+    diags.error({}, "EGL: " + error);
+    return false;
+  }
+  return compile_on(egl->gl(), vertex, fragment, "Mesa (EGL GLES)", report, diags);
 }
 
 }  // namespace
@@ -122,9 +119,14 @@ bool validate_with_glslang(const std::string& vertex, const std::string& fragmen
 bool validate_variant(const std::string& vertex, const std::string& fragment, Target target,
                       const ValidationOptions& options, ValidationReport* report,
                       Diagnostics& diags) {
+  auto start = sbrt::Clock::now();
   if (!validate_with_glslang(vertex, fragment, target, diags)) return false;
+  if (report) report->ms["glslang"] = sbrt::ms_since(start);
   if (!options.driver) return true;
-  return validate_with_driver(vertex, fragment, target, report, diags);
+  start = sbrt::Clock::now();
+  bool ok = validate_with_driver(vertex, fragment, target, report, diags);
+  if (report) report->ms["mesa"] = sbrt::ms_since(start);
+  return ok;
 }
 
 }  // namespace sb

@@ -1,8 +1,10 @@
 // Stage: every output is checked under its target's own rules before it may be written:
 // glslang re-parses it (for GLSL ES 1.00 with the Appendix A limits switched on), and Mesa
-// compiles and links it (OSMesa; for the ES targets also a real GLES context through EGL).
+// compiles and links it on the host kind that loads it: OSMesa for the desktop targets, a real
+// GLES context of the target's version through EGL for the ES targets.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "core/diagnostics.h"
@@ -16,6 +18,9 @@ struct ValidationOptions {
 
 struct ValidationReport {
   std::string driver_logs;  // Mesa's info logs, for the record
+  // Where the check's time went (ms): "glslang", and "mesa" (the context's setup, the compile
+  // and link, waiting for the driver). `--timings` prints them as validate:glslang, validate:mesa.
+  std::map<std::string, double> ms;
 };
 
 bool validate_variant(const std::string& vertex, const std::string& fragment, Target target,
