@@ -258,11 +258,21 @@ class OptimizerMemo {
     return future;
   }
 
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.clear();  // requests in flight keep their futures
+  }
+
  private:
   static constexpr std::size_t kEntries = 8;
   std::mutex mutex_;
   std::list<std::pair<std::string, std::shared_future<OptimizerRun>>> entries_;
 };
+
+OptimizerMemo& optimizer_memo() {
+  static OptimizerMemo memo;
+  return memo;
+}
 
 }  // namespace
 
@@ -270,13 +280,16 @@ std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target targ
                                           Diagnostics& diags) {
   std::vector<std::string> passes = optimizer_passes(target, level);
   if (passes.empty()) return module;
-  static OptimizerMemo memo;
-  const OptimizerRun& run = memo.get(module.words, passes).get();
+  OptimizerRun run = optimizer_memo().get(module.words, passes).get();  // a copy: the entry may go
   for (const std::string& error : run.errors) diags.error({}, error);
   if (!run.words) return std::nullopt;
   SpirvModule out;
-  out.words = *run.words;
+  out.words = std::move(*run.words);
   return out;
+}
+
+void forget_optimizer_results() {
+  optimizer_memo().clear();
 }
 
 std::string disassemble_spirv(const SpirvModule& module) {

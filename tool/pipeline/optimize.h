@@ -15,8 +15,13 @@ namespace sb {
 // The spirv-opt flags run for a target and level, in order.
 std::vector<std::string> optimizer_passes(Target target, OptLevel level);
 
+// Runs each distinct (module, pass list) once per process: a repeat, also one in flight on
+// another thread, gets the first run's result (the few most recent are kept).
 std::optional<SpirvModule> optimize_spirv(const SpirvModule& module, Target target, OptLevel level,
                                           Diagnostics& diags);
+
+// Drops the kept results, so that the next call runs the optimiser: for benchmarks that time it.
+void forget_optimizer_results();
 
 // The exactness guard around the optimiser: every float arithmetic result marked NoContraction,
 // and those marks removed again (module words in, module words out).
