@@ -1,6 +1,8 @@
 // The content-addressed cache (--cache): a hit gives exactly a miss's outputs, anything in the
 // key that changes (an include, an option) is a miss, and processes filling one cache at once
 // agree and leave it valid.
+#include "pipeline/cache.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -104,6 +106,50 @@ TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   EXPECT_EQ(c.bakes, 1);
   EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
   EXPECT_EQ(c.bakes, 0);
+}
+
+// Mesa's check is kept by output text: a miss whose outputs are the same texts as a checked
+// variant's (here a scene edit the shader does not see: one more camera view) is not checked
+// again, and gives the same logs; different texts are checked.
+TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
+  fs::path dir = temp_dir("check");
+  std::string error;
+  const std::string scene_text = slurp(kSourceDir / "variants/lite.json");
+  const std::string view = "\"views\": {";
+  ASSERT_NE(scene_text.find(view), std::string::npos);
+  auto compile = [&](const std::string& text, OptLevel opt, bool* hit) {
+    const fs::path file = dir / "lite.json";
+    EXPECT_TRUE(write_file_atomic(file, text, &error)) << error;
+    Diagnostics diags;
+    auto scene = load_scene(file, diags);
+    EXPECT_TRUE(scene) << format_diagnostics(diags);
+    CompileOptions options;
+    options.target = Target::Glsl330;
+    options.opt = opt;
+    options.shader_dir = kSourceDir / "shaders_src";
+    auto v =
+        scene ? compile_variant_cached(*scene, options, dir / "cache", hit, diags) : std::nullopt;
+    EXPECT_TRUE(v) << format_diagnostics(diags);
+    return v.value_or(CompiledVariant{});
+  };
+  bool hit = true;
+  const CompiledVariant first = compile(scene_text, OptLevel::Speed, &hit);
+  EXPECT_FALSE(hit);
+  EXPECT_FALSE(first.validation.reused);
+  EXPECT_TRUE(first.validation.ms.count("mesa"));
+  std::string more_views = scene_text;
+  more_views.replace(more_views.find(view), view.size(),
+                     view + "\"extra\": {\"position\": [1, 2, 3], \"target\": [0, 0, 0]}, ");
+  const CompiledVariant second = compile(more_views, OptLevel::Speed, &hit);
+  EXPECT_FALSE(hit) << "the scene's bytes are in the key";
+  EXPECT_EQ(second.fragment, first.fragment);
+  EXPECT_TRUE(second.validation.reused);
+  EXPECT_FALSE(second.validation.ms.count("mesa"));
+  EXPECT_EQ(second.validation.driver_logs, first.validation.driver_logs);
+  const CompiledVariant sized = compile(more_views, OptLevel::Size, &hit);
+  EXPECT_NE(sized.fragment, first.fragment);
+  EXPECT_FALSE(sized.validation.reused);
+  EXPECT_TRUE(sized.validation.ms.count("mesa"));
 }
 
 TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {

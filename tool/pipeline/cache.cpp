@@ -352,7 +352,9 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
     *hit = true;
     return v;
   }
-  auto v = compile_baked(std::move(*baked), options, diags);
+  CompileOptions checked = options;  // Mesa's check of unchanged output texts is kept too
+  checked.validation.record_dir = dir;
+  auto v = compile_baked(std::move(*baked), checked, diags);
   if (!v) return std::nullopt;
   v->stage_ms["bake"] = bake_ms;
   if (!key || !store_entry(dir, *key, *v, &error) ||
@@ -360,6 +362,40 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
     diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
   }
   return v;
+}
+
+namespace {
+
+std::string check_key(Target target, const std::string& vertex, const std::string& fragment) {
+  return sha256_hex(std::string(kCacheFormat) + " check\n" + tool_identity() + "\n" +
+                    target_info(target).name + "\n" + std::to_string(vertex.size()) + "\n" +
+                    vertex + "\n" + fragment);
+}
+
+}  // namespace
+
+// A check record is one line "FORMAT check KEY SHA256-OF-LOGS" and the logs, checked when read.
+std::optional<std::string> load_check(const fs::path& dir, Target target, const std::string& vertex,
+                                      const std::string& fragment) {
+  const std::string key = check_key(target, vertex, fragment);
+  std::string error;
+  auto text = read_file(entry_path(dir, key, ".check"), &error);
+  const std::size_t eol = text ? text->find('\n') : std::string::npos;
+  if (eol == std::string::npos) return std::nullopt;
+  std::string logs = text->substr(eol + 1);
+  if (text->compare(0, eol, std::string(kCacheFormat) + " check " + key + " " + sha256_hex(logs)) !=
+      0) {
+    return std::nullopt;
+  }
+  return logs;
+}
+
+bool store_check(const fs::path& dir, Target target, const std::string& vertex,
+                 const std::string& fragment, const std::string& logs, std::string* error) {
+  const std::string key = check_key(target, vertex, fragment);
+  return write_entry(
+      entry_path(dir, key, ".check"),
+      std::string(kCacheFormat) + " check " + key + " " + sha256_hex(logs) + "\n" + logs, error);
 }
 
 // A file entry is one line "FORMAT SHA256-OF-BYTES" and the bytes, checked when read.

@@ -37,6 +37,15 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const std::filesystem::path& dir, bool* hit,
                                                       Diagnostics& diags);
 
+// Mesa's check of one output pair, kept in the cache: a variant whose inputs changed but whose
+// output texts did not (a comment in an include, a scene edit that bakes to the same shader)
+// is not checked again. Keyed by the tool, the target and both texts; the record holds the
+// driver's logs, which load_check returns. compile_variant_cached uses these on a miss.
+std::optional<std::string> load_check(const std::filesystem::path& dir, Target target,
+                                      const std::string& vertex, const std::string& fragment);
+bool store_check(const std::filesystem::path& dir, Target target, const std::string& vertex,
+                 const std::string& fragment, const std::string& logs, std::string* error);
+
 // A generated output file through the cache in `dir`: the bytes this tool stored under `name`
 // (e.g. "textures/earth-1024x512.png") and their sha256 (checked), or std::nullopt. Generated
 // textures depend only on their name and the tool, so they need no other key.

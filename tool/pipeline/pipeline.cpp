@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include "pipeline/cache.h"
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
 #include "pipeline/minify.h"
@@ -72,6 +73,29 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   return std::move(minified->text);
 }
 
+// validate_variant, or the record of a check that passed for the same texts (cache.h).
+bool check_variant(const std::string& vertex, const std::string& fragment,
+                   const CompileOptions& options, ValidationReport* report, Diagnostics& diags) {
+  const ValidationOptions& vo = options.validation;
+  const bool recorded = vo.driver && !vo.record_dir.empty();
+  if (recorded) {
+    const auto start = sbrt::Clock::now();
+    if (auto logs = load_check(vo.record_dir, options.target, vertex, fragment)) {
+      report->driver_logs = std::move(*logs);
+      report->reused = true;
+      report->ms["reused"] = sbrt::ms_since(start);
+      return true;
+    }
+  }
+  if (!validate_variant(vertex, fragment, options.target, vo, report, diags)) return false;
+  std::string error;
+  if (recorded &&
+      !store_check(vo.record_dir, options.target, vertex, fragment, report->driver_logs, &error)) {
+    diags.warning(SourceLoc{vo.record_dir.string()}, "cache not used: " + error);
+  }
+  return true;
+}
+
 }  // namespace
 
 BakeOptions bake_options(const CompileOptions& options) {
@@ -106,10 +130,7 @@ std::optional<CompiledVariant> compile_baked(BakedShader baked, const CompileOpt
   if (!vertex || !fragment) return std::nullopt;
   {
     StageTimer t(v.stage_ms, "validate");
-    if (!validate_variant(*vertex, *fragment, options.target, options.validation, &v.validation,
-                          diags)) {
-      return std::nullopt;
-    }
+    if (!check_variant(*vertex, *fragment, options, &v.validation, diags)) return std::nullopt;
   }
   for (const auto& [part, ms] : v.validation.ms) v.stage_ms["validate:" + part] = ms;
   v.vertex = std::move(*vertex);

@@ -4,6 +4,7 @@
 // GLES context of the target's version through EGL for the ES targets.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -14,6 +15,9 @@ namespace sb {
 
 struct ValidationOptions {
   bool driver = true;  // compile and link with Mesa too
+  // With the driver: where passed checks are recorded (the --cache directory, cache.h
+  // load_check). A pair of texts recorded there is not checked again. Empty: every check runs.
+  std::filesystem::path record_dir;
 };
 
 struct ValidationReport {
@@ -21,6 +25,7 @@ struct ValidationReport {
   // Where the check's time went (ms): "glslang", and "mesa" (the context's setup, the compile
   // and link, waiting for the driver). `--timings` prints them as validate:glslang, validate:mesa.
   std::map<std::string, double> ms;
+  bool reused = false;  // the check came from ValidationOptions::record_dir ("reused" in ms)
 };
 
 bool validate_variant(const std::string& vertex, const std::string& fragment, Target target,
