@@ -74,8 +74,9 @@ int run_render(const RenderArgs& a) {
   if (!result) return ctx.fail("");
   if (!write_png_atomic(a.output, result->image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << request.width << "x" << request.height
-            << ", OpenGL " << result->gl_version << ", " << result->gl_renderer
-            << "): compile+link " << result->compile_link_ms << " ms, first frame "
+            << ", OpenGL " << result->gl_version << ", " << result->gl_renderer << "): textures "
+            << result->texture_ms << " ms (generated, then the clock starts), "
+            << "compile+link " << result->compile_link_ms << " ms, first frame "
             << result->first_frame_ms << " ms";
   if (a.frames > 0)
     std::cout << ", frame " << result->frame_ms << " ms (median of " << a.frames << ")";

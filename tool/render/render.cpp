@@ -88,13 +88,13 @@ namespace {
 using ReadFn = std::function<std::vector<std::uint8_t>()>;
 
 // Compiles and links (the time and the driver's log go to *compile_ms and *log; errors are
-// mapped back to what the user wrote), uploads the scene's textures, makes the quad and sets the
-// viewport.
-bool prepare(const sbrt::GlApi& gl, const RenderRequest& request, SceneProgram* p,
-             double* compile_ms, std::string* log, Diagnostics& diags) {
+// mapped back to what the user wrote), uploads the scene's textures (generated beforehand by
+// the caller), makes the quad and sets the viewport.
+bool prepare(const sbrt::GlApi& gl, const RenderRequest& request,
+             const std::vector<Image>& textures, SceneProgram* p, double* compile_ms,
+             std::string* log, Diagnostics& diags) {
   ProgramSources sources{request.vertex.str(), request.fragment.str(), &request.fragment,
                          request.data};
-  const std::vector<Image> textures = generate_scene_textures(*request.scene);
   if (!p->load(sources, *request.scene, textures, compile_ms, log, diags)) return false;
   if (!p->create_quad(diags)) return false;
   gl.Viewport(0, 0, request.width, request.height);
@@ -118,9 +118,14 @@ std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderReque
   RenderResult result;
   result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
   result.gl_renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+  // Generated before the clock starts: a variant directory's textures are files already, and
+  // the first frame of a raw master and of its variants should time the same work.
   auto start = Clock::now();
+  const std::vector<Image> textures = generate_scene_textures(*request.scene);
+  result.texture_ms = ms_since(start);
+  start = Clock::now();
   SceneProgram p(gl);
-  if (!prepare(gl, request, &p, &result.compile_link_ms, &result.driver_log, diags)) {
+  if (!prepare(gl, request, textures, &p, &result.compile_link_ms, &result.driver_log, diags)) {
     return std::nullopt;
   }
   p.apply(frame_state(request));
@@ -147,7 +152,8 @@ std::optional<std::vector<Image>> frames_with(const sbrt::GlApi& gl, const Rende
                                               const std::vector<FrameSpec>& frames,
                                               const ReadFn& read, Diagnostics& diags) {
   SceneProgram p(gl);
-  if (!prepare(gl, request, &p, nullptr, nullptr, diags)) return std::nullopt;
+  const std::vector<Image> textures = generate_scene_textures(*request.scene);
+  if (!prepare(gl, request, textures, &p, nullptr, nullptr, diags)) return std::nullopt;
   std::vector<Image> out;
   for (const FrameSpec& f : frames) {
     RenderRequest r = request;

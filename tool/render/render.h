@@ -34,9 +34,11 @@ struct RenderResult {
   std::string gl_version;
   std::string gl_renderer;  // GL_RENDERER: "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", ...
   std::string driver_log;   // compile and link info logs
+  double texture_ms = 0;    // generating the scene's textures, before the first frame's clock
   double compile_link_ms = 0;
-  double first_frame_ms = 0;  // compile + link + first draw (llvmpipe compiles at first draw)
-  double frame_ms = 0;        // median of the frames after the first
+  // compile + link + texture upload + first draw (llvmpipe compiles at first draw)
+  double first_frame_ms = 0;
+  double frame_ms = 0;  // median of the frames after the first
 };
 
 // The live settings' values from the scene, by uniform name.
