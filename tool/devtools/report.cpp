@@ -14,6 +14,7 @@
 #include "devtools/report_writers.h"
 #include "pipeline/bake.h"
 #include "pipeline/minify.h"
+#include "pipeline/optimize.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"
 #include "reference/reference.h"
@@ -139,6 +140,8 @@ std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& bake
   co.opt = p.opt;
   co.force_mediump = p.mediump;
   co.shader_dir = shader_dir(o);
+  // Each program's tool time is its own: not a twin's spirv-opt result shared (optimize.h).
+  forget_optimizer_results();
   std::optional<CompiledVariant> v;
   if (p.walk) {
     Scene forced = *p.scene;
