@@ -47,7 +47,8 @@ const bool kCacheDisabled = [] { return setenv("MESA_SHADER_CACHE_DISABLE", "tru
 
 // Mesa is called from several build threads at once: each check makes its own context,
 // current on its own thread only (GL's current context is per thread), and gallium's screens
-// are shared safely between contexts. bench/pipeline.sh and ParallelBuildMatchesSerial run it.
+// are shared safely between contexts (CompileTest.BuildIsByteIdenticalWhateverTheJobCount
+// checks the matrix on four threads against a one-thread build).
 bool check_driver_log(const std::string& log, const char* host, Diagnostics& diags) {
   if (log.find("used uninitialized") != std::string::npos) {
     diags.error({}, std::string(host) + ": the driver reports an uninitialised value:\n" + log);
