@@ -233,8 +233,9 @@ OptimizerRun run_optimizer(const std::vector<std::uint32_t>& words,
 
 // The optimiser is deterministic, and the variants of one scene for targets that bake alike
 // (glsl120, glsl330 and glsl300es bake the same text) reach it with the same module and pass
-// list: a build or report runs each distinct pair once. A second thread asking for a pair in
-// flight waits for the first's result instead of repeating it. Keyed by the words and passes
+// list: a build runs each distinct pair once (the report and pipeline_bench forget the results
+// before each compile, to time spirv-opt itself). A second thread asking for a pair in flight
+// waits for the first's result instead of repeating it. Keyed by the words and passes
 // themselves (no hash to collide); the few most recent pairs are kept.
 class OptimizerMemo {
  public:
