@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "scene/textures.h"
+
+#include "scene/textures.h"
+
 namespace sb {
 namespace {
 
@@ -75,6 +79,22 @@ TEST_F(ImageFileTest, RoundTripsThroughPng) {
   EXPECT_EQ(read->width, 7);
   EXPECT_EQ(read->height, 5);
   EXPECT_EQ(read->rgba, original.rgba);
+}
+
+// The textures the build ships are written by the same encoder (libpng): every kind reads back
+// with the very pixels it was generated with, alpha included.
+TEST_F(ImageFileTest, GeneratedTexturesRoundTripExactly) {
+  for (TextureKind kind :
+       {TextureKind::Earth, TextureKind::EarthNormal, TextureKind::Moon, TextureKind::MoonNormal,
+        TextureKind::Sky, TextureKind::Checker, TextureKind::Marble}) {
+    const Image original = generate_texture(kind, 128, 64);
+    const fs::path file = dir_ / (std::string(texture_kind_name(kind)) + ".png");
+    std::string error;
+    ASSERT_TRUE(write_png_atomic(file, original, &error)) << error;
+    const std::optional<Image> read = read_png(file, &error);
+    ASSERT_TRUE(read.has_value()) << error;
+    EXPECT_EQ(read->rgba, original.rgba) << texture_kind_name(kind);
+  }
 }
 
 TEST_F(ImageFileTest, AtomicWriteLeavesOnlyTheTarget) {
