@@ -12,8 +12,6 @@
 
 #include "scene/textures.h"
 
-#include "scene/textures.h"
-
 namespace sb {
 namespace {
 
