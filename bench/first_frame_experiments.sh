@@ -8,6 +8,8 @@
 #                  sb_query call as every other ray (one copy of each intersector), not kept
 #   opaque-tris    the baked master with its triangle loops' bound made opaque to the driver
 #                  (+ a uniform that is 0), so Mesa cannot unroll them; raw only
+#   nan-guard      the baked master with the NaN guard every compiled variant has
+#                  (tracer.frag, SB_DISCARD_NAN) pasted in; raw only. Kept, in the variants.
 # Prints a Markdown table; "image" says whether the render equals the master's, byte for byte.
 # Usage: bash bench/first_frame_experiments.sh [TOOL] [REPS] [SCENES]
 #   (default build/tool/shaderbake 3 "lite pro")
@@ -45,11 +47,17 @@ echo "|---|---|---|---|---|---|---|---|---|"
 for scene in $scenes; do
   s="$root/variants/$scene.json"
   base_ff="" base_fr=""
-  for shape in master one-query opaque-tris; do
+  for shape in master one-query opaque-tris nan-guard; do
     dir="$work/master"
     [ "$shape" = one-query ] && dir="$work/one-query/shaders_src"
     "$tool" bake --scene "$s" --shader-dir "$dir" -o "$work/$shape.frag" >/dev/null
     kinds="raw glsl330"
+    if [ "$shape" = nan-guard ]; then
+      kinds="raw"
+      sed -i 's/^  vec3 color = sb_trace(sb_camera_ray(v_ray));$/&\n  if (any(notEqual(color, color))) discard;/' \
+        "$work/$shape.frag"
+      grep -q 'discard;' "$work/$shape.frag" || { echo "nan-guard: main() not found" >&2; exit 1; }
+    fi
     if [ "$shape" = opaque-tris ]; then
       kinds="raw"
       sed -i 's/^uniform float u_time;/uniform float u_time;\nuniform int u_zero;/; /SB_SCENE_LOOP for/ s/; i < \(SB_NUM_TRIANGLES\);/; i < \1 + u_zero;/' \

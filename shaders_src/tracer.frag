@@ -19,5 +19,9 @@ layout(location = 0) out vec4 frag_color;
 
 void main() {
   vec3 color = sb_trace(sb_camera_ray(v_ray));
+#if SB_DISCARD_NAN
+  // A colour that is not a number (a numerical failure) leaves the pixel as it was cleared.
+  if (any(notEqual(color, color))) discard;
+#endif
   frag_color = vec4(sb_apply_color_mode(clamp(color, 0.0, 1.0)), 1.0);
 }

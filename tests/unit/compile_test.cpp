@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "core/fsutil.h"
+#include "pipeline/bake.h"
 #include "pipeline/build.h"
 #include "pipeline/manifest.h"
 #include "pipeline/pipeline.h"
@@ -81,6 +82,73 @@ INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget, ::testing::ValuesIn(all_targets()
                          [](const auto& info) {
                            return std::string(target_info(info.param).name);
                          });
+
+// Every variant ends with the master's NaN guard (SB_DISCARD_NAN): a colour that is not a
+// number leaves its pixel unwritten. The raw bake keeps the master as written. The guard must
+// survive spirv-opt, SPIRV-Cross, the fix-ups and the minifier on every target; the test's
+// master copy turns the colour into NaN for a negative time (sqrt of u_time), so the variant's
+// pixels stay as the framebuffer was (all zero) while the raw master's are written.
+TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
+  const fs::path dir = temp_dir("nan_guard");
+  fs::copy(source_dir() / "shaders_src", dir, fs::copy_options::recursive);
+  std::string error;
+  std::string master = read_file(dir / "tracer.frag", &error).value_or("");
+  const std::string call = "  vec3 color = sb_trace(sb_camera_ray(v_ray));\n";
+  ASSERT_NE(master.find(call), std::string::npos);
+  master.replace(master.find(call), call.size(),
+                 call + "  if (u_time < 0.0) color.y = sqrt(u_time);\n");
+  ASSERT_TRUE(write_file_atomic(dir / "tracer.frag", master, &error)) << error;
+
+  Scene scene = load("lite");
+  Diagnostics bake_diags;
+  auto raw_bake = bake_scene(scene, BakeOptions{dir}, bake_diags);
+  ASSERT_TRUE(raw_bake) << format_diagnostics(bake_diags);
+  EXPECT_EQ(raw_bake->fragment.str().find("discard"), std::string::npos);
+  for (Target target : all_targets()) {
+    for (bool minify : {false, true}) {
+      SCOPED_TRACE(std::string(target_info(target).name) + (minify ? " minified" : ""));
+      CompileOptions options;
+      options.target = target;
+      options.shader_dir = dir;
+      options.minify = minify;
+      options.validation.driver = false;
+      Diagnostics diags;
+      auto v = compile_variant(scene, options, diags);
+      ASSERT_TRUE(v) << format_diagnostics(diags);
+      EXPECT_NE(v->fragment.find("discard"), std::string::npos);
+      if (target != Target::Glsl330) continue;  // one desktop target drawn is enough
+
+      RenderRequest raw;
+      raw.scene = &scene;
+      raw.vertex = raw_bake->vertex;
+      raw.fragment = raw_bake->fragment;
+      raw.width = 32;
+      raw.height = 24;
+      raw.view = *scene.find_view("front");
+      RenderRequest opt = raw;
+      opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
+      opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
+      for (double time : {0.0, -1.0}) {
+        raw.time = opt.time = time;
+        auto a = render_osmesa(raw, diags);
+        auto b = render_osmesa(opt, diags);
+        ASSERT_TRUE(a && b) << format_diagnostics(diags);
+        if (time == 0.0) {
+          EXPECT_EQ(a->image.rgba, b->image.rgba) << "the guard changed a finite pixel";
+          continue;
+        }
+        std::size_t raw_written = 0, opt_written = 0;
+        for (std::size_t i = 3; i < a->image.rgba.size(); i += 4) {
+          raw_written += a->image.rgba[i] != 0;
+          opt_written += b->image.rgba[i] != 0 || b->image.rgba[i - 1] != 0 ||
+                         b->image.rgba[i - 2] != 0 || b->image.rgba[i - 3] != 0;
+        }
+        EXPECT_EQ(raw_written, a->image.rgba.size() / 4);
+        EXPECT_EQ(opt_written, 0u);
+      }
+    }
+  }
+}
 
 TEST(CompileTest, Glsl120UsesLegacyKeywordsOnly) {
   CompiledVariant v = compile(load("lite"), Target::Glsl120, false);

@@ -709,6 +709,7 @@ void SceneBaker::emit_textures() {
   int sky_slot = texture_slot(scene_.sky.texture);
   features_.set(Feature::kSkyTexture, sky_slot >= 0);
   features_.set(Feature::kMediump, options_.mediump);
+  features_.set(Feature::kDiscardNan, options_.discard_nan);
   for (std::size_t i = 0; i < used_textures_.size(); ++i) {
     const TextureDef& t = scene_.textures[used_textures_[i]];
     std::string uniform = "t_" + t.name;

@@ -56,6 +56,12 @@ struct BakeOptions {
   // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP,
   // so that the master's precision-dependent constants (the secondary-ray offsets) follow.
   bool mediump = false;
+  // Sets the flag SB_DISCARD_NAN: main() discards a pixel whose colour is not a number, so a
+  // numerical failure leaves it as cleared. compile sets it for every variant; a raw bake
+  // keeps the master as written. On llvmpipe it also halves the machine code the first draw
+  // generates: llvmpipe builds a second, whole-tile copy of every fragment shader that cannot
+  // discard (bench/results/first_frame_experiments.md).
+  bool discard_nan = false;
 };
 
 std::filesystem::path default_shader_dir();

@@ -30,6 +30,8 @@ const std::array<FeatureInfo, kFeatureCount>& feature_table() {
       {Feature::kNormalMapsOn, "SB_NORMAL_MAPS_ON", nullptr},
       // The variant computes in mediump (its secondary-ray offsets follow fp16's spacing).
       {Feature::kMediump, "SB_MEDIUMP", nullptr},
+      // A compiled variant leaves a pixel whose colour is not a number unwritten (discard).
+      {Feature::kDiscardNan, "SB_DISCARD_NAN", nullptr},
   }};
   // A row out of enum order would give a flag another feature's value.
   static_assert(

@@ -37,6 +37,7 @@ enum class Feature {
   kGlowOn,
   kNormalMapsOn,
   kMediump,
+  kDiscardNan,
 };
 
 struct FeatureInfo {
@@ -45,7 +46,7 @@ struct FeatureInfo {
   const char* manifest;  // the manifest's name ("glass"), or nullptr when it is not listed
 };
 
-constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::kMediump) + 1;
+constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::kDiscardNan) + 1;
 
 // Every feature, in enum order.
 const std::array<FeatureInfo, kFeatureCount>& feature_table();

@@ -103,6 +103,7 @@ BakeOptions bake_options(const CompileOptions& options) {
   // Without constant arrays, tables become functions so that scene loops stay loops.
   out.table_functions = !target_info(options.target).constant_arrays;
   out.mediump = options.force_mediump;
+  out.discard_nan = true;
   return out;
 }
 
