@@ -16,6 +16,8 @@
 // would cost: ES 1.00's constants are read through comparison trees.) Each copy's skip links
 // count from its own start, so the loop index still only grows.
 //
+// SB_BVH_MAX_LEAF (baked: the builder's BvhOptions::max_leaf) bounds a leaf's objects.
+//
 // sb_bvh_node_at(i): mat3(box min, box max, vec3(link, leaf code, 0)); leaf code 0 is an
 // interior node, whose link is its skip; else count + 8 * kind + 64 * leaf (the leaf's row in
 // sb_bvh_keys), and the link is the leaf's first row (a leaf's skip is always the next node).
@@ -30,7 +32,6 @@ const int SB_BVH_MOVING = 3;
 const int SB_BVH_EMISSIVE_MOVING = 4;
 const int SB_BVH_DISC = 5;
 const int SB_BVH_TRIANGLE = 6;
-const int SB_BVH_MAX_LEAF = 4;  // the builder's BvhOptions::max_leaf
 
 struct BvhLeaf {
   int kind;

@@ -27,6 +27,14 @@ constexpr std::size_t kSphereGroup = 4;
 // reads cost frame time).
 constexpr std::size_t kMaxCodeObjects = 1024;
 
+// The most objects in a BVH leaf. A SIMD rasteriser runs all of a leaf's slots whenever one
+// lane of a block reaches a leaf, so in a data texture one object a leaf is fastest: frame
+// x0.36-0.80 of four a leaf on llvmpipe, first frame within 3% or better (bench/results/bvh.md,
+// "Leaf size"). In constants the four times larger node table costs glsl330 up to x1.5 of the
+// first frame, and GLSL ES 1.00's comparison trees up to x1.37 of the frame, so there it is 4.
+constexpr int kTextureLeaf = 1;
+constexpr int kCodeLeaf = 4;
+
 // The numbers of a row's GLSL text ("mat3(vec3(1.5, 0.0, -2.0), ...)", "7"), in order. The
 // text is the baker's own (glsl_float's shortest round-trip literals), so each parses back to
 // the very float32 the constant would have been.
@@ -422,6 +430,8 @@ void SceneBaker::emit_hierarchy() {
   if (!bvh_) return;
   const SourceLoc at = or_scene(scene_.acceleration.loc);
   line("const int SB_BVH_NODES = " + std::to_string(bvh_->nodes.size()) + ";", at);
+  line("const int SB_BVH_MAX_LEAF = " + std::to_string(data_mode_ ? kTextureLeaf : kCodeLeaf) + ";",
+       at);
   const SceneLayout& l = layout_;
   line("const int SB_BVH_PLANE_KEY = " + std::to_string(l.spheres.size() + l.moving.size()) + ";",
        at);
@@ -475,6 +485,7 @@ void SceneBaker::choose_acceleration() {
     double flat_cost = 0.0;
     std::vector<bool> present(kTriangle + 1, false);
     BvhOptions options;
+    options.max_leaf = data_mode_ ? kTextureLeaf : kCodeLeaf;
     options.primitive_cost = 0.0;
     for (const BvhPrimitive& p : prims) {
       flat_cost += kind_cost(p.kind);

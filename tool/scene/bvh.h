@@ -55,7 +55,7 @@ struct BvhTree {
 };
 
 struct BvhOptions {
-  int max_leaf = 4;  // the shader's leaf loop bound
+  int max_leaf = 4;  // the most objects in a leaf: the shader's leaf loop bound (SB_BVH_MAX_LEAF)
   int bins = 12;     // SAH candidate planes per axis
   double box_cost = 1.0;
   double primitive_cost = 2.0;  // relative to a box test
