@@ -30,7 +30,7 @@ constexpr std::size_t kMaxCodeObjects = 1024;
 // The most objects in a BVH leaf. A SIMD rasteriser runs all of a leaf's slots whenever one
 // lane of a block reaches a leaf, so in a data texture one object a leaf is fastest: frame
 // x0.36-0.80 of four a leaf on llvmpipe, first frame within 3% or better (bench/results/bvh.md,
-// "Leaf size"). In constants the four times larger node table costs glsl330 up to x1.5 of the
+// "Leaf size"). In constants the node table, three times as long, costs glsl330 up to x1.5 of the
 // first frame, and GLSL ES 1.00's comparison trees up to x1.37 of the frame, so there it is 4.
 constexpr int kTextureLeaf = 1;
 constexpr int kCodeLeaf = 4;
