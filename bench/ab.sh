@@ -28,7 +28,7 @@ d["name"]=sys.argv[2]; d["acceleration"]="bvh"; d["geometry"]=sys.argv[3];
 print(json.dumps(d))' variants/pro.json "pro-$mode" "$geometry" >"$work/scenes/pro-$mode.json"
 done
 
-median() { tr ' ' '\n' | grep . | sort -n | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+source bench/render_times.sh
 echo "| scene | target | compile s | bytes | first frame ms | frame ms | A vs B |"
 echo "|---|---|---|---|---|---|---|"
 for s in $scenes; do
@@ -45,10 +45,9 @@ for s in $scenes; do
     host=$(case $t in *es) echo egl ;; *) echo osmesa ;; esac)
     for _ in $(seq 1 "$rounds"); do
       for k in a b; do
-        line=$("${tool[$k]}" render "$work/$s-$t-$k" --scene "$s" --host "$host" --size "$size" \
-          --frames 21 -o "$work/$s-$t-$k.png" 2>&1 | grep 'first frame')
-        ff[$k]+="$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p') "
-        fr[$k]+="$(echo "$line" | sed -n 's/.*, frame \([0-9.]*\) ms.*/\1/p') "
+        read -r _c f r < <(timed_render "${tool[$k]}" "$work/$s-$t-$k" --scene "$s" \
+          --host "$host" --size "$size" --frames 21 -o "$work/$s-$t-$k.png")
+        ff[$k]+="$f " fr[$k]+="$r "
       done
     done
     fa=$(echo "${fr[a]}" | median) fb=$(echo "${fr[b]}" | median)

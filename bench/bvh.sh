@@ -19,6 +19,7 @@ out=${OUT:-bench/results/bvh.md}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
+source bench/render_times.sh
 
 python3 bench/bvh_scenes.py "$work/scenes"
 # The shipped scenes with the choice forced both ways ($schema dropped: it is relative).
@@ -58,11 +59,8 @@ for s in $scenes; do
       compile_s=$(echo "$(date +%s.%N) - $start" | bc)
       bytes=$(stat -c %s "$dir/$name-$t.frag")
       host=$(case $t in *es) echo egl ;; *) echo osmesa ;; esac)
-      line=$("$sb" render "$dir" --scene "$name" --host "$host" --size "$size" --frames "$frames" \
-        -o "$work/$name-$t.png" 2>&1 | grep 'first frame' || true)
-      cl=$(echo "$line" | sed -n 's/.*compile+link \([0-9.]*\) ms.*/\1/p')
-      ff=$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p')
-      fr=$(echo "$line" | sed -n 's/.*, frame \([0-9.]*\) ms.*/\1/p')
+      read -r cl ff fr < <(timed_render "$sb" "$dir" --scene "$name" --host "$host" \
+        --size "$size" --frames "$frames" -o "$work/$name-$t.png")
       printf '| %s | %s | %s | %.2f | %s | %s | %s | %s |\n' "$s" "$t" "$mode" "$compile_s" \
         "$bytes" "$cl" "$ff" "$fr" >>"$out"
     done

@@ -28,18 +28,17 @@ mkdir -p "$work/one-query"
 cp -r shaders_src "$work/one-query/shaders_src"
 patch -s -d "$work/one-query" -p1 < bench/experiments/one_query.patch
 
-median() { sort -n | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+source bench/render_times.sh
 
 # measure FRAG SCENE PNG [VERT]: "first-frame-ms frame-ms" (medians); the last render is PNG.
 measure() {
-  local frag=$1 scene=$2 png=$3 vert=${4:-} ff=() fr=() line
+  local frag=$1 scene=$2 png=$3 vert=${4:-} ff="" fr="" f r _c
   for _ in $(seq 1 "$reps"); do
-    line=$("$tool" render "$frag" --scene "$scene" ${vert:+--vertex "$vert"} --size 200x150 \
-      --frames 10 -o "$png" 2>&1 | grep 'first frame')
-    ff+=("$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p')")
-    fr+=("$(echo "$line" | sed -n 's/.* frame \([0-9.]*\) ms (median.*/\1/p')")
+    read -r _c f r < <(timed_render "$tool" "$frag" --scene "$scene" ${vert:+--vertex "$vert"} \
+      --size 200x150 --frames 10 -o "$png")
+    ff+="$f " fr+="$r "
   done
-  echo "$(printf '%s\n' "${ff[@]}" | median) $(printf '%s\n' "${fr[@]}" | median)"
+  echo "$(median <<<"$ff") $(median <<<"$fr")"
 }
 
 echo "| scene | master | shader | bytes | first frame ms | frame ms | first frame × master raw | frame × master raw | image |"

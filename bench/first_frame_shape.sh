@@ -28,18 +28,17 @@ json.dump(doc, open(f"{work}/{scene}-{name}.json", "w"), indent=1)
 EOF
 }
 
-median() { sort -n | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+source bench/render_times.sh
 
 # first_frame FRAG SCENE [VERT]: "compile+link first-frame" medians over REPS processes.
 first_frame() {
-  local frag=$1 scene=$2 vert=${3:-} cl=() ff=() line
+  local frag=$1 scene=$2 vert=${3:-} cl="" ff="" c f _r
   for _ in $(seq 1 "$reps"); do
-    line=$("$tool" render "$frag" --scene "$scene" ${vert:+--vertex "$vert"} --size 200x150 \
-      -o "$work/out.png" 2>&1 | grep 'first frame')
-    cl+=("$(echo "$line" | sed -n 's/.*compile+link \([0-9.]*\) ms.*/\1/p')")
-    ff+=("$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p')")
+    read -r c f _r < <(timed_render "$tool" "$frag" --scene "$scene" ${vert:+--vertex "$vert"} \
+      --size 200x150 -o "$work/out.png")
+    cl+="$c " ff+="$f "
   done
-  echo "$(printf '%s\n' "${cl[@]}" | median) $(printf '%s\n' "${ff[@]}" | median)"
+  echo "$(median <<<"$cl") $(median <<<"$ff")"
 }
 
 echo "| scene | shape | raw bytes | glsl330 bytes | raw compile+link ms | raw first frame ms | glsl330 compile+link ms | glsl330 first frame ms | × raw |"

@@ -15,7 +15,7 @@ levels="none size speed"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
-median() { tr ' ' '\n' | grep . | sort -n | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+source bench/render_times.sh
 
 echo "| scene | target | level | fragment bytes | first frame ms | frame ms | first frame × speed | frame × speed |"
 echo "|---|---|---|---|---|---|---|---|"
@@ -31,10 +31,9 @@ for s in $scenes; do
     host=$(case $t in *es) echo egl ;; *) echo osmesa ;; esac)
     for _ in $(seq 1 "$rounds"); do
       for o in $levels; do
-        line=$("$tool" render "$work/$s-$t-$o" --scene "$s" --host "$host" --size 160x120 \
-          --frames 21 -o "$work/$s-$t-$o.png" 2>&1 | grep 'first frame')
-        ff[$o]+="$(echo "$line" | sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p') "
-        fr[$o]+="$(echo "$line" | sed -n 's/.*, frame \([0-9.]*\) ms.*/\1/p') "
+        read -r _c f r < <(timed_render "$tool" "$work/$s-$t-$o" --scene "$s" --host "$host" \
+          --size 160x120 --frames 21 -o "$work/$s-$t-$o.png")
+        ff[$o]+="$f " fr[$o]+="$r "
       done
     done
     sff=$(echo "${ff[speed]}" | median) sfr=$(echo "${fr[speed]}" | median)
