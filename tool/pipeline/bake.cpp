@@ -149,6 +149,7 @@ class SceneBaker {
   std::vector<BvhPrimitive> bvh_primitives() const;
   int walk_orders() const;
   void choose_acceleration();
+  int max_leaf() const { return data_mode_ ? kTextureLeaf : kCodeLeaf; }
   void reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& prims);
   double flat_key(const BvhPrimitive& p) const;
   void emit_hierarchy();
@@ -430,8 +431,7 @@ void SceneBaker::emit_hierarchy() {
   if (!bvh_) return;
   const SourceLoc at = or_scene(scene_.acceleration.loc);
   line("const int SB_BVH_NODES = " + std::to_string(bvh_->nodes.size()) + ";", at);
-  line("const int SB_BVH_MAX_LEAF = " + std::to_string(data_mode_ ? kTextureLeaf : kCodeLeaf) + ";",
-       at);
+  line("const int SB_BVH_MAX_LEAF = " + std::to_string(max_leaf()) + ";", at);
   const SceneLayout& l = layout_;
   line("const int SB_BVH_PLANE_KEY = " + std::to_string(l.spheres.size() + l.moving.size()) + ";",
        at);
@@ -485,7 +485,7 @@ void SceneBaker::choose_acceleration() {
     double flat_cost = 0.0;
     std::vector<bool> present(kTriangle + 1, false);
     BvhOptions options;
-    options.max_leaf = data_mode_ ? kTextureLeaf : kCodeLeaf;
+    options.max_leaf = max_leaf();
     options.primitive_cost = 0.0;
     for (const BvhPrimitive& p : prims) {
       flat_cost += kind_cost(p.kind);
