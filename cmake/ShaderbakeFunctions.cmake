@@ -5,7 +5,7 @@
 #     SCENES scene.json ...          scene files; a variant is named <scene file stem>-<target>
 #     [TARGETS glsl120 ...]          default: every target (SB_KNOWN_TARGETS below)
 #     [OUTPUT_DIR dir]               default: ${CMAKE_CURRENT_BINARY_DIR}/NAME
-#     [OPT none|size|speed]          default: speed
+#     [OPT none|size|speed]          default: the tool's (`shaderbake compile --help`)
 #     [MINIFY]                       minified output (`--minify`: for the web)
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
 #     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
@@ -52,8 +52,9 @@ function(shaderbake_add_variants NAME)
     set(SB_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${NAME})
   endif()
   get_filename_component(SB_OUTPUT_DIR "${SB_OUTPUT_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
-  if(NOT SB_OPT)
-    set(SB_OPT speed)
+  set(opt_args)
+  if(SB_OPT)
+    set(opt_args --opt ${SB_OPT})
   endif()
   if(TARGET shaderbake::shaderbake)
     set(tool shaderbake::shaderbake)
@@ -93,7 +94,7 @@ function(shaderbake_add_variants NAME)
       set(variant ${stem}-${target})
       set(part ${parts_dir}/${variant}.json)
       add_custom_command(OUTPUT ${part}
-        COMMAND ${tool} compile --scene ${scene_abs} --target ${target} --opt ${SB_OPT}
+        COMMAND ${tool} compile --scene ${scene_abs} --target ${target} ${opt_args}
                 -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${extra}
         DEPENDS ${scene_abs} $<TARGET_FILE:${tool}>
         DEPFILE ${parts_dir}/${variant}.d

@@ -239,12 +239,13 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     OptLevel opt;
   };
   std::vector<Job> jobs;
-  for (Target t : all_targets()) jobs.push_back({t, OptLevel::Speed});
+  for (Target t : all_targets()) jobs.push_back({t, kDefaultOptLevel});
   if (options.opt_levels) {
-    jobs.push_back({Target::Glsl330, OptLevel::Size});
-    jobs.push_back({Target::Glsl330, OptLevel::None});
+    for (OptLevel level : {OptLevel::None, OptLevel::Size, OptLevel::Speed}) {
+      if (level != kDefaultOptLevel) jobs.push_back({Target::Glsl330, level});
+    }
   }
-  std::pair<std::string, std::string> glsl330;  // the speed variant's vertex and fragment text
+  std::pair<std::string, std::string> glsl330;  // the default level's vertex and fragment text
   std::vector<Image> glsl330_images;
   for (const Job& job : jobs) {
     CompileOptions co;
@@ -253,8 +254,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     co.shader_dir = options.shader_dir;
     co.validation.driver = false;  // the renders below compile it with Mesa
     std::string name = std::string(target_info(job.target).name);
-    if (job.opt != OptLevel::Speed) name += " --opt " + std::string(opt_level_name(job.opt));
-    bool egl = options.egl && target_info(job.target).es && job.opt == OptLevel::Speed;
+    if (job.opt != kDefaultOptLevel) name += " --opt " + std::string(opt_level_name(job.opt));
+    bool egl = options.egl && target_info(job.target).es && job.opt == kDefaultOptLevel;
     // The target's own bake: GLSL ES 1.00 writes the tables as functions (bake.h), which is
     // another shape of the same master.
     BakeOptions bo = bake_options(co);
@@ -272,7 +273,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     }
     std::vector<Image> baked = master;
     if (own_bake) {
-      if (job.opt == OptLevel::Speed) compare_shapes(v->baked, bake_what);
+      if (job.opt == kDefaultOptLevel) compare_shapes(v->baked, bake_what);
       baked = renderer.render(v->baked.vertex, v->baked.fragment, ContextKind::Osmesa,
                               name + "'s bake", &v->baked.data);
     }
@@ -285,7 +286,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     // owes identity.
     compare(baked, images, what,
             target_info(job.target).dynamic_indexing ? Owed::Identical : Owed::DriverShape);
-    if (job.target == Target::Glsl330 && job.opt == OptLevel::Speed) {
+    if (job.target == Target::Glsl330 && job.opt == kDefaultOptLevel) {
       glsl330 = {v->vertex, v->fragment};
       glsl330_images = images;
     }

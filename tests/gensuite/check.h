@@ -48,7 +48,7 @@ struct CheckOptions {
   std::filesystem::path shader_dir;
   bool egl = true;         // the ES variants under EGL GLES too
   bool reference = true;   // the float64 reference
-  bool opt_levels = true;  // glsl330 at size and none as well as speed
+  bool opt_levels = true;  // glsl330 at every --opt level, not only the default
   // softpipe against llvmpipe as well, when set: this shaderbake executable renders in a child
   // process (Mesa reads GALLIUM_DRIVER once, when it loads) the scene file's text below.
   std::filesystem::path softpipe_cli;

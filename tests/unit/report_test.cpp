@@ -82,11 +82,11 @@ void CheckRunsAndWritesItsThreeFiles() {
 void CheckHasEveryConfigurationOfTheSweep() {
   ASSERT_FALSE(R::doc_->is_discarded());
   const std::set<std::string> expected = {"lite/raw",
-                                          "lite/glsl330-speed",
-                                          "lite/glsl100es-speed",
-                                          "lite/glsl100es-speed-mediump",
-                                          "lite/glsl330-speed-bvh",
-                                          "lite/glsl100es-speed-bvh",
+                                          "lite/glsl330-none",
+                                          "lite/glsl100es-none",
+                                          "lite/glsl100es-none-mediump",
+                                          "lite/glsl330-none-bvh",
+                                          "lite/glsl100es-none-bvh",
                                           "lite/cli-glsl330",
                                           "lite/cli-glsl100es"};
   std::set<std::string> programs, configured;
@@ -103,7 +103,7 @@ void CheckHasEveryConfigurationOfTheSweep() {
 
 void CheckOptimisedVariantsMatchRawWithinTheTolerance() {
   ASSERT_FALSE(R::doc_->is_discarded());
-  for (const char* id : {"lite/glsl330-speed", "lite/glsl100es-speed"}) {
+  for (const char* id : {"lite/glsl330-none", "lite/glsl100es-none"}) {
     const json* c = R::config_of(id);
     ASSERT_TRUE(c) << id;
     ASSERT_EQ((*c)["status"], "ok") << c->dump();
@@ -115,7 +115,7 @@ void CheckOptimisedVariantsMatchRawWithinTheTolerance() {
     }
   }
   // mediump is measured, and is no match for highp: the table has to say so.
-  const json* mp = R::config_of("lite/glsl100es-speed-mediump");
+  const json* mp = R::config_of("lite/glsl100es-none-mediump");
   ASSERT_TRUE(mp);
   if ((*mp)["status"] == "ok") {
     EXPECT_TRUE(mp->contains("vs_raw"));
@@ -128,7 +128,7 @@ void CheckRatiosComeFromTheSameRun() {
   const json* raw_c = R::config_of("lite/raw");
   ASSERT_TRUE(raw && raw_c);
   ASSERT_EQ((*raw)["status"], "ok");
-  for (const char* id : {"lite/glsl330-speed", "lite/glsl100es-speed"}) {
+  for (const char* id : {"lite/glsl330-none", "lite/glsl100es-none"}) {
     const json* p = R::program(id);
     const json* c = R::config_of(id);
     ASSERT_TRUE(p && c);
@@ -201,14 +201,14 @@ void CheckFlatAgainstBvhIsMeasured() {
   for (const auto& w : walks) {
     const std::string t = w["target"];
     EXPECT_EQ(w["ships"], "flat");
-    const json* flat = R::program("lite/" + t + "-speed");
-    const json* bvh = R::program("lite/" + t + "-speed-bvh");
+    const json* flat = R::program("lite/" + t + "-none");
+    const json* bvh = R::program("lite/" + t + "-none-bvh");
     ASSERT_TRUE(flat && bvh);
     EXPECT_EQ((*flat)["walk"], "flat");
     EXPECT_EQ((*bvh)["walk"], "bvh");
     EXPECT_TRUE((*bvh)["walk_forced"].get<bool>());
     ASSERT_EQ((*bvh)["status"], "ok") << bvh->dump();
-    EXPECT_TRUE((*R::config_of("lite/" + t + "-speed-bvh"))["equivalent_to_raw"].get<bool>());
+    EXPECT_TRUE((*R::config_of("lite/" + t + "-none-bvh"))["equivalent_to_raw"].get<bool>());
     EXPECT_NEAR(w["frame_ratio"].get<double>(),
                 w["bvh"]["frame_ms"]["median"].get<double>() /
                     w["flat"]["frame_ms"]["median"].get<double>(),

@@ -15,7 +15,7 @@ namespace {
 struct CompileArgs {
   std::string scene;
   std::string target;
-  std::string opt = "speed";
+  std::string opt{opt_level_name(kDefaultOptLevel)};
   std::string precision = "highp";
   std::string output;
   std::string dump;
@@ -35,7 +35,7 @@ int run_compile(const CompileArgs& a) {
   }
   auto opt = opt_level_from_name(a.opt);
   if (!opt) {
-    return ctx.fail("unknown --opt \"" + a.opt + "\" (expected none, size or speed)");
+    return ctx.fail("unknown --opt \"" + a.opt + "\" (expected " + opt_level_names_text() + ")");
   }
   if (a.precision != "highp" && a.precision != "mediump") {
     return ctx.fail("unknown --precision \"" + a.precision + "\" (expected highp or mediump)");
@@ -66,7 +66,7 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   auto* cmd = app.add_subcommand("compile", "Compile one scene for one target into DIR");
   cmd->add_option("--scene", args->scene, "Scene file")->required();
   cmd->add_option("--target", args->target, target_names_text())->required();
-  cmd->add_option("--opt", args->opt, "none, size or speed")->capture_default_str();
+  cmd->add_option("--opt", args->opt, opt_level_names_text())->capture_default_str();
   cmd->add_option("--precision", args->precision,
                   "ES fragment precision: highp (where the host has it) or mediump")
       ->capture_default_str();

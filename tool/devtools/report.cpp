@@ -154,7 +154,7 @@ std::optional<Built> build_program(const ProgramSpec& p, const BakedShader& bake
   Built b{v->vertex, v->fragment, v->stage_ms, json::object(), v->baked.acceleration};
   // What the web's --minify makes of the shipped variant: its size only (MinifyRenderTest proves it
   // renders bit-identically).
-  if (p.opt == OptLevel::Speed && !p.mediump && !p.walk) {
+  if (p.opt == kDefaultOptLevel && !p.mediump && !p.walk) {
     Diagnostics md;
     if (auto m = minify_glsl(b.fragment, p.id, md)) b.extra["minified_bytes"] = m->text.size();
   }

@@ -231,14 +231,16 @@ void add_walk_targets(const json& doc, const AddTarget& add) {
   add("pro through the BVH: time to first frame <= 1.2 x flat", first_met, first);
 }
 
-// The shipped variants (speed, highp) against float64, at their headline point and named views.
+// The shipped variants (the default level, highp) against float64, at their headline point and
+// named views.
 void add_accuracy_target(const json& doc, const AddTarget& add) {
   int n = 0, bad = 0;
   double worst = 1e9;
   std::string worst_id;
   for (const auto& c : doc["configurations"]) {
     const json* p = find_program(doc, c["program"]);
-    if (!p || (*p)["kind"] != "shaderbake" || (*p)["opt"] != "speed" ||
+    if (!p || (*p)["kind"] != "shaderbake" ||
+        (*p)["opt"] != std::string(opt_level_name(kDefaultOptLevel)) ||
         (*p)["precision"] != "highp" || !c.contains("vs_reference")) {
       continue;
     }

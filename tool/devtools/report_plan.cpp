@@ -92,9 +92,9 @@ ProgramSpec make_program(const Scene* s, ProgramKind kind, Target t, OptLevel op
       p.label += std::string(" ") + w;
     }
   }
-  // The named views are drawn by what ships (speed, highp) and by the raw master.
+  // The named views are drawn by what ships (the default level, highp) and by the raw master.
   bool views = kind == ProgramKind::Raw ||
-               (kind == ProgramKind::Shaderbake && opt == OptLevel::Speed && !mediump && !walk);
+               (kind == ProgramKind::Shaderbake && opt == kDefaultOptLevel && !mediump && !walk);
   for (std::size_t i = 0; i < sp.points.size(); ++i) {
     if (views || !sp.is_view[i]) p.points.push_back(i);
   }
@@ -129,9 +129,10 @@ void add_programs(const Scene* s, const std::set<Target>& targets,
     if (walk) {
       Acceleration other = *walk == "bvh" ? Acceleration::None : Acceleration::Bvh;
       out->push_back(
-          make_program(s, ProgramKind::Shaderbake, t, OptLevel::Speed, false, sp, other));
+          make_program(s, ProgramKind::Shaderbake, t, kDefaultOptLevel, false, sp, other));
     }
   }
+  // The CLI baseline runs `spirv-opt -O`, spirv-opt's own speed recipe.
   for (Target t : targets) add(ProgramKind::Cli, t, OptLevel::Speed, false);
 }
 
@@ -148,7 +149,7 @@ std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
   const bool full = o.sweep == SweepSize::Full;
   sw.width = o.width > 0 ? o.width : (full ? 320 : 128);
   sw.height = o.height > 0 ? o.height : (full ? 240 : 96);
-  std::vector<OptLevel> opts = {OptLevel::Speed};
+  std::vector<OptLevel> opts = {kDefaultOptLevel};
   if (full) opts = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
   for (const auto& scene : sw.scenes) {
     const Scene* s = scene.get();

@@ -26,13 +26,13 @@ struct ProgramSpec {
   const Scene* scene = nullptr;
   ProgramKind kind = ProgramKind::Raw;
   Target target = Target::Glsl330;
-  OptLevel opt = OptLevel::Speed;
+  OptLevel opt = kDefaultOptLevel;
   bool mediump = false;
   // Set for the twin of a shipped variant that walks the scene the other way: the BVH where
   // the scene ships flat loops, flat loops where it ships the BVH ("acceleration" forced).
   std::optional<Acceleration> walk;
-  std::string id;                   // "pro/glsl330-speed", "pro/glsl330-speed-bvh"
-  std::string label;                // "330 speed", for plots
+  std::string id;                   // "pro/glsl330-none", "pro/glsl330-none-bvh"
+  std::string label;                // "330 none", for plots
   std::vector<std::size_t> points;  // indices into the scene's frame points
 };
 

@@ -133,9 +133,9 @@ std::string flat_bvh(const json& w, const char* key, const char* ratio) {
 
 void md_walks(const json& doc, std::ostringstream& md) {
   if (!doc.contains("walks") || doc["walks"].empty()) return;
-  md << "\n## Flat loops against the BVH\n\nEach shipped variant (speed, highp) beside its twin "
-        "with \"acceleration\" forced the other way; each cell is flat / BVH (BVH × flat), at "
-        "the headline point.\n\n| Scene | Target | Ships | Frame ms | First frame ms | "
+  md << "\n## Flat loops against the BVH\n\nEach shipped variant (the default level, highp) beside "
+        "its twin with \"acceleration\" forced the other way; each cell is flat / BVH (BVH × "
+        "flat), at the headline point.\n\n| Scene | Target | Ships | Frame ms | First frame ms | "
         "Compile+link ms | Fragment bytes | Both vs raw |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& w : doc["walks"]) {
     md << "| " << w["scene"].get<std::string>() << " | " << w["target"].get<std::string>() << " | "

@@ -356,12 +356,12 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       diags.error(doc->loc(ptr), ptr + ": expected {\"scene\": FILE, \"targets\": [...]}");
       return std::nullopt;
     }
-    OptLevel opt = OptLevel::Speed;
+    OptLevel opt = kDefaultOptLevel;
     if (v.contains("opt")) {
       auto o =
           v["opt"].is_string() ? opt_level_from_name(v["opt"].get<std::string>()) : std::nullopt;
       if (!o) {
-        diags.error(doc->loc(ptr + "/opt"), ptr + "/opt: expected none, size or speed");
+        diags.error(doc->loc(ptr + "/opt"), ptr + "/opt: expected " + opt_level_names_text());
         return std::nullopt;
       }
       opt = *o;

@@ -17,7 +17,7 @@ namespace sb {
 struct VariantRequest {
   std::string scene_file;
   Target target = Target::Glsl330;
-  OptLevel opt = OptLevel::Speed;
+  OptLevel opt = kDefaultOptLevel;
   bool force_mediump = false;  // ES targets: mediump fragment precision even where highp exists
   bool minify = false;         // the minified form (pipeline/minify.h)
 };

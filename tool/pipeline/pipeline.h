@@ -17,7 +17,7 @@ namespace sb {
 
 struct CompileOptions {
   Target target = Target::Glsl330;
-  OptLevel opt = OptLevel::Speed;
+  OptLevel opt = kDefaultOptLevel;
   std::filesystem::path shader_dir;
   ValidationOptions validation;
   bool keep_intermediates = false;  // for --dump

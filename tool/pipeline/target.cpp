@@ -1,5 +1,7 @@
 #include "pipeline/target.h"
 
+#include <iterator>
+
 namespace sb {
 namespace {
 
@@ -104,10 +106,14 @@ std::string target_names_text() {
   return text;
 }
 
+namespace {
+constexpr OptLevel kOptLevels[] = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
+}  // namespace
+
 std::optional<OptLevel> opt_level_from_name(std::string_view name) {
-  if (name == "none") return OptLevel::None;
-  if (name == "size") return OptLevel::Size;
-  if (name == "speed") return OptLevel::Speed;
+  for (OptLevel level : kOptLevels) {
+    if (name == opt_level_name(level)) return level;
+  }
   return std::nullopt;
 }
 
@@ -120,7 +126,17 @@ std::string_view opt_level_name(OptLevel level) {
     case OptLevel::Speed:
       return "speed";
   }
-  return "speed";
+  return "none";
+}
+
+std::string opt_level_names_text() {
+  std::string text;
+  const std::size_t n = std::size(kOptLevels);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) text += i + 1 == n ? " or " : ", ";
+    text += opt_level_name(kOptLevels[i]);
+  }
+  return text;
 }
 
 }  // namespace sb

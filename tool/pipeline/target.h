@@ -12,6 +12,13 @@ namespace sb {
 
 enum class Target { Glsl120, Glsl330, Glsl100es, Glsl300es };
 enum class OptLevel { None, Size, Speed };
+// What a variant is compiled with unless the user asks otherwise: the CLI, the variant matrix,
+// the CMake function and the report's "ships" column all take it from here. `none` because it
+// measured best (bench/results/opt_levels.md): on llvmpipe and on SwiftShader it renders as fast
+// or faster than `speed` and starts as soon or sooner, at 38% of its bytes. The driver inlines
+// the master's functions itself; spirv-opt's inlining only grows the text it must compile.
+// GLSL ES 1.00 still inlines and unrolls at `none` (TargetInfo::dynamic_indexing).
+constexpr OptLevel kDefaultOptLevel = OptLevel::None;
 enum class Stage { Vertex, Fragment };
 
 // How a fragment shader writes its colour.
@@ -62,6 +69,8 @@ std::string target_names_text();
 
 std::optional<OptLevel> opt_level_from_name(std::string_view name);
 std::string_view opt_level_name(OptLevel level);
+// "none, size or speed", for messages listing what is accepted.
+std::string opt_level_names_text();
 
 inline const char* stage_name(Stage s) {
   return s == Stage::Vertex ? "vertex" : "fragment";
