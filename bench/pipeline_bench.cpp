@@ -4,7 +4,7 @@
 //    check, as a separate process (wall, CPU and peak memory from wait4's rusage),
 //  - the same work through the Khronos command-line tools as separate processes
 //    (glslangValidator, spirv-opt -O, spirv-cross), one after another and two at a time,
-//  - each output's size against the baked raw source,
+//  - each output's size against the raw baked master (`shaderbake bake`: #version 450, no guard),
 //  - the driver's time to first frame (compile + link + first draw, MESA_SHADER_CACHE_DISABLE)
 //    and frame time of each variant against the raw source.
 // Writes OUT/pipeline.md and OUT/pipeline.json. Usage:
@@ -247,6 +247,20 @@ int main(int argc, char** argv) {
     }
   }
 
+  // The baseline: the raw baked master, as `shaderbake bake` writes it (#version 450, without
+  // the variants' NaN guard or ES 1.00's table functions), one per scene.
+  std::map<const sb::Scene*, sb::BakedShader> raw_masters;
+  auto raw_master = [&](const sb::Scene& scene) -> const sb::BakedShader& {
+    auto it = raw_masters.find(&scene);
+    if (it != raw_masters.end()) return it->second;
+    auto baked = sb::bake_scene(scene, sb::BakeOptions{sb::default_shader_dir()}, diags);
+    if (!baked) {
+      std::cerr << sb::format_diagnostics(diags);
+      std::exit(1);
+    }
+    return raw_masters.emplace(&scene, std::move(*baked)).first->second;
+  };
+
   // 4. Time to first frame and frame time under the driver: raw against each variant.
   std::cerr << "[bench] time to first frame, " << args.width << "x" << args.height << "\n";
   json frames = json::array();
@@ -273,8 +287,8 @@ int main(int argc, char** argv) {
   for (auto& v : variants) {
     const sb::Scene& scene = *v.scene;
     if (!raw_times.count(&scene)) {
-      auto m = measure(scene, v.compiled->baked.vertex.str(), v.compiled->baked.fragment.str(),
-                       scene.name + " raw");
+      const sb::BakedShader& raw = raw_master(scene);
+      auto m = measure(scene, raw.vertex.str(), raw.fragment.str(), scene.name + " raw");
       if (!m) return fail();
       raw_times[&scene] = {m->first_frame_ms.median, m->points[0].frame_ms.median};
       frames.push_back({{"variant", scene.name + "-raw"},
@@ -316,7 +330,7 @@ int main(int argc, char** argv) {
       stages[stage] = samples_json(sb::make_samples(samples));
     }
     const auto& c = *v.compiled;
-    const std::string raw = c.baked.fragment.str();
+    const std::string raw = raw_master(*v.scene).fragment.str();
     const auto& cli = cli_out[v.name];
     per_variant.push_back({{"variant", v.name},
                            {"stage_ms", stages},
@@ -384,6 +398,18 @@ int main(int argc, char** argv) {
       d += (d.empty() ? "" : ", ") + n + " x" + fmt(r, 2);
     }
     target("pro: time to first frame <= 0.5 x raw", met, d);
+  }
+  {
+    // Issue 15's size targets, against the raw baked master: 1x, and 1.5x for GLSL ES 1.00.
+    bool met = true;
+    std::string d;
+    for (const auto& v : per_variant) {
+      const bool es100 = v["variant"].get<std::string>().find("glsl100es") != std::string::npos;
+      const double r = v["size_ratio"];
+      met = met && r <= (es100 ? 1.5 : 1.0);
+      d += (d.empty() ? "" : ", ") + v["variant"].get<std::string>() + " x" + fmt(r, 2);
+    }
+    target("fragment shader <= 1x the raw master's bytes (glsl100es <= 1.5x)", met, d);
   }
   doc["targets"] = targets;
 
