@@ -67,6 +67,55 @@ TEST(CompactTest, SplatSelectBecomesAPlainSelect) {
   EXPECT_EQ(compacted(moved), moved);
 }
 
+// glslang's argument temporaries, as SPIRV-Cross writes them, become the arguments.
+TEST(CompactTest, ArgumentCopiesBecomeTheArguments) {
+  const std::vector<std::string> functions = {"vec4 at(int i)",
+                                              "{",
+                                              "    return t[i];",
+                                              "}",
+                                              "float hit(Ray r, vec4 s, float t_min)",
+                                              "{",
+                                              "    return s.w;",
+                                              "}",
+                                              "void record(inout Hit h, float t)",
+                                              "{",
+                                              "    h.t = t;",
+                                              "}",
+                                              "void later(out float x)",
+                                              "{",
+                                              "    x = 1.0;",
+                                              "}"};
+  auto with_body = [&](std::vector<std::string> body) {
+    std::vector<std::string> lines = functions;
+    lines.push_back("void main()");
+    lines.push_back("{");
+    lines.insert(lines.end(), body.begin(), body.end());
+    lines.push_back("}");
+    return lines;
+  };
+  // In order, nested, and an inout argument with its write-back.
+  EXPECT_EQ(compacted(with_body({"    int param = i;", "    Ray param_1 = ray;",
+                                 "    vec4 param_2 = at(param);", "    float param_3 = 0.0;",
+                                 "    float t = hit(param_1, param_2, param_3);",
+                                 "    Hit param_4 = h;", "    float param_5 = t;",
+                                 "    record(param_4, param_5);", "    h = param_4;"})),
+            with_body({"    float t = hit(ray, at(i), 0.0);", "    record(h, t);"}));
+  // Left as they are: a copy read again; an out argument; the wrong type; a copy that calls a
+  // function, with another argument evaluated before it; a call of a function evaluated before
+  // the copy's argument; an expression that writes; a copy inside a loop header.
+  const std::vector<std::string> kept[] = {
+      {"    float param = x;", "    float t = hit(r, s, param);", "    y = param;"},
+      {"    float param = x;", "    later(param);"},
+      {"    highp float param = x;", "    float t = hit(r, s, param);"},
+      {"    vec4 param = at(i);", "    float t = hit(r, param, 0.0);"},
+      {"    float param = x;", "    float t = at(j).x + hit(r, s, param);"},
+      {"    float param = x = 2.0;", "    float t = hit(r, s, param);"},
+      {"    float param = x;", "    for (int k = 0; hit(r, s, param) < 1.0; k++)", "    {",
+       "    }"},
+  };
+  for (const auto& body : kept) EXPECT_EQ(compacted(with_body(body)), with_body(body));
+}
+
 // Every float literal of the output is the shortest exact one, and the output renders bit for
 // bit like SPIRV-Cross's own text, before the literals and temporaries were rewritten.
 TEST(GlslOutputTest, RewrittenOutputRendersLikeSpirvCrossText) {

@@ -290,7 +290,8 @@ TEST_P(MinifyRenderTest, RendersBitIdenticallyToTheUnminifiedVariant) {
     EXPECT_EQ(u->fragment, plain.fragment);
     EXPECT_EQ(u->vertex, plain.vertex);
   }
-  EXPECT_LT(v->fragment.size(), plain.fragment.size() / 2);
+  // Comments, indentation and long names go: at least two fifths of the readable bytes.
+  EXPECT_LT(v->fragment.size(), plain.fragment.size() * 3 / 5);
   EXPECT_EQ(v->fragment.find("    "), std::string::npos);
 
   RenderRequest request;

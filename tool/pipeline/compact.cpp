@@ -1,7 +1,10 @@
 #include "pipeline/compact.h"
 
 #include <cctype>
+#include <map>
+#include <optional>
 #include <regex>
+#include <set>
 
 namespace sb {
 namespace {
@@ -181,11 +184,294 @@ void fold_splat_selects(std::vector<std::string>& lines) {
   }
 }
 
+std::size_t count_word(const std::string& text, const std::string& name) {
+  std::size_t n = 0;
+  for (std::size_t p = find_word(text, name); p != std::string::npos;
+       p = find_word(text, name, p + name.size())) {
+    ++n;
+  }
+  return n;
+}
+
+std::string trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// The top-level, comma-separated parts of `inner` (the text between a call's parentheses).
+std::vector<std::string> split_arguments(const std::string& inner) {
+  std::vector<std::string> out;
+  int depth = 0;
+  std::size_t from = 0;
+  for (std::size_t k = 0; k <= inner.size(); ++k) {
+    char c = k < inner.size() ? inner[k] : ',';
+    if (c == '(' || c == '[') ++depth;
+    if (c == ')' || c == ']') --depth;
+    if (c == ',' && depth == 0) {
+      out.push_back(trim(inner.substr(from, k - from)));
+      from = k + 1;
+    }
+  }
+  return out;
+}
+
+// The shader's own functions, from their definitions (`T name(P p, ...)` on a line of its own,
+// `{` on the next): for each, the type of every parameter that is copied in ("vec3",
+// "highp float", "inout Hit"), or "" for one that is `out` or an array. An overloaded name maps to
+// nothing, and is only listed in `names`, with every other function defined.
+std::map<std::string, std::vector<std::string>> function_parameters(
+    const std::vector<std::string>& lines, std::set<std::string>* names) {
+  static const std::regex kDefinition(R"(^\w[\w ]* (\w+)\(([^()]*)\)$)");
+  std::map<std::string, std::vector<std::string>> out;
+  std::set<std::string> overloaded;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    std::smatch m;
+    if (lines[i + 1] != "{" || !std::regex_match(lines[i], m, kDefinition)) continue;
+    std::vector<std::string> types;
+    for (const std::string& param : split_arguments(m[2].str())) {
+      if (param.empty() || param == "void") continue;
+      std::size_t space = param.rfind(' ');
+      std::string type = space == std::string::npos ? "" : param.substr(0, space);
+      const bool copied_in =
+          find_word(type, "out") == std::string::npos && param.find('[') == std::string::npos;
+      types.push_back(copied_in ? type : "");
+    }
+    names->insert(m[1].str());
+    if (!out.emplace(m[1].str(), types).second) overloaded.insert(m[1].str());
+  }
+  for (const std::string& name : overloaded) out.erase(name);
+  return out;
+}
+
+// The positions in `text` where one of the shader's own functions is called.
+std::vector<std::size_t> user_calls(const std::string& text, const std::set<std::string>& names) {
+  static const std::regex kCall(R"(([A-Za-z_]\w*)\()");
+  std::vector<std::size_t> out;
+  for (std::sregex_iterator it(text.begin(), text.end(), kCall), end; it != end; ++it) {
+    std::size_t at = static_cast<std::size_t>(it->position(0));
+    if (at > 0 && (is_ident_char(text[at - 1]) || text[at - 1] == '.')) continue;
+    const std::string name = (*it)[1].str();
+    if (names.count(name)) out.push_back(at);
+  }
+  return out;
+}
+
+// An expression that cannot change anything: no assignment, increment or call of the shader's
+// own functions (built-in functions and constructors compute values only).
+bool is_pure(const std::string& expr, const std::set<std::string>& functions) {
+  static const std::regex kWrite(R"((\+\+|--|[^=!<>]=[^=]|^=))");
+  return !std::regex_search(expr, kWrite) && user_calls(expr, functions).empty();
+}
+
+// A copy `T name = value;` as SPIRV-Cross writes glslang's argument temporaries.
+struct Copy {
+  std::string indent, type, name, value;
+};
+
+std::optional<Copy> parse_copy(const std::string& line) {
+  static const std::regex kCopy(R"(^( *)(\w[\w ]*) (\w+) = (.+);$)");
+  std::smatch m;
+  if (!std::regex_match(line, m, kCopy) || m[2].str() == "return") return std::nullopt;
+  return Copy{m[1].str(), m[2].str(), m[3].str(), m[4].str()};
+}
+
+// The call in `stmt` that takes the identifier at `at` as one whole argument.
+struct Call {
+  std::size_t begin = 0, open = 0, close = 0;  // the callee's name, its `(`, just past its `)`
+  std::string callee;
+  std::vector<std::string> args;
+};
+
+std::optional<Call> enclosing_call(const std::string& stmt, std::size_t at) {
+  int depth = 0;
+  std::size_t open = std::string::npos;
+  for (std::size_t k = at; k-- > 0;) {
+    if (stmt[k] == ')' || stmt[k] == ']') ++depth;
+    if ((stmt[k] == '(' || stmt[k] == '[') && depth-- == 0) {
+      open = k;
+      break;
+    }
+  }
+  if (open == std::string::npos || stmt[open] != '(') return std::nullopt;
+  Call call;
+  call.open = open;
+  call.begin = open;
+  while (call.begin > 0 && is_ident_char(stmt[call.begin - 1])) --call.begin;
+  call.callee = stmt.substr(call.begin, open - call.begin);
+  call.close = closing_paren(stmt, open);
+  if (call.callee.empty() || call.close == std::string::npos) return std::nullopt;
+  call.args = split_arguments(stmt.substr(open + 1, call.close - open - 2));
+  return call;
+}
+
+// The span of the parentheses (or brackets) that hold [begin, end) of `stmt`, and the name of
+// the call they belong to ("" for grouping, an `if`, or an index).
+struct Enclosing {
+  std::size_t begin, open, close;
+  std::string callee;
+};
+
+std::optional<Enclosing> enclosing(const std::string& stmt, std::size_t begin, std::size_t end) {
+  int depth = 0;
+  for (std::size_t k = begin; k-- > 0;) {
+    if (stmt[k] == ')' || stmt[k] == ']') ++depth;
+    if ((stmt[k] == '(' || stmt[k] == '[') && depth-- == 0) {
+      int d = 0;
+      for (std::size_t c = k; c < stmt.size(); ++c) {
+        if (stmt[c] == '(' || stmt[c] == '[') ++d;
+        if ((stmt[c] == ')' || stmt[c] == ']') && --d == 0) {
+          if (c < end) return std::nullopt;
+          std::size_t name = k;
+          while (stmt[k] == '(' && name > 0 && is_ident_char(stmt[name - 1])) --name;
+          return Enclosing{name, k, c + 1, stmt.substr(name, k - name)};
+        }
+      }
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+// The text of `stmt` that may be evaluated before the arguments of the call at [begin, end):
+// within each call around it, the arguments to its left; within grouping parentheses, and
+// outside the outermost, everything but it (GLSL leaves the order of operands open).
+std::string evaluated_before(const std::string& stmt, std::size_t begin, std::size_t end) {
+  std::string out;
+  while (auto e = enclosing(stmt, begin, end)) {
+    bool call = !e->callee.empty() && e->callee != "if" && e->callee != "return";
+    out += ' ' + stmt.substr(e->open + 1, begin - e->open - 1);
+    if (!call) out += ' ' + stmt.substr(end, e->close - 1 - end);
+    begin = e->begin;
+    end = e->close;
+  }
+  return out + ' ' + stmt.substr(0, begin) + ' ' + stmt.substr(end);
+}
+
+// glslang passes every argument through a temporary (SPIR-V passes pointers), which SPIRV-Cross
+// writes back as copies before the call: `T param = e;` for an `in` argument, and for an
+// `inout` one the same copy with `x = param;` after the call. The copies just before a
+// statement that are arguments of one call of a shader function in it, in argument order, of
+// exactly the parameter's type (precision included) and read nowhere else, become the
+// arguments themselves: `f(e)` (`f(x)` for `inout`). It is exact: GLSL copies an argument in
+// (and out) anyway, and evaluates arguments once, left to right, so each value is computed in
+// the same order as before. That is why nothing that could change a value (a call of a shader
+// function) may be evaluated before a rewritten argument, and why a copy that calls one may
+// only move where nothing else of the statement is evaluated before it.
+// Returns how many copies it removed before lines[s].
+std::size_t inline_copies_into(std::vector<std::string>& lines, std::size_t s,
+                               const std::map<std::string, std::vector<std::string>>& fns,
+                               const std::set<std::string>& names) {
+  static const std::regex kLoop(R"(^ *(for|while|do)\b)");
+  static const std::regex kIdent(R"(^\w+$)");
+  const std::string stmt = lines[s];
+  const std::size_t indent = indent_of(stmt);
+  if (indent == std::string::npos || indent == 0 || stmt[indent] == '}' || stmt[indent] == '{' ||
+      std::regex_search(stmt, kLoop) || stmt.find("++") != std::string::npos ||
+      stmt.find("--") != std::string::npos) {
+    return 0;
+  }
+  // The copies just before it, nearest first, while they fit one call.
+  struct Arg {
+    Copy copy;
+    std::size_t pos;  // its argument's index
+  };
+  std::vector<Arg> group;
+  std::optional<Call> call;
+  bool has_inout = false;
+  for (std::size_t d = s; d-- > 0;) {
+    auto copy = parse_copy(lines[d]);
+    if (!copy || copy->indent.size() != indent) break;
+    std::size_t at = find_word(stmt, copy->name);
+    if (at == std::string::npos || count_word(stmt, copy->name) != 1) break;
+    auto c = enclosing_call(stmt, at);
+    if (!c || (call && c->open != call->open)) break;
+    auto fn = fns.find(c->callee);
+    if (fn == fns.end() || fn->second.size() != c->args.size()) break;
+    std::size_t pos = 0;
+    while (pos < c->args.size() && c->args[pos] != copy->name) ++pos;
+    if (pos == c->args.size() || (!group.empty() && pos >= group.back().pos)) break;
+    const std::string& param = fn->second[pos];
+    const bool inout = param == "inout " + copy->type;
+    if (!inout && (param.empty() || param != copy->type)) break;
+    // An inout argument: one per call, a variable written back right after, and nothing else
+    // in the statement naming it.
+    if (inout &&
+        (has_inout || !std::regex_match(copy->value, kIdent) || s + 1 >= lines.size() ||
+         lines[s + 1] != std::string(indent, ' ') + copy->value + " = " + copy->name + ";" ||
+         find_word(stmt, copy->value) != std::string::npos)) {
+      break;
+    }
+    // The temporary is read by this statement (and its write-back) only.
+    std::size_t reads = 0;
+    for (std::size_t j = d + 1; j < lines.size() && lines[j] != "}" && reads < 3; ++j) {
+      reads += count_word(lines[j], copy->name);
+    }
+    if (reads != (inout ? 2u : 1u)) break;
+    // Declarations between it and the statement may not shadow what it reads.
+    bool shadowed = false;
+    for (const Arg& a : group) {
+      shadowed = shadowed || find_word(copy->value, a.copy.name) != std::string::npos;
+    }
+    if (shadowed) break;
+    has_inout = has_inout || inout;
+    call = c;
+    group.push_back({*copy, pos});
+  }
+  if (group.empty()) return 0;
+  const std::size_t first = group.back().pos, last = group.front().pos;
+  std::vector<bool> in_group(call->args.size(), false);
+  for (const Arg& a : group) in_group[a.pos] = true;
+  bool calls_in_copies = false;
+  for (const Arg& a : group) calls_in_copies = calls_in_copies || !is_pure(a.copy.value, names);
+  if (calls_in_copies) {
+    // A copy that calls a shader function ran before the whole statement: it still must, so
+    // the call is the statement's first evaluation and the copies its first arguments.
+    static const std::regex kPlain(R"(^ *(?:return |if \(|\w[\w ]* \w+ = |\w+ = )?$)");
+    const std::string rest = stmt.substr(call->close);
+    if (!std::regex_match(stmt.substr(0, call->begin), kPlain) || (rest != ";" && rest != ")") ||
+        first != 0) {
+      return 0;
+    }
+    for (std::size_t q = 0; q < last; ++q) {
+      if (!in_group[q]) return 0;
+    }
+  } else {
+    // Nothing evaluated before a rewritten argument calls a shader function.
+    std::string before = evaluated_before(stmt, call->begin, call->close);
+    for (std::size_t q = 0; q < last; ++q) {
+      if (!in_group[q]) before += ' ' + call->args[q];
+    }
+    if (!user_calls(before, names).empty()) return 0;
+  }
+  std::vector<std::string> args = call->args;
+  for (const Arg& a : group) args[a.pos] = a.copy.value;
+  std::string joined;
+  for (std::size_t k = 0; k < args.size(); ++k) joined += (k ? ", " : "") + args[k];
+  lines[s] = stmt.substr(0, call->open + 1) + joined + stmt.substr(call->close - 1);
+  if (has_inout) lines.erase(lines.begin() + static_cast<long>(s) + 1);
+  lines.erase(lines.begin() + static_cast<long>(s - group.size()),
+              lines.begin() + static_cast<long>(s));
+  return group.size();
+}
+
+void inline_argument_copies(std::vector<std::string>& lines) {
+  std::set<std::string> names;  // every function the shader defines
+  const auto fns = function_parameters(lines, &names);
+  // A statement whose copies moved in is looked at again: its calls' own arguments may be
+  // copies of the lines above.
+  for (std::size_t s = 1; s < lines.size();) {
+    const std::size_t removed = inline_copies_into(lines, s, fns, names);
+    if (removed == 0) ++s;
+    s -= removed;
+  }
+}
+
 }  // namespace
 
 void compact_glsl(std::vector<std::string>& lines) {
   fold_splat_selects(lines);
   merge_zero_declarations(lines);
+  inline_argument_copies(lines);
 }
 
 }  // namespace sb

@@ -167,15 +167,7 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    vec3 param = f;
-    vec3 param_1 = ray.dir;
-    float param_2 = b;
-    vec3 param_3 = f;
-    vec3 param_4 = sb_ray_point(param, param_1, param_2);
-    float param_5 = b;
-    float param_6 = sphere.w * sphere.w;
-    float param_7 = t_min;
-    return sb_sphere_roots(param_3, param_4, param_5, param_6, param_7);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -195,15 +187,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    vec3 n = ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w);
-    Hit param = hit;
-    float param_1 = t;
-    vec3 param_2 = n;
-    int param_3 = material;
-    vec2 param_4 = vec2(-1.0);
-    vec3 param_5 = vec3(0.0);
-    sb_record(param, param_1, param_2, param_3, param_4, param_5);
-    hit = param;
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
     hit.scale = sphere.w;
 }
 
@@ -229,12 +213,9 @@ vec4 sb_moving_v_at(int i)
 
 vec4 sb_moving_sphere(int i)
 {
-    int param = i;
-    vec4 base = sb_moving_base_at(param);
-    int param_1 = i;
-    vec4 u = sb_moving_u_at(param_1);
-    int param_2 = i;
-    vec4 v = sb_moving_v_at(param_2);
+    vec4 base = sb_moving_base_at(i);
+    vec4 u = sb_moving_u_at(i);
+    vec4 v = sb_moving_v_at(i);
     float angle = (u.w * u_time) + v.w;
     return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
 }
@@ -288,10 +269,7 @@ vec4 sb_disc_at(int i)
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 {
-    Ray param = ray;
-    vec4 param_1 = vec4(normal, dot(normal, centre_radius.xyz));
-    float param_2 = t_min;
-    float t = sb_hit_plane(param, param_1, param_2);
+    float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
     if (t < 1e+30)
     {
         vec3 q = (ray.origin - centre_radius.xyz) + (ray.dir * t);
@@ -384,18 +362,10 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
         _1921 = (ad.y > ad.z) ? 1 : 2;
     }
     int kz = _1921;
-    vec3 param = ray.dir;
-    int param_1 = kz;
-    vec3 d = sb_permute(param, param_1);
-    vec3 param_2 = v0 - ray.origin;
-    int param_3 = kz;
-    vec3 a = sb_permute(param_2, param_3);
-    vec3 param_4 = e1;
-    int param_5 = kz;
-    vec3 b = a + sb_permute(param_4, param_5);
-    vec3 param_6 = e2;
-    int param_7 = kz;
-    vec3 c = a + sb_permute(param_6, param_7);
+    vec3 d = sb_permute(ray.dir, kz);
+    vec3 a = sb_permute(v0 - ray.origin, kz);
+    vec3 b = a + sb_permute(e1, kz);
+    vec3 c = a + sb_permute(e2, kz);
     if (d.z < 0.0)
     {
         d = d.yxz;
@@ -409,15 +379,9 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     vec2 a2 = a.xy - (vec2(sx, sy) * a.z);
     vec2 b2 = b.xy - (vec2(sx, sy) * b.z);
     vec2 c2 = c.xy - (vec2(sx, sy) * c.z);
-    vec2 param_8 = c2;
-    vec2 param_9 = b2;
-    float u = sb_edge(param_8, param_9);
-    vec2 param_10 = a2;
-    vec2 param_11 = c2;
-    float v = sb_edge(param_10, param_11);
-    vec2 param_12 = b2;
-    vec2 param_13 = a2;
-    float w = sb_edge(param_12, param_13);
+    float u = sb_edge(c2, b2);
+    float v = sb_edge(a2, c2);
+    float w = sb_edge(b2, a2);
     float t = 1e+30;
     bool _2056 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
     bool _2067 = false;
@@ -620,18 +584,8 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
     float tr = t;
     if (t < 1e+30)
     {
-        vec3 param = ro;
-        vec3 param_1 = rd;
-        float param_2 = big_r;
-        float param_3 = small_r;
-        float param_4 = t;
-        tr = sb_torus_newton(param, param_1, param_2, param_3, param_4);
-        vec3 param_5 = ro;
-        vec3 param_6 = rd;
-        float param_7 = big_r;
-        float param_8 = small_r;
-        float param_9 = tr;
-        tr = sb_torus_newton(param_5, param_6, param_7, param_8, param_9);
+        tr = sb_torus_newton(ro, rd, big_r, small_r, t);
+        tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
     float _2215 = 0.0;
     if (tr > t_min)
@@ -657,49 +611,14 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
     {
         float sq = sqrt(disc);
         float shift = (-b) - sq;
-        vec3 param = f;
-        vec3 param_1 = ray.dir;
-        float param_2 = shift;
-        vec3 ro = sb_ray_point(param, param_1, param_2) * frame;
+        vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
         vec3 rd = ray.dir * frame;
-        vec3 param_3 = ro;
-        vec3 param_4 = rd;
-        float param_5 = big_r;
-        float param_6 = small_r;
-        vec4 roots = sb_torus_roots(param_3, param_4, param_5, param_6);
+        vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
         float tl_min = t_min - shift;
-        float param_7 = 1e+30;
-        vec3 param_8 = ro;
-        vec3 param_9 = rd;
-        float param_10 = big_r;
-        float param_11 = small_r;
-        float param_12 = roots.x;
-        float param_13 = tl_min;
-        float tl = sb_torus_take(param_7, param_8, param_9, param_10, param_11, param_12, param_13);
-        float param_14 = tl;
-        vec3 param_15 = ro;
-        vec3 param_16 = rd;
-        float param_17 = big_r;
-        float param_18 = small_r;
-        float param_19 = roots.y;
-        float param_20 = tl_min;
-        tl = sb_torus_take(param_14, param_15, param_16, param_17, param_18, param_19, param_20);
-        float param_21 = tl;
-        vec3 param_22 = ro;
-        vec3 param_23 = rd;
-        float param_24 = big_r;
-        float param_25 = small_r;
-        float param_26 = roots.z;
-        float param_27 = tl_min;
-        tl = sb_torus_take(param_21, param_22, param_23, param_24, param_25, param_26, param_27);
-        float param_28 = tl;
-        vec3 param_29 = ro;
-        vec3 param_30 = rd;
-        float param_31 = big_r;
-        float param_32 = small_r;
-        float param_33 = roots.w;
-        float param_34 = tl_min;
-        tl = sb_torus_take(param_28, param_29, param_30, param_31, param_32, param_33, param_34);
+        float tl = sb_torus_take(1e+30, ro, rd, big_r, small_r, roots.x, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
         float _2365 = 0.0;
         if (tl < 1e+30)
         {
@@ -751,10 +670,8 @@ void sb_finish_hit(inout Hit hit)
 {
     if (all(equal(hit.tangent, vec3(0.0))))
     {
-        vec3 param = hit.normal;
-        hit.uv = sb_direction_uv(param);
-        vec3 param_1 = hit.normal;
-        hit.tangent = sb_sphere_tangent(param_1);
+        hit.uv = sb_direction_uv(hit.normal);
+        hit.tangent = sb_sphere_tangent(hit.normal);
     }
 }
 
@@ -767,184 +684,78 @@ Hit sb_find_closest(Ray ray)
     int sphere_hit = -1;
     for (int i = 0; i < 108; i++)
     {
-        int param = i;
-        vec4 sphere = sb_sphere_at(param);
-        Ray param_1 = ray;
-        vec4 param_2 = sphere;
-        float param_3 = t_min;
-        float t = sb_hit_sphere(param_1, param_2, param_3);
-        float param_4 = t;
-        float param_5 = hit.t;
-        float param_6 = origin_scale;
-        if (sb_nearer(param_4, param_5, param_6))
+        vec4 sphere = sb_sphere_at(i);
+        float t = sb_hit_sphere(ray, sphere, t_min);
+        if (sb_nearer(t, hit.t, origin_scale))
         {
-            Hit param_7 = hit;
-            Ray param_8 = ray;
-            float param_9 = t;
-            vec4 param_10 = sphere;
-            int param_11 = 0;
-            sb_record_sphere(param_7, param_8, param_9, param_10, param_11);
-            hit = param_7;
+            sb_record_sphere(hit, ray, t, sphere, 0);
             sphere_hit = i;
         }
     }
     if (sphere_hit >= 0)
     {
-        int param_12 = sphere_hit;
-        hit.material = sb_sphere_mat_at(param_12);
+        hit.material = sb_sphere_mat_at(sphere_hit);
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        int param_13 = i_1;
-        vec4 sphere_1 = sb_moving_sphere(param_13);
-        Ray param_14 = ray;
-        vec4 param_15 = sphere_1;
-        float param_16 = t_min;
-        float t_1 = sb_hit_sphere(param_14, param_15, param_16);
-        float param_17 = t_1;
-        float param_18 = hit.t;
-        float param_19 = origin_scale;
-        if (sb_nearer(param_17, param_18, param_19))
+        vec4 sphere_1 = sb_moving_sphere(i_1);
+        float t_1 = sb_hit_sphere(ray, sphere_1, t_min);
+        if (sb_nearer(t_1, hit.t, origin_scale))
         {
-            int param_20 = i_1;
-            Hit param_21 = hit;
-            Ray param_22 = ray;
-            float param_23 = t_1;
-            vec4 param_24 = sphere_1;
-            int param_25 = sb_moving_mat_at(param_20);
-            sb_record_sphere(param_21, param_22, param_23, param_24, param_25);
-            hit = param_21;
+            sb_record_sphere(hit, ray, t_1, sphere_1, sb_moving_mat_at(i_1));
         }
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        int param_26 = i_2;
-        vec4 plane = sb_plane_at(param_26);
-        Ray param_27 = ray;
-        vec4 param_28 = plane;
-        float param_29 = t_min;
-        float t_2 = sb_hit_plane(param_27, param_28, param_29);
-        float param_30 = t_2;
-        float param_31 = hit.t;
-        float param_32 = origin_scale;
-        if (sb_nearer(param_30, param_31, param_32))
+        vec4 plane = sb_plane_at(i_2);
+        float t_2 = sb_hit_plane(ray, plane, t_min);
+        if (sb_nearer(t_2, hit.t, origin_scale))
         {
             vec3 p = ray.origin + (ray.dir * t_2);
-            int param_33 = i_2;
-            vec4 pu = sb_plane_u_at(param_33);
-            int param_34 = i_2;
-            vec4 pv = sb_plane_v_at(param_34);
+            vec4 pu = sb_plane_u_at(i_2);
+            vec4 pv = sb_plane_v_at(i_2);
             vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
-            int param_35 = i_2;
-            Hit param_36 = hit;
-            float param_37 = t_2;
-            vec3 param_38 = plane.xyz;
-            int param_39 = sb_plane_mat_at(param_35);
-            vec2 param_40 = uv;
-            vec3 param_41 = normalize(pu.xyz);
-            sb_record(param_36, param_37, param_38, param_39, param_40, param_41);
-            hit = param_36;
+            sb_record(hit, t_2, plane.xyz, sb_plane_mat_at(i_2), uv, normalize(pu.xyz));
         }
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        int param_42 = i_3;
-        vec3 n = sb_disc_n_at(param_42);
-        int param_43 = i_3;
-        Ray param_44 = ray;
-        vec4 param_45 = sb_disc_at(param_43);
-        vec3 param_46 = n;
-        float param_47 = t_min;
-        float t_3 = sb_hit_disc(param_44, param_45, param_46, param_47);
-        float param_48 = t_3;
-        float param_49 = hit.t;
-        float param_50 = origin_scale;
-        if (sb_nearer(param_48, param_49, param_50))
+        vec3 n = sb_disc_n_at(i_3);
+        float t_3 = sb_hit_disc(ray, sb_disc_at(i_3), n, t_min);
+        if (sb_nearer(t_3, hit.t, origin_scale))
         {
-            int param_51 = i_3;
-            Hit param_52 = hit;
-            float param_53 = t_3;
-            vec3 param_54 = n;
-            int param_55 = sb_disc_mat_at(param_51);
-            vec2 param_56 = vec2(0.0);
-            vec3 param_57 = vec3(1.0, 0.0, 0.0);
-            sb_record(param_52, param_53, param_54, param_55, param_56, param_57);
-            hit = param_52;
+            sb_record(hit, t_3, n, sb_disc_mat_at(i_3), vec2(0.0), vec3(1.0, 0.0, 0.0));
         }
     }
     int tri_hit = -1;
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
-        int param_58 = i_4;
-        mat3 tri = sb_tri_at(param_58);
-        Ray param_59 = ray;
-        vec3 param_60 = tri[0];
-        vec3 param_61 = tri[1];
-        vec3 param_62 = tri[2];
-        float param_63 = t_min;
-        float t_4 = sb_hit_triangle(param_59, param_60, param_61, param_62, param_63);
-        float param_64 = t_4;
-        float param_65 = hit.t;
-        float param_66 = origin_scale;
-        if (sb_nearer(param_64, param_65, param_66))
+        mat3 tri = sb_tri_at(i_4);
+        float t_4 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
+        if (sb_nearer(t_4, hit.t, origin_scale))
         {
-            Hit param_67 = hit;
-            float param_68 = t_4;
-            vec3 param_69 = normalize(cross(tri[1], tri[2]));
-            int param_70 = 0;
-            vec2 param_71 = vec2(0.0);
-            vec3 param_72 = normalize(tri[1]);
-            sb_record(param_67, param_68, param_69, param_70, param_71, param_72);
-            hit = param_67;
+            sb_record(hit, t_4, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
             tri_hit = i_4;
         }
     }
     if (tri_hit >= 0)
     {
-        int param_73 = tri_hit;
-        hit.material = sb_tri_mat_at(param_73);
+        hit.material = sb_tri_mat_at(tri_hit);
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
-        int param_74 = i_5;
-        vec3 centre = sb_torus_centre_at(param_74);
-        int param_75 = i_5;
-        mat3 frame = sb_torus_frame_at(param_75);
-        int param_76 = i_5;
-        vec2 radii = sb_torus_radii_at(param_76);
-        Ray param_77 = ray;
-        vec3 param_78 = centre;
-        mat3 param_79 = frame;
-        float param_80 = radii.x;
-        float param_81 = radii.y;
-        float param_82 = t_min;
-        float t_5 = sb_hit_torus(param_77, param_78, param_79, param_80, param_81, param_82);
-        float param_83 = t_5;
-        float param_84 = hit.t;
-        float param_85 = origin_scale;
-        if (sb_nearer(param_83, param_84, param_85))
+        vec3 centre = sb_torus_centre_at(i_5);
+        mat3 frame = sb_torus_frame_at(i_5);
+        vec2 radii = sb_torus_radii_at(i_5);
+        float t_5 = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
+        if (sb_nearer(t_5, hit.t, origin_scale))
         {
-            vec3 param_86 = ray.origin + (ray.dir * t_5);
-            vec3 param_87 = centre;
-            mat3 param_88 = frame;
-            float param_89 = radii.x;
-            float param_90 = radii.y;
-            vec3 n_1 = sb_torus_normal(param_86, param_87, param_88, param_89, param_90);
-            int param_91 = i_5;
-            Hit param_92 = hit;
-            float param_93 = t_5;
-            vec3 param_94 = n_1;
-            int param_95 = sb_torus_mat_at(param_91);
-            vec2 param_96 = vec2(0.0);
-            vec3 param_97 = vec3(1.0, 0.0, 0.0);
-            sb_record(param_92, param_93, param_94, param_95, param_96, param_97);
-            hit = param_92;
+            vec3 n_1 = sb_torus_normal(ray.origin + (ray.dir * t_5), centre, frame, radii.x, radii.y);
+            sb_record(hit, t_5, n_1, sb_torus_mat_at(i_5), vec2(0.0), vec3(1.0, 0.0, 0.0));
             hit.scale = radii.x + radii.y;
         }
     }
-    Hit param_98 = hit;
-    sb_finish_hit(param_98);
-    hit = param_98;
+    sb_finish_hit(hit);
     return hit;
 }
 
@@ -968,10 +779,8 @@ vec3 sb_glow(Ray ray, float hit_t)
     vec3 glow = vec3(0.0);
     for (int i = 0; i < 1; i++)
     {
-        int param = i;
-        vec4 sphere = sb_glow_sphere_at(param);
-        int param_1 = i;
-        vec4 color = sb_glow_color_at(param_1);
+        vec4 sphere = sb_glow_sphere_at(i);
+        vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
         bool _3434 = t_close > 0.0;
@@ -1002,9 +811,7 @@ vec3 sb_sample_sky(vec2 uv)
 
 vec3 sb_background(vec3 dir)
 {
-    vec3 param = dir;
-    vec2 param_1 = sb_direction_uv(param);
-    return sb_sample_sky(param_1);
+    return sb_sample_sky(sb_direction_uv(dir));
 }
 
 vec4 sb_mat_albedo_at(int i)
@@ -1032,14 +839,10 @@ Material sb_material(int id)
     Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
     if ((id >= 0) && (id < 15))
     {
-        int param = id;
-        vec4 albedo = sb_mat_albedo_at(param);
-        int param_1 = id;
-        vec4 spec = sb_mat_spec_at(param_1);
-        int param_2 = id;
-        vec4 n = sb_mat_n_at(param_2);
-        int param_3 = id;
-        vec4 k = sb_mat_k_at(param_3);
+        vec4 albedo = sb_mat_albedo_at(id);
+        vec4 spec = sb_mat_spec_at(id);
+        vec4 n = sb_mat_n_at(id);
+        vec4 k = sb_mat_k_at(id);
         m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
     }
     return m;
@@ -1107,12 +910,7 @@ float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    vec3 param = f;
-    vec3 param_1 = f + (ray.dir * b);
-    float param_2 = b;
-    float param_3 = sphere.w * sphere.w;
-    float param_4 = t_min;
-    return sb_sphere_roots(param, param_1, param_2, param_3, param_4);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -1190,17 +988,11 @@ bool sb_occluded(Ray ray, float max_t)
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
-        int param_18 = i_4;
-        mat3 tri = sb_tri_at(param_18);
+        mat3 tri = sb_tri_at(i_4);
         bool _3242 = false;
         if (!blocked)
         {
-            Ray param_19 = ray;
-            vec3 param_20 = tri[0];
-            vec3 param_21 = tri[1];
-            vec3 param_22 = tri[2];
-            float param_23 = 0.0;
-            _3242 = sb_hit_triangle(param_19, param_20, param_21, param_22, param_23) < max_t;
+            _3242 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
@@ -1210,8 +1002,7 @@ bool sb_occluded(Ray ray, float max_t)
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
-        int param_24 = i_5;
-        vec2 radii = sb_torus_radii_at(param_24);
+        vec2 radii = sb_torus_radii_at(i_5);
         bool _3281 = false;
         if (!blocked)
         {
@@ -1263,26 +1054,18 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        int param = i;
-        vec3 to_light = sb_light_pos(param) - p;
+        vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
         float ndl = dot(n, l);
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            int param_1 = cfg_shadows;
-            bool _3347 = sb_on(param_1);
+            bool _3347 = sb_on(cfg_shadows);
             bool _3366 = false;
             if (_3347)
             {
-                vec3 param_2 = p;
-                vec3 param_3 = n;
-                vec3 param_4 = ray.origin;
-                float param_5 = scale;
-                Ray param_6 = Ray(sb_offset_origin(param_2, param_3, param_4, param_5), l);
-                float param_7 = dist;
-                _3366 = sb_occluded(param_6, param_7);
+                _3366 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
@@ -1294,8 +1077,7 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
             }
             vec3 h = normalize(l - ray.dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            int param_8 = i;
-            color += ((sb_light_color(param_8) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -1337,24 +1119,18 @@ vec3 sb_trace(Ray primary)
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
-        Ray param = ray;
-        Hit hit = sb_find_closest(param);
-        int param_1 = cfg_glow;
-        if (sb_on(param_1))
+        Hit hit = sb_find_closest(ray);
+        if (sb_on(cfg_glow))
         {
-            Ray param_2 = ray;
-            float param_3 = hit.t;
-            color += (coeff * sb_glow(param_2, param_3));
+            color += (coeff * sb_glow(ray, hit.t));
         }
         if (hit.material < 0)
         {
-            vec3 param_4 = ray.dir;
-            color += (coeff * sb_background(param_4));
+            color += (coeff * sb_background(ray.dir));
         }
         else
         {
-            int param_5 = hit.material;
-            Material m = sb_material(param_5);
+            Material m = sb_material(hit.material);
             vec3 p = ray.origin + (ray.dir * hit.t);
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
@@ -1369,12 +1145,9 @@ vec3 sb_trace(Ray primary)
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
-                int param_6 = m._texture;
-                vec2 param_7 = hit.uv;
-                albedo *= sb_sample_texture(param_6, param_7);
+                albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            int param_8 = cfg_normal_maps;
-            bool _3606 = sb_on(param_8);
+            bool _3606 = sb_on(cfg_normal_maps);
             bool _3612 = false;
             if (_3606)
             {
@@ -1386,20 +1159,9 @@ vec3 sb_trace(Ray primary)
             }
             if (_3612)
             {
-                int param_9 = m.normal_map;
-                vec2 param_10 = hit.uv;
-                vec3 param_11 = n;
-                vec3 param_12 = hit.tangent;
-                vec3 param_13 = sb_sample_texture(param_9, param_10);
-                n = sb_apply_normal_map(param_11, param_12, param_13);
+                n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
-            Ray param_14 = ray;
-            vec3 param_15 = p;
-            vec3 param_16 = n;
-            float param_17 = hit.scale;
-            Material param_18 = m;
-            vec3 param_19 = albedo;
-            color += (coeff * sb_shade(param_14, param_15, param_16, param_17, param_18, param_19));
+            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
             bool _3657 = level < cfg_depth;
             bool _3663 = false;
@@ -1448,15 +1210,8 @@ vec3 sb_trace(Ray primary)
                         {
                             _3718 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        float cos_f = _3718;
-                        float param_20 = cos_f;
-                        vec3 param_21 = vec3(f0 * f0);
-                        vec3 fresnel = sb_fresnel_schlick(param_20, param_21);
-                        vec3 param_22 = p;
-                        vec3 param_23 = -n;
-                        vec3 param_24 = ray.origin;
-                        float param_25 = hit.scale;
-                        Pending next = Pending(Ray(sb_offset_origin(param_22, param_23, param_24, param_25), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
+                        vec3 fresnel = sb_fresnel_schlick(_3718, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -1470,22 +1225,13 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 1.0)
                 {
-                    float param_26 = cos_i;
-                    vec3 param_27 = albedo;
-                    coeff *= sb_fresnel_schlick(param_26, param_27);
+                    coeff *= sb_fresnel_schlick(cos_i, albedo);
                 }
                 if (m.kind == 3.0)
                 {
-                    float param_28 = cos_i;
-                    vec3 param_29 = m.n;
-                    vec3 param_30 = m.k;
-                    coeff *= sb_fresnel_conductor(param_28, param_29, param_30);
+                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
                 }
-                vec3 param_31 = p;
-                vec3 param_32 = n;
-                vec3 param_33 = ray.origin;
-                float param_34 = hit.scale;
-                ray = Ray(sb_offset_origin(param_31, param_32, param_33, param_34), normalize(reflected));
+                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
             }
         }
         if (!alive)
@@ -1533,14 +1279,11 @@ vec3 sb_apply_color_mode(vec3 c)
 
 void main()
 {
-    vec3 param = v_ray;
-    Ray param_1 = sb_camera_ray(param);
-    vec3 color = sb_trace(param_1);
+    vec3 color = sb_trace(sb_camera_ray(v_ray));
     if (any(notEqual(color, color)))
     {
         discard;
     }
-    vec3 param_2 = clamp(color, vec3(0.0), vec3(1.0));
-    frag_color = vec4(sb_apply_color_mode(param_2), 1.0);
+    frag_color = vec4(sb_apply_color_mode(clamp(color, vec3(0.0), vec3(1.0))), 1.0);
 }
 
