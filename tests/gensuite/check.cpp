@@ -5,6 +5,7 @@
 
 #include "core/fsutil.h"
 #include "pipeline/bake.h"
+#include "pipeline/optimize.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
 #include "reference/reference.h"
@@ -244,6 +245,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     for (OptLevel level : {OptLevel::None, OptLevel::Size, OptLevel::Speed}) {
       if (level != kDefaultOptLevel) jobs.push_back({Target::Glsl330, level});
     }
+    // GLSL ES 1.00 where its loops are unrolled.
+    jobs.push_back({Target::Glsl100es, OptLevel::Speed});
   }
   std::pair<std::string, std::string> glsl330;  // the default level's vertex and fragment text
   std::vector<Image> glsl330_images;
@@ -280,12 +283,11 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
     std::vector<Image> images = renderer.render(text(v->vertex), text(v->fragment),
                                                 ContextKind::Osmesa, name, &v->baked.data);
     if (images.empty()) return report;
-    // GLSL ES 1.00's pipeline must unroll loops (no dynamic indexing), at every --opt level:
-    // another shape of the code, which the driver may round differently (seed 101: one pixel,
-    // 1/255, at --opt none as at speed). Every other target keeps the master's loops and
-    // owes identity.
+    // GLSL ES 1.00's pipeline unrolls loops (no dynamic indexing) at the levels whose passes
+    // rewrite them: another shape of the code, which the driver may round differently (seed
+    // 101: one pixel, 1/255). Everything else keeps the master's loops and owes identity.
     compare(baked, images, what,
-            target_info(job.target).dynamic_indexing ? Owed::Identical : Owed::DriverShape);
+            unrolls_loops(job.target, job.opt) ? Owed::DriverShape : Owed::Identical);
     if (job.target == Target::Glsl330 && job.opt == kDefaultOptLevel) {
       glsl330 = {v->vertex, v->fragment};
       glsl330_images = images;

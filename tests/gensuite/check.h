@@ -46,9 +46,10 @@ struct CheckOptions {
   int width = 40;
   int height = 30;
   std::filesystem::path shader_dir;
-  bool egl = true;         // the ES variants under EGL GLES too
-  bool reference = true;   // the float64 reference
-  bool opt_levels = true;  // glsl330 at every --opt level, not only the default
+  bool egl = true;        // the ES variants under EGL GLES too
+  bool reference = true;  // the float64 reference
+  // glsl330 at every --opt level, not only the default, and glsl100es at speed (unrolled)
+  bool opt_levels = true;
   // softpipe against llvmpipe as well, when set: this shaderbake executable renders in a child
   // process (Mesa reads GALLIUM_DRIVER once, when it loads) the scene file's text below.
   std::filesystem::path softpipe_cli;

@@ -156,9 +156,10 @@ const std::vector<Image>& reference_frames(const SceneSweep& sweep) {
   return cache[sweep.name] = out;
 }
 
-CompiledVariant compile(const std::string& name, Target target) {
+CompiledVariant compile(const std::string& name, Target target, OptLevel level = kDefaultOptLevel) {
   CompileOptions options;
   options.target = target;
+  options.opt = level;
   options.shader_dir = kSourceDir / "shaders_src";
   options.validation.driver = false;  // the renders below compile it with Mesa anyway
   Diagnostics diags;
@@ -235,6 +236,17 @@ double psnr(const Image& a, const Image& b) {
 
 // ---- optimised variant against the raw master -------------------------------------------------
 
+// Every target at every --opt level, the default first.
+std::vector<std::pair<Target, OptLevel>> target_levels() {
+  std::vector<std::pair<Target, OptLevel>> out;
+  for (Target t : all_targets()) out.push_back({t, kDefaultOptLevel});
+  for (OptLevel level : {OptLevel::None, OptLevel::Size, OptLevel::Speed}) {
+    if (level == kDefaultOptLevel) continue;
+    for (Target t : all_targets()) out.push_back({t, level});
+  }
+  return out;
+}
+
 class Equivalence : public ::testing::TestWithParam<int> {};
 
 TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
@@ -246,12 +258,13 @@ TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
   // The raw master against float64, per frame.
   std::map<std::string, std::vector<double>> ref_psnr;  // "raw" or target -> per frame
   for (std::size_t i = 0; i < fs.size(); ++i) ref_psnr["raw"].push_back(psnr(ref[i], master[i]));
-  for (Target target : all_targets()) {
-    CompiledVariant v = compile(sweep.name, target);
+  for (auto [target, level] : target_levels()) {
+    CompiledVariant v = compile(sweep.name, target, level);
     ASSERT_FALSE(v.fragment.empty());
     std::vector<Image> images =
         render_all(scene(sweep.name), text(v.vertex), text(v.fragment), fs, ContextKind::Osmesa);
     std::string tname(target_info(target).name);
+    if (level != kDefaultOptLevel) tname += "-" + std::string(opt_level_name(level));
     // The master the pipeline started from: the raw master, or for GLSL ES 1.00 its bake with
     // the tables as functions (another shape of the same arithmetic, which the driver may
     // round an ulp apart: held to kDriverShapeBound against the raw master).

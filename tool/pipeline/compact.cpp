@@ -198,23 +198,6 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
-// The top-level, comma-separated parts of `inner` (the text between a call's parentheses).
-std::vector<std::string> split_arguments(const std::string& inner) {
-  std::vector<std::string> out;
-  int depth = 0;
-  std::size_t from = 0;
-  for (std::size_t k = 0; k <= inner.size(); ++k) {
-    char c = k < inner.size() ? inner[k] : ',';
-    if (c == '(' || c == '[') ++depth;
-    if (c == ')' || c == ']') --depth;
-    if (c == ',' && depth == 0) {
-      out.push_back(trim(inner.substr(from, k - from)));
-      from = k + 1;
-    }
-  }
-  return out;
-}
-
 // The shader's own functions, from their definitions (`T name(P p, ...)` on a line of its own,
 // `{` on the next): for each, the type of every parameter that is copied in ("vec3",
 // "highp float", "inout Hit"), or "" for one that is `out` or an array. An overloaded name maps to
@@ -467,6 +450,22 @@ void inline_argument_copies(std::vector<std::string>& lines) {
 }
 
 }  // namespace
+
+std::vector<std::string> split_arguments(const std::string& inner) {
+  std::vector<std::string> out;
+  int depth = 0;
+  std::size_t from = 0;
+  for (std::size_t k = 0; k <= inner.size(); ++k) {
+    char c = k < inner.size() ? inner[k] : ',';
+    if (c == '(' || c == '[') ++depth;
+    if (c == ')' || c == ']') --depth;
+    if (c == ',' && depth == 0) {
+      out.push_back(trim(inner.substr(from, k - from)));
+      from = k + 1;
+    }
+  }
+  return out;
+}
 
 void compact_glsl(std::vector<std::string>& lines) {
   fold_splat_selects(lines);

@@ -14,4 +14,8 @@ namespace sb {
 //   `(s ? a : b)`: the component-wise select of a splatted condition is the plain select.
 void compact_glsl(std::vector<std::string>& lines);
 
+// The top-level, comma-separated parts of `inner` (the text between a call's parentheses),
+// trimmed.
+std::vector<std::string> split_arguments(const std::string& inner);
+
 }  // namespace sb

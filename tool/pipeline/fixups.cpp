@@ -186,6 +186,26 @@ void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
   }
 }
 
+// `T a[N] = T[](e0, e1, ...);`: GLSL ES 1.00 has no array constructors. The array is declared
+// bare and each element assigned in order, which gives it the same values.
+void split_array_initialisers(std::vector<std::string>& lines) {
+  static const std::regex kInit(R"(^( *)(\w[\w ]*) (\w+)\[(\d+)\] = (\w+)\[\]\((.*)\);$)");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (!std::regex_match(lines[i], m, kInit)) continue;
+    const std::string indent = m[1].str(), name = m[3].str(), inner = m[6].str();
+    const std::vector<std::string> elements = split_arguments(inner);
+    if (std::to_string(elements.size()) != m[4].str()) continue;
+    std::vector<std::string> out = {indent + m[2].str() + " " + name + "[" + m[4].str() + "];"};
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+      out.push_back(indent + name + "[" + std::to_string(k) + "] = " + elements[k] + ";");
+    }
+    lines.erase(lines.begin() + static_cast<long>(i));
+    lines.insert(lines.begin() + static_cast<long>(i), out.begin(), out.end());
+    i += out.size() - 1;
+  }
+}
+
 }  // namespace
 
 std::optional<std::string> apply_target_fixups(const std::string& glsl, const FixupContext& ctx,
@@ -204,6 +224,7 @@ std::optional<std::string> apply_target_fixups(const std::string& glsl, const Fi
   if (info.precision_block && ctx.stage == Stage::Fragment) {
     precision_fallback(lines, ctx.force_mediump);
   }
+  if (!info.constant_arrays) split_array_initialisers(lines);
   if (!info.general_loops && (!split_loop_headers(lines, diags, info.name) ||
                               !canonicalise_loops(lines, ctx.max_loop_trips, diags, info.name))) {
     return std::nullopt;

@@ -181,15 +181,19 @@ std::vector<std::uint32_t> strip_no_contraction(const std::vector<std::uint32_t>
   return out;
 }
 
+bool unrolls_loops(Target target, OptLevel level) {
+  return !target_info(target).dynamic_indexing && level != OptLevel::None;
+}
+
 std::vector<std::string> optimizer_passes(Target target, OptLevel level) {
   std::vector<std::string> passes;
-  // Without dynamic indexing (GLSL ES 1.00) inlining and unrolling run even without
-  // optimisation: they are what make the trace stack's indices constant there.
-  bool unroll = !target_info(target).dynamic_indexing;
-  if (level == OptLevel::None && !unroll) return passes;
-  append(passes, kToSsa);
-  if (unroll) append(passes, kUnroll);
+  // SPIRV-Cross then writes the master's functions and loops back as they were; GLSL ES 1.00's
+  // loop-indexed stack stays legal (a loop index is a constant-index-expression).
   if (level == OptLevel::None) return passes;
+  append(passes, kToSsa);
+  // Without dynamic indexing (GLSL ES 1.00) the SSA form's loops could not be made canonical
+  // again: unrolling makes the trace stack's indices constant instead.
+  if (unrolls_loops(target, level)) append(passes, kUnroll);
   append(passes, kFold);
   if (level == OptLevel::Speed) append(passes, kSpeed);
   return passes;

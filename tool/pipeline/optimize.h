@@ -12,8 +12,12 @@
 
 namespace sb {
 
-// The spirv-opt flags run for a target and level, in order.
+// The spirv-opt flags run for a target and level, in order: none at `none`.
 std::vector<std::string> optimizer_passes(Target target, OptLevel level);
+
+// Whether the loops the master marks SB_UNROLL are unrolled: where the target cannot index
+// local arrays dynamically and the level's passes rewrite loops (TargetInfo::dynamic_indexing).
+bool unrolls_loops(Target target, OptLevel level);
 
 // Runs each distinct (module, pass list) once per process: a repeat, also one in flight on
 // another thread, gets the first run's result (the few most recent are kept).

@@ -29,7 +29,7 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
                                          const CompileOptions& options, int max_loop_trips,
                                          CompiledVariant& v, Diagnostics& diags) {
   SpirvCompileOptions spv;
-  spv.unroll_scene_loops = !target_info(options.target).dynamic_indexing;
+  spv.unroll_scene_loops = unrolls_loops(options.target, options.opt);
   std::optional<SpirvModule> module;
   {
     StageTimer t(v.stage_ms, "glslang");

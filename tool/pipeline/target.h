@@ -17,7 +17,6 @@ enum class OptLevel { None, Size, Speed };
 // measured best (bench/results/opt_levels.md): on llvmpipe and on SwiftShader it renders as fast
 // or faster than `speed` and starts as soon or sooner, at 38% of its bytes. The driver inlines
 // the master's functions itself; spirv-opt's inlining only grows the text it must compile.
-// GLSL ES 1.00 still inlines and unrolls at `none` (TargetInfo::dynamic_indexing).
 constexpr OptLevel kDefaultOptLevel = OptLevel::None;
 enum class Stage { Vertex, Fragment };
 
@@ -39,9 +38,11 @@ struct TargetInfo {
   int api_major, api_minor;
   // Constant arrays exist; without them (ES 1.00) the baker writes scene tables as functions.
   bool constant_arrays;
-  // Local arrays may be indexed by a loop variable. Without it (Appendix A) the loops the
-  // master marks SB_UNROLL are unrolled so that every index is constant, and inlining and
-  // unrolling run at every optimisation level.
+  // Local arrays may be indexed by any expression. Without it (Appendix A) only by constants
+  // and loop indices: at `--opt none` the master's loops stay loops (SPIRV-Cross writes them
+  // back and the fix-ups make them canonical); at the levels whose passes rewrite loops into SSA
+  // form, the loops the master marks SB_UNROLL are unrolled so that every index is constant
+  // (optimize.h, unrolls_loops).
   bool dynamic_indexing;
   // Any loop shape. Without it (Appendix A) the fix-ups rewrite what SPIRV-Cross emits into
   // `for (int i = C; i < C; i++)` form and refuse what they cannot.

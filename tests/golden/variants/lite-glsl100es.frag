@@ -7,10 +7,33 @@ precision mediump float;
 precision mediump int;
 #endif
 
+struct Hit
+{
+    float t;
+    vec3 normal;
+    int material;
+    vec2 uv;
+    vec3 tangent;
+    float scale;
+};
+
 struct Ray
 {
     vec3 origin;
     vec3 dir;
+};
+
+struct Material
+{
+    vec3 albedo;
+    float kind;
+    float specular;
+    float shininess;
+    float ior;
+    vec3 n;
+    vec3 k;
+    int _texture;
+    int normal_map;
 };
 
 struct Pending
@@ -35,3034 +58,1108 @@ uniform int cfg_depth;
 
 varying vec3 v_ray;
 
+Ray sb_camera_ray(vec3 canvas_ray)
+{
+    return Ray(u_eye, normalize(canvas_ray));
+}
+
+Hit sb_no_hit()
+{
+    return Hit(1e+30, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
+}
+
+mat4 sb_sphere_group_at(int i)
+{
+    if (i == 0)
+    {
+        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+    }
+    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+}
+
+vec3 sb_ray_point(vec3 f, vec3 dir, float s)
+{
+    float as = abs(s);
+    float _878 = 0.0;
+    if (as < 2048.0)
+    {
+        _878 = 1.0;
+    }
+    else
+    {
+        float _885 = 0.0;
+        if (as < 32768.0)
+        {
+            _885 = 16.0;
+        }
+        else
+        {
+            _885 = (as < 524288.0) ? 256.0 : 4096.0;
+        }
+        _878 = _885;
+    }
+    float q = _878;
+    float s_hi = floor(s / q) * q;
+    vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
+    return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
+}
+
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
+{
+    float disc = r2 - dot(perp, perp);
+    float t = 1e+30;
+    if (disc >= 0.0)
+    {
+        float c = dot(f, f) - r2;
+        float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
+        float _959 = 0.0;
+        if (q != 0.0)
+        {
+            _959 = c / q;
+        }
+        else
+        {
+            _959 = 0.0;
+        }
+        float t0 = _959;
+        float t1 = q;
+        float near_t = min(t0, t1);
+        float far_t = max(t0, t1);
+        float _980 = 0.0;
+        if (near_t > t_min)
+        {
+            _980 = near_t;
+        }
+        else
+        {
+            _980 = (far_t > t_min) ? far_t : 1e+30;
+        }
+        t = _980;
+    }
+    return t;
+}
+
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_nearer(float t, float best_t, float origin_scale)
+{
+    return t < (best_t - (3.8146973e-06 * max(best_t, origin_scale)));
+}
+
+void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
+{
+    hit.t = t;
+    hit.normal = normal;
+    hit.material = material;
+    hit.uv = uv;
+    hit.tangent = tangent;
+    hit.scale = 0.0;
+}
+
+void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
+{
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
+}
+
+int sb_sphere_mat_at(int i)
+{
+    if (i < 4)
+    {
+        if (i == 0)
+        {
+            return 1;
+        }
+        if (i == 1)
+        {
+            return 4;
+        }
+        if (i == 2)
+        {
+            return 3;
+        }
+        return 6;
+    }
+    if (i == 4)
+    {
+        return 8;
+    }
+    if (i == 5)
+    {
+        return 0;
+    }
+    if (i == 6)
+    {
+        return 10;
+    }
+    return 9;
+}
+
+vec4 sb_moving_base_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, -0.8, -12.0, 0.4);
+    }
+    return vec4(4.8, -1.5, -14.5, 0.8);
+}
+
+vec4 sb_moving_u_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(2.6, 0.0, 0.0, 0.31415927);
+    }
+    return vec4(0.0, 0.0, 0.0, 1.5707964);
+}
+
+vec4 sb_moving_v_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, 0.0, -2.6, 0.0);
+    }
+    return vec4(0.0, 0.6, 0.0, 0.0);
+}
+
+vec4 sb_moving_sphere(int i)
+{
+    vec4 base = sb_moving_base_at(i);
+    vec4 u = sb_moving_u_at(i);
+    vec4 v = sb_moving_v_at(i);
+    float angle = (u.w * u_time) + v.w;
+    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+}
+
+int sb_moving_mat_at(int i)
+{
+    if (i == 0)
+    {
+        return 7;
+    }
+    return 5;
+}
+
+vec3 sb_disc_n_at(int i)
+{
+    return vec3(0.0, 1.0, 0.0);
+}
+
+vec4 sb_disc_at(int i)
+{
+    return vec4(0.0, -3.0, -12.0, 9.0);
+}
+
+float sb_hit_plane(Ray ray, vec4 plane, float t_min)
+{
+    float denom = dot(plane.xyz, ray.dir);
+    float t = 1e+30;
+    if (abs(denom) > 1e-12)
+    {
+        float tp = (plane.w - dot(plane.xyz, ray.origin)) / denom;
+        t = (tp > t_min) ? tp : 1e+30;
+    }
+    return t;
+}
+
+float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
+{
+    float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
+    if (t < 1e+30)
+    {
+        vec3 q = (ray.origin - centre_radius.xyz) + (ray.dir * t);
+        t = (dot(q, q) <= (centre_radius.w * centre_radius.w)) ? t : 1e+30;
+    }
+    return t;
+}
+
+int sb_disc_mat_at(int i)
+{
+    return 2;
+}
+
+mat3 sb_tri_at(int i)
+{
+    if (i == 0)
+    {
+        return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
+    }
+    return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
+}
+
+vec3 sb_permute(vec3 v, int kz)
+{
+    vec3 _1144 = vec3(0.0);
+    if (kz == 0)
+    {
+        _1144 = v.yzx;
+    }
+    else
+    {
+        vec3 _1152 = vec3(0.0);
+        if (kz == 1)
+        {
+            _1152 = v.zxy;
+        }
+        else
+        {
+            _1152 = v;
+        }
+        _1144 = _1152;
+    }
+    return _1144;
+}
+
+float sb_edge(vec2 p, vec2 q)
+{
+    bool _1169 = p.x > q.x;
+    bool _1186 = false;
+    if (!_1169)
+    {
+        bool _1177 = p.x == q.x;
+        bool _1185 = false;
+        if (_1177)
+        {
+            _1185 = p.y > q.y;
+        }
+        else
+        {
+            _1185 = _1177;
+        }
+        _1186 = _1185;
+    }
+    else
+    {
+        _1186 = _1169;
+    }
+    bool swap = _1186;
+    vec2 lo = swap ? q : p;
+    vec2 hi = swap ? p : q;
+    float e = (lo.x * hi.y) - (lo.y * hi.x);
+    float _1213 = 0.0;
+    if (swap)
+    {
+        _1213 = -e;
+    }
+    else
+    {
+        _1213 = e;
+    }
+    return _1213;
+}
+
+float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
+{
+    vec3 ad = abs(ray.dir);
+    int _1233 = 0;
+    if (ad.x > ad.y)
+    {
+        _1233 = (ad.x > ad.z) ? 0 : 2;
+    }
+    else
+    {
+        _1233 = (ad.y > ad.z) ? 1 : 2;
+    }
+    int kz = _1233;
+    vec3 d = sb_permute(ray.dir, kz);
+    vec3 a = sb_permute(v0 - ray.origin, kz);
+    vec3 b = a + sb_permute(e1, kz);
+    vec3 c = a + sb_permute(e2, kz);
+    if (d.z < 0.0)
+    {
+        d = d.yxz;
+        a = a.yxz;
+        b = b.yxz;
+        c = c.yxz;
+    }
+    float sx = d.x / d.z;
+    float sy = d.y / d.z;
+    float sz = 1.0 / d.z;
+    vec2 a2 = a.xy - (vec2(sx, sy) * a.z);
+    vec2 b2 = b.xy - (vec2(sx, sy) * b.z);
+    vec2 c2 = c.xy - (vec2(sx, sy) * c.z);
+    float u = sb_edge(c2, b2);
+    float v = sb_edge(a2, c2);
+    float w = sb_edge(b2, a2);
+    float t = 1e+30;
+    bool _1368 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1379 = false;
+    if (_1368)
+    {
+        _1379 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+    }
+    else
+    {
+        _1379 = _1368;
+    }
+    bool outside = _1379;
+    float det = (u + v) + w;
+    if ((!outside) && (det != 0.0))
+    {
+        float tt = ((((u * a.z) + (v * b.z)) + (w * c.z)) * sz) / det;
+        t = (tt > t_min) ? tt : 1e+30;
+    }
+    return t;
+}
+
+int sb_tri_mat_at(int i)
+{
+    if (i == 0)
+    {
+        return 6;
+    }
+    return 6;
+}
+
+vec2 sb_direction_uv(vec3 d)
+{
+    return vec2(0.5 + (atan(d.z, d.x) / 6.2831855), acos(clamp(d.y, -1.0, 1.0)) / 3.1415927);
+}
+
+vec3 sb_sphere_tangent(vec3 n)
+{
+    vec3 t = vec3(-n.z, 0.0, n.x);
+    float len2 = dot(t, t);
+    vec3 _1576 = vec3(0.0);
+    if (len2 > 1e-12)
+    {
+        _1576 = t * inversesqrt(len2);
+    }
+    else
+    {
+        _1576 = vec3(1.0, 0.0, 0.0);
+    }
+    return _1576;
+}
+
+void sb_finish_hit(inout Hit hit)
+{
+    if (all(equal(hit.tangent, vec3(0.0))))
+    {
+        hit.uv = sb_direction_uv(hit.normal);
+        hit.tangent = sb_sphere_tangent(hit.normal);
+    }
+}
+
+Hit sb_find_closest(Ray ray)
+{
+    Hit hit = sb_no_hit();
+    float t_min = 0.0;
+    vec3 ao = abs(ray.origin);
+    float origin_scale = max(ao.x, max(ao.y, ao.z));
+    int sphere_hit = -1;
+    for (int g = 0; g < 2; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            float t = sb_hit_sphere(ray, group[k], t_min);
+            if (sb_nearer(t, hit.t, origin_scale))
+            {
+                sb_record_sphere(hit, ray, t, group[k], 0);
+                sphere_hit = (4 * g) + k;
+            }
+        }
+    }
+    if (sphere_hit >= 0)
+    {
+        hit.material = sb_sphere_mat_at(sphere_hit);
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        vec4 sphere = sb_moving_sphere(i);
+        float t_1 = sb_hit_sphere(ray, sphere, t_min);
+        if (sb_nearer(t_1, hit.t, origin_scale))
+        {
+            sb_record_sphere(hit, ray, t_1, sphere, sb_moving_mat_at(i));
+        }
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        vec3 n = sb_disc_n_at(i_1);
+        float t_2 = sb_hit_disc(ray, sb_disc_at(i_1), n, t_min);
+        if (sb_nearer(t_2, hit.t, origin_scale))
+        {
+            sb_record(hit, t_2, n, sb_disc_mat_at(i_1), vec2(0.0), vec3(1.0, 0.0, 0.0));
+        }
+    }
+    int tri_hit = -1;
+    for (int i_2 = 0; i_2 < 2; i_2++)
+    {
+        mat3 tri = sb_tri_at(i_2);
+        float t_3 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
+        if (sb_nearer(t_3, hit.t, origin_scale))
+        {
+            sb_record(hit, t_3, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+            tri_hit = i_2;
+        }
+    }
+    if (tri_hit >= 0)
+    {
+        hit.material = sb_tri_mat_at(tri_hit);
+    }
+    sb_finish_hit(hit);
+    return hit;
+}
+
+bool sb_on(int live)
+{
+    return live != 0;
+}
+
+vec4 sb_glow_sphere_at(int i)
+{
+    return vec4(-30.0, 22.0, -72.0, 5.0);
+}
+
+vec4 sb_glow_color_at(int i)
+{
+    return vec4(1.0, 0.65, 0.25, 14.0);
+}
+
+vec3 sb_glow(Ray ray, float hit_t)
+{
+    vec3 glow = vec3(0.0);
+    for (int i = 0; i < 1; i++)
+    {
+        vec4 sphere = sb_glow_sphere_at(i);
+        vec4 color = sb_glow_color_at(i);
+        vec3 to_centre = sphere.xyz - ray.origin;
+        float t_close = dot(to_centre, ray.dir);
+        bool _2281 = t_close > 0.0;
+        bool _2290 = false;
+        if (_2281)
+        {
+            _2290 = t_close < (hit_t + sphere.w);
+        }
+        else
+        {
+            _2290 = _2281;
+        }
+        if (_2290)
+        {
+            vec3 perp = to_centre - (ray.dir * t_close);
+            float d = max(length(perp) - sphere.w, 0.0);
+            float x = clamp(1.0 - (d / color.w), 0.0, 1.0);
+            glow += (color.xyz * ((x * x) * x));
+        }
+    }
+    return glow;
+}
+
+vec3 sb_sample_sky(vec2 uv)
+{
+    return texture2D(t_sky, uv).xyz;
+}
+
+vec3 sb_background(vec3 dir)
+{
+    return sb_sample_sky(sb_direction_uv(dir));
+}
+
+vec4 sb_mat_albedo_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.15, 0.3, 0.85, 0.0);
+            }
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.5, 0.55, 0.6, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.96, 0.98, 1.0, 2.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 3.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.15, 0.7, 0.2, 0.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.9, 0.9, 0.92, 1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 0.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.85, 0.15, 0.12, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 0.92, 0.65, 4.0);
+    }
+    return vec4(0.9, 0.9, 0.9, 0.0);
+}
+
+vec4 sb_mat_spec_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.5, 30.0, 1.5, 0.0);
+            }
+            return vec4(0.25, 40.0, 1.5, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.1, 30.0, 1.5, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.9, 80.0, 1.5, 0.0);
+        }
+        return vec4(0.8, 60.0, 1.5, 0.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.5, 30.0, 1.5, 0.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.6, 30.0, 1.5, 0.0);
+        }
+        return vec4(0.05, 30.0, 1.5, 0.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    return vec4(0.5, 30.0, 1.5, 0.0);
+}
+
+vec4 sb_mat_n_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 3)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(0.143, 0.374, 1.442, -1.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 6)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 2.0);
+    }
+    if (i == 8)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    return vec4(1.0, 1.0, 1.0, -1.0);
+}
+
+vec4 sb_mat_k_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            return vec4(0.0, 0.0, 0.0, 1.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(3.983, 2.385, 1.603, -1.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(0.0, 0.0, 0.0, 3.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    return vec4(0.0, 0.0, 0.0, -1.0);
+}
+
+Material sb_material(int id)
+{
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
+    if ((id >= 0) && (id < 11))
+    {
+        vec4 albedo = sb_mat_albedo_at(id);
+        vec4 spec = sb_mat_spec_at(id);
+        vec4 n = sb_mat_n_at(id);
+        vec4 k = sb_mat_k_at(id);
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+    }
+    return m;
+}
+
+vec3 sb_sample_texture(int slot, vec2 uv)
+{
+    vec3 c = vec3(1.0);
+    if (slot == 0)
+    {
+        c = texture2D(t_earth, uv).xyz;
+    }
+    if (slot == 1)
+    {
+        c = texture2D(t_earth_normal, uv).xyz;
+    }
+    if (slot == 2)
+    {
+        c = texture2D(t_moon, uv).xyz;
+    }
+    if (slot == 3)
+    {
+        c = texture2D(t_moon_normal, uv).xyz;
+    }
+    return c;
+}
+
+vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
+{
+    vec3 m = normalize((encoded * 2.0) - vec3(1.0));
+    vec3 t = normalize(tangent - (n * dot(n, tangent)));
+    vec3 b = cross(t, n);
+    return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
+}
+
+vec3 sb_light_pos(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(10.0, 12.0, -2.0);
+    }
+    if (i == 1)
+    {
+        v = vec3(-10.0, 9.0, -6.0);
+    }
+    if (i == 2)
+    {
+        v = vec3(-30.0, 22.0, -72.0);
+    }
+    return v;
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+}
+
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_occluded(Ray ray, float max_t)
+{
+    bool blocked = false;
+    for (int g = 0; g < 2; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            if (((4 * g) + k) < 7)
+            {
+                bool _2038 = false;
+                if (!blocked)
+                {
+                    _2038 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                }
+                else
+                {
+                    _2038 = blocked;
+                }
+                blocked = _2038;
+            }
+        }
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        bool _2065 = false;
+        if (!blocked)
+        {
+            int param_4 = i;
+            Ray param_5 = ray;
+            vec4 param_6 = sb_moving_sphere(param_4);
+            float param_7 = 0.0;
+            _2065 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+        }
+        else
+        {
+            _2065 = blocked;
+        }
+        blocked = _2065;
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        bool _2094 = false;
+        if (!blocked)
+        {
+            int param_8 = i_1;
+            int param_9 = i_1;
+            Ray param_10 = ray;
+            vec4 param_11 = sb_disc_at(param_8);
+            vec3 param_12 = sb_disc_n_at(param_9);
+            float param_13 = 0.0;
+            _2094 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+        }
+        else
+        {
+            _2094 = blocked;
+        }
+        blocked = _2094;
+    }
+    for (int i_2 = 0; i_2 < 2; i_2++)
+    {
+        mat3 tri = sb_tri_at(i_2);
+        bool _2128 = false;
+        if (!blocked)
+        {
+            _2128 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+        }
+        else
+        {
+            _2128 = blocked;
+        }
+        blocked = _2128;
+    }
+    return blocked;
+}
+
+vec3 sb_light_color(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(0.75);
+    }
+    if (i == 1)
+    {
+        v = vec3(0.35, 0.3, 0.25);
+    }
+    if (i == 2)
+    {
+        v = vec3(0.45, 0.4, 0.3);
+    }
+    return v;
+}
+
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+{
+    if (m.kind == 4.0)
+    {
+        return albedo;
+    }
+    bvec3 _2153 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2153.x ? albedo.x : vec3(0.0).x, _2153.y ? albedo.y : vec3(0.0).y, _2153.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i = 0; i < 3; i++)
+    {
+        vec3 to_light = sb_light_pos(i) - p;
+        float dist = length(to_light);
+        vec3 l = to_light / vec3(dist);
+        float ndl = dot(n, l);
+        if (ndl > 0.0)
+        {
+            float visible = 1.0;
+            bool _2194 = sb_on(cfg_shadows);
+            bool _2213 = false;
+            if (_2194)
+            {
+                _2213 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+            }
+            else
+            {
+                _2213 = _2194;
+            }
+            if (_2213)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - ray.dir);
+            float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+        }
+    }
+    return color;
+}
+
+vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
+{
+    float m = clamp(1.0 - cos_theta, 0.0, 1.0);
+    float m2 = m * m;
+    return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
+{
+    float c = clamp(cos_theta, 0.0, 1.0);
+    float c2 = c * c;
+    vec3 nk2 = (n * n) + (k * k);
+    vec3 two_nc = (n * 2.0) * c;
+    vec3 rs = ((nk2 - two_nc) + vec3(c2)) / ((nk2 + two_nc) + vec3(c2));
+    vec3 rp = (((nk2 * c2) - two_nc) + vec3(1.0)) / (((nk2 * c2) + two_nc) + vec3(1.0));
+    return (rs + rp) * 0.5;
+}
+
+vec3 sb_trace(Ray primary)
+{
+    vec3 color = vec3(0.0);
+    Ray ray = primary;
+    vec3 coeff = vec3(1.0);
+    int level = 1;
+    Pending stack[8];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    for (int i = 0; i < 8; i++)
+    {
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+    }
+    int stack_size = 0;
+    vec3 _2423 = vec3(0.0);
+    float _2534 = 0.0;
+    float _2566 = 0.0;
+    for (int _step = 0; _step < 255; _step++)
+    {
+        bool alive = false;
+        Hit hit = sb_find_closest(ray);
+        if (sb_on(cfg_glow))
+        {
+            color += (coeff * sb_glow(ray, hit.t));
+        }
+        if (hit.material < 0)
+        {
+            color += (coeff * sb_background(ray.dir));
+        }
+        else
+        {
+            Material m = sb_material(hit.material);
+            vec3 p = ray.origin + (ray.dir * hit.t);
+            bool entering = dot(ray.dir, hit.normal) < 0.0;
+            if (entering)
+            {
+                _2423 = hit.normal;
+            }
+            else
+            {
+                _2423 = -hit.normal;
+            }
+            vec3 n = _2423;
+            vec3 albedo = m.albedo;
+            if (m._texture >= 0)
+            {
+                albedo *= sb_sample_texture(m._texture, hit.uv);
+            }
+            bool _2453 = sb_on(cfg_normal_maps);
+            bool _2459 = false;
+            if (_2453)
+            {
+                _2459 = m.normal_map >= 0;
+            }
+            else
+            {
+                _2459 = _2453;
+            }
+            if (_2459)
+            {
+                n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
+            }
+            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
+            bool _2504 = level < cfg_depth;
+            bool _2510 = false;
+            if (_2504)
+            {
+                _2510 = m.kind != 0.0;
+            }
+            else
+            {
+                _2510 = _2504;
+            }
+            bool _2516 = false;
+            if (_2510)
+            {
+                _2516 = m.kind != 4.0;
+            }
+            else
+            {
+                _2516 = _2510;
+            }
+            if (_2516)
+            {
+                alive = true;
+                level++;
+                vec3 reflected = reflect(ray.dir, n);
+                if (m.kind == 2.0)
+                {
+                    if (entering)
+                    {
+                        _2534 = 1.0 / m.ior;
+                    }
+                    else
+                    {
+                        _2534 = m.ior;
+                    }
+                    float eta = _2534;
+                    vec3 refracted = refract(ray.dir, n, eta);
+                    if (dot(refracted, refracted) > 0.0)
+                    {
+                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        if (entering)
+                        {
+                            _2566 = cos_i;
+                        }
+                        else
+                        {
+                            _2566 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                        }
+                        vec3 fresnel = sb_fresnel_schlick(_2566, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
+                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        {
+                            if (i_1 == stack_size)
+                            {
+                                stack[i_1] = next;
+                            }
+                        }
+                        stack_size++;
+                        coeff *= fresnel;
+                    }
+                }
+                if (m.kind == 1.0)
+                {
+                    coeff *= sb_fresnel_schlick(cos_i, albedo);
+                }
+                if (m.kind == 3.0)
+                {
+                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                }
+                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+            }
+        }
+        if (!alive)
+        {
+            if (stack_size == 0)
+            {
+                break;
+            }
+            stack_size--;
+            for (int i_2 = 0; i_2 < 8; i_2++)
+            {
+                if (i_2 == stack_size)
+                {
+                    ray = stack[i_2].ray;
+                    coeff = stack[i_2].coeff;
+                    level = stack[i_2].level;
+                }
+            }
+        }
+    }
+    return color;
+}
+
+vec3 sb_apply_color_mode(vec3 c)
+{
+    vec3 r = c;
+    if (cfg_color_mode == 1)
+    {
+        r = c.zxz;
+    }
+    if (cfg_color_mode == 2)
+    {
+        r = c.zxx;
+    }
+    if (cfg_color_mode == 3)
+    {
+        r = c.xzz;
+    }
+    if (cfg_color_mode == 4)
+    {
+        r = c.yyx;
+    }
+    return r;
+}
+
 void main()
 {
-    vec3 _13764 = vec3(0.0);
-    vec3 _13640 = vec3(0.0);
-    vec3 _13516 = vec3(0.0, 0.0, 1.0);
-    vec3 _13269 = vec3(0.0);
-    vec3 _13146 = vec3(0.0);
-    vec3 _13023 = vec3(0.0, 0.0, 1.0);
-    vec3 _12778 = vec3(0.0);
-    vec3 _12656 = vec3(0.0);
-    vec3 _12534 = vec3(0.0, 0.0, 1.0);
-    vec3 _12291 = vec3(0.0);
-    vec3 _12170 = vec3(0.0);
-    vec3 _12049 = vec3(0.0, 0.0, 1.0);
-    vec3 _11808 = vec3(0.0);
-    vec3 _11688 = vec3(0.0);
-    vec3 _11568 = vec3(0.0, 0.0, 1.0);
-    vec3 _11329 = vec3(0.0);
-    vec3 _11210 = vec3(0.0);
-    vec3 _11091 = vec3(0.0, 0.0, 1.0);
-    vec3 _10854 = vec3(0.0);
-    vec3 _10736 = vec3(0.0);
-    vec3 _10618 = vec3(0.0, 0.0, 1.0);
-    vec3 _10383 = vec3(0.0);
-    vec3 _10266 = vec3(0.0);
-    vec3 _10149 = vec3(0.0, 0.0, 1.0);
-    vec3 _7070 = vec3(0.0);
-    vec3 _7035 = vec3(1.0);
-    vec3 _6968 = u_eye;
-    vec3 _6966 = normalize(v_ray);
-    vec4 _3208 = vec4(0.0);
-    vec4 _5272 = vec4(0.0);
-    vec3 _8066 = vec3(0.0);
-    vec3 _8067 = vec3(0.0);
-    vec3 _8408 = vec3(0.0);
-    vec3 _8413 = vec3(0.0);
-    vec3 _8467 = vec3(0.0);
-    int _8788 = 0;
-    int _8845 = 0;
-    vec3 _10140 = vec3(0.0);
-    vec3 _10257 = vec3(0.0);
-    vec3 _10374 = vec3(0.0);
-    int _10491 = 0;
-    vec3 _10609 = vec3(0.0);
-    vec3 _10727 = vec3(0.0);
-    vec3 _10845 = vec3(0.0);
-    int _10963 = 0;
-    vec3 _11082 = vec3(0.0);
-    vec3 _11201 = vec3(0.0);
-    vec3 _11320 = vec3(0.0);
-    int _11439 = 0;
-    vec3 _11559 = vec3(0.0);
-    vec3 _11679 = vec3(0.0);
-    vec3 _11799 = vec3(0.0);
-    int _11919 = 0;
-    vec3 _12040 = vec3(0.0);
-    vec3 _12161 = vec3(0.0);
-    vec3 _12282 = vec3(0.0);
-    int _12403 = 0;
-    vec3 _12525 = vec3(0.0);
-    vec3 _12647 = vec3(0.0);
-    vec3 _12769 = vec3(0.0);
-    int _12891 = 0;
-    vec3 _13014 = vec3(0.0);
-    vec3 _13137 = vec3(0.0);
-    vec3 _13260 = vec3(0.0);
-    int _13383 = 0;
-    vec3 _13507 = vec3(0.0);
-    vec3 _13631 = vec3(0.0);
-    vec3 _13755 = vec3(0.0);
-    int _13879 = 0;
-    int _7492 = 1, _7774 = 0, _10500 = 0, _10972 = 0, _11448 = 0, _11928 = 0, _12412 = 0, _12900 = 0, _13392 = 0, _13888 = 0;
-    for (int _6965 = 0; _6965 < 255; _6965++)
-    {
-        vec3 _3191 = abs(_6968);
-        float _3280 = max(_3191.x, max(_3191.y, _3191.z));
-        float _7021 = 1e+30;
-        vec3 _7013 = vec3(0.0, 1.0, 0.0);
-        int _7007 = -1;
-        vec2 _6999 = vec2(0.0);
-        vec3 _6991 = vec3(1.0, 0.0, 0.0);
-        float _6983 = 0.0;
-        int _6971 = -1;
-        vec3 _9412 = vec3(0.0);
-        int _9413 = 0;
-        vec2 _9414 = vec2(0.0);
-        vec3 _9415 = vec3(0.0);
-        float _9416 = 0.0;
-        float _9417 = 0.0;
-        int _9418 = 0;
-        for (int _6970 = 0; _6970 < 2; _6970++)
-        {
-            mat4 _8346 = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-            for (int spvDummy552 = 0; spvDummy552 < 1; spvDummy552++)
-            {
-                if (_6970 == 0)
-                {
-                    _8346 = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
-                    break;
-                }
-                _8346 = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-                break;
-            }
-            mat4 _3195 = _8346;
-            vec4 _3200 = _3195[0];
-            vec3 _3475 = _6968 - _3195[0].xyz;
-            float _3480 = -dot(_3475, _6966);
-            float _3504 = abs(_3480);
-            float _8351 = 0.0;
-            if (_3504 < 2048.0)
-            {
-                _8351 = 1.0;
-            }
-            else
-            {
-                float _8350 = 0.0;
-                if (_3504 < 32768.0)
-                {
-                    _8350 = 16.0;
-                }
-                else
-                {
-                    _8350 = (_3504 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _8351 = _8350;
-            }
-            float _3525 = floor(_3480 / _8351) * _8351;
-            vec3 _3529 = floor(_6966 * 4096.0) * 0.00024414062;
-            vec3 _3546 = (_3475 + (_3529 * _3525)) + (((_6966 - _3529) * _3525) + (_6966 * (_3480 - _3525)));
-            float _3490 = _3200.w * _3200.w;
-            float _3563 = _3490 - dot(_3546, _3546);
-            float _8354 = 0.0;
-            if (_3563 >= 0.0)
-            {
-                float _3579 = _3480 + (((_3480 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_3563));
-                float _8352 = 0.0;
-                if (_3579 != 0.0)
-                {
-                    _8352 = (dot(_3475, _3475) - _3490) / _3579;
-                }
-                else
-                {
-                    _8352 = 0.0;
-                }
-                float _3592 = min(_8352, _3579);
-                float _3595 = max(_8352, _3579);
-                float _8353 = 0.0;
-                if (_3592 > 0.0)
-                {
-                    _8353 = _3592;
-                }
-                else
-                {
-                    _8353 = (_3595 > 0.0) ? _3595 : 1e+30;
-                }
-                _8354 = _8353;
-            }
-            else
-            {
-                _8354 = 1e+30;
-            }
-            int _8420 = 0;
-            float _8992 = 0.0;
-            float _8993 = 0.0;
-            vec3 _8994 = vec3(0.0);
-            vec2 _8995 = vec2(0.0);
-            int _8996 = 0;
-            vec3 _8997 = vec3(0.0);
-            if (_8354 < (_7021 - (3.8146973e-06 * max(_7021, _3280))))
-            {
-                _3208 = _3195[0];
-                _8997 = ((_6968 + (_6966 * _8354)) - _3195[0].xyz) / vec3(_3208.w);
-                _8996 = 0;
-                _8995 = vec2(-1.0);
-                _8994 = vec3(0.0);
-                _8993 = _3208.w;
-                _8992 = _8354;
-                _8420 = 4 * _6970;
-            }
-            else
-            {
-                _8997 = _7013;
-                _8996 = _7007;
-                _8995 = _6999;
-                _8994 = _6991;
-                _8993 = _6983;
-                _8992 = _7021;
-                _8420 = _6971;
-            }
-            _3200 = _3195[1];
-            vec3 _9016 = _6968 - _3195[1].xyz;
-            float _9018 = -dot(_9016, _6966);
-            float _9019 = abs(_9018);
-            float _9031 = 0.0;
-            if (_9019 < 2048.0)
-            {
-                _9031 = 1.0;
-            }
-            else
-            {
-                float _9028 = 0.0;
-                if (_9019 < 32768.0)
-                {
-                    _9028 = 16.0;
-                }
-                else
-                {
-                    _9028 = (_9019 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _9031 = _9028;
-            }
-            float _9033 = floor(_9018 / _9031);
-            float _9034 = _9033 * _9031;
-            vec3 _9037 = floor(_6966 * 4096.0) * 0.00024414062;
-            vec3 _9045 = (_9016 + (_9037 * _9034)) + (((_6966 - _9037) * _9034) + (_6966 * ((-_9033) * _9031 + _9018)));
-            float _9052 = _3200.w * _3200.w + (-dot(_9045, _9045));
-            float _9078 = 0.0;
-            if (_9052 >= 0.0)
-            {
-                float _9061 = ((_9018 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9052) + _9018;
-                float _9067 = 0.0;
-                if (_9061 != 0.0)
-                {
-                    _9067 = ((-_3200.w) * _3200.w + dot(_9016, _9016)) / _9061;
-                }
-                else
-                {
-                    _9067 = 0.0;
-                }
-                float _9068 = min(_9067, _9061);
-                float _9069 = max(_9067, _9061);
-                float _9076 = 0.0;
-                if (_9068 > 0.0)
-                {
-                    _9076 = _9068;
-                }
-                else
-                {
-                    _9076 = (_9069 > 0.0) ? _9069 : 1e+30;
-                }
-                _9078 = _9076;
-            }
-            else
-            {
-                _9078 = 1e+30;
-            }
-            vec3 _9130 = vec3(0.0);
-            int _9131 = 0;
-            vec2 _9132 = vec2(0.0);
-            vec3 _9133 = vec3(0.0);
-            float _9134 = 0.0;
-            float _9135 = 0.0;
-            int _9136 = 0;
-            if (_9078 < ((-3.8146973e-06) * max(_8992, _3280) + _8992))
-            {
-                _3208 = _3195[1];
-                _9130 = ((_6968 + (_6966 * _9078)) - _3195[1].xyz) / vec3(_3208.w);
-                _9131 = 0;
-                _9132 = vec2(-1.0);
-                _9133 = vec3(0.0);
-                _9134 = _3208.w;
-                _9135 = _9078;
-                _9136 = (4 * _6970) + 1;
-            }
-            else
-            {
-                _9130 = _8997;
-                _9131 = _8996;
-                _9132 = _8995;
-                _9133 = _8994;
-                _9134 = _8993;
-                _9135 = _8992;
-                _9136 = _8420;
-            }
-            _3200 = _3195[2];
-            vec3 _9157 = _6968 - _3195[2].xyz;
-            float _9159 = -dot(_9157, _6966);
-            float _9160 = abs(_9159);
-            float _9172 = 0.0;
-            if (_9160 < 2048.0)
-            {
-                _9172 = 1.0;
-            }
-            else
-            {
-                float _9169 = 0.0;
-                if (_9160 < 32768.0)
-                {
-                    _9169 = 16.0;
-                }
-                else
-                {
-                    _9169 = (_9160 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _9172 = _9169;
-            }
-            float _9174 = floor(_9159 / _9172);
-            float _9175 = _9174 * _9172;
-            vec3 _9178 = floor(_6966 * 4096.0) * 0.00024414062;
-            vec3 _9186 = (_9157 + (_9178 * _9175)) + (((_6966 - _9178) * _9175) + (_6966 * ((-_9174) * _9172 + _9159)));
-            float _9193 = _3200.w * _3200.w + (-dot(_9186, _9186));
-            float _9219 = 0.0;
-            if (_9193 >= 0.0)
-            {
-                float _9202 = ((_9159 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9193) + _9159;
-                float _9208 = 0.0;
-                if (_9202 != 0.0)
-                {
-                    _9208 = ((-_3200.w) * _3200.w + dot(_9157, _9157)) / _9202;
-                }
-                else
-                {
-                    _9208 = 0.0;
-                }
-                float _9209 = min(_9208, _9202);
-                float _9210 = max(_9208, _9202);
-                float _9217 = 0.0;
-                if (_9209 > 0.0)
-                {
-                    _9217 = _9209;
-                }
-                else
-                {
-                    _9217 = (_9210 > 0.0) ? _9210 : 1e+30;
-                }
-                _9219 = _9217;
-            }
-            else
-            {
-                _9219 = 1e+30;
-            }
-            vec3 _9271 = vec3(0.0);
-            int _9272 = 0;
-            vec2 _9273 = vec2(0.0);
-            vec3 _9274 = vec3(0.0);
-            float _9275 = 0.0;
-            float _9276 = 0.0;
-            int _9277 = 0;
-            if (_9219 < ((-3.8146973e-06) * max(_9135, _3280) + _9135))
-            {
-                _3208 = _3195[2];
-                _9271 = ((_6968 + (_6966 * _9219)) - _3195[2].xyz) / vec3(_3208.w);
-                _9272 = 0;
-                _9273 = vec2(-1.0);
-                _9274 = vec3(0.0);
-                _9275 = _3208.w;
-                _9276 = _9219;
-                _9277 = (4 * _6970) + 2;
-            }
-            else
-            {
-                _9271 = _9130;
-                _9272 = _9131;
-                _9273 = _9132;
-                _9274 = _9133;
-                _9275 = _9134;
-                _9276 = _9135;
-                _9277 = _9136;
-            }
-            _3200 = _3195[3];
-            vec3 _9298 = _6968 - _3195[3].xyz;
-            float _9300 = -dot(_9298, _6966);
-            float _9301 = abs(_9300);
-            float _9313 = 0.0;
-            if (_9301 < 2048.0)
-            {
-                _9313 = 1.0;
-            }
-            else
-            {
-                float _9310 = 0.0;
-                if (_9301 < 32768.0)
-                {
-                    _9310 = 16.0;
-                }
-                else
-                {
-                    _9310 = (_9301 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _9313 = _9310;
-            }
-            float _9315 = floor(_9300 / _9313);
-            float _9316 = _9315 * _9313;
-            vec3 _9319 = floor(_6966 * 4096.0) * 0.00024414062;
-            vec3 _9327 = (_9298 + (_9319 * _9316)) + (((_6966 - _9319) * _9316) + (_6966 * ((-_9315) * _9313 + _9300)));
-            float _9334 = _3200.w * _3200.w + (-dot(_9327, _9327));
-            float _9360 = 0.0;
-            if (_9334 >= 0.0)
-            {
-                float _9343 = ((_9300 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9334) + _9300;
-                float _9349 = 0.0;
-                if (_9343 != 0.0)
-                {
-                    _9349 = ((-_3200.w) * _3200.w + dot(_9298, _9298)) / _9343;
-                }
-                else
-                {
-                    _9349 = 0.0;
-                }
-                float _9350 = min(_9349, _9343);
-                float _9351 = max(_9349, _9343);
-                float _9358 = 0.0;
-                if (_9350 > 0.0)
-                {
-                    _9358 = _9350;
-                }
-                else
-                {
-                    _9358 = (_9351 > 0.0) ? _9351 : 1e+30;
-                }
-                _9360 = _9358;
-            }
-            else
-            {
-                _9360 = 1e+30;
-            }
-            if (_9360 < ((-3.8146973e-06) * max(_9276, _3280) + _9276))
-            {
-                _3208 = _3195[3];
-                _9412 = ((_6968 + (_6966 * _9360)) - _3195[3].xyz) / vec3(_3208.w);
-                _9413 = 0;
-                _9414 = vec2(-1.0);
-                _9415 = vec3(0.0);
-                _9416 = _3208.w;
-                _9417 = _9360;
-                _9418 = (4 * _6970) + 3;
-            }
-            else
-            {
-                _9412 = _9271;
-                _9413 = _9272;
-                _9414 = _9273;
-                _9415 = _9274;
-                _9416 = _9275;
-                _9417 = _9276;
-                _9418 = _9277;
-            }
-            _7021 = _9417;
-            _7013 = _9412;
-            _7007 = _9413;
-            _6999 = _9414;
-            _6991 = _9415;
-            _6983 = _9416;
-            _6971 = _9418;
-        }
-        int _7006 = 0;
-        if (_6971 >= 0)
-        {
-            int _6972 = 0;
-            for (int spvDummy1454 = 0; spvDummy1454 < 1; spvDummy1454++)
-            {
-                if (_6971 < 4)
-                {
-                    if (_6971 == 0)
-                    {
-                        _6972 = 1;
-                        break;
-                    }
-                    if (_6971 == 1)
-                    {
-                        _6972 = 4;
-                        break;
-                    }
-                    if (_6971 == 2)
-                    {
-                        _6972 = 3;
-                        break;
-                    }
-                    _6972 = 6;
-                    break;
-                }
-                if (_6971 == 4)
-                {
-                    _6972 = 8;
-                    break;
-                }
-                if (_6971 == 5)
-                {
-                    _6972 = 0;
-                    break;
-                }
-                if (_6971 == 6)
-                {
-                    _6972 = 10;
-                    break;
-                }
-                _6972 = 9;
-                break;
-            }
-            _7006 = _6972;
-        }
-        else
-        {
-            _7006 = _7007;
-        }
-        float _7019 = _7021;
-        vec3 _7011 = _7013;
-        int _7005 = _7006;
-        vec2 _6997 = _6999;
-        vec3 _6989 = _6991;
-        float _6981 = _6983;
-        float _8449 = 0.0;
-        vec3 _8452 = vec3(0.0);
-        vec2 _8455 = vec2(0.0);
-        int _8458 = 0;
-        vec3 _8461 = vec3(0.0);
-        float _8464 = 0.0;
-        for (int _6973 = 0; _6973 < 2; _6973++)
-        {
-            vec4 _8273 = vec4(0.0);
-            for (int spvDummy1628 = 0; spvDummy1628 < 1; spvDummy1628++)
-            {
-                if (_6973 == 0)
-                {
-                    _8273 = vec4(0.0, -0.8, -12.0, 0.4);
-                    break;
-                }
-                _8273 = vec4(4.8, -1.5, -14.5, 0.8);
-                break;
-            }
-            vec4 _3699 = _8273;
-            vec4 _8274 = vec4(0.0);
-            for (int spvDummy1659 = 0; spvDummy1659 < 1; spvDummy1659++)
-            {
-                if (_6973 == 0)
-                {
-                    _8274 = vec4(2.6, 0.0, 0.0, 0.31415927);
-                    break;
-                }
-                _8274 = vec4(0.0, 0.0, 0.0, 1.5707964);
-                break;
-            }
-            vec4 _3701 = _8274;
-            vec4 _8275 = vec4(0.0);
-            for (int spvDummy1690 = 0; spvDummy1690 < 1; spvDummy1690++)
-            {
-                if (_6973 == 0)
-                {
-                    _8275 = vec4(0.0, 0.0, -2.6, 0.0);
-                    break;
-                }
-                _8275 = vec4(0.0, 0.6, 0.0, 0.0);
-                break;
-            }
-            vec4 _3703 = _8275;
-            float _3720 = (_3701.w * u_time) + _3703.w;
-            vec4 _3740 = vec4((_8273.xyz + (_8274.xyz * cos(_3720))) + (_8275.xyz * sin(_3720)), _3699.w);
-            vec4 _3216 = _3740;
-            vec3 _3790 = _6968 - _3740.xyz;
-            float _3795 = -dot(_3790, _6966);
-            float _3819 = abs(_3795);
-            float _8277 = 0.0;
-            if (_3819 < 2048.0)
-            {
-                _8277 = 1.0;
-            }
-            else
-            {
-                float _8276 = 0.0;
-                if (_3819 < 32768.0)
-                {
-                    _8276 = 16.0;
-                }
-                else
-                {
-                    _8276 = (_3819 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _8277 = _8276;
-            }
-            float _3840 = floor(_3795 / _8277) * _8277;
-            vec3 _3844 = floor(_6966 * 4096.0) * 0.00024414062;
-            vec3 _3861 = (_3790 + (_3844 * _3840)) + (((_6966 - _3844) * _3840) + (_6966 * (_3795 - _3840)));
-            float _3805 = _3216.w * _3216.w;
-            float _3878 = _3805 - dot(_3861, _3861);
-            float _8280 = 0.0;
-            if (_3878 >= 0.0)
-            {
-                float _3894 = _3795 + (((_3795 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_3878));
-                float _8278 = 0.0;
-                if (_3894 != 0.0)
-                {
-                    _8278 = (dot(_3790, _3790) - _3805) / _3894;
-                }
-                else
-                {
-                    _8278 = 0.0;
-                }
-                float _3907 = min(_8278, _3894);
-                float _3910 = max(_8278, _3894);
-                float _8279 = 0.0;
-                if (_3907 > 0.0)
-                {
-                    _8279 = _3907;
-                }
-                else
-                {
-                    _8279 = (_3910 > 0.0) ? _3910 : 1e+30;
-                }
-                _8280 = _8279;
-            }
-            else
-            {
-                _8280 = 1e+30;
-            }
-            if (_8280 < (_7019 - (3.8146973e-06 * max(_7019, _3280))))
-            {
-                int _8297 = 0;
-                for (int spvDummy1863 = 0; spvDummy1863 < 1; spvDummy1863++)
-                {
-                    if (_6973 == 0)
-                    {
-                        _8297 = 7;
-                        break;
-                    }
-                    _8297 = 5;
-                    break;
-                }
-                vec4 _3225 = _3740;
-                _8464 = _8280;
-                _8461 = ((_6968 + (_6966 * _8280)) - _3740.xyz) / vec3(_3225.w);
-                _8458 = _8297;
-                _8455 = vec2(-1.0);
-                _8452 = vec3(0.0);
-                _8449 = _3225.w;
-            }
-            else
-            {
-                _8464 = _7019;
-                _8461 = _7011;
-                _8458 = _7005;
-                _8455 = _6997;
-                _8452 = _6989;
-                _8449 = _6981;
-            }
-            _7019 = _8464;
-            _7011 = _8461;
-            _7005 = _8458;
-            _6997 = _8455;
-            _6989 = _8452;
-            _6981 = _8449;
-        }
-        float _7018 = _7019;
-        vec3 _7010 = _7011;
-        int _7004 = _7005;
-        vec2 _6996 = _6997;
-        vec3 _6988 = _6989;
-        float _6980 = _6981;
-        float _8450 = 0.0;
-        vec3 _8453 = vec3(0.0);
-        vec2 _8456 = vec2(0.0);
-        int _8459 = 0;
-        vec3 _8462 = vec3(0.0);
-        float _8465 = 0.0;
-        for (int _6974 = 0; _6974 < 1; _6974++)
-        {
-            vec4 _3233 = vec4(0.0, -3.0, -12.0, 9.0);
-            vec4 _4009 = vec4(0.0, 1.0, 0.0, dot(vec3(0.0, 1.0, 0.0), vec3(0.0, -3.0, -12.0)));
-            vec4 _3996 = _4009;
-            float _4048 = dot(_4009.xyz, _6966);
-            float _8256 = 0.0;
-            if (abs(_4048) > 1e-12)
-            {
-                float _4062 = (_3996.w - dot(_4009.xyz, _6968)) / _4048;
-                _8256 = (_4062 > 0.0) ? _4062 : 1e+30;
-            }
-            else
-            {
-                _8256 = 1e+30;
-            }
-            float _8257 = 0.0;
-            if (_8256 < 1e+30)
-            {
-                vec3 _4025 = (_6968 - vec3(0.0, -3.0, -12.0)) + (_6966 * _8256);
-                _8257 = (dot(_4025, _4025) <= (_3233.w * _3233.w)) ? _8256 : 1e+30;
-            }
-            else
-            {
-                _8257 = _8256;
-            }
-            if (_8257 < (_7018 - (3.8146973e-06 * max(_7018, _3280))))
-            {
-                _8465 = _8257;
-                _8462 = vec3(0.0, 1.0, 0.0);
-                _8459 = 2;
-                _8456 = vec2(0.0);
-                _8453 = vec3(1.0, 0.0, 0.0);
-                _8450 = 0.0;
-            }
-            else
-            {
-                _8465 = _7018;
-                _8462 = _7010;
-                _8459 = _7004;
-                _8456 = _6996;
-                _8453 = _6988;
-                _8450 = _6980;
-            }
-            _7018 = _8465;
-            _7010 = _8462;
-            _7004 = _8459;
-            _6996 = _8456;
-            _6988 = _8453;
-            _6980 = _8450;
-        }
-        float _7017 = _7018;
-        vec3 _7009 = _7010;
-        int _7003 = _7004;
-        vec2 _6995 = _6996;
-        vec3 _6987 = _6988;
-        float _6979 = _6980;
-        int _6976 = -1;
-        int _8426 = 0;
-        float _8451 = 0.0;
-        vec3 _8454 = vec3(0.0);
-        vec2 _8457 = vec2(0.0);
-        int _8460 = 0;
-        vec3 _8463 = vec3(0.0);
-        float _8466 = 0.0;
-        for (int _6975 = 0; _6975 < 2; _6975++)
-        {
-            mat3 _8086 = mat3(vec3(0.0), vec3(0.0), vec3(0.0));
-            for (int spvDummy2223 = 0; spvDummy2223 < 1; spvDummy2223++)
-            {
-                if (_6975 == 0)
-                {
-                    _8086 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
-                    break;
-                }
-                _8086 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
-                break;
-            }
-            mat3 _3248 = _8086;
-            vec3 _4105 = abs(_6966);
-            int _8087 = 0;
-            if (_4105.x > _4105.y)
-            {
-                _8087 = (_4105.x > _4105.z) ? 0 : 2;
-            }
-            else
-            {
-                _8087 = (_4105.y > _4105.z) ? 1 : 2;
-            }
-            vec3 _8089 = vec3(0.0);
-            if (_8087 == 0)
-            {
-                _8089 = _6966.yzx;
-            }
-            else
-            {
-                vec3 _8088 = vec3(0.0);
-                if (_8087 == 1)
-                {
-                    _8088 = _6966.zxy;
-                }
-                else
-                {
-                    _8088 = _6966;
-                }
-                _8089 = _8088;
-            }
-            vec3 _4108 = _8089;
-            vec3 _4172 = _3248[0] - _6968;
-            vec3 _8091 = vec3(0.0);
-            if (_8087 == 0)
-            {
-                _8091 = _4172.yzx;
-            }
-            else
-            {
-                vec3 _8090 = vec3(0.0);
-                if (_8087 == 1)
-                {
-                    _8090 = _4172.zxy;
-                }
-                else
-                {
-                    _8090 = _4172;
-                }
-                _8091 = _8090;
-            }
-            vec3 _4111 = _8091;
-            vec3 _8093 = vec3(0.0);
-            if (_8087 == 0)
-            {
-                _8093 = _3248[1].yzx;
-            }
-            else
-            {
-                vec3 _8092 = vec3(0.0);
-                if (_8087 == 1)
-                {
-                    _8092 = _3248[1].zxy;
-                }
-                else
-                {
-                    _8092 = _3248[1];
-                }
-                _8093 = _8092;
-            }
-            vec3 _4114 = _8091 + _8093;
-            vec3 _8095 = vec3(0.0);
-            if (_8087 == 0)
-            {
-                _8095 = _3248[2].yzx;
-            }
-            else
-            {
-                vec3 _8094 = vec3(0.0);
-                if (_8087 == 1)
-                {
-                    _8094 = _3248[2].zxy;
-                }
-                else
-                {
-                    _8094 = _3248[2];
-                }
-                _8095 = _8094;
-            }
-            vec3 _4117 = _4111 + _8095;
-            if (_4108.z < 0.0)
-            {
-                _4108 = _4108.yxz;
-                _4111 = _4111.yxz;
-                _4114 = _4114.yxz;
-                _4117 = _4117.yxz;
-            }
-            float _4202 = _4108.x / _4108.z;
-            float _4207 = _4108.y / _4108.z;
-            vec2 _4219 = _4111.xy - (vec2(_4202, _4207) * _4111.z);
-            vec2 _4228 = _4114.xy - (vec2(_4202, _4207) * _4114.z);
-            vec2 _4237 = _4117.xy - (vec2(_4202, _4207) * _4117.z);
-            vec2 _4127 = _4237;
-            vec2 _4128 = _4228;
-            bool _4397 = _4127.x > _4128.x;
-            bool _4414 = false;
-            if (!_4397)
-            {
-                bool _4404 = _4127.x == _4128.x;
-                bool _4412 = false;
-                if (_4404)
-                {
-                    _4412 = _4127.y > _4128.y;
-                }
-                else
-                {
-                    _4412 = _4404;
-                }
-                _4414 = _4412;
-            }
-            else
-            {
-                _4414 = _4397;
-            }
-            vec2 _4387 = _4414 ? _4228 : _4237;
-            vec2 _4388 = _4414 ? _4237 : _4228;
-            float _4435 = (_4387.x * _4388.y) - (_4387.y * _4388.x);
-            float _8096 = 0.0;
-            if (_4414)
-            {
-                _8096 = -_4435;
-            }
-            else
-            {
-                _8096 = _4435;
-            }
-            vec2 _4130 = _4219;
-            vec2 _4131 = _4237;
-            bool _4455 = _4130.x > _4131.x;
-            bool _4472 = false;
-            if (!_4455)
-            {
-                bool _4462 = _4130.x == _4131.x;
-                bool _4470 = false;
-                if (_4462)
-                {
-                    _4470 = _4130.y > _4131.y;
-                }
-                else
-                {
-                    _4470 = _4462;
-                }
-                _4472 = _4470;
-            }
-            else
-            {
-                _4472 = _4455;
-            }
-            vec2 _4445 = _4472 ? _4237 : _4219;
-            vec2 _4446 = _4472 ? _4219 : _4237;
-            float _4493 = (_4445.x * _4446.y) - (_4445.y * _4446.x);
-            float _8097 = 0.0;
-            if (_4472)
-            {
-                _8097 = -_4493;
-            }
-            else
-            {
-                _8097 = _4493;
-            }
-            vec2 _4133 = _4228;
-            vec2 _4134 = _4219;
-            bool _4513 = _4133.x > _4134.x;
-            bool _4530 = false;
-            if (!_4513)
-            {
-                bool _4520 = _4133.x == _4134.x;
-                bool _4528 = false;
-                if (_4520)
-                {
-                    _4528 = _4133.y > _4134.y;
-                }
-                else
-                {
-                    _4528 = _4520;
-                }
-                _4530 = _4528;
-            }
-            else
-            {
-                _4530 = _4513;
-            }
-            vec2 _4503 = _4530 ? _4219 : _4228;
-            vec2 _4504 = _4530 ? _4228 : _4219;
-            float _4551 = (_4503.x * _4504.y) - (_4503.y * _4504.x);
-            float _8098 = 0.0;
-            if (_4530)
-            {
-                _8098 = -_4551;
-            }
-            else
-            {
-                _8098 = _4551;
-            }
-            bool _4254 = ((_8096 < 0.0) || (_8097 < 0.0)) || (_8098 < 0.0);
-            bool _4265 = false;
-            if (_4254)
-            {
-                _4265 = ((_8096 > 0.0) || (_8097 > 0.0)) || (_8098 > 0.0);
-            }
-            else
-            {
-                _4265 = _4254;
-            }
-            float _4270 = (_8096 + _8097) + _8098;
-            float _8099 = 0.0;
-            if ((!_4265) && (_4270 != 0.0))
-            {
-                float _4294 = ((((_8096 * _4111.z) + (_8097 * _4114.z)) + (_8098 * _4117.z)) * (1.0 / _4108.z)) / _4270;
-                _8099 = (_4294 > 0.0) ? _4294 : 1e+30;
-            }
-            else
-            {
-                _8099 = 1e+30;
-            }
-            if (_8099 < (_7017 - (3.8146973e-06 * max(_7017, _3280))))
-            {
-                _8466 = _8099;
-                _8463 = normalize(cross(_3248[1], _3248[2]));
-                _8460 = 0;
-                _8457 = vec2(0.0);
-                _8454 = normalize(_3248[1]);
-                _8451 = 0.0;
-                _8426 = _6975;
-            }
-            else
-            {
-                _8466 = _7017;
-                _8463 = _7009;
-                _8460 = _7003;
-                _8457 = _6995;
-                _8454 = _6987;
-                _8451 = _6979;
-                _8426 = _6976;
-            }
-            _7017 = _8466;
-            _7009 = _8463;
-            _7003 = _8460;
-            _6995 = _8457;
-            _6987 = _8454;
-            _6979 = _8451;
-            _6976 = _8426;
-        }
-        int _7002 = 0;
-        if (_6976 >= 0)
-        {
-            _7002 = 6;
-        }
-        else
-        {
-            _7002 = _7003;
-        }
-        vec3 _7025 = vec3(0.0);
-        vec2 _7026 = vec2(0.0);
-        if (all(equal(_6987, vec3(0.0))))
-        {
-            vec3 _4593 = _7009;
-            vec3 _4594 = _7009;
-            vec3 _4635 = vec3(-_4594.z, 0.0, _4594.x);
-            float _4638 = dot(_4635, _4635);
-            vec3 _7024 = vec3(0.0);
-            if (_4638 > 1e-12)
-            {
-                _7024 = _4635 * inversesqrt(_4638);
-            }
-            else
-            {
-                _7024 = vec3(1.0, 0.0, 0.0);
-            }
-            _7026 = vec2(0.5 + (atan(_4593.z, _4593.x) / 6.2831855), acos(clamp(_4593.y, -1.0, 1.0)) / 3.1415927);
-            _7025 = _7024;
-        }
-        else
-        {
-            _7026 = _6995;
-            _7025 = _6987;
-        }
-        vec3 _7301 = vec3(0.0);
-        if (cfg_glow != 0)
-        {
-            vec3 _7061 = vec3(0.0);
-            vec3 _8605 = vec3(0.0);
-            for (int _7060 = 0; _7060 < 1; _7060++)
-            {
-                vec4 _4655 = vec4(-30.0, 22.0, -72.0, 5.0);
-                vec4 _4657 = vec4(1.0, 0.65, 0.25, 14.0);
-                vec3 _4679 = vec3(-30.0, 22.0, -72.0) - _6968;
-                float _4683 = dot(_4679, _6966);
-                bool _4685 = _4683 > 0.0;
-                bool _4694 = false;
-                if (_4685)
-                {
-                    _4694 = _4683 < (_7017 + _4655.w);
-                }
-                else
-                {
-                    _4694 = _4685;
-                }
-                if (_4694)
-                {
-                    float _4713 = clamp(1.0 - (max(length(_4679 - (_6966 * _4683)) - _4655.w, 0.0) / _4657.w), 0.0, 1.0);
-                    _8605 = _7061 + (vec3(1.0, 0.65, 0.25) * ((_4713 * _4713) * _4713));
-                }
-                else
-                {
-                    _8605 = _7061;
-                }
-                _7061 = _8605;
-            }
-            _7301 = _7070 + (_7035 * _7061);
-        }
-        else
-        {
-            _7301 = _7070;
-        }
-        bool _7863 = false;
-        int _7959 = 0;
-        vec3 _8409 = vec3(0.0);
-        vec3 _8414 = vec3(0.0);
-        vec3 _8468 = vec3(0.0);
-        int _8789 = 0;
-        if (_7002 < 0)
-        {
-            vec3 _4734 = _6966;
-            _13879 = _13888;
-            _13755 = _13764;
-            _13631 = _13640;
-            _13507 = _13516;
-            _13383 = _13392;
-            _13260 = _13269;
-            _13137 = _13146;
-            _13014 = _13023;
-            _12891 = _12900;
-            _12769 = _12778;
-            _12647 = _12656;
-            _12525 = _12534;
-            _12403 = _12412;
-            _12282 = _12291;
-            _12161 = _12170;
-            _12040 = _12049;
-            _11919 = _11928;
-            _11799 = _11808;
-            _11679 = _11688;
-            _11559 = _11568;
-            _11439 = _11448;
-            _11320 = _11329;
-            _11201 = _11210;
-            _11082 = _11091;
-            _10963 = _10972;
-            _10845 = _10854;
-            _10727 = _10736;
-            _10609 = _10618;
-            _10491 = _10500;
-            _10374 = _10383;
-            _10257 = _10266;
-            _10140 = _10149;
-            _8789 = _7492;
-            _8468 = _7035;
-            _8414 = _6968;
-            _8409 = _6966;
-            _8067 = _7301 + (_7035 * texture2D(t_sky, vec2(0.5 + (atan(_4734.z, _4734.x) / 6.2831855), acos(clamp(_4734.y, -1.0, 1.0)) / 3.1415927)).xyz);
-            _7959 = _7774;
-            _7863 = false;
-        }
-        else
-        {
-            int _7079 = 0;
-            int _7080 = 0;
-            vec3 _7081 = vec3(0.0);
-            vec3 _7082 = vec3(0.0);
-            float _7083 = 0.0;
-            float _7084 = 0.0;
-            float _7085 = 0.0;
-            float _7086 = 0.0;
-            vec3 _7087 = vec3(0.0);
-            if ((_7002 >= 0) && (_7002 < 11))
-            {
-                vec4 _7075 = vec4(0.0);
-                for (int spvDummy3253 = 0; spvDummy3253 < 1; spvDummy3253++)
-                {
-                    if (_7002 < 5)
-                    {
-                        if (_7002 < 2)
-                        {
-                            if (_7002 == 0)
-                            {
-                                _7075 = vec4(0.15, 0.3, 0.85, 0.0);
-                                break;
-                            }
-                            _7075 = vec4(1.0, 1.0, 1.0, 0.0);
-                            break;
-                        }
-                        if (_7002 == 2)
-                        {
-                            _7075 = vec4(0.5, 0.55, 0.6, 0.0);
-                            break;
-                        }
-                        if (_7002 == 3)
-                        {
-                            _7075 = vec4(0.96, 0.98, 1.0, 2.0);
-                            break;
-                        }
-                        _7075 = vec4(1.0, 1.0, 1.0, 3.0);
-                        break;
-                    }
-                    if (_7002 < 8)
-                    {
-                        if (_7002 == 5)
-                        {
-                            _7075 = vec4(0.15, 0.7, 0.2, 0.0);
-                            break;
-                        }
-                        if (_7002 == 6)
-                        {
-                            _7075 = vec4(0.9, 0.9, 0.92, 1.0);
-                            break;
-                        }
-                        _7075 = vec4(1.0, 1.0, 1.0, 0.0);
-                        break;
-                    }
-                    if (_7002 == 8)
-                    {
-                        _7075 = vec4(0.85, 0.15, 0.12, 0.0);
-                        break;
-                    }
-                    if (_7002 == 9)
-                    {
-                        _7075 = vec4(1.0, 0.92, 0.65, 4.0);
-                        break;
-                    }
-                    _7075 = vec4(0.9, 0.9, 0.9, 0.0);
-                    break;
-                }
-                vec4 _4763 = _7075;
-                vec4 _7076 = vec4(0.0);
-                for (int spvDummy3374 = 0; spvDummy3374 < 1; spvDummy3374++)
-                {
-                    if (_7002 < 5)
-                    {
-                        if (_7002 < 2)
-                        {
-                            if (_7002 == 0)
-                            {
-                                _7076 = vec4(0.5, 30.0, 1.5, 0.0);
-                                break;
-                            }
-                            _7076 = vec4(0.25, 40.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_7002 == 2)
-                        {
-                            _7076 = vec4(0.1, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_7002 == 3)
-                        {
-                            _7076 = vec4(0.9, 80.0, 1.5, 0.0);
-                            break;
-                        }
-                        _7076 = vec4(0.8, 60.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_7002 < 8)
-                    {
-                        if (_7002 == 5)
-                        {
-                            _7076 = vec4(0.5, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_7002 == 6)
-                        {
-                            _7076 = vec4(0.6, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        _7076 = vec4(0.05, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_7002 == 8)
-                    {
-                        _7076 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_7002 == 9)
-                    {
-                        _7076 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    _7076 = vec4(0.5, 30.0, 1.5, 0.0);
-                    break;
-                }
-                vec4 _4765 = _7076;
-                vec4 _7077 = vec4(0.0);
-                for (int spvDummy3495 = 0; spvDummy3495 < 1; spvDummy3495++)
-                {
-                    if (_7002 < 5)
-                    {
-                        if (_7002 < 2)
-                        {
-                            if (_7002 == 0)
-                            {
-                                _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                                break;
-                            }
-                            _7077 = vec4(1.0, 1.0, 1.0, 0.0);
-                            break;
-                        }
-                        if (_7002 == 2)
-                        {
-                            _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        if (_7002 == 3)
-                        {
-                            _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        _7077 = vec4(0.143, 0.374, 1.442, -1.0);
-                        break;
-                    }
-                    if (_7002 < 8)
-                    {
-                        if (_7002 == 5)
-                        {
-                            _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        if (_7002 == 6)
-                        {
-                            _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        _7077 = vec4(1.0, 1.0, 1.0, 2.0);
-                        break;
-                    }
-                    if (_7002 == 8)
-                    {
-                        _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    if (_7002 == 9)
-                    {
-                        _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    _7077 = vec4(1.0, 1.0, 1.0, -1.0);
-                    break;
-                }
-                vec4 _4767 = _7077;
-                vec4 _7078 = vec4(0.0);
-                for (int spvDummy3616 = 0; spvDummy3616 < 1; spvDummy3616++)
-                {
-                    if (_7002 < 5)
-                    {
-                        if (_7002 < 2)
-                        {
-                            if (_7002 == 0)
-                            {
-                                _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                                break;
-                            }
-                            _7078 = vec4(0.0, 0.0, 0.0, 1.0);
-                            break;
-                        }
-                        if (_7002 == 2)
-                        {
-                            _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        if (_7002 == 3)
-                        {
-                            _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        _7078 = vec4(3.983, 2.385, 1.603, -1.0);
-                        break;
-                    }
-                    if (_7002 < 8)
-                    {
-                        if (_7002 == 5)
-                        {
-                            _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        if (_7002 == 6)
-                        {
-                            _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        _7078 = vec4(0.0, 0.0, 0.0, 3.0);
-                        break;
-                    }
-                    if (_7002 == 8)
-                    {
-                        _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    if (_7002 == 9)
-                    {
-                        _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    _7078 = vec4(0.0, 0.0, 0.0, -1.0);
-                    break;
-                }
-                vec4 _4769 = _7078;
-                _7087 = _7075.xyz;
-                _7086 = _4763.w;
-                _7085 = _4765.x;
-                _7084 = _4765.y;
-                _7083 = _4765.z;
-                _7082 = _7077.xyz;
-                _7081 = _7078.xyz;
-                _7080 = int(_4767.w);
-                _7079 = int(_4769.w);
-            }
-            else
-            {
-                _7087 = vec3(0.0);
-                _7086 = 0.0;
-                _7085 = 0.0;
-                _7084 = 1.0;
-                _7083 = 1.0;
-                _7082 = vec3(1.0);
-                _7081 = vec3(0.0);
-                _7080 = -1;
-                _7079 = -1;
-            }
-            vec3 _2934 = _6968 + (_6966 * _7017);
-            bool _2940 = dot(_6966, _7009) < 0.0;
-            vec3 _7102 = vec3(0.0);
-            if (_2940)
-            {
-                _7102 = _7009;
-            }
-            else
-            {
-                _7102 = -_7009;
-            }
-            vec3 _7171 = vec3(0.0);
-            if (_7080 >= 0)
-            {
-                vec3 _7106 = vec3(0.0);
-                if (_7080 == 0)
-                {
-                    _7106 = texture2D(t_earth, _7026).xyz;
-                }
-                else
-                {
-                    _7106 = vec3(1.0);
-                }
-                vec3 _7105 = vec3(0.0);
-                if (_7080 == 1)
-                {
-                    _7105 = texture2D(t_earth_normal, _7026).xyz;
-                }
-                else
-                {
-                    _7105 = _7106;
-                }
-                vec3 _7104 = vec3(0.0);
-                if (_7080 == 2)
-                {
-                    _7104 = texture2D(t_moon, _7026).xyz;
-                }
-                else
-                {
-                    _7104 = _7105;
-                }
-                vec3 _7103 = vec3(0.0);
-                if (_7080 == 3)
-                {
-                    _7103 = texture2D(t_moon_normal, _7026).xyz;
-                }
-                else
-                {
-                    _7103 = _7104;
-                }
-                _7171 = _7087 * _7103;
-            }
-            else
-            {
-                _7171 = _7087;
-            }
-            bool _5037 = cfg_normal_maps != 0;
-            bool _2972 = false;
-            if (_5037)
-            {
-                _2972 = _7079 >= 0;
-            }
-            else
-            {
-                _2972 = _5037;
-            }
-            vec3 _7168 = vec3(0.0);
-            if (_2972)
-            {
-                vec3 _7114 = vec3(0.0);
-                if (_7079 == 0)
-                {
-                    _7114 = texture2D(t_earth, _7026).xyz;
-                }
-                else
-                {
-                    _7114 = vec3(1.0);
-                }
-                vec3 _7113 = vec3(0.0);
-                if (_7079 == 1)
-                {
-                    _7113 = texture2D(t_earth_normal, _7026).xyz;
-                }
-                else
-                {
-                    _7113 = _7114;
-                }
-                vec3 _7112 = vec3(0.0);
-                if (_7079 == 2)
-                {
-                    _7112 = texture2D(t_moon, _7026).xyz;
-                }
-                else
-                {
-                    _7112 = _7113;
-                }
-                vec3 _7111 = vec3(0.0);
-                if (_7079 == 3)
-                {
-                    _7111 = texture2D(t_moon_normal, _7026).xyz;
-                }
-                else
-                {
-                    _7111 = _7112;
-                }
-                vec3 _5074 = normalize((_7111 * 2.0) - vec3(1.0));
-                vec3 _5091 = normalize(_7025 - (_7102 * dot(_7102, _7025)));
-                _7168 = normalize(((_5091 * _5074.x) + (cross(_5091, _7102) * _5074.y)) + (_7102 * _5074.z));
-            }
-            else
-            {
-                _7168 = _7102;
-            }
-            vec3 _7294 = vec3(0.0);
-            for (int spvDummy4057 = 0; spvDummy4057 < 1; spvDummy4057++)
-            {
-                if (_7086 == 4.0)
-                {
-                    _7294 = _7171;
-                    break;
-                }
-                vec3 _5145 = (_7086 == 0.0) ? _7171 : vec3(0.0);
-                vec3 _7177 = vec3(0.12, 0.12, 0.14) * _5145;
-                vec3 _8661 = vec3(0.0);
-                for (int _7176 = 0; _7176 < 3; _7176++)
-                {
-                    vec3 _7180 = vec3(0.0);
-                    if (_7176 == 0)
-                    {
-                        _7180 = vec3(10.0, 12.0, -2.0);
-                    }
-                    else
-                    {
-                        _7180 = vec3(0.0);
-                    }
-                    vec3 _7179 = vec3(0.0);
-                    if (_7176 == 1)
-                    {
-                        _7179 = vec3(-10.0, 9.0, -6.0);
-                    }
-                    else
-                    {
-                        _7179 = _7180;
-                    }
-                    vec3 _7178 = vec3(0.0);
-                    if (_7176 == 2)
-                    {
-                        _7178 = vec3(-30.0, 22.0, -72.0);
-                    }
-                    else
-                    {
-                        _7178 = _7179;
-                    }
-                    vec3 _5156 = _7178 - _2934;
-                    float _5158 = length(_5156);
-                    vec3 _5162 = _5156 / vec3(_5158);
-                    float _5165 = dot(_7168, _5162);
-                    if (_5165 > 0.0)
-                    {
-                        bool _5241 = cfg_shadows != 0;
-                        bool _5183 = false;
-                        if (_5241)
-                        {
-                            vec3 _5242 = max(abs(_2934), abs(_6968));
-                            vec3 _5265 = _2934 + (_7168 * max(0.0001, 3.8146973e-06 * max(max(_5242.x, max(_5242.y, _5242.z)), _6979)));
-                            bool _7188 = false;
-                            bool _9607 = false;
-                            for (int _7181 = 0; _7181 < 2; _7181++)
-                            {
-                                mat4 _7280 = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-                                for (int spvDummy4214 = 0; spvDummy4214 < 1; spvDummy4214++)
-                                {
-                                    if (_7181 == 0)
-                                    {
-                                        _7280 = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
-                                        break;
-                                    }
-                                    _7280 = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-                                    break;
-                                }
-                                mat4 _5268 = _7280;
-                                bool _8787 = false;
-                                if ((4 * _7181) < 7)
-                                {
-                                    bool _5325 = false;
-                                    if (!_7188)
-                                    {
-                                        _5272 = _5268[0];
-                                        vec3 _5428 = _5265 - _5268[0].xyz;
-                                        float _5433 = -dot(_5428, _5162);
-                                        vec3 _5439 = _5428 + (_5162 * _5433);
-                                        float _5444 = _5272.w * _5272.w;
-                                        float _5465 = _5444 - dot(_5439, _5439);
-                                        float _7288 = 0.0;
-                                        if (_5465 >= 0.0)
-                                        {
-                                            float _5481 = _5433 + (((_5433 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_5465));
-                                            float _7286 = 0.0;
-                                            if (_5481 != 0.0)
-                                            {
-                                                _7286 = (dot(_5428, _5428) - _5444) / _5481;
-                                            }
-                                            else
-                                            {
-                                                _7286 = 0.0;
-                                            }
-                                            float _5494 = min(_7286, _5481);
-                                            float _5497 = max(_7286, _5481);
-                                            float _7287 = 0.0;
-                                            if (_5494 > 0.0)
-                                            {
-                                                _7287 = _5494;
-                                            }
-                                            else
-                                            {
-                                                _7287 = (_5497 > 0.0) ? _5497 : 1e+30;
-                                            }
-                                            _7288 = _7287;
-                                        }
-                                        else
-                                        {
-                                            _7288 = 1e+30;
-                                        }
-                                        _5325 = _7288 < _5158;
-                                    }
-                                    else
-                                    {
-                                        _5325 = _7188;
-                                    }
-                                    _8787 = _5325;
-                                }
-                                else
-                                {
-                                    _8787 = _7188;
-                                }
-                                bool _9481 = false;
-                                if (((4 * _7181) + 1) < 7)
-                                {
-                                    bool _9479 = false;
-                                    if (!_8787)
-                                    {
-                                        _5272 = _5268[1];
-                                        vec3 _9439 = _5265 - _5268[1].xyz;
-                                        float _9441 = -dot(_9439, _5162);
-                                        vec3 _9443 = _9439 + (_5162 * _9441);
-                                        float _9450 = _5272.w * _5272.w + (-dot(_9443, _9443));
-                                        float _9476 = 0.0;
-                                        if (_9450 >= 0.0)
-                                        {
-                                            float _9459 = ((_9441 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9450) + _9441;
-                                            float _9465 = 0.0;
-                                            if (_9459 != 0.0)
-                                            {
-                                                _9465 = ((-_5272.w) * _5272.w + dot(_9439, _9439)) / _9459;
-                                            }
-                                            else
-                                            {
-                                                _9465 = 0.0;
-                                            }
-                                            float _9466 = min(_9465, _9459);
-                                            float _9467 = max(_9465, _9459);
-                                            float _9474 = 0.0;
-                                            if (_9466 > 0.0)
-                                            {
-                                                _9474 = _9466;
-                                            }
-                                            else
-                                            {
-                                                _9474 = (_9467 > 0.0) ? _9467 : 1e+30;
-                                            }
-                                            _9476 = _9474;
-                                        }
-                                        else
-                                        {
-                                            _9476 = 1e+30;
-                                        }
-                                        _9479 = _9476 < _5158;
-                                    }
-                                    else
-                                    {
-                                        _9479 = _8787;
-                                    }
-                                    _9481 = _9479;
-                                }
-                                else
-                                {
-                                    _9481 = _8787;
-                                }
-                                bool _9544 = false;
-                                if (((4 * _7181) + 2) < 7)
-                                {
-                                    bool _9542 = false;
-                                    if (!_9481)
-                                    {
-                                        _5272 = _5268[2];
-                                        vec3 _9502 = _5265 - _5268[2].xyz;
-                                        float _9504 = -dot(_9502, _5162);
-                                        vec3 _9506 = _9502 + (_5162 * _9504);
-                                        float _9513 = _5272.w * _5272.w + (-dot(_9506, _9506));
-                                        float _9539 = 0.0;
-                                        if (_9513 >= 0.0)
-                                        {
-                                            float _9522 = ((_9504 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9513) + _9504;
-                                            float _9528 = 0.0;
-                                            if (_9522 != 0.0)
-                                            {
-                                                _9528 = ((-_5272.w) * _5272.w + dot(_9502, _9502)) / _9522;
-                                            }
-                                            else
-                                            {
-                                                _9528 = 0.0;
-                                            }
-                                            float _9529 = min(_9528, _9522);
-                                            float _9530 = max(_9528, _9522);
-                                            float _9537 = 0.0;
-                                            if (_9529 > 0.0)
-                                            {
-                                                _9537 = _9529;
-                                            }
-                                            else
-                                            {
-                                                _9537 = (_9530 > 0.0) ? _9530 : 1e+30;
-                                            }
-                                            _9539 = _9537;
-                                        }
-                                        else
-                                        {
-                                            _9539 = 1e+30;
-                                        }
-                                        _9542 = _9539 < _5158;
-                                    }
-                                    else
-                                    {
-                                        _9542 = _9481;
-                                    }
-                                    _9544 = _9542;
-                                }
-                                else
-                                {
-                                    _9544 = _9481;
-                                }
-                                if (((4 * _7181) + 3) < 7)
-                                {
-                                    bool _9605 = false;
-                                    if (!_9544)
-                                    {
-                                        _5272 = _5268[3];
-                                        vec3 _9565 = _5265 - _5268[3].xyz;
-                                        float _9567 = -dot(_9565, _5162);
-                                        vec3 _9569 = _9565 + (_5162 * _9567);
-                                        float _9576 = _5272.w * _5272.w + (-dot(_9569, _9569));
-                                        float _9602 = 0.0;
-                                        if (_9576 >= 0.0)
-                                        {
-                                            float _9585 = ((_9567 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_9576) + _9567;
-                                            float _9591 = 0.0;
-                                            if (_9585 != 0.0)
-                                            {
-                                                _9591 = ((-_5272.w) * _5272.w + dot(_9565, _9565)) / _9585;
-                                            }
-                                            else
-                                            {
-                                                _9591 = 0.0;
-                                            }
-                                            float _9592 = min(_9591, _9585);
-                                            float _9593 = max(_9591, _9585);
-                                            float _9600 = 0.0;
-                                            if (_9592 > 0.0)
-                                            {
-                                                _9600 = _9592;
-                                            }
-                                            else
-                                            {
-                                                _9600 = (_9593 > 0.0) ? _9593 : 1e+30;
-                                            }
-                                            _9602 = _9600;
-                                        }
-                                        else
-                                        {
-                                            _9602 = 1e+30;
-                                        }
-                                        _9605 = _9602 < _5158;
-                                    }
-                                    else
-                                    {
-                                        _9605 = _9544;
-                                    }
-                                    _9607 = _9605;
-                                }
-                                else
-                                {
-                                    _9607 = _9544;
-                                }
-                                _7188 = _9607;
-                            }
-                            bool _7187 = _7188;
-                            bool _5350 = false;
-                            for (int _7182 = 0; _7182 < 2; _7182++)
-                            {
-                                if (!_7187)
-                                {
-                                    vec4 _7267 = vec4(0.0);
-                                    for (int spvDummy4750 = 0; spvDummy4750 < 1; spvDummy4750++)
-                                    {
-                                        if (_7182 == 0)
-                                        {
-                                            _7267 = vec4(0.0, -0.8, -12.0, 0.4);
-                                            break;
-                                        }
-                                        _7267 = vec4(4.8, -1.5, -14.5, 0.8);
-                                        break;
-                                    }
-                                    vec4 _5513 = _7267;
-                                    vec4 _7268 = vec4(0.0);
-                                    for (int spvDummy4781 = 0; spvDummy4781 < 1; spvDummy4781++)
-                                    {
-                                        if (_7182 == 0)
-                                        {
-                                            _7268 = vec4(2.6, 0.0, 0.0, 0.31415927);
-                                            break;
-                                        }
-                                        _7268 = vec4(0.0, 0.0, 0.0, 1.5707964);
-                                        break;
-                                    }
-                                    vec4 _5515 = _7268;
-                                    vec4 _7269 = vec4(0.0);
-                                    for (int spvDummy4812 = 0; spvDummy4812 < 1; spvDummy4812++)
-                                    {
-                                        if (_7182 == 0)
-                                        {
-                                            _7269 = vec4(0.0, 0.0, -2.6, 0.0);
-                                            break;
-                                        }
-                                        _7269 = vec4(0.0, 0.6, 0.0, 0.0);
-                                        break;
-                                    }
-                                    vec4 _5517 = _7269;
-                                    float _5534 = (_5515.w * u_time) + _5517.w;
-                                    vec4 _5554 = vec4((_7267.xyz + (_7268.xyz * cos(_5534))) + (_7269.xyz * sin(_5534)), _5513.w);
-                                    vec4 _5277 = _5554;
-                                    vec3 _5601 = _5265 - _5554.xyz;
-                                    float _5606 = -dot(_5601, _5162);
-                                    vec3 _5612 = _5601 + (_5162 * _5606);
-                                    float _5617 = _5277.w * _5277.w;
-                                    float _5638 = _5617 - dot(_5612, _5612);
-                                    float _7272 = 0.0;
-                                    if (_5638 >= 0.0)
-                                    {
-                                        float _5654 = _5606 + (((_5606 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_5638));
-                                        float _7270 = 0.0;
-                                        if (_5654 != 0.0)
-                                        {
-                                            _7270 = (dot(_5601, _5601) - _5617) / _5654;
-                                        }
-                                        else
-                                        {
-                                            _7270 = 0.0;
-                                        }
-                                        float _5667 = min(_7270, _5654);
-                                        float _5670 = max(_7270, _5654);
-                                        float _7271 = 0.0;
-                                        if (_5667 > 0.0)
-                                        {
-                                            _7271 = _5667;
-                                        }
-                                        else
-                                        {
-                                            _7271 = (_5670 > 0.0) ? _5670 : 1e+30;
-                                        }
-                                        _7272 = _7271;
-                                    }
-                                    else
-                                    {
-                                        _7272 = 1e+30;
-                                    }
-                                    _5350 = _7272 < _5158;
-                                }
-                                else
-                                {
-                                    _5350 = _7187;
-                                }
-                                _7187 = _5350;
-                            }
-                            bool _7186 = _7187;
-                            bool _5372 = false;
-                            for (int _7183 = 0; _7183 < 1; _7183++)
-                            {
-                                if (!_7186)
-                                {
-                                    vec4 _5283 = vec4(0.0, -3.0, -12.0, 9.0);
-                                    vec4 _5705 = vec4(0.0, 1.0, 0.0, dot(vec3(0.0, 1.0, 0.0), vec3(0.0, -3.0, -12.0)));
-                                    vec4 _5692 = _5705;
-                                    float _5744 = dot(_5705.xyz, _5162);
-                                    float _7262 = 0.0;
-                                    if (abs(_5744) > 1e-12)
-                                    {
-                                        float _5758 = (_5692.w - dot(_5705.xyz, _5265)) / _5744;
-                                        _7262 = (_5758 > 0.0) ? _5758 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _7262 = 1e+30;
-                                    }
-                                    float _7263 = 0.0;
-                                    if (_7262 < 1e+30)
-                                    {
-                                        vec3 _5721 = (_5265 - vec3(0.0, -3.0, -12.0)) + (_5162 * _7262);
-                                        _7263 = (dot(_5721, _5721) <= (_5283.w * _5283.w)) ? _7262 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _7263 = _7262;
-                                    }
-                                    _5372 = _7263 < _5158;
-                                }
-                                else
-                                {
-                                    _5372 = _7186;
-                                }
-                                _7186 = _5372;
-                            }
-                            bool _7185 = _7186;
-                            bool _5398 = false;
-                            for (int _7184 = 0; _7184 < 2; _7184++)
-                            {
-                                mat3 _7223 = mat3(vec3(0.0), vec3(0.0), vec3(0.0));
-                                for (int spvDummy5062 = 0; spvDummy5062 < 1; spvDummy5062++)
-                                {
-                                    if (_7184 == 0)
-                                    {
-                                        _7223 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
-                                        break;
-                                    }
-                                    _7223 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
-                                    break;
-                                }
-                                mat3 _5287 = _7223;
-                                if (!_7185)
-                                {
-                                    vec3 _5777 = abs(_5162);
-                                    int _7225 = 0;
-                                    if (_5777.x > _5777.y)
-                                    {
-                                        _7225 = (_5777.x > _5777.z) ? 0 : 2;
-                                    }
-                                    else
-                                    {
-                                        _7225 = (_5777.y > _5777.z) ? 1 : 2;
-                                    }
-                                    vec3 _7227 = vec3(0.0);
-                                    if (_7225 == 0)
-                                    {
-                                        _7227 = _5162.yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _7226 = vec3(0.0);
-                                        if (_7225 == 1)
-                                        {
-                                            _7226 = _5162.zxy;
-                                        }
-                                        else
-                                        {
-                                            _7226 = _5162;
-                                        }
-                                        _7227 = _7226;
-                                    }
-                                    vec3 _5780 = _7227;
-                                    vec3 _5844 = _5287[0] - _5265;
-                                    vec3 _7229 = vec3(0.0);
-                                    if (_7225 == 0)
-                                    {
-                                        _7229 = _5844.yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _7228 = vec3(0.0);
-                                        if (_7225 == 1)
-                                        {
-                                            _7228 = _5844.zxy;
-                                        }
-                                        else
-                                        {
-                                            _7228 = _5844;
-                                        }
-                                        _7229 = _7228;
-                                    }
-                                    vec3 _5783 = _7229;
-                                    vec3 _7231 = vec3(0.0);
-                                    if (_7225 == 0)
-                                    {
-                                        _7231 = _5287[1].yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _7230 = vec3(0.0);
-                                        if (_7225 == 1)
-                                        {
-                                            _7230 = _5287[1].zxy;
-                                        }
-                                        else
-                                        {
-                                            _7230 = _5287[1];
-                                        }
-                                        _7231 = _7230;
-                                    }
-                                    vec3 _5786 = _7229 + _7231;
-                                    vec3 _7233 = vec3(0.0);
-                                    if (_7225 == 0)
-                                    {
-                                        _7233 = _5287[2].yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _7232 = vec3(0.0);
-                                        if (_7225 == 1)
-                                        {
-                                            _7232 = _5287[2].zxy;
-                                        }
-                                        else
-                                        {
-                                            _7232 = _5287[2];
-                                        }
-                                        _7233 = _7232;
-                                    }
-                                    vec3 _5789 = _5783 + _7233;
-                                    if (_5780.z < 0.0)
-                                    {
-                                        _5780 = _5780.yxz;
-                                        _5783 = _5783.yxz;
-                                        _5786 = _5786.yxz;
-                                        _5789 = _5789.yxz;
-                                    }
-                                    float _5874 = _5780.x / _5780.z;
-                                    float _5879 = _5780.y / _5780.z;
-                                    vec2 _5891 = _5783.xy - (vec2(_5874, _5879) * _5783.z);
-                                    vec2 _5900 = _5786.xy - (vec2(_5874, _5879) * _5786.z);
-                                    vec2 _5909 = _5789.xy - (vec2(_5874, _5879) * _5789.z);
-                                    vec2 _5799 = _5909;
-                                    vec2 _5800 = _5900;
-                                    bool _6069 = _5799.x > _5800.x;
-                                    bool _6086 = false;
-                                    if (!_6069)
-                                    {
-                                        bool _6076 = _5799.x == _5800.x;
-                                        bool _6084 = false;
-                                        if (_6076)
-                                        {
-                                            _6084 = _5799.y > _5800.y;
-                                        }
-                                        else
-                                        {
-                                            _6084 = _6076;
-                                        }
-                                        _6086 = _6084;
-                                    }
-                                    else
-                                    {
-                                        _6086 = _6069;
-                                    }
-                                    vec2 _6059 = _6086 ? _5900 : _5909;
-                                    vec2 _6060 = _6086 ? _5909 : _5900;
-                                    float _6107 = (_6059.x * _6060.y) - (_6059.y * _6060.x);
-                                    float _7234 = 0.0;
-                                    if (_6086)
-                                    {
-                                        _7234 = -_6107;
-                                    }
-                                    else
-                                    {
-                                        _7234 = _6107;
-                                    }
-                                    vec2 _5802 = _5891;
-                                    vec2 _5803 = _5909;
-                                    bool _6127 = _5802.x > _5803.x;
-                                    bool _6144 = false;
-                                    if (!_6127)
-                                    {
-                                        bool _6134 = _5802.x == _5803.x;
-                                        bool _6142 = false;
-                                        if (_6134)
-                                        {
-                                            _6142 = _5802.y > _5803.y;
-                                        }
-                                        else
-                                        {
-                                            _6142 = _6134;
-                                        }
-                                        _6144 = _6142;
-                                    }
-                                    else
-                                    {
-                                        _6144 = _6127;
-                                    }
-                                    vec2 _6117 = _6144 ? _5909 : _5891;
-                                    vec2 _6118 = _6144 ? _5891 : _5909;
-                                    float _6165 = (_6117.x * _6118.y) - (_6117.y * _6118.x);
-                                    float _7235 = 0.0;
-                                    if (_6144)
-                                    {
-                                        _7235 = -_6165;
-                                    }
-                                    else
-                                    {
-                                        _7235 = _6165;
-                                    }
-                                    vec2 _5805 = _5900;
-                                    vec2 _5806 = _5891;
-                                    bool _6185 = _5805.x > _5806.x;
-                                    bool _6202 = false;
-                                    if (!_6185)
-                                    {
-                                        bool _6192 = _5805.x == _5806.x;
-                                        bool _6200 = false;
-                                        if (_6192)
-                                        {
-                                            _6200 = _5805.y > _5806.y;
-                                        }
-                                        else
-                                        {
-                                            _6200 = _6192;
-                                        }
-                                        _6202 = _6200;
-                                    }
-                                    else
-                                    {
-                                        _6202 = _6185;
-                                    }
-                                    vec2 _6175 = _6202 ? _5891 : _5900;
-                                    vec2 _6176 = _6202 ? _5900 : _5891;
-                                    float _6223 = (_6175.x * _6176.y) - (_6175.y * _6176.x);
-                                    float _7236 = 0.0;
-                                    if (_6202)
-                                    {
-                                        _7236 = -_6223;
-                                    }
-                                    else
-                                    {
-                                        _7236 = _6223;
-                                    }
-                                    bool _5926 = ((_7234 < 0.0) || (_7235 < 0.0)) || (_7236 < 0.0);
-                                    bool _5937 = false;
-                                    if (_5926)
-                                    {
-                                        _5937 = ((_7234 > 0.0) || (_7235 > 0.0)) || (_7236 > 0.0);
-                                    }
-                                    else
-                                    {
-                                        _5937 = _5926;
-                                    }
-                                    float _5942 = (_7234 + _7235) + _7236;
-                                    float _7237 = 0.0;
-                                    if ((!_5937) && (_5942 != 0.0))
-                                    {
-                                        float _5966 = ((((_7234 * _5783.z) + (_7235 * _5786.z)) + (_7236 * _5789.z)) * (1.0 / _5780.z)) / _5942;
-                                        _7237 = (_5966 > 0.0) ? _5966 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _7237 = 1e+30;
-                                    }
-                                    _5398 = _7237 < _5158;
-                                }
-                                else
-                                {
-                                    _5398 = _7185;
-                                }
-                                _7185 = _5398;
-                            }
-                            _5183 = _7185;
-                        }
-                        else
-                        {
-                            _5183 = _5241;
-                        }
-                        float _7189 = 0.0;
-                        if (_5183)
-                        {
-                            _7189 = 0.0;
-                        }
-                        else
-                        {
-                            _7189 = 1.0;
-                        }
-                        vec3 _7206 = vec3(0.0);
-                        if (_7176 == 0)
-                        {
-                            _7206 = vec3(0.75);
-                        }
-                        else
-                        {
-                            _7206 = vec3(0.0);
-                        }
-                        vec3 _7205 = vec3(0.0);
-                        if (_7176 == 1)
-                        {
-                            _7205 = vec3(0.35, 0.3, 0.25);
-                        }
-                        else
-                        {
-                            _7205 = _7206;
-                        }
-                        vec3 _7204 = vec3(0.0);
-                        if (_7176 == 2)
-                        {
-                            _7204 = vec3(0.45, 0.4, 0.3);
-                        }
-                        else
-                        {
-                            _7204 = _7205;
-                        }
-                        _8661 = _7177 + ((_7204 * _7189) * ((_5145 * _5165) + vec3(_7085 * pow(max(dot(_7168, normalize(_5162 - _6966)), 0.0), _7084))));
-                    }
-                    else
-                    {
-                        _8661 = _7177;
-                    }
-                    _7177 = _8661;
-                }
-                _7294 = _7177;
-                break;
-            }
-            float _3001 = clamp(-dot(_6966, _7168), 0.0, 1.0);
-            bool _3004 = _7492 < cfg_depth;
-            bool _3010 = false;
-            if (_3004)
-            {
-                _3010 = _7086 != 0.0;
-            }
-            else
-            {
-                _3010 = _3004;
-            }
-            bool _3016 = false;
-            if (_3010)
-            {
-                _3016 = _7086 != 4.0;
-            }
-            else
-            {
-                _3016 = _3010;
-            }
-            bool _7876 = false;
-            int _7960 = 0;
-            vec3 _8410 = vec3(0.0);
-            vec3 _8415 = vec3(0.0);
-            vec3 _8469 = vec3(0.0);
-            int _8790 = 0;
-            vec3 _10154 = vec3(0.0);
-            vec3 _10271 = vec3(0.0);
-            vec3 _10388 = vec3(0.0);
-            int _10505 = 0;
-            vec3 _10623 = vec3(0.0);
-            vec3 _10741 = vec3(0.0);
-            vec3 _10859 = vec3(0.0);
-            int _10977 = 0;
-            vec3 _11096 = vec3(0.0);
-            vec3 _11215 = vec3(0.0);
-            vec3 _11334 = vec3(0.0);
-            int _11453 = 0;
-            vec3 _11573 = vec3(0.0);
-            vec3 _11693 = vec3(0.0);
-            vec3 _11813 = vec3(0.0);
-            int _11933 = 0;
-            vec3 _12054 = vec3(0.0);
-            vec3 _12175 = vec3(0.0);
-            vec3 _12296 = vec3(0.0);
-            int _12417 = 0;
-            vec3 _12539 = vec3(0.0);
-            vec3 _12661 = vec3(0.0);
-            vec3 _12783 = vec3(0.0);
-            int _12905 = 0;
-            vec3 _13028 = vec3(0.0);
-            vec3 _13151 = vec3(0.0);
-            vec3 _13274 = vec3(0.0);
-            int _13397 = 0;
-            vec3 _13521 = vec3(0.0);
-            vec3 _13645 = vec3(0.0);
-            vec3 _13769 = vec3(0.0);
-            int _13893 = 0;
-            if (_3016)
-            {
-                int _3019 = _7492 + 1;
-                vec3 _7849 = vec3(0.0);
-                int _7963 = 0;
-                vec3 _10245 = vec3(0.0);
-                vec3 _10362 = vec3(0.0);
-                vec3 _10479 = vec3(0.0);
-                int _10596 = 0;
-                vec3 _10714 = vec3(0.0);
-                vec3 _10832 = vec3(0.0);
-                vec3 _10950 = vec3(0.0);
-                int _11068 = 0;
-                vec3 _11187 = vec3(0.0);
-                vec3 _11306 = vec3(0.0);
-                vec3 _11425 = vec3(0.0);
-                int _11544 = 0;
-                vec3 _11664 = vec3(0.0);
-                vec3 _11784 = vec3(0.0);
-                vec3 _11904 = vec3(0.0);
-                int _12024 = 0;
-                vec3 _12145 = vec3(0.0);
-                vec3 _12266 = vec3(0.0);
-                vec3 _12387 = vec3(0.0);
-                int _12508 = 0;
-                vec3 _12630 = vec3(0.0);
-                vec3 _12752 = vec3(0.0);
-                vec3 _12874 = vec3(0.0);
-                int _12996 = 0;
-                vec3 _13119 = vec3(0.0);
-                vec3 _13242 = vec3(0.0);
-                vec3 _13365 = vec3(0.0);
-                int _13488 = 0;
-                vec3 _13612 = vec3(0.0);
-                vec3 _13736 = vec3(0.0);
-                vec3 _13860 = vec3(0.0);
-                int _13984 = 0;
-                if (_7086 == 2.0)
-                {
-                    float _7570 = 0.0;
-                    if (_2940)
-                    {
-                        _7570 = 1.0 / _7083;
-                    }
-                    else
-                    {
-                        _7570 = _7083;
-                    }
-                    vec3 _3042 = refract(_6966, _7168, _7570);
-                    vec3 _7850 = vec3(0.0);
-                    int _7964 = 0;
-                    vec3 _10246 = vec3(0.0);
-                    vec3 _10363 = vec3(0.0);
-                    vec3 _10480 = vec3(0.0);
-                    int _10597 = 0;
-                    vec3 _10715 = vec3(0.0);
-                    vec3 _10833 = vec3(0.0);
-                    vec3 _10951 = vec3(0.0);
-                    int _11069 = 0;
-                    vec3 _11188 = vec3(0.0);
-                    vec3 _11307 = vec3(0.0);
-                    vec3 _11426 = vec3(0.0);
-                    int _11545 = 0;
-                    vec3 _11665 = vec3(0.0);
-                    vec3 _11785 = vec3(0.0);
-                    vec3 _11905 = vec3(0.0);
-                    int _12025 = 0;
-                    vec3 _12146 = vec3(0.0);
-                    vec3 _12267 = vec3(0.0);
-                    vec3 _12388 = vec3(0.0);
-                    int _12509 = 0;
-                    vec3 _12631 = vec3(0.0);
-                    vec3 _12753 = vec3(0.0);
-                    vec3 _12875 = vec3(0.0);
-                    int _12997 = 0;
-                    vec3 _13120 = vec3(0.0);
-                    vec3 _13243 = vec3(0.0);
-                    vec3 _13366 = vec3(0.0);
-                    int _13489 = 0;
-                    vec3 _13613 = vec3(0.0);
-                    vec3 _13737 = vec3(0.0);
-                    vec3 _13861 = vec3(0.0);
-                    int _13985 = 0;
-                    if (dot(_3042, _3042) > 0.0)
-                    {
-                        float _3054 = (_7083 - 1.0) / (_7083 + 1.0);
-                        float _7573 = 0.0;
-                        if (_2940)
-                        {
-                            _7573 = _3001;
-                        }
-                        else
-                        {
-                            _7573 = clamp(-dot(normalize(_3042), _7168), 0.0, 1.0);
-                        }
-                        vec3 _3070 = vec3(_3054 * _3054);
-                        float _6254 = clamp(1.0 - _7573, 0.0, 1.0);
-                        float _6257 = _6254 * _6254;
-                        vec3 _6267 = _3070 + ((vec3(1.0) - _3070) * ((_6257 * _6257) * _6254));
-                        vec3 _6268 = max(abs(_2934), abs(_6968));
-                        vec3 _6291 = _2934 + ((-_7168) * max(0.0001, 3.8146973e-06 * max(max(_6268.x, max(_6268.y, _6268.z)), _6979)));
-                        vec3 _3082 = normalize(_3042);
-                        vec3 _3089 = (_7035 * (vec3(1.0) - _6267)) * _7171;
-                        vec3 _10255 = vec3(0.0);
-                        vec3 _10372 = vec3(0.0);
-                        vec3 _10489 = vec3(0.0);
-                        int _10606 = 0;
-                        if (0 == _7774)
-                        {
-                            _10606 = _3019;
-                            _10489 = _3089;
-                            _10372 = _6291;
-                            _10255 = _3082;
-                        }
-                        else
-                        {
-                            _10606 = _10500;
-                            _10489 = _10383;
-                            _10372 = _10266;
-                            _10255 = _10149;
-                        }
-                        vec3 _10723 = vec3(0.0);
-                        vec3 _10841 = vec3(0.0);
-                        vec3 _10959 = vec3(0.0);
-                        int _11077 = 0;
-                        if (1 == _7774)
-                        {
-                            _11077 = _3019;
-                            _10959 = _3089;
-                            _10841 = _6291;
-                            _10723 = _3082;
-                        }
-                        else
-                        {
-                            _11077 = _10972;
-                            _10959 = _10854;
-                            _10841 = _10736;
-                            _10723 = _10618;
-                        }
-                        vec3 _11195 = vec3(0.0);
-                        vec3 _11314 = vec3(0.0);
-                        vec3 _11433 = vec3(0.0);
-                        int _11552 = 0;
-                        if (2 == _7774)
-                        {
-                            _11552 = _3019;
-                            _11433 = _3089;
-                            _11314 = _6291;
-                            _11195 = _3082;
-                        }
-                        else
-                        {
-                            _11552 = _11448;
-                            _11433 = _11329;
-                            _11314 = _11210;
-                            _11195 = _11091;
-                        }
-                        vec3 _11671 = vec3(0.0);
-                        vec3 _11791 = vec3(0.0);
-                        vec3 _11911 = vec3(0.0);
-                        int _12031 = 0;
-                        if (3 == _7774)
-                        {
-                            _12031 = _3019;
-                            _11911 = _3089;
-                            _11791 = _6291;
-                            _11671 = _3082;
-                        }
-                        else
-                        {
-                            _12031 = _11928;
-                            _11911 = _11808;
-                            _11791 = _11688;
-                            _11671 = _11568;
-                        }
-                        vec3 _12151 = vec3(0.0);
-                        vec3 _12272 = vec3(0.0);
-                        vec3 _12393 = vec3(0.0);
-                        int _12514 = 0;
-                        if (4 == _7774)
-                        {
-                            _12514 = _3019;
-                            _12393 = _3089;
-                            _12272 = _6291;
-                            _12151 = _3082;
-                        }
-                        else
-                        {
-                            _12514 = _12412;
-                            _12393 = _12291;
-                            _12272 = _12170;
-                            _12151 = _12049;
-                        }
-                        vec3 _12635 = vec3(0.0);
-                        vec3 _12757 = vec3(0.0);
-                        vec3 _12879 = vec3(0.0);
-                        int _13001 = 0;
-                        if (5 == _7774)
-                        {
-                            _13001 = _3019;
-                            _12879 = _3089;
-                            _12757 = _6291;
-                            _12635 = _3082;
-                        }
-                        else
-                        {
-                            _13001 = _12900;
-                            _12879 = _12778;
-                            _12757 = _12656;
-                            _12635 = _12534;
-                        }
-                        vec3 _13123 = vec3(0.0);
-                        vec3 _13246 = vec3(0.0);
-                        vec3 _13369 = vec3(0.0);
-                        int _13492 = 0;
-                        if (6 == _7774)
-                        {
-                            _13492 = _3019;
-                            _13369 = _3089;
-                            _13246 = _6291;
-                            _13123 = _3082;
-                        }
-                        else
-                        {
-                            _13492 = _13392;
-                            _13369 = _13269;
-                            _13246 = _13146;
-                            _13123 = _13023;
-                        }
-                        vec3 _13615 = vec3(0.0);
-                        vec3 _13739 = vec3(0.0);
-                        vec3 _13863 = vec3(0.0);
-                        int _13987 = 0;
-                        if (7 == _7774)
-                        {
-                            _13987 = _3019;
-                            _13863 = _3089;
-                            _13739 = _6291;
-                            _13615 = _3082;
-                        }
-                        else
-                        {
-                            _13987 = _13888;
-                            _13863 = _13764;
-                            _13739 = _13640;
-                            _13615 = _13516;
-                        }
-                        _13985 = _13987;
-                        _13861 = _13863;
-                        _13737 = _13739;
-                        _13613 = _13615;
-                        _13489 = _13492;
-                        _13366 = _13369;
-                        _13243 = _13246;
-                        _13120 = _13123;
-                        _12997 = _13001;
-                        _12875 = _12879;
-                        _12753 = _12757;
-                        _12631 = _12635;
-                        _12509 = _12514;
-                        _12388 = _12393;
-                        _12267 = _12272;
-                        _12146 = _12151;
-                        _12025 = _12031;
-                        _11905 = _11911;
-                        _11785 = _11791;
-                        _11665 = _11671;
-                        _11545 = _11552;
-                        _11426 = _11433;
-                        _11307 = _11314;
-                        _11188 = _11195;
-                        _11069 = _11077;
-                        _10951 = _10959;
-                        _10833 = _10841;
-                        _10715 = _10723;
-                        _10597 = _10606;
-                        _10480 = _10489;
-                        _10363 = _10372;
-                        _10246 = _10255;
-                        _7964 = _7774 + 1;
-                        _7850 = _7035 * _6267;
-                    }
-                    else
-                    {
-                        _13985 = _13888;
-                        _13861 = _13764;
-                        _13737 = _13640;
-                        _13613 = _13516;
-                        _13489 = _13392;
-                        _13366 = _13269;
-                        _13243 = _13146;
-                        _13120 = _13023;
-                        _12997 = _12900;
-                        _12875 = _12778;
-                        _12753 = _12656;
-                        _12631 = _12534;
-                        _12509 = _12412;
-                        _12388 = _12291;
-                        _12267 = _12170;
-                        _12146 = _12049;
-                        _12025 = _11928;
-                        _11905 = _11808;
-                        _11785 = _11688;
-                        _11665 = _11568;
-                        _11545 = _11448;
-                        _11426 = _11329;
-                        _11307 = _11210;
-                        _11188 = _11091;
-                        _11069 = _10972;
-                        _10951 = _10854;
-                        _10833 = _10736;
-                        _10715 = _10618;
-                        _10597 = _10500;
-                        _10480 = _10383;
-                        _10363 = _10266;
-                        _10246 = _10149;
-                        _7964 = _7774;
-                        _7850 = _7035;
-                    }
-                    _13984 = _13985;
-                    _13860 = _13861;
-                    _13736 = _13737;
-                    _13612 = _13613;
-                    _13488 = _13489;
-                    _13365 = _13366;
-                    _13242 = _13243;
-                    _13119 = _13120;
-                    _12996 = _12997;
-                    _12874 = _12875;
-                    _12752 = _12753;
-                    _12630 = _12631;
-                    _12508 = _12509;
-                    _12387 = _12388;
-                    _12266 = _12267;
-                    _12145 = _12146;
-                    _12024 = _12025;
-                    _11904 = _11905;
-                    _11784 = _11785;
-                    _11664 = _11665;
-                    _11544 = _11545;
-                    _11425 = _11426;
-                    _11306 = _11307;
-                    _11187 = _11188;
-                    _11068 = _11069;
-                    _10950 = _10951;
-                    _10832 = _10833;
-                    _10714 = _10715;
-                    _10596 = _10597;
-                    _10479 = _10480;
-                    _10362 = _10363;
-                    _10245 = _10246;
-                    _7963 = _7964;
-                    _7849 = _7850;
-                }
-                else
-                {
-                    _13984 = _13888;
-                    _13860 = _13764;
-                    _13736 = _13640;
-                    _13612 = _13516;
-                    _13488 = _13392;
-                    _13365 = _13269;
-                    _13242 = _13146;
-                    _13119 = _13023;
-                    _12996 = _12900;
-                    _12874 = _12778;
-                    _12752 = _12656;
-                    _12630 = _12534;
-                    _12508 = _12412;
-                    _12387 = _12291;
-                    _12266 = _12170;
-                    _12145 = _12049;
-                    _12024 = _11928;
-                    _11904 = _11808;
-                    _11784 = _11688;
-                    _11664 = _11568;
-                    _11544 = _11448;
-                    _11425 = _11329;
-                    _11306 = _11210;
-                    _11187 = _11091;
-                    _11068 = _10972;
-                    _10950 = _10854;
-                    _10832 = _10736;
-                    _10714 = _10618;
-                    _10596 = _10500;
-                    _10479 = _10383;
-                    _10362 = _10266;
-                    _10245 = _10149;
-                    _7963 = _7774;
-                    _7849 = _7035;
-                }
-                vec3 _7851 = vec3(0.0);
-                if (_7086 == 1.0)
-                {
-                    float _6298 = clamp(1.0 - _3001, 0.0, 1.0);
-                    float _6301 = _6298 * _6298;
-                    _7851 = _7849 * (_7171 + ((vec3(1.0) - _7171) * ((_6301 * _6301) * _6298)));
-                }
-                else
-                {
-                    _7851 = _7849;
-                }
-                vec3 _8470 = vec3(0.0);
-                if (_7086 == 3.0)
-                {
-                    float _6321 = clamp(_3001, 0.0, 1.0);
-                    float _6324 = _6321 * _6321;
-                    vec3 _6331 = (_7082 * _7082) + (_7081 * _7081);
-                    vec3 _6335 = (_7082 * 2.0) * _6321;
-                    _8470 = _7851 * (((((_6331 - _6335) + vec3(_6324)) / ((_6331 + _6335) + vec3(_6324))) + ((((_6331 * _6324) - _6335) + vec3(1.0)) / (((_6331 * _6324) + _6335) + vec3(1.0)))) * 0.5);
-                }
-                else
-                {
-                    _8470 = _7851;
-                }
-                vec3 _6368 = max(abs(_2934), abs(_6968));
-                _13893 = _13984;
-                _13769 = _13860;
-                _13645 = _13736;
-                _13521 = _13612;
-                _13397 = _13488;
-                _13274 = _13365;
-                _13151 = _13242;
-                _13028 = _13119;
-                _12905 = _12996;
-                _12783 = _12874;
-                _12661 = _12752;
-                _12539 = _12630;
-                _12417 = _12508;
-                _12296 = _12387;
-                _12175 = _12266;
-                _12054 = _12145;
-                _11933 = _12024;
-                _11813 = _11904;
-                _11693 = _11784;
-                _11573 = _11664;
-                _11453 = _11544;
-                _11334 = _11425;
-                _11215 = _11306;
-                _11096 = _11187;
-                _10977 = _11068;
-                _10859 = _10950;
-                _10741 = _10832;
-                _10623 = _10714;
-                _10505 = _10596;
-                _10388 = _10479;
-                _10271 = _10362;
-                _10154 = _10245;
-                _8790 = _3019;
-                _8469 = _8470;
-                _8415 = _2934 + (_7168 * max(0.0001, 3.8146973e-06 * max(max(_6368.x, max(_6368.y, _6368.z)), _6979)));
-                _8410 = normalize(reflect(_6966, _7168));
-                _7960 = _7963;
-                _7876 = true;
-            }
-            else
-            {
-                _13893 = _13888;
-                _13769 = _13764;
-                _13645 = _13640;
-                _13521 = _13516;
-                _13397 = _13392;
-                _13274 = _13269;
-                _13151 = _13146;
-                _13028 = _13023;
-                _12905 = _12900;
-                _12783 = _12778;
-                _12661 = _12656;
-                _12539 = _12534;
-                _12417 = _12412;
-                _12296 = _12291;
-                _12175 = _12170;
-                _12054 = _12049;
-                _11933 = _11928;
-                _11813 = _11808;
-                _11693 = _11688;
-                _11573 = _11568;
-                _11453 = _11448;
-                _11334 = _11329;
-                _11215 = _11210;
-                _11096 = _11091;
-                _10977 = _10972;
-                _10859 = _10854;
-                _10741 = _10736;
-                _10623 = _10618;
-                _10505 = _10500;
-                _10388 = _10383;
-                _10271 = _10266;
-                _10154 = _10149;
-                _8790 = _7492;
-                _8469 = _7035;
-                _8415 = _6968;
-                _8410 = _6966;
-                _7960 = _7774;
-                _7876 = false;
-            }
-            _13879 = _13893;
-            _13755 = _13769;
-            _13631 = _13645;
-            _13507 = _13521;
-            _13383 = _13397;
-            _13260 = _13274;
-            _13137 = _13151;
-            _13014 = _13028;
-            _12891 = _12905;
-            _12769 = _12783;
-            _12647 = _12661;
-            _12525 = _12539;
-            _12403 = _12417;
-            _12282 = _12296;
-            _12161 = _12175;
-            _12040 = _12054;
-            _11919 = _11933;
-            _11799 = _11813;
-            _11679 = _11693;
-            _11559 = _11573;
-            _11439 = _11453;
-            _11320 = _11334;
-            _11201 = _11215;
-            _11082 = _11096;
-            _10963 = _10977;
-            _10845 = _10859;
-            _10727 = _10741;
-            _10609 = _10623;
-            _10491 = _10505;
-            _10374 = _10388;
-            _10257 = _10271;
-            _10140 = _10154;
-            _8789 = _8790;
-            _8468 = _8469;
-            _8414 = _8415;
-            _8409 = _8410;
-            _8067 = _7301 + (_7035 * _7294);
-            _7959 = _7960;
-            _7863 = _7876;
-        }
-        if (!_7863)
-        {
-            if (_7959 == 0)
-            {
-                _8066 = _8067;
-                break;
-            }
-            int _3159 = _7959 - 1;
-            vec3 _8412 = vec3(0.0);
-            vec3 _8417 = vec3(0.0);
-            vec3 _8472 = vec3(0.0);
-            int _8798 = 0;
-            if (0 == _3159)
-            {
-                _8798 = _10491;
-                _8472 = _10374;
-                _8417 = _10257;
-                _8412 = _10140;
-            }
-            else
-            {
-                _8798 = _8789;
-                _8472 = _8468;
-                _8417 = _8414;
-                _8412 = _8409;
-            }
-            int _9721 = 0;
-            vec3 _9722 = vec3(0.0);
-            vec3 _9723 = vec3(0.0);
-            vec3 _9724 = vec3(0.0);
-            if (1 == _3159)
-            {
-                _9721 = _10963;
-                _9722 = _10845;
-                _9723 = _10727;
-                _9724 = _10609;
-            }
-            else
-            {
-                _9721 = _8798;
-                _9722 = _8472;
-                _9723 = _8417;
-                _9724 = _8412;
-            }
-            int _9747 = 0;
-            vec3 _9748 = vec3(0.0);
-            vec3 _9749 = vec3(0.0);
-            vec3 _9750 = vec3(0.0);
-            if (2 == _3159)
-            {
-                _9747 = _11439;
-                _9748 = _11320;
-                _9749 = _11201;
-                _9750 = _11082;
-            }
-            else
-            {
-                _9747 = _9721;
-                _9748 = _9722;
-                _9749 = _9723;
-                _9750 = _9724;
-            }
-            int _9773 = 0;
-            vec3 _9774 = vec3(0.0);
-            vec3 _9775 = vec3(0.0);
-            vec3 _9776 = vec3(0.0);
-            if (3 == _3159)
-            {
-                _9773 = _11919;
-                _9774 = _11799;
-                _9775 = _11679;
-                _9776 = _11559;
-            }
-            else
-            {
-                _9773 = _9747;
-                _9774 = _9748;
-                _9775 = _9749;
-                _9776 = _9750;
-            }
-            int _9799 = 0;
-            vec3 _9800 = vec3(0.0);
-            vec3 _9801 = vec3(0.0);
-            vec3 _9802 = vec3(0.0);
-            if (4 == _3159)
-            {
-                _9799 = _12403;
-                _9800 = _12282;
-                _9801 = _12161;
-                _9802 = _12040;
-            }
-            else
-            {
-                _9799 = _9773;
-                _9800 = _9774;
-                _9801 = _9775;
-                _9802 = _9776;
-            }
-            int _9825 = 0;
-            vec3 _9826 = vec3(0.0);
-            vec3 _9827 = vec3(0.0);
-            vec3 _9828 = vec3(0.0);
-            if (5 == _3159)
-            {
-                _9825 = _12891;
-                _9826 = _12769;
-                _9827 = _12647;
-                _9828 = _12525;
-            }
-            else
-            {
-                _9825 = _9799;
-                _9826 = _9800;
-                _9827 = _9801;
-                _9828 = _9802;
-            }
-            int _9851 = 0;
-            vec3 _9852 = vec3(0.0);
-            vec3 _9853 = vec3(0.0);
-            vec3 _9854 = vec3(0.0);
-            if (6 == _3159)
-            {
-                _9851 = _13383;
-                _9852 = _13260;
-                _9853 = _13137;
-                _9854 = _13014;
-            }
-            else
-            {
-                _9851 = _9825;
-                _9852 = _9826;
-                _9853 = _9827;
-                _9854 = _9828;
-            }
-            int _9877 = 0;
-            vec3 _9878 = vec3(0.0);
-            vec3 _9879 = vec3(0.0);
-            vec3 _9880 = vec3(0.0);
-            if (7 == _3159)
-            {
-                _9877 = _13879;
-                _9878 = _13755;
-                _9879 = _13631;
-                _9880 = _13507;
-            }
-            else
-            {
-                _9877 = _9851;
-                _9878 = _9852;
-                _9879 = _9853;
-                _9880 = _9854;
-            }
-            _8845 = _3159;
-            _8788 = _9877;
-            _8467 = _9878;
-            _8413 = _9879;
-            _8408 = _9880;
-        }
-        else
-        {
-            _8845 = _7959;
-            _8788 = _8789;
-            _8467 = _8468;
-            _8413 = _8414;
-            _8408 = _8409;
-        }
-        _13888 = _13879;
-        _13764 = _13755;
-        _13640 = _13631;
-        _13516 = _13507;
-        _13392 = _13383;
-        _13269 = _13260;
-        _13146 = _13137;
-        _13023 = _13014;
-        _12900 = _12891;
-        _12778 = _12769;
-        _12656 = _12647;
-        _12534 = _12525;
-        _12412 = _12403;
-        _12291 = _12282;
-        _12170 = _12161;
-        _12049 = _12040;
-        _11928 = _11919;
-        _11808 = _11799;
-        _11688 = _11679;
-        _11568 = _11559;
-        _11448 = _11439;
-        _11329 = _11320;
-        _11210 = _11201;
-        _11091 = _11082;
-        _10972 = _10963;
-        _10854 = _10845;
-        _10736 = _10727;
-        _10618 = _10609;
-        _10500 = _10491;
-        _10383 = _10374;
-        _10266 = _10257;
-        _10149 = _10140;
-        _7774 = _8845;
-        _7492 = _8788;
-        _7070 = _8067;
-        _7035 = _8467;
-        _6968 = _8413;
-        _6966 = _8408;
-    }
-    if (any(notEqual(_8066, _8066)))
+    vec3 color = sb_trace(sb_camera_ray(v_ray));
+    if (any(notEqual(color, color)))
     {
         discard;
     }
-    vec3 _2736 = clamp(_8066, vec3(0.0), vec3(1.0));
-    vec3 _8082 = vec3(0.0);
-    if (cfg_color_mode == 1)
-    {
-        _8082 = _2736.zxz;
-    }
-    else
-    {
-        _8082 = _2736;
-    }
-    vec3 _8081 = vec3(0.0);
-    if (cfg_color_mode == 2)
-    {
-        _8081 = _2736.zxx;
-    }
-    else
-    {
-        _8081 = _8082;
-    }
-    vec3 _8080 = vec3(0.0);
-    if (cfg_color_mode == 3)
-    {
-        _8080 = _2736.xzz;
-    }
-    else
-    {
-        _8080 = _8081;
-    }
-    vec3 _8079 = vec3(0.0);
-    if (cfg_color_mode == 4)
-    {
-        _8079 = _2736.yyx;
-    }
-    else
-    {
-        _8079 = _8080;
-    }
-    gl_FragColor = vec4(_8079, 1.0);
+    gl_FragColor = vec4(sb_apply_color_mode(clamp(color, vec3(0.0), vec3(1.0))), 1.0);
 }
 

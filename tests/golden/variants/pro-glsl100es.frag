@@ -7,10 +7,33 @@ precision mediump float;
 precision mediump int;
 #endif
 
+struct Hit
+{
+    float t;
+    vec3 normal;
+    int material;
+    vec2 uv;
+    vec3 tangent;
+    float scale;
+};
+
 struct Ray
 {
     vec3 origin;
     vec3 dir;
+};
+
+struct Material
+{
+    vec3 albedo;
+    float kind;
+    float specular;
+    float shininess;
+    float ior;
+    vec3 n;
+    vec3 k;
+    int _texture;
+    int normal_map;
 };
 
 struct Pending
@@ -36,5072 +59,2094 @@ uniform int cfg_depth;
 
 varying vec3 v_ray;
 
+Ray sb_camera_ray(vec3 canvas_ray)
+{
+    return Ray(u_eye, normalize(canvas_ray));
+}
+
+Hit sb_no_hit()
+{
+    return Hit(1e+30, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
+}
+
+mat4 sb_sphere_group_at(int i)
+{
+    if (i < 13)
+    {
+        if (i < 6)
+        {
+            if (i < 3)
+            {
+                if (i == 0)
+                {
+                    return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+                }
+                if (i == 1)
+                {
+                    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35));
+                }
+                return mat4(vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55));
+            }
+            if (i == 3)
+            {
+                return mat4(vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5));
+            }
+            if (i == 4)
+            {
+                return mat4(vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45));
+            }
+            return mat4(vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4));
+        }
+        if (i < 9)
+        {
+            if (i == 6)
+            {
+                return mat4(vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35));
+            }
+            if (i == 7)
+            {
+                return mat4(vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55));
+            }
+            return mat4(vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5));
+        }
+        if (i == 9)
+        {
+            return mat4(vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45));
+        }
+        if (i == 10)
+        {
+            return mat4(vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4));
+        }
+        if (i == 11)
+        {
+            return mat4(vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35));
+        }
+        return mat4(vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55));
+    }
+    if (i < 20)
+    {
+        if (i < 16)
+        {
+            if (i == 13)
+            {
+                return mat4(vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5));
+            }
+            if (i == 14)
+            {
+                return mat4(vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45));
+            }
+            return mat4(vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4));
+        }
+        if (i == 16)
+        {
+            return mat4(vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35));
+        }
+        if (i == 17)
+        {
+            return mat4(vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55));
+        }
+        if (i == 18)
+        {
+            return mat4(vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5));
+        }
+        return mat4(vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45));
+    }
+    if (i < 23)
+    {
+        if (i == 20)
+        {
+            return mat4(vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4));
+        }
+        if (i == 21)
+        {
+            return mat4(vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35));
+        }
+        return mat4(vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55));
+    }
+    if (i == 23)
+    {
+        return mat4(vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5));
+    }
+    if (i == 24)
+    {
+        return mat4(vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45));
+    }
+    if (i == 25)
+    {
+        return mat4(vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4));
+    }
+    return mat4(vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+}
+
+vec3 sb_ray_point(vec3 f, vec3 dir, float s)
+{
+    float as = abs(s);
+    float _2605 = 0.0;
+    if (as < 2048.0)
+    {
+        _2605 = 1.0;
+    }
+    else
+    {
+        float _2612 = 0.0;
+        if (as < 32768.0)
+        {
+            _2612 = 16.0;
+        }
+        else
+        {
+            _2612 = (as < 524288.0) ? 256.0 : 4096.0;
+        }
+        _2605 = _2612;
+    }
+    float q = _2605;
+    float s_hi = floor(s / q) * q;
+    vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
+    return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
+}
+
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
+{
+    float disc = r2 - dot(perp, perp);
+    float t = 1e+30;
+    if (disc >= 0.0)
+    {
+        float c = dot(f, f) - r2;
+        float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
+        float _2686 = 0.0;
+        if (q != 0.0)
+        {
+            _2686 = c / q;
+        }
+        else
+        {
+            _2686 = 0.0;
+        }
+        float t0 = _2686;
+        float t1 = q;
+        float near_t = min(t0, t1);
+        float far_t = max(t0, t1);
+        float _2707 = 0.0;
+        if (near_t > t_min)
+        {
+            _2707 = near_t;
+        }
+        else
+        {
+            _2707 = (far_t > t_min) ? far_t : 1e+30;
+        }
+        t = _2707;
+    }
+    return t;
+}
+
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_nearer(float t, float best_t, float origin_scale)
+{
+    return t < (best_t - (3.8146973e-06 * max(best_t, origin_scale)));
+}
+
+void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
+{
+    hit.t = t;
+    hit.normal = normal;
+    hit.material = material;
+    hit.uv = uv;
+    hit.tangent = tangent;
+    hit.scale = 0.0;
+}
+
+void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
+{
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
+}
+
+int sb_sphere_mat_at(int i)
+{
+    if (i < 54)
+    {
+        if (i < 27)
+        {
+            if (i < 13)
+            {
+                if (i < 6)
+                {
+                    if (i < 3)
+                    {
+                        if (i == 0)
+                        {
+                            return 2;
+                        }
+                        if (i == 1)
+                        {
+                            return 5;
+                        }
+                        return 4;
+                    }
+                    if (i == 3)
+                    {
+                        return 7;
+                    }
+                    if (i == 4)
+                    {
+                        return 11;
+                    }
+                    return 0;
+                }
+                if (i < 9)
+                {
+                    if (i == 6)
+                    {
+                        return 13;
+                    }
+                    if (i == 7)
+                    {
+                        return 11;
+                    }
+                    return 5;
+                }
+                if (i == 9)
+                {
+                    return 7;
+                }
+                if (i == 10)
+                {
+                    return 10;
+                }
+                if (i == 11)
+                {
+                    return 14;
+                }
+                return 13;
+            }
+            if (i < 20)
+            {
+                if (i < 16)
+                {
+                    if (i == 13)
+                    {
+                        return 0;
+                    }
+                    if (i == 14)
+                    {
+                        return 6;
+                    }
+                    return 11;
+                }
+                if (i == 16)
+                {
+                    return 5;
+                }
+                if (i == 17)
+                {
+                    return 7;
+                }
+                if (i == 18)
+                {
+                    return 10;
+                }
+                return 14;
+            }
+            if (i < 23)
+            {
+                if (i == 20)
+                {
+                    return 13;
+                }
+                if (i == 21)
+                {
+                    return 0;
+                }
+                return 6;
+            }
+            if (i == 23)
+            {
+                return 11;
+            }
+            if (i == 24)
+            {
+                return 5;
+            }
+            if (i == 25)
+            {
+                return 7;
+            }
+            return 10;
+        }
+        if (i < 40)
+        {
+            if (i < 33)
+            {
+                if (i < 30)
+                {
+                    if (i == 27)
+                    {
+                        return 14;
+                    }
+                    if (i == 28)
+                    {
+                        return 13;
+                    }
+                    return 0;
+                }
+                if (i == 30)
+                {
+                    return 6;
+                }
+                if (i == 31)
+                {
+                    return 11;
+                }
+                return 5;
+            }
+            if (i < 36)
+            {
+                if (i == 33)
+                {
+                    return 7;
+                }
+                if (i == 34)
+                {
+                    return 10;
+                }
+                return 14;
+            }
+            if (i == 36)
+            {
+                return 13;
+            }
+            if (i == 37)
+            {
+                return 0;
+            }
+            if (i == 38)
+            {
+                return 6;
+            }
+            return 11;
+        }
+        if (i < 47)
+        {
+            if (i < 43)
+            {
+                if (i == 40)
+                {
+                    return 5;
+                }
+                if (i == 41)
+                {
+                    return 7;
+                }
+                return 10;
+            }
+            if (i == 43)
+            {
+                return 14;
+            }
+            if (i == 44)
+            {
+                return 13;
+            }
+            if (i == 45)
+            {
+                return 0;
+            }
+            return 6;
+        }
+        if (i < 50)
+        {
+            if (i == 47)
+            {
+                return 11;
+            }
+            if (i == 48)
+            {
+                return 5;
+            }
+            return 7;
+        }
+        if (i == 50)
+        {
+            return 10;
+        }
+        if (i == 51)
+        {
+            return 14;
+        }
+        if (i == 52)
+        {
+            return 13;
+        }
+        return 0;
+    }
+    if (i < 81)
+    {
+        if (i < 67)
+        {
+            if (i < 60)
+            {
+                if (i < 57)
+                {
+                    if (i == 54)
+                    {
+                        return 6;
+                    }
+                    if (i == 55)
+                    {
+                        return 11;
+                    }
+                    return 5;
+                }
+                if (i == 57)
+                {
+                    return 7;
+                }
+                if (i == 58)
+                {
+                    return 10;
+                }
+                return 14;
+            }
+            if (i < 63)
+            {
+                if (i == 60)
+                {
+                    return 13;
+                }
+                if (i == 61)
+                {
+                    return 0;
+                }
+                return 6;
+            }
+            if (i == 63)
+            {
+                return 11;
+            }
+            if (i == 64)
+            {
+                return 5;
+            }
+            if (i == 65)
+            {
+                return 7;
+            }
+            return 10;
+        }
+        if (i < 74)
+        {
+            if (i < 70)
+            {
+                if (i == 67)
+                {
+                    return 14;
+                }
+                if (i == 68)
+                {
+                    return 13;
+                }
+                return 0;
+            }
+            if (i == 70)
+            {
+                return 6;
+            }
+            if (i == 71)
+            {
+                return 11;
+            }
+            if (i == 72)
+            {
+                return 5;
+            }
+            return 7;
+        }
+        if (i < 77)
+        {
+            if (i == 74)
+            {
+                return 10;
+            }
+            if (i == 75)
+            {
+                return 14;
+            }
+            return 13;
+        }
+        if (i == 77)
+        {
+            return 0;
+        }
+        if (i == 78)
+        {
+            return 6;
+        }
+        if (i == 79)
+        {
+            return 11;
+        }
+        return 5;
+    }
+    if (i < 94)
+    {
+        if (i < 87)
+        {
+            if (i < 84)
+            {
+                if (i == 81)
+                {
+                    return 7;
+                }
+                if (i == 82)
+                {
+                    return 10;
+                }
+                return 14;
+            }
+            if (i == 84)
+            {
+                return 13;
+            }
+            if (i == 85)
+            {
+                return 0;
+            }
+            return 6;
+        }
+        if (i < 90)
+        {
+            if (i == 87)
+            {
+                return 11;
+            }
+            if (i == 88)
+            {
+                return 5;
+            }
+            return 7;
+        }
+        if (i == 90)
+        {
+            return 10;
+        }
+        if (i == 91)
+        {
+            return 14;
+        }
+        if (i == 92)
+        {
+            return 13;
+        }
+        return 0;
+    }
+    if (i < 101)
+    {
+        if (i < 97)
+        {
+            if (i == 94)
+            {
+                return 6;
+            }
+            if (i == 95)
+            {
+                return 11;
+            }
+            return 5;
+        }
+        if (i == 97)
+        {
+            return 7;
+        }
+        if (i == 98)
+        {
+            return 10;
+        }
+        if (i == 99)
+        {
+            return 14;
+        }
+        return 13;
+    }
+    if (i < 104)
+    {
+        if (i == 101)
+        {
+            return 0;
+        }
+        if (i == 102)
+        {
+            return 6;
+        }
+        return 11;
+    }
+    if (i == 104)
+    {
+        return 5;
+    }
+    if (i == 105)
+    {
+        return 7;
+    }
+    if (i == 106)
+    {
+        return 10;
+    }
+    return 12;
+}
+
+vec4 sb_moving_base_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, -0.8, -12.0, 0.4);
+    }
+    return vec4(4.8, -1.5, -14.5, 0.8);
+}
+
+vec4 sb_moving_u_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(2.6, 0.0, 0.0, 0.31415927);
+    }
+    return vec4(0.0, 0.0, 0.0, 1.5707964);
+}
+
+vec4 sb_moving_v_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, 0.0, -2.6, 0.0);
+    }
+    return vec4(0.0, 0.6, 0.0, 0.0);
+}
+
+vec4 sb_moving_sphere(int i)
+{
+    vec4 base = sb_moving_base_at(i);
+    vec4 u = sb_moving_u_at(i);
+    vec4 v = sb_moving_v_at(i);
+    float angle = (u.w * u_time) + v.w;
+    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+}
+
+int sb_moving_mat_at(int i)
+{
+    if (i == 0)
+    {
+        return 8;
+    }
+    return 6;
+}
+
+vec4 sb_plane_at(int i)
+{
+    return vec4(0.0, 1.0, 0.0, -4.5);
+}
+
+float sb_hit_plane(Ray ray, vec4 plane, float t_min)
+{
+    float denom = dot(plane.xyz, ray.dir);
+    float t = 1e+30;
+    if (abs(denom) > 1e-12)
+    {
+        float tp = (plane.w - dot(plane.xyz, ray.origin)) / denom;
+        t = (tp > t_min) ? tp : 1e+30;
+    }
+    return t;
+}
+
+vec4 sb_plane_u_at(int i)
+{
+    return vec4(0.0, 0.0, 0.25, 3.0);
+}
+
+vec4 sb_plane_v_at(int i)
+{
+    return vec4(0.25, 0.0, 0.0, 0.0);
+}
+
+int sb_plane_mat_at(int i)
+{
+    return 1;
+}
+
+vec3 sb_disc_n_at(int i)
+{
+    return vec3(0.0, 1.0, 0.0);
+}
+
+vec4 sb_disc_at(int i)
+{
+    return vec4(0.0, -3.0, -12.0, 9.0);
+}
+
+float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
+{
+    float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
+    if (t < 1e+30)
+    {
+        vec3 q = (ray.origin - centre_radius.xyz) + (ray.dir * t);
+        t = (dot(q, q) <= (centre_radius.w * centre_radius.w)) ? t : 1e+30;
+    }
+    return t;
+}
+
+int sb_disc_mat_at(int i)
+{
+    return 3;
+}
+
+mat3 sb_tri_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
+            }
+            if (i == 1)
+            {
+                return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
+            }
+            return mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0));
+        }
+        if (i == 3)
+        {
+            return mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0));
+        }
+        if (i == 4)
+        {
+            return mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0));
+        }
+        if (i == 5)
+        {
+            return mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0));
+        }
+        return mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6));
+    }
+    if (i < 10)
+    {
+        if (i == 7)
+        {
+            return mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6));
+        }
+        if (i == 8)
+        {
+            return mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6));
+        }
+        return mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0));
+    }
+    if (i == 10)
+    {
+        return mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6));
+    }
+    if (i == 11)
+    {
+        return mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0));
+    }
+    if (i == 12)
+    {
+        return mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6));
+    }
+    return mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6));
+}
+
+vec3 sb_permute(vec3 v, int kz)
+{
+    vec3 _2870 = vec3(0.0);
+    if (kz == 0)
+    {
+        _2870 = v.yzx;
+    }
+    else
+    {
+        vec3 _2878 = vec3(0.0);
+        if (kz == 1)
+        {
+            _2878 = v.zxy;
+        }
+        else
+        {
+            _2878 = v;
+        }
+        _2870 = _2878;
+    }
+    return _2870;
+}
+
+float sb_edge(vec2 p, vec2 q)
+{
+    bool _2894 = p.x > q.x;
+    bool _2911 = false;
+    if (!_2894)
+    {
+        bool _2902 = p.x == q.x;
+        bool _2910 = false;
+        if (_2902)
+        {
+            _2910 = p.y > q.y;
+        }
+        else
+        {
+            _2910 = _2902;
+        }
+        _2911 = _2910;
+    }
+    else
+    {
+        _2911 = _2894;
+    }
+    bool swap = _2911;
+    vec2 lo = swap ? q : p;
+    vec2 hi = swap ? p : q;
+    float e = (lo.x * hi.y) - (lo.y * hi.x);
+    float _2938 = 0.0;
+    if (swap)
+    {
+        _2938 = -e;
+    }
+    else
+    {
+        _2938 = e;
+    }
+    return _2938;
+}
+
+float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
+{
+    vec3 ad = abs(ray.dir);
+    int _2958 = 0;
+    if (ad.x > ad.y)
+    {
+        _2958 = (ad.x > ad.z) ? 0 : 2;
+    }
+    else
+    {
+        _2958 = (ad.y > ad.z) ? 1 : 2;
+    }
+    int kz = _2958;
+    vec3 d = sb_permute(ray.dir, kz);
+    vec3 a = sb_permute(v0 - ray.origin, kz);
+    vec3 b = a + sb_permute(e1, kz);
+    vec3 c = a + sb_permute(e2, kz);
+    if (d.z < 0.0)
+    {
+        d = d.yxz;
+        a = a.yxz;
+        b = b.yxz;
+        c = c.yxz;
+    }
+    float sx = d.x / d.z;
+    float sy = d.y / d.z;
+    float sz = 1.0 / d.z;
+    vec2 a2 = a.xy - (vec2(sx, sy) * a.z);
+    vec2 b2 = b.xy - (vec2(sx, sy) * b.z);
+    vec2 c2 = c.xy - (vec2(sx, sy) * c.z);
+    float u = sb_edge(c2, b2);
+    float v = sb_edge(a2, c2);
+    float w = sb_edge(b2, a2);
+    float t = 1e+30;
+    bool _3093 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3104 = false;
+    if (_3093)
+    {
+        _3104 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+    }
+    else
+    {
+        _3104 = _3093;
+    }
+    bool outside = _3104;
+    float det = (u + v) + w;
+    if ((!outside) && (det != 0.0))
+    {
+        float tt = ((((u * a.z) + (v * b.z)) + (w * c.z)) * sz) / det;
+        t = (tt > t_min) ? tt : 1e+30;
+    }
+    return t;
+}
+
+int sb_tri_mat_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return 7;
+            }
+            if (i == 1)
+            {
+                return 7;
+            }
+            return 4;
+        }
+        if (i == 3)
+        {
+            return 4;
+        }
+        if (i == 4)
+        {
+            return 4;
+        }
+        if (i == 5)
+        {
+            return 4;
+        }
+        return 4;
+    }
+    if (i < 10)
+    {
+        if (i == 7)
+        {
+            return 4;
+        }
+        if (i == 8)
+        {
+            return 4;
+        }
+        return 4;
+    }
+    if (i == 10)
+    {
+        return 4;
+    }
+    if (i == 11)
+    {
+        return 4;
+    }
+    if (i == 12)
+    {
+        return 4;
+    }
+    return 4;
+}
+
+vec3 sb_torus_centre_at(int i)
+{
+    return vec3(-6.5, -1.4, -13.0);
+}
+
+mat3 sb_torus_frame_at(int i)
+{
+    return mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
+}
+
+vec2 sb_torus_radii_at(int i)
+{
+    return vec2(0.8, 0.28);
+}
+
+vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
+{
+    float po = 1.0;
+    float big_r2 = big_r * big_r;
+    float small_r2 = small_r * small_r;
+    float m = dot(ro, ro);
+    float n = dot(ro, rd);
+    float k = ((m - small_r2) - big_r2) * 0.5;
+    float k3 = n;
+    float k2 = ((n * n) + ((big_r2 * rd.z) * rd.z)) + k;
+    float k1 = (k * n) + ((big_r2 * ro.z) * rd.z);
+    float k0 = ((k * k) + ((big_r2 * ro.z) * ro.z)) - (big_r2 * small_r2);
+    if (abs((k3 * ((k3 * k3) - k2)) + k1) < 0.01)
+    {
+        po = -1.0;
+        float tmp = k1;
+        k1 = k3;
+        k3 = tmp;
+        k0 = 1.0 / k0;
+        k1 *= k0;
+        k2 *= k0;
+        k3 *= k0;
+    }
+    float c2 = ((2.0 * k2) - ((3.0 * k3) * k3)) / 3.0;
+    float c1 = 2.0 * ((k3 * ((k3 * k3) - k2)) + k1);
+    float c0 = ((k3 * ((k3 * ((((-3.0) * k3) * k3) + (4.0 * k2))) - (8.0 * k1))) + (4.0 * k0)) / 3.0;
+    float qq = (c2 * c2) + c0;
+    float rr = (((3.0 * c0) * c2) - ((c2 * c2) * c2)) - (c1 * c1);
+    float h = (rr * rr) - ((qq * qq) * qq);
+    float z = 0.0;
+    if (h < 0.0)
+    {
+        float sq = sqrt(qq);
+        z = (2.0 * sq) * cos(acos(clamp(rr / (sq * qq), -1.0, 1.0)) / 3.0);
+    }
+    else
+    {
+        float sq_1 = pow(sqrt(h) + abs(rr), 0.33333334);
+        z = ((rr >= 0.0) ? 1.0 : (-1.0)) * abs(sq_1 + (qq / sq_1));
+    }
+    z = c2 - z;
+    float d1 = z - (3.0 * c2);
+    float d2 = (z * z) - (3.0 * c0);
+    vec4 roots = vec4(1e+30);
+    bool valid = true;
+    if (abs(d1) < 0.0001)
+    {
+        valid = d2 >= 0.0;
+        d2 = sqrt(max(d2, 0.0));
+    }
+    else
+    {
+        valid = d1 >= 0.0;
+        d1 = sqrt(max(d1, 0.0) * 0.5);
+        float _2445 = 0.0;
+        if (d1 != 0.0)
+        {
+            _2445 = c1 / d1;
+        }
+        else
+        {
+            _2445 = 0.0;
+        }
+        d2 = _2445;
+    }
+    if (valid)
+    {
+        float h1 = ((d1 * d1) - z) + d2;
+        if (h1 > 0.0)
+        {
+            h1 = sqrt(h1);
+            vec2 _2482 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2482.x;
+            roots.y = _2482.y;
+        }
+        float h2 = ((d1 * d1) - z) - d2;
+        if (h2 > 0.0)
+        {
+            h2 = sqrt(h2);
+            vec2 _2511 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2511.x;
+            roots.w = _2511.y;
+        }
+        if (po < 0.0)
+        {
+            float _2524 = 0.0;
+            if (roots.x < 1e+30)
+            {
+                _2524 = 2.0 / roots.x;
+            }
+            else
+            {
+                _2524 = 1e+30;
+            }
+            float _2535 = 0.0;
+            if (roots.y < 1e+30)
+            {
+                _2535 = 2.0 / roots.y;
+            }
+            else
+            {
+                _2535 = 1e+30;
+            }
+            float _2546 = 0.0;
+            if (roots.z < 1e+30)
+            {
+                _2546 = 2.0 / roots.z;
+            }
+            else
+            {
+                _2546 = 1e+30;
+            }
+            float _2557 = 0.0;
+            if (roots.w < 1e+30)
+            {
+                _2557 = 2.0 / roots.w;
+            }
+            else
+            {
+                _2557 = 1e+30;
+            }
+            roots = vec4(_2524, _2535, _2546, _2557);
+        }
+    }
+    return roots;
+}
+
+float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
+{
+    vec3 p = ro + (rd * t);
+    float big_r2 = big_r * big_r;
+    float k = (dot(p, p) + big_r2) - (small_r * small_r);
+    float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
+    float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
+    float _3197 = 0.0;
+    if (df != 0.0)
+    {
+        _3197 = f / df;
+    }
+    else
+    {
+        _3197 = 0.0;
+    }
+    float dt = _3197;
+    float _3210 = 0.0;
+    if (abs(dt) < (0.1 * small_r))
+    {
+        _3210 = t - dt;
+    }
+    else
+    {
+        _3210 = t;
+    }
+    return _3210;
+}
+
+float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
+{
+    float tr = t;
+    if (t < 1e+30)
+    {
+        tr = sb_torus_newton(ro, rd, big_r, small_r, t);
+        tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
+    }
+    float _3252 = 0.0;
+    if (tr > t_min)
+    {
+        _3252 = min(best, tr);
+    }
+    else
+    {
+        _3252 = best;
+    }
+    return _3252;
+}
+
+float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
+{
+    vec3 f = ray.origin - centre;
+    float bound = big_r + (2.0 * small_r);
+    float b = dot(f, ray.dir);
+    vec3 perp = f - (ray.dir * b);
+    float disc = (bound * bound) - dot(perp, perp);
+    float t = 1e+30;
+    if (disc > 0.0)
+    {
+        float sq = sqrt(disc);
+        float shift = (-b) - sq;
+        vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+        vec3 rd = ray.dir * frame;
+        vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
+        float tl_min = t_min - shift;
+        float tl = sb_torus_take(1e+30, ro, rd, big_r, small_r, roots.x, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
+        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
+        float _3402 = 0.0;
+        if (tl < 1e+30)
+        {
+            _3402 = tl + shift;
+        }
+        else
+        {
+            _3402 = 1e+30;
+        }
+        t = _3402;
+    }
+    return t;
+}
+
+vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r)
+{
+    vec3 p = (p_world - centre) * frame;
+    vec3 n = p * (vec3(dot(p, p) - (small_r * small_r)) - (vec3(1.0, 1.0, -1.0) * (big_r * big_r)));
+    return normalize(frame * n);
+}
+
+int sb_torus_mat_at(int i)
+{
+    return 9;
+}
+
+vec2 sb_direction_uv(vec3 d)
+{
+    return vec2(0.5 + (atan(d.z, d.x) / 6.2831855), acos(clamp(d.y, -1.0, 1.0)) / 3.1415927);
+}
+
+vec3 sb_sphere_tangent(vec3 n)
+{
+    vec3 t = vec3(-n.z, 0.0, n.x);
+    float len2 = dot(t, t);
+    vec3 _3569 = vec3(0.0);
+    if (len2 > 1e-12)
+    {
+        _3569 = t * inversesqrt(len2);
+    }
+    else
+    {
+        _3569 = vec3(1.0, 0.0, 0.0);
+    }
+    return _3569;
+}
+
+void sb_finish_hit(inout Hit hit)
+{
+    if (all(equal(hit.tangent, vec3(0.0))))
+    {
+        hit.uv = sb_direction_uv(hit.normal);
+        hit.tangent = sb_sphere_tangent(hit.normal);
+    }
+}
+
+Hit sb_find_closest(Ray ray)
+{
+    Hit hit = sb_no_hit();
+    float t_min = 0.0;
+    vec3 ao = abs(ray.origin);
+    float origin_scale = max(ao.x, max(ao.y, ao.z));
+    int sphere_hit = -1;
+    for (int g = 0; g < 27; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            float t = sb_hit_sphere(ray, group[k], t_min);
+            if (sb_nearer(t, hit.t, origin_scale))
+            {
+                sb_record_sphere(hit, ray, t, group[k], 0);
+                sphere_hit = (4 * g) + k;
+            }
+        }
+    }
+    if (sphere_hit >= 0)
+    {
+        hit.material = sb_sphere_mat_at(sphere_hit);
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        vec4 sphere = sb_moving_sphere(i);
+        float t_1 = sb_hit_sphere(ray, sphere, t_min);
+        if (sb_nearer(t_1, hit.t, origin_scale))
+        {
+            sb_record_sphere(hit, ray, t_1, sphere, sb_moving_mat_at(i));
+        }
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        vec4 plane = sb_plane_at(i_1);
+        float t_2 = sb_hit_plane(ray, plane, t_min);
+        if (sb_nearer(t_2, hit.t, origin_scale))
+        {
+            vec3 p = ray.origin + (ray.dir * t_2);
+            vec4 pu = sb_plane_u_at(i_1);
+            vec4 pv = sb_plane_v_at(i_1);
+            vec2 uv = vec2(dot(p, pu.xyz) + pu.w, dot(p, pv.xyz) + pv.w);
+            sb_record(hit, t_2, plane.xyz, sb_plane_mat_at(i_1), uv, normalize(pu.xyz));
+        }
+    }
+    for (int i_2 = 0; i_2 < 1; i_2++)
+    {
+        vec3 n = sb_disc_n_at(i_2);
+        float t_3 = sb_hit_disc(ray, sb_disc_at(i_2), n, t_min);
+        if (sb_nearer(t_3, hit.t, origin_scale))
+        {
+            sb_record(hit, t_3, n, sb_disc_mat_at(i_2), vec2(0.0), vec3(1.0, 0.0, 0.0));
+        }
+    }
+    int tri_hit = -1;
+    for (int i_3 = 0; i_3 < 14; i_3++)
+    {
+        mat3 tri = sb_tri_at(i_3);
+        float t_4 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
+        if (sb_nearer(t_4, hit.t, origin_scale))
+        {
+            sb_record(hit, t_4, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+            tri_hit = i_3;
+        }
+    }
+    if (tri_hit >= 0)
+    {
+        hit.material = sb_tri_mat_at(tri_hit);
+    }
+    for (int i_4 = 0; i_4 < 1; i_4++)
+    {
+        vec3 centre = sb_torus_centre_at(i_4);
+        mat3 frame = sb_torus_frame_at(i_4);
+        vec2 radii = sb_torus_radii_at(i_4);
+        float t_5 = sb_hit_torus(ray, centre, frame, radii.x, radii.y, t_min);
+        if (sb_nearer(t_5, hit.t, origin_scale))
+        {
+            vec3 n_1 = sb_torus_normal(ray.origin + (ray.dir * t_5), centre, frame, radii.x, radii.y);
+            sb_record(hit, t_5, n_1, sb_torus_mat_at(i_4), vec2(0.0), vec3(1.0, 0.0, 0.0));
+            hit.scale = radii.x + radii.y;
+        }
+    }
+    sb_finish_hit(hit);
+    return hit;
+}
+
+bool sb_on(int live)
+{
+    return live != 0;
+}
+
+vec4 sb_glow_sphere_at(int i)
+{
+    return vec4(-30.0, 22.0, -72.0, 5.0);
+}
+
+vec4 sb_glow_color_at(int i)
+{
+    return vec4(1.0, 0.65, 0.25, 14.0);
+}
+
+vec3 sb_glow(Ray ray, float hit_t)
+{
+    vec3 glow = vec3(0.0);
+    for (int i = 0; i < 1; i++)
+    {
+        vec4 sphere = sb_glow_sphere_at(i);
+        vec4 color = sb_glow_color_at(i);
+        vec3 to_centre = sphere.xyz - ray.origin;
+        float t_close = dot(to_centre, ray.dir);
+        bool _4509 = t_close > 0.0;
+        bool _4518 = false;
+        if (_4509)
+        {
+            _4518 = t_close < (hit_t + sphere.w);
+        }
+        else
+        {
+            _4518 = _4509;
+        }
+        if (_4518)
+        {
+            vec3 perp = to_centre - (ray.dir * t_close);
+            float d = max(length(perp) - sphere.w, 0.0);
+            float x = clamp(1.0 - (d / color.w), 0.0, 1.0);
+            glow += (color.xyz * ((x * x) * x));
+        }
+    }
+    return glow;
+}
+
+vec3 sb_sample_sky(vec2 uv)
+{
+    return texture2D(t_sky, uv).xyz;
+}
+
+vec3 sb_background(vec3 dir)
+{
+    return sb_sample_sky(sb_direction_uv(dir));
+}
+
+vec4 sb_mat_albedo_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return vec4(0.15, 0.3, 0.85, 0.0);
+            }
+            if (i == 1)
+            {
+                return vec4(1.0, 1.0, 1.0, 0.0);
+            }
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.5, 0.55, 0.6, 0.0);
+        }
+        if (i == 4)
+        {
+            return vec4(0.96, 0.98, 1.0, 2.0);
+        }
+        if (i == 5)
+        {
+            return vec4(1.0, 1.0, 1.0, 3.0);
+        }
+        return vec4(0.15, 0.7, 0.2, 0.0);
+    }
+    if (i < 11)
+    {
+        if (i == 7)
+        {
+            return vec4(0.9, 0.9, 0.92, 1.0);
+        }
+        if (i == 8)
+        {
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 9)
+        {
+            return vec4(0.95, 0.45, 0.1, 0.0);
+        }
+        return vec4(0.55, 0.2, 0.75, 0.0);
+    }
+    if (i == 11)
+    {
+        return vec4(0.85, 0.15, 0.12, 0.0);
+    }
+    if (i == 12)
+    {
+        return vec4(1.0, 0.92, 0.65, 4.0);
+    }
+    if (i == 13)
+    {
+        return vec4(0.9, 0.9, 0.9, 0.0);
+    }
+    return vec4(0.9, 0.8, 0.2, 0.0);
+}
+
+vec4 sb_mat_spec_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return vec4(0.5, 30.0, 1.5, 0.0);
+            }
+            if (i == 1)
+            {
+                return vec4(0.1, 30.0, 1.5, 0.0);
+            }
+            return vec4(0.25, 40.0, 1.5, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.1, 30.0, 1.5, 0.0);
+        }
+        if (i == 4)
+        {
+            return vec4(0.9, 80.0, 1.5, 0.0);
+        }
+        if (i == 5)
+        {
+            return vec4(0.8, 60.0, 1.5, 0.0);
+        }
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i < 11)
+    {
+        if (i == 7)
+        {
+            return vec4(0.6, 30.0, 1.5, 0.0);
+        }
+        if (i == 8)
+        {
+            return vec4(0.05, 30.0, 1.5, 0.0);
+        }
+        if (i == 9)
+        {
+            return vec4(0.6, 50.0, 1.5, 0.0);
+        }
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 11)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 12)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 13)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    return vec4(0.5, 30.0, 1.5, 0.0);
+}
+
+vec4 sb_mat_n_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            if (i == 1)
+            {
+                return vec4(1.0, 1.0, 1.0, 0.0);
+            }
+            return vec4(1.0);
+        }
+        if (i == 3)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 4)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 5)
+        {
+            return vec4(0.143, 0.374, 1.442, -1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i < 11)
+    {
+        if (i == 7)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 8)
+        {
+            return vec4(1.0, 1.0, 1.0, 3.0);
+        }
+        if (i == 9)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 11)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 12)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 13)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    return vec4(1.0, 1.0, 1.0, -1.0);
+}
+
+vec4 sb_mat_k_at(int i)
+{
+    if (i < 7)
+    {
+        if (i < 3)
+        {
+            if (i == 0)
+            {
+                return vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            if (i == 1)
+            {
+                return vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            return vec4(0.0, 0.0, 0.0, 2.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 4)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 5)
+        {
+            return vec4(3.983, 2.385, 1.603, -1.0);
+        }
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i < 11)
+    {
+        if (i == 7)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 8)
+        {
+            return vec4(0.0, 0.0, 0.0, 4.0);
+        }
+        if (i == 9)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 11)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 12)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 13)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    return vec4(0.0, 0.0, 0.0, -1.0);
+}
+
+Material sb_material(int id)
+{
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
+    if ((id >= 0) && (id < 15))
+    {
+        vec4 albedo = sb_mat_albedo_at(id);
+        vec4 spec = sb_mat_spec_at(id);
+        vec4 n = sb_mat_n_at(id);
+        vec4 k = sb_mat_k_at(id);
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+    }
+    return m;
+}
+
+vec3 sb_sample_texture(int slot, vec2 uv)
+{
+    vec3 c = vec3(1.0);
+    if (slot == 0)
+    {
+        c = texture2D(t_checker, uv).xyz;
+    }
+    if (slot == 1)
+    {
+        c = texture2D(t_earth, uv).xyz;
+    }
+    if (slot == 2)
+    {
+        c = texture2D(t_earth_normal, uv).xyz;
+    }
+    if (slot == 3)
+    {
+        c = texture2D(t_moon, uv).xyz;
+    }
+    if (slot == 4)
+    {
+        c = texture2D(t_moon_normal, uv).xyz;
+    }
+    return c;
+}
+
+vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
+{
+    vec3 m = normalize((encoded * 2.0) - vec3(1.0));
+    vec3 t = normalize(tangent - (n * dot(n, tangent)));
+    vec3 b = cross(t, n);
+    return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
+}
+
+vec3 sb_light_pos(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(10.0, 12.0, -2.0);
+    }
+    if (i == 1)
+    {
+        v = vec3(-10.0, 9.0, -6.0);
+    }
+    if (i == 2)
+    {
+        v = vec3(-30.0, 22.0, -72.0);
+    }
+    return v;
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+}
+
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_occluded(Ray ray, float max_t)
+{
+    bool blocked = false;
+    for (int g = 0; g < 27; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            if (((4 * g) + k) < 107)
+            {
+                bool _4202 = false;
+                if (!blocked)
+                {
+                    _4202 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                }
+                else
+                {
+                    _4202 = blocked;
+                }
+                blocked = _4202;
+            }
+        }
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        bool _4229 = false;
+        if (!blocked)
+        {
+            int param_4 = i;
+            Ray param_5 = ray;
+            vec4 param_6 = sb_moving_sphere(param_4);
+            float param_7 = 0.0;
+            _4229 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+        }
+        else
+        {
+            _4229 = blocked;
+        }
+        blocked = _4229;
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        bool _4254 = false;
+        if (!blocked)
+        {
+            int param_8 = i_1;
+            Ray param_9 = ray;
+            vec4 param_10 = sb_plane_at(param_8);
+            float param_11 = 0.0;
+            _4254 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+        }
+        else
+        {
+            _4254 = blocked;
+        }
+        blocked = _4254;
+    }
+    for (int i_2 = 0; i_2 < 1; i_2++)
+    {
+        bool _4283 = false;
+        if (!blocked)
+        {
+            int param_12 = i_2;
+            int param_13 = i_2;
+            Ray param_14 = ray;
+            vec4 param_15 = sb_disc_at(param_12);
+            vec3 param_16 = sb_disc_n_at(param_13);
+            float param_17 = 0.0;
+            _4283 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+        }
+        else
+        {
+            _4283 = blocked;
+        }
+        blocked = _4283;
+    }
+    for (int i_3 = 0; i_3 < 14; i_3++)
+    {
+        mat3 tri = sb_tri_at(i_3);
+        bool _4317 = false;
+        if (!blocked)
+        {
+            _4317 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+        }
+        else
+        {
+            _4317 = blocked;
+        }
+        blocked = _4317;
+    }
+    for (int i_4 = 0; i_4 < 1; i_4++)
+    {
+        vec2 radii = sb_torus_radii_at(i_4);
+        bool _4356 = false;
+        if (!blocked)
+        {
+            int param_25 = i_4;
+            int param_26 = i_4;
+            Ray param_27 = ray;
+            vec3 param_28 = sb_torus_centre_at(param_25);
+            mat3 param_29 = sb_torus_frame_at(param_26);
+            float param_30 = radii.x;
+            float param_31 = radii.y;
+            float param_32 = 0.0;
+            _4356 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+        }
+        else
+        {
+            _4356 = blocked;
+        }
+        blocked = _4356;
+    }
+    return blocked;
+}
+
+vec3 sb_light_color(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(0.75);
+    }
+    if (i == 1)
+    {
+        v = vec3(0.35, 0.3, 0.25);
+    }
+    if (i == 2)
+    {
+        v = vec3(0.45, 0.4, 0.3);
+    }
+    return v;
+}
+
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+{
+    if (m.kind == 4.0)
+    {
+        return albedo;
+    }
+    bvec3 _4381 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4381.x ? albedo.x : vec3(0.0).x, _4381.y ? albedo.y : vec3(0.0).y, _4381.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i = 0; i < 3; i++)
+    {
+        vec3 to_light = sb_light_pos(i) - p;
+        float dist = length(to_light);
+        vec3 l = to_light / vec3(dist);
+        float ndl = dot(n, l);
+        if (ndl > 0.0)
+        {
+            float visible = 1.0;
+            bool _4422 = sb_on(cfg_shadows);
+            bool _4441 = false;
+            if (_4422)
+            {
+                _4441 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+            }
+            else
+            {
+                _4441 = _4422;
+            }
+            if (_4441)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - ray.dir);
+            float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+        }
+    }
+    return color;
+}
+
+vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
+{
+    float m = clamp(1.0 - cos_theta, 0.0, 1.0);
+    float m2 = m * m;
+    return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
+{
+    float c = clamp(cos_theta, 0.0, 1.0);
+    float c2 = c * c;
+    vec3 nk2 = (n * n) + (k * k);
+    vec3 two_nc = (n * 2.0) * c;
+    vec3 rs = ((nk2 - two_nc) + vec3(c2)) / ((nk2 + two_nc) + vec3(c2));
+    vec3 rp = (((nk2 * c2) - two_nc) + vec3(1.0)) / (((nk2 * c2) + two_nc) + vec3(1.0));
+    return (rs + rp) * 0.5;
+}
+
+vec3 sb_trace(Ray primary)
+{
+    vec3 color = vec3(0.0);
+    Ray ray = primary;
+    vec3 coeff = vec3(1.0);
+    int level = 1;
+    Pending stack[8];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    for (int i = 0; i < 8; i++)
+    {
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+    }
+    int stack_size = 0;
+    vec3 _4651 = vec3(0.0);
+    float _4761 = 0.0;
+    float _4793 = 0.0;
+    for (int _step = 0; _step < 255; _step++)
+    {
+        bool alive = false;
+        Hit hit = sb_find_closest(ray);
+        if (sb_on(cfg_glow))
+        {
+            color += (coeff * sb_glow(ray, hit.t));
+        }
+        if (hit.material < 0)
+        {
+            color += (coeff * sb_background(ray.dir));
+        }
+        else
+        {
+            Material m = sb_material(hit.material);
+            vec3 p = ray.origin + (ray.dir * hit.t);
+            bool entering = dot(ray.dir, hit.normal) < 0.0;
+            if (entering)
+            {
+                _4651 = hit.normal;
+            }
+            else
+            {
+                _4651 = -hit.normal;
+            }
+            vec3 n = _4651;
+            vec3 albedo = m.albedo;
+            if (m._texture >= 0)
+            {
+                albedo *= sb_sample_texture(m._texture, hit.uv);
+            }
+            bool _4681 = sb_on(cfg_normal_maps);
+            bool _4687 = false;
+            if (_4681)
+            {
+                _4687 = m.normal_map >= 0;
+            }
+            else
+            {
+                _4687 = _4681;
+            }
+            if (_4687)
+            {
+                n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
+            }
+            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
+            bool _4732 = level < cfg_depth;
+            bool _4738 = false;
+            if (_4732)
+            {
+                _4738 = m.kind != 0.0;
+            }
+            else
+            {
+                _4738 = _4732;
+            }
+            bool _4744 = false;
+            if (_4738)
+            {
+                _4744 = m.kind != 4.0;
+            }
+            else
+            {
+                _4744 = _4738;
+            }
+            if (_4744)
+            {
+                alive = true;
+                level++;
+                vec3 reflected = reflect(ray.dir, n);
+                if (m.kind == 2.0)
+                {
+                    if (entering)
+                    {
+                        _4761 = 1.0 / m.ior;
+                    }
+                    else
+                    {
+                        _4761 = m.ior;
+                    }
+                    float eta = _4761;
+                    vec3 refracted = refract(ray.dir, n, eta);
+                    if (dot(refracted, refracted) > 0.0)
+                    {
+                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        if (entering)
+                        {
+                            _4793 = cos_i;
+                        }
+                        else
+                        {
+                            _4793 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                        }
+                        vec3 fresnel = sb_fresnel_schlick(_4793, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
+                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        {
+                            if (i_1 == stack_size)
+                            {
+                                stack[i_1] = next;
+                            }
+                        }
+                        stack_size++;
+                        coeff *= fresnel;
+                    }
+                }
+                if (m.kind == 1.0)
+                {
+                    coeff *= sb_fresnel_schlick(cos_i, albedo);
+                }
+                if (m.kind == 3.0)
+                {
+                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                }
+                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+            }
+        }
+        if (!alive)
+        {
+            if (stack_size == 0)
+            {
+                break;
+            }
+            stack_size--;
+            for (int i_2 = 0; i_2 < 8; i_2++)
+            {
+                if (i_2 == stack_size)
+                {
+                    ray = stack[i_2].ray;
+                    coeff = stack[i_2].coeff;
+                    level = stack[i_2].level;
+                }
+            }
+        }
+    }
+    return color;
+}
+
+vec3 sb_apply_color_mode(vec3 c)
+{
+    vec3 r = c;
+    if (cfg_color_mode == 1)
+    {
+        r = c.zxz;
+    }
+    if (cfg_color_mode == 2)
+    {
+        r = c.zxx;
+    }
+    if (cfg_color_mode == 3)
+    {
+        r = c.xzz;
+    }
+    if (cfg_color_mode == 4)
+    {
+        r = c.yyx;
+    }
+    return r;
+}
+
 void main()
 {
-    vec3 _22903 = vec3(0.0);
-    vec3 _22730 = vec3(0.0);
-    vec3 _22557 = vec3(0.0, 0.0, 1.0);
-    vec3 _22212 = vec3(0.0);
-    vec3 _22040 = vec3(0.0);
-    vec3 _21868 = vec3(0.0, 0.0, 1.0);
-    vec3 _21525 = vec3(0.0);
-    vec3 _21354 = vec3(0.0);
-    vec3 _21183 = vec3(0.0, 0.0, 1.0);
-    vec3 _20842 = vec3(0.0);
-    vec3 _20672 = vec3(0.0);
-    vec3 _20502 = vec3(0.0, 0.0, 1.0);
-    vec3 _20163 = vec3(0.0);
-    vec3 _19994 = vec3(0.0);
-    vec3 _19825 = vec3(0.0, 0.0, 1.0);
-    vec3 _19488 = vec3(0.0);
-    vec3 _19320 = vec3(0.0);
-    vec3 _19152 = vec3(0.0, 0.0, 1.0);
-    vec3 _18817 = vec3(0.0);
-    vec3 _18650 = vec3(0.0);
-    vec3 _18483 = vec3(0.0, 0.0, 1.0);
-    vec3 _18150 = vec3(0.0);
-    vec3 _17984 = vec3(0.0);
-    vec3 _17818 = vec3(0.0, 0.0, 1.0);
-    vec3 _13311 = vec3(0.0);
-    vec3 _13270 = vec3(1.0);
-    vec3 _13187 = u_eye;
-    vec3 _13185 = normalize(v_ray);
-    vec4 _5436 = vec4(0.0);
-    vec4 _9807 = vec4(0.0);
-    vec3 _14899 = vec3(0.0);
-    vec3 _14900 = vec3(0.0);
-    vec3 _15589 = vec3(0.0);
-    vec3 _15594 = vec3(0.0);
-    vec3 _15660 = vec3(0.0);
-    int _16282 = 0;
-    int _16382 = 0;
-    vec3 _17807 = vec3(0.0);
-    vec3 _17973 = vec3(0.0);
-    vec3 _18139 = vec3(0.0);
-    int _18305 = 0;
-    vec3 _18472 = vec3(0.0);
-    vec3 _18639 = vec3(0.0);
-    vec3 _18806 = vec3(0.0);
-    int _18973 = 0;
-    vec3 _19141 = vec3(0.0);
-    vec3 _19309 = vec3(0.0);
-    vec3 _19477 = vec3(0.0);
-    int _19645 = 0;
-    vec3 _19814 = vec3(0.0);
-    vec3 _19983 = vec3(0.0);
-    vec3 _20152 = vec3(0.0);
-    int _20321 = 0;
-    vec3 _20491 = vec3(0.0);
-    vec3 _20661 = vec3(0.0);
-    vec3 _20831 = vec3(0.0);
-    int _21001 = 0;
-    vec3 _21172 = vec3(0.0);
-    vec3 _21343 = vec3(0.0);
-    vec3 _21514 = vec3(0.0);
-    int _21685 = 0;
-    vec3 _21857 = vec3(0.0);
-    vec3 _22029 = vec3(0.0);
-    vec3 _22201 = vec3(0.0);
-    int _22373 = 0;
-    vec3 _22546 = vec3(0.0);
-    vec3 _22719 = vec3(0.0);
-    vec3 _22892 = vec3(0.0);
-    int _23065 = 0;
-    int _13996 = 1, _14462 = 0, _18316 = 0, _18984 = 0, _19656 = 0, _20332 = 0, _21012 = 0, _21696 = 0, _22384 = 0, _23076 = 0;
-    for (int _13184 = 0; _13184 < 255; _13184++)
-    {
-        vec3 _5419 = abs(_13187);
-        float _5561 = max(_5419.x, max(_5419.y, _5419.z));
-        float _13254 = 1e+30;
-        vec3 _13244 = vec3(0.0, 1.0, 0.0);
-        int _13236 = -1;
-        vec2 _13226 = vec2(0.0);
-        vec3 _13216 = vec3(1.0, 0.0, 0.0);
-        float _13206 = 0.0;
-        int _13190 = -1;
-        vec3 _17078 = vec3(0.0);
-        int _17079 = 0;
-        vec2 _17080 = vec2(0.0);
-        vec3 _17081 = vec3(0.0);
-        float _17082 = 0.0;
-        float _17083 = 0.0;
-        int _17084 = 0;
-        for (int _13189 = 0; _13189 < 27; _13189++)
-        {
-            mat4 _15527 = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-            for (int spvDummy555 = 0; spvDummy555 < 1; spvDummy555++)
-            {
-                if (_13189 < 13)
-                {
-                    if (_13189 < 6)
-                    {
-                        if (_13189 < 3)
-                        {
-                            if (_13189 == 0)
-                            {
-                                _15527 = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
-                                break;
-                            }
-                            if (_13189 == 1)
-                            {
-                                _15527 = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35));
-                                break;
-                            }
-                            _15527 = mat4(vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55));
-                            break;
-                        }
-                        if (_13189 == 3)
-                        {
-                            _15527 = mat4(vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5));
-                            break;
-                        }
-                        if (_13189 == 4)
-                        {
-                            _15527 = mat4(vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45));
-                            break;
-                        }
-                        _15527 = mat4(vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4));
-                        break;
-                    }
-                    if (_13189 < 9)
-                    {
-                        if (_13189 == 6)
-                        {
-                            _15527 = mat4(vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35));
-                            break;
-                        }
-                        if (_13189 == 7)
-                        {
-                            _15527 = mat4(vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55));
-                            break;
-                        }
-                        _15527 = mat4(vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5));
-                        break;
-                    }
-                    if (_13189 == 9)
-                    {
-                        _15527 = mat4(vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45));
-                        break;
-                    }
-                    if (_13189 == 10)
-                    {
-                        _15527 = mat4(vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4));
-                        break;
-                    }
-                    if (_13189 == 11)
-                    {
-                        _15527 = mat4(vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35));
-                        break;
-                    }
-                    _15527 = mat4(vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55));
-                    break;
-                }
-                if (_13189 < 20)
-                {
-                    if (_13189 < 16)
-                    {
-                        if (_13189 == 13)
-                        {
-                            _15527 = mat4(vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5));
-                            break;
-                        }
-                        if (_13189 == 14)
-                        {
-                            _15527 = mat4(vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45));
-                            break;
-                        }
-                        _15527 = mat4(vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4));
-                        break;
-                    }
-                    if (_13189 == 16)
-                    {
-                        _15527 = mat4(vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35));
-                        break;
-                    }
-                    if (_13189 == 17)
-                    {
-                        _15527 = mat4(vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55));
-                        break;
-                    }
-                    if (_13189 == 18)
-                    {
-                        _15527 = mat4(vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5));
-                        break;
-                    }
-                    _15527 = mat4(vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45));
-                    break;
-                }
-                if (_13189 < 23)
-                {
-                    if (_13189 == 20)
-                    {
-                        _15527 = mat4(vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4));
-                        break;
-                    }
-                    if (_13189 == 21)
-                    {
-                        _15527 = mat4(vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35));
-                        break;
-                    }
-                    _15527 = mat4(vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55));
-                    break;
-                }
-                if (_13189 == 23)
-                {
-                    _15527 = mat4(vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5));
-                    break;
-                }
-                if (_13189 == 24)
-                {
-                    _15527 = mat4(vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45));
-                    break;
-                }
-                if (_13189 == 25)
-                {
-                    _15527 = mat4(vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4));
-                    break;
-                }
-                _15527 = mat4(vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-                break;
-            }
-            mat4 _5423 = _15527;
-            vec4 _5428 = _5423[0];
-            vec3 _5974 = _13187 - _5423[0].xyz;
-            float _5979 = -dot(_5974, _13185);
-            float _6003 = abs(_5979);
-            float _15532 = 0.0;
-            if (_6003 < 2048.0)
-            {
-                _15532 = 1.0;
-            }
-            else
-            {
-                float _15531 = 0.0;
-                if (_6003 < 32768.0)
-                {
-                    _15531 = 16.0;
-                }
-                else
-                {
-                    _15531 = (_6003 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _15532 = _15531;
-            }
-            float _6024 = floor(_5979 / _15532) * _15532;
-            vec3 _6028 = floor(_13185 * 4096.0) * 0.00024414062;
-            vec3 _6045 = (_5974 + (_6028 * _6024)) + (((_13185 - _6028) * _6024) + (_13185 * (_5979 - _6024)));
-            float _5989 = _5428.w * _5428.w;
-            float _6062 = _5989 - dot(_6045, _6045);
-            float _15535 = 0.0;
-            if (_6062 >= 0.0)
-            {
-                float _6078 = _5979 + (((_5979 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_6062));
-                float _15533 = 0.0;
-                if (_6078 != 0.0)
-                {
-                    _15533 = (dot(_5974, _5974) - _5989) / _6078;
-                }
-                else
-                {
-                    _15533 = 0.0;
-                }
-                float _6091 = min(_15533, _6078);
-                float _6094 = max(_15533, _6078);
-                float _15534 = 0.0;
-                if (_6091 > 0.0)
-                {
-                    _15534 = _6091;
-                }
-                else
-                {
-                    _15534 = (_6094 > 0.0) ? _6094 : 1e+30;
-                }
-                _15535 = _15534;
-            }
-            else
-            {
-                _15535 = 1e+30;
-            }
-            int _15601 = 0;
-            float _16658 = 0.0;
-            float _16659 = 0.0;
-            vec3 _16660 = vec3(0.0);
-            vec2 _16661 = vec2(0.0);
-            int _16662 = 0;
-            vec3 _16663 = vec3(0.0);
-            if (_15535 < (_13254 - (3.8146973e-06 * max(_13254, _5561))))
-            {
-                _5436 = _5423[0];
-                _16663 = ((_13187 + (_13185 * _15535)) - _5423[0].xyz) / vec3(_5436.w);
-                _16662 = 0;
-                _16661 = vec2(-1.0);
-                _16660 = vec3(0.0);
-                _16659 = _5436.w;
-                _16658 = _15535;
-                _15601 = 4 * _13189;
-            }
-            else
-            {
-                _16663 = _13244;
-                _16662 = _13236;
-                _16661 = _13226;
-                _16660 = _13216;
-                _16659 = _13206;
-                _16658 = _13254;
-                _15601 = _13190;
-            }
-            _5428 = _5423[1];
-            vec3 _16682 = _13187 - _5423[1].xyz;
-            float _16684 = -dot(_16682, _13185);
-            float _16685 = abs(_16684);
-            float _16697 = 0.0;
-            if (_16685 < 2048.0)
-            {
-                _16697 = 1.0;
-            }
-            else
-            {
-                float _16694 = 0.0;
-                if (_16685 < 32768.0)
-                {
-                    _16694 = 16.0;
-                }
-                else
-                {
-                    _16694 = (_16685 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _16697 = _16694;
-            }
-            float _16699 = floor(_16684 / _16697);
-            float _16700 = _16699 * _16697;
-            vec3 _16703 = floor(_13185 * 4096.0) * 0.00024414062;
-            vec3 _16711 = (_16682 + (_16703 * _16700)) + (((_13185 - _16703) * _16700) + (_13185 * ((-_16699) * _16697 + _16684)));
-            float _16718 = _5428.w * _5428.w + (-dot(_16711, _16711));
-            float _16744 = 0.0;
-            if (_16718 >= 0.0)
-            {
-                float _16727 = ((_16684 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_16718) + _16684;
-                float _16733 = 0.0;
-                if (_16727 != 0.0)
-                {
-                    _16733 = ((-_5428.w) * _5428.w + dot(_16682, _16682)) / _16727;
-                }
-                else
-                {
-                    _16733 = 0.0;
-                }
-                float _16734 = min(_16733, _16727);
-                float _16735 = max(_16733, _16727);
-                float _16742 = 0.0;
-                if (_16734 > 0.0)
-                {
-                    _16742 = _16734;
-                }
-                else
-                {
-                    _16742 = (_16735 > 0.0) ? _16735 : 1e+30;
-                }
-                _16744 = _16742;
-            }
-            else
-            {
-                _16744 = 1e+30;
-            }
-            vec3 _16796 = vec3(0.0);
-            int _16797 = 0;
-            vec2 _16798 = vec2(0.0);
-            vec3 _16799 = vec3(0.0);
-            float _16800 = 0.0;
-            float _16801 = 0.0;
-            int _16802 = 0;
-            if (_16744 < ((-3.8146973e-06) * max(_16658, _5561) + _16658))
-            {
-                _5436 = _5423[1];
-                _16796 = ((_13187 + (_13185 * _16744)) - _5423[1].xyz) / vec3(_5436.w);
-                _16797 = 0;
-                _16798 = vec2(-1.0);
-                _16799 = vec3(0.0);
-                _16800 = _5436.w;
-                _16801 = _16744;
-                _16802 = (4 * _13189) + 1;
-            }
-            else
-            {
-                _16796 = _16663;
-                _16797 = _16662;
-                _16798 = _16661;
-                _16799 = _16660;
-                _16800 = _16659;
-                _16801 = _16658;
-                _16802 = _15601;
-            }
-            _5428 = _5423[2];
-            vec3 _16823 = _13187 - _5423[2].xyz;
-            float _16825 = -dot(_16823, _13185);
-            float _16826 = abs(_16825);
-            float _16838 = 0.0;
-            if (_16826 < 2048.0)
-            {
-                _16838 = 1.0;
-            }
-            else
-            {
-                float _16835 = 0.0;
-                if (_16826 < 32768.0)
-                {
-                    _16835 = 16.0;
-                }
-                else
-                {
-                    _16835 = (_16826 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _16838 = _16835;
-            }
-            float _16840 = floor(_16825 / _16838);
-            float _16841 = _16840 * _16838;
-            vec3 _16844 = floor(_13185 * 4096.0) * 0.00024414062;
-            vec3 _16852 = (_16823 + (_16844 * _16841)) + (((_13185 - _16844) * _16841) + (_13185 * ((-_16840) * _16838 + _16825)));
-            float _16859 = _5428.w * _5428.w + (-dot(_16852, _16852));
-            float _16885 = 0.0;
-            if (_16859 >= 0.0)
-            {
-                float _16868 = ((_16825 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_16859) + _16825;
-                float _16874 = 0.0;
-                if (_16868 != 0.0)
-                {
-                    _16874 = ((-_5428.w) * _5428.w + dot(_16823, _16823)) / _16868;
-                }
-                else
-                {
-                    _16874 = 0.0;
-                }
-                float _16875 = min(_16874, _16868);
-                float _16876 = max(_16874, _16868);
-                float _16883 = 0.0;
-                if (_16875 > 0.0)
-                {
-                    _16883 = _16875;
-                }
-                else
-                {
-                    _16883 = (_16876 > 0.0) ? _16876 : 1e+30;
-                }
-                _16885 = _16883;
-            }
-            else
-            {
-                _16885 = 1e+30;
-            }
-            vec3 _16937 = vec3(0.0);
-            int _16938 = 0;
-            vec2 _16939 = vec2(0.0);
-            vec3 _16940 = vec3(0.0);
-            float _16941 = 0.0;
-            float _16942 = 0.0;
-            int _16943 = 0;
-            if (_16885 < ((-3.8146973e-06) * max(_16801, _5561) + _16801))
-            {
-                _5436 = _5423[2];
-                _16937 = ((_13187 + (_13185 * _16885)) - _5423[2].xyz) / vec3(_5436.w);
-                _16938 = 0;
-                _16939 = vec2(-1.0);
-                _16940 = vec3(0.0);
-                _16941 = _5436.w;
-                _16942 = _16885;
-                _16943 = (4 * _13189) + 2;
-            }
-            else
-            {
-                _16937 = _16796;
-                _16938 = _16797;
-                _16939 = _16798;
-                _16940 = _16799;
-                _16941 = _16800;
-                _16942 = _16801;
-                _16943 = _16802;
-            }
-            _5428 = _5423[3];
-            vec3 _16964 = _13187 - _5423[3].xyz;
-            float _16966 = -dot(_16964, _13185);
-            float _16967 = abs(_16966);
-            float _16979 = 0.0;
-            if (_16967 < 2048.0)
-            {
-                _16979 = 1.0;
-            }
-            else
-            {
-                float _16976 = 0.0;
-                if (_16967 < 32768.0)
-                {
-                    _16976 = 16.0;
-                }
-                else
-                {
-                    _16976 = (_16967 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _16979 = _16976;
-            }
-            float _16981 = floor(_16966 / _16979);
-            float _16982 = _16981 * _16979;
-            vec3 _16985 = floor(_13185 * 4096.0) * 0.00024414062;
-            vec3 _16993 = (_16964 + (_16985 * _16982)) + (((_13185 - _16985) * _16982) + (_13185 * ((-_16981) * _16979 + _16966)));
-            float _17000 = _5428.w * _5428.w + (-dot(_16993, _16993));
-            float _17026 = 0.0;
-            if (_17000 >= 0.0)
-            {
-                float _17009 = ((_16966 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_17000) + _16966;
-                float _17015 = 0.0;
-                if (_17009 != 0.0)
-                {
-                    _17015 = ((-_5428.w) * _5428.w + dot(_16964, _16964)) / _17009;
-                }
-                else
-                {
-                    _17015 = 0.0;
-                }
-                float _17016 = min(_17015, _17009);
-                float _17017 = max(_17015, _17009);
-                float _17024 = 0.0;
-                if (_17016 > 0.0)
-                {
-                    _17024 = _17016;
-                }
-                else
-                {
-                    _17024 = (_17017 > 0.0) ? _17017 : 1e+30;
-                }
-                _17026 = _17024;
-            }
-            else
-            {
-                _17026 = 1e+30;
-            }
-            if (_17026 < ((-3.8146973e-06) * max(_16942, _5561) + _16942))
-            {
-                _5436 = _5423[3];
-                _17078 = ((_13187 + (_13185 * _17026)) - _5423[3].xyz) / vec3(_5436.w);
-                _17079 = 0;
-                _17080 = vec2(-1.0);
-                _17081 = vec3(0.0);
-                _17082 = _5436.w;
-                _17083 = _17026;
-                _17084 = (4 * _13189) + 3;
-            }
-            else
-            {
-                _17078 = _16937;
-                _17079 = _16938;
-                _17080 = _16939;
-                _17081 = _16940;
-                _17082 = _16941;
-                _17083 = _16942;
-                _17084 = _16943;
-            }
-            _13254 = _17083;
-            _13244 = _17078;
-            _13236 = _17079;
-            _13226 = _17080;
-            _13216 = _17081;
-            _13206 = _17082;
-            _13190 = _17084;
-        }
-        int _13235 = 0;
-        if (_13190 >= 0)
-        {
-            int _13191 = 0;
-            for (int spvDummy1707 = 0; spvDummy1707 < 1; spvDummy1707++)
-            {
-                if (_13190 < 54)
-                {
-                    if (_13190 < 27)
-                    {
-                        if (_13190 < 13)
-                        {
-                            if (_13190 < 6)
-                            {
-                                if (_13190 < 3)
-                                {
-                                    if (_13190 == 0)
-                                    {
-                                        _13191 = 2;
-                                        break;
-                                    }
-                                    if (_13190 == 1)
-                                    {
-                                        _13191 = 5;
-                                        break;
-                                    }
-                                    _13191 = 4;
-                                    break;
-                                }
-                                if (_13190 == 3)
-                                {
-                                    _13191 = 7;
-                                    break;
-                                }
-                                if (_13190 == 4)
-                                {
-                                    _13191 = 11;
-                                    break;
-                                }
-                                _13191 = 0;
-                                break;
-                            }
-                            if (_13190 < 9)
-                            {
-                                if (_13190 == 6)
-                                {
-                                    _13191 = 13;
-                                    break;
-                                }
-                                if (_13190 == 7)
-                                {
-                                    _13191 = 11;
-                                    break;
-                                }
-                                _13191 = 5;
-                                break;
-                            }
-                            if (_13190 == 9)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            if (_13190 == 10)
-                            {
-                                _13191 = 10;
-                                break;
-                            }
-                            if (_13190 == 11)
-                            {
-                                _13191 = 14;
-                                break;
-                            }
-                            _13191 = 13;
-                            break;
-                        }
-                        if (_13190 < 20)
-                        {
-                            if (_13190 < 16)
-                            {
-                                if (_13190 == 13)
-                                {
-                                    _13191 = 0;
-                                    break;
-                                }
-                                if (_13190 == 14)
-                                {
-                                    _13191 = 6;
-                                    break;
-                                }
-                                _13191 = 11;
-                                break;
-                            }
-                            if (_13190 == 16)
-                            {
-                                _13191 = 5;
-                                break;
-                            }
-                            if (_13190 == 17)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            if (_13190 == 18)
-                            {
-                                _13191 = 10;
-                                break;
-                            }
-                            _13191 = 14;
-                            break;
-                        }
-                        if (_13190 < 23)
-                        {
-                            if (_13190 == 20)
-                            {
-                                _13191 = 13;
-                                break;
-                            }
-                            if (_13190 == 21)
-                            {
-                                _13191 = 0;
-                                break;
-                            }
-                            _13191 = 6;
-                            break;
-                        }
-                        if (_13190 == 23)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        if (_13190 == 24)
-                        {
-                            _13191 = 5;
-                            break;
-                        }
-                        if (_13190 == 25)
-                        {
-                            _13191 = 7;
-                            break;
-                        }
-                        _13191 = 10;
-                        break;
-                    }
-                    if (_13190 < 40)
-                    {
-                        if (_13190 < 33)
-                        {
-                            if (_13190 < 30)
-                            {
-                                if (_13190 == 27)
-                                {
-                                    _13191 = 14;
-                                    break;
-                                }
-                                if (_13190 == 28)
-                                {
-                                    _13191 = 13;
-                                    break;
-                                }
-                                _13191 = 0;
-                                break;
-                            }
-                            if (_13190 == 30)
-                            {
-                                _13191 = 6;
-                                break;
-                            }
-                            if (_13190 == 31)
-                            {
-                                _13191 = 11;
-                                break;
-                            }
-                            _13191 = 5;
-                            break;
-                        }
-                        if (_13190 < 36)
-                        {
-                            if (_13190 == 33)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            if (_13190 == 34)
-                            {
-                                _13191 = 10;
-                                break;
-                            }
-                            _13191 = 14;
-                            break;
-                        }
-                        if (_13190 == 36)
-                        {
-                            _13191 = 13;
-                            break;
-                        }
-                        if (_13190 == 37)
-                        {
-                            _13191 = 0;
-                            break;
-                        }
-                        if (_13190 == 38)
-                        {
-                            _13191 = 6;
-                            break;
-                        }
-                        _13191 = 11;
-                        break;
-                    }
-                    if (_13190 < 47)
-                    {
-                        if (_13190 < 43)
-                        {
-                            if (_13190 == 40)
-                            {
-                                _13191 = 5;
-                                break;
-                            }
-                            if (_13190 == 41)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            _13191 = 10;
-                            break;
-                        }
-                        if (_13190 == 43)
-                        {
-                            _13191 = 14;
-                            break;
-                        }
-                        if (_13190 == 44)
-                        {
-                            _13191 = 13;
-                            break;
-                        }
-                        if (_13190 == 45)
-                        {
-                            _13191 = 0;
-                            break;
-                        }
-                        _13191 = 6;
-                        break;
-                    }
-                    if (_13190 < 50)
-                    {
-                        if (_13190 == 47)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        if (_13190 == 48)
-                        {
-                            _13191 = 5;
-                            break;
-                        }
-                        _13191 = 7;
-                        break;
-                    }
-                    if (_13190 == 50)
-                    {
-                        _13191 = 10;
-                        break;
-                    }
-                    if (_13190 == 51)
-                    {
-                        _13191 = 14;
-                        break;
-                    }
-                    if (_13190 == 52)
-                    {
-                        _13191 = 13;
-                        break;
-                    }
-                    _13191 = 0;
-                    break;
-                }
-                if (_13190 < 81)
-                {
-                    if (_13190 < 67)
-                    {
-                        if (_13190 < 60)
-                        {
-                            if (_13190 < 57)
-                            {
-                                if (_13190 == 54)
-                                {
-                                    _13191 = 6;
-                                    break;
-                                }
-                                if (_13190 == 55)
-                                {
-                                    _13191 = 11;
-                                    break;
-                                }
-                                _13191 = 5;
-                                break;
-                            }
-                            if (_13190 == 57)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            if (_13190 == 58)
-                            {
-                                _13191 = 10;
-                                break;
-                            }
-                            _13191 = 14;
-                            break;
-                        }
-                        if (_13190 < 63)
-                        {
-                            if (_13190 == 60)
-                            {
-                                _13191 = 13;
-                                break;
-                            }
-                            if (_13190 == 61)
-                            {
-                                _13191 = 0;
-                                break;
-                            }
-                            _13191 = 6;
-                            break;
-                        }
-                        if (_13190 == 63)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        if (_13190 == 64)
-                        {
-                            _13191 = 5;
-                            break;
-                        }
-                        if (_13190 == 65)
-                        {
-                            _13191 = 7;
-                            break;
-                        }
-                        _13191 = 10;
-                        break;
-                    }
-                    if (_13190 < 74)
-                    {
-                        if (_13190 < 70)
-                        {
-                            if (_13190 == 67)
-                            {
-                                _13191 = 14;
-                                break;
-                            }
-                            if (_13190 == 68)
-                            {
-                                _13191 = 13;
-                                break;
-                            }
-                            _13191 = 0;
-                            break;
-                        }
-                        if (_13190 == 70)
-                        {
-                            _13191 = 6;
-                            break;
-                        }
-                        if (_13190 == 71)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        if (_13190 == 72)
-                        {
-                            _13191 = 5;
-                            break;
-                        }
-                        _13191 = 7;
-                        break;
-                    }
-                    if (_13190 < 77)
-                    {
-                        if (_13190 == 74)
-                        {
-                            _13191 = 10;
-                            break;
-                        }
-                        if (_13190 == 75)
-                        {
-                            _13191 = 14;
-                            break;
-                        }
-                        _13191 = 13;
-                        break;
-                    }
-                    if (_13190 == 77)
-                    {
-                        _13191 = 0;
-                        break;
-                    }
-                    if (_13190 == 78)
-                    {
-                        _13191 = 6;
-                        break;
-                    }
-                    if (_13190 == 79)
-                    {
-                        _13191 = 11;
-                        break;
-                    }
-                    _13191 = 5;
-                    break;
-                }
-                if (_13190 < 94)
-                {
-                    if (_13190 < 87)
-                    {
-                        if (_13190 < 84)
-                        {
-                            if (_13190 == 81)
-                            {
-                                _13191 = 7;
-                                break;
-                            }
-                            if (_13190 == 82)
-                            {
-                                _13191 = 10;
-                                break;
-                            }
-                            _13191 = 14;
-                            break;
-                        }
-                        if (_13190 == 84)
-                        {
-                            _13191 = 13;
-                            break;
-                        }
-                        if (_13190 == 85)
-                        {
-                            _13191 = 0;
-                            break;
-                        }
-                        _13191 = 6;
-                        break;
-                    }
-                    if (_13190 < 90)
-                    {
-                        if (_13190 == 87)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        if (_13190 == 88)
-                        {
-                            _13191 = 5;
-                            break;
-                        }
-                        _13191 = 7;
-                        break;
-                    }
-                    if (_13190 == 90)
-                    {
-                        _13191 = 10;
-                        break;
-                    }
-                    if (_13190 == 91)
-                    {
-                        _13191 = 14;
-                        break;
-                    }
-                    if (_13190 == 92)
-                    {
-                        _13191 = 13;
-                        break;
-                    }
-                    _13191 = 0;
-                    break;
-                }
-                if (_13190 < 101)
-                {
-                    if (_13190 < 97)
-                    {
-                        if (_13190 == 94)
-                        {
-                            _13191 = 6;
-                            break;
-                        }
-                        if (_13190 == 95)
-                        {
-                            _13191 = 11;
-                            break;
-                        }
-                        _13191 = 5;
-                        break;
-                    }
-                    if (_13190 == 97)
-                    {
-                        _13191 = 7;
-                        break;
-                    }
-                    if (_13190 == 98)
-                    {
-                        _13191 = 10;
-                        break;
-                    }
-                    if (_13190 == 99)
-                    {
-                        _13191 = 14;
-                        break;
-                    }
-                    _13191 = 13;
-                    break;
-                }
-                if (_13190 < 104)
-                {
-                    if (_13190 == 101)
-                    {
-                        _13191 = 0;
-                        break;
-                    }
-                    if (_13190 == 102)
-                    {
-                        _13191 = 6;
-                        break;
-                    }
-                    _13191 = 11;
-                    break;
-                }
-                if (_13190 == 104)
-                {
-                    _13191 = 5;
-                    break;
-                }
-                if (_13190 == 105)
-                {
-                    _13191 = 7;
-                    break;
-                }
-                if (_13190 == 106)
-                {
-                    _13191 = 10;
-                    break;
-                }
-                _13191 = 12;
-                break;
-            }
-            _13235 = _13191;
-        }
-        else
-        {
-            _13235 = _13236;
-        }
-        float _13252 = _13254;
-        vec3 _13242 = _13244;
-        int _13234 = _13235;
-        vec2 _13224 = _13226;
-        vec3 _13214 = _13216;
-        float _13204 = _13206;
-        float _15630 = 0.0;
-        vec3 _15635 = vec3(0.0);
-        vec2 _15640 = vec2(0.0);
-        int _15645 = 0;
-        vec3 _15650 = vec3(0.0);
-        float _15655 = 0.0;
-        for (int _13192 = 0; _13192 < 2; _13192++)
-        {
-            vec4 _15454 = vec4(0.0);
-            for (int spvDummy2881 = 0; spvDummy2881 < 1; spvDummy2881++)
-            {
-                if (_13192 == 0)
-                {
-                    _15454 = vec4(0.0, -0.8, -12.0, 0.4);
-                    break;
-                }
-                _15454 = vec4(4.8, -1.5, -14.5, 0.8);
-                break;
-            }
-            vec4 _6598 = _15454;
-            vec4 _15455 = vec4(0.0);
-            for (int spvDummy2912 = 0; spvDummy2912 < 1; spvDummy2912++)
-            {
-                if (_13192 == 0)
-                {
-                    _15455 = vec4(2.6, 0.0, 0.0, 0.31415927);
-                    break;
-                }
-                _15455 = vec4(0.0, 0.0, 0.0, 1.5707964);
-                break;
-            }
-            vec4 _6600 = _15455;
-            vec4 _15456 = vec4(0.0);
-            for (int spvDummy2943 = 0; spvDummy2943 < 1; spvDummy2943++)
-            {
-                if (_13192 == 0)
-                {
-                    _15456 = vec4(0.0, 0.0, -2.6, 0.0);
-                    break;
-                }
-                _15456 = vec4(0.0, 0.6, 0.0, 0.0);
-                break;
-            }
-            vec4 _6602 = _15456;
-            float _6619 = (_6600.w * u_time) + _6602.w;
-            vec4 _6639 = vec4((_15454.xyz + (_15455.xyz * cos(_6619))) + (_15456.xyz * sin(_6619)), _6598.w);
-            vec4 _5444 = _6639;
-            vec3 _6689 = _13187 - _6639.xyz;
-            float _6694 = -dot(_6689, _13185);
-            float _6718 = abs(_6694);
-            float _15458 = 0.0;
-            if (_6718 < 2048.0)
-            {
-                _15458 = 1.0;
-            }
-            else
-            {
-                float _15457 = 0.0;
-                if (_6718 < 32768.0)
-                {
-                    _15457 = 16.0;
-                }
-                else
-                {
-                    _15457 = (_6718 < 524288.0) ? 256.0 : 4096.0;
-                }
-                _15458 = _15457;
-            }
-            float _6739 = floor(_6694 / _15458) * _15458;
-            vec3 _6743 = floor(_13185 * 4096.0) * 0.00024414062;
-            vec3 _6760 = (_6689 + (_6743 * _6739)) + (((_13185 - _6743) * _6739) + (_13185 * (_6694 - _6739)));
-            float _6704 = _5444.w * _5444.w;
-            float _6777 = _6704 - dot(_6760, _6760);
-            float _15461 = 0.0;
-            if (_6777 >= 0.0)
-            {
-                float _6793 = _6694 + (((_6694 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_6777));
-                float _15459 = 0.0;
-                if (_6793 != 0.0)
-                {
-                    _15459 = (dot(_6689, _6689) - _6704) / _6793;
-                }
-                else
-                {
-                    _15459 = 0.0;
-                }
-                float _6806 = min(_15459, _6793);
-                float _6809 = max(_15459, _6793);
-                float _15460 = 0.0;
-                if (_6806 > 0.0)
-                {
-                    _15460 = _6806;
-                }
-                else
-                {
-                    _15460 = (_6809 > 0.0) ? _6809 : 1e+30;
-                }
-                _15461 = _15460;
-            }
-            else
-            {
-                _15461 = 1e+30;
-            }
-            if (_15461 < (_13252 - (3.8146973e-06 * max(_13252, _5561))))
-            {
-                int _15478 = 0;
-                for (int spvDummy3116 = 0; spvDummy3116 < 1; spvDummy3116++)
-                {
-                    if (_13192 == 0)
-                    {
-                        _15478 = 8;
-                        break;
-                    }
-                    _15478 = 6;
-                    break;
-                }
-                vec4 _5453 = _6639;
-                _15655 = _15461;
-                _15650 = ((_13187 + (_13185 * _15461)) - _6639.xyz) / vec3(_5453.w);
-                _15645 = _15478;
-                _15640 = vec2(-1.0);
-                _15635 = vec3(0.0);
-                _15630 = _5453.w;
-            }
-            else
-            {
-                _15655 = _13252;
-                _15650 = _13242;
-                _15645 = _13234;
-                _15640 = _13224;
-                _15635 = _13214;
-                _15630 = _13204;
-            }
-            _13252 = _15655;
-            _13242 = _15650;
-            _13234 = _15645;
-            _13224 = _15640;
-            _13214 = _15635;
-            _13204 = _15630;
-        }
-        float _13251 = _13252;
-        vec3 _13241 = _13242;
-        int _13233 = _13234;
-        vec2 _13223 = _13224;
-        vec3 _13213 = _13214;
-        float _13203 = _13204;
-        float _15631 = 0.0;
-        vec3 _15636 = vec3(0.0);
-        vec2 _15641 = vec2(0.0);
-        int _15646 = 0;
-        vec3 _15651 = vec3(0.0);
-        float _15656 = 0.0;
-        for (int _13193 = 0; _13193 < 1; _13193++)
-        {
-            vec4 _5460 = vec4(0.0, 1.0, 0.0, -4.5);
-            float _6900 = dot(vec3(0.0, 1.0, 0.0), _13185);
-            float _15445 = 0.0;
-            if (abs(_6900) > 1e-12)
-            {
-                float _6914 = (_5460.w - dot(vec3(0.0, 1.0, 0.0), _13187)) / _6900;
-                _15445 = (_6914 > 0.0) ? _6914 : 1e+30;
-            }
-            else
-            {
-                _15445 = 1e+30;
-            }
-            if (_15445 < (_13251 - (3.8146973e-06 * max(_13251, _5561))))
-            {
-                vec3 _5667 = _13187 + (_13185 * _15445);
-                vec4 _5466 = vec4(0.0, 0.0, 0.25, 3.0);
-                vec4 _5468 = vec4(0.25, 0.0, 0.0, 0.0);
-                vec3 _5691 = normalize(vec3(0.0, 0.0, 0.25));
-                _15656 = _15445;
-                _15651 = vec3(0.0, 1.0, 0.0);
-                _15646 = 1;
-                _15641 = vec2(dot(_5667, vec3(0.0, 0.0, 0.25)) + _5466.w, dot(_5667, vec3(0.25, 0.0, 0.0)) + _5468.w);
-                _15636 = _5691;
-                _15631 = 0.0;
-            }
-            else
-            {
-                _15656 = _13251;
-                _15651 = _13241;
-                _15646 = _13233;
-                _15641 = _13223;
-                _15636 = _13213;
-                _15631 = _13203;
-            }
-            _13251 = _15656;
-            _13241 = _15651;
-            _13233 = _15646;
-            _13223 = _15641;
-            _13213 = _15636;
-            _13203 = _15631;
-        }
-        float _13250 = _13251;
-        vec3 _13240 = _13241;
-        int _13232 = _13233;
-        vec2 _13222 = _13223;
-        vec3 _13212 = _13213;
-        float _13202 = _13203;
-        float _15632 = 0.0;
-        vec3 _15637 = vec3(0.0);
-        vec2 _15642 = vec2(0.0);
-        int _15647 = 0;
-        vec3 _15652 = vec3(0.0);
-        float _15657 = 0.0;
-        for (int _13194 = 0; _13194 < 1; _13194++)
-        {
-            vec4 _5484 = vec4(0.0, -3.0, -12.0, 9.0);
-            vec4 _6969 = vec4(0.0, 1.0, 0.0, dot(vec3(0.0, 1.0, 0.0), vec3(0.0, -3.0, -12.0)));
-            vec4 _6956 = _6969;
-            float _7008 = dot(_6969.xyz, _13185);
-            float _15428 = 0.0;
-            if (abs(_7008) > 1e-12)
-            {
-                float _7022 = (_6956.w - dot(_6969.xyz, _13187)) / _7008;
-                _15428 = (_7022 > 0.0) ? _7022 : 1e+30;
-            }
-            else
-            {
-                _15428 = 1e+30;
-            }
-            float _15429 = 0.0;
-            if (_15428 < 1e+30)
-            {
-                vec3 _6985 = (_13187 - vec3(0.0, -3.0, -12.0)) + (_13185 * _15428);
-                _15429 = (dot(_6985, _6985) <= (_5484.w * _5484.w)) ? _15428 : 1e+30;
-            }
-            else
-            {
-                _15429 = _15428;
-            }
-            if (_15429 < (_13250 - (3.8146973e-06 * max(_13250, _5561))))
-            {
-                _15657 = _15429;
-                _15652 = vec3(0.0, 1.0, 0.0);
-                _15647 = 3;
-                _15642 = vec2(0.0);
-                _15637 = vec3(1.0, 0.0, 0.0);
-                _15632 = 0.0;
-            }
-            else
-            {
-                _15657 = _13250;
-                _15652 = _13240;
-                _15647 = _13232;
-                _15642 = _13222;
-                _15637 = _13212;
-                _15632 = _13202;
-            }
-            _13250 = _15657;
-            _13240 = _15652;
-            _13232 = _15647;
-            _13222 = _15642;
-            _13212 = _15637;
-            _13202 = _15632;
-        }
-        float _13249 = _13250;
-        vec3 _13239 = _13240;
-        int _13231 = _13232;
-        vec2 _13221 = _13222;
-        vec3 _13211 = _13212;
-        float _13201 = _13202;
-        int _13196 = -1;
-        int _15607 = 0;
-        float _15633 = 0.0;
-        vec3 _15638 = vec3(0.0);
-        vec2 _15643 = vec2(0.0);
-        int _15648 = 0;
-        vec3 _15653 = vec3(0.0);
-        float _15658 = 0.0;
-        for (int _13195 = 0; _13195 < 14; _13195++)
-        {
-            mat3 _15258 = mat3(vec3(0.0), vec3(0.0), vec3(0.0));
-            for (int spvDummy3651 = 0; spvDummy3651 < 1; spvDummy3651++)
-            {
-                if (_13195 < 7)
-                {
-                    if (_13195 < 3)
-                    {
-                        if (_13195 == 0)
-                        {
-                            _15258 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
-                            break;
-                        }
-                        if (_13195 == 1)
-                        {
-                            _15258 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
-                            break;
-                        }
-                        _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0));
-                        break;
-                    }
-                    if (_13195 == 3)
-                    {
-                        _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0));
-                        break;
-                    }
-                    if (_13195 == 4)
-                    {
-                        _15258 = mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0));
-                        break;
-                    }
-                    if (_13195 == 5)
-                    {
-                        _15258 = mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0));
-                        break;
-                    }
-                    _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6));
-                    break;
-                }
-                if (_13195 < 10)
-                {
-                    if (_13195 == 7)
-                    {
-                        _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6));
-                        break;
-                    }
-                    if (_13195 == 8)
-                    {
-                        _15258 = mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6));
-                        break;
-                    }
-                    _15258 = mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0));
-                    break;
-                }
-                if (_13195 == 10)
-                {
-                    _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6));
-                    break;
-                }
-                if (_13195 == 11)
-                {
-                    _15258 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0));
-                    break;
-                }
-                if (_13195 == 12)
-                {
-                    _15258 = mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6));
-                    break;
-                }
-                _15258 = mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6));
-                break;
-            }
-            mat3 _5499 = _15258;
-            vec3 _7113 = abs(_13185);
-            int _15259 = 0;
-            if (_7113.x > _7113.y)
-            {
-                _15259 = (_7113.x > _7113.z) ? 0 : 2;
-            }
-            else
-            {
-                _15259 = (_7113.y > _7113.z) ? 1 : 2;
-            }
-            vec3 _15261 = vec3(0.0);
-            if (_15259 == 0)
-            {
-                _15261 = _13185.yzx;
-            }
-            else
-            {
-                vec3 _15260 = vec3(0.0);
-                if (_15259 == 1)
-                {
-                    _15260 = _13185.zxy;
-                }
-                else
-                {
-                    _15260 = _13185;
-                }
-                _15261 = _15260;
-            }
-            vec3 _7116 = _15261;
-            vec3 _7180 = _5499[0] - _13187;
-            vec3 _15263 = vec3(0.0);
-            if (_15259 == 0)
-            {
-                _15263 = _7180.yzx;
-            }
-            else
-            {
-                vec3 _15262 = vec3(0.0);
-                if (_15259 == 1)
-                {
-                    _15262 = _7180.zxy;
-                }
-                else
-                {
-                    _15262 = _7180;
-                }
-                _15263 = _15262;
-            }
-            vec3 _7119 = _15263;
-            vec3 _15265 = vec3(0.0);
-            if (_15259 == 0)
-            {
-                _15265 = _5499[1].yzx;
-            }
-            else
-            {
-                vec3 _15264 = vec3(0.0);
-                if (_15259 == 1)
-                {
-                    _15264 = _5499[1].zxy;
-                }
-                else
-                {
-                    _15264 = _5499[1];
-                }
-                _15265 = _15264;
-            }
-            vec3 _7122 = _15263 + _15265;
-            vec3 _15267 = vec3(0.0);
-            if (_15259 == 0)
-            {
-                _15267 = _5499[2].yzx;
-            }
-            else
-            {
-                vec3 _15266 = vec3(0.0);
-                if (_15259 == 1)
-                {
-                    _15266 = _5499[2].zxy;
-                }
-                else
-                {
-                    _15266 = _5499[2];
-                }
-                _15267 = _15266;
-            }
-            vec3 _7125 = _7119 + _15267;
-            if (_7116.z < 0.0)
-            {
-                _7116 = _7116.yxz;
-                _7119 = _7119.yxz;
-                _7122 = _7122.yxz;
-                _7125 = _7125.yxz;
-            }
-            float _7210 = _7116.x / _7116.z;
-            float _7215 = _7116.y / _7116.z;
-            vec2 _7227 = _7119.xy - (vec2(_7210, _7215) * _7119.z);
-            vec2 _7236 = _7122.xy - (vec2(_7210, _7215) * _7122.z);
-            vec2 _7245 = _7125.xy - (vec2(_7210, _7215) * _7125.z);
-            vec2 _7135 = _7245;
-            vec2 _7136 = _7236;
-            bool _7405 = _7135.x > _7136.x;
-            bool _7422 = false;
-            if (!_7405)
-            {
-                bool _7412 = _7135.x == _7136.x;
-                bool _7420 = false;
-                if (_7412)
-                {
-                    _7420 = _7135.y > _7136.y;
-                }
-                else
-                {
-                    _7420 = _7412;
-                }
-                _7422 = _7420;
-            }
-            else
-            {
-                _7422 = _7405;
-            }
-            vec2 _7395 = _7422 ? _7236 : _7245;
-            vec2 _7396 = _7422 ? _7245 : _7236;
-            float _7443 = (_7395.x * _7396.y) - (_7395.y * _7396.x);
-            float _15268 = 0.0;
-            if (_7422)
-            {
-                _15268 = -_7443;
-            }
-            else
-            {
-                _15268 = _7443;
-            }
-            vec2 _7138 = _7227;
-            vec2 _7139 = _7245;
-            bool _7463 = _7138.x > _7139.x;
-            bool _7480 = false;
-            if (!_7463)
-            {
-                bool _7470 = _7138.x == _7139.x;
-                bool _7478 = false;
-                if (_7470)
-                {
-                    _7478 = _7138.y > _7139.y;
-                }
-                else
-                {
-                    _7478 = _7470;
-                }
-                _7480 = _7478;
-            }
-            else
-            {
-                _7480 = _7463;
-            }
-            vec2 _7453 = _7480 ? _7245 : _7227;
-            vec2 _7454 = _7480 ? _7227 : _7245;
-            float _7501 = (_7453.x * _7454.y) - (_7453.y * _7454.x);
-            float _15269 = 0.0;
-            if (_7480)
-            {
-                _15269 = -_7501;
-            }
-            else
-            {
-                _15269 = _7501;
-            }
-            vec2 _7141 = _7236;
-            vec2 _7142 = _7227;
-            bool _7521 = _7141.x > _7142.x;
-            bool _7538 = false;
-            if (!_7521)
-            {
-                bool _7528 = _7141.x == _7142.x;
-                bool _7536 = false;
-                if (_7528)
-                {
-                    _7536 = _7141.y > _7142.y;
-                }
-                else
-                {
-                    _7536 = _7528;
-                }
-                _7538 = _7536;
-            }
-            else
-            {
-                _7538 = _7521;
-            }
-            vec2 _7511 = _7538 ? _7227 : _7236;
-            vec2 _7512 = _7538 ? _7236 : _7227;
-            float _7559 = (_7511.x * _7512.y) - (_7511.y * _7512.x);
-            float _15270 = 0.0;
-            if (_7538)
-            {
-                _15270 = -_7559;
-            }
-            else
-            {
-                _15270 = _7559;
-            }
-            bool _7262 = ((_15268 < 0.0) || (_15269 < 0.0)) || (_15270 < 0.0);
-            bool _7273 = false;
-            if (_7262)
-            {
-                _7273 = ((_15268 > 0.0) || (_15269 > 0.0)) || (_15270 > 0.0);
-            }
-            else
-            {
-                _7273 = _7262;
-            }
-            float _7278 = (_15268 + _15269) + _15270;
-            float _15271 = 0.0;
-            if ((!_7273) && (_7278 != 0.0))
-            {
-                float _7302 = ((((_15268 * _7119.z) + (_15269 * _7122.z)) + (_15270 * _7125.z)) * (1.0 / _7116.z)) / _7278;
-                _15271 = (_7302 > 0.0) ? _7302 : 1e+30;
-            }
-            else
-            {
-                _15271 = 1e+30;
-            }
-            if (_15271 < (_13249 - (3.8146973e-06 * max(_13249, _5561))))
-            {
-                _15658 = _15271;
-                _15653 = normalize(cross(_5499[1], _5499[2]));
-                _15648 = 0;
-                _15643 = vec2(0.0);
-                _15638 = normalize(_5499[1]);
-                _15633 = 0.0;
-                _15607 = _13195;
-            }
-            else
-            {
-                _15658 = _13249;
-                _15653 = _13239;
-                _15648 = _13231;
-                _15643 = _13221;
-                _15638 = _13211;
-                _15633 = _13201;
-                _15607 = _13196;
-            }
-            _13249 = _15658;
-            _13239 = _15653;
-            _13231 = _15648;
-            _13221 = _15643;
-            _13211 = _15638;
-            _13201 = _15633;
-            _13196 = _15607;
-        }
-        int _13230 = 0;
-        if (_13196 >= 0)
-        {
-            int _13197 = 0;
-            for (int spvDummy4415 = 0; spvDummy4415 < 1; spvDummy4415++)
-            {
-                if (_13196 < 7)
-                {
-                    if (_13196 < 3)
-                    {
-                        if (_13196 == 0)
-                        {
-                            _13197 = 7;
-                            break;
-                        }
-                        if (_13196 == 1)
-                        {
-                            _13197 = 7;
-                            break;
-                        }
-                        _13197 = 4;
-                        break;
-                    }
-                    if (_13196 == 3)
-                    {
-                        _13197 = 4;
-                        break;
-                    }
-                    if (_13196 == 4)
-                    {
-                        _13197 = 4;
-                        break;
-                    }
-                    if (_13196 == 5)
-                    {
-                        _13197 = 4;
-                        break;
-                    }
-                    _13197 = 4;
-                    break;
-                }
-                if (_13196 < 10)
-                {
-                    if (_13196 == 7)
-                    {
-                        _13197 = 4;
-                        break;
-                    }
-                    if (_13196 == 8)
-                    {
-                        _13197 = 4;
-                        break;
-                    }
-                    _13197 = 4;
-                    break;
-                }
-                if (_13196 == 10)
-                {
-                    _13197 = 4;
-                    break;
-                }
-                if (_13196 == 11)
-                {
-                    _13197 = 4;
-                    break;
-                }
-                if (_13196 == 12)
-                {
-                    _13197 = 4;
-                    break;
-                }
-                _13197 = 4;
-                break;
-            }
-            _13230 = _13197;
-        }
-        else
-        {
-            _13230 = _13231;
-        }
-        float _13247 = _13249;
-        vec3 _13237 = _13239;
-        int _13229 = _13230;
-        vec2 _13219 = _13221;
-        vec3 _13209 = _13211;
-        float _13199 = _13201;
-        float _15634 = 0.0;
-        vec3 _15639 = vec3(0.0);
-        vec2 _15644 = vec2(0.0);
-        int _15649 = 0;
-        vec3 _15654 = vec3(0.0);
-        float _15659 = 0.0;
-        for (int _13198 = 0; _13198 < 1; _13198++)
-        {
-            vec2 _5522 = vec2(0.8, 0.28);
-            vec3 _7709 = _13187 - vec3(-6.5, -1.4, -13.0);
-            float _7713 = _5522.x + (2.0 * _5522.y);
-            float _7717 = dot(_7709, _13185);
-            vec3 _7723 = _7709 - (_13185 * _7717);
-            float _7730 = (_7713 * _7713) - dot(_7723, _7723);
-            float _14976 = 0.0;
-            if (_7730 > 0.0)
-            {
-                float _7739 = (-_7717) - sqrt(_7730);
-                float _7814 = abs(_7739);
-                float _14920 = 0.0;
-                if (_7814 < 2048.0)
-                {
-                    _14920 = 1.0;
-                }
-                else
-                {
-                    float _14919 = 0.0;
-                    if (_7814 < 32768.0)
-                    {
-                        _14919 = 16.0;
-                    }
-                    else
-                    {
-                        _14919 = (_7814 < 524288.0) ? 256.0 : 4096.0;
-                    }
-                    _14920 = _14919;
-                }
-                float _7835 = floor(_7739 / _14920) * _14920;
-                vec3 _7839 = floor(_13185 * 4096.0) * 0.00024414062;
-                vec3 _7746 = ((_7709 + (_7839 * _7835)) + (((_13185 - _7839) * _7835) + (_13185 * (_7739 - _7835)))) * mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
-                vec3 _7750 = _13185 * mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
-                vec3 _7669 = _7746;
-                vec3 _7670 = _7750;
-                float _7892 = _5522.x * _5522.x;
-                float _7895 = _5522.y * _5522.y;
-                float _7901 = dot(_7746, _7750);
-                float _7907 = ((dot(_7746, _7746) - _7895) - _7892) * 0.5;
-                float _7921 = ((_7901 * _7901) + ((_7892 * _7670.z) * _7670.z)) + _7907;
-                float _7932 = (_7907 * _7901) + ((_7892 * _7669.z) * _7670.z);
-                float _7947 = ((_7907 * _7907) + ((_7892 * _7669.z) * _7669.z)) - (_7892 * _7895);
-                float _14921 = 0.0;
-                float _14922 = 0.0;
-                float _14923 = 0.0;
-                float _14924 = 0.0;
-                float _14945 = 0.0;
-                if (abs((_7901 * ((_7901 * _7901) - _7921)) + _7932) < 0.01)
-                {
-                    float _7964 = 1.0 / _7947;
-                    _14945 = -1.0;
-                    _14924 = _7964;
-                    _14923 = _7901 * _7964;
-                    _14922 = _7932 * _7964;
-                    _14921 = _7921 * _7964;
-                }
-                else
-                {
-                    _14945 = 1.0;
-                    _14924 = _7947;
-                    _14923 = _7932;
-                    _14922 = _7901;
-                    _14921 = _7921;
-                }
-                float _7982 = ((2.0 * _14921) - ((3.0 * _14922) * _14922)) / 3.0;
-                float _7992 = 2.0 * ((_14922 * ((_14922 * _14922) - _14921)) + _14923);
-                float _8010 = ((_14922 * ((_14922 * ((((-3.0) * _14922) * _14922) + (4.0 * _14921))) - (8.0 * _14923))) + (4.0 * _14924)) / 3.0;
-                float _8015 = (_7982 * _7982) + _8010;
-                float _8029 = (((3.0 * _8010) * _7982) - ((_7982 * _7982) * _7982)) - (_7992 * _7992);
-                float _8038 = (_8029 * _8029) - ((_8015 * _8015) * _8015);
-                float _14925 = 0.0;
-                if (_8038 < 0.0)
-                {
-                    float _8043 = sqrt(_8015);
-                    _14925 = (2.0 * _8043) * cos(acos(clamp(_8029 / (_8043 * _8015), -1.0, 1.0)) / 3.0);
-                }
-                else
-                {
-                    float _8062 = pow(sqrt(_8038) + abs(_8029), 0.33333334);
-                    _14925 = ((_8029 >= 0.0) ? 1.0 : (-1.0)) * abs(_8062 + (_8015 / _8062));
-                }
-                float _8076 = _7982 - _14925;
-                float _8080 = _8076 - (3.0 * _7982);
-                float _8086 = (_8076 * _8076) - (3.0 * _8010);
-                vec4 _7879 = vec4(1e+30);
-                bool _14927 = false;
-                float _14929 = 0.0;
-                float _14933 = 0.0;
-                if (abs(_8080) < 0.0001)
-                {
-                    _14933 = sqrt(max(_8086, 0.0));
-                    _14929 = _8080;
-                    _14927 = _8086 >= 0.0;
-                }
-                else
-                {
-                    float _8102 = sqrt(max(_8080, 0.0) * 0.5);
-                    float _14926 = 0.0;
-                    if (_8102 != 0.0)
-                    {
-                        _14926 = _7992 / _8102;
-                    }
-                    else
-                    {
-                        _14926 = 0.0;
-                    }
-                    _14933 = _14926;
-                    _14929 = _8102;
-                    _14927 = _8080 >= 0.0;
-                }
-                if (_14927)
-                {
-                    float _8121 = ((_14929 * _14929) - _8076) + _14933;
-                    if (_8121 > 0.0)
-                    {
-                        float _8126 = sqrt(_8121);
-                        _7879.x = ((-_14929) - _8126) - _14922;
-                        _7879.y = ((-_14929) + _8126) - _14922;
-                    }
-                    float _8151 = ((_14929 * _14929) - _8076) - _14933;
-                    if (_8151 > 0.0)
-                    {
-                        float _8156 = sqrt(_8151);
-                        _7879.z = (_14929 - _8156) - _14922;
-                        _7879.w = (_14929 + _8156) - _14922;
-                    }
-                    if (_14945 < 0.0)
-                    {
-                        float _14947 = 0.0;
-                        if (_7879.x < 1e+30)
-                        {
-                            _14947 = 2.0 / _7879.x;
-                        }
-                        else
-                        {
-                            _14947 = 1e+30;
-                        }
-                        float _14948 = 0.0;
-                        if (_7879.y < 1e+30)
-                        {
-                            _14948 = 2.0 / _7879.y;
-                        }
-                        else
-                        {
-                            _14948 = 1e+30;
-                        }
-                        float _14949 = 0.0;
-                        if (_7879.z < 1e+30)
-                        {
-                            _14949 = 2.0 / _7879.z;
-                        }
-                        else
-                        {
-                            _14949 = 1e+30;
-                        }
-                        float _14950 = 0.0;
-                        if (_7879.w < 1e+30)
-                        {
-                            _14950 = 2.0 / _7879.w;
-                        }
-                        else
-                        {
-                            _14950 = 1e+30;
-                        }
-                        _7879 = vec4(_14947, _14948, _14949, _14950);
-                    }
-                }
-                vec4 _7668 = _7879;
-                float _7758 = 0.0 - _7739;
-                float _14955 = 0.0;
-                if (_7668.x < 1e+30)
-                {
-                    vec3 _8276 = _7746 + (_7750 * _7668.x);
-                    float _8279 = _5522.x * _5522.x;
-                    float _8288 = (dot(_8276, _8276) + _8279) - (_5522.y * _5522.y);
-                    float _8315 = ((4.0 * _8288) * dot(_8276, _7750)) - ((8.0 * _8279) * dot(_8276.xy, _7750.xy));
-                    float _14951 = 0.0;
-                    if (_8315 != 0.0)
-                    {
-                        _14951 = ((_8288 * _8288) - ((4.0 * _8279) * dot(_8276.xy, _8276.xy))) / _8315;
-                    }
-                    else
-                    {
-                        _14951 = 0.0;
-                    }
-                    float _14952 = 0.0;
-                    if (abs(_14951) < (0.1 * _5522.y))
-                    {
-                        _14952 = _7668.x - _14951;
-                    }
-                    else
-                    {
-                        _14952 = _7668.x;
-                    }
-                    vec3 _8352 = _7746 + (_7750 * _14952);
-                    float _8355 = _5522.x * _5522.x;
-                    float _8364 = (dot(_8352, _8352) + _8355) - (_5522.y * _5522.y);
-                    float _8391 = ((4.0 * _8364) * dot(_8352, _7750)) - ((8.0 * _8355) * dot(_8352.xy, _7750.xy));
-                    float _14953 = 0.0;
-                    if (_8391 != 0.0)
-                    {
-                        _14953 = ((_8364 * _8364) - ((4.0 * _8355) * dot(_8352.xy, _8352.xy))) / _8391;
-                    }
-                    else
-                    {
-                        _14953 = 0.0;
-                    }
-                    float _14954 = 0.0;
-                    if (abs(_14953) < (0.1 * _5522.y))
-                    {
-                        _14954 = _14952 - _14953;
-                    }
-                    else
-                    {
-                        _14954 = _14952;
-                    }
-                    _14955 = _14954;
-                }
-                else
-                {
-                    _14955 = _7668.x;
-                }
-                float _14956 = 0.0;
-                if (_14955 > _7758)
-                {
-                    _14956 = min(1e+30, _14955);
-                }
-                else
-                {
-                    _14956 = 1e+30;
-                }
-                float _14961 = 0.0;
-                if (_7668.y < 1e+30)
-                {
-                    vec3 _8470 = _7746 + (_7750 * _7668.y);
-                    float _8473 = _5522.x * _5522.x;
-                    float _8482 = (dot(_8470, _8470) + _8473) - (_5522.y * _5522.y);
-                    float _8509 = ((4.0 * _8482) * dot(_8470, _7750)) - ((8.0 * _8473) * dot(_8470.xy, _7750.xy));
-                    float _14957 = 0.0;
-                    if (_8509 != 0.0)
-                    {
-                        _14957 = ((_8482 * _8482) - ((4.0 * _8473) * dot(_8470.xy, _8470.xy))) / _8509;
-                    }
-                    else
-                    {
-                        _14957 = 0.0;
-                    }
-                    float _14958 = 0.0;
-                    if (abs(_14957) < (0.1 * _5522.y))
-                    {
-                        _14958 = _7668.y - _14957;
-                    }
-                    else
-                    {
-                        _14958 = _7668.y;
-                    }
-                    vec3 _8546 = _7746 + (_7750 * _14958);
-                    float _8549 = _5522.x * _5522.x;
-                    float _8558 = (dot(_8546, _8546) + _8549) - (_5522.y * _5522.y);
-                    float _8585 = ((4.0 * _8558) * dot(_8546, _7750)) - ((8.0 * _8549) * dot(_8546.xy, _7750.xy));
-                    float _14959 = 0.0;
-                    if (_8585 != 0.0)
-                    {
-                        _14959 = ((_8558 * _8558) - ((4.0 * _8549) * dot(_8546.xy, _8546.xy))) / _8585;
-                    }
-                    else
-                    {
-                        _14959 = 0.0;
-                    }
-                    float _14960 = 0.0;
-                    if (abs(_14959) < (0.1 * _5522.y))
-                    {
-                        _14960 = _14958 - _14959;
-                    }
-                    else
-                    {
-                        _14960 = _14958;
-                    }
-                    _14961 = _14960;
-                }
-                else
-                {
-                    _14961 = _7668.y;
-                }
-                float _14962 = 0.0;
-                if (_14961 > _7758)
-                {
-                    _14962 = min(_14956, _14961);
-                }
-                else
-                {
-                    _14962 = _14956;
-                }
-                float _14967 = 0.0;
-                if (_7668.z < 1e+30)
-                {
-                    vec3 _8664 = _7746 + (_7750 * _7668.z);
-                    float _8667 = _5522.x * _5522.x;
-                    float _8676 = (dot(_8664, _8664) + _8667) - (_5522.y * _5522.y);
-                    float _8703 = ((4.0 * _8676) * dot(_8664, _7750)) - ((8.0 * _8667) * dot(_8664.xy, _7750.xy));
-                    float _14963 = 0.0;
-                    if (_8703 != 0.0)
-                    {
-                        _14963 = ((_8676 * _8676) - ((4.0 * _8667) * dot(_8664.xy, _8664.xy))) / _8703;
-                    }
-                    else
-                    {
-                        _14963 = 0.0;
-                    }
-                    float _14964 = 0.0;
-                    if (abs(_14963) < (0.1 * _5522.y))
-                    {
-                        _14964 = _7668.z - _14963;
-                    }
-                    else
-                    {
-                        _14964 = _7668.z;
-                    }
-                    vec3 _8740 = _7746 + (_7750 * _14964);
-                    float _8743 = _5522.x * _5522.x;
-                    float _8752 = (dot(_8740, _8740) + _8743) - (_5522.y * _5522.y);
-                    float _8779 = ((4.0 * _8752) * dot(_8740, _7750)) - ((8.0 * _8743) * dot(_8740.xy, _7750.xy));
-                    float _14965 = 0.0;
-                    if (_8779 != 0.0)
-                    {
-                        _14965 = ((_8752 * _8752) - ((4.0 * _8743) * dot(_8740.xy, _8740.xy))) / _8779;
-                    }
-                    else
-                    {
-                        _14965 = 0.0;
-                    }
-                    float _14966 = 0.0;
-                    if (abs(_14965) < (0.1 * _5522.y))
-                    {
-                        _14966 = _14964 - _14965;
-                    }
-                    else
-                    {
-                        _14966 = _14964;
-                    }
-                    _14967 = _14966;
-                }
-                else
-                {
-                    _14967 = _7668.z;
-                }
-                float _14968 = 0.0;
-                if (_14967 > _7758)
-                {
-                    _14968 = min(_14962, _14967);
-                }
-                else
-                {
-                    _14968 = _14962;
-                }
-                float _14973 = 0.0;
-                if (_7668.w < 1e+30)
-                {
-                    vec3 _8858 = _7746 + (_7750 * _7668.w);
-                    float _8861 = _5522.x * _5522.x;
-                    float _8870 = (dot(_8858, _8858) + _8861) - (_5522.y * _5522.y);
-                    float _8897 = ((4.0 * _8870) * dot(_8858, _7750)) - ((8.0 * _8861) * dot(_8858.xy, _7750.xy));
-                    float _14969 = 0.0;
-                    if (_8897 != 0.0)
-                    {
-                        _14969 = ((_8870 * _8870) - ((4.0 * _8861) * dot(_8858.xy, _8858.xy))) / _8897;
-                    }
-                    else
-                    {
-                        _14969 = 0.0;
-                    }
-                    float _14970 = 0.0;
-                    if (abs(_14969) < (0.1 * _5522.y))
-                    {
-                        _14970 = _7668.w - _14969;
-                    }
-                    else
-                    {
-                        _14970 = _7668.w;
-                    }
-                    vec3 _8934 = _7746 + (_7750 * _14970);
-                    float _8937 = _5522.x * _5522.x;
-                    float _8946 = (dot(_8934, _8934) + _8937) - (_5522.y * _5522.y);
-                    float _8973 = ((4.0 * _8946) * dot(_8934, _7750)) - ((8.0 * _8937) * dot(_8934.xy, _7750.xy));
-                    float _14971 = 0.0;
-                    if (_8973 != 0.0)
-                    {
-                        _14971 = ((_8946 * _8946) - ((4.0 * _8937) * dot(_8934.xy, _8934.xy))) / _8973;
-                    }
-                    else
-                    {
-                        _14971 = 0.0;
-                    }
-                    float _14972 = 0.0;
-                    if (abs(_14971) < (0.1 * _5522.y))
-                    {
-                        _14972 = _14970 - _14971;
-                    }
-                    else
-                    {
-                        _14972 = _14970;
-                    }
-                    _14973 = _14972;
-                }
-                else
-                {
-                    _14973 = _7668.w;
-                }
-                float _14974 = 0.0;
-                if (_14973 > _7758)
-                {
-                    _14974 = min(_14968, _14973);
-                }
-                else
-                {
-                    _14974 = _14968;
-                }
-                float _14975 = 0.0;
-                if (_14974 < 1e+30)
-                {
-                    _14975 = _14974 + _7739;
-                }
-                else
-                {
-                    _14975 = 1e+30;
-                }
-                _14976 = _14975;
-            }
-            else
-            {
-                _14976 = 1e+30;
-            }
-            if (_14976 < (_13247 - (3.8146973e-06 * max(_13247, _5561))))
-            {
-                vec3 _9014 = ((_13187 + (_13185 * _14976)) - vec3(-6.5, -1.4, -13.0)) * mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
-                _15659 = _14976;
-                _15654 = normalize(mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)) * (_9014 * (vec3(dot(_9014, _9014) - (_5522.y * _5522.y)) - (vec3(1.0, 1.0, -1.0) * (_5522.x * _5522.x)))));
-                _15649 = 9;
-                _15644 = vec2(0.0);
-                _15639 = vec3(1.0, 0.0, 0.0);
-                _15634 = _5522.x + _5522.y;
-            }
-            else
-            {
-                _15659 = _13247;
-                _15654 = _13237;
-                _15649 = _13229;
-                _15644 = _13219;
-                _15639 = _13209;
-                _15634 = _13199;
-            }
-            _13247 = _15659;
-            _13237 = _15654;
-            _13229 = _15649;
-            _13219 = _15644;
-            _13209 = _15639;
-            _13199 = _15634;
-        }
-        vec3 _13258 = vec3(0.0);
-        vec2 _13259 = vec2(0.0);
-        if (all(equal(_13209, vec3(0.0))))
-        {
-            vec3 _9048 = _13237;
-            vec3 _9049 = _13237;
-            vec3 _9090 = vec3(-_9049.z, 0.0, _9049.x);
-            float _9093 = dot(_9090, _9090);
-            vec3 _13257 = vec3(0.0);
-            if (_9093 > 1e-12)
-            {
-                _13257 = _9090 * inversesqrt(_9093);
-            }
-            else
-            {
-                _13257 = vec3(1.0, 0.0, 0.0);
-            }
-            _13259 = vec2(0.5 + (atan(_9048.z, _9048.x) / 6.2831855), acos(clamp(_9048.y, -1.0, 1.0)) / 3.1415927);
-            _13258 = _13257;
-        }
-        else
-        {
-            _13259 = _13219;
-            _13258 = _13209;
-        }
-        vec3 _13666 = vec3(0.0);
-        if (cfg_glow != 0)
-        {
-            vec3 _13300 = vec3(0.0);
-            vec3 _15927 = vec3(0.0);
-            for (int _13299 = 0; _13299 < 1; _13299++)
-            {
-                vec4 _9110 = vec4(-30.0, 22.0, -72.0, 5.0);
-                vec4 _9112 = vec4(1.0, 0.65, 0.25, 14.0);
-                vec3 _9134 = vec3(-30.0, 22.0, -72.0) - _13187;
-                float _9138 = dot(_9134, _13185);
-                bool _9140 = _9138 > 0.0;
-                bool _9149 = false;
-                if (_9140)
-                {
-                    _9149 = _9138 < (_13247 + _9110.w);
-                }
-                else
-                {
-                    _9149 = _9140;
-                }
-                if (_9149)
-                {
-                    float _9168 = clamp(1.0 - (max(length(_9134 - (_13185 * _9138)) - _9110.w, 0.0) / _9112.w), 0.0, 1.0);
-                    _15927 = _13300 + (vec3(1.0, 0.65, 0.25) * ((_9168 * _9168) * _9168));
-                }
-                else
-                {
-                    _15927 = _13300;
-                }
-                _13300 = _15927;
-            }
-            _13666 = _13311 + (_13270 * _13300);
-        }
-        else
-        {
-            _13666 = _13311;
-        }
-        bool _14598 = false;
-        int _14743 = 0;
-        vec3 _15590 = vec3(0.0);
-        vec3 _15595 = vec3(0.0);
-        vec3 _15661 = vec3(0.0);
-        int _16283 = 0;
-        if (_13229 < 0)
-        {
-            vec3 _9189 = _13185;
-            _23065 = _23076;
-            _22892 = _22903;
-            _22719 = _22730;
-            _22546 = _22557;
-            _22373 = _22384;
-            _22201 = _22212;
-            _22029 = _22040;
-            _21857 = _21868;
-            _21685 = _21696;
-            _21514 = _21525;
-            _21343 = _21354;
-            _21172 = _21183;
-            _21001 = _21012;
-            _20831 = _20842;
-            _20661 = _20672;
-            _20491 = _20502;
-            _20321 = _20332;
-            _20152 = _20163;
-            _19983 = _19994;
-            _19814 = _19825;
-            _19645 = _19656;
-            _19477 = _19488;
-            _19309 = _19320;
-            _19141 = _19152;
-            _18973 = _18984;
-            _18806 = _18817;
-            _18639 = _18650;
-            _18472 = _18483;
-            _18305 = _18316;
-            _18139 = _18150;
-            _17973 = _17984;
-            _17807 = _17818;
-            _16283 = _13996;
-            _15661 = _13270;
-            _15595 = _13187;
-            _15590 = _13185;
-            _14900 = _13666 + (_13270 * texture2D(t_sky, vec2(0.5 + (atan(_9189.z, _9189.x) / 6.2831855), acos(clamp(_9189.y, -1.0, 1.0)) / 3.1415927)).xyz);
-            _14743 = _14462;
-            _14598 = false;
-        }
-        else
-        {
-            int _13320 = 0;
-            int _13321 = 0;
-            vec3 _13322 = vec3(0.0);
-            vec3 _13323 = vec3(0.0);
-            float _13324 = 0.0;
-            float _13325 = 0.0;
-            float _13326 = 0.0;
-            float _13327 = 0.0;
-            vec3 _13328 = vec3(0.0);
-            if ((_13229 >= 0) && (_13229 < 15))
-            {
-                vec4 _13316 = vec4(0.0);
-                for (int spvDummy6097 = 0; spvDummy6097 < 1; spvDummy6097++)
-                {
-                    if (_13229 < 7)
-                    {
-                        if (_13229 < 3)
-                        {
-                            if (_13229 == 0)
-                            {
-                                _13316 = vec4(0.15, 0.3, 0.85, 0.0);
-                                break;
-                            }
-                            if (_13229 == 1)
-                            {
-                                _13316 = vec4(1.0, 1.0, 1.0, 0.0);
-                                break;
-                            }
-                            _13316 = vec4(1.0, 1.0, 1.0, 0.0);
-                            break;
-                        }
-                        if (_13229 == 3)
-                        {
-                            _13316 = vec4(0.5, 0.55, 0.6, 0.0);
-                            break;
-                        }
-                        if (_13229 == 4)
-                        {
-                            _13316 = vec4(0.96, 0.98, 1.0, 2.0);
-                            break;
-                        }
-                        if (_13229 == 5)
-                        {
-                            _13316 = vec4(1.0, 1.0, 1.0, 3.0);
-                            break;
-                        }
-                        _13316 = vec4(0.15, 0.7, 0.2, 0.0);
-                        break;
-                    }
-                    if (_13229 < 11)
-                    {
-                        if (_13229 == 7)
-                        {
-                            _13316 = vec4(0.9, 0.9, 0.92, 1.0);
-                            break;
-                        }
-                        if (_13229 == 8)
-                        {
-                            _13316 = vec4(1.0, 1.0, 1.0, 0.0);
-                            break;
-                        }
-                        if (_13229 == 9)
-                        {
-                            _13316 = vec4(0.95, 0.45, 0.1, 0.0);
-                            break;
-                        }
-                        _13316 = vec4(0.55, 0.2, 0.75, 0.0);
-                        break;
-                    }
-                    if (_13229 == 11)
-                    {
-                        _13316 = vec4(0.85, 0.15, 0.12, 0.0);
-                        break;
-                    }
-                    if (_13229 == 12)
-                    {
-                        _13316 = vec4(1.0, 0.92, 0.65, 4.0);
-                        break;
-                    }
-                    if (_13229 == 13)
-                    {
-                        _13316 = vec4(0.9, 0.9, 0.9, 0.0);
-                        break;
-                    }
-                    _13316 = vec4(0.9, 0.8, 0.2, 0.0);
-                    break;
-                }
-                vec4 _9218 = _13316;
-                vec4 _13317 = vec4(0.0);
-                for (int spvDummy6258 = 0; spvDummy6258 < 1; spvDummy6258++)
-                {
-                    if (_13229 < 7)
-                    {
-                        if (_13229 < 3)
-                        {
-                            if (_13229 == 0)
-                            {
-                                _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                                break;
-                            }
-                            if (_13229 == 1)
-                            {
-                                _13317 = vec4(0.1, 30.0, 1.5, 0.0);
-                                break;
-                            }
-                            _13317 = vec4(0.25, 40.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_13229 == 3)
-                        {
-                            _13317 = vec4(0.1, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_13229 == 4)
-                        {
-                            _13317 = vec4(0.9, 80.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_13229 == 5)
-                        {
-                            _13317 = vec4(0.8, 60.0, 1.5, 0.0);
-                            break;
-                        }
-                        _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_13229 < 11)
-                    {
-                        if (_13229 == 7)
-                        {
-                            _13317 = vec4(0.6, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_13229 == 8)
-                        {
-                            _13317 = vec4(0.05, 30.0, 1.5, 0.0);
-                            break;
-                        }
-                        if (_13229 == 9)
-                        {
-                            _13317 = vec4(0.6, 50.0, 1.5, 0.0);
-                            break;
-                        }
-                        _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_13229 == 11)
-                    {
-                        _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_13229 == 12)
-                    {
-                        _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    if (_13229 == 13)
-                    {
-                        _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                        break;
-                    }
-                    _13317 = vec4(0.5, 30.0, 1.5, 0.0);
-                    break;
-                }
-                vec4 _9220 = _13317;
-                vec4 _13318 = vec4(0.0);
-                for (int spvDummy6419 = 0; spvDummy6419 < 1; spvDummy6419++)
-                {
-                    if (_13229 < 7)
-                    {
-                        if (_13229 < 3)
-                        {
-                            if (_13229 == 0)
-                            {
-                                _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                                break;
-                            }
-                            if (_13229 == 1)
-                            {
-                                _13318 = vec4(1.0, 1.0, 1.0, 0.0);
-                                break;
-                            }
-                            _13318 = vec4(1.0);
-                            break;
-                        }
-                        if (_13229 == 3)
-                        {
-                            _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 4)
-                        {
-                            _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 5)
-                        {
-                            _13318 = vec4(0.143, 0.374, 1.442, -1.0);
-                            break;
-                        }
-                        _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    if (_13229 < 11)
-                    {
-                        if (_13229 == 7)
-                        {
-                            _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 8)
-                        {
-                            _13318 = vec4(1.0, 1.0, 1.0, 3.0);
-                            break;
-                        }
-                        if (_13229 == 9)
-                        {
-                            _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                            break;
-                        }
-                        _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 11)
-                    {
-                        _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 12)
-                    {
-                        _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 13)
-                    {
-                        _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                        break;
-                    }
-                    _13318 = vec4(1.0, 1.0, 1.0, -1.0);
-                    break;
-                }
-                vec4 _9222 = _13318;
-                vec4 _13319 = vec4(0.0);
-                for (int spvDummy6580 = 0; spvDummy6580 < 1; spvDummy6580++)
-                {
-                    if (_13229 < 7)
-                    {
-                        if (_13229 < 3)
-                        {
-                            if (_13229 == 0)
-                            {
-                                _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                                break;
-                            }
-                            if (_13229 == 1)
-                            {
-                                _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                                break;
-                            }
-                            _13319 = vec4(0.0, 0.0, 0.0, 2.0);
-                            break;
-                        }
-                        if (_13229 == 3)
-                        {
-                            _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 4)
-                        {
-                            _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 5)
-                        {
-                            _13319 = vec4(3.983, 2.385, 1.603, -1.0);
-                            break;
-                        }
-                        _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    if (_13229 < 11)
-                    {
-                        if (_13229 == 7)
-                        {
-                            _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        if (_13229 == 8)
-                        {
-                            _13319 = vec4(0.0, 0.0, 0.0, 4.0);
-                            break;
-                        }
-                        if (_13229 == 9)
-                        {
-                            _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                            break;
-                        }
-                        _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 11)
-                    {
-                        _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 12)
-                    {
-                        _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    if (_13229 == 13)
-                    {
-                        _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                        break;
-                    }
-                    _13319 = vec4(0.0, 0.0, 0.0, -1.0);
-                    break;
-                }
-                vec4 _9224 = _13319;
-                _13328 = _13316.xyz;
-                _13327 = _9218.w;
-                _13326 = _9220.x;
-                _13325 = _9220.y;
-                _13324 = _9220.z;
-                _13323 = _13318.xyz;
-                _13322 = _13319.xyz;
-                _13321 = int(_9222.w);
-                _13320 = int(_9224.w);
-            }
-            else
-            {
-                _13328 = vec3(0.0);
-                _13327 = 0.0;
-                _13326 = 0.0;
-                _13325 = 1.0;
-                _13324 = 1.0;
-                _13323 = vec3(1.0);
-                _13322 = vec3(0.0);
-                _13321 = -1;
-                _13320 = -1;
-            }
-            vec3 _5162 = _13187 + (_13185 * _13247);
-            bool _5168 = dot(_13185, _13237) < 0.0;
-            vec3 _13343 = vec3(0.0);
-            if (_5168)
-            {
-                _13343 = _13237;
-            }
-            else
-            {
-                _13343 = -_13237;
-            }
-            vec3 _13423 = vec3(0.0);
-            if (_13321 >= 0)
-            {
-                vec3 _13348 = vec3(0.0);
-                if (_13321 == 0)
-                {
-                    _13348 = texture2D(t_checker, _13259).xyz;
-                }
-                else
-                {
-                    _13348 = vec3(1.0);
-                }
-                vec3 _13347 = vec3(0.0);
-                if (_13321 == 1)
-                {
-                    _13347 = texture2D(t_earth, _13259).xyz;
-                }
-                else
-                {
-                    _13347 = _13348;
-                }
-                vec3 _13346 = vec3(0.0);
-                if (_13321 == 2)
-                {
-                    _13346 = texture2D(t_earth_normal, _13259).xyz;
-                }
-                else
-                {
-                    _13346 = _13347;
-                }
-                vec3 _13345 = vec3(0.0);
-                if (_13321 == 3)
-                {
-                    _13345 = texture2D(t_moon, _13259).xyz;
-                }
-                else
-                {
-                    _13345 = _13346;
-                }
-                vec3 _13344 = vec3(0.0);
-                if (_13321 == 4)
-                {
-                    _13344 = texture2D(t_moon_normal, _13259).xyz;
-                }
-                else
-                {
-                    _13344 = _13345;
-                }
-                _13423 = _13328 * _13344;
-            }
-            else
-            {
-                _13423 = _13328;
-            }
-            bool _9564 = cfg_normal_maps != 0;
-            bool _5200 = false;
-            if (_9564)
-            {
-                _5200 = _13320 >= 0;
-            }
-            else
-            {
-                _5200 = _9564;
-            }
-            vec3 _13420 = vec3(0.0);
-            if (_5200)
-            {
-                vec3 _13358 = vec3(0.0);
-                if (_13320 == 0)
-                {
-                    _13358 = texture2D(t_checker, _13259).xyz;
-                }
-                else
-                {
-                    _13358 = vec3(1.0);
-                }
-                vec3 _13357 = vec3(0.0);
-                if (_13320 == 1)
-                {
-                    _13357 = texture2D(t_earth, _13259).xyz;
-                }
-                else
-                {
-                    _13357 = _13358;
-                }
-                vec3 _13356 = vec3(0.0);
-                if (_13320 == 2)
-                {
-                    _13356 = texture2D(t_earth_normal, _13259).xyz;
-                }
-                else
-                {
-                    _13356 = _13357;
-                }
-                vec3 _13355 = vec3(0.0);
-                if (_13320 == 3)
-                {
-                    _13355 = texture2D(t_moon, _13259).xyz;
-                }
-                else
-                {
-                    _13355 = _13356;
-                }
-                vec3 _13354 = vec3(0.0);
-                if (_13320 == 4)
-                {
-                    _13354 = texture2D(t_moon_normal, _13259).xyz;
-                }
-                else
-                {
-                    _13354 = _13355;
-                }
-                vec3 _9609 = normalize((_13354 * 2.0) - vec3(1.0));
-                vec3 _9626 = normalize(_13258 - (_13343 * dot(_13343, _13258)));
-                _13420 = normalize(((_9626 * _9609.x) + (cross(_9626, _13343) * _9609.y)) + (_13343 * _9609.z));
-            }
-            else
-            {
-                _13420 = _13343;
-            }
-            vec3 _13659 = vec3(0.0);
-            for (int spvDummy7099 = 0; spvDummy7099 < 1; spvDummy7099++)
-            {
-                if (_13327 == 4.0)
-                {
-                    _13659 = _13423;
-                    break;
-                }
-                vec3 _9680 = (_13327 == 0.0) ? _13423 : vec3(0.0);
-                vec3 _13430 = vec3(0.12, 0.12, 0.14) * _9680;
-                vec3 _16026 = vec3(0.0);
-                for (int _13429 = 0; _13429 < 3; _13429++)
-                {
-                    vec3 _13433 = vec3(0.0);
-                    if (_13429 == 0)
-                    {
-                        _13433 = vec3(10.0, 12.0, -2.0);
-                    }
-                    else
-                    {
-                        _13433 = vec3(0.0);
-                    }
-                    vec3 _13432 = vec3(0.0);
-                    if (_13429 == 1)
-                    {
-                        _13432 = vec3(-10.0, 9.0, -6.0);
-                    }
-                    else
-                    {
-                        _13432 = _13433;
-                    }
-                    vec3 _13431 = vec3(0.0);
-                    if (_13429 == 2)
-                    {
-                        _13431 = vec3(-30.0, 22.0, -72.0);
-                    }
-                    else
-                    {
-                        _13431 = _13432;
-                    }
-                    vec3 _9691 = _13431 - _5162;
-                    float _9693 = length(_9691);
-                    vec3 _9697 = _9691 / vec3(_9693);
-                    float _9700 = dot(_13420, _9697);
-                    if (_9700 > 0.0)
-                    {
-                        bool _9776 = cfg_shadows != 0;
-                        bool _9718 = false;
-                        if (_9776)
-                        {
-                            vec3 _9777 = max(abs(_5162), abs(_13187));
-                            vec3 _9800 = _5162 + (_13420 * max(0.0001, 3.8146973e-06 * max(max(_9777.x, max(_9777.y, _9777.z)), _13199)));
-                            bool _13445 = false;
-                            bool _17273 = false;
-                            for (int _13434 = 0; _13434 < 27; _13434++)
-                            {
-                                mat4 _13645 = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-                                for (int spvDummy7256 = 0; spvDummy7256 < 1; spvDummy7256++)
-                                {
-                                    if (_13434 < 13)
-                                    {
-                                        if (_13434 < 6)
-                                        {
-                                            if (_13434 < 3)
-                                            {
-                                                if (_13434 == 0)
-                                                {
-                                                    _13645 = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
-                                                    break;
-                                                }
-                                                if (_13434 == 1)
-                                                {
-                                                    _13645 = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35));
-                                                    break;
-                                                }
-                                                _13645 = mat4(vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55));
-                                                break;
-                                            }
-                                            if (_13434 == 3)
-                                            {
-                                                _13645 = mat4(vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5));
-                                                break;
-                                            }
-                                            if (_13434 == 4)
-                                            {
-                                                _13645 = mat4(vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45));
-                                                break;
-                                            }
-                                            _13645 = mat4(vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4));
-                                            break;
-                                        }
-                                        if (_13434 < 9)
-                                        {
-                                            if (_13434 == 6)
-                                            {
-                                                _13645 = mat4(vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35));
-                                                break;
-                                            }
-                                            if (_13434 == 7)
-                                            {
-                                                _13645 = mat4(vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55));
-                                                break;
-                                            }
-                                            _13645 = mat4(vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5));
-                                            break;
-                                        }
-                                        if (_13434 == 9)
-                                        {
-                                            _13645 = mat4(vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45));
-                                            break;
-                                        }
-                                        if (_13434 == 10)
-                                        {
-                                            _13645 = mat4(vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4));
-                                            break;
-                                        }
-                                        if (_13434 == 11)
-                                        {
-                                            _13645 = mat4(vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35));
-                                            break;
-                                        }
-                                        _13645 = mat4(vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55));
-                                        break;
-                                    }
-                                    if (_13434 < 20)
-                                    {
-                                        if (_13434 < 16)
-                                        {
-                                            if (_13434 == 13)
-                                            {
-                                                _13645 = mat4(vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5));
-                                                break;
-                                            }
-                                            if (_13434 == 14)
-                                            {
-                                                _13645 = mat4(vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45));
-                                                break;
-                                            }
-                                            _13645 = mat4(vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4));
-                                            break;
-                                        }
-                                        if (_13434 == 16)
-                                        {
-                                            _13645 = mat4(vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35));
-                                            break;
-                                        }
-                                        if (_13434 == 17)
-                                        {
-                                            _13645 = mat4(vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55));
-                                            break;
-                                        }
-                                        if (_13434 == 18)
-                                        {
-                                            _13645 = mat4(vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5));
-                                            break;
-                                        }
-                                        _13645 = mat4(vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45));
-                                        break;
-                                    }
-                                    if (_13434 < 23)
-                                    {
-                                        if (_13434 == 20)
-                                        {
-                                            _13645 = mat4(vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4));
-                                            break;
-                                        }
-                                        if (_13434 == 21)
-                                        {
-                                            _13645 = mat4(vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35));
-                                            break;
-                                        }
-                                        _13645 = mat4(vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55));
-                                        break;
-                                    }
-                                    if (_13434 == 23)
-                                    {
-                                        _13645 = mat4(vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5));
-                                        break;
-                                    }
-                                    if (_13434 == 24)
-                                    {
-                                        _13645 = mat4(vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45));
-                                        break;
-                                    }
-                                    if (_13434 == 25)
-                                    {
-                                        _13645 = mat4(vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4));
-                                        break;
-                                    }
-                                    _13645 = mat4(vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-                                    break;
-                                }
-                                mat4 _9803 = _13645;
-                                bool _16281 = false;
-                                if ((4 * _13434) < 107)
-                                {
-                                    bool _9876 = false;
-                                    if (!_13445)
-                                    {
-                                        _9807 = _9803[0];
-                                        vec3 _10127 = _9800 - _9803[0].xyz;
-                                        float _10132 = -dot(_10127, _9697);
-                                        vec3 _10138 = _10127 + (_9697 * _10132);
-                                        float _10143 = _9807.w * _9807.w;
-                                        float _10164 = _10143 - dot(_10138, _10138);
-                                        float _13653 = 0.0;
-                                        if (_10164 >= 0.0)
-                                        {
-                                            float _10180 = _10132 + (((_10132 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_10164));
-                                            float _13651 = 0.0;
-                                            if (_10180 != 0.0)
-                                            {
-                                                _13651 = (dot(_10127, _10127) - _10143) / _10180;
-                                            }
-                                            else
-                                            {
-                                                _13651 = 0.0;
-                                            }
-                                            float _10193 = min(_13651, _10180);
-                                            float _10196 = max(_13651, _10180);
-                                            float _13652 = 0.0;
-                                            if (_10193 > 0.0)
-                                            {
-                                                _13652 = _10193;
-                                            }
-                                            else
-                                            {
-                                                _13652 = (_10196 > 0.0) ? _10196 : 1e+30;
-                                            }
-                                            _13653 = _13652;
-                                        }
-                                        else
-                                        {
-                                            _13653 = 1e+30;
-                                        }
-                                        _9876 = _13653 < _9693;
-                                    }
-                                    else
-                                    {
-                                        _9876 = _13445;
-                                    }
-                                    _16281 = _9876;
-                                }
-                                else
-                                {
-                                    _16281 = _13445;
-                                }
-                                bool _17147 = false;
-                                if (((4 * _13434) + 1) < 107)
-                                {
-                                    bool _17145 = false;
-                                    if (!_16281)
-                                    {
-                                        _9807 = _9803[1];
-                                        vec3 _17105 = _9800 - _9803[1].xyz;
-                                        float _17107 = -dot(_17105, _9697);
-                                        vec3 _17109 = _17105 + (_9697 * _17107);
-                                        float _17116 = _9807.w * _9807.w + (-dot(_17109, _17109));
-                                        float _17142 = 0.0;
-                                        if (_17116 >= 0.0)
-                                        {
-                                            float _17125 = ((_17107 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_17116) + _17107;
-                                            float _17131 = 0.0;
-                                            if (_17125 != 0.0)
-                                            {
-                                                _17131 = ((-_9807.w) * _9807.w + dot(_17105, _17105)) / _17125;
-                                            }
-                                            else
-                                            {
-                                                _17131 = 0.0;
-                                            }
-                                            float _17132 = min(_17131, _17125);
-                                            float _17133 = max(_17131, _17125);
-                                            float _17140 = 0.0;
-                                            if (_17132 > 0.0)
-                                            {
-                                                _17140 = _17132;
-                                            }
-                                            else
-                                            {
-                                                _17140 = (_17133 > 0.0) ? _17133 : 1e+30;
-                                            }
-                                            _17142 = _17140;
-                                        }
-                                        else
-                                        {
-                                            _17142 = 1e+30;
-                                        }
-                                        _17145 = _17142 < _9693;
-                                    }
-                                    else
-                                    {
-                                        _17145 = _16281;
-                                    }
-                                    _17147 = _17145;
-                                }
-                                else
-                                {
-                                    _17147 = _16281;
-                                }
-                                bool _17210 = false;
-                                if (((4 * _13434) + 2) < 107)
-                                {
-                                    bool _17208 = false;
-                                    if (!_17147)
-                                    {
-                                        _9807 = _9803[2];
-                                        vec3 _17168 = _9800 - _9803[2].xyz;
-                                        float _17170 = -dot(_17168, _9697);
-                                        vec3 _17172 = _17168 + (_9697 * _17170);
-                                        float _17179 = _9807.w * _9807.w + (-dot(_17172, _17172));
-                                        float _17205 = 0.0;
-                                        if (_17179 >= 0.0)
-                                        {
-                                            float _17188 = ((_17170 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_17179) + _17170;
-                                            float _17194 = 0.0;
-                                            if (_17188 != 0.0)
-                                            {
-                                                _17194 = ((-_9807.w) * _9807.w + dot(_17168, _17168)) / _17188;
-                                            }
-                                            else
-                                            {
-                                                _17194 = 0.0;
-                                            }
-                                            float _17195 = min(_17194, _17188);
-                                            float _17196 = max(_17194, _17188);
-                                            float _17203 = 0.0;
-                                            if (_17195 > 0.0)
-                                            {
-                                                _17203 = _17195;
-                                            }
-                                            else
-                                            {
-                                                _17203 = (_17196 > 0.0) ? _17196 : 1e+30;
-                                            }
-                                            _17205 = _17203;
-                                        }
-                                        else
-                                        {
-                                            _17205 = 1e+30;
-                                        }
-                                        _17208 = _17205 < _9693;
-                                    }
-                                    else
-                                    {
-                                        _17208 = _17147;
-                                    }
-                                    _17210 = _17208;
-                                }
-                                else
-                                {
-                                    _17210 = _17147;
-                                }
-                                if (((4 * _13434) + 3) < 107)
-                                {
-                                    bool _17271 = false;
-                                    if (!_17210)
-                                    {
-                                        _9807 = _9803[3];
-                                        vec3 _17231 = _9800 - _9803[3].xyz;
-                                        float _17233 = -dot(_17231, _9697);
-                                        vec3 _17235 = _17231 + (_9697 * _17233);
-                                        float _17242 = _9807.w * _9807.w + (-dot(_17235, _17235));
-                                        float _17268 = 0.0;
-                                        if (_17242 >= 0.0)
-                                        {
-                                            float _17251 = ((_17233 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_17242) + _17233;
-                                            float _17257 = 0.0;
-                                            if (_17251 != 0.0)
-                                            {
-                                                _17257 = ((-_9807.w) * _9807.w + dot(_17231, _17231)) / _17251;
-                                            }
-                                            else
-                                            {
-                                                _17257 = 0.0;
-                                            }
-                                            float _17258 = min(_17257, _17251);
-                                            float _17259 = max(_17257, _17251);
-                                            float _17266 = 0.0;
-                                            if (_17258 > 0.0)
-                                            {
-                                                _17266 = _17258;
-                                            }
-                                            else
-                                            {
-                                                _17266 = (_17259 > 0.0) ? _17259 : 1e+30;
-                                            }
-                                            _17268 = _17266;
-                                        }
-                                        else
-                                        {
-                                            _17268 = 1e+30;
-                                        }
-                                        _17271 = _17268 < _9693;
-                                    }
-                                    else
-                                    {
-                                        _17271 = _17210;
-                                    }
-                                    _17273 = _17271;
-                                }
-                                else
-                                {
-                                    _17273 = _17210;
-                                }
-                                _13445 = _17273;
-                            }
-                            bool _13444 = _13445;
-                            bool _9901 = false;
-                            for (int _13435 = 0; _13435 < 2; _13435++)
-                            {
-                                if (!_13444)
-                                {
-                                    vec4 _13632 = vec4(0.0);
-                                    for (int spvDummy8042 = 0; spvDummy8042 < 1; spvDummy8042++)
-                                    {
-                                        if (_13435 == 0)
-                                        {
-                                            _13632 = vec4(0.0, -0.8, -12.0, 0.4);
-                                            break;
-                                        }
-                                        _13632 = vec4(4.8, -1.5, -14.5, 0.8);
-                                        break;
-                                    }
-                                    vec4 _10212 = _13632;
-                                    vec4 _13633 = vec4(0.0);
-                                    for (int spvDummy8073 = 0; spvDummy8073 < 1; spvDummy8073++)
-                                    {
-                                        if (_13435 == 0)
-                                        {
-                                            _13633 = vec4(2.6, 0.0, 0.0, 0.31415927);
-                                            break;
-                                        }
-                                        _13633 = vec4(0.0, 0.0, 0.0, 1.5707964);
-                                        break;
-                                    }
-                                    vec4 _10214 = _13633;
-                                    vec4 _13634 = vec4(0.0);
-                                    for (int spvDummy8104 = 0; spvDummy8104 < 1; spvDummy8104++)
-                                    {
-                                        if (_13435 == 0)
-                                        {
-                                            _13634 = vec4(0.0, 0.0, -2.6, 0.0);
-                                            break;
-                                        }
-                                        _13634 = vec4(0.0, 0.6, 0.0, 0.0);
-                                        break;
-                                    }
-                                    vec4 _10216 = _13634;
-                                    float _10233 = (_10214.w * u_time) + _10216.w;
-                                    vec4 _10253 = vec4((_13632.xyz + (_13633.xyz * cos(_10233))) + (_13634.xyz * sin(_10233)), _10212.w);
-                                    vec4 _9812 = _10253;
-                                    vec3 _10300 = _9800 - _10253.xyz;
-                                    float _10305 = -dot(_10300, _9697);
-                                    vec3 _10311 = _10300 + (_9697 * _10305);
-                                    float _10316 = _9812.w * _9812.w;
-                                    float _10337 = _10316 - dot(_10311, _10311);
-                                    float _13637 = 0.0;
-                                    if (_10337 >= 0.0)
-                                    {
-                                        float _10353 = _10305 + (((_10305 >= 0.0) ? 1.0 : (-1.0)) * sqrt(_10337));
-                                        float _13635 = 0.0;
-                                        if (_10353 != 0.0)
-                                        {
-                                            _13635 = (dot(_10300, _10300) - _10316) / _10353;
-                                        }
-                                        else
-                                        {
-                                            _13635 = 0.0;
-                                        }
-                                        float _10366 = min(_13635, _10353);
-                                        float _10369 = max(_13635, _10353);
-                                        float _13636 = 0.0;
-                                        if (_10366 > 0.0)
-                                        {
-                                            _13636 = _10366;
-                                        }
-                                        else
-                                        {
-                                            _13636 = (_10369 > 0.0) ? _10369 : 1e+30;
-                                        }
-                                        _13637 = _13636;
-                                    }
-                                    else
-                                    {
-                                        _13637 = 1e+30;
-                                    }
-                                    _9901 = _13637 < _9693;
-                                }
-                                else
-                                {
-                                    _9901 = _13444;
-                                }
-                                _13444 = _9901;
-                            }
-                            bool _13443 = _13444;
-                            bool _9921 = false;
-                            for (int _13436 = 0; _13436 < 1; _13436++)
-                            {
-                                if (!_13443)
-                                {
-                                    vec4 _9817 = vec4(0.0, 1.0, 0.0, -4.5);
-                                    float _10396 = dot(vec3(0.0, 1.0, 0.0), _9697);
-                                    float _13629 = 0.0;
-                                    if (abs(_10396) > 1e-12)
-                                    {
-                                        float _10410 = (_9817.w - dot(vec3(0.0, 1.0, 0.0), _9800)) / _10396;
-                                        _13629 = (_10410 > 0.0) ? _10410 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _13629 = 1e+30;
-                                    }
-                                    _9921 = _13629 < _9693;
-                                }
-                                else
-                                {
-                                    _9921 = _13443;
-                                }
-                                _13443 = _9921;
-                            }
-                            bool _13442 = _13443;
-                            bool _9943 = false;
-                            for (int _13437 = 0; _13437 < 1; _13437++)
-                            {
-                                if (!_13442)
-                                {
-                                    vec4 _9823 = vec4(0.0, -3.0, -12.0, 9.0);
-                                    vec4 _10437 = vec4(0.0, 1.0, 0.0, dot(vec3(0.0, 1.0, 0.0), vec3(0.0, -3.0, -12.0)));
-                                    vec4 _10424 = _10437;
-                                    float _10476 = dot(_10437.xyz, _9697);
-                                    float _13624 = 0.0;
-                                    if (abs(_10476) > 1e-12)
-                                    {
-                                        float _10490 = (_10424.w - dot(_10437.xyz, _9800)) / _10476;
-                                        _13624 = (_10490 > 0.0) ? _10490 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _13624 = 1e+30;
-                                    }
-                                    float _13625 = 0.0;
-                                    if (_13624 < 1e+30)
-                                    {
-                                        vec3 _10453 = (_9800 - vec3(0.0, -3.0, -12.0)) + (_9697 * _13624);
-                                        _13625 = (dot(_10453, _10453) <= (_9823.w * _9823.w)) ? _13624 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _13625 = _13624;
-                                    }
-                                    _9943 = _13625 < _9693;
-                                }
-                                else
-                                {
-                                    _9943 = _13442;
-                                }
-                                _13442 = _9943;
-                            }
-                            bool _13441 = _13442;
-                            bool _9969 = false;
-                            for (int _13438 = 0; _13438 < 14; _13438++)
-                            {
-                                mat3 _13585 = mat3(vec3(0.0), vec3(0.0), vec3(0.0));
-                                for (int spvDummy8420 = 0; spvDummy8420 < 1; spvDummy8420++)
-                                {
-                                    if (_13438 < 7)
-                                    {
-                                        if (_13438 < 3)
-                                        {
-                                            if (_13438 == 0)
-                                            {
-                                                _13585 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
-                                                break;
-                                            }
-                                            if (_13438 == 1)
-                                            {
-                                                _13585 = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
-                                                break;
-                                            }
-                                            _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0));
-                                            break;
-                                        }
-                                        if (_13438 == 3)
-                                        {
-                                            _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0));
-                                            break;
-                                        }
-                                        if (_13438 == 4)
-                                        {
-                                            _13585 = mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0));
-                                            break;
-                                        }
-                                        if (_13438 == 5)
-                                        {
-                                            _13585 = mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0));
-                                            break;
-                                        }
-                                        _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6));
-                                        break;
-                                    }
-                                    if (_13438 < 10)
-                                    {
-                                        if (_13438 == 7)
-                                        {
-                                            _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6));
-                                            break;
-                                        }
-                                        if (_13438 == 8)
-                                        {
-                                            _13585 = mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6));
-                                            break;
-                                        }
-                                        _13585 = mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0));
-                                        break;
-                                    }
-                                    if (_13438 == 10)
-                                    {
-                                        _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6));
-                                        break;
-                                    }
-                                    if (_13438 == 11)
-                                    {
-                                        _13585 = mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0));
-                                        break;
-                                    }
-                                    if (_13438 == 12)
-                                    {
-                                        _13585 = mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6));
-                                        break;
-                                    }
-                                    _13585 = mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6));
-                                    break;
-                                }
-                                mat3 _9827 = _13585;
-                                if (!_13441)
-                                {
-                                    vec3 _10557 = abs(_9697);
-                                    int _13587 = 0;
-                                    if (_10557.x > _10557.y)
-                                    {
-                                        _13587 = (_10557.x > _10557.z) ? 0 : 2;
-                                    }
-                                    else
-                                    {
-                                        _13587 = (_10557.y > _10557.z) ? 1 : 2;
-                                    }
-                                    vec3 _13589 = vec3(0.0);
-                                    if (_13587 == 0)
-                                    {
-                                        _13589 = _9697.yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _13588 = vec3(0.0);
-                                        if (_13587 == 1)
-                                        {
-                                            _13588 = _9697.zxy;
-                                        }
-                                        else
-                                        {
-                                            _13588 = _9697;
-                                        }
-                                        _13589 = _13588;
-                                    }
-                                    vec3 _10560 = _13589;
-                                    vec3 _10624 = _9827[0] - _9800;
-                                    vec3 _13591 = vec3(0.0);
-                                    if (_13587 == 0)
-                                    {
-                                        _13591 = _10624.yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _13590 = vec3(0.0);
-                                        if (_13587 == 1)
-                                        {
-                                            _13590 = _10624.zxy;
-                                        }
-                                        else
-                                        {
-                                            _13590 = _10624;
-                                        }
-                                        _13591 = _13590;
-                                    }
-                                    vec3 _10563 = _13591;
-                                    vec3 _13593 = vec3(0.0);
-                                    if (_13587 == 0)
-                                    {
-                                        _13593 = _9827[1].yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _13592 = vec3(0.0);
-                                        if (_13587 == 1)
-                                        {
-                                            _13592 = _9827[1].zxy;
-                                        }
-                                        else
-                                        {
-                                            _13592 = _9827[1];
-                                        }
-                                        _13593 = _13592;
-                                    }
-                                    vec3 _10566 = _13591 + _13593;
-                                    vec3 _13595 = vec3(0.0);
-                                    if (_13587 == 0)
-                                    {
-                                        _13595 = _9827[2].yzx;
-                                    }
-                                    else
-                                    {
-                                        vec3 _13594 = vec3(0.0);
-                                        if (_13587 == 1)
-                                        {
-                                            _13594 = _9827[2].zxy;
-                                        }
-                                        else
-                                        {
-                                            _13594 = _9827[2];
-                                        }
-                                        _13595 = _13594;
-                                    }
-                                    vec3 _10569 = _10563 + _13595;
-                                    if (_10560.z < 0.0)
-                                    {
-                                        _10560 = _10560.yxz;
-                                        _10563 = _10563.yxz;
-                                        _10566 = _10566.yxz;
-                                        _10569 = _10569.yxz;
-                                    }
-                                    float _10654 = _10560.x / _10560.z;
-                                    float _10659 = _10560.y / _10560.z;
-                                    vec2 _10671 = _10563.xy - (vec2(_10654, _10659) * _10563.z);
-                                    vec2 _10680 = _10566.xy - (vec2(_10654, _10659) * _10566.z);
-                                    vec2 _10689 = _10569.xy - (vec2(_10654, _10659) * _10569.z);
-                                    vec2 _10579 = _10689;
-                                    vec2 _10580 = _10680;
-                                    bool _10849 = _10579.x > _10580.x;
-                                    bool _10866 = false;
-                                    if (!_10849)
-                                    {
-                                        bool _10856 = _10579.x == _10580.x;
-                                        bool _10864 = false;
-                                        if (_10856)
-                                        {
-                                            _10864 = _10579.y > _10580.y;
-                                        }
-                                        else
-                                        {
-                                            _10864 = _10856;
-                                        }
-                                        _10866 = _10864;
-                                    }
-                                    else
-                                    {
-                                        _10866 = _10849;
-                                    }
-                                    vec2 _10839 = _10866 ? _10680 : _10689;
-                                    vec2 _10840 = _10866 ? _10689 : _10680;
-                                    float _10887 = (_10839.x * _10840.y) - (_10839.y * _10840.x);
-                                    float _13596 = 0.0;
-                                    if (_10866)
-                                    {
-                                        _13596 = -_10887;
-                                    }
-                                    else
-                                    {
-                                        _13596 = _10887;
-                                    }
-                                    vec2 _10582 = _10671;
-                                    vec2 _10583 = _10689;
-                                    bool _10907 = _10582.x > _10583.x;
-                                    bool _10924 = false;
-                                    if (!_10907)
-                                    {
-                                        bool _10914 = _10582.x == _10583.x;
-                                        bool _10922 = false;
-                                        if (_10914)
-                                        {
-                                            _10922 = _10582.y > _10583.y;
-                                        }
-                                        else
-                                        {
-                                            _10922 = _10914;
-                                        }
-                                        _10924 = _10922;
-                                    }
-                                    else
-                                    {
-                                        _10924 = _10907;
-                                    }
-                                    vec2 _10897 = _10924 ? _10689 : _10671;
-                                    vec2 _10898 = _10924 ? _10671 : _10689;
-                                    float _10945 = (_10897.x * _10898.y) - (_10897.y * _10898.x);
-                                    float _13597 = 0.0;
-                                    if (_10924)
-                                    {
-                                        _13597 = -_10945;
-                                    }
-                                    else
-                                    {
-                                        _13597 = _10945;
-                                    }
-                                    vec2 _10585 = _10680;
-                                    vec2 _10586 = _10671;
-                                    bool _10965 = _10585.x > _10586.x;
-                                    bool _10982 = false;
-                                    if (!_10965)
-                                    {
-                                        bool _10972 = _10585.x == _10586.x;
-                                        bool _10980 = false;
-                                        if (_10972)
-                                        {
-                                            _10980 = _10585.y > _10586.y;
-                                        }
-                                        else
-                                        {
-                                            _10980 = _10972;
-                                        }
-                                        _10982 = _10980;
-                                    }
-                                    else
-                                    {
-                                        _10982 = _10965;
-                                    }
-                                    vec2 _10955 = _10982 ? _10671 : _10680;
-                                    vec2 _10956 = _10982 ? _10680 : _10671;
-                                    float _11003 = (_10955.x * _10956.y) - (_10955.y * _10956.x);
-                                    float _13598 = 0.0;
-                                    if (_10982)
-                                    {
-                                        _13598 = -_11003;
-                                    }
-                                    else
-                                    {
-                                        _13598 = _11003;
-                                    }
-                                    bool _10706 = ((_13596 < 0.0) || (_13597 < 0.0)) || (_13598 < 0.0);
-                                    bool _10717 = false;
-                                    if (_10706)
-                                    {
-                                        _10717 = ((_13596 > 0.0) || (_13597 > 0.0)) || (_13598 > 0.0);
-                                    }
-                                    else
-                                    {
-                                        _10717 = _10706;
-                                    }
-                                    float _10722 = (_13596 + _13597) + _13598;
-                                    float _13599 = 0.0;
-                                    if ((!_10717) && (_10722 != 0.0))
-                                    {
-                                        float _10746 = ((((_13596 * _10563.z) + (_13597 * _10566.z)) + (_13598 * _10569.z)) * (1.0 / _10560.z)) / _10722;
-                                        _13599 = (_10746 > 0.0) ? _10746 : 1e+30;
-                                    }
-                                    else
-                                    {
-                                        _13599 = 1e+30;
-                                    }
-                                    _9969 = _13599 < _9693;
-                                }
-                                else
-                                {
-                                    _9969 = _13441;
-                                }
-                                _13441 = _9969;
-                            }
-                            bool _13440 = _13441;
-                            bool _9997 = false;
-                            for (int _13439 = 0; _13439 < 1; _13439++)
-                            {
-                                vec2 _9835 = vec2(0.8, 0.28);
-                                if (!_13440)
-                                {
-                                    vec3 _11072 = _9800 - vec3(-6.5, -1.4, -13.0);
-                                    float _11076 = _9835.x + (2.0 * _9835.y);
-                                    float _11080 = dot(_11072, _9697);
-                                    vec3 _11086 = _11072 - (_9697 * _11080);
-                                    float _11093 = (_11076 * _11076) - dot(_11086, _11086);
-                                    float _13543 = 0.0;
-                                    if (_11093 > 0.0)
-                                    {
-                                        float _11102 = (-_11080) - sqrt(_11093);
-                                        float _11177 = abs(_11102);
-                                        float _13487 = 0.0;
-                                        if (_11177 < 2048.0)
-                                        {
-                                            _13487 = 1.0;
-                                        }
-                                        else
-                                        {
-                                            float _13486 = 0.0;
-                                            if (_11177 < 32768.0)
-                                            {
-                                                _13486 = 16.0;
-                                            }
-                                            else
-                                            {
-                                                _13486 = (_11177 < 524288.0) ? 256.0 : 4096.0;
-                                            }
-                                            _13487 = _13486;
-                                        }
-                                        float _11198 = floor(_11102 / _13487) * _13487;
-                                        vec3 _11202 = floor(_9697 * 4096.0) * 0.00024414062;
-                                        vec3 _11109 = ((_11072 + (_11202 * _11198)) + (((_9697 - _11202) * _11198) + (_9697 * (_11102 - _11198)))) * mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
-                                        vec3 _11113 = _9697 * mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418));
-                                        vec3 _11032 = _11109;
-                                        vec3 _11033 = _11113;
-                                        float _11255 = _9835.x * _9835.x;
-                                        float _11258 = _9835.y * _9835.y;
-                                        float _11264 = dot(_11109, _11113);
-                                        float _11270 = ((dot(_11109, _11109) - _11258) - _11255) * 0.5;
-                                        float _11284 = ((_11264 * _11264) + ((_11255 * _11033.z) * _11033.z)) + _11270;
-                                        float _11295 = (_11270 * _11264) + ((_11255 * _11032.z) * _11033.z);
-                                        float _11310 = ((_11270 * _11270) + ((_11255 * _11032.z) * _11032.z)) - (_11255 * _11258);
-                                        float _13488 = 0.0;
-                                        float _13489 = 0.0;
-                                        float _13490 = 0.0;
-                                        float _13491 = 0.0;
-                                        float _13512 = 0.0;
-                                        if (abs((_11264 * ((_11264 * _11264) - _11284)) + _11295) < 0.01)
-                                        {
-                                            float _11327 = 1.0 / _11310;
-                                            _13512 = -1.0;
-                                            _13491 = _11327;
-                                            _13490 = _11264 * _11327;
-                                            _13489 = _11295 * _11327;
-                                            _13488 = _11284 * _11327;
-                                        }
-                                        else
-                                        {
-                                            _13512 = 1.0;
-                                            _13491 = _11310;
-                                            _13490 = _11295;
-                                            _13489 = _11264;
-                                            _13488 = _11284;
-                                        }
-                                        float _11345 = ((2.0 * _13488) - ((3.0 * _13489) * _13489)) / 3.0;
-                                        float _11355 = 2.0 * ((_13489 * ((_13489 * _13489) - _13488)) + _13490);
-                                        float _11373 = ((_13489 * ((_13489 * ((((-3.0) * _13489) * _13489) + (4.0 * _13488))) - (8.0 * _13490))) + (4.0 * _13491)) / 3.0;
-                                        float _11378 = (_11345 * _11345) + _11373;
-                                        float _11392 = (((3.0 * _11373) * _11345) - ((_11345 * _11345) * _11345)) - (_11355 * _11355);
-                                        float _11401 = (_11392 * _11392) - ((_11378 * _11378) * _11378);
-                                        float _13492 = 0.0;
-                                        if (_11401 < 0.0)
-                                        {
-                                            float _11406 = sqrt(_11378);
-                                            _13492 = (2.0 * _11406) * cos(acos(clamp(_11392 / (_11406 * _11378), -1.0, 1.0)) / 3.0);
-                                        }
-                                        else
-                                        {
-                                            float _11425 = pow(sqrt(_11401) + abs(_11392), 0.33333334);
-                                            _13492 = ((_11392 >= 0.0) ? 1.0 : (-1.0)) * abs(_11425 + (_11378 / _11425));
-                                        }
-                                        float _11439 = _11345 - _13492;
-                                        float _11443 = _11439 - (3.0 * _11345);
-                                        float _11449 = (_11439 * _11439) - (3.0 * _11373);
-                                        vec4 _11242 = vec4(1e+30);
-                                        bool _13494 = false;
-                                        float _13496 = 0.0;
-                                        float _13500 = 0.0;
-                                        if (abs(_11443) < 0.0001)
-                                        {
-                                            _13500 = sqrt(max(_11449, 0.0));
-                                            _13496 = _11443;
-                                            _13494 = _11449 >= 0.0;
-                                        }
-                                        else
-                                        {
-                                            float _11465 = sqrt(max(_11443, 0.0) * 0.5);
-                                            float _13493 = 0.0;
-                                            if (_11465 != 0.0)
-                                            {
-                                                _13493 = _11355 / _11465;
-                                            }
-                                            else
-                                            {
-                                                _13493 = 0.0;
-                                            }
-                                            _13500 = _13493;
-                                            _13496 = _11465;
-                                            _13494 = _11443 >= 0.0;
-                                        }
-                                        if (_13494)
-                                        {
-                                            float _11484 = ((_13496 * _13496) - _11439) + _13500;
-                                            if (_11484 > 0.0)
-                                            {
-                                                float _11489 = sqrt(_11484);
-                                                _11242.x = ((-_13496) - _11489) - _13489;
-                                                _11242.y = ((-_13496) + _11489) - _13489;
-                                            }
-                                            float _11514 = ((_13496 * _13496) - _11439) - _13500;
-                                            if (_11514 > 0.0)
-                                            {
-                                                float _11519 = sqrt(_11514);
-                                                _11242.z = (_13496 - _11519) - _13489;
-                                                _11242.w = (_13496 + _11519) - _13489;
-                                            }
-                                            if (_13512 < 0.0)
-                                            {
-                                                float _13514 = 0.0;
-                                                if (_11242.x < 1e+30)
-                                                {
-                                                    _13514 = 2.0 / _11242.x;
-                                                }
-                                                else
-                                                {
-                                                    _13514 = 1e+30;
-                                                }
-                                                float _13515 = 0.0;
-                                                if (_11242.y < 1e+30)
-                                                {
-                                                    _13515 = 2.0 / _11242.y;
-                                                }
-                                                else
-                                                {
-                                                    _13515 = 1e+30;
-                                                }
-                                                float _13516 = 0.0;
-                                                if (_11242.z < 1e+30)
-                                                {
-                                                    _13516 = 2.0 / _11242.z;
-                                                }
-                                                else
-                                                {
-                                                    _13516 = 1e+30;
-                                                }
-                                                float _13517 = 0.0;
-                                                if (_11242.w < 1e+30)
-                                                {
-                                                    _13517 = 2.0 / _11242.w;
-                                                }
-                                                else
-                                                {
-                                                    _13517 = 1e+30;
-                                                }
-                                                _11242 = vec4(_13514, _13515, _13516, _13517);
-                                            }
-                                        }
-                                        vec4 _11031 = _11242;
-                                        float _11121 = 0.0 - _11102;
-                                        float _13522 = 0.0;
-                                        if (_11031.x < 1e+30)
-                                        {
-                                            vec3 _11639 = _11109 + (_11113 * _11031.x);
-                                            float _11642 = _9835.x * _9835.x;
-                                            float _11651 = (dot(_11639, _11639) + _11642) - (_9835.y * _9835.y);
-                                            float _11678 = ((4.0 * _11651) * dot(_11639, _11113)) - ((8.0 * _11642) * dot(_11639.xy, _11113.xy));
-                                            float _13518 = 0.0;
-                                            if (_11678 != 0.0)
-                                            {
-                                                _13518 = ((_11651 * _11651) - ((4.0 * _11642) * dot(_11639.xy, _11639.xy))) / _11678;
-                                            }
-                                            else
-                                            {
-                                                _13518 = 0.0;
-                                            }
-                                            float _13519 = 0.0;
-                                            if (abs(_13518) < (0.1 * _9835.y))
-                                            {
-                                                _13519 = _11031.x - _13518;
-                                            }
-                                            else
-                                            {
-                                                _13519 = _11031.x;
-                                            }
-                                            vec3 _11715 = _11109 + (_11113 * _13519);
-                                            float _11718 = _9835.x * _9835.x;
-                                            float _11727 = (dot(_11715, _11715) + _11718) - (_9835.y * _9835.y);
-                                            float _11754 = ((4.0 * _11727) * dot(_11715, _11113)) - ((8.0 * _11718) * dot(_11715.xy, _11113.xy));
-                                            float _13520 = 0.0;
-                                            if (_11754 != 0.0)
-                                            {
-                                                _13520 = ((_11727 * _11727) - ((4.0 * _11718) * dot(_11715.xy, _11715.xy))) / _11754;
-                                            }
-                                            else
-                                            {
-                                                _13520 = 0.0;
-                                            }
-                                            float _13521 = 0.0;
-                                            if (abs(_13520) < (0.1 * _9835.y))
-                                            {
-                                                _13521 = _13519 - _13520;
-                                            }
-                                            else
-                                            {
-                                                _13521 = _13519;
-                                            }
-                                            _13522 = _13521;
-                                        }
-                                        else
-                                        {
-                                            _13522 = _11031.x;
-                                        }
-                                        float _13523 = 0.0;
-                                        if (_13522 > _11121)
-                                        {
-                                            _13523 = min(1e+30, _13522);
-                                        }
-                                        else
-                                        {
-                                            _13523 = 1e+30;
-                                        }
-                                        float _13528 = 0.0;
-                                        if (_11031.y < 1e+30)
-                                        {
-                                            vec3 _11833 = _11109 + (_11113 * _11031.y);
-                                            float _11836 = _9835.x * _9835.x;
-                                            float _11845 = (dot(_11833, _11833) + _11836) - (_9835.y * _9835.y);
-                                            float _11872 = ((4.0 * _11845) * dot(_11833, _11113)) - ((8.0 * _11836) * dot(_11833.xy, _11113.xy));
-                                            float _13524 = 0.0;
-                                            if (_11872 != 0.0)
-                                            {
-                                                _13524 = ((_11845 * _11845) - ((4.0 * _11836) * dot(_11833.xy, _11833.xy))) / _11872;
-                                            }
-                                            else
-                                            {
-                                                _13524 = 0.0;
-                                            }
-                                            float _13525 = 0.0;
-                                            if (abs(_13524) < (0.1 * _9835.y))
-                                            {
-                                                _13525 = _11031.y - _13524;
-                                            }
-                                            else
-                                            {
-                                                _13525 = _11031.y;
-                                            }
-                                            vec3 _11909 = _11109 + (_11113 * _13525);
-                                            float _11912 = _9835.x * _9835.x;
-                                            float _11921 = (dot(_11909, _11909) + _11912) - (_9835.y * _9835.y);
-                                            float _11948 = ((4.0 * _11921) * dot(_11909, _11113)) - ((8.0 * _11912) * dot(_11909.xy, _11113.xy));
-                                            float _13526 = 0.0;
-                                            if (_11948 != 0.0)
-                                            {
-                                                _13526 = ((_11921 * _11921) - ((4.0 * _11912) * dot(_11909.xy, _11909.xy))) / _11948;
-                                            }
-                                            else
-                                            {
-                                                _13526 = 0.0;
-                                            }
-                                            float _13527 = 0.0;
-                                            if (abs(_13526) < (0.1 * _9835.y))
-                                            {
-                                                _13527 = _13525 - _13526;
-                                            }
-                                            else
-                                            {
-                                                _13527 = _13525;
-                                            }
-                                            _13528 = _13527;
-                                        }
-                                        else
-                                        {
-                                            _13528 = _11031.y;
-                                        }
-                                        float _13529 = 0.0;
-                                        if (_13528 > _11121)
-                                        {
-                                            _13529 = min(_13523, _13528);
-                                        }
-                                        else
-                                        {
-                                            _13529 = _13523;
-                                        }
-                                        float _13534 = 0.0;
-                                        if (_11031.z < 1e+30)
-                                        {
-                                            vec3 _12027 = _11109 + (_11113 * _11031.z);
-                                            float _12030 = _9835.x * _9835.x;
-                                            float _12039 = (dot(_12027, _12027) + _12030) - (_9835.y * _9835.y);
-                                            float _12066 = ((4.0 * _12039) * dot(_12027, _11113)) - ((8.0 * _12030) * dot(_12027.xy, _11113.xy));
-                                            float _13530 = 0.0;
-                                            if (_12066 != 0.0)
-                                            {
-                                                _13530 = ((_12039 * _12039) - ((4.0 * _12030) * dot(_12027.xy, _12027.xy))) / _12066;
-                                            }
-                                            else
-                                            {
-                                                _13530 = 0.0;
-                                            }
-                                            float _13531 = 0.0;
-                                            if (abs(_13530) < (0.1 * _9835.y))
-                                            {
-                                                _13531 = _11031.z - _13530;
-                                            }
-                                            else
-                                            {
-                                                _13531 = _11031.z;
-                                            }
-                                            vec3 _12103 = _11109 + (_11113 * _13531);
-                                            float _12106 = _9835.x * _9835.x;
-                                            float _12115 = (dot(_12103, _12103) + _12106) - (_9835.y * _9835.y);
-                                            float _12142 = ((4.0 * _12115) * dot(_12103, _11113)) - ((8.0 * _12106) * dot(_12103.xy, _11113.xy));
-                                            float _13532 = 0.0;
-                                            if (_12142 != 0.0)
-                                            {
-                                                _13532 = ((_12115 * _12115) - ((4.0 * _12106) * dot(_12103.xy, _12103.xy))) / _12142;
-                                            }
-                                            else
-                                            {
-                                                _13532 = 0.0;
-                                            }
-                                            float _13533 = 0.0;
-                                            if (abs(_13532) < (0.1 * _9835.y))
-                                            {
-                                                _13533 = _13531 - _13532;
-                                            }
-                                            else
-                                            {
-                                                _13533 = _13531;
-                                            }
-                                            _13534 = _13533;
-                                        }
-                                        else
-                                        {
-                                            _13534 = _11031.z;
-                                        }
-                                        float _13535 = 0.0;
-                                        if (_13534 > _11121)
-                                        {
-                                            _13535 = min(_13529, _13534);
-                                        }
-                                        else
-                                        {
-                                            _13535 = _13529;
-                                        }
-                                        float _13540 = 0.0;
-                                        if (_11031.w < 1e+30)
-                                        {
-                                            vec3 _12221 = _11109 + (_11113 * _11031.w);
-                                            float _12224 = _9835.x * _9835.x;
-                                            float _12233 = (dot(_12221, _12221) + _12224) - (_9835.y * _9835.y);
-                                            float _12260 = ((4.0 * _12233) * dot(_12221, _11113)) - ((8.0 * _12224) * dot(_12221.xy, _11113.xy));
-                                            float _13536 = 0.0;
-                                            if (_12260 != 0.0)
-                                            {
-                                                _13536 = ((_12233 * _12233) - ((4.0 * _12224) * dot(_12221.xy, _12221.xy))) / _12260;
-                                            }
-                                            else
-                                            {
-                                                _13536 = 0.0;
-                                            }
-                                            float _13537 = 0.0;
-                                            if (abs(_13536) < (0.1 * _9835.y))
-                                            {
-                                                _13537 = _11031.w - _13536;
-                                            }
-                                            else
-                                            {
-                                                _13537 = _11031.w;
-                                            }
-                                            vec3 _12297 = _11109 + (_11113 * _13537);
-                                            float _12300 = _9835.x * _9835.x;
-                                            float _12309 = (dot(_12297, _12297) + _12300) - (_9835.y * _9835.y);
-                                            float _12336 = ((4.0 * _12309) * dot(_12297, _11113)) - ((8.0 * _12300) * dot(_12297.xy, _11113.xy));
-                                            float _13538 = 0.0;
-                                            if (_12336 != 0.0)
-                                            {
-                                                _13538 = ((_12309 * _12309) - ((4.0 * _12300) * dot(_12297.xy, _12297.xy))) / _12336;
-                                            }
-                                            else
-                                            {
-                                                _13538 = 0.0;
-                                            }
-                                            float _13539 = 0.0;
-                                            if (abs(_13538) < (0.1 * _9835.y))
-                                            {
-                                                _13539 = _13537 - _13538;
-                                            }
-                                            else
-                                            {
-                                                _13539 = _13537;
-                                            }
-                                            _13540 = _13539;
-                                        }
-                                        else
-                                        {
-                                            _13540 = _11031.w;
-                                        }
-                                        float _13541 = 0.0;
-                                        if (_13540 > _11121)
-                                        {
-                                            _13541 = min(_13535, _13540);
-                                        }
-                                        else
-                                        {
-                                            _13541 = _13535;
-                                        }
-                                        float _13542 = 0.0;
-                                        if (_13541 < 1e+30)
-                                        {
-                                            _13542 = _13541 + _11102;
-                                        }
-                                        else
-                                        {
-                                            _13542 = 1e+30;
-                                        }
-                                        _13543 = _13542;
-                                    }
-                                    else
-                                    {
-                                        _13543 = 1e+30;
-                                    }
-                                    _9997 = _13543 < _9693;
-                                }
-                                else
-                                {
-                                    _9997 = _13440;
-                                }
-                                _13440 = _9997;
-                            }
-                            _9718 = _13440;
-                        }
-                        else
-                        {
-                            _9718 = _9776;
-                        }
-                        float _13446 = 0.0;
-                        if (_9718)
-                        {
-                            _13446 = 0.0;
-                        }
-                        else
-                        {
-                            _13446 = 1.0;
-                        }
-                        vec3 _13467 = vec3(0.0);
-                        if (_13429 == 0)
-                        {
-                            _13467 = vec3(0.75);
-                        }
-                        else
-                        {
-                            _13467 = vec3(0.0);
-                        }
-                        vec3 _13466 = vec3(0.0);
-                        if (_13429 == 1)
-                        {
-                            _13466 = vec3(0.35, 0.3, 0.25);
-                        }
-                        else
-                        {
-                            _13466 = _13467;
-                        }
-                        vec3 _13465 = vec3(0.0);
-                        if (_13429 == 2)
-                        {
-                            _13465 = vec3(0.45, 0.4, 0.3);
-                        }
-                        else
-                        {
-                            _13465 = _13466;
-                        }
-                        _16026 = _13430 + ((_13465 * _13446) * ((_9680 * _9700) + vec3(_13326 * pow(max(dot(_13420, normalize(_9697 - _13185)), 0.0), _13325))));
-                    }
-                    else
-                    {
-                        _16026 = _13430;
-                    }
-                    _13430 = _16026;
-                }
-                _13659 = _13430;
-                break;
-            }
-            float _5229 = clamp(-dot(_13185, _13420), 0.0, 1.0);
-            bool _5232 = _13996 < cfg_depth;
-            bool _5238 = false;
-            if (_5232)
-            {
-                _5238 = _13327 != 0.0;
-            }
-            else
-            {
-                _5238 = _5232;
-            }
-            bool _5244 = false;
-            if (_5238)
-            {
-                _5244 = _13327 != 4.0;
-            }
-            else
-            {
-                _5244 = _5238;
-            }
-            bool _14613 = false;
-            int _14744 = 0;
-            vec3 _15591 = vec3(0.0);
-            vec3 _15596 = vec3(0.0);
-            vec3 _15662 = vec3(0.0);
-            int _16284 = 0;
-            vec3 _17823 = vec3(0.0);
-            vec3 _17989 = vec3(0.0);
-            vec3 _18155 = vec3(0.0);
-            int _18321 = 0;
-            vec3 _18488 = vec3(0.0);
-            vec3 _18655 = vec3(0.0);
-            vec3 _18822 = vec3(0.0);
-            int _18989 = 0;
-            vec3 _19157 = vec3(0.0);
-            vec3 _19325 = vec3(0.0);
-            vec3 _19493 = vec3(0.0);
-            int _19661 = 0;
-            vec3 _19830 = vec3(0.0);
-            vec3 _19999 = vec3(0.0);
-            vec3 _20168 = vec3(0.0);
-            int _20337 = 0;
-            vec3 _20507 = vec3(0.0);
-            vec3 _20677 = vec3(0.0);
-            vec3 _20847 = vec3(0.0);
-            int _21017 = 0;
-            vec3 _21188 = vec3(0.0);
-            vec3 _21359 = vec3(0.0);
-            vec3 _21530 = vec3(0.0);
-            int _21701 = 0;
-            vec3 _21873 = vec3(0.0);
-            vec3 _22045 = vec3(0.0);
-            vec3 _22217 = vec3(0.0);
-            int _22389 = 0;
-            vec3 _22562 = vec3(0.0);
-            vec3 _22735 = vec3(0.0);
-            vec3 _22908 = vec3(0.0);
-            int _23081 = 0;
-            if (_5244)
-            {
-                int _5247 = _13996 + 1;
-                vec3 _14584 = vec3(0.0);
-                int _14747 = 0;
-                vec3 _17961 = vec3(0.0);
-                vec3 _18127 = vec3(0.0);
-                vec3 _18293 = vec3(0.0);
-                int _18459 = 0;
-                vec3 _18626 = vec3(0.0);
-                vec3 _18793 = vec3(0.0);
-                vec3 _18960 = vec3(0.0);
-                int _19127 = 0;
-                vec3 _19295 = vec3(0.0);
-                vec3 _19463 = vec3(0.0);
-                vec3 _19631 = vec3(0.0);
-                int _19799 = 0;
-                vec3 _19968 = vec3(0.0);
-                vec3 _20137 = vec3(0.0);
-                vec3 _20306 = vec3(0.0);
-                int _20475 = 0;
-                vec3 _20645 = vec3(0.0);
-                vec3 _20815 = vec3(0.0);
-                vec3 _20985 = vec3(0.0);
-                int _21155 = 0;
-                vec3 _21326 = vec3(0.0);
-                vec3 _21497 = vec3(0.0);
-                vec3 _21668 = vec3(0.0);
-                int _21839 = 0;
-                vec3 _22011 = vec3(0.0);
-                vec3 _22183 = vec3(0.0);
-                vec3 _22355 = vec3(0.0);
-                int _22527 = 0;
-                vec3 _22700 = vec3(0.0);
-                vec3 _22873 = vec3(0.0);
-                vec3 _23046 = vec3(0.0);
-                int _23219 = 0;
-                if (_13327 == 2.0)
-                {
-                    float _14121 = 0.0;
-                    if (_5168)
-                    {
-                        _14121 = 1.0 / _13324;
-                    }
-                    else
-                    {
-                        _14121 = _13324;
-                    }
-                    vec3 _5270 = refract(_13185, _13420, _14121);
-                    vec3 _14585 = vec3(0.0);
-                    int _14748 = 0;
-                    vec3 _17962 = vec3(0.0);
-                    vec3 _18128 = vec3(0.0);
-                    vec3 _18294 = vec3(0.0);
-                    int _18460 = 0;
-                    vec3 _18627 = vec3(0.0);
-                    vec3 _18794 = vec3(0.0);
-                    vec3 _18961 = vec3(0.0);
-                    int _19128 = 0;
-                    vec3 _19296 = vec3(0.0);
-                    vec3 _19464 = vec3(0.0);
-                    vec3 _19632 = vec3(0.0);
-                    int _19800 = 0;
-                    vec3 _19969 = vec3(0.0);
-                    vec3 _20138 = vec3(0.0);
-                    vec3 _20307 = vec3(0.0);
-                    int _20476 = 0;
-                    vec3 _20646 = vec3(0.0);
-                    vec3 _20816 = vec3(0.0);
-                    vec3 _20986 = vec3(0.0);
-                    int _21156 = 0;
-                    vec3 _21327 = vec3(0.0);
-                    vec3 _21498 = vec3(0.0);
-                    vec3 _21669 = vec3(0.0);
-                    int _21840 = 0;
-                    vec3 _22012 = vec3(0.0);
-                    vec3 _22184 = vec3(0.0);
-                    vec3 _22356 = vec3(0.0);
-                    int _22528 = 0;
-                    vec3 _22701 = vec3(0.0);
-                    vec3 _22874 = vec3(0.0);
-                    vec3 _23047 = vec3(0.0);
-                    int _23220 = 0;
-                    if (dot(_5270, _5270) > 0.0)
-                    {
-                        float _5282 = (_13324 - 1.0) / (_13324 + 1.0);
-                        float _14124 = 0.0;
-                        if (_5168)
-                        {
-                            _14124 = _5229;
-                        }
-                        else
-                        {
-                            _14124 = clamp(-dot(normalize(_5270), _13420), 0.0, 1.0);
-                        }
-                        vec3 _5298 = vec3(_5282 * _5282);
-                        float _12381 = clamp(1.0 - _14124, 0.0, 1.0);
-                        float _12384 = _12381 * _12381;
-                        vec3 _12394 = _5298 + ((vec3(1.0) - _5298) * ((_12384 * _12384) * _12381));
-                        vec3 _12395 = max(abs(_5162), abs(_13187));
-                        vec3 _12418 = _5162 + ((-_13420) * max(0.0001, 3.8146973e-06 * max(max(_12395.x, max(_12395.y, _12395.z)), _13199)));
-                        vec3 _5310 = normalize(_5270);
-                        vec3 _5317 = (_13270 * (vec3(1.0) - _12394)) * _13423;
-                        vec3 _17971 = vec3(0.0);
-                        vec3 _18137 = vec3(0.0);
-                        vec3 _18303 = vec3(0.0);
-                        int _18469 = 0;
-                        if (0 == _14462)
-                        {
-                            _18469 = _5247;
-                            _18303 = _5317;
-                            _18137 = _12418;
-                            _17971 = _5310;
-                        }
-                        else
-                        {
-                            _18469 = _18316;
-                            _18303 = _18150;
-                            _18137 = _17984;
-                            _17971 = _17818;
-                        }
-                        vec3 _18635 = vec3(0.0);
-                        vec3 _18802 = vec3(0.0);
-                        vec3 _18969 = vec3(0.0);
-                        int _19136 = 0;
-                        if (1 == _14462)
-                        {
-                            _19136 = _5247;
-                            _18969 = _5317;
-                            _18802 = _12418;
-                            _18635 = _5310;
-                        }
-                        else
-                        {
-                            _19136 = _18984;
-                            _18969 = _18817;
-                            _18802 = _18650;
-                            _18635 = _18483;
-                        }
-                        vec3 _19303 = vec3(0.0);
-                        vec3 _19471 = vec3(0.0);
-                        vec3 _19639 = vec3(0.0);
-                        int _19807 = 0;
-                        if (2 == _14462)
-                        {
-                            _19807 = _5247;
-                            _19639 = _5317;
-                            _19471 = _12418;
-                            _19303 = _5310;
-                        }
-                        else
-                        {
-                            _19807 = _19656;
-                            _19639 = _19488;
-                            _19471 = _19320;
-                            _19303 = _19152;
-                        }
-                        vec3 _19975 = vec3(0.0);
-                        vec3 _20144 = vec3(0.0);
-                        vec3 _20313 = vec3(0.0);
-                        int _20482 = 0;
-                        if (3 == _14462)
-                        {
-                            _20482 = _5247;
-                            _20313 = _5317;
-                            _20144 = _12418;
-                            _19975 = _5310;
-                        }
-                        else
-                        {
-                            _20482 = _20332;
-                            _20313 = _20163;
-                            _20144 = _19994;
-                            _19975 = _19825;
-                        }
-                        vec3 _20651 = vec3(0.0);
-                        vec3 _20821 = vec3(0.0);
-                        vec3 _20991 = vec3(0.0);
-                        int _21161 = 0;
-                        if (4 == _14462)
-                        {
-                            _21161 = _5247;
-                            _20991 = _5317;
-                            _20821 = _12418;
-                            _20651 = _5310;
-                        }
-                        else
-                        {
-                            _21161 = _21012;
-                            _20991 = _20842;
-                            _20821 = _20672;
-                            _20651 = _20502;
-                        }
-                        vec3 _21331 = vec3(0.0);
-                        vec3 _21502 = vec3(0.0);
-                        vec3 _21673 = vec3(0.0);
-                        int _21844 = 0;
-                        if (5 == _14462)
-                        {
-                            _21844 = _5247;
-                            _21673 = _5317;
-                            _21502 = _12418;
-                            _21331 = _5310;
-                        }
-                        else
-                        {
-                            _21844 = _21696;
-                            _21673 = _21525;
-                            _21502 = _21354;
-                            _21331 = _21183;
-                        }
-                        vec3 _22015 = vec3(0.0);
-                        vec3 _22187 = vec3(0.0);
-                        vec3 _22359 = vec3(0.0);
-                        int _22531 = 0;
-                        if (6 == _14462)
-                        {
-                            _22531 = _5247;
-                            _22359 = _5317;
-                            _22187 = _12418;
-                            _22015 = _5310;
-                        }
-                        else
-                        {
-                            _22531 = _22384;
-                            _22359 = _22212;
-                            _22187 = _22040;
-                            _22015 = _21868;
-                        }
-                        vec3 _22703 = vec3(0.0);
-                        vec3 _22876 = vec3(0.0);
-                        vec3 _23049 = vec3(0.0);
-                        int _23222 = 0;
-                        if (7 == _14462)
-                        {
-                            _23222 = _5247;
-                            _23049 = _5317;
-                            _22876 = _12418;
-                            _22703 = _5310;
-                        }
-                        else
-                        {
-                            _23222 = _23076;
-                            _23049 = _22903;
-                            _22876 = _22730;
-                            _22703 = _22557;
-                        }
-                        _23220 = _23222;
-                        _23047 = _23049;
-                        _22874 = _22876;
-                        _22701 = _22703;
-                        _22528 = _22531;
-                        _22356 = _22359;
-                        _22184 = _22187;
-                        _22012 = _22015;
-                        _21840 = _21844;
-                        _21669 = _21673;
-                        _21498 = _21502;
-                        _21327 = _21331;
-                        _21156 = _21161;
-                        _20986 = _20991;
-                        _20816 = _20821;
-                        _20646 = _20651;
-                        _20476 = _20482;
-                        _20307 = _20313;
-                        _20138 = _20144;
-                        _19969 = _19975;
-                        _19800 = _19807;
-                        _19632 = _19639;
-                        _19464 = _19471;
-                        _19296 = _19303;
-                        _19128 = _19136;
-                        _18961 = _18969;
-                        _18794 = _18802;
-                        _18627 = _18635;
-                        _18460 = _18469;
-                        _18294 = _18303;
-                        _18128 = _18137;
-                        _17962 = _17971;
-                        _14748 = _14462 + 1;
-                        _14585 = _13270 * _12394;
-                    }
-                    else
-                    {
-                        _23220 = _23076;
-                        _23047 = _22903;
-                        _22874 = _22730;
-                        _22701 = _22557;
-                        _22528 = _22384;
-                        _22356 = _22212;
-                        _22184 = _22040;
-                        _22012 = _21868;
-                        _21840 = _21696;
-                        _21669 = _21525;
-                        _21498 = _21354;
-                        _21327 = _21183;
-                        _21156 = _21012;
-                        _20986 = _20842;
-                        _20816 = _20672;
-                        _20646 = _20502;
-                        _20476 = _20332;
-                        _20307 = _20163;
-                        _20138 = _19994;
-                        _19969 = _19825;
-                        _19800 = _19656;
-                        _19632 = _19488;
-                        _19464 = _19320;
-                        _19296 = _19152;
-                        _19128 = _18984;
-                        _18961 = _18817;
-                        _18794 = _18650;
-                        _18627 = _18483;
-                        _18460 = _18316;
-                        _18294 = _18150;
-                        _18128 = _17984;
-                        _17962 = _17818;
-                        _14748 = _14462;
-                        _14585 = _13270;
-                    }
-                    _23219 = _23220;
-                    _23046 = _23047;
-                    _22873 = _22874;
-                    _22700 = _22701;
-                    _22527 = _22528;
-                    _22355 = _22356;
-                    _22183 = _22184;
-                    _22011 = _22012;
-                    _21839 = _21840;
-                    _21668 = _21669;
-                    _21497 = _21498;
-                    _21326 = _21327;
-                    _21155 = _21156;
-                    _20985 = _20986;
-                    _20815 = _20816;
-                    _20645 = _20646;
-                    _20475 = _20476;
-                    _20306 = _20307;
-                    _20137 = _20138;
-                    _19968 = _19969;
-                    _19799 = _19800;
-                    _19631 = _19632;
-                    _19463 = _19464;
-                    _19295 = _19296;
-                    _19127 = _19128;
-                    _18960 = _18961;
-                    _18793 = _18794;
-                    _18626 = _18627;
-                    _18459 = _18460;
-                    _18293 = _18294;
-                    _18127 = _18128;
-                    _17961 = _17962;
-                    _14747 = _14748;
-                    _14584 = _14585;
-                }
-                else
-                {
-                    _23219 = _23076;
-                    _23046 = _22903;
-                    _22873 = _22730;
-                    _22700 = _22557;
-                    _22527 = _22384;
-                    _22355 = _22212;
-                    _22183 = _22040;
-                    _22011 = _21868;
-                    _21839 = _21696;
-                    _21668 = _21525;
-                    _21497 = _21354;
-                    _21326 = _21183;
-                    _21155 = _21012;
-                    _20985 = _20842;
-                    _20815 = _20672;
-                    _20645 = _20502;
-                    _20475 = _20332;
-                    _20306 = _20163;
-                    _20137 = _19994;
-                    _19968 = _19825;
-                    _19799 = _19656;
-                    _19631 = _19488;
-                    _19463 = _19320;
-                    _19295 = _19152;
-                    _19127 = _18984;
-                    _18960 = _18817;
-                    _18793 = _18650;
-                    _18626 = _18483;
-                    _18459 = _18316;
-                    _18293 = _18150;
-                    _18127 = _17984;
-                    _17961 = _17818;
-                    _14747 = _14462;
-                    _14584 = _13270;
-                }
-                vec3 _14586 = vec3(0.0);
-                if (_13327 == 1.0)
-                {
-                    float _12425 = clamp(1.0 - _5229, 0.0, 1.0);
-                    float _12428 = _12425 * _12425;
-                    _14586 = _14584 * (_13423 + ((vec3(1.0) - _13423) * ((_12428 * _12428) * _12425)));
-                }
-                else
-                {
-                    _14586 = _14584;
-                }
-                vec3 _15663 = vec3(0.0);
-                if (_13327 == 3.0)
-                {
-                    float _12448 = clamp(_5229, 0.0, 1.0);
-                    float _12451 = _12448 * _12448;
-                    vec3 _12458 = (_13323 * _13323) + (_13322 * _13322);
-                    vec3 _12462 = (_13323 * 2.0) * _12448;
-                    _15663 = _14586 * (((((_12458 - _12462) + vec3(_12451)) / ((_12458 + _12462) + vec3(_12451))) + ((((_12458 * _12451) - _12462) + vec3(1.0)) / (((_12458 * _12451) + _12462) + vec3(1.0)))) * 0.5);
-                }
-                else
-                {
-                    _15663 = _14586;
-                }
-                vec3 _12495 = max(abs(_5162), abs(_13187));
-                _23081 = _23219;
-                _22908 = _23046;
-                _22735 = _22873;
-                _22562 = _22700;
-                _22389 = _22527;
-                _22217 = _22355;
-                _22045 = _22183;
-                _21873 = _22011;
-                _21701 = _21839;
-                _21530 = _21668;
-                _21359 = _21497;
-                _21188 = _21326;
-                _21017 = _21155;
-                _20847 = _20985;
-                _20677 = _20815;
-                _20507 = _20645;
-                _20337 = _20475;
-                _20168 = _20306;
-                _19999 = _20137;
-                _19830 = _19968;
-                _19661 = _19799;
-                _19493 = _19631;
-                _19325 = _19463;
-                _19157 = _19295;
-                _18989 = _19127;
-                _18822 = _18960;
-                _18655 = _18793;
-                _18488 = _18626;
-                _18321 = _18459;
-                _18155 = _18293;
-                _17989 = _18127;
-                _17823 = _17961;
-                _16284 = _5247;
-                _15662 = _15663;
-                _15596 = _5162 + (_13420 * max(0.0001, 3.8146973e-06 * max(max(_12495.x, max(_12495.y, _12495.z)), _13199)));
-                _15591 = normalize(reflect(_13185, _13420));
-                _14744 = _14747;
-                _14613 = true;
-            }
-            else
-            {
-                _23081 = _23076;
-                _22908 = _22903;
-                _22735 = _22730;
-                _22562 = _22557;
-                _22389 = _22384;
-                _22217 = _22212;
-                _22045 = _22040;
-                _21873 = _21868;
-                _21701 = _21696;
-                _21530 = _21525;
-                _21359 = _21354;
-                _21188 = _21183;
-                _21017 = _21012;
-                _20847 = _20842;
-                _20677 = _20672;
-                _20507 = _20502;
-                _20337 = _20332;
-                _20168 = _20163;
-                _19999 = _19994;
-                _19830 = _19825;
-                _19661 = _19656;
-                _19493 = _19488;
-                _19325 = _19320;
-                _19157 = _19152;
-                _18989 = _18984;
-                _18822 = _18817;
-                _18655 = _18650;
-                _18488 = _18483;
-                _18321 = _18316;
-                _18155 = _18150;
-                _17989 = _17984;
-                _17823 = _17818;
-                _16284 = _13996;
-                _15662 = _13270;
-                _15596 = _13187;
-                _15591 = _13185;
-                _14744 = _14462;
-                _14613 = false;
-            }
-            _23065 = _23081;
-            _22892 = _22908;
-            _22719 = _22735;
-            _22546 = _22562;
-            _22373 = _22389;
-            _22201 = _22217;
-            _22029 = _22045;
-            _21857 = _21873;
-            _21685 = _21701;
-            _21514 = _21530;
-            _21343 = _21359;
-            _21172 = _21188;
-            _21001 = _21017;
-            _20831 = _20847;
-            _20661 = _20677;
-            _20491 = _20507;
-            _20321 = _20337;
-            _20152 = _20168;
-            _19983 = _19999;
-            _19814 = _19830;
-            _19645 = _19661;
-            _19477 = _19493;
-            _19309 = _19325;
-            _19141 = _19157;
-            _18973 = _18989;
-            _18806 = _18822;
-            _18639 = _18655;
-            _18472 = _18488;
-            _18305 = _18321;
-            _18139 = _18155;
-            _17973 = _17989;
-            _17807 = _17823;
-            _16283 = _16284;
-            _15661 = _15662;
-            _15595 = _15596;
-            _15590 = _15591;
-            _14900 = _13666 + (_13270 * _13659);
-            _14743 = _14744;
-            _14598 = _14613;
-        }
-        if (!_14598)
-        {
-            if (_14743 == 0)
-            {
-                _14899 = _14900;
-                break;
-            }
-            int _5387 = _14743 - 1;
-            vec3 _15593 = vec3(0.0);
-            vec3 _15598 = vec3(0.0);
-            vec3 _15665 = vec3(0.0);
-            int _16292 = 0;
-            if (0 == _5387)
-            {
-                _16292 = _18305;
-                _15665 = _18139;
-                _15598 = _17973;
-                _15593 = _17807;
-            }
-            else
-            {
-                _16292 = _16283;
-                _15665 = _15661;
-                _15598 = _15595;
-                _15593 = _15590;
-            }
-            int _17387 = 0;
-            vec3 _17388 = vec3(0.0);
-            vec3 _17389 = vec3(0.0);
-            vec3 _17390 = vec3(0.0);
-            if (1 == _5387)
-            {
-                _17387 = _18973;
-                _17388 = _18806;
-                _17389 = _18639;
-                _17390 = _18472;
-            }
-            else
-            {
-                _17387 = _16292;
-                _17388 = _15665;
-                _17389 = _15598;
-                _17390 = _15593;
-            }
-            int _17413 = 0;
-            vec3 _17414 = vec3(0.0);
-            vec3 _17415 = vec3(0.0);
-            vec3 _17416 = vec3(0.0);
-            if (2 == _5387)
-            {
-                _17413 = _19645;
-                _17414 = _19477;
-                _17415 = _19309;
-                _17416 = _19141;
-            }
-            else
-            {
-                _17413 = _17387;
-                _17414 = _17388;
-                _17415 = _17389;
-                _17416 = _17390;
-            }
-            int _17439 = 0;
-            vec3 _17440 = vec3(0.0);
-            vec3 _17441 = vec3(0.0);
-            vec3 _17442 = vec3(0.0);
-            if (3 == _5387)
-            {
-                _17439 = _20321;
-                _17440 = _20152;
-                _17441 = _19983;
-                _17442 = _19814;
-            }
-            else
-            {
-                _17439 = _17413;
-                _17440 = _17414;
-                _17441 = _17415;
-                _17442 = _17416;
-            }
-            int _17465 = 0;
-            vec3 _17466 = vec3(0.0);
-            vec3 _17467 = vec3(0.0);
-            vec3 _17468 = vec3(0.0);
-            if (4 == _5387)
-            {
-                _17465 = _21001;
-                _17466 = _20831;
-                _17467 = _20661;
-                _17468 = _20491;
-            }
-            else
-            {
-                _17465 = _17439;
-                _17466 = _17440;
-                _17467 = _17441;
-                _17468 = _17442;
-            }
-            int _17491 = 0;
-            vec3 _17492 = vec3(0.0);
-            vec3 _17493 = vec3(0.0);
-            vec3 _17494 = vec3(0.0);
-            if (5 == _5387)
-            {
-                _17491 = _21685;
-                _17492 = _21514;
-                _17493 = _21343;
-                _17494 = _21172;
-            }
-            else
-            {
-                _17491 = _17465;
-                _17492 = _17466;
-                _17493 = _17467;
-                _17494 = _17468;
-            }
-            int _17517 = 0;
-            vec3 _17518 = vec3(0.0);
-            vec3 _17519 = vec3(0.0);
-            vec3 _17520 = vec3(0.0);
-            if (6 == _5387)
-            {
-                _17517 = _22373;
-                _17518 = _22201;
-                _17519 = _22029;
-                _17520 = _21857;
-            }
-            else
-            {
-                _17517 = _17491;
-                _17518 = _17492;
-                _17519 = _17493;
-                _17520 = _17494;
-            }
-            int _17543 = 0;
-            vec3 _17544 = vec3(0.0);
-            vec3 _17545 = vec3(0.0);
-            vec3 _17546 = vec3(0.0);
-            if (7 == _5387)
-            {
-                _17543 = _23065;
-                _17544 = _22892;
-                _17545 = _22719;
-                _17546 = _22546;
-            }
-            else
-            {
-                _17543 = _17517;
-                _17544 = _17518;
-                _17545 = _17519;
-                _17546 = _17520;
-            }
-            _16382 = _5387;
-            _16282 = _17543;
-            _15660 = _17544;
-            _15594 = _17545;
-            _15589 = _17546;
-        }
-        else
-        {
-            _16382 = _14743;
-            _16282 = _16283;
-            _15660 = _15661;
-            _15594 = _15595;
-            _15589 = _15590;
-        }
-        _23076 = _23065;
-        _22903 = _22892;
-        _22730 = _22719;
-        _22557 = _22546;
-        _22384 = _22373;
-        _22212 = _22201;
-        _22040 = _22029;
-        _21868 = _21857;
-        _21696 = _21685;
-        _21525 = _21514;
-        _21354 = _21343;
-        _21183 = _21172;
-        _21012 = _21001;
-        _20842 = _20831;
-        _20672 = _20661;
-        _20502 = _20491;
-        _20332 = _20321;
-        _20163 = _20152;
-        _19994 = _19983;
-        _19825 = _19814;
-        _19656 = _19645;
-        _19488 = _19477;
-        _19320 = _19309;
-        _19152 = _19141;
-        _18984 = _18973;
-        _18817 = _18806;
-        _18650 = _18639;
-        _18483 = _18472;
-        _18316 = _18305;
-        _18150 = _18139;
-        _17984 = _17973;
-        _17818 = _17807;
-        _14462 = _16382;
-        _13996 = _16282;
-        _13311 = _14900;
-        _13270 = _15660;
-        _13187 = _15594;
-        _13185 = _15589;
-    }
-    if (any(notEqual(_14899, _14899)))
+    vec3 color = sb_trace(sb_camera_ray(v_ray));
+    if (any(notEqual(color, color)))
     {
         discard;
     }
-    vec3 _4963 = clamp(_14899, vec3(0.0), vec3(1.0));
-    vec3 _14915 = vec3(0.0);
-    if (cfg_color_mode == 1)
-    {
-        _14915 = _4963.zxz;
-    }
-    else
-    {
-        _14915 = _4963;
-    }
-    vec3 _14914 = vec3(0.0);
-    if (cfg_color_mode == 2)
-    {
-        _14914 = _4963.zxx;
-    }
-    else
-    {
-        _14914 = _14915;
-    }
-    vec3 _14913 = vec3(0.0);
-    if (cfg_color_mode == 3)
-    {
-        _14913 = _4963.xzz;
-    }
-    else
-    {
-        _14913 = _14914;
-    }
-    vec3 _14912 = vec3(0.0);
-    if (cfg_color_mode == 4)
-    {
-        _14912 = _4963.yyx;
-    }
-    else
-    {
-        _14912 = _14913;
-    }
-    gl_FragColor = vec4(_14912, 1.0);
+    gl_FragColor = vec4(sb_apply_color_mode(clamp(color, vec3(0.0), vec3(1.0))), 1.0);
 }
 
