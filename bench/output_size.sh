@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Output size per variant (issue 15): the fragment shader's bytes for --opt speed and --opt size
-# against the raw baked master (the `--dump` 1-baked source of the same target), for this tool
-# and, when given, a baseline tool (e.g. one built from main); then the default output without
-# its leading indentation, and `--opt speed --minify` against the issue's targets (glsl100es
-# <= 1.5x raw, the other targets <= 1x). Writes a markdown table to stdout.
+# Output size per variant (issue 15): the fragment shader's bytes at each --opt level (none, the
+# default, size, speed) and of the default with --minify, against the raw baked master
+# (`shaderbake bake`: #version 450, what every variant is compiled from), with the issue's
+# targets judged on the default output (glsl100es <= 1.5x raw, the other targets <= 1x).
+# With a baseline tool (e.g. one built from main), its default output's bytes beside them.
+# Writes a markdown table to stdout.
 # Usage: bash bench/output_size.sh [TOOL] [BASELINE_TOOL]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,43 +14,43 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 bytes() { wc -c < "$1" | tr -d ' '; }
-# Bytes of leading indentation: what a whitespace-free form (a minifier) would drop first.
-indent_bytes() { awk '{ match($0, /^ */); n += RLENGTH } END { print n + 0 }' "$1"; }
-compile() {  # compile TOOL TAG SCENE TARGET OPT [--minify]
-  "$1" compile --scene "variants/$3.json" --target "$4" --opt "$5" --no-driver-check \
-    -o "$work/$2-$5${6:-}" --dump "$work/$2-$5${6:-}-dump" ${6:+"$6"} > /dev/null
+compile() {  # compile TOOL TAG SCENE TARGET [ARGS...]
+  local t=$1 tag=$2 scene=$3 target=$4
+  shift 4
+  "$t" compile --scene "variants/$scene.json" --target "$target" --no-driver-check \
+    -o "$work/$tag" "$@" > /dev/null
 }
 ratio() { awk -v a="$1" -v r="$2" 'BEGIN { printf "×%.2f", a / r }'; }
 
-echo "| Variant | raw master | before speed | before size | after speed | after size |" \
-     "after speed / raw | after size / raw | indentation in after speed |" \
-     "after speed unindented / raw | minified | minified / raw | target |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| Variant | raw master | baseline default | none (default) | size | speed | none / raw |" \
+     "size / raw | speed / raw | default --minify | minified / raw | target (default) |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for scene in lite pro; do
+  "$tool" bake --scene "variants/$scene.json" -o "$work/$scene-raw.frag" > /dev/null
+  raw=$(bytes "$work/$scene-raw.frag")
   for target in glsl120 glsl330 glsl100es glsl300es; do
     v=$scene-$target
-    row="| $v"
-    for opt in speed size; do compile "$tool" after "$scene" "$target" "$opt"; done
-    raw=$(bytes "$work/after-speed-dump/$v.1-baked.frag.glsl")
-    row+=" | $raw"
-    for opt in speed size; do
-      if [ -n "$base" ]; then
-        compile "$base" before "$scene" "$target" "$opt"
-        row+=" | $(bytes "$work/before-$opt/$v.frag")"
-      else
-        row+=" | –"
-      fi
+    row="| $v | $raw"
+    if [ -n "$base" ]; then
+      compile "$base" "before-$v" "$scene" "$target"
+      row+=" | $(bytes "$work/before-$v/$v.frag")"
+    else
+      row+=" | –"
+    fi
+    declare -A n
+    for opt in none size speed; do
+      compile "$tool" "$v-$opt" "$scene" "$target" --opt "$opt"
+      n[$opt]=$(bytes "$work/$v-$opt/$v.frag")
     done
-    speed=$(bytes "$work/after-speed/$v.frag") size=$(bytes "$work/after-size/$v.frag")
-    row+=" | $speed | $size"
-    indent=$(indent_bytes "$work/after-speed/$v.frag")
-    row+=" | $(ratio "$speed" "$raw") | $(ratio "$size" "$raw") | $indent"
-    row+=" | $(ratio $((speed - indent)) "$raw")"
-    compile "$tool" after "$scene" "$target" speed --minify
-    minified=$(bytes "$work/after-speed--minify/$v.frag")
+    compile "$tool" "$v-default" "$scene" "$target"
+    compile "$tool" "$v-minified" "$scene" "$target" --minify
+    default=$(bytes "$work/$v-default/$v.frag") minified=$(bytes "$work/$v-minified/$v.frag")
+    [ "$default" = "${n[none]}" ] || { echo "the default is not --opt none" >&2; exit 1; }
+    row+=" | ${n[none]} | ${n[size]} | ${n[speed]} | $(ratio "${n[none]}" "$raw")"
+    row+=" | $(ratio "${n[size]}" "$raw") | $(ratio "${n[speed]}" "$raw")"
     limit=1.0
     [ "$target" = glsl100es ] && limit=1.5
-    verdict=$(awk -v a="$minified" -v r="$raw" -v l="$limit" \
+    verdict=$(awk -v a="$default" -v r="$raw" -v l="$limit" \
       'BEGIN { printf "%s (≤ ×%.1f)", (a <= l * r ? "met" : "missed"), l }')
     row+=" | $minified | $(ratio "$minified" "$raw") | $verdict |"
     echo "$row"
