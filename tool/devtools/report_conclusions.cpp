@@ -158,13 +158,15 @@ json walks(const json& doc) {
 
 using AddTarget = std::function<void(const std::string&, bool, const std::string&)>;
 
-// pro's optimised variants: time to first frame and frame time against raw.
+// pro's variants as they ship (the default level): time to first frame and frame time
+// against raw.
 void add_speed_targets(const json& doc, const AddTarget& add) {
   bool met = true, any = false;
   std::string detail, frame_detail;
   bool frame_met = true;
+  const std::string shipped(opt_level_name(kDefaultOptLevel));
   for (const auto& p : doc["programs"]) {
-    if (p["scene"] != "pro" || p["kind"] != "shaderbake" || p["opt"] == "none" ||
+    if (p["scene"] != "pro" || p["kind"] != "shaderbake" || p["opt"] != shipped ||
         p["precision"] != "highp" || p["status"] != "ok" || !p.contains("first_frame_ratio") ||
         p.value("walk_forced", false)) {
       continue;
@@ -181,10 +183,10 @@ void add_speed_targets(const json& doc, const AddTarget& add) {
     }
   }
   if (any) {
-    add("pro optimised: time to first frame <= 0.5 x raw", met, detail);
-    add("pro optimised: frame time <= 0.85 x raw", frame_met, frame_detail);
+    add("pro as shipped: time to first frame <= 0.5 x raw", met, detail);
+    add("pro as shipped: frame time <= 0.85 x raw", frame_met, frame_detail);
   } else {
-    add("pro optimised: time to first frame <= 0.5 x raw", false, "pro not in this sweep");
+    add("pro as shipped: time to first frame <= 0.5 x raw", false, "pro not in this sweep");
   }
 }
 
