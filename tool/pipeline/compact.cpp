@@ -258,35 +258,6 @@ std::optional<Copy> parse_copy(const std::string& line) {
   return Copy{m[1].str(), m[2].str(), m[3].str(), m[4].str()};
 }
 
-// The call in `stmt` that takes the identifier at `at` as one whole argument.
-struct Call {
-  std::size_t begin = 0, open = 0, close = 0;  // the callee's name, its `(`, just past its `)`
-  std::string callee;
-  std::vector<std::string> args;
-};
-
-std::optional<Call> enclosing_call(const std::string& stmt, std::size_t at) {
-  int depth = 0;
-  std::size_t open = std::string::npos;
-  for (std::size_t k = at; k-- > 0;) {
-    if (stmt[k] == ')' || stmt[k] == ']') ++depth;
-    if ((stmt[k] == '(' || stmt[k] == '[') && depth-- == 0) {
-      open = k;
-      break;
-    }
-  }
-  if (open == std::string::npos || stmt[open] != '(') return std::nullopt;
-  Call call;
-  call.open = open;
-  call.begin = open;
-  while (call.begin > 0 && is_ident_char(stmt[call.begin - 1])) --call.begin;
-  call.callee = stmt.substr(call.begin, open - call.begin);
-  call.close = closing_paren(stmt, open);
-  if (call.callee.empty() || call.close == std::string::npos) return std::nullopt;
-  call.args = split_arguments(stmt.substr(open + 1, call.close - open - 2));
-  return call;
-}
-
 // The span of the parentheses (or brackets) that hold [begin, end) of `stmt`, and the name of
 // the call they belong to ("" for grouping, an `if`, or an index).
 struct Enclosing {
@@ -313,6 +284,20 @@ std::optional<Enclosing> enclosing(const std::string& stmt, std::size_t begin, s
     }
   }
   return std::nullopt;
+}
+
+// The call in `stmt` whose parentheses hold the identifier at [at, at + length).
+struct Call {
+  std::size_t begin = 0, open = 0, close = 0;  // the callee's name, its `(`, just past its `)`
+  std::string callee;
+  std::vector<std::string> args;
+};
+
+std::optional<Call> enclosing_call(const std::string& stmt, std::size_t at, std::size_t length) {
+  auto e = enclosing(stmt, at, at + length);
+  if (!e || stmt[e->open] != '(' || e->callee.empty()) return std::nullopt;
+  return Call{e->begin, e->open, e->close, e->callee,
+              split_arguments(stmt.substr(e->open + 1, e->close - e->open - 2))};
 }
 
 // The text of `stmt` that may be evaluated before the arguments of the call at [begin, end):
@@ -366,7 +351,7 @@ std::size_t inline_copies_into(std::vector<std::string>& lines, std::size_t s,
     if (!copy || copy->indent.size() != indent) break;
     std::size_t at = find_word(stmt, copy->name);
     if (at == std::string::npos || count_word(stmt, copy->name) != 1) break;
-    auto c = enclosing_call(stmt, at);
+    auto c = enclosing_call(stmt, at, copy->name.size());
     if (!c || (call && c->open != call->open)) break;
     auto fn = fns.find(c->callee);
     if (fn == fns.end() || fn->second.size() != c->args.size()) break;
