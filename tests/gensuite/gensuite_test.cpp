@@ -78,8 +78,8 @@ TEST_P(Generated, OptimisedRendersLikeRaw) {
   Diagnostics diags;
   auto scene = parse_scene(text, "gen" + std::to_string(seed) + ".json", diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags) << "\n" << text;
-  // glsl330 at every --opt level for every fifth seed, softpipe for every tenth
-  // (bench/gensuite.sh: every seed).
+  // glsl330 at every --opt level and glsl100es at speed for every fifth seed, softpipe for
+  // every tenth (bench/gensuite.sh: every seed).
   expect_passes(*scene, "seed " + std::to_string(seed), seed % 5 == 0,
                 seed % 10 == 0 ? text : std::string());
 }
