@@ -242,7 +242,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   std::vector<Job> jobs;
   for (Target t : all_targets()) jobs.push_back({t, kDefaultOptLevel});
   if (options.opt_levels) {
-    for (OptLevel level : {OptLevel::None, OptLevel::Size, OptLevel::Speed}) {
+    for (OptLevel level : all_opt_levels()) {
       if (level != kDefaultOptLevel) jobs.push_back({Target::Glsl330, level});
     }
     // GLSL ES 1.00 where its loops are unrolled.

@@ -240,7 +240,7 @@ double psnr(const Image& a, const Image& b) {
 std::vector<std::pair<Target, OptLevel>> target_levels() {
   std::vector<std::pair<Target, OptLevel>> out;
   for (Target t : all_targets()) out.push_back({t, kDefaultOptLevel});
-  for (OptLevel level : {OptLevel::None, OptLevel::Size, OptLevel::Speed}) {
+  for (OptLevel level : all_opt_levels()) {
     if (level == kDefaultOptLevel) continue;
     for (Target t : all_targets()) out.push_back({t, level});
   }

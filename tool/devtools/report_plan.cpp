@@ -150,7 +150,7 @@ std::optional<Sweep> plan_sweep(const ReportOptions& o, Diagnostics& diags) {
   sw.width = o.width > 0 ? o.width : (full ? 320 : 128);
   sw.height = o.height > 0 ? o.height : (full ? 240 : 96);
   std::vector<OptLevel> opts = {kDefaultOptLevel};
-  if (full) opts = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
+  if (full) opts = all_opt_levels();
   for (const auto& scene : sw.scenes) {
     const Scene* s = scene.get();
     sw.points[s] = scene_points(*s, o.sweep);

@@ -189,11 +189,11 @@ void precision_fallback(std::vector<std::string>& lines, bool force_mediump) {
 // `T a[N] = T[](e0, e1, ...);`: GLSL ES 1.00 has no array constructors. The array is declared
 // bare and each element assigned in order, which gives it the same values.
 void split_array_initialisers(std::vector<std::string>& lines) {
-  static const std::regex kInit(R"(^( *)(\w[\w ]*) (\w+)\[(\d+)\] = (\w+)\[\]\((.*)\);$)");
+  static const std::regex kInit(R"(^( *)(\w[\w ]*) (\w+)\[(\d+)\] = \w+\[\]\((.*)\);$)");
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::smatch m;
     if (!std::regex_match(lines[i], m, kInit)) continue;
-    const std::string indent = m[1].str(), name = m[3].str(), inner = m[6].str();
+    const std::string indent = m[1].str(), name = m[3].str(), inner = m[5].str();
     const std::vector<std::string> elements = split_arguments(inner);
     if (std::to_string(elements.size()) != m[4].str()) continue;
     std::vector<std::string> out = {indent + m[2].str() + " " + name + "[" + m[4].str() + "];"};

@@ -1,7 +1,5 @@
 #include "pipeline/target.h"
 
-#include <iterator>
-
 namespace sb {
 namespace {
 
@@ -96,22 +94,33 @@ const std::vector<Target>& all_targets() {
   return kAll;
 }
 
-std::string target_names_text() {
+namespace {
+
+// "a, b or c".
+std::string or_list(const std::vector<std::string_view>& names) {
   std::string text;
-  const std::size_t n = std::size(kTargets);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) text += i + 1 == n ? " or " : ", ";
-    text += kTargets[i].name;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
+    text += names[i];
   }
   return text;
 }
 
-namespace {
-constexpr OptLevel kOptLevels[] = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
 }  // namespace
 
+std::string target_names_text() {
+  std::vector<std::string_view> names;
+  for (const auto& t : kTargets) names.push_back(t.name);
+  return or_list(names);
+}
+
+const std::vector<OptLevel>& all_opt_levels() {
+  static const std::vector<OptLevel> kAll = {OptLevel::None, OptLevel::Size, OptLevel::Speed};
+  return kAll;
+}
+
 std::optional<OptLevel> opt_level_from_name(std::string_view name) {
-  for (OptLevel level : kOptLevels) {
+  for (OptLevel level : all_opt_levels()) {
     if (name == opt_level_name(level)) return level;
   }
   return std::nullopt;
@@ -130,13 +139,9 @@ std::string_view opt_level_name(OptLevel level) {
 }
 
 std::string opt_level_names_text() {
-  std::string text;
-  const std::size_t n = std::size(kOptLevels);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) text += i + 1 == n ? " or " : ", ";
-    text += opt_level_name(kOptLevels[i]);
-  }
-  return text;
+  std::vector<std::string_view> names;
+  for (OptLevel level : all_opt_levels()) names.push_back(opt_level_name(level));
+  return or_list(names);
 }
 
 }  // namespace sb

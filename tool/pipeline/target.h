@@ -68,6 +68,8 @@ const std::vector<Target>& all_targets();
 // "glsl120, glsl330, glsl100es or glsl300es", for messages listing what is accepted.
 std::string target_names_text();
 
+// Every --opt level, in the order the CLI lists them (none, size, speed).
+const std::vector<OptLevel>& all_opt_levels();
 std::optional<OptLevel> opt_level_from_name(std::string_view name);
 std::string_view opt_level_name(OptLevel level);
 // "none, size or speed", for messages listing what is accepted.
