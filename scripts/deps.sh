@@ -29,7 +29,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The manifest JSON Schema check (tests/unit/runtime_manifest_test.cpp) validates with ajv,
-# pinned in tests/data/runtime/package-lock.json; without npm that one check is skipped.
+# pinned in tests/data/runtime/package-lock.json; without it that check skips, and fails under
+# CI=true (tests/unit/required_tool.h), as the tests needing glslangValidator or Xvfb do.
 RUNTIME_NPM_DIR="$(cd "$(dirname "$0")/.." && pwd)/tests/data/runtime"
 if command -v npm >/dev/null 2>&1 && [ ! -d "$RUNTIME_NPM_DIR/node_modules/ajv" ]; then
   (cd "$RUNTIME_NPM_DIR" && npm ci --no-audit --no-fund --silent)

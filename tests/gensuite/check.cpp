@@ -143,6 +143,15 @@ std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>
   return out;
 }
 
+std::vector<std::pair<Target, OptLevel>> other_level_jobs() {
+  std::vector<std::pair<Target, OptLevel>> out;
+  for (OptLevel level : all_opt_levels()) {
+    if (level == kDefaultOptLevel) continue;
+    for (Target t : all_targets()) out.push_back({t, level});
+  }
+  return out;
+}
+
 SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   SceneReport report;
   std::vector<std::string> labels;
@@ -166,7 +175,16 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
 
   auto compare = [&](const std::vector<Image>& expected, const std::vector<Image>& actual,
                      const std::string& what, Owed owed) {
-    for (std::size_t i = 0; i < expected.size() && i < actual.size(); ++i) {
+    // Every expected frame is compared: a render that came back short is an error, not a
+    // shorter comparison.
+    if (expected.size() != actual.size()) {
+      if (report.error.empty()) {
+        report.error = what + ": " + std::to_string(actual.size()) + " frames rendered of " +
+                       std::to_string(expected.size());
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < expected.size(); ++i) {
       std::string error;
       auto d = compare_images(expected[i], actual[i], 2, &error);
       Comparison c;
@@ -178,6 +196,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
         return;
       }
       c.diff = *d;
+      auto any = compare_images(expected[i], actual[i], 0, &error);
+      c.share_changed = any ? any->share_over : 1.0;
       if (!within_bound(c)) {
         c.expected = expected[i];
         c.actual = actual[i];
@@ -241,12 +261,12 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   };
   std::vector<Job> jobs;
   for (Target t : all_targets()) jobs.push_back({t, kDefaultOptLevel});
+  const auto others = other_level_jobs();
   if (options.opt_levels) {
-    for (OptLevel level : all_opt_levels()) {
-      if (level != kDefaultOptLevel) jobs.push_back({Target::Glsl330, level});
-    }
-    // GLSL ES 1.00 where its loops are unrolled.
-    jobs.push_back({Target::Glsl100es, OptLevel::Speed});
+    for (auto [t, level] : others) jobs.push_back({t, level});
+  } else if (options.level_job >= 0 && !others.empty()) {
+    auto [t, level] = others[static_cast<std::size_t>(options.level_job) % others.size()];
+    jobs.push_back({t, level});
   }
   std::pair<std::string, std::string> glsl330;  // the default level's vertex and fragment text
   std::vector<Image> glsl330_images;

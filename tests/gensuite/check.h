@@ -3,7 +3,7 @@
 //    master; for GLSL ES 1.00 its bake with the tables as functions), same driver (OSMesa,
 //    llvmpipe), every frame: owed bit-identity, a maximum difference of 0; except GLSL ES
 //    1.00, whose pipeline must unroll loops: another shape of the code, bounded as below;
-//  - glsl330 at the other optimisation levels (size, none), the same;
+//  - every target at the other optimisation levels, the same (or one of them, rotated);
 //  - other shapes of the same master (the bounding volume hierarchy against the flat loops,
 //    the table functions against the arrays): identical with `precise` on every local, and
 //    within a measured bound without it (the driver fuses multiply-adds by the code's shape);
@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/target.h"
 #include "render/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
@@ -38,8 +39,9 @@ struct Comparison {
   std::string what;   // "glsl330 vs raw (OSMesa)"
   std::string frame;  // "view v0 t=0 cfg_depth=1"
   Owed owed = Owed::Identical;
-  ImageDiff diff;          // threshold 2/255
-  Image expected, actual;  // kept only for failures
+  ImageDiff diff;            // threshold 2/255
+  double share_changed = 0;  // the share of pixels differing at all (threshold 0)
+  Image expected, actual;    // kept only for failures
 };
 
 struct CheckOptions {
@@ -48,8 +50,11 @@ struct CheckOptions {
   std::filesystem::path shader_dir;
   bool egl = true;        // the ES variants under EGL GLES too
   bool reference = true;  // the float64 reference
-  // glsl330 at every --opt level, not only the default, and glsl100es at speed (unrolled)
+  // The targets at the --opt levels other than the default (other_level_jobs()): all of them,
+  // or, when false and level_job >= 0, the one numbered level_job (modulo their count), so that
+  // a suite can rotate them over its seeds.
   bool opt_levels = true;
+  int level_job = -1;
   // softpipe against llvmpipe as well, when set: this shaderbake executable renders in a child
   // process (Mesa reads GALLIUM_DRIVER once, when it loads) the scene file's text below.
   std::filesystem::path softpipe_cli;
@@ -70,6 +75,9 @@ struct SceneReport {
 std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>* labels);
 
 SceneReport check_scene(const Scene& scene, const CheckOptions& options);
+
+// Every target at every --opt level other than the default, level by level.
+std::vector<std::pair<Target, OptLevel>> other_level_jobs();
 
 // The bounds a comparison is held to; the shape bound is measured by bench/gensuite.sh and
 // stated in the README (tests/gensuite/check.cpp says where the figure comes from).

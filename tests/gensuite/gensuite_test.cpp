@@ -11,12 +11,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "gensuite/check.h"
 #include "gensuite/scene_gen.h"
+#include "pipeline/bake.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/target.h"
 #include "scene/scene.h"
 #include "unit/temp_dir.h"
 
@@ -31,43 +35,102 @@ const fs::path kSourceDir = SB_SOURCE_DIR;
 constexpr int kFirstSeeds = 10;
 constexpr int kSeeds = 50;
 
+// The comparisons check_scene owes this scene, by name, each with its count of frames: counted
+// here from check.h's contract, not from what check.cpp did, so a comparison that silently did
+// not run (a job left out, a render that came back short) fails the test.
+std::map<std::string, int> owed_comparisons(const Scene& scene, const CheckOptions& options,
+                                            int frames) {
+  std::map<std::string, int> want;
+  Diagnostics diags;
+  auto raw = bake_scene(scene, BakeOptions{options.shader_dir}, diags);
+  if (!raw) return want;
+  auto shape = [&](const std::string& what) {
+    want[what] = frames;
+    want[what + ", precise"] = frames;
+  };
+  if (raw->acceleration == "bvh") {
+    shape("bvh vs flat (raw)");
+    if (raw->data.empty()) shape("texture vs code (raw)");
+  }
+  auto job = [&](Target t, OptLevel level) {
+    CompileOptions co;
+    co.target = t;
+    co.opt = level;
+    const std::string name =
+        std::string(target_info(t).name) +
+        (level == kDefaultOptLevel ? "" : " --opt " + std::string(opt_level_name(level)));
+    want[name + " vs its bake (OSMesa)"] = frames;
+    if (level != kDefaultOptLevel) return;
+    if (options.egl && target_info(t).es) want[name + " EGL GLES vs OSMesa"] = frames;
+    BakeOptions bo = bake_options(co);
+    if (bo.table_functions || bo.mediump) shape(name + "'s bake vs raw");
+  };
+  for (Target t : all_targets()) job(t, kDefaultOptLevel);
+  const auto others = other_level_jobs();
+  if (options.opt_levels) {
+    for (auto [t, level] : others) job(t, level);
+  } else if (options.level_job >= 0) {
+    auto [t, level] = others[static_cast<std::size_t>(options.level_job) % others.size()];
+    job(t, level);
+  }
+  if (!options.softpipe_cli.empty()) {
+    std::vector<std::string> labels;
+    int plain = 0;
+    for (const FrameSpec& f : scene_frames(scene, &labels)) plain += f.settings.empty();
+    want["glsl330 softpipe vs llvmpipe"] = plain;
+  }
+  if (options.reference) want["raw vs float64"] = frames;
+  return want;
+}
+
 // Each failing comparison fails the test, named with its frame and with its images written to
 // a fresh temporary folder.
 // scene_text: the scene file's text, for the softpipe check (a child process renders it); empty
 // to leave that check out.
-void expect_passes(const Scene& scene, const std::string& label, bool opt_levels,
+// level_job: -1 for every target at every level, else the one (target, level) of
+// other_level_jobs() it numbers.
+void expect_passes(const Scene& scene, const std::string& label, int level_job,
                    const std::string& scene_text = "") {
   CheckOptions options;
   options.shader_dir = kSourceDir / "shaders_src";
-  options.opt_levels = opt_levels;
+  options.opt_levels = level_job < 0;
+  options.level_job = level_job;
   if (!scene_text.empty()) {
     options.softpipe_cli = SB_SHADERBAKE_EXE;
     options.scene_text = scene_text;
   }
   SceneReport report = check_scene(scene, options);
   ASSERT_TRUE(report.error.empty()) << label << ": " << report.error;
+  std::map<std::string, int> ran;
+  for (const Comparison& c : report.comparisons) ++ran[c.what];
+  EXPECT_EQ(ran, owed_comparisons(scene, options, report.frames)) << label;
+  EXPECT_GT(report.frames, 0) << label;
   std::int64_t pixels = 0;
   int identical = 0, owed = 0;
-  double worst_ref = 1e9;
+  double worst_ref = 1e9, shape_over = 0, shape_changed = 0;
   for (const Comparison& c : report.comparisons) {
     pixels += c.diff.pixels;
+    if (c.owed == Owed::DriverShape) {
+      shape_over = std::max(shape_over, c.diff.share_over);
+      shape_changed = std::max(shape_changed, c.share_changed);
+    }
     if (c.owed == Owed::Identical) {
       ++owed;
       identical += c.diff.max_diff == 0;
     }
     if (c.owed == Owed::Measured) worst_ref = std::min(worst_ref, c.diff.psnr);
     if (within_bound(c)) continue;
-    fs::path dir = sb::test::fresh_temp_dir("shaderbake_gensuite");
+    fs::path dir = sb::test::kept_temp_dir("shaderbake_gensuite");
     std::string images = dir.empty() ? "" : write_failure_images(c, dir, "failure");
     ADD_FAILURE() << label << ": " << c.what << ", " << c.frame << ": " << format_diff(c.diff)
-                  << "\n"
+                  << ", " << 100.0 * c.share_changed << "% of pixels changed at all\n"
                   << images;
   }
   std::printf(
       "GENSUITE | %s | %s | %d frames | %lld pixels compared | %d of %d owed identical | "
-      "raw vs float64 worst %.1f dB\n",
+      "shapes worst %.2f%% over 2/255, %.2f%% changed | raw vs float64 worst %.1f dB\n",
       label.c_str(), report.acceleration.c_str(), report.frames, static_cast<long long>(pixels),
-      identical, owed, worst_ref);
+      identical, owed, 100.0 * shape_over, 100.0 * shape_changed, worst_ref);
 }
 
 class Generated : public ::testing::TestWithParam<int> {};
@@ -78,9 +141,10 @@ TEST_P(Generated, OptimisedRendersLikeRaw) {
   Diagnostics diags;
   auto scene = parse_scene(text, "gen" + std::to_string(seed) + ".json", diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags) << "\n" << text;
-  // glsl330 at every --opt level and glsl100es at speed for every fifth seed, softpipe for
-  // every tenth (bench/gensuite.sh: every seed).
-  expect_passes(*scene, "seed " + std::to_string(seed), seed % 5 == 0,
+  // One target at one other --opt level per seed, rotating, so that seeds 0..7 (and so the
+  // sanitizer build's ten) hold every target at every level; softpipe for every tenth seed
+  // (bench/gensuite.sh: everything for every seed).
+  expect_passes(*scene, "seed " + std::to_string(seed), static_cast<int>(seed),
                 seed % 10 == 0 ? text : std::string());
 }
 
@@ -102,7 +166,7 @@ TEST_P(Regression, OptimisedRendersLikeRaw) {
   Diagnostics diags;
   auto scene = load_scene(fs::path(SB_TEST_DATA_DIR) / "gensuite" / GetParam(), diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags);
-  expect_passes(*scene, GetParam(), true);
+  expect_passes(*scene, GetParam(), -1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shrunk, Regression, ::testing::ValuesIn(regression_files()),
@@ -114,6 +178,50 @@ INSTANTIATE_TEST_SUITE_P(Shrunk, Regression, ::testing::ValuesIn(regression_file
                            return n;
                          });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Regression);
+
+// A known failure, kept in the suite so that it fails the day it starts passing (then move the
+// scene up into tests/data/gensuite/ and the README's exception goes): seed 2015 shrunk, a
+// tilted plane and a sphere at x, z = 33136 with "origin": "world", whose texture bake and code
+// bake are other shapes of the same code and break the shape bound there (5.2% of pixels over
+// 2/255 at 80x60; bench/results/gensuite.md, session 11). With `precise` they are identical.
+TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
+  Diagnostics diags;
+  auto scene = load_scene(
+      fs::path(SB_TEST_DATA_DIR) / "gensuite/known_failures/seed2015-texture-vs-code.json", diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  CheckOptions options;
+  options.shader_dir = kSourceDir / "shaders_src";
+  options.width = 80;
+  options.height = 60;
+  options.egl = false;
+  options.reference = false;
+  options.opt_levels = false;
+  options.only = "texture vs code (raw)";
+  SceneReport report = check_scene(*scene, options);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  for (const char* what : {"texture vs code (raw)", "texture vs code (raw), precise"}) {
+    int frames = 0, outside = 0;
+    for (const Comparison& c : report.comparisons) {
+      if (c.what != what) continue;
+      ++frames;
+      outside += !within_bound(c);
+    }
+    ASSERT_EQ(frames, report.frames) << what;
+    if (std::string(what).find("precise") != std::string::npos) {
+      EXPECT_EQ(outside, 0) << what << ": owed identical";
+    } else {
+      EXPECT_GT(outside, 0) << what << " now passes its bound: seed 2015 is fixed; move it to "
+                            << "tests/data/gensuite/ and drop the README's exception";
+    }
+  }
+}
+
+// The rotation of the other --opt levels reaches every target at every level within the seeds
+// that both builds run.
+TEST(Generator, FirstSeedsHoldEveryTargetAtEveryLevel) {
+  EXPECT_EQ(other_level_jobs().size(), (all_opt_levels().size() - 1) * all_targets().size());
+  EXPECT_GE(static_cast<std::size_t>(kFirstSeeds), other_level_jobs().size());
+}
 
 // The generator is deterministic: a seed names one scene, on every machine.
 TEST(Generator, SameSeedSameScene) {

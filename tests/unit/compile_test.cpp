@@ -86,8 +86,9 @@ INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget, ::testing::ValuesIn(all_targets()
 // Every variant ends with the master's NaN guard (SB_DISCARD_NAN): a colour that is not a
 // number leaves its pixel unwritten. The raw bake keeps the master as written. The guard must
 // survive spirv-opt, SPIRV-Cross, the fix-ups and the minifier on every target; the test's
-// master copy turns the colour into NaN for a negative time (sqrt of u_time), so the variant's
-// pixels stay as the framebuffer was (all zero) while the raw master's are written.
+// master copy turns one channel of the colour into NaN for a negative time (sqrt of u_time; x,
+// y and z in turn, so a guard that tests one channel fails), so the variant's pixels stay as
+// the framebuffer was (all zero) while the raw master's are written.
 TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
   const fs::path dir = temp_dir("nan_guard");
   fs::copy(source_dir() / "shaders_src", dir, fs::copy_options::recursive);
@@ -96,7 +97,10 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
   const std::string call = "  vec3 color = sb_trace(sb_camera_ray(v_ray));\n";
   ASSERT_NE(master.find(call), std::string::npos);
   master.replace(master.find(call), call.size(),
-                 call + "  if (u_time < 0.0) color.y = sqrt(u_time);\n");
+                 call +
+                     "  if (u_time < -2.5) color.z = sqrt(u_time);\n"
+                     "  else if (u_time < -1.5) color.y = sqrt(u_time);\n"
+                     "  else if (u_time < 0.0) color.x = sqrt(u_time);\n");
   ASSERT_TRUE(write_file_atomic(dir / "tracer.frag", master, &error)) << error;
 
   Scene scene = load("lite");
@@ -128,7 +132,7 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
       RenderRequest opt = raw;
       opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
       opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
-      for (double time : {0.0, -1.0}) {
+      for (double time : {0.0, -1.0, -2.0, -3.0}) {  // NaN in no channel, then in x, y, z
         raw.time = opt.time = time;
         auto a = render_osmesa(raw, diags);
         auto b = render_osmesa(opt, diags);
@@ -405,11 +409,12 @@ TEST(CompileErrorTest, UnwritableOutputDirectoryWritesNothing) {
 }
 
 TEST(CompileErrorTest, UnknownTargetIsAnErrorFromTheCli) {
+  const fs::path never = temp_dir("unknown_target") / "never_written";
   std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
-                    (source_dir() / "variants/lite.json").string() +
-                    " --target glsl999 -o /tmp/sb_never_written 2>/dev/null";
+                    (source_dir() / "variants/lite.json").string() + " --target glsl999 -o " +
+                    never.string() + " 2>/dev/null";
   EXPECT_NE(std::system(cmd.c_str()), 0);
-  EXPECT_FALSE(fs::exists("/tmp/sb_never_written"));
+  EXPECT_FALSE(fs::exists(never));
 }
 
 }  // namespace

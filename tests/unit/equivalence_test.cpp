@@ -1,5 +1,6 @@
-// Render equivalence: optimisation changes nothing you can see. For lite and pro, every target,
-// four named views and the settings sweep (shadows on/off x depth 1/8), the optimised variant
+// Render equivalence: optimisation changes nothing you can see. For lite and pro, every target
+// at every --opt level, every named view at eight combinations of the live settings and the time
+// (kCombinations: every value of each setting, the pairs that interact), the optimised variant
 // renders exactly like the master it was compiled from (#version 450 compiled by Mesa) under
 // the same driver: a maximum difference of 0 in every channel of every pixel. That master is
 // the raw baked master, except for GLSL ES 1.00, whose bake writes the tables as functions;
@@ -16,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,8 +37,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kWidth = 64;
-constexpr int kHeight = 48;
+// Small frames: the sweep below is every view at eight setting combinations, for every target
+// at every level (bench/results/ci.md has its time).
+constexpr int kWidth = 48;
+constexpr int kHeight = 36;
 const fs::path kSourceDir = SB_SOURCE_DIR;
 
 struct SceneSweep {
@@ -44,10 +48,25 @@ struct SceneSweep {
   std::vector<std::string> views;
 };
 
+// Every view of each scene (the test fails when a scene's views and this list differ).
 const SceneSweep kSweeps[] = {
-    {"lite", {"front", "mirror", "gold", "top"}},
-    {"pro", {"front", "mirror", "cube", "field"}},
+    {"lite", {"front", "mirror", "gold", "top", "sky"}},
+    {"pro", {"front", "mirror", "gold", "top", "sky", "cube", "field"}},
 };
+
+// The live settings (both scenes have all five live) and the time, eight combinations rendered
+// at every view: each value of each setting at least once (depth 1..8, colour modes 0..4,
+// shadows, glow and normal maps on and off, every pair of those three in all four ways), and
+// times 0, 0.6, 1.7 and 3.1, at which the scenes' moving spheres are in different places.
+struct Combination {
+  int shadows, glow, normal_maps, color_mode, depth;
+  double time;
+};
+constexpr Combination kCombinations[] = {
+    {1, 1, 1, 0, 8, 0.0}, {0, 0, 0, 1, 1, 1.7}, {0, 1, 1, 2, 2, 0.6}, {1, 0, 1, 3, 3, 1.7},
+    {1, 1, 0, 4, 4, 0.0}, {1, 0, 0, 0, 5, 3.1}, {0, 1, 0, 1, 6, 0.6}, {0, 0, 1, 2, 7, 0.0},
+};
+constexpr std::size_t kPerView = std::size(kCombinations);
 
 struct Frame {
   std::string label;  // "front shadows=1 depth=8"
@@ -71,14 +90,21 @@ std::vector<Frame> frames(const SceneSweep& sweep) {
     const CameraView* v = s.find_view(view);
     EXPECT_NE(v, nullptr) << sweep.name << " has no view " << view;
     if (!v) continue;
-    for (int shadows : {1, 0}) {
-      for (int depth : {1, 8}) {
-        Frame f;
-        f.label = view + " shadows=" + std::to_string(shadows) + " depth=" + std::to_string(depth);
-        f.spec.view = *v;
-        f.spec.settings = {{"cfg_shadows", shadows}, {"cfg_depth", depth}};
-        out.push_back(f);
-      }
+    for (const Combination& c : kCombinations) {
+      Frame f;
+      char label[160];
+      std::snprintf(label, sizeof label,
+                    "%s t=%.1f shadows=%d glow=%d normal_maps=%d color_mode=%d depth=%d",
+                    view.c_str(), c.time, c.shadows, c.glow, c.normal_maps, c.color_mode, c.depth);
+      f.label = label;
+      f.spec.view = *v;
+      f.spec.time = c.time;
+      f.spec.settings = {{"cfg_shadows", c.shadows},
+                         {"cfg_glow", c.glow},
+                         {"cfg_normal_maps", c.normal_maps},
+                         {"cfg_color_mode", c.color_mode},
+                         {"cfg_depth", c.depth}};
+      out.push_back(f);
     }
   }
   return out;
@@ -148,6 +174,7 @@ const std::vector<Image>& reference_frames(const SceneSweep& sweep) {
     r.width = kWidth;
     r.height = kHeight;
     r.settings = f.spec.settings;
+    r.time = f.spec.time;
     Diagnostics diags;
     auto result = render_reference(r, diags);
     EXPECT_TRUE(result) << format_diagnostics(diags);
@@ -168,9 +195,10 @@ CompiledVariant compile(const std::string& name, Target target, OptLevel level =
   return v ? *v : CompiledVariant{};
 }
 
-// One fresh folder per test process (mkdtemp), so that clones and parallel runs never share it.
+// One fresh folder per test process (mkdtemp), so that clones and parallel runs never share it;
+// kept, since a failure names the images in it.
 fs::path failure_dir() {
-  static const fs::path dir = sb::test::fresh_temp_dir("shaderbake_equivalence");
+  static const fs::path dir = sb::test::kept_temp_dir("shaderbake_equivalence");
   return dir;
 }
 
@@ -252,6 +280,10 @@ class Equivalence : public ::testing::TestWithParam<int> {};
 TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
   const SceneSweep& sweep = kSweeps[GetParam()];
   std::vector<Frame> fs = frames(sweep);
+  std::set<std::string> views;
+  for (const CameraView& v : scene(sweep.name).views) views.insert(v.name);
+  EXPECT_EQ(views, std::set<std::string>(sweep.views.begin(), sweep.views.end()))
+      << "the sweep must cover every view of " << sweep.name;
   const std::vector<Image>& master = master_frames(sweep);
   const std::vector<Image>& ref = reference_frames(sweep);
   ASSERT_EQ(master.size(), fs.size());
@@ -303,9 +335,10 @@ TEST_P(Equivalence, EveryTargetRendersLikeTheRawMaster) {
   for (const auto& [who, values] : ref_psnr) {
     for (std::size_t v = 0; v < sweep.views.size(); ++v) {
       double lo = 1e9;
-      for (std::size_t k = 0; k < 4; ++k) lo = std::min(lo, values[v * 4 + k]);
-      std::printf("REFERENCE | %s | %s | view %s | worst PSNR vs float64 over 4 settings %.1f dB\n",
-                  sweep.name.c_str(), who.c_str(), sweep.views[v].c_str(), lo);
+      for (std::size_t k = 0; k < kPerView; ++k) lo = std::min(lo, values[v * kPerView + k]);
+      std::printf(
+          "REFERENCE | %s | %s | view %s | worst PSNR vs float64 over %zu settings %.1f dB\n",
+          sweep.name.c_str(), who.c_str(), sweep.views[v].c_str(), kPerView, lo);
       EXPECT_GE(lo, 35.0) << sweep.name << " " << who << " view " << sweep.views[v]
                           << ": far from the float64 reference";
     }
@@ -346,10 +379,69 @@ TEST(EquivalenceAcross, EglGlesMatchesOsmesaForTheEsTargets) {
   }
 }
 
+// GLSL ES 1.00 under a real OpenGL ES 2.0 context, as WebGL 1 hosts run it: Mesa reads
+// MESA_GLES_VERSION_OVERRIDE once, before its first EGL context, so the check runs in a fresh
+// child process (a death test, "threadsafe": fork and exec), which proves the context it got is
+// ES 2.0 and reports through its exit code and stderr. Every view of lite and pro at two
+// combinations each, identical to OSMesa.
+std::string check_glsl100es_under_gles2() {
+  setenv("MESA_GLES_VERSION_OVERRIDE", "2.0", 1);
+  std::string failures;
+  for (const SceneSweep& sweep : kSweeps) {
+    // Per view two combinations: the first, and one more, rotating with the view.
+    const std::vector<Frame> all = frames(sweep);
+    std::vector<Frame> fs;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const std::size_t view = i / kPerView, k = i % kPerView;
+      if (k == 0 || k == 1 + view % (kPerView - 1)) fs.push_back(all[i]);
+    }
+    CompiledVariant v = compile(sweep.name, Target::Glsl100es);
+    RenderRequest r;
+    r.scene = &scene(sweep.name);
+    r.vertex = text(v.vertex);
+    r.fragment = text(v.fragment);
+    r.width = kWidth;
+    r.height = kHeight;
+    r.view = fs.front().spec.view;
+    Diagnostics diags;
+    auto probe = render_egl(r, 2, diags);
+    if (!probe) return "EGL ES 2: " + format_diagnostics(diags);
+    if (probe->gl_version.find("OpenGL ES 2.0") == std::string::npos) {
+      return "the context is \"" + probe->gl_version + "\", not OpenGL ES 2.0";
+    }
+    auto gles2 = render_frames(r, specs(fs), ContextKind::EglGles2, diags);
+    auto osmesa = render_frames(r, specs(fs), ContextKind::Osmesa, diags);
+    if (!gles2 || !osmesa || gles2->size() != fs.size() || osmesa->size() != fs.size()) {
+      return sweep.name + ": " + format_diagnostics(diags);
+    }
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      std::string error;
+      auto d = compare_images((*osmesa)[i], (*gles2)[i], 1, &error);
+      if (!d || d->max_diff != 0) {
+        failures += sweep.name + "-glsl100es GLES 2.0 vs OSMesa " + fs[i].label + ": " +
+                    (d ? format_diff(*d) : error) + "\n";
+      }
+    }
+  }
+  return failures;
+}
+
+TEST(EquivalenceAcrossDeathTest, Glsl100esUnderARealGles2Context) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const std::string failure = check_glsl100es_under_gles2();
+        if (!failure.empty()) std::fputs(failure.c_str(), stderr);
+        std::_Exit(failure.empty() ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
 // softpipe against llvmpipe: GALLIUM_DRIVER must be set before Mesa loads, so the CLI renders in
 // a child process; small images, since softpipe interprets the shader.
 TEST(EquivalenceAcross, SoftpipeMatchesLlvmpipe) {
-  fs::path dir = failure_dir();
+  const sb::test::ScopedTempDir work("shaderbake_softpipe");
+  const fs::path& dir = work.path();
   const std::string exe = SB_SHADERBAKE_EXE;
   for (const char* name : {"lite", "pro"}) {
     std::string scene_file = (kSourceDir / "variants" / (std::string(name) + ".json")).string();

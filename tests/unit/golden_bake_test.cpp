@@ -18,6 +18,7 @@
 #include "core/fsutil.h"
 #include "golden_util.h"
 #include "pipeline/bake.h"
+#include "required_tool.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -106,9 +107,7 @@ TEST_P(GoldenBakeTest, GoldenCompiles) {
   std::string error;
   auto golden = read_file(kGoldenDir / (name + ".frag"), &error);
   ASSERT_TRUE(golden) << error;
-  if (std::system("glslangValidator --version > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "glslangValidator is not installed";
-  }
+  SB_REQUIRE_TOOL(sb::test::command_succeeds("glslangValidator --version"), "glslangValidator");
   std::string log;
   EXPECT_TRUE(compiles_with_glslang(*golden, name, &log)) << log;
 }

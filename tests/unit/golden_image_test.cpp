@@ -88,7 +88,7 @@ TEST_P(GoldenImageTest, FrontViewMatchesGolden) {
   auto diff = compare_images(*golden, actual, 1, &error);
   if (diff && diff->max_diff == 0) return;
 
-  const fs::path out_dir = sb::test::fresh_temp_dir("shaderbake_golden_images");
+  const fs::path out_dir = sb::test::kept_temp_dir("shaderbake_golden_images");
   const fs::path actual_path = out_dir / (name + "_front_actual.png");
   const fs::path diff_path = out_dir / (name + "_front_diff.png");
   std::string write_error;

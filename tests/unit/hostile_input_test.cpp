@@ -8,7 +8,9 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -126,14 +128,13 @@ TEST(HostileInput, DevicesFifosAndHugeFilesAreRefused) {
 
 // ---- parser limits and positions ----------------------------------------------------------
 
-TEST(HostileParse, DeepNestingIsRefusedAtTheLimitQuickly) {
-  const auto start = std::chrono::steady_clock::now();
+// (No wall-clock bound: a parser without the limit recurses 100000 deep and overflows its stack.)
+TEST(HostileParse, DeepNestingIsRefusedAtTheLimit) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   sb::Diagnostics diags;
   EXPECT_FALSE(sb::parse_json(deep, "d.json", diags));
   ASSERT_EQ(diags.all().size(), 1u);
   expect_at(diags.all()[0], 1, sb::kMaxJsonDepth + 1, "limit of 64");
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
 // A file of small values cost about 150 bytes of memory per byte of input (a 8 MiB array of
@@ -545,13 +546,14 @@ TEST_F(HostileServe, PortInUseAndSlowClients) {
     if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_GE(fd, 0);
-  const auto start = std::chrono::steady_clock::now();
   (void)!::send(fd, "GET / HTTP/1.1\r\n", 16, 0);
   char buf[256];
-  while (::recv(fd, buf, sizeof buf, 0) > 0) {
+  ssize_t n = 0;
+  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) {
   }
-  // The deadline is 0.5 s; without it the read would last until connect_to's 30 s limit.
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));
+  // The deadline is 0.5 s: the server closes the connection (recv returns 0). Without it the
+  // read would end at connect_to's 30 s receive timeout instead, with -1 (EAGAIN).
+  EXPECT_EQ(n, 0) << "the server did not cut the slow client off: " << std::strerror(errno);
   ::close(fd);
   first->stop();
   t.join();

@@ -14,6 +14,8 @@
 #include <set>
 #include <string>
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -284,16 +286,17 @@ TEST(Report, TinySweep) {
 
 TEST(ReportErrors, BadArgumentsAndUnwritableDirectoryAreErrors) {
   std::string out;
-  EXPECT_NE(run("report lite -o /tmp/sb-never --sweep huge", &out), 0);
+  const sb::test::ScopedTempDir scratch("sb_report_errors");
+  const std::string never = (scratch / "never").string();
+  EXPECT_NE(run("report lite -o " + never + " --sweep huge", &out), 0);
   EXPECT_NE(out.find("error: unknown --sweep"), std::string::npos) << out;
-  EXPECT_NE(run("report nosuchscene -o /tmp/sb-never", &out), 0);
+  EXPECT_NE(run("report nosuchscene -o " + never, &out), 0);
   EXPECT_NE(out.find("error: no variant matches"), std::string::npos) << out;
-  EXPECT_FALSE(fs::exists("/tmp/sb-never"));
-  fs::path file = fs::temp_directory_path() / ("sb-report-file-" + std::to_string(::getpid()));
+  EXPECT_FALSE(fs::exists(never));
+  const fs::path file = scratch / "a-file";
   { std::ofstream(file) << "x"; }
   EXPECT_NE(run("report lite-glsl330 --size 16x12 -o " + (file / "sub").string(), &out), 0);
   EXPECT_NE(out.find("error: "), std::string::npos) << out;
-  fs::remove(file);
 }
 
 }  // namespace

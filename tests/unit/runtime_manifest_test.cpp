@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "required_tool.h"
 #include "runtime/variant_manifest.h"
 #include "runtime_test_support.h"
 
@@ -45,7 +46,7 @@ TEST(RuntimeManifest, TheBuiltLiteManifestPasses) {
 }
 
 // Every manifest the build writes, for the whole default matrix, passes the C++ checks and (when
-// node and ajv are installed) schema/manifest.schema.json.
+// node and ajv are installed; CI requires them) schema/manifest.schema.json.
 TEST(RuntimeManifest, EveryBuiltManifestPassesTheChecksAndTheSchema) {
   TempDir dir("matrix");
   auto r = sbrt_test::run(sbrt_test::cli() + " build -o " + (dir / "v").string());
@@ -60,11 +61,9 @@ TEST(RuntimeManifest, EveryBuiltManifestPassesTheChecksAndTheSchema) {
   json parsed = sbrt_test::read_json(schema);
   EXPECT_EQ(parsed["$schema"], "https://json-schema.org/draft/2020-12/schema");
   const std::string checker = std::string(SB_TEST_DATA_DIR) + "/runtime/validate_manifest.js";
-  auto ajv = sbrt_test::run("node " + checker + " --probe");
-  if (ajv.status != 0) {
-    std::cout << "(no node/ajv: the JSON Schema check is skipped) " << ajv.err << "\n";
-    return;
-  }
+  // Without node and ajv (npm ci in tests/data/runtime; scripts/deps.sh) the schema check
+  // skips, and fails under CI=true.
+  SB_REQUIRE_TOOL(sbrt_test::run("node " + checker + " --probe").status == 0, "node with ajv");
   auto valid =
       sbrt_test::run("node " + checker + " " + schema + " " + (dir / "v/manifest.json").string());
   EXPECT_EQ(valid.status, 0) << valid.out << valid.err;

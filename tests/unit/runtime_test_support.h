@@ -8,6 +8,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -16,8 +17,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "pipeline/manifest.h"
 #include "render/image.h"
+#include "temp_dir.h"
 
 namespace sbrt_test {
 
@@ -35,26 +39,8 @@ inline std::string read_all(const fs::path& p) {
   return s.str();
 }
 
-// A fresh directory under the system temp dir, removed by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("sb-rt-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+// A fresh directory under the system temp dir, removed by the destructor (unit/temp_dir.h).
+using TempDir = sb::test::ScopedTempDir;
 
 // Runs `env ... command` through the shell, capturing stdout and stderr.
 inline CommandResult run(const std::string& command, const std::string& env = "") {
@@ -78,6 +64,22 @@ inline std::string cli() {
   return SB_SHADERBAKE_EXE;
 }
 
+// What the shared lite build depends on, by content: the tool binary, and every file under
+// shaders_src/ and variants/ (the tool reads the master from the source tree, so a shader edit
+// leaves the binary as it was). A key on the binary's mtime tested stale variants after one.
+inline std::string lite_build_key() {
+  std::string all = read_all(SB_SHADERBAKE_EXE);
+  std::vector<fs::path> files;
+  for (const char* folder : {"shaders_src", "variants"}) {
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(SB_SOURCE_DIR) / folder)) {
+      if (e.is_regular_file()) files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) all += f.string() + '\0' + read_all(f) + '\0';
+  return sb::sha256_hex(all).substr(0, 16);
+}
+
 // The lite variants (all four targets) with manifest and textures, built once per CLI binary.
 // Tests must not modify it: copy_variants() gives a private copy.
 inline fs::path lite_variants() {
@@ -85,10 +87,8 @@ inline fs::path lite_variants() {
     // For working on the runtime while the master shader is mid-edit: a directory built earlier.
     if (const char* prebuilt = std::getenv("SB_TEST_LITE_VARIANTS")) return fs::path(prebuilt);
     std::error_code ec;
-    const auto stamp = fs::last_write_time(SB_SHADERBAKE_EXE, ec).time_since_epoch().count();
-    const fs::path shared =
-        fs::temp_directory_path() / ("sb-rt-lite-" + std::to_string(::getuid()) + "-" +
-                                     std::to_string(static_cast<long long>(stamp)));
+    const fs::path shared = fs::temp_directory_path() /
+                            ("sb-rt-lite-" + std::to_string(::getuid()) + "-" + lite_build_key());
     const std::string lock_path = shared.string() + ".lock";
     const int lock = ::open(lock_path.c_str(), O_CREAT | O_RDWR, 0600);
     if (lock >= 0) ::flock(lock, LOCK_EX);

@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "required_tool.h"
 #include "runtime_test_support.h"
 
 namespace {
@@ -76,7 +77,7 @@ bool have_xvfb() {
 class RuntimeViewer : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have_xvfb()) GTEST_SKIP() << "Xvfb is not installed";
+    SB_REQUIRE_TOOL(have_xvfb(), "Xvfb");
     ASSERT_TRUE(xvfb_.start()) << "could not start Xvfb";
   }
   sbrt_test::CommandResult viewer(const std::string& args) {

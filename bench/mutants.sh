@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# The mutation bench (issue 31): each mutant below is one deliberate bug in the master shader or
+# the tool, applied with perl on a scratch copy of the committed tree (a detached git worktree
+# under /tmp, built once), the tests that should notice it built and run (a ctest -R regex, not
+# the whole suite), and the copy restored. A mutant is killed when some test fails; the table
+# (bench/results/mutants.md, or $SB_MUTANTS_OUT) says which. Before any mutant the same tests
+# must pass unmutated, so that a kill means the mutant, not a test that fails anyway.
+#
+#   nice bash bench/mutants.sh            # every mutant (about an hour on two busy cores)
+#   nice bash bench/mutants.sh NAME...    # only these
+#   SB_MUTANTS_JOBS=2 (build and ctest -j), SB_MUTANTS_KEEP=1 (keep the scratch copy)
+set -euo pipefail
+SRC="$(cd "$(dirname "$0")/.." && pwd)"
+OUT="${SB_MUTANTS_OUT:-$SRC/bench/results/mutants.md}"
+JOBS="${SB_MUTANTS_JOBS:-2}"
+SCRATCH="$(mktemp -d /tmp/sb-mutants.XXXXXX)"
+TREE="$SCRATCH/src"
+TARGETS="shaderbake shaderbake_tests shaderbake_gensuite_tests"
+
+cleanup() {
+  if [ "${SB_MUTANTS_KEEP:-0}" = 1 ]; then echo "kept $SCRATCH"; return; fi
+  git -C "$SRC" worktree remove --force "$TREE" >/dev/null 2>&1 || true
+  rm -rf "$SCRATCH"
+}
+trap cleanup EXIT
+
+# name @@ file @@ perl substitution (perl -0pi -e) @@ ctest -R regex @@ what the bug is
+MUTANTS=(
+"bvh-torus-scale@@shaders_src/bvh.glsl@@s/\n *c\.hit\.scale = radii\.x \+ radii\.y;[^\n]*//@@Regression\.@@the BVH's torus hit loses its offset scale (Hit.scale = R + r)"
+"margin-ignores-origin@@shaders_src/scene.glsl@@s/SB_EPS_REL \* max\(best_t, origin_scale\)/SB_EPS_REL * best_t/@@CoincidentSurfaces\.@@the coincidence margin ignores the ray origin, in the shader only (flat loops)"
+"bvh-margin-ignores-origin@@shaders_src/bvh.glsl@@s/return SB_EPS_REL \* max\(hit_t, origin_scale\);/return SB_EPS_REL * hit_t;/@@CoincidentSurfaces\.@@the BVH's coincidence margin ignores the ray origin (shader only)"
+"nan-guard-y-only@@shaders_src/tracer.frag@@s/any\(notEqual\(color, color\)\)/color.y != color.y/@@AColourThatIsNotANumber@@the NaN guard tests only .y"
+"max-lights-3@@tool/core/limits.h@@s/kMaxLights = 16;/kMaxLights = 3;/@@DocumentedLimits\.@@kMaxLights 16 -> 3"
+"cache-key-drops-mediump@@tool/pipeline/cache.cpp@@s/\(options\.force_mediump \? \"1\" : \"0\"\)/std::string(\"0\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --precision mediump"
+"cache-key-drops-driver-check@@tool/pipeline/cache.cpp@@s/\(options\.validation\.driver \? \"1\" : \"0\"\)/std::string(\"1\")/@@CacheKey\.@@the cache key leaves out --no-driver-check"
+"cache-key-drops-build-ids@@tool/pipeline/cache.cpp@@s/\n *dl_iterate_phdr\(append_build_ids, &ids\);//@@CacheKey\.@@the tool identity holds no build-ids"
+"cache-key-drops-opt@@tool/pipeline/cache.cpp@@s/\" opt \" \+ std::string\(opt_level_name\(options\.opt\)\)/std::string(\" opt\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --opt"
+"texture-side-16384@@tool/scene/scene.cpp@@s/w > 8192 \|\| h > 8192/w > 16384 || h > 16384/@@DocumentedLimits\.@@textures may be 16384 a side"
+"include-depth-64@@tool/core/limits.h@@s/kMaxIncludeDepth = 32;/kMaxIncludeDepth = 64;/@@DocumentedLimits\.@@#include may nest 64 deep"
+"png-side-32768@@tool/render/image.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
+"fixup-mediump-ignored@@tool/pipeline/fixups.cpp@@s/precision_fallback\(lines, ctx\.force_mediump\)/precision_fallback(lines, false)/@@Mediump|mediump|Precision|CompileTest\.|GlslOutput@@the ES fix-up ignores --precision mediump"
+"fixup-keeps-fragdata@@tool/pipeline/fixups.cpp@@s/replace_all\(text, \"gl_FragData\[0\]\", \"gl_FragColor\"\);//@@CompileTest\.|GlslOutput@@glsl120 and glsl100es keep gl_FragData[0]"
+"bvh-walk-inverted@@shaders_src/bvh.glsl@@s/node = sb_bvh_next\(node, n, hit\);/node = sb_bvh_next(node, n, !hit);/@@Regression\.|BvhTest\.@@the BVH walk descends into the boxes it misses"
+"bvh-box-no-margin@@shaders_src/bvh.glsl@@s/c\.hit\.t \+ sb_bvh_margin\(c\.hit\.t, origin_scale\)\)/c.hit.t)/@@CoincidentSurfaces\.|Regression\.@@a box just beyond the best hit is skipped, though it may hold an earlier object within the margin"
+"reference-ignores-origin@@tool/reference/reference.cpp@@s/kEpsRel \* std::max\(best_t, origin_scale\)/kEpsRel * best_t/@@CoincidentSurfaces\.|Reference\.@@the float64 reference's coincidence margin ignores the ray origin"
+"reference-no-shadows@@tool/reference/reference.cpp@@s/if \(s_\.shadows && occluded/if (false \&\& occluded/@@Reference\.|AnalyticShading\.@@the float64 reference draws no shadows"
+"image-diff-threshold@@tool/render/image.cpp@@s/if \(pixel_max > threshold\) \+\+d\.pixels_over;/if (pixel_max > threshold + 1) ++d.pixels_over;/@@ImageTest\.|Image\.@@compare_images counts a pixel over the threshold only one step later"
+)
+
+build() { nice cmake --build "$TREE/build" -j "$JOBS" --target $TARGETS >"$SCRATCH/build.log" 2>&1; }
+
+# Runs ctest on a regex; prints the failing tests, comma-separated; status 0 when all passed.
+run_tests() {
+  local regex="$1" log="$SCRATCH/ctest.log"
+  if nice ctest --test-dir "$TREE/build" -R "$regex" -j "$JOBS" --timeout 900 >"$log" 2>&1; then
+    grep -q "tests passed" "$log" || { echo "(no test matched)"; return 0; }
+    return 0
+  fi
+  sed -n '/The following tests FAILED:/,$p' "$log" | grep -E '^\s+[0-9]+ - ' |
+    sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | head -5 | paste -sd, -
+  return 1
+}
+
+echo "scratch copy of $(git -C "$SRC" rev-parse --short HEAD) in $TREE"
+git -C "$SRC" worktree add --detach "$TREE" HEAD >/dev/null
+export CCACHE_BASEDIR="$TREE" CCACHE_NOHASHDIR=true
+cmake -S "$TREE" -B "$TREE/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$SCRATCH/cmake.log"
+build || { tail -30 "$SCRATCH/build.log"; exit 1; }
+
+selected=("$@")
+rows=()
+killed=0 total=0
+for m in "${MUTANTS[@]}"; do
+  name="${m%%@@*}" r="${m#*@@}"
+  file="${r%%@@*}" r="${r#*@@}"
+  expr="${r%%@@*}" r="${r#*@@}"
+  regex="${r%%@@*}" what="${r#*@@}"
+  if [ ${#selected[@]} -gt 0 ] && ! printf '%s\n' "${selected[@]}" | grep -qx "$name"; then continue; fi
+  total=$((total + 1))
+  start=$(date +%s)
+  echo "== $name: $what"
+  baseline=$(run_tests "$regex") || {
+    rows+=("| $name | $what | \`$file\` | not run: fails unmutated ($baseline) | |")
+    continue
+  }
+  perl -0pi -e "$expr" "$TREE/$file"
+  if git -C "$TREE" diff --quiet -- "$file"; then
+    rows+=("| $name | $what | \`$file\` | not applied (the pattern matches nothing) | |")
+    continue
+  fi
+  if ! build; then
+    git -C "$TREE" checkout -q -- "$file"
+    build || true
+    rows+=("| $name | $what | \`$file\` | does not build | |")
+    continue
+  fi
+  if failed=$(run_tests "$regex"); then
+    result="**survived**"
+    failed="(\`$regex\` passed)"
+  else
+    result="killed"
+    killed=$((killed + 1))
+  fi
+  git -C "$TREE" checkout -q -- "$file"
+  build
+  secs=$(($(date +%s) - start))
+  echo "   $result by $failed (${secs} s)"
+  rows+=("| $name | $what | \`$file\` | $result | $failed |")
+done
+
+{
+  echo "# Mutation bench (bench/mutants.sh)"
+  echo
+  echo "\`nice bash bench/mutants.sh $*\` at $(git -C "$SRC" rev-parse --short HEAD), $(date -u '+%Y-%m-%d %H:%M UTC'),"
+  echo "$(nproc) cores: **$killed of $total killed**. Each mutant is one perl substitution on a scratch"
+  echo "copy (the script lists them), then the tests of its regex; killed by: the first failing tests."
+  echo
+  echo "| Mutant | The bug | File | Result | Killed by |"
+  echo "|---|---|---|---|---|"
+  printf '%s\n' "${rows[@]}"
+} >"$OUT"
+echo "$killed of $total killed; table in $OUT"

@@ -1,0 +1,126 @@
+// What README's "The cache" says a key holds, each part on its own: the tool's identity (the
+// GNU build-id of the executable, read here with readelf, not through the tool), the target and
+// every option (--opt, --precision, --minify, --no-driver-check); and that `--dump` leaves the
+// cache alone.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+#include "pipeline/bake.h"
+#include "pipeline/build.h"
+#include "pipeline/cache.h"
+#include "pipeline/pipeline.h"
+#include "scene/scene.h"
+#include "temp_dir.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = SB_SOURCE_DIR;
+
+std::string key_of(const Scene& scene, const CompileOptions& options) {
+  Diagnostics diags;
+  auto baked = bake_scene(scene, bake_options(options), diags);
+  EXPECT_TRUE(baked) << format_diagnostics(diags);
+  std::string error;
+  auto key = baked ? variant_cache_key(scene, *baked, options, &error) : std::nullopt;
+  EXPECT_TRUE(key) << error;
+  return key.value_or("");
+}
+
+TEST(CacheKey, EveryOptionIsPartOfTheKey) {
+  Diagnostics diags;
+  auto scene = load_scene(kSourceDir / "variants/lite.json", diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  CompileOptions base;
+  base.target = Target::Glsl300es;
+  base.opt = OptLevel::None;
+  base.shader_dir = kSourceDir / "shaders_src";
+  std::map<std::string, CompileOptions> changed;
+  changed["--target glsl100es"] = base;
+  changed["--target glsl100es"].target = Target::Glsl100es;
+  changed["--opt speed"] = base;
+  changed["--opt speed"].opt = OptLevel::Speed;
+  changed["--precision mediump"] = base;
+  changed["--precision mediump"].force_mediump = true;
+  changed["--minify"] = base;
+  changed["--minify"].minify = true;
+  changed["--no-driver-check"] = base;
+  changed["--no-driver-check"].validation.driver = !base.validation.driver;
+  const std::string key = key_of(*scene, base);
+  EXPECT_EQ(key_of(*scene, base), key) << "the key is not a function of its inputs";
+  std::set<std::string> keys{key};
+  for (const auto& [what, options] : changed) {
+    const std::string other = key_of(*scene, options);
+    EXPECT_NE(other, key) << what << " is not part of the cache key";
+    keys.insert(other);
+  }
+  EXPECT_EQ(keys.size(), changed.size() + 1);
+}
+
+// The GNU build-id of /proc/self/exe as readelf prints it ("Build ID: 0123..."), or "".
+std::string own_build_id() {
+  std::FILE* p = ::popen("readelf -n /proc/self/exe 2>/dev/null", "r");
+  if (!p) return "";
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  ::pclose(p);
+  const std::string tag = "Build ID: ";
+  const auto at = out.find(tag);
+  if (at == std::string::npos) return "";
+  const auto begin = at + tag.size();
+  return out.substr(begin, out.find_first_of(" \n", begin) - begin);
+}
+
+TEST(CacheKey, ToolIdentityHoldsTheExecutablesBuildId) {
+  const std::string id = own_build_id();
+  ASSERT_GE(id.size(), 16u) << "readelf found no build-id on this test executable";
+  EXPECT_NE(tool_identity().find(id), std::string::npos) << tool_identity();
+}
+
+// README: "`--dump` runs every stage and leaves the cache alone": a dump build neither reads a
+// filled cache nor writes to it.
+TEST(CacheKey, DumpLeavesTheCacheAlone) {
+  const test::ScopedTempDir dir("sb_cache_dump");
+  auto listing = [&] {
+    std::map<std::string, std::uintmax_t> out;
+    if (!fs::exists(dir / "cache")) return out;
+    for (const auto& e : fs::recursive_directory_iterator(dir / "cache")) {
+      if (e.is_regular_file()) out[e.path().string()] = e.file_size();
+    }
+    return out;
+  };
+  auto build = [&](const std::string& out, bool dump) {
+    BuildOptions options;
+    options.output_dir = dir / out;
+    options.shader_dir = kSourceDir / "shaders_src";
+    options.cache_dir = dir / "cache";
+    if (dump) options.dump_dir = dir / (out + "-dump");
+    options.validation.driver = false;
+    options.jobs = 1;
+    Diagnostics diags;
+    auto built = build_variants(
+        {{(kSourceDir / "variants/lite.json").string(), Target::Glsl330, OptLevel::None}}, options,
+        diags);
+    EXPECT_TRUE(built && built->variants.size() == 1) << format_diagnostics(diags);
+    return built && !built->variants.empty() && built->variants[0].from_cache;
+  };
+  EXPECT_FALSE(build("dump-first", true));
+  EXPECT_TRUE(listing().empty()) << "a dump build wrote to an empty cache";
+  EXPECT_FALSE(build("fill", false));
+  const auto filled = listing();
+  EXPECT_FALSE(filled.empty());
+  EXPECT_FALSE(build("dump-again", true)) << "a dump build read the cache";
+  EXPECT_EQ(listing(), filled) << "a dump build changed the cache";
+  EXPECT_FALSE(fs::is_empty(dir / "dump-again-dump"));
+}
+
+}  // namespace
+}  // namespace sb
