@@ -5,9 +5,9 @@
 //
 // To accept a change on purpose, run the test binary with SB_UPDATE_GOLDEN=1:
 //   SB_UPDATE_GOLDEN=1 build/tests/shaderbake_tests --gtest_filter='*GoldenImage*'
-// An update is only written when the new image is within 35 dB of the float64 reference of the
-// same view (the bound the equivalence test holds every variant to), so it cannot bless a
-// broken render. On a mismatch the actual image and an amplified difference
+// An update is only written when the new image agrees with the float64 reference of the same
+// view at the stiff-scene bound and with softpipe's render within its bound, so it cannot bless
+// a broken render. On a mismatch the actual image and an amplified difference
 // image are written to the temporary directory and named in the failure message.
 #include <gtest/gtest.h>
 
@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <string>
 
+#include "cli_render.h"
+#include "core/fsutil.h"
 #include "golden_util.h"
 #include "pipeline/bake.h"
 #include "reference/reference.h"
@@ -32,7 +34,12 @@ const fs::path kSourceDir = SB_SOURCE_DIR;
 const fs::path kGoldenDir = kSourceDir / "tests" / "golden" / "images";
 constexpr int kWidth = 160;
 constexpr int kHeight = 120;
-constexpr double kMinReferencePsnr = 35.0;  // dB, for an update
+// An update must meet, against the float64 reference, the stiff-scene bound of tests/stability
+// (scene_stability_test.cpp: at least 40 dB, at most 0.5% of pixels over 2/255), and against
+// softpipe the equivalence test's bound (one 8-bit step).
+constexpr double kMinReferencePsnr = 40.0;  // dB
+constexpr double kMaxReferenceShare = 0.005;
+constexpr int kMaxSoftpipeDiff = 1;
 
 using golden::update_requested;
 
@@ -73,11 +80,35 @@ TEST_P(GoldenImageTest, FrontViewMatchesGolden) {
     ref.height = kHeight;
     auto truth = render_reference(ref, diags);
     ASSERT_TRUE(truth) << format_diagnostics(diags);
-    auto against = compare_images(truth->image, actual, 1, &error);
+    auto against = compare_images(truth->image, actual, 2, &error);
     ASSERT_TRUE(against) << error;
     ASSERT_GE(against->psnr, kMinReferencePsnr)
         << "not updated: the new image is far from the float64 reference: "
         << format_diff(*against);
+    ASSERT_LE(against->share_over, kMaxReferenceShare)
+        << "not updated: too many pixels off the float64 reference: " << format_diff(*against);
+    // And softpipe (another rasteriser and shader compiler, in a child process) draws the same
+    // baked shader within its bound.
+    const test::ScopedTempDir work("shaderbake_golden_softpipe");
+    test::CliFrame f{SB_SHADERBAKE_EXE,
+                     "softpipe",
+                     work / "v.frag",
+                     work / "v.vert",
+                     kSourceDir / "variants" / (name + ".json"),
+                     kWidth,
+                     kHeight,
+                     "front",
+                     0.0};
+    ASSERT_TRUE(write_file_atomic(f.fragment, baked->fragment.str(), &error)) << error;
+    ASSERT_TRUE(write_file_atomic(f.vertex, baked->vertex.str(), &error)) << error;
+    auto soft = test::render_with_driver(f, work / "softpipe.png", &error);
+    ASSERT_TRUE(soft) << error;
+    auto across = compare_images(*soft, actual, 1, &error);
+    ASSERT_TRUE(across) << error;
+    ASSERT_LE(across->max_diff, kMaxSoftpipeDiff)
+        << "not updated: softpipe draws it otherwise: " << format_diff(*across);
+    std::cout << "[ CHECKED  ] against float64: " << format_diff(*against)
+              << "; against softpipe: " << format_diff(*across) << "\n";
     fs::create_directories(kGoldenDir);
     ASSERT_TRUE(write_png_atomic(golden_path, actual, &error)) << error;
     std::cout << "[ UPDATED  ] " << golden_path.string() << " (" << result->gl_version << ")\n";

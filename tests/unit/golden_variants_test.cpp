@@ -1,4 +1,5 @@
-// Golden outputs: the eight shipped variants (lite and pro x four targets) must compile to
+// Golden outputs: the eight shipped variants (lite and pro x four targets), and four flavours
+// they do not cover (a BVH in code, a data texture, mediump, minified), must compile to
 // tests/golden/variants/NAME.frag and NAME.vert byte for byte, so that any change in what users
 // ship is seen in review.
 //
@@ -35,18 +36,14 @@ std::string variant_name(const Param& p) {
 
 class GoldenVariantsTest : public ::testing::TestWithParam<Param> {};
 
-TEST_P(GoldenVariantsTest, MatchesGolden) {
-  const std::string name = variant_name(GetParam());
+// The variant `name` of `scene` compiled with `options` against its goldens NAME.frag and
+// NAME.vert (or, with SB_UPDATE_GOLDEN=1, validated in full and written).
+void expect_matches_golden(const std::string& name, const Scene& scene, CompileOptions options) {
   Diagnostics diags;
-  auto scene =
-      load_scene(kSourceDir / "variants" / (std::string(std::get<0>(GetParam())) + ".json"), diags);
-  ASSERT_TRUE(scene) << format_diagnostics(diags);
-  CompileOptions options;
-  options.target = std::get<1>(GetParam());
   options.shader_dir = kSourceDir / "shaders_src";
   // The comparison needs no driver; an update is validated in full before it is written.
   options.validation.driver = golden::update_requested();
-  auto v = compile_variant(*scene, options, diags);
+  auto v = compile_variant(scene, options, diags);
   ASSERT_TRUE(v) << format_diagnostics(diags);
 
   const std::pair<const char*, const std::string*> files[] = {{".frag", &v->fragment},
@@ -70,6 +67,16 @@ TEST_P(GoldenVariantsTest, MatchesGolden) {
   }
 }
 
+TEST_P(GoldenVariantsTest, MatchesGolden) {
+  Diagnostics diags;
+  auto scene =
+      load_scene(kSourceDir / "variants" / (std::string(std::get<0>(GetParam())) + ".json"), diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  CompileOptions options;
+  options.target = std::get<1>(GetParam());
+  expect_matches_golden(variant_name(GetParam()), *scene, options);
+}
+
 // What is checked in must itself be legal for its target, whatever produced it.
 TEST_P(GoldenVariantsTest, GoldenPassesTheTargetsRules) {
   const std::string name = variant_name(GetParam());
@@ -81,6 +88,54 @@ TEST_P(GoldenVariantsTest, GoldenPassesTheTargetsRules) {
   EXPECT_TRUE(validate_with_glslang(*vert, *frag, std::get<1>(GetParam()), diags))
       << format_diagnostics(diags);
 }
+
+// The shapes of output the shipped eight do not have: the hierarchy in code (pro with
+// "acceleration": "bvh"), a data texture (tests/web/scenes/grid.json), mediump only (--precision
+// mediump) and minified (--minify).
+struct Flavour {
+  const char* name;   // the golden's name
+  const char* scene;  // relative to the source directory
+  Target target;
+  bool bvh, mediump, minify;
+};
+const Flavour kFlavours[] = {
+    {"pro-bvh-glsl330", "variants/pro.json", Target::Glsl330, true, false, false},
+    {"grid-glsl300es", "tests/web/scenes/grid.json", Target::Glsl300es, false, false, false},
+    {"lite-glsl100es-mediump", "variants/lite.json", Target::Glsl100es, false, true, false},
+    {"lite-glsl330-min", "variants/lite.json", Target::Glsl330, false, false, true},
+};
+
+class GoldenFlavoursTest : public ::testing::TestWithParam<Flavour> {};
+
+TEST_P(GoldenFlavoursTest, MatchesGolden) {
+  const Flavour& f = GetParam();
+  Diagnostics diags;
+  auto scene = load_scene(kSourceDir / f.scene, diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  if (f.bvh) scene->acceleration.value = Acceleration::Bvh;
+  CompileOptions options;
+  options.target = f.target;
+  options.force_mediump = f.mediump;
+  options.minify = f.minify;
+  expect_matches_golden(f.name, *scene, options);
+}
+
+TEST_P(GoldenFlavoursTest, GoldenPassesTheTargetsRules) {
+  const Flavour& f = GetParam();
+  std::string error;
+  auto frag = read_file(kGoldenDir / (std::string(f.name) + ".frag"), &error);
+  auto vert = read_file(kGoldenDir / (std::string(f.name) + ".vert"), &error);
+  ASSERT_TRUE(frag && vert) << error;
+  Diagnostics diags;
+  EXPECT_TRUE(validate_with_glslang(*vert, *frag, f.target, diags)) << format_diagnostics(diags);
+}
+
+INSTANTIATE_TEST_SUITE_P(Flavours, GoldenFlavoursTest, ::testing::ValuesIn(kFlavours),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Shipped, GoldenVariantsTest,
                          ::testing::Combine(::testing::Values("lite", "pro"),
