@@ -114,7 +114,7 @@ TEST(DocumentedLimits, TextureSide) {
 // A PNG read is at most 16384 pixels a side: a 16384x1 image reads, a 16385x1 one is refused
 // from its header.
 TEST(DocumentedLimits, PngSide) {
-  const ScopedTempDir dir("sb_limits_png");
+  const test::ScopedTempDir dir("sb_limits_png");
   for (int side : {16384, 16385}) {
     Image image;
     image.width = side;
@@ -138,7 +138,7 @@ TEST(DocumentedLimits, PngSide) {
 // preprocess, 33 are refused.
 TEST(DocumentedLimits, IncludeDepth) {
   for (int files : {32, 33}) {
-    const ScopedTempDir dir("sb_limits_include");
+    const test::ScopedTempDir dir("sb_limits_include");
     auto name = [](int i) {
       return i == 0 ? std::string("main.frag") : "f" + std::to_string(i) + ".glsl";
     };
@@ -162,7 +162,7 @@ TEST(DocumentedLimits, IncludeDepth) {
 // Every input is at most 64 MiB: a file of exactly 64 MiB reads, one byte more is refused
 // (sparse files: nothing is written to disk).
 TEST(DocumentedLimits, InputSize) {
-  const ScopedTempDir dir("sb_limits_input");
+  const test::ScopedTempDir dir("sb_limits_input");
   constexpr std::uintmax_t kMiB = 1024 * 1024;
   for (std::uintmax_t size : {64 * kMiB, 64 * kMiB + 1}) {
     const fs::path file = dir / ("in" + std::to_string(size));
