@@ -26,7 +26,7 @@ trap cleanup EXIT
 
 # name @@ file @@ perl substitution (perl -0pi -e) @@ ctest -R regex @@ what the bug is
 MUTANTS=(
-"bvh-torus-scale@@shaders_src/bvh.glsl@@s/\n *c\.hit\.scale = radii\.x \+ radii\.y;[^\n]*//@@Regression\.@@the BVH's torus hit loses its offset scale (Hit.scale = R + r)"
+"bvh-torus-scale@@shaders_src/bvh.glsl@@s/\n *c\.hit\.scale = radii\.x \+ radii\.y;[^\n]*//@@KnownFailure\.CameraInABigTorus|Regression.*bvh_@@the BVH's torus hit loses its offset scale (Hit.scale = R + r)"
 "margin-ignores-origin@@shaders_src/scene.glsl@@s/SB_EPS_REL \* max\(best_t, origin_scale\)/SB_EPS_REL * best_t/@@CoincidentSurfaces\.@@the coincidence margin ignores the ray origin, in the shader only (flat loops)"
 "bvh-margin-ignores-origin@@shaders_src/bvh.glsl@@s/return SB_EPS_REL \* max\(hit_t, origin_scale\);/return SB_EPS_REL * hit_t;/@@CoincidentSurfaces\.@@the BVH's coincidence margin ignores the ray origin (shader only)"
 "nan-guard-y-only@@shaders_src/tracer.frag@@s/any\(notEqual\(color, color\)\)/color.y != color.y/@@AColourThatIsNotANumber@@the NaN guard tests only .y"
@@ -40,8 +40,8 @@ MUTANTS=(
 "png-side-32768@@tool/render/image.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
 "fixup-mediump-ignored@@tool/pipeline/fixups.cpp@@s/precision_fallback\(lines, ctx\.force_mediump\)/precision_fallback(lines, false)/@@Mediump|mediump|Precision|CompileTest\.|GlslOutput@@the ES fix-up ignores --precision mediump"
 "fixup-keeps-fragdata@@tool/pipeline/fixups.cpp@@s/replace_all\(text, \"gl_FragData\[0\]\", \"gl_FragColor\"\);//@@CompileTest\.|GlslOutput@@glsl120 and glsl100es keep gl_FragData[0]"
-"bvh-walk-inverted@@shaders_src/bvh.glsl@@s/node = sb_bvh_next\(node, n, hit\);/node = sb_bvh_next(node, n, !hit);/@@Regression\.|BvhTest\.@@the BVH walk descends into the boxes it misses"
-"bvh-box-no-margin@@shaders_src/bvh.glsl@@s/c\.hit\.t \+ sb_bvh_margin\(c\.hit\.t, origin_scale\)\)/c.hit.t)/@@CoincidentSurfaces\.|Regression\.@@a box just beyond the best hit is skipped, though it may hold an earlier object within the margin"
+"bvh-walk-inverted@@shaders_src/bvh.glsl@@s/node = sb_bvh_next\(node, n, hit\);/node = sb_bvh_next(node, n, !hit);/@@Regression.*bvh_|BvhTest\.@@the BVH walk descends into the boxes it misses"
+"bvh-box-no-margin@@shaders_src/bvh.glsl@@s/c\.hit\.t \+ sb_bvh_margin\(c\.hit\.t, origin_scale\)\)/c.hit.t)/@@CoincidentSurfaces\.|Regression.*bvh_@@a box just beyond the best hit is skipped, though it may hold an earlier object within the margin"
 "reference-ignores-origin@@tool/reference/reference.cpp@@s/kEpsRel \* std::max\(best_t, origin_scale\)/kEpsRel * best_t/@@CoincidentSurfaces\.|Reference\.@@the float64 reference's coincidence margin ignores the ray origin"
 "reference-no-shadows@@tool/reference/reference.cpp@@s/if \(s_\.shadows && occluded/if (false \&\& occluded/@@Reference\.|AnalyticShading\.@@the float64 reference draws no shadows"
 "image-diff-threshold@@tool/render/image.cpp@@s/if \(pixel_max > threshold\) \+\+d\.pixels_over;/if (pixel_max > threshold + 1) ++d.pixels_over;/@@ImageTest\.|Image\.@@compare_images counts a pixel over the threshold only one step later"

@@ -3,6 +3,7 @@
 // every option (--opt, --precision, --minify, --no-driver-check); and that `--dump` leaves the
 // cache alone.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -64,9 +65,11 @@ TEST(CacheKey, EveryOptionIsPartOfTheKey) {
   EXPECT_EQ(keys.size(), changed.size() + 1);
 }
 
-// The GNU build-id of /proc/self/exe as readelf prints it ("Build ID: 0123..."), or "".
+// The GNU build-id of this process's executable as readelf prints it ("Build ID: 0123..."), or "".
 std::string own_build_id() {
-  std::FILE* p = ::popen("readelf -n /proc/self/exe 2>/dev/null", "r");
+  // /proc/PID, not /proc/self: that would be readelf's own executable.
+  const std::string command = "readelf -n /proc/" + std::to_string(::getpid()) + "/exe 2>/dev/null";
+  std::FILE* p = ::popen(command.c_str(), "r");
   if (!p) return "";
   std::string out;
   char buf[4096];

@@ -132,23 +132,27 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
       RenderRequest opt = raw;
       opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
       opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
-      for (double time : {0.0, -1.0, -2.0, -3.0}) {  // NaN in no channel, then in x, y, z
-        raw.time = opt.time = time;
-        auto a = render_osmesa(raw, diags);
-        auto b = render_osmesa(opt, diags);
-        ASSERT_TRUE(a && b) << format_diagnostics(diags);
-        if (time == 0.0) {
-          EXPECT_EQ(a->image.rgba, b->image.rgba) << "the guard changed a finite pixel";
-          continue;
-        }
+      // NaN in x, y and z, then in no channel: one program each, drawn at four times into one
+      // framebuffer, cleared once, so the NaN frames come first.
+      std::vector<FrameSpec> times(4);
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        times[k].view = raw.view;
+        times[k].time = k < 3 ? -1.0 - static_cast<double>(k) : 0.0;
+      }
+      auto a = render_frames(raw, times, ContextKind::Osmesa, diags);
+      auto b = render_frames(opt, times, ContextKind::Osmesa, diags);
+      ASSERT_TRUE(a && b && a->size() == 4 && b->size() == 4) << format_diagnostics(diags);
+      EXPECT_EQ((*a)[3].rgba, (*b)[3].rgba) << "the guard changed a finite pixel";
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Image &ra = (*a)[k], &rb = (*b)[k];
         std::size_t raw_written = 0, opt_written = 0;
-        for (std::size_t i = 3; i < a->image.rgba.size(); i += 4) {
-          raw_written += a->image.rgba[i] != 0;
-          opt_written += b->image.rgba[i] != 0 || b->image.rgba[i - 1] != 0 ||
-                         b->image.rgba[i - 2] != 0 || b->image.rgba[i - 3] != 0;
+        for (std::size_t i = 3; i < ra.rgba.size(); i += 4) {
+          raw_written += ra.rgba[i] != 0;
+          opt_written +=
+              rb.rgba[i] != 0 || rb.rgba[i - 1] != 0 || rb.rgba[i - 2] != 0 || rb.rgba[i - 3] != 0;
         }
-        EXPECT_EQ(raw_written, a->image.rgba.size() / 4);
-        EXPECT_EQ(opt_written, 0u);
+        EXPECT_EQ(raw_written, ra.rgba.size() / 4) << "time " << times[k].time;
+        EXPECT_EQ(opt_written, 0u) << "NaN in channel " << k << " was drawn";
       }
     }
   }

@@ -75,6 +75,12 @@ struct TextureTask {
   Diagnostics diags;
 };
 
+// The cache the generated textures go through: none with --dump, which leaves the cache alone
+// (README, "The cache"; tests/unit/cache_key_test.cpp), as the variants do.
+fs::path texture_cache(const BuildOptions& options) {
+  return options.dump_dir.empty() ? options.cache_dir : fs::path();
+}
+
 void make_texture(TextureTask& task, const fs::path& cache_dir) {
   if (!cache_dir.empty()) {
     if (auto bytes = load_cached_file(cache_dir, task.file, &task.sha256)) {
@@ -151,7 +157,7 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
   auto work = [&] {
     for (std::size_t i = next++; i < total; i = next++) {
       if (i < textures.size()) {
-        make_texture(textures[i], options.cache_dir);
+        make_texture(textures[i], texture_cache(options));
         continue;
       }
       Job& job = jobs[order[i - textures.size()]];
@@ -426,7 +432,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, texture_tasks, options.output_dir, options.cache_dir, textures,
+  if (!write_textures(jobs, texture_tasks, options.output_dir, texture_cache(options), textures,
                       texture_listing, diags) ||
       !write_data_textures(jobs, options.output_dir, texture_listing, diags)) {
     return std::nullopt;
