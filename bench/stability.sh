@@ -2,11 +2,11 @@
 # The stability suite's before/after table and the frame-time cost of the robust intersections.
 # Runs tests/stability (the shader's intersection code under OSMesa against float64, thesis
 # formulas vs robust ones) with SB_STABILITY_BENCH=1, and writes the figures as Markdown.
-#   bash bench/stability.sh [BUILD_DIR] [OUT.md]     (defaults: build, bench/stability_table.md)
+#   bash bench/stability.sh [BUILD_DIR] [OUT.md]     (defaults: build, bench/results/stability.md)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
-out="${2:-$root/bench/stability_table.md}"
+out="${2:-$root/bench/results/stability.md}"
 bin="$build/tests/shaderbake_stability"
 [ -x "$bin" ] || { echo "error: $bin not built (cmake --build $build)" >&2; exit 1; }
 log="$(mktemp)"
