@@ -140,10 +140,8 @@ void append_png_bytes(png_structp png, png_bytep data, png_size_t size) {
 }
 
 // libpng reports errors by longjmp: nothing here has a destructor to skip but `out`, which
-// lives in the caller. zlib level 3 with libpng's adaptive filters: on the six textures lite
-// and pro sample it took 368 ms and wrote 2.94 MB, where stb_image_write (which this replaced)
-// took 648 ms for 3.86 MB, same pixels (measured 2026-12-21; level 1 would take 223 ms for
-// 3.27 MB, level 6 918 ms for 2.50 MB).
+// lives in the caller. zlib level 3 with adaptive filters: the fastest level that still writes
+// smaller files than stb_image_write did (bench/results/png_encoding.md).
 bool encode_png_into(int width, int height, const std::uint8_t* rgba, std::string* out) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return false;

@@ -1,9 +1,9 @@
 // Mesa's libOSMesa and libEGL, opened with dlopen the first time a host is created instead of
-// being linked. Both pull in libLLVM, whose relocations and static constructors cost every
-// process about 80 ms before main() (measured: an empty program linked with -lOSMesa -lEGL
-// takes 0.08 s, unlinked 0.00 s), even one that only bakes or restores a cache hit and never
-// draws. The hosts resolve the few entry points they call by name and type them with the
-// system headers' own prototypes (decltype), so a mismatch is a compile error.
+// being linked. Both pull in libLLVM, whose relocations and static constructors slow the start
+// of every process, even one that only bakes or restores a cache hit and never draws
+// (`shaderbake --version`, bench/results/cache.md). The hosts resolve the few entry points
+// they call by name and type them with the system headers' own prototypes (decltype), so a
+// mismatch is a compile error.
 #ifndef SHADERBAKE_RUNTIME_HOSTS_HOST_LIBRARY_H_
 #define SHADERBAKE_RUNTIME_HOSTS_HOST_LIBRARY_H_
 

@@ -342,10 +342,8 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
   return report;
 }
 
-// softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed. Measured over
-// seeds 0..319 (bench/results/gensuite.md): at most 1.75% (seed 279), except seed 62's view v0 (the
-// camera inside a glass box, nested glass), where 13.17% of the pixels differ by 3 or 4 steps, and
-// the float64 reference differs from llvmpipe on the same share there, which points at llvmpipe.
+// softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed, above the worst
+// seen, nested glass where float64 disagrees with llvmpipe too (bench/results/gensuite.md).
 constexpr double kSoftpipeShare = 0.15;
 
 bool within_bound(const Comparison& c) {
@@ -354,16 +352,13 @@ bool within_bound(const Comparison& c) {
       return c.diff.max_diff == 0;
     case Owed::DriverShape:
       // Another shape of the same arithmetic on the same driver: a last-bit difference that
-      // a reflection or refraction can carry further, so a few pixels off by more than 2/255
-      // (bench/gensuite.sh measures it; the README states it). Two kinds were seen: a few
-      // pixels far off where a ray changes course (seed 129, the camera inside a glass sphere:
-      // 1.42% over 2/255, max 11/255; seed 198: max 79/255), and many pixels a step or three
-      // off where the ulp is large (seed 421, a ground sphere of radius 20000: 2.42% over
-      // 2/255, max 3/255). So at most 2% of pixels over 2/255, or none over 4/255.
+      // a reflection or refraction can carry further: a few pixels far off where a ray changes
+      // course, or many a step or three off where the ulp is large (bench/results/gensuite.md,
+      // docs/fidelity.md). So at most 2% of pixels over 2/255, or none over 4/255.
       return c.diff.share_over <= 0.02 || c.diff.max_diff <= 4;
     case Owed::OtherDriver:
       // softpipe against llvmpipe, glsl330: another rasteriser and shader compiler. Measured
-      // by bench/gensuite.sh with --softpipe, stated in the README.
+      // by bench/gensuite.sh with --softpipe, stated in docs/fidelity.md.
       return c.diff.share_over <= kSoftpipeShare;
     case Owed::Measured:
       return true;

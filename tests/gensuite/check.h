@@ -72,7 +72,7 @@ std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>
 SceneReport check_scene(const Scene& scene, const CheckOptions& options);
 
 // The bounds a comparison is held to; the shape bound is measured by bench/gensuite.sh and
-// stated in the README (tests/gensuite/check.cpp says where the figure comes from).
+// stated in docs/fidelity.md (tests/gensuite/check.cpp says where the figure comes from).
 bool within_bound(const Comparison& c);
 
 // Writes a failing comparison's images (expected, actual, diff) as PNGs into dir; returns the

@@ -141,7 +141,7 @@ TEST(StabilityScene, WholeSceneOffset) {
         print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
                   "report", "report");
       }
-      // The README's claim: camera-relative, a scene modelled far away renders exactly as at 0.
+      // docs/fidelity.md: camera-relative, a scene modelled far away renders exactly as at 0.
       if (camera_relative) {
         EXPECT_EQ(d[1].max_diff, 0) << name << ": " << sb::format_diff(d[1]);
       }

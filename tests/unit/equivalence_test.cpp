@@ -6,7 +6,7 @@
 // that bake is held to one 8-bit step of the raw master (kDriverShapeBound). Across
 // implementations: EGL GLES against OSMesa for the ES targets at every view, identical too (the
 // same llvmpipe, both drawing into an FBO); softpipe against llvmpipe (proven in use by
-// GL_RENDERER), with the bound measured and stated in the README. Every
+// GL_RENDERER), with the bound measured and stated in docs/fidelity.md. Every
 // image is also measured against the float64 reference (tool/reference/reference.h) and the figures
 // printed. On failure the images and a diff image are written to a fresh temporary folder and named
 // in the message.
@@ -175,7 +175,7 @@ fs::path failure_dir() {
 }
 
 // What a comparison must meet: the same driver owes identity; another implementation of GL a
-// bound measured on it (the README's fidelity section gives the figures).
+// bound measured on it (docs/fidelity.md gives the figures).
 struct Bound {
   int max_diff;       // per channel, 0..255
   double share_over;  // share of pixels over 1/255
@@ -188,9 +188,7 @@ constexpr Bound kDriverShapeBound{1, 0.0};
 // hosts draw into an FBO (runtime/hosts/render_target.h says why that matters).
 constexpr Bound kEglBound = kIdentical;
 // softpipe against llvmpipe, glsl330 at 32x24 (softpipe interprets, so the image is small):
-// another rasteriser and another shader compiler, one 8-bit step (measured: 61 dB for lite and
-// pro, no pixel over 1/255; it was 1% of pixels at any difference while OSMesa drew into its
-// window-system buffer).
+// another rasteriser and another shader compiler, one 8-bit step (measured: docs/fidelity.md).
 constexpr Bound kSoftpipeBound{1, 0.0};
 
 std::string safe(std::string s) {

@@ -14,9 +14,8 @@ import {compareImages, describeDiff, grabFrame, launchBrowser, openViewer, readP
 
 const SIZE = '160x120';
 const VIEW = 'front';
-// SwiftShader (ANGLE) is another rasteriser and shader compiler than llvmpipe: measured for
-// pro at 160x120, 20 of 19200 pixels over 2/255 (0.104%, max 16/255), lite 7 (0.036%, max 5),
-// after OSMesa moved to drawing into an FBO (the browser draws into its canvas).
+// SwiftShader (ANGLE) is another rasteriser and shader compiler than llvmpipe: a bound, not
+// identity (the measured share: docs/fidelity.md).
 const TOLERANCE = 2;      // per channel, in 1/255
 const MIN_SHARE = 0.998;  // of pixels within the tolerance
 

@@ -28,10 +28,9 @@ constexpr std::size_t kSphereGroup = 4;
 constexpr std::size_t kMaxCodeObjects = 1024;
 
 // The most objects in a BVH leaf. A SIMD rasteriser runs all of a leaf's slots whenever one
-// lane of a block reaches a leaf, so in a data texture one object a leaf is fastest: frame
-// x0.36-0.80 of four a leaf on llvmpipe, first frame within 3% or better (bench/results/bvh.md,
-// "Leaf size"). In constants the node table, three times as long, costs glsl330 up to x1.5 of the
-// first frame, and GLSL ES 1.00's comparison trees up to x1.37 of the frame, so there it is 4.
+// lane of a block reaches a leaf, so in a data texture one object a leaf is fastest; in
+// constants the longer node table costs more than that saves, so there it is 4
+// (bench/results/bvh.md, "Leaf size").
 constexpr int kTextureLeaf = 1;
 constexpr int kCodeLeaf = 4;
 
@@ -417,8 +416,7 @@ double SceneBaker::flat_key(const BvhPrimitive& p) const {
 
 // How many walk orders the nodes are stored in (bvh.h, kBvhWalkOrders): six in a data texture,
 // unless the copies would fill it past half its limit; one in constants, where the copies cost
-// more than they save (bench/results/bvh.md: pro's first frame x2.1 on glsl330, and llvmpipe
-// took minutes over lattice1000's 4000-row array; in a texture the walk is 15-28% faster).
+// more first-frame time than they save frame time (bench/results/bvh.md).
 int SceneBaker::walk_orders() const {
   if (!data_mode_) return 1;
   const std::size_t texels =
@@ -494,9 +492,8 @@ void SceneBaker::choose_acceleration() {
     }
     BvhTree tree = build_bvh(prims, options);
     // The SAH weighs boxes as if rays came from outside the root box. From a camera inside it
-    // (pro) most rays start among the objects: pro's SAH is 0.05 of its flat cost, yet it
-    // measured 1.7x slower through the BVH on llvmpipe (3.2x with its torus in the leaves), so
-    // "auto" keeps such scenes flat.
+    // (pro) most rays start among the objects, and the BVH is slower than the flat loops
+    // (bench/results/bvh.md, "What it says"), so "auto" keeps such scenes flat.
     const bool camera_inside =
         tree.nodes[0].box.contains(Aabb{scene_.camera.position, scene_.camera.position});
     if (mode == Acceleration::Bvh || data_mode_ ||

@@ -120,8 +120,8 @@ bool is_preamble(std::uint32_t op) {
 // Float arithmetic whose result the optimiser's folding rules may reassociate or merge:
 // (x * c1) * c2 -> x * (c1 * c2), x + c1 - c2 -> x + (c1 - c2), -(-x), a / c -> a * (1 / c).
 // Each of these rounds differently from the source's order, so the optimised variant would
-// stop rendering bit-identically to the raw master (it did on a tilted torus seen through glass,
-// issue 16). OpFNegate .. OpDot: the float arithmetic opcodes, in one range.
+// stop rendering bit-identically to the raw master (it did on a tilted torus seen through
+// glass). OpFNegate .. OpDot: the float arithmetic opcodes, in one range.
 bool is_float_arithmetic(std::uint32_t op) {
   return op >= 127 && op <= 148;
 }

@@ -14,8 +14,7 @@ enum class Target { Glsl120, Glsl330, Glsl100es, Glsl300es };
 enum class OptLevel { None, Size, Speed };
 // What a variant is compiled with unless the user asks otherwise: the CLI, the variant matrix,
 // the CMake function and the report's "ships" column all take it from here. `none` because it
-// measured best (bench/results/opt_levels.md): on llvmpipe and on SwiftShader it renders as fast
-// or faster than `speed` and starts as soon or sooner, at 38% of its bytes. The driver inlines
+// measured best on llvmpipe and SwiftShader (bench/results/opt_levels.md): the driver inlines
 // the master's functions itself; spirv-opt's inlining only grows the text it must compile.
 constexpr OptLevel kDefaultOptLevel = OptLevel::None;
 enum class Stage { Vertex, Fragment };
