@@ -1,4 +1,4 @@
-# The compile pipeline's benchmark (issue 3): reported in bench/results/pipeline.md, never
+# The compile pipeline's benchmark: reported in bench/results/pipeline.md, never
 # asserted. Run it with bench/pipeline.sh.
 add_executable(pipeline_bench pipeline_bench.cpp)
 target_compile_options(pipeline_bench PRIVATE ${SB_WARNINGS})

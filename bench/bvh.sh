@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The BVH's scaling table (issue 14): for each benchmark scene (bench/bvh_scenes.py) and for
+# The BVH's scaling table: for each benchmark scene (bench/bvh_scenes.py) and for
 # lite and pro, flat loops against the baked BVH in constants ("bvh") and in a data texture
 # ("tex"), per target: frame time (median of --frames), first frame, compile time and fragment
 # shader size, under OSMesa llvmpipe (EGL GLES for the ES targets). Writes bench/results/bvh.md.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The cache's cost (issue 15): the whole matrix built into an empty cache (all misses), then
+# The cache's cost: the whole matrix built into an empty cache (all misses), then
 # rebuilt from it REPS times (all hits) into a fresh output directory each time. Prints the
 # tool's own "N variants in X ms" (build_variants' wall time), the process's wall time and its
 # CPU time (user + system, all threads), which a busy machine disturbs less than wall time.

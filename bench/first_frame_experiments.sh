@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Two reshapes of the master tried for issue 15's first frame, each against the master as it is,
+# Two reshapes of the master tried for the first frame, each against the master as it is,
 # in the same run: the raw baked master and its glsl330 variant, drawn the same way as
 # bench/first_frame_shape.sh (textures generated before the clock, MESA_SHADER_CACHE_DISABLE),
 # median of REPS fresh processes for the first frame and the median of 10 frames after it.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What in the shader's shape drives the time to first frame (issue 15): each scene as it is and
+# What in the shader's shape drives the time to first frame: each scene as it is and
 # with one feature pinned off (shadows, glow, normal maps), raw
 # baked master against the glsl330 variant, both drawn the same way (`shaderbake render FILE
 # --scene S`: the scene's textures generated before the clock starts, then compile + link +

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The generated-scene suite over many seeds (issue 16): build/tests/shaderbake_gensweep checks
+# The generated-scene suite over many seeds: build/tests/shaderbake_gensweep checks
 # each seed's scene (tests/gensuite/check.h: every target against the master it was compiled
 # from, the BVH against the flat loops, EGL GLES against OSMesa, raw against float64), prints
 # a summary per process, and shrinks every failure into DIR/shrunk (copy one to

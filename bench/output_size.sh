@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Output size per variant (issue 15): the fragment shader's bytes at each --opt level (none, the
+# Output size per variant: the fragment shader's bytes at each --opt level (none, the
 # default, size, speed) and of the default with --minify, against the raw baked master
-# (`shaderbake bake`: #version 450, what every variant is compiled from), with the issue's
+# (`shaderbake bake`: #version 450, what every variant is compiled from), with the
 # targets judged on the default output (glsl100es <= 1.5x raw, the other targets <= 1x).
 # With a baseline tool (e.g. one built from main), its default output's bytes beside them.
 # Writes a markdown table to stdout.

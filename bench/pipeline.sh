@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The compile pipeline's benchmark (issue 3): builds the tool and bench/pipeline_bench in
+# The compile pipeline's benchmark: builds the tool and bench/pipeline_bench in
 # build/, runs it and writes bench/results/pipeline.md and pipeline.json.
 # Usage: bash bench/pipeline.sh [BUILD_DIR] [pipeline_bench args, e.g. --reps 5 --size 200x150]
 set -euo pipefail

@@ -1,4 +1,4 @@
-// The compile pipeline's benchmark (issue 3), reported and never asserted:
+// The compile pipeline's benchmark, reported and never asserted:
 //  - time per stage per variant (compile_variant's stage_ms, median of --reps),
 //  - the whole eight-variant matrix as `shaderbake build -j 2`, with and without the driver
 //    check, as a separate process (wall, CPU and peak memory from wait4's rusage),

@@ -1,4 +1,4 @@
-// One scene through every check the generated suite makes (issue 16):
+// One scene through every check the generated suite makes:
 //  - each target's optimised variant against the master it was compiled from (the raw baked
 //    master; for GLSL ES 1.00 its bake with the tables as functions), same driver (OSMesa,
 //    llvmpipe), every frame: owed bit-identity, a maximum difference of 0; except GLSL ES

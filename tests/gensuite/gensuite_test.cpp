@@ -1,4 +1,4 @@
-// The generated-scene equivalence suite (issue 16): seeded random scenes (tests/gensuite/
+// The generated-scene equivalence suite: seeded random scenes (tests/gensuite/
 // scene_gen.h), each checked by check_scene (check.h): optimised against raw with a maximum
 // difference of 0, EGL GLES against OSMesa the same, the hierarchy against the flat loops
 // within its measured shape bound, and the float64 reference measured. The scenes a sweep once

@@ -1,4 +1,4 @@
-// Generated scenes for the equivalence suite (issue 16): a seed gives one random, valid scene
+// Generated scenes for the equivalence suite: a seed gives one random, valid scene
 // with every primitive and material kind in the mix, textures, motion, several lights, cameras
 // inside and outside objects, coincident and touching objects, tiny and huge objects, tilted
 // tori and nested glass. The same seed gives the same scene text on every machine (the

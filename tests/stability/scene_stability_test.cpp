@@ -156,7 +156,7 @@ sb::Scene load_file(const std::string& path) {
   return scene ? *scene : sb::Scene{};
 }
 
-// Stiff scenes nobody tuned for (issue 16, tests/data/stiff): a planet-sized ground sphere, a
+// Stiff scenes nobody tuned for (tests/data/stiff): a planet-sized ground sphere, a
 // metal torus at the camera, a tilted torus in a glass box on a textured floor (the box's
 // bottom in the floor plane), and coplanar, touching and nested surfaces. The raw master must
 // render each like the float64 reference: 40 dB and at most 0.5% of pixels over 2/255. The thesis's

@@ -1,4 +1,4 @@
-// Hostile and broken input (issue 13): one test per class of problem. No input may crash the
+// Hostile and broken input: one test per class of problem. No input may crash the
 // tool, hang it, clobber a file that is not an output, or become shader code; every refusal
 // names the limit or the reason and where it was hit.
 #include <arpa/inet.h>

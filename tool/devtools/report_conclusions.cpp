@@ -1,5 +1,5 @@
 // The report's conclusions (declared in report_writers.h): which variant to ship per platform
-// and scene, and the issue's targets, met or missed, each computed from results.json alone.
+// and scene, and the targets, met or missed, each computed from results.json alone.
 #include <functional>
 #include <string>
 #include <utility>
@@ -212,7 +212,7 @@ void add_equivalence_target(const json& doc, const AddTarget& add) {
       std::to_string(n - bad) + " of " + std::to_string(n) + " within; worst " + worst);
 }
 
-// Issue 14's targets for pro through the BVH: frame <= 0.5x flat, first frame <= 1.2x flat.
+// The BVH's targets for pro: frame <= 0.5x flat, first frame <= 1.2x flat.
 void add_walk_targets(const json& doc, const AddTarget& add) {
   std::string frame, first;
   bool frame_met = true, first_met = true, any = false;
@@ -271,7 +271,7 @@ void add_accuracy_target(const json& doc, const AddTarget& add) {
 void add_report_conclusions(json& doc) {
   doc["headline"] = headline(doc);
   doc["walks"] = walks(doc);
-  // The issue's targets, each with the numbers that decide it.
+  // The targets, each with the numbers that decide it.
   json targets = json::array();
   AddTarget add = [&](const std::string& name, bool met, const std::string& detail) {
     targets.push_back({{"target", name}, {"met", met}, {"detail", detail}});
