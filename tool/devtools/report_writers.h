@@ -8,7 +8,7 @@
 namespace sb {
 
 // Adds "headline" (which variant to ship per platform and scene, with its cost against the
-// raw master of the same run) and "targets" (the speed and size targets, met or missed, with numbers).
+// raw master of the same run) and "targets" (each target met or missed, with numbers).
 void add_report_conclusions(nlohmann::json& doc);
 
 std::string report_markdown(const nlohmann::json& doc);
