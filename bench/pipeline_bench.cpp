@@ -21,11 +21,11 @@
 #include <sstream>
 #include <thread>
 
+#include "build/build.h"
 #include "core/fsutil.h"
 #include "devtools/cli_baseline.h"
 #include "devtools/report.h"
 #include "pipeline/bake.h"
-#include "pipeline/build.h"
 #include "pipeline/optimize.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/spirv_compile.h"

@@ -1,7 +1,7 @@
 // The PNG reader (stb_image behind decode_png): `compare` and the golden-image tests read
 // PNGs a user names.
+#include "core/image.h"
 #include "fuzz/fuzz_support.h"
-#include "render/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string error;

@@ -28,7 +28,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
 fi
 
-# The manifest JSON Schema check (tests/unit/runtime_manifest_test.cpp) validates with ajv,
+# The manifest JSON Schema check (tests/unit/runtime/runtime_manifest_test.cpp) validates with ajv,
 # pinned in tests/data/runtime/package-lock.json; without npm that one check is skipped.
 RUNTIME_NPM_DIR="$(cd "$(dirname "$0")/.." && pwd)/tests/data/runtime"
 if command -v npm >/dev/null 2>&1 && [ ! -d "$RUNTIME_NPM_DIR/node_modules/ajv" ]; then

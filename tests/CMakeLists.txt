@@ -1,9 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every unit, golden and rendering test links the core library, as glslc's tests do.
-file(GLOB SB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+# Every unit test (unit/FOLDER/: one folder per folder of tool/ and runtime/) and end-to-end
+# test (e2e/: the CLI, the goldens, whole builds drawn by the runtime) links the core library,
+# as glslc's tests do; support/ holds the helpers they share.
+file(GLOB SB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
 add_executable(shaderbake_tests ${SB_TEST_SOURCES})
+target_include_directories(shaderbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shaderbake_tests PRIVATE ${SB_WARNINGS})
 target_compile_definitions(shaderbake_tests PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -8,32 +8,34 @@ add_library(shaderbake_core STATIC
   core/diagnostics.cpp
   core/fsutil.cpp
   core/json_source.cpp
+  core/image.cpp
+  core/source_map.cpp
   # scene/: the scene file, its layout as rows, the generated textures.
   scene/scene.cpp
   scene/scene_layout.cpp
   scene/textures.cpp
   scene/bvh.cpp
-  # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate -> manifest.
+  # glsl/: GLSL text tools (tokenizer, float literals, exact size rewrites, minifier).
+  glsl/glsl_literal.cpp
+  glsl/compact.cpp
+  glsl/glsl_lexer.cpp
+  glsl/minify.cpp
+  # pipeline/: bake -> glslang -> spirv-opt -> SPIRV-Cross -> fix-ups -> validate.
   pipeline/target.cpp
   pipeline/features.cpp
   pipeline/preprocess.cpp
-  pipeline/glsl_literal.cpp
   pipeline/bake.cpp
-  pipeline/source_map.cpp
   pipeline/spirv_compile.cpp
   pipeline/optimize.cpp
   pipeline/emit.cpp
   pipeline/fixups.cpp
-  pipeline/compact.cpp
-  pipeline/glsl_lexer.cpp
-  pipeline/minify.cpp
   pipeline/validate.cpp
   pipeline/pipeline.cpp
-  pipeline/manifest.cpp
-  pipeline/build.cpp
-  pipeline/cache.cpp
+  # build/: outputs, manifest and the content-addressed cache.
+  build/manifest.cpp
+  build/build.cpp
+  build/cache.cpp
   # render/: a shader on an OSMesa or EGL host, and the images it gives.
-  render/image.cpp
   render/render.cpp
   # reference/: the float64 CPU tracer, the yardstick for every variant.
   reference/reference.cpp

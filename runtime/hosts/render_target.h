@@ -6,7 +6,7 @@
 // sets up each triangle from mirrored coordinates and rounds the interpolated values (the
 // camera ray of every pixel) differently by an ulp. A ray tracer turns that into whole pixels:
 // lite's gold view differed by 84/255 at one pixel between OSMesa and EGL. With both hosts on
-// an FBO the two render bit for bit alike (tests/unit/equivalence_test.cpp, the generated
+// an FBO the two render bit for bit alike (tests/e2e/equivalence_test.cpp, the generated
 // suite).
 #ifndef SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
 #define SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_

@@ -9,8 +9,8 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
 #include "reference/reference.h"
-#include "unit/cli_render.h"
-#include "unit/temp_dir.h"
+#include "support/cli_render.h"
+#include "support/temp_dir.h"
 
 namespace sb::gen {
 namespace {

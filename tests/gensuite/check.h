@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image.h"
+#include "core/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
 

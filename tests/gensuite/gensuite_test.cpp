@@ -18,7 +18,7 @@
 #include "gensuite/check.h"
 #include "gensuite/scene_gen.h"
 #include "scene/scene.h"
-#include "unit/temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace sb::gen {
 namespace {

@@ -5,8 +5,8 @@
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
+#include "core/source_map.h"
 #include "pipeline/bake.h"
-#include "pipeline/source_map.h"
 #include "scene/scene.h"
 
 namespace sb {

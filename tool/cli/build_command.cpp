@@ -2,10 +2,10 @@
 #include <iostream>
 #include <memory>
 
+#include "build/build.h"
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
-#include "pipeline/build.h"
 
 namespace sb {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "cli/command_context.h"
 #include "cli/commands.h"
-#include "render/image.h"
+#include "core/image.h"
 
 namespace sb {
 namespace {

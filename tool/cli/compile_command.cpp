@@ -2,11 +2,11 @@
 #include <iostream>
 #include <memory>
 
+#include "build/build.h"
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
-#include "pipeline/build.h"
 #include "pipeline/pipeline.h"
 
 namespace sb {

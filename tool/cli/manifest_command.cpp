@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
+#include "build/manifest.h"
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
-#include "pipeline/manifest.h"
 
 namespace sb {
 namespace {

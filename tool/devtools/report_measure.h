@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-#include "render/image.h"
+#include "core/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "build/build.h"
 #include "pipeline/bake.h"
-#include "pipeline/build.h"
 
 namespace sb {
 namespace {

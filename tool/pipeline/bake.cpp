@@ -8,7 +8,7 @@
 
 #include "core/limits.h"
 #include "core/version.h"
-#include "pipeline/glsl_literal.h"
+#include "glsl/glsl_literal.h"
 #include "runtime/live_settings.h"
 #include "scene/bvh.h"
 #include "scene/scene_layout.h"

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/image.h"
 #include "pipeline/features.h"
 #include "pipeline/preprocess.h"
-#include "render/image.h"
 #include "scene/scene.h"
 
 namespace sb {

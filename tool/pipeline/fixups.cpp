@@ -4,8 +4,8 @@
 #include <sstream>
 #include <vector>
 
-#include "pipeline/compact.h"
-#include "pipeline/glsl_literal.h"
+#include "glsl/compact.h"
+#include "glsl/glsl_literal.h"
 
 namespace sb {
 namespace {

@@ -1,9 +1,9 @@
 #include "pipeline/pipeline.h"
 
-#include "pipeline/cache.h"
+#include "build/cache.h"
+#include "glsl/minify.h"
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
-#include "pipeline/minify.h"
 #include "pipeline/optimize.h"
 #include "pipeline/spirv_compile.h"
 #include "runtime/clock.h"

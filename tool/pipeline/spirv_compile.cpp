@@ -6,7 +6,7 @@
 
 #include <mutex>
 
-#include "pipeline/source_map.h"
+#include "core/source_map.h"
 
 namespace sb {
 

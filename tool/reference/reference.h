@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-#include "render/image.h"
+#include "core/image.h"
 #include "scene/scene.h"
 
 namespace sb {

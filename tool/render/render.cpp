@@ -5,7 +5,7 @@
 #include <functional>
 #include <type_traits>
 
-#include "pipeline/source_map.h"
+#include "core/source_map.h"
 #include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/image.h"
 #include "pipeline/preprocess.h"
-#include "render/image.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
 #include "scene/scene.h"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "render/image.h"
+#include "core/image.h"
 
 namespace sb {
 

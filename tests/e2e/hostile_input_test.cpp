@@ -1,0 +1,560 @@
+// Hostile and broken input (issue 13): one test per class of problem. No input may crash the
+// tool, hang it, clobber a file that is not an output, or become shader code; every refusal
+// names the limit or the reason and where it was hit.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "build/manifest.h"
+#include "core/fsutil.h"
+#include "core/json_source.h"
+#include "core/limits.h"
+#include "devtools/serve.h"
+#include "pipeline/preprocess.h"
+#include "scene/scene.h"
+#include "support/runtime_test_support.h"
+#include "support/test_scenes.h"
+
+namespace {
+
+using sbrt_test::cli;
+using sbrt_test::read_all;
+using sbrt_test::run;
+using sbrt_test::TempDir;
+namespace fs = std::filesystem;
+
+const std::string& kScene = sb_test::kMinimalScene;
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: " << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// The first error of parsing `text` as a scene; fails the test when it is accepted.
+sb::Diagnostic scene_error(const std::string& text) {
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_scene(text, "s.json", diags)) << "accepted";
+  EXPECT_TRUE(diags.has_errors());
+  return diags.all().empty() ? sb::Diagnostic{} : diags.all()[0];
+}
+
+void expect_at(const sb::Diagnostic& d, int line, int column, const std::string& text) {
+  EXPECT_EQ(d.loc.line, line) << d.message;
+  EXPECT_EQ(d.loc.column, column) << d.message;
+  EXPECT_NE(d.message.find(text), std::string::npos) << d.message;
+}
+
+// ---- one output writer --------------------------------------------------------------------
+
+TEST(HostileOutput, NonRegularTargetsAreRefusedNeverReplaced) {
+  TempDir dir("out");
+  const fs::path fifo = dir.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string error;
+  EXPECT_FALSE(sb::write_file_atomic(fifo, "x", &error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the fifo was replaced";
+  EXPECT_FALSE(sb::write_file_atomic(dir.path(), "x", &error));
+  EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
+  EXPECT_FALSE(sb::write_file_atomic(dir.path() / "no" / "x", "x", &error));
+  EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+  EXPECT_TRUE(sb::write_file_atomic(dir.path() / "ok", "x", &error)) << error;
+  // Nothing but the fifo and the one file written: no temporary left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
+}
+
+TEST(HostileOutput, BakeOntoADirectoryWritesNothing) {
+  TempDir dir("bake");
+  write(dir.path() / "s.json", kScene);
+  fs::create_directory(dir.path() / "taken");
+  auto r = run(cli() + " bake --scene " + (dir.path() / "s.json").string() + " -o " +
+               (dir.path() / "taken").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "taken.map.json")) << "the sidecar was written";
+}
+
+TEST(HostileOutput, CompileChecksDepfileAndDumpBeforeWriting) {
+  TempDir dir("compile");
+  write(dir.path() / "s.json", kScene);
+  write(dir.path() / "file", "a regular file");
+  const std::string base = cli() + " compile --no-driver-check --target glsl330 --scene " +
+                           (dir.path() / "s.json").string() + " -o " +
+                           (dir.path() / "out").string();
+  auto r = run(base + " --depfile " + (dir.path() / "missing" / "x.d").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "outputs left behind";
+  r = run(base + " --dump " + (dir.path() / "file" / "dumps").string());
+  EXPECT_EQ(r.status, 1) << "an uncaught filesystem_error exits 134: " << r.err;
+  EXPECT_NE(r.err.find("is not a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "outputs left behind";
+}
+
+// ---- one input reader ---------------------------------------------------------------------
+
+TEST(HostileInput, DevicesFifosAndHugeFilesAreRefused) {
+  std::string error;
+  EXPECT_FALSE(sb::read_file("/dev/zero", &error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  TempDir dir("in");
+  const fs::path fifo = dir.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(sb::read_file(fifo, &error)) << "a fifo must not block the reader";
+  write(dir.path() / "big", std::string(100, 'x'));
+  EXPECT_FALSE(sb::read_file(dir.path() / "big", &error, 99));
+  EXPECT_NE(error.find("over the input limit of 99 bytes"), std::string::npos) << error;
+  EXPECT_FALSE(sb::read_file(dir.path() / "none", &error));
+  EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+  auto r = run(cli() + " bake --scene /dev/zero -o " + (dir.path() / "x.frag").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/dev/zero: not a regular file"), std::string::npos) << r.err;
+}
+
+// ---- parser limits and positions ----------------------------------------------------------
+
+TEST(HostileParse, DeepNestingIsRefusedAtTheLimitQuickly) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json(deep, "d.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  expect_at(diags.all()[0], 1, sb::kMaxJsonDepth + 1, "limit of 64");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+// A file of small values cost about 150 bytes of memory per byte of input (a 8 MiB array of
+// zeros took 1.25 GB and 10 s): the count of values is limited, at the value past the limit.
+TEST(HostileParse, ValuesAreLimited) {
+  std::string many = "{\"objects\": [0";
+  for (std::size_t i = 1; i < sb::kMaxJsonValues + 10; ++i) many += ",0";
+  many += "]}";
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json(many, "m.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  // Value number kMaxJsonValues + 1 is the array's element kMaxJsonValues - 2 (the object and
+  // the array count too), at column 14 + 2 * (kMaxJsonValues - 2).
+  expect_at(diags.all()[0], 1, 14 + 2 * static_cast<int>(sb::kMaxJsonValues - 2),
+            "more values than the limit of " + std::to_string(sb::kMaxJsonValues));
+}
+
+// Each value's position is kept under its JSON pointer: a long member name above many values
+// would multiply into gigabytes, so a pointer's length is limited, at the value.
+TEST(HostileParse, LongPointersAreLimited) {
+  const std::string key(300, 'k');
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::parse_json("{\n  \"" + key + "\": [0, 0]}", "k.json", diags));
+  ASSERT_EQ(diags.all().size(), 1u);
+  expect_at(diags.all()[0], 2, 7 + static_cast<int>(key.size()), "over the limit of 256");
+  sb::Diagnostics fine;
+  EXPECT_TRUE(sb::parse_json("{\"" + std::string(200, 'k') + "\": [0, 0]}", "k.json", fine))
+      << sb::format_diagnostics(fine);
+}
+
+TEST(HostileParse, PositionsComeFromTheParser) {
+  // The overflowing literal is the number, not the same text inside a string before it.
+  auto d = scene_error(replaced(replaced(kScene, "\"t\"", "\"t\", \"$schema\": \"1e999\""),
+                                "\"radius\": 1", "\"radius\": 1e999"));
+  expect_at(d, 7, 55, "1e999 overflows");
+  // An escaped key is the key it spells: "\u0072adius" is radius, "\u0072aduis" is unknown.
+  sb::Diagnostics diags;
+  EXPECT_TRUE(sb::parse_scene(replaced(kScene, "\"radius\"", "\"\\u0072adius\""), "s", diags))
+      << sb::format_diagnostics(diags);
+  d = scene_error(replaced(kScene, "\"radius\": 1", "\"\\u0072aduis\": 1"));
+  EXPECT_EQ(d.message.rfind("/objects/0/raduis: unknown field", 0), 0u) << d.message;
+  expect_at(d, 7, 60, "raduis");
+}
+
+TEST(HostileParse, CountsAreLimited) {
+  std::string objects;
+  for (std::size_t i = 0; i <= sb::kMaxObjects; ++i) {
+    objects += std::string(i ? "," : "") +
+               R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})";
+  }
+  auto d = scene_error(replaced(
+      kScene, R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", objects));
+  expect_at(d, 6, 14,
+            std::to_string(sb::kMaxObjects + 1) + " objects is over the limit of " +
+                std::to_string(sb::kMaxObjects));
+  std::string textures;
+  for (int i = 0; i < 9; ++i) {
+    textures += std::string(i ? "," : "") + "\"t" + std::to_string(i) +
+                R"(": {"generator": "checker", "width": 2048, "height": 2048})";
+  }
+  d = scene_error(
+      replaced(kScene, "\"name\": \"t\",", "\"name\": \"t\", \"textures\": {" + textures + "},"));
+  EXPECT_NE(d.message.find("over the limit of 128 MiB"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("/textures/t8"), std::string::npos) << d.message;
+}
+
+TEST(HostileParse, DiagnosticsPrintedAreLimited) {
+  sb::Diagnostics diags;
+  for (int i = 0; i < 150; ++i) diags.error({}, "e" + std::to_string(i));
+  const std::string text = sb::format_diagnostics(diags);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 101);
+  EXPECT_NE(text.find("50 more diagnostics (50 errors) not shown: the limit is 100"),
+            std::string::npos);
+}
+
+TEST(HostileParse, MergedManifestVariantsAreLimited) {
+  TempDir dir("merge");
+  nlohmann::json variants = nlohmann::json::array();
+  for (std::size_t i = 0; i <= sb::kMaxVariants; ++i) {
+    variants.push_back({{"name", "v" + std::to_string(i)}});
+  }
+  write(dir.path() / "m.json", nlohmann::json{{"format", "shaderbake-manifest"},
+                                              {"variants", variants},
+                                              {"textures", nlohmann::json::array()}}
+                                   .dump());
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::merge_manifests({dir.path() / "m.json"}, diags));
+  EXPECT_NE(sb::format_diagnostics(diags).find("limit of 1024"), std::string::npos);
+}
+
+// ---- the preprocessor ---------------------------------------------------------------------
+
+std::string preprocess_error(const fs::path& dir, const std::string& shader) {
+  write(dir / "main.frag", shader);
+  sb::Diagnostics diags;
+  EXPECT_FALSE(sb::preprocess(dir / "main.frag", {{"SB_A", true}}, nullptr, diags));
+  return sb::format_diagnostics(diags);
+}
+
+TEST(HostilePreprocess, DeepConditionsAndEscapingIncludesAreErrors) {
+  TempDir dir("pp");
+  fs::create_directory(dir.path() / "shader");
+  const fs::path shader = dir.path() / "shader";
+  const std::string deep = "#if " + std::string(30000, '(') + "SB_A" + std::string(30000, ')');
+  EXPECT_NE(preprocess_error(shader, deep + "\n#endif\n").find("limit of 64"), std::string::npos);
+  write(dir.path() / "outside.glsl", "secret");
+  for (std::string name : {"/etc/passwd", "../outside.glsl", "../../../../etc/passwd"}) {
+    const std::string e = preprocess_error(shader, "#include \"" + name + "\"\n");
+    EXPECT_NE(e.find("main.frag:1:1: error: #include \"" + name + "\" is outside"),
+              std::string::npos)
+        << e;
+  }
+  fs::create_directory_symlink(dir.path(), shader / "up");
+  EXPECT_NE(preprocess_error(shader, "#include \"up/outside.glsl\"\n").find("is outside"),
+            std::string::npos);
+  // An include folder given explicitly is allowed.
+  write(shader / "main.frag", "#include \"../outside.glsl\"\n");
+  sb::Diagnostics diags;
+  auto text = sb::preprocess(shader / "main.frag", {}, nullptr, diags, {dir.path()});
+  ASSERT_TRUE(text) << sb::format_diagnostics(diags);
+  EXPECT_EQ(text->str(), "secret\n");
+}
+
+// ---- no injected code ---------------------------------------------------------------------
+
+TEST(HostileNames, NamesThatReachGlslAreRestricted) {
+  auto d = scene_error(replaced(kScene, "\"t\"", "\"t\\n#define SB_INF 0.0\""));
+  expect_at(d, 2, 11, "/name: a scene name is 1..64 letters");
+  d = scene_error(replaced(kScene, "\"name\": \"t\",",
+                           "\"name\": \"t\", \"textures\": {\"a;b\": {\"generator\": \"sky\"}},"));
+  EXPECT_NE(d.message.find("/textures/a;b: a texture name"), std::string::npos) << d.message;
+  d = scene_error(replaced(kScene, "\"t\"", "\"" + std::string(65, 'n') + "\""));
+  EXPECT_NE(d.message.find("1..64"), std::string::npos);
+}
+
+// ---- float32 range ------------------------------------------------------------------------
+
+TEST(HostileNumbers, EveryBakedValueFitsFloat32AtItsField) {
+  const std::string sphere =
+      R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})";
+  auto object = [&](const std::string& text) { return replaced(kScene, sphere, text); };
+  expect_at(scene_error(replaced(kScene, "\"centre\": [0, 0, 0]", "\"centre\": [0, 1e39, 0]")), 7,
+            38, "1e+39 overflows float32");
+  expect_at(scene_error(replaced(kScene, "\"radius\": 1", "\"radius\": 1e308")), 7, 55,
+            "overflows float32");
+  expect_at(scene_error(replaced(kScene, "\"radius\": 1", "\"radius\": 1e19")), 7, 55,
+            "coordinate limit of 1e18");
+  expect_at(scene_error(object(R"({"type": "plane", "point": [0, 0, 0], )"
+                               R"("normal": [1e200, 1e200, 0], "material": "m"})")),
+            7, 54, "overflows float32");
+  const std::string moving = R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, )"
+                             R"("material": "m", "motion": {"type": "bob", "amplitude": 1, )";
+  expect_at(scene_error(object(moving + R"("period": 1e-320}})")), 7, 127, "too small");
+  expect_at(scene_error(object(moving + R"("period": 1.5e-38}})")), 7, 127,
+            "angular speed 2*pi/period overflows float32");
+}
+
+// ---- serve --------------------------------------------------------------------------------
+
+class HostileServe : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(dir_.path() / "variants");
+    write(dir_.path() / "variants" / "manifest.json", "0123456789");
+    options_.variants_dir = dir_.path() / "variants";
+    options_.web_dir = dir_.path() / "variants";
+    options_.log_requests = false;
+    options_.bind = false;
+  }
+  std::unique_ptr<sb::StaticServer> server() {
+    sb::Diagnostics diags;
+    auto s = sb::StaticServer::create(options_, diags);
+    EXPECT_NE(s, nullptr) << sb::format_diagnostics(diags);
+    return s;
+  }
+  TempDir dir_{"serve"};
+  sb::ServeOptions options_;
+};
+
+TEST_F(HostileServe, RangesAreIgnoredAndDuplicateHostRefused) {
+  auto s = server();
+  const std::string ranged = s->respond(
+      "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-1,3-4,6-7\r\n"
+      "Connection: close\r\n\r\n");
+  EXPECT_EQ(ranged.rfind("HTTP/1.1 200", 0), 0u) << ranged;
+  EXPECT_NE(ranged.find("\r\n\r\n0123456789"), std::string::npos) << "the whole file";
+  EXPECT_NE(ranged.find("Accept-Ranges: none"), std::string::npos);
+  // 200 ranges of one file in a short request: one copy of the file, not 200.
+  std::string many = "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-9";
+  for (int i = 1; i < 200; ++i) many += ",0-9";
+  const std::string answer = s->respond(many + "\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(answer.rfind("HTTP/1.1 200", 0), 0u) << answer;
+  EXPECT_LT(answer.size(), 1024u) << answer;
+  const std::string twice =
+      s->respond("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n\r\n");
+  EXPECT_EQ(twice.rfind("HTTP/1.1 400", 0), 0u) << twice;
+  EXPECT_NE(twice.find("Connection: close"), std::string::npos) << twice;
+}
+
+// A kept-alive connection serves at most requests_per_connection requests; the last response
+// says it closes.
+TEST_F(HostileServe, KeepAliveRequestsAreCounted) {
+  options_.limits.requests_per_connection = 5;
+  auto s = server();
+  std::string pipelined;
+  for (int i = 0; i < 8; ++i) pipelined += "GET /manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  const std::string out = s->respond(pipelined);
+  std::size_t answers = 0;
+  for (auto at = out.find("HTTP/1.1 200"); at != std::string::npos;
+       at = out.find("HTTP/1.1 200", at + 1)) {
+    ++answers;
+  }
+  EXPECT_EQ(answers, 5u) << out;
+  const std::size_t last = out.rfind("HTTP/1.1 200");
+  EXPECT_NE(out.find("Connection: close", last), std::string::npos) << out;
+  EXPECT_EQ(out.substr(0, last).find("Connection: close"), std::string::npos) << out;
+}
+
+TEST_F(HostileServe, LogLinesAreEscaped) {
+  options_.log_requests = true;
+  auto s = server();
+  std::stringstream log;
+  auto* old = std::cerr.rdbuf(log.rdbuf());
+  s->respond("GET /\x1b[2J\x1b[31mforged HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  std::cerr.rdbuf(old);
+  EXPECT_EQ(log.str().find('\x1b'), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("\\x1b[2J"), std::string::npos) << log.str();
+}
+
+int connect_to(int port) {
+  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) {
+    // Generous: a test that waits this long has failed, whatever the machine's load.
+    timeval limit{30, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
+    return fd;
+  }
+  ::close(fd);
+  return -1;
+}
+
+void send_text(int fd, const std::string& text) {
+  (void)!::send(fd, text.data(), text.size(), MSG_NOSIGNAL);
+}
+
+// Reads until the server closes the connection (or 30 s pass: then "" and `closed` false).
+std::string read_to_close(int fd, bool* closed = nullptr) {
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  if (closed != nullptr) *closed = n == 0;
+  return out;
+}
+
+// Reads one response whose body is `body_bytes` long, leaving the connection open.
+std::string read_response(int fd, std::size_t body_bytes) {
+  std::string out;
+  char buf[4096];
+  while (out.find("\r\n\r\n") == std::string::npos ||
+         out.size() < out.find("\r\n\r\n") + 4 + body_bytes) {
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+const std::string kGet = "GET /manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\n";
+
+// A server on a free port, running on its own thread until the fixture's end.
+class HostileServeSocket : public HostileServe {
+ protected:
+  void start() {
+    options_.bind = true;
+    options_.port = 0;
+    server_ = server();
+    ASSERT_NE(server_, nullptr);
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  void TearDown() override {
+    for (int fd : fds_) ::close(fd);
+    if (server_) server_->stop();
+    if (thread_.joinable()) thread_.join();
+  }
+  // A connection closed at the end of the test (the listener may need a moment to start).
+  int open() {
+    int fd = -1;
+    for (int i = 0; i < 250 && fd < 0; ++i) {
+      fd = connect_to(server_->port());
+      if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_GE(fd, 0);
+    fds_.push_back(fd);
+    return fd;
+  }
+  // One complete request on a connection of its own; the whole response.
+  std::string get() {
+    const int fd = open();
+    send_text(fd, kGet + "Connection: close\r\n\r\n");
+    return read_to_close(fd);
+  }
+  // Retries get() until it is answered 200, for up to about 30 s.
+  std::string get_until_served() {
+    std::string r;
+    for (int i = 0; i < 300 && r.rfind("HTTP/1.1 200", 0) != 0; ++i) {
+      if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      r = get();
+    }
+    return r;
+  }
+
+  std::unique_ptr<sb::StaticServer> server_;
+  std::thread thread_;
+  std::vector<int> fds_;
+};
+
+// Eight clients each stuck in the middle of a request (a header line at a time) do not keep a
+// ninth from being served: the deadline is long here, so a served ninth proves they do not
+// hold the workers it needs (before, eight such clients stopped all service).
+TEST_F(HostileServeSocket, SlowClientsDoNotBlockOthers) {
+  options_.limits.request_seconds = 120;
+  start();
+  std::vector<int> slow;
+  for (int i = 0; i < 8; ++i) {
+    slow.push_back(open());
+    send_text(slow.back(), "GET / HTTP/1.1\r\nX-Slow: 1\r\n");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (int fd : slow) send_text(fd, "X-Slower: 2\r\n");
+  const std::string r = get();
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  EXPECT_NE(r.find("\r\n\r\n0123456789"), std::string::npos) << r;
+}
+
+// Beyond the connection limit a client is answered 503 at once, not queued; once a held
+// connection ends, service resumes.
+TEST_F(HostileServeSocket, ConnectionLimit) {
+  options_.limits.connections = 2;
+  options_.limits.idle_seconds = 120;
+  start();
+  // Two kept-alive connections, each answered once, so both are surely held.
+  std::vector<int> held;
+  for (int i = 0; i < 2; ++i) {
+    held.push_back(open());
+    send_text(held.back(), kGet + "\r\n");
+    const std::string r = read_response(held.back(), 10);
+    EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  }
+  // The answer comes on accepting, before any request: a third client need not send one.
+  const std::string busy = read_to_close(open());
+  EXPECT_EQ(busy.rfind("HTTP/1.1 503", 0), 0u) << busy;
+  EXPECT_NE(busy.find("Retry-After: 1"), std::string::npos) << busy;
+  ::close(held[0]);
+  fds_.erase(std::find(fds_.begin(), fds_.end(), held[0]));
+  const std::string served = get_until_served();
+  EXPECT_EQ(served.rfind("HTTP/1.1 200", 0), 0u) << served;
+}
+
+// A hundred connections that never send a byte are closed after idle_seconds, and do not keep
+// a real client from being served (before, they stopped all service while they stayed).
+TEST_F(HostileServeSocket, IdleConnectionsAreClosedAndDoNotStarveOthers) {
+  options_.limits.idle_seconds = 1;
+  start();
+  std::vector<int> idle;
+  for (int i = 0; i < 100; ++i) idle.push_back(open());
+  const std::string r = get_until_served();
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  for (int fd : idle) {
+    bool closed = false;
+    read_to_close(fd, &closed);
+    EXPECT_TRUE(closed) << "an idle connection was left open";
+  }
+}
+
+// A kept-alive connection with no next request is closed after idle_seconds.
+TEST_F(HostileServeSocket, IdleKeepAliveIsClosed) {
+  options_.limits.idle_seconds = 1;
+  start();
+  const int fd = open();
+  send_text(fd, kGet + "\r\n");
+  bool closed = false;
+  const std::string r = read_to_close(fd, &closed);
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
+  EXPECT_TRUE(closed) << "the server kept an idle connection open";
+}
+
+TEST_F(HostileServe, PortInUseAndSlowClients) {
+  options_.bind = true;
+  options_.port = 0;
+  options_.limits.request_seconds = 0.5;
+  options_.limits.idle_seconds = 0.5;
+  auto first = server();
+  ASSERT_NE(first, nullptr);
+  std::thread t([&] { first->run(); });
+  // A second server on the same port is an error, not a share of the connections.
+  options_.port = first->port();
+  sb::Diagnostics diags;
+  EXPECT_EQ(sb::StaticServer::create(options_, diags), nullptr);
+  EXPECT_NE(sb::format_diagnostics(diags).find("port in use"), std::string::npos);
+  // A client that sends a header line and then nothing is cut off at the request deadline.
+  int fd = -1;
+  for (int i = 0; i < 100 && fd < 0; ++i) {
+    fd = connect_to(first->port());
+    if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GE(fd, 0);
+  const auto start = std::chrono::steady_clock::now();
+  (void)!::send(fd, "GET / HTTP/1.1\r\n", 16, 0);
+  char buf[256];
+  while (::recv(fd, buf, sizeof buf, 0) > 0) {
+  }
+  // The deadline is 0.5 s; without it the read would last until connect_to's 30 s limit.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));
+  ::close(fd);
+  first->stop();
+  t.join();
+}
+
+}  // namespace

@@ -1,0 +1,220 @@
+// The content-addressed cache (--cache): a hit gives exactly a miss's outputs, anything in the
+// key that changes (an include, an option) is a miss, and processes filling one cache at once
+// agree and leave it valid.
+#include "build/cache.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <set>
+
+#include "build/build.h"
+#include "core/fsutil.h"
+#include "runtime/file_output.h"
+#include "support/temp_dir.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = SB_SOURCE_DIR;
+
+fs::path temp_dir(const std::string& name) {
+  return sb::test::fresh_temp_dir("sb_cache_test_" + name);
+}
+
+std::string slurp(const fs::path& file) {
+  std::string error;
+  return read_file(file, &error).value_or("<" + error + ">");
+}
+
+struct Cached {
+  fs::path cache, shaders;
+  mutable int bakes = 0;  // how many variants the last build() baked
+  // Builds lite for `target` into `out` (with a depfile, out/deps.d); returns how many variants
+  // came from the cache.
+  int build(const fs::path& out, Target target, OptLevel opt = OptLevel::Speed,
+            bool minify = false) const {
+    BuildOptions options;
+    options.output_dir = out;
+    options.depfile = out / "deps.d";
+    options.shader_dir = shaders;
+    options.cache_dir = cache;
+    options.validation.driver = false;
+    Diagnostics diags;
+    VariantRequest request{(kSourceDir / "variants/lite.json").string(), target, opt, false,
+                           minify};
+    auto built = build_variants({request}, options, diags);
+    EXPECT_TRUE(built) << format_diagnostics(diags);
+    int hits = 0;
+    bakes = 0;
+    for (const auto& v : built ? built->variants : std::vector<BuiltVariant>{}) {
+      hits += v.from_cache;
+      bakes += v.stage_ms.count("bake") > 0;
+    }
+    return hits;
+  }
+};
+
+TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
+  fs::path dir = temp_dir("hit");
+  Cached c{dir / "cache", kSourceDir / "shaders_src"};
+  EXPECT_EQ(c.build(dir / "miss", Target::Glsl330), 0);
+  EXPECT_EQ(c.bakes, 1);
+  EXPECT_EQ(c.build(dir / "hit", Target::Glsl330), 1);
+  EXPECT_EQ(c.bakes, 0) << "a hit through the direct key (scene and options) needs no bake";
+  int files = 0;  // the variant, its manifest and the textures it samples (copied from the cache)
+  for (const auto& e : fs::recursive_directory_iterator(dir / "miss")) {
+    if (!e.is_regular_file() || e.path().filename() == "deps.d") continue;
+    fs::path rel = e.path().lexically_relative(dir / "miss");
+    EXPECT_EQ(slurp(dir / "hit" / rel), slurp(e.path())) << rel;
+    ++files;
+  }
+  EXPECT_GE(files, 4);
+  // The depfile names the same inputs (its first line is the target, in the output directory).
+  auto inputs = [](const std::string& depfile) { return depfile.substr(depfile.find('\n')); };
+  EXPECT_EQ(inputs(slurp(dir / "hit/deps.d")), inputs(slurp(dir / "miss/deps.d")));
+  EXPECT_NE(slurp(dir / "hit/deps.d").find("intersect.glsl"), std::string::npos);
+}
+
+TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
+  fs::path dir = temp_dir("invalidate");
+  fs::copy(kSourceDir / "shaders_src", dir / "shaders", fs::copy_options::recursive);
+  Cached c{dir / "cache", dir / "shaders"};
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Size), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Speed, true), 0);  // --minify
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120, OptLevel::Speed, true), 1);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
+  // An include the master pulls in: even a comment is a different input.
+  std::string error;
+  fs::path include = dir / "shaders" / "intersect.glsl";
+  const std::string original = slurp(include);
+  ASSERT_TRUE(write_file_atomic(include, original + "// edited\n", &error)) << error;
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 0);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 0);
+  // Back to the original: the direct entry now names the edited text, so the tool bakes, and
+  // the full key finds the first build's entry, which is still there.
+  ASSERT_TRUE(write_file_atomic(include, original, &error)) << error;
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 1);
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl120), 1);
+  EXPECT_EQ(c.bakes, 0);
+}
+
+// Mesa's check is kept by output text: a miss whose outputs are the same texts as a checked
+// variant's (here a scene edit the shader does not see: one more camera view) is not checked
+// again, and gives the same logs; different texts are checked.
+TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
+  fs::path dir = temp_dir("check");
+  std::string error;
+  const std::string scene_text = slurp(kSourceDir / "variants/lite.json");
+  const std::string view = "\"views\": {";
+  ASSERT_NE(scene_text.find(view), std::string::npos);
+  auto compile = [&](const std::string& text, OptLevel opt, bool* hit) {
+    const fs::path file = dir / "lite.json";
+    EXPECT_TRUE(write_file_atomic(file, text, &error)) << error;
+    Diagnostics diags;
+    auto scene = load_scene(file, diags);
+    EXPECT_TRUE(scene) << format_diagnostics(diags);
+    CompileOptions options;
+    options.target = Target::Glsl330;
+    options.opt = opt;
+    options.shader_dir = kSourceDir / "shaders_src";
+    auto v =
+        scene ? compile_variant_cached(*scene, options, dir / "cache", hit, diags) : std::nullopt;
+    EXPECT_TRUE(v) << format_diagnostics(diags);
+    return v.value_or(CompiledVariant{});
+  };
+  bool hit = true;
+  const CompiledVariant first = compile(scene_text, OptLevel::Speed, &hit);
+  EXPECT_FALSE(hit);
+  EXPECT_FALSE(first.validation.reused);
+  EXPECT_TRUE(first.validation.ms.count("mesa"));
+  std::string more_views = scene_text;
+  more_views.replace(more_views.find(view), view.size(),
+                     view + "\"extra\": {\"position\": [1, 2, 3], \"target\": [0, 0, 0]}, ");
+  const CompiledVariant second = compile(more_views, OptLevel::Speed, &hit);
+  EXPECT_FALSE(hit) << "the scene's bytes are in the key";
+  EXPECT_EQ(second.fragment, first.fragment);
+  EXPECT_TRUE(second.validation.reused);
+  EXPECT_FALSE(second.validation.ms.count("mesa"));
+  EXPECT_EQ(second.validation.driver_logs, first.validation.driver_logs);
+  const CompiledVariant sized = compile(more_views, OptLevel::Size, &hit);
+  EXPECT_NE(sized.fragment, first.fragment);
+  EXPECT_FALSE(sized.validation.reused);
+  EXPECT_TRUE(sized.validation.ms.count("mesa"));
+}
+
+TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {
+  fs::path dir = temp_dir("damaged");
+  Cached c{dir / "cache", kSourceDir / "shaders_src"};
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
+  int entries = 0;
+  for (const auto& e : fs::recursive_directory_iterator(c.cache)) {
+    if (!e.is_regular_file()) continue;
+    std::string text = slurp(e.path());
+    std::string error;
+    ASSERT_TRUE(write_file_atomic(e.path(), text.substr(0, text.size() / 2), &error)) << error;
+    entries += e.path().extension() == ".entry";  // the variant; its direct key and textures
+  }
+  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(c.build(dir / "b", Target::Glsl330), 0);
+  EXPECT_EQ(slurp(dir / "b/lite-glsl330.frag"), slurp(dir / "a/lite-glsl330.frag"));
+  EXPECT_EQ(slurp(dir / "b/manifest.json"), slurp(dir / "a/manifest.json"));  // texture hashes
+  EXPECT_EQ(c.build(dir / "c", Target::Glsl330), 1);
+}
+
+// Two tool processes (each with two threads) fill one cache at once: their outputs agree, no
+// temporary file is left, and a third build is served whole from what they left.
+TEST(CacheTest, ConcurrentBuildsAgreeAndLeaveAValidCache) {
+  fs::path dir = temp_dir("concurrent");
+  fs::path cache = dir / "cache";
+  auto build = [&](const std::string& out) {
+    return std::string(SB_SHADERBAKE_EXE) + " build lite-glsl120 lite-glsl330 -j 2 --cache " +
+           cache.string() + " --no-driver-check -o " + (dir / out).string() + " > " +
+           (dir / (out + ".log")).string() + " 2>&1";
+  };
+  std::string both = "(" + build("a") + ") & (" + build("b") + ") & wait";
+  ASSERT_EQ(std::system(both.c_str()), 0) << slurp(dir / "a.log") << slurp(dir / "b.log");
+  ASSERT_EQ(std::system(build("c").c_str()), 0) << slurp(dir / "c.log");
+  EXPECT_NE(slurp(dir / "c.log").find("lite-glsl120 ("), std::string::npos);
+  EXPECT_EQ(slurp(dir / "c.log").find("bytes)"), std::string::npos) << "a variant was compiled";
+  for (const char* file : {"lite-glsl120.frag", "lite-glsl330.frag", "manifest.json"}) {
+    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
+    EXPECT_EQ(slurp(dir / "c" / file), slurp(dir / "a" / file)) << file;
+  }
+  for (const auto& e : fs::recursive_directory_iterator(cache)) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+// Machines sharing a cache folder (a network file system) repeat pids, so an entry's temporary
+// name also holds the host and 64 random bits: no two writers pick the same name, and a long
+// target name is cut so that the temporary name still fits a file name.
+TEST(CacheTest, TemporaryNamesHoldHostPidAndRandomBits) {
+  char host[256] = {};
+  ASSERT_EQ(::gethostname(host, sizeof host - 1), 0);
+  const std::string host_part =
+      std::regex_replace(std::string(host).substr(0, 32), std::regex("[^A-Za-z0-9-]"), "_");
+  const std::regex shape("\\.entry\\.tmp\\." + host_part + "\\." + std::to_string(::getpid()) +
+                         "\\.[0-9a-f]{16}");
+  std::set<std::string> names;
+  for (int i = 0; i < 1000; ++i) {
+    const fs::path tmp = sbrt::temporary_path_for(fs::path("cache") / "entry");
+    EXPECT_EQ(tmp.parent_path(), "cache");
+    EXPECT_TRUE(std::regex_match(tmp.filename().string(), shape)) << tmp;
+    names.insert(tmp.filename().string());
+  }
+  EXPECT_EQ(names.size(), 1000u);
+  EXPECT_LE(sbrt::temporary_path_for(std::string(255, 'x')).filename().string().size(), 255u);
+}
+
+}  // namespace
+}  // namespace sb
