@@ -3,10 +3,11 @@
 # the tool, applied with perl on a scratch copy of the committed tree (a detached git worktree
 # under /tmp, built once), the tests that should notice it built and run (a ctest -R regex, not
 # the whole suite), and the copy restored. A mutant is killed when some test fails; the table
-# (bench/results/mutants.md, or $SB_MUTANTS_OUT) says which. Before any mutant the same tests
-# must pass unmutated, so that a kill means the mutant, not a test that fails anyway.
+# (bench/results/mutants.md, or $SB_MUTANTS_OUT, rewritten after each mutant) says which. Before
+# any mutant the same tests must pass unmutated, so that a kill means the mutant, not a test
+# that fails anyway.
 #
-#   nice bash bench/mutants.sh            # every mutant (about an hour on two busy cores)
+#   nice bash bench/mutants.sh            # every mutant (a scratch build, then minutes each)
 #   nice bash bench/mutants.sh NAME...    # only these
 #   SB_MUTANTS_JOBS=2 (build and ctest -j), SB_MUTANTS_KEEP=1 (keep the scratch copy)
 set -euo pipefail
@@ -31,20 +32,20 @@ MUTANTS=(
 "bvh-margin-ignores-origin@@shaders_src/bvh.glsl@@s/return SB_EPS_REL \* max\(hit_t, origin_scale\);/return SB_EPS_REL * hit_t;/@@CoincidentSurfaces\.@@the BVH's coincidence margin ignores the ray origin (shader only)"
 "nan-guard-y-only@@shaders_src/tracer.frag@@s/any\(notEqual\(color, color\)\)/color.y != color.y/@@AColourThatIsNotANumber@@the NaN guard tests only .y"
 "max-lights-3@@tool/core/limits.h@@s/kMaxLights = 16;/kMaxLights = 3;/@@DocumentedLimits\.@@kMaxLights 16 -> 3"
-"cache-key-drops-mediump@@tool/pipeline/cache.cpp@@s/\(options\.force_mediump \? \"1\" : \"0\"\)/std::string(\"0\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --precision mediump"
-"cache-key-drops-driver-check@@tool/pipeline/cache.cpp@@s/\(options\.validation\.driver \? \"1\" : \"0\"\)/std::string(\"1\")/@@CacheKey\.@@the cache key leaves out --no-driver-check"
-"cache-key-drops-build-ids@@tool/pipeline/cache.cpp@@s/\n *dl_iterate_phdr\(append_build_ids, &ids\);//@@CacheKey\.@@the tool identity holds no build-ids"
-"cache-key-drops-opt@@tool/pipeline/cache.cpp@@s/\" opt \" \+ std::string\(opt_level_name\(options\.opt\)\)/std::string(\" opt\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --opt"
+"cache-key-drops-mediump@@tool/build/cache.cpp@@s/\(options\.force_mediump \? \"1\" : \"0\"\)/std::string(\"0\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --precision mediump"
+"cache-key-drops-driver-check@@tool/build/cache.cpp@@s/\(options\.validation\.driver \? \"1\" : \"0\"\)/std::string(\"1\")/@@CacheKey\.@@the cache key leaves out --no-driver-check"
+"cache-key-drops-build-ids@@tool/build/cache.cpp@@s/\n *dl_iterate_phdr\(append_build_ids, &ids\);//@@CacheKey\.@@the tool identity holds no build-ids"
+"cache-key-drops-opt@@tool/build/cache.cpp@@s/\" opt \" \+ std::string\(opt_level_name\(options\.opt\)\)/std::string(\" opt\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --opt"
 "texture-side-16384@@tool/scene/scene.cpp@@s/w > 8192 \|\| h > 8192/w > 16384 || h > 16384/@@DocumentedLimits\.@@textures may be 16384 a side"
 "include-depth-64@@tool/core/limits.h@@s/kMaxIncludeDepth = 32;/kMaxIncludeDepth = 64;/@@DocumentedLimits\.@@#include may nest 64 deep"
-"png-side-32768@@tool/render/image.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
+"png-side-32768@@tool/core/image.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
 "fixup-mediump-ignored@@tool/pipeline/fixups.cpp@@s/precision_fallback\(lines, ctx\.force_mediump\)/precision_fallback(lines, false)/@@Mediump|mediump|Precision|CompileTest\.|GlslOutput@@the ES fix-up ignores --precision mediump"
 "fixup-keeps-fragdata@@tool/pipeline/fixups.cpp@@s/replace_all\(text, \"gl_FragData\[0\]\", \"gl_FragColor\"\);//@@CompileTest\.|GlslOutput@@glsl120 and glsl100es keep gl_FragData[0]"
 "bvh-walk-inverted@@shaders_src/bvh.glsl@@s/node = sb_bvh_next\(node, n, hit\);/node = sb_bvh_next(node, n, !hit);/@@Regression.*bvh_|BvhTest\.@@the BVH walk descends into the boxes it misses"
 "bvh-box-no-margin@@shaders_src/bvh.glsl@@s/c\.hit\.t \+ sb_bvh_margin\(c\.hit\.t, origin_scale\)\)/c.hit.t)/@@CoincidentSurfaces\.|Regression.*bvh_@@a box just beyond the best hit is skipped, though it may hold an earlier object within the margin"
 "reference-ignores-origin@@tool/reference/reference.cpp@@s/kEpsRel \* std::max\(best_t, origin_scale\)/kEpsRel * best_t/@@CoincidentSurfaces\.|Reference\.@@the float64 reference's coincidence margin ignores the ray origin"
 "reference-no-shadows@@tool/reference/reference.cpp@@s/if \(s_\.shadows && occluded/if (false \&\& occluded/@@Reference\.|AnalyticShading\.@@the float64 reference draws no shadows"
-"image-diff-threshold@@tool/render/image.cpp@@s/if \(pixel_max > threshold\) \+\+d\.pixels_over;/if (pixel_max > threshold + 1) ++d.pixels_over;/@@ImageTest\.|Image\.@@compare_images counts a pixel over the threshold only one step later"
+"image-diff-threshold@@tool/core/image.cpp@@s/if \(pixel_max > threshold\) \+\+d\.pixels_over;/if (pixel_max > threshold + 1) ++d.pixels_over;/@@CompareImages\.|ImageTest\.@@compare_images counts a pixel over the threshold only one step later"
 )
 
 build() { nice cmake --build "$TREE/build" -j "$JOBS" --target $TARGETS >"$SCRATCH/build.log" 2>&1; }
@@ -68,30 +69,64 @@ cmake -S "$TREE" -B "$TREE/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$
 build || { tail -30 "$SCRATCH/build.log"; exit 1; }
 
 selected=("$@")
+picked=()
+for m in "${MUTANTS[@]}"; do
+  name="${m%%@@*}"
+  if [ ${#selected[@]} -gt 0 ] && ! printf '%s\n' "${selected[@]}" | grep -qx "$name"; then continue; fi
+  picked+=("$m")
+done
+
+# The table is rewritten after every mutant, so a run cut short still leaves its rows.
 rows=()
 killed=0 total=0
-for m in "${MUTANTS[@]}"; do
+write_table() {
+  {
+    echo "# Mutation bench (bench/mutants.sh)"
+    echo
+    echo "\`nice bash bench/mutants.sh ${selected[*]}\` at $(git -C "$SRC" rev-parse --short HEAD), started $STARTED,"
+    echo "$(nproc) cores: **$killed of $total killed** (of ${#picked[@]} picked). Each mutant is one perl"
+    echo "substitution on a scratch copy (the script lists them), then the tests of its regex;"
+    echo "killed by: the first failing tests."
+    echo
+    echo "| Mutant | The bug | File | Result | Killed by | s |"
+    echo "|---|---|---|---|---|---|"
+    printf '%s\n' "${rows[@]}"
+  } >"$OUT"
+}
+STARTED="$(date -u '+%Y-%m-%d %H:%M UTC')"
+
+# One baseline for every regex at once: the tests must pass unmutated.
+union=""
+for m in "${picked[@]}"; do
+  r="${m#*@@}" r="${r#*@@}" r="${r#*@@}"
+  union="${union:+$union|}${r%%@@*}"
+done
+if ! baseline=$(run_tests "$union"); then
+  echo "the tests fail unmutated: $baseline"
+  rows+=("| (baseline) | the tests, unmutated | | **fail**: $baseline | | |")
+  write_table
+  exit 1
+fi
+
+for m in "${picked[@]}"; do
   name="${m%%@@*}" r="${m#*@@}"
   file="${r%%@@*}" r="${r#*@@}"
   expr="${r%%@@*}" r="${r#*@@}"
   regex="${r%%@@*}" what="${r#*@@}"
-  if [ ${#selected[@]} -gt 0 ] && ! printf '%s\n' "${selected[@]}" | grep -qx "$name"; then continue; fi
   total=$((total + 1))
   start=$(date +%s)
   echo "== $name: $what"
-  baseline=$(run_tests "$regex") || {
-    rows+=("| $name | $what | \`$file\` | not run: fails unmutated ($baseline) | |")
-    continue
-  }
   perl -0pi -e "$expr" "$TREE/$file"
   if git -C "$TREE" diff --quiet -- "$file"; then
-    rows+=("| $name | $what | \`$file\` | not applied (the pattern matches nothing) | |")
+    rows+=("| $name | $what | \`$file\` | not applied (the pattern matches nothing) | | |")
+    write_table
     continue
   fi
+  # The next mutant's build also rebuilds this one's file, restored.
   if ! build; then
     git -C "$TREE" checkout -q -- "$file"
-    build || true
-    rows+=("| $name | $what | \`$file\` | does not build | |")
+    rows+=("| $name | $what | \`$file\` | does not build | | |")
+    write_table
     continue
   fi
   if failed=$(run_tests "$regex"); then
@@ -102,21 +137,9 @@ for m in "${MUTANTS[@]}"; do
     killed=$((killed + 1))
   fi
   git -C "$TREE" checkout -q -- "$file"
-  build
   secs=$(($(date +%s) - start))
   echo "   $result by $failed (${secs} s)"
-  rows+=("| $name | $what | \`$file\` | $result | $failed |")
+  rows+=("| $name | $what | \`$file\` | $result | $failed | $secs |")
+  write_table
 done
-
-{
-  echo "# Mutation bench (bench/mutants.sh)"
-  echo
-  echo "\`nice bash bench/mutants.sh $*\` at $(git -C "$SRC" rev-parse --short HEAD), $(date -u '+%Y-%m-%d %H:%M UTC'),"
-  echo "$(nproc) cores: **$killed of $total killed**. Each mutant is one perl substitution on a scratch"
-  echo "copy (the script lists them), then the tests of its regex; killed by: the first failing tests."
-  echo
-  echo "| Mutant | The bug | File | Result | Killed by |"
-  echo "|---|---|---|---|---|"
-  printf '%s\n' "${rows[@]}"
-} >"$OUT"
 echo "$killed of $total killed; table in $OUT"

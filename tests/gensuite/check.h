@@ -1,4 +1,4 @@
-// One scene through every check the generated suite makes (issue 16):
+// One scene through every check the generated suite makes:
 //  - each target's optimised variant against the master it was compiled from (the raw baked
 //    master; for GLSL ES 1.00 its bake with the tables as functions), same driver (OSMesa,
 //    llvmpipe), every frame: owed bit-identity, a maximum difference of 0; except GLSL ES
@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "core/image.h"
 #include "pipeline/target.h"
-#include "render/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
 
@@ -80,7 +80,7 @@ SceneReport check_scene(const Scene& scene, const CheckOptions& options);
 std::vector<std::pair<Target, OptLevel>> other_level_jobs();
 
 // The bounds a comparison is held to; the shape bound is measured by bench/gensuite.sh and
-// stated in the README (tests/gensuite/check.cpp says where the figure comes from).
+// stated in docs/fidelity.md (tests/gensuite/check.cpp says where the figure comes from).
 bool within_bound(const Comparison& c);
 
 // Writes a failing comparison's images (expected, actual, diff) as PNGs into dir; returns the
