@@ -25,7 +25,7 @@ for t in json.load(open(labels_json)).get("tests", []):
         if p.get("name") == "LABELS":
             ls = p.get("value") or []
     labels[t["name"]] = ls or ["unit"]
-line = re.compile(r"^\s*\d+/\d+ Test\s+#\d+: (\S+) \.*\s*(?:\*\*\*)?(\w[\w ]*?)\s+([\d.]+) sec")
+line = re.compile(r"^\s*\d+/\d+ Test\s+#\d+: (\S+).*?\.\s*(?:\*\*\*)?(\w[\w ]*?)\s+([\d.]+) sec")
 total = collections.defaultdict(float)
 count = collections.Counter()
 slowest = {}

@@ -1,0 +1,1160 @@
+#version 100
+precision mediump float;
+precision mediump int;
+
+struct Hit
+{
+    float t;
+    vec3 normal;
+    int material;
+    vec2 uv;
+    vec3 tangent;
+    float scale;
+};
+
+struct Ray
+{
+    vec3 origin;
+    vec3 dir;
+};
+
+struct Material
+{
+    vec3 albedo;
+    float kind;
+    float specular;
+    float shininess;
+    float ior;
+    vec3 n;
+    vec3 k;
+    int _texture;
+    int normal_map;
+};
+
+struct Pending
+{
+    Ray ray;
+    vec3 coeff;
+    int level;
+};
+
+uniform highp sampler2D t_sky;
+uniform highp sampler2D t_earth;
+uniform highp sampler2D t_earth_normal;
+uniform highp sampler2D t_moon;
+uniform highp sampler2D t_moon_normal;
+uniform int cfg_color_mode;
+uniform vec3 u_eye;
+uniform float u_time;
+uniform int cfg_shadows;
+uniform int cfg_glow;
+uniform int cfg_normal_maps;
+uniform int cfg_depth;
+
+varying vec3 v_ray;
+
+Ray sb_camera_ray(vec3 canvas_ray)
+{
+    return Ray(u_eye, normalize(canvas_ray));
+}
+
+Hit sb_no_hit()
+{
+    return Hit(16384.0, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
+}
+
+mat4 sb_sphere_group_at(int i)
+{
+    if (i == 0)
+    {
+        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+    }
+    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+}
+
+vec3 sb_ray_point(vec3 f, vec3 dir, float s)
+{
+    float as = abs(s);
+    float _878 = 0.0;
+    if (as < 2048.0)
+    {
+        _878 = 1.0;
+    }
+    else
+    {
+        float _885 = 0.0;
+        if (as < 32768.0)
+        {
+            _885 = 16.0;
+        }
+        else
+        {
+            _885 = (as < 524288.0) ? 256.0 : 4096.0;
+        }
+        _878 = _885;
+    }
+    float q = _878;
+    float s_hi = floor(s / q) * q;
+    vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
+    return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
+}
+
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
+{
+    float disc = r2 - dot(perp, perp);
+    float t = 16384.0;
+    if (disc >= 0.0)
+    {
+        float c = dot(f, f) - r2;
+        float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
+        float _959 = 0.0;
+        if (q != 0.0)
+        {
+            _959 = c / q;
+        }
+        else
+        {
+            _959 = 0.0;
+        }
+        float t0 = _959;
+        float t1 = q;
+        float near_t = min(t0, t1);
+        float far_t = max(t0, t1);
+        float _980 = 0.0;
+        if (near_t > t_min)
+        {
+            _980 = near_t;
+        }
+        else
+        {
+            _980 = (far_t > t_min) ? far_t : 16384.0;
+        }
+        t = _980;
+    }
+    return t;
+}
+
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_nearer(float t, float best_t, float origin_scale)
+{
+    return t < (best_t - (0.0078125 * max(best_t, origin_scale)));
+}
+
+void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
+{
+    hit.t = t;
+    hit.normal = normal;
+    hit.material = material;
+    hit.uv = uv;
+    hit.tangent = tangent;
+    hit.scale = 0.0;
+}
+
+void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
+{
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
+}
+
+int sb_sphere_mat_at(int i)
+{
+    if (i < 4)
+    {
+        if (i == 0)
+        {
+            return 1;
+        }
+        if (i == 1)
+        {
+            return 4;
+        }
+        if (i == 2)
+        {
+            return 3;
+        }
+        return 6;
+    }
+    if (i == 4)
+    {
+        return 8;
+    }
+    if (i == 5)
+    {
+        return 0;
+    }
+    if (i == 6)
+    {
+        return 10;
+    }
+    return 9;
+}
+
+vec4 sb_moving_base_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, -0.8, -12.0, 0.4);
+    }
+    return vec4(4.8, -1.5, -14.5, 0.8);
+}
+
+vec4 sb_moving_u_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(2.6, 0.0, 0.0, 0.31415927);
+    }
+    return vec4(0.0, 0.0, 0.0, 1.5707964);
+}
+
+vec4 sb_moving_v_at(int i)
+{
+    if (i == 0)
+    {
+        return vec4(0.0, 0.0, -2.6, 0.0);
+    }
+    return vec4(0.0, 0.6, 0.0, 0.0);
+}
+
+vec4 sb_moving_sphere(int i)
+{
+    vec4 base = sb_moving_base_at(i);
+    vec4 u = sb_moving_u_at(i);
+    vec4 v = sb_moving_v_at(i);
+    float angle = (u.w * u_time) + v.w;
+    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+}
+
+int sb_moving_mat_at(int i)
+{
+    if (i == 0)
+    {
+        return 7;
+    }
+    return 5;
+}
+
+vec3 sb_disc_n_at(int i)
+{
+    return vec3(0.0, 1.0, 0.0);
+}
+
+vec4 sb_disc_at(int i)
+{
+    return vec4(0.0, -3.0, -12.0, 9.0);
+}
+
+float sb_hit_plane(Ray ray, vec4 plane, float t_min)
+{
+    float denom = dot(plane.xyz, ray.dir);
+    float t = 16384.0;
+    if (abs(denom) > 1e-12)
+    {
+        float tp = (plane.w - dot(plane.xyz, ray.origin)) / denom;
+        t = (tp > t_min) ? tp : 16384.0;
+    }
+    return t;
+}
+
+float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
+{
+    float t = sb_hit_plane(ray, vec4(normal, dot(normal, centre_radius.xyz)), t_min);
+    if (t < 16384.0)
+    {
+        vec3 q = (ray.origin - centre_radius.xyz) + (ray.dir * t);
+        t = (dot(q, q) <= (centre_radius.w * centre_radius.w)) ? t : 16384.0;
+    }
+    return t;
+}
+
+int sb_disc_mat_at(int i)
+{
+    return 2;
+}
+
+mat3 sb_tri_at(int i)
+{
+    if (i == 0)
+    {
+        return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
+    }
+    return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
+}
+
+vec3 sb_permute(vec3 v, int kz)
+{
+    vec3 _1144 = vec3(0.0);
+    if (kz == 0)
+    {
+        _1144 = v.yzx;
+    }
+    else
+    {
+        vec3 _1152 = vec3(0.0);
+        if (kz == 1)
+        {
+            _1152 = v.zxy;
+        }
+        else
+        {
+            _1152 = v;
+        }
+        _1144 = _1152;
+    }
+    return _1144;
+}
+
+float sb_edge(vec2 p, vec2 q)
+{
+    bool _1169 = p.x > q.x;
+    bool _1186 = false;
+    if (!_1169)
+    {
+        bool _1177 = p.x == q.x;
+        bool _1185 = false;
+        if (_1177)
+        {
+            _1185 = p.y > q.y;
+        }
+        else
+        {
+            _1185 = _1177;
+        }
+        _1186 = _1185;
+    }
+    else
+    {
+        _1186 = _1169;
+    }
+    bool swap = _1186;
+    vec2 lo = swap ? q : p;
+    vec2 hi = swap ? p : q;
+    float e = (lo.x * hi.y) - (lo.y * hi.x);
+    float _1213 = 0.0;
+    if (swap)
+    {
+        _1213 = -e;
+    }
+    else
+    {
+        _1213 = e;
+    }
+    return _1213;
+}
+
+float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
+{
+    vec3 ad = abs(ray.dir);
+    int _1233 = 0;
+    if (ad.x > ad.y)
+    {
+        _1233 = (ad.x > ad.z) ? 0 : 2;
+    }
+    else
+    {
+        _1233 = (ad.y > ad.z) ? 1 : 2;
+    }
+    int kz = _1233;
+    vec3 d = sb_permute(ray.dir, kz);
+    vec3 a = sb_permute(v0 - ray.origin, kz);
+    vec3 b = a + sb_permute(e1, kz);
+    vec3 c = a + sb_permute(e2, kz);
+    if (d.z < 0.0)
+    {
+        d = d.yxz;
+        a = a.yxz;
+        b = b.yxz;
+        c = c.yxz;
+    }
+    float sx = d.x / d.z;
+    float sy = d.y / d.z;
+    float sz = 1.0 / d.z;
+    vec2 a2 = a.xy - (vec2(sx, sy) * a.z);
+    vec2 b2 = b.xy - (vec2(sx, sy) * b.z);
+    vec2 c2 = c.xy - (vec2(sx, sy) * c.z);
+    float u = sb_edge(c2, b2);
+    float v = sb_edge(a2, c2);
+    float w = sb_edge(b2, a2);
+    float t = 16384.0;
+    bool _1368 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1379 = false;
+    if (_1368)
+    {
+        _1379 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+    }
+    else
+    {
+        _1379 = _1368;
+    }
+    bool outside = _1379;
+    float det = (u + v) + w;
+    if ((!outside) && (det != 0.0))
+    {
+        float tt = ((((u * a.z) + (v * b.z)) + (w * c.z)) * sz) / det;
+        t = (tt > t_min) ? tt : 16384.0;
+    }
+    return t;
+}
+
+int sb_tri_mat_at(int i)
+{
+    if (i == 0)
+    {
+        return 6;
+    }
+    return 6;
+}
+
+vec2 sb_direction_uv(vec3 d)
+{
+    return vec2(0.5 + (atan(d.z, d.x) / 6.2831855), acos(clamp(d.y, -1.0, 1.0)) / 3.1415927);
+}
+
+vec3 sb_sphere_tangent(vec3 n)
+{
+    vec3 t = vec3(-n.z, 0.0, n.x);
+    float len2 = dot(t, t);
+    vec3 _1576 = vec3(0.0);
+    if (len2 > 1e-12)
+    {
+        _1576 = t * inversesqrt(len2);
+    }
+    else
+    {
+        _1576 = vec3(1.0, 0.0, 0.0);
+    }
+    return _1576;
+}
+
+void sb_finish_hit(inout Hit hit)
+{
+    if (all(equal(hit.tangent, vec3(0.0))))
+    {
+        hit.uv = sb_direction_uv(hit.normal);
+        hit.tangent = sb_sphere_tangent(hit.normal);
+    }
+}
+
+Hit sb_find_closest(Ray ray)
+{
+    Hit hit = sb_no_hit();
+    float t_min = 0.0;
+    vec3 ao = abs(ray.origin);
+    float origin_scale = max(ao.x, max(ao.y, ao.z));
+    int sphere_hit = -1;
+    for (int g = 0; g < 2; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            float t = sb_hit_sphere(ray, group[k], t_min);
+            if (sb_nearer(t, hit.t, origin_scale))
+            {
+                sb_record_sphere(hit, ray, t, group[k], 0);
+                sphere_hit = (4 * g) + k;
+            }
+        }
+    }
+    if (sphere_hit >= 0)
+    {
+        hit.material = sb_sphere_mat_at(sphere_hit);
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        vec4 sphere = sb_moving_sphere(i);
+        float t_1 = sb_hit_sphere(ray, sphere, t_min);
+        if (sb_nearer(t_1, hit.t, origin_scale))
+        {
+            sb_record_sphere(hit, ray, t_1, sphere, sb_moving_mat_at(i));
+        }
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        vec3 n = sb_disc_n_at(i_1);
+        float t_2 = sb_hit_disc(ray, sb_disc_at(i_1), n, t_min);
+        if (sb_nearer(t_2, hit.t, origin_scale))
+        {
+            sb_record(hit, t_2, n, sb_disc_mat_at(i_1), vec2(0.0), vec3(1.0, 0.0, 0.0));
+        }
+    }
+    int tri_hit = -1;
+    for (int i_2 = 0; i_2 < 2; i_2++)
+    {
+        mat3 tri = sb_tri_at(i_2);
+        float t_3 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], t_min);
+        if (sb_nearer(t_3, hit.t, origin_scale))
+        {
+            sb_record(hit, t_3, normalize(cross(tri[1], tri[2])), 0, vec2(0.0), normalize(tri[1]));
+            tri_hit = i_2;
+        }
+    }
+    if (tri_hit >= 0)
+    {
+        hit.material = sb_tri_mat_at(tri_hit);
+    }
+    sb_finish_hit(hit);
+    return hit;
+}
+
+bool sb_on(int live)
+{
+    return live != 0;
+}
+
+vec4 sb_glow_sphere_at(int i)
+{
+    return vec4(-30.0, 22.0, -72.0, 5.0);
+}
+
+vec4 sb_glow_color_at(int i)
+{
+    return vec4(1.0, 0.65, 0.25, 14.0);
+}
+
+vec3 sb_glow(Ray ray, float hit_t)
+{
+    vec3 glow = vec3(0.0);
+    for (int i = 0; i < 1; i++)
+    {
+        vec4 sphere = sb_glow_sphere_at(i);
+        vec4 color = sb_glow_color_at(i);
+        vec3 to_centre = sphere.xyz - ray.origin;
+        float t_close = dot(to_centre, ray.dir);
+        bool _2281 = t_close > 0.0;
+        bool _2290 = false;
+        if (_2281)
+        {
+            _2290 = t_close < (hit_t + sphere.w);
+        }
+        else
+        {
+            _2290 = _2281;
+        }
+        if (_2290)
+        {
+            vec3 perp = to_centre - (ray.dir * t_close);
+            float d = max(length(perp) - sphere.w, 0.0);
+            float x = clamp(1.0 - (d / color.w), 0.0, 1.0);
+            glow += (color.xyz * ((x * x) * x));
+        }
+    }
+    return glow;
+}
+
+vec3 sb_sample_sky(vec2 uv)
+{
+    return texture2D(t_sky, uv).xyz;
+}
+
+vec3 sb_background(vec3 dir)
+{
+    return sb_sample_sky(sb_direction_uv(dir));
+}
+
+vec4 sb_mat_albedo_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.15, 0.3, 0.85, 0.0);
+            }
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.5, 0.55, 0.6, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.96, 0.98, 1.0, 2.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 3.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.15, 0.7, 0.2, 0.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.9, 0.9, 0.92, 1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 0.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.85, 0.15, 0.12, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 0.92, 0.65, 4.0);
+    }
+    return vec4(0.9, 0.9, 0.9, 0.0);
+}
+
+vec4 sb_mat_spec_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.5, 30.0, 1.5, 0.0);
+            }
+            return vec4(0.25, 40.0, 1.5, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.1, 30.0, 1.5, 0.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.9, 80.0, 1.5, 0.0);
+        }
+        return vec4(0.8, 60.0, 1.5, 0.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.5, 30.0, 1.5, 0.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.6, 30.0, 1.5, 0.0);
+        }
+        return vec4(0.05, 30.0, 1.5, 0.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    return vec4(0.5, 30.0, 1.5, 0.0);
+}
+
+vec4 sb_mat_n_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            return vec4(1.0, 1.0, 1.0, 0.0);
+        }
+        if (i == 2)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 3)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(0.143, 0.374, 1.442, -1.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        if (i == 6)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 2.0);
+    }
+    if (i == 8)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    return vec4(1.0, 1.0, 1.0, -1.0);
+}
+
+vec4 sb_mat_k_at(int i)
+{
+    if (i < 5)
+    {
+        if (i < 2)
+        {
+            if (i == 0)
+            {
+                return vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            return vec4(0.0, 0.0, 0.0, 1.0);
+        }
+        if (i == 2)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 3)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(3.983, 2.385, 1.603, -1.0);
+    }
+    if (i < 8)
+    {
+        if (i == 5)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        if (i == 6)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(0.0, 0.0, 0.0, 3.0);
+    }
+    if (i == 8)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    return vec4(0.0, 0.0, 0.0, -1.0);
+}
+
+Material sb_material(int id)
+{
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
+    if ((id >= 0) && (id < 11))
+    {
+        vec4 albedo = sb_mat_albedo_at(id);
+        vec4 spec = sb_mat_spec_at(id);
+        vec4 n = sb_mat_n_at(id);
+        vec4 k = sb_mat_k_at(id);
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+    }
+    return m;
+}
+
+vec3 sb_sample_texture(int slot, vec2 uv)
+{
+    vec3 c = vec3(1.0);
+    if (slot == 0)
+    {
+        c = texture2D(t_earth, uv).xyz;
+    }
+    if (slot == 1)
+    {
+        c = texture2D(t_earth_normal, uv).xyz;
+    }
+    if (slot == 2)
+    {
+        c = texture2D(t_moon, uv).xyz;
+    }
+    if (slot == 3)
+    {
+        c = texture2D(t_moon_normal, uv).xyz;
+    }
+    return c;
+}
+
+vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
+{
+    vec3 m = normalize((encoded * 2.0) - vec3(1.0));
+    vec3 t = normalize(tangent - (n * dot(n, tangent)));
+    vec3 b = cross(t, n);
+    return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
+}
+
+vec3 sb_light_pos(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(10.0, 12.0, -2.0);
+    }
+    if (i == 1)
+    {
+        v = vec3(-10.0, 9.0, -6.0);
+    }
+    if (i == 2)
+    {
+        v = vec3(-30.0, 22.0, -72.0);
+    }
+    return v;
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return p + (n * max(0.01, 0.0078125 * max(max(m.x, max(m.y, m.z)), scale)));
+}
+
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
+{
+    vec3 f = ray.origin - sphere.xyz;
+    float b = -dot(f, ray.dir);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
+}
+
+bool sb_occluded(Ray ray, float max_t)
+{
+    bool blocked = false;
+    for (int g = 0; g < 2; g++)
+    {
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
+        {
+            if (((4 * g) + k) < 7)
+            {
+                bool _2038 = false;
+                if (!blocked)
+                {
+                    _2038 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                }
+                else
+                {
+                    _2038 = blocked;
+                }
+                blocked = _2038;
+            }
+        }
+    }
+    for (int i = 0; i < 2; i++)
+    {
+        bool _2065 = false;
+        if (!blocked)
+        {
+            int param_4 = i;
+            Ray param_5 = ray;
+            vec4 param_6 = sb_moving_sphere(param_4);
+            float param_7 = 0.0;
+            _2065 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+        }
+        else
+        {
+            _2065 = blocked;
+        }
+        blocked = _2065;
+    }
+    for (int i_1 = 0; i_1 < 1; i_1++)
+    {
+        bool _2094 = false;
+        if (!blocked)
+        {
+            int param_8 = i_1;
+            int param_9 = i_1;
+            Ray param_10 = ray;
+            vec4 param_11 = sb_disc_at(param_8);
+            vec3 param_12 = sb_disc_n_at(param_9);
+            float param_13 = 0.0;
+            _2094 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+        }
+        else
+        {
+            _2094 = blocked;
+        }
+        blocked = _2094;
+    }
+    for (int i_2 = 0; i_2 < 2; i_2++)
+    {
+        mat3 tri = sb_tri_at(i_2);
+        bool _2128 = false;
+        if (!blocked)
+        {
+            _2128 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+        }
+        else
+        {
+            _2128 = blocked;
+        }
+        blocked = _2128;
+    }
+    return blocked;
+}
+
+vec3 sb_light_color(int i)
+{
+    vec3 v = vec3(0.0);
+    if (i == 0)
+    {
+        v = vec3(0.75);
+    }
+    if (i == 1)
+    {
+        v = vec3(0.35, 0.3, 0.25);
+    }
+    if (i == 2)
+    {
+        v = vec3(0.45, 0.4, 0.3);
+    }
+    return v;
+}
+
+vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+{
+    if (m.kind == 4.0)
+    {
+        return albedo;
+    }
+    bvec3 _2153 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2153.x ? albedo.x : vec3(0.0).x, _2153.y ? albedo.y : vec3(0.0).y, _2153.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i = 0; i < 3; i++)
+    {
+        vec3 to_light = sb_light_pos(i) - p;
+        float dist = length(to_light);
+        vec3 l = to_light / vec3(dist);
+        float ndl = dot(n, l);
+        if (ndl > 0.0)
+        {
+            float visible = 1.0;
+            bool _2194 = sb_on(cfg_shadows);
+            bool _2213 = false;
+            if (_2194)
+            {
+                _2213 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+            }
+            else
+            {
+                _2213 = _2194;
+            }
+            if (_2213)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - ray.dir);
+            float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+        }
+    }
+    return color;
+}
+
+vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
+{
+    float m = clamp(1.0 - cos_theta, 0.0, 1.0);
+    float m2 = m * m;
+    return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
+{
+    float c = clamp(cos_theta, 0.0, 1.0);
+    float c2 = c * c;
+    vec3 nk2 = (n * n) + (k * k);
+    vec3 two_nc = (n * 2.0) * c;
+    vec3 rs = ((nk2 - two_nc) + vec3(c2)) / ((nk2 + two_nc) + vec3(c2));
+    vec3 rp = (((nk2 * c2) - two_nc) + vec3(1.0)) / (((nk2 * c2) + two_nc) + vec3(1.0));
+    return (rs + rp) * 0.5;
+}
+
+vec3 sb_trace(Ray primary)
+{
+    vec3 color = vec3(0.0);
+    Ray ray = primary;
+    vec3 coeff = vec3(1.0);
+    int level = 1;
+    Pending stack[8];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
+    for (int i = 0; i < 8; i++)
+    {
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+    }
+    int stack_size = 0;
+    vec3 _2423 = vec3(0.0);
+    float _2534 = 0.0;
+    float _2566 = 0.0;
+    for (int _step = 0; _step < 255; _step++)
+    {
+        bool alive = false;
+        Hit hit = sb_find_closest(ray);
+        if (sb_on(cfg_glow))
+        {
+            color += (coeff * sb_glow(ray, hit.t));
+        }
+        if (hit.material < 0)
+        {
+            color += (coeff * sb_background(ray.dir));
+        }
+        else
+        {
+            Material m = sb_material(hit.material);
+            vec3 p = ray.origin + (ray.dir * hit.t);
+            bool entering = dot(ray.dir, hit.normal) < 0.0;
+            if (entering)
+            {
+                _2423 = hit.normal;
+            }
+            else
+            {
+                _2423 = -hit.normal;
+            }
+            vec3 n = _2423;
+            vec3 albedo = m.albedo;
+            if (m._texture >= 0)
+            {
+                albedo *= sb_sample_texture(m._texture, hit.uv);
+            }
+            bool _2453 = sb_on(cfg_normal_maps);
+            bool _2459 = false;
+            if (_2453)
+            {
+                _2459 = m.normal_map >= 0;
+            }
+            else
+            {
+                _2459 = _2453;
+            }
+            if (_2459)
+            {
+                n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
+            }
+            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
+            bool _2504 = level < cfg_depth;
+            bool _2510 = false;
+            if (_2504)
+            {
+                _2510 = m.kind != 0.0;
+            }
+            else
+            {
+                _2510 = _2504;
+            }
+            bool _2516 = false;
+            if (_2510)
+            {
+                _2516 = m.kind != 4.0;
+            }
+            else
+            {
+                _2516 = _2510;
+            }
+            if (_2516)
+            {
+                alive = true;
+                level++;
+                vec3 reflected = reflect(ray.dir, n);
+                if (m.kind == 2.0)
+                {
+                    if (entering)
+                    {
+                        _2534 = 1.0 / m.ior;
+                    }
+                    else
+                    {
+                        _2534 = m.ior;
+                    }
+                    float eta = _2534;
+                    vec3 refracted = refract(ray.dir, n, eta);
+                    if (dot(refracted, refracted) > 0.0)
+                    {
+                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        if (entering)
+                        {
+                            _2566 = cos_i;
+                        }
+                        else
+                        {
+                            _2566 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                        }
+                        vec3 fresnel = sb_fresnel_schlick(_2566, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
+                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        {
+                            if (i_1 == stack_size)
+                            {
+                                stack[i_1] = next;
+                            }
+                        }
+                        stack_size++;
+                        coeff *= fresnel;
+                    }
+                }
+                if (m.kind == 1.0)
+                {
+                    coeff *= sb_fresnel_schlick(cos_i, albedo);
+                }
+                if (m.kind == 3.0)
+                {
+                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                }
+                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+            }
+        }
+        if (!alive)
+        {
+            if (stack_size == 0)
+            {
+                break;
+            }
+            stack_size--;
+            for (int i_2 = 0; i_2 < 8; i_2++)
+            {
+                if (i_2 == stack_size)
+                {
+                    ray = stack[i_2].ray;
+                    coeff = stack[i_2].coeff;
+                    level = stack[i_2].level;
+                }
+            }
+        }
+    }
+    return color;
+}
+
+vec3 sb_apply_color_mode(vec3 c)
+{
+    vec3 r = c;
+    if (cfg_color_mode == 1)
+    {
+        r = c.zxz;
+    }
+    if (cfg_color_mode == 2)
+    {
+        r = c.zxx;
+    }
+    if (cfg_color_mode == 3)
+    {
+        r = c.xzz;
+    }
+    if (cfg_color_mode == 4)
+    {
+        r = c.yyx;
+    }
+    return r;
+}
+
+void main()
+{
+    vec3 color = sb_trace(sb_camera_ray(v_ray));
+    if (any(notEqual(color, color)))
+    {
+        discard;
+    }
+    gl_FragColor = vec4(sb_apply_color_mode(clamp(color, vec3(0.0), vec3(1.0))), 1.0);
+}
+
