@@ -269,12 +269,11 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
   }
   // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows. What
   // breaks: with float32's secondary-ray offsets every reflective surface and the floor's
-  // shadows are speckled with self-hits (the thesis column, 17.7 dB); the mediump variant's
-  // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors' and
-  // the glass's fine detail and the texture lookups' fp16 rounding (28.2 dB, 13.5% of pixels
-  // over 1/255). The bound is that measurement less a margin: a mediump variant is not a match
-  // for highp, but it draws the scene (with "no hit" at 1e30, fp16's infinity, it drew only the
-  // sky: 10.6 dB, 75% of pixels).
+  // shadows are speckled with self-hits (the thesis column); the mediump variant's offsets
+  // follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors' and the
+  // glass's fine detail and the texture lookups' fp16 rounding. The bound is the measurement
+  // (docs/fidelity.md) less a margin: a mediump variant is not a match for highp, but it draws
+  // the scene.
   const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
   check_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, at_least(25.0), Thesis::Fails);
   check_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, at_most(0.2),
