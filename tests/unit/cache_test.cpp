@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <regex>
 #include <set>
 
@@ -127,8 +128,8 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
     options.target = Target::Glsl330;
     options.opt = opt;
     options.shader_dir = kSourceDir / "shaders_src";
-    auto v =
-        scene ? compile_variant_cached(*scene, options, dir / "cache", hit, diags) : std::nullopt;
+    auto v = scene ? compile_variant_cached(*scene, options, {dir / "cache", {}}, hit, diags)
+                   : std::nullopt;
     EXPECT_TRUE(v) << format_diagnostics(diags);
     return v.value_or(CompiledVariant{});
   };
@@ -150,6 +151,149 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
   EXPECT_NE(sized.fragment, first.fragment);
   EXPECT_FALSE(sized.validation.reused);
   EXPECT_TRUE(sized.validation.ms.count("mesa"));
+}
+
+// One variant of `scene_file` through the cache, with `before_store` in the window between
+// the compile and the store; *warnings gets the diagnostics' text.
+CompiledVariant compile_lite(const fs::path& scene_file, const fs::path& shaders,
+                             const fs::path& cache, bool* hit,
+                             std::function<void()> before_store = {},
+                             std::string* warnings = nullptr) {
+  Diagnostics diags;
+  auto scene = load_scene(scene_file, diags);
+  EXPECT_TRUE(scene) << format_diagnostics(diags);
+  CompileOptions options;
+  options.target = Target::Glsl330;
+  options.shader_dir = shaders;
+  options.validation.driver = false;
+  auto v =
+      scene ? compile_variant_cached(*scene, options, {cache, std::move(before_store)}, hit, diags)
+            : std::nullopt;
+  EXPECT_TRUE(v) << format_diagnostics(diags);
+  if (warnings) *warnings = format_diagnostics(diags);
+  return v.value_or(CompiledVariant{});
+}
+
+// An edit that changes the shader: the camera's ray starts elsewhere.
+std::string moved_eye(const std::string& camera_glsl) {
+  std::string out = camera_glsl;
+  const std::string from = "Ray(u_eye,";
+  EXPECT_NE(out.find(from), std::string::npos);
+  if (out.find(from) != std::string::npos) {
+    out.replace(out.find(from), from.size(), "Ray(u_eye + vec3(0.25),");
+  }
+  return out;
+}
+
+int count_files(const fs::path& dir, const std::string& extension) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    n += e.path().extension() == extension;
+  }
+  return n;
+}
+
+// Issue 28, class 1: an include saved between the bake and the store. The keys come from the
+// bytes the bake read, the result is not stored (ccache's rule), and the next compile bakes
+// the new text: never "(cached)" with the old shader.
+TEST(CacheTest, IncludeSavedDuringTheCompileIsNeverAStaleHit) {
+  fs::path dir = temp_dir("include_race");
+  fs::copy(kSourceDir / "shaders_src", dir / "shaders", fs::copy_options::recursive);
+  const fs::path scene = kSourceDir / "variants/lite.json", camera = dir / "shaders/camera.glsl";
+  const std::string original = slurp(camera);
+  std::string error, warnings;
+  bool hit = true;
+  const CompiledVariant old_shader = compile_lite(
+      scene, dir / "shaders", dir / "cache", &hit,
+      [&] { ASSERT_TRUE(write_file_atomic(camera, moved_eye(original), &error)) << error; },
+      &warnings);
+  EXPECT_FALSE(hit);
+  EXPECT_NE(warnings.find("camera.glsl: warning: changed during the compile"), std::string::npos)
+      << warnings;
+  EXPECT_EQ(count_files(dir / "cache", ".entry"), 0) << "a changed input's result was stored";
+  const CompiledVariant next = compile_lite(scene, dir / "shaders", dir / "cache", &hit);
+  EXPECT_FALSE(hit) << "a stale hit: the old shader under the new include";
+  EXPECT_NE(next.fragment, old_shader.fragment);
+  EXPECT_EQ(compile_lite(scene, dir / "shaders", dir / "cache", &hit).fragment, next.fragment);
+  EXPECT_TRUE(hit);
+  // Back to the original text: a miss (nothing was stored for it), then the old shader.
+  ASSERT_TRUE(write_file_atomic(camera, original, &error)) << error;
+  EXPECT_EQ(compile_lite(scene, dir / "shaders", dir / "cache", &hit).fragment,
+            old_shader.fragment);
+  EXPECT_FALSE(hit);
+}
+
+// Issue 28, class 1: the scene saved after it was loaded (in a build, while the textures are
+// generated). The entry is keyed by the bytes parsed, so the new bytes never find the old
+// scene's shader.
+TEST(CacheTest, SceneSavedAfterItsLoadNeverKeysTheOldShader) {
+  fs::path dir = temp_dir("scene_race");
+  const fs::path file = dir / "lite.json", shaders = kSourceDir / "shaders_src";
+  const std::string original = slurp(kSourceDir / "variants/lite.json");
+  std::string edited = original;  // a brighter ambient term: another shader
+  const std::string ambient = "\"ambient\": [0.12, 0.12, 0.14]";
+  ASSERT_NE(edited.find(ambient), std::string::npos);
+  edited.replace(edited.find(ambient), ambient.size(), "\"ambient\": [0.31, 0.2, 0.1]");
+  std::string error;
+  ASSERT_TRUE(write_file_atomic(file, original, &error)) << error;
+  Diagnostics diags;
+  auto loaded = load_scene(file, diags);
+  ASSERT_TRUE(loaded) << format_diagnostics(diags);
+  ASSERT_TRUE(write_file_atomic(file, edited, &error)) << error;  // saved after the load
+  CompileOptions options;
+  options.shader_dir = shaders;
+  options.validation.driver = false;
+  bool hit = true;
+  auto old_shader = compile_variant_cached(*loaded, options, {dir / "cache", {}}, &hit, diags);
+  ASSERT_TRUE(old_shader) << format_diagnostics(diags);
+  EXPECT_FALSE(hit);
+  EXPECT_NE(format_diagnostics(diags).find("changed during the compile"), std::string::npos);
+  const CompiledVariant next = compile_lite(file, shaders, dir / "cache", &hit);
+  EXPECT_FALSE(hit) << "the new bytes found the old scene's shader";
+  EXPECT_NE(next.fragment, old_shader->fragment);
+  Diagnostics cold_diags;
+  auto cold = compile_variant(*load_scene(file, cold_diags), options, cold_diags);
+  ASSERT_TRUE(cold) << format_diagnostics(cold_diags);
+  EXPECT_EQ(next.fragment, cold->fragment);
+}
+
+// Issue 28, class 2: `#include "../x.glsl"` from a symbolically linked folder reads the file
+// beside the link's target, not the one beside the link. The depfile and the key name the file
+// read, so an edit of it is a miss.
+TEST(CacheTest, IncludeThroughALinkedFolderNamesTheFileRead) {
+  fs::path dir = temp_dir("linked");
+  const fs::path shaders = dir / "shaders";
+  fs::copy(kSourceDir / "shaders_src", shaders, fs::copy_options::recursive);
+  std::string error;
+  const std::string camera = slurp(shaders / "camera.glsl");
+  fs::create_directories(shaders / "real/deep");
+  fs::create_directory_symlink("real/deep", shaders / "link");
+  ASSERT_TRUE(
+      write_file_atomic(shaders / "real/deep/hop.glsl", "#include \"../x.glsl\"\n", &error));
+  ASSERT_TRUE(write_file_atomic(shaders / "real/x.glsl", camera, &error));
+  ASSERT_TRUE(write_file_atomic(shaders / "x.glsl", camera, &error));  // beside the link: unread
+  std::string tracer = slurp(shaders / "tracer.frag");
+  const std::string line = "#include \"camera.glsl\"";
+  ASSERT_NE(tracer.find(line), std::string::npos);
+  tracer.replace(tracer.find(line), line.size(), "#include \"link/hop.glsl\"");
+  ASSERT_TRUE(write_file_atomic(shaders / "tracer.frag", tracer, &error));
+  Cached c{dir / "cache", shaders};
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 0);
+  const std::string deps = slurp(dir / "a/deps.d");
+  const std::string real_x = fs::canonical(shaders / "real/x.glsl").string();
+  EXPECT_TRUE(deps.find("  " + real_x + " \\\n") != std::string::npos ||
+              deps.find("  " + real_x + "\n") != std::string::npos)
+      << deps;
+  EXPECT_EQ(deps.find(fs::canonical(shaders).string() + "/x.glsl"), std::string::npos) << deps;
+  EXPECT_EQ(deps.find("/link/"), std::string::npos) << deps;
+  EXPECT_EQ(c.build(dir / "a", Target::Glsl330), 1);
+  const std::string before = slurp(dir / "a/lite-glsl330.frag");
+  ASSERT_TRUE(write_file_atomic(shaders / "real/x.glsl", moved_eye(camera), &error)) << error;
+  EXPECT_EQ(c.build(dir / "b", Target::Glsl330), 0) << "a stale hit after editing the real file";
+  EXPECT_NE(slurp(dir / "b/lite-glsl330.frag"), before);
+  EXPECT_EQ(slurp(dir / "b/deps.d").substr(slurp(dir / "b/deps.d").find('\n')),
+            deps.substr(deps.find('\n')));
 }
 
 TEST(CacheTest, DamagedEntryIsAMissAndIsRewritten) {

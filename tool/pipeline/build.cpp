@@ -166,8 +166,8 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
       // The cache keeps outputs only; --dump needs every stage run.
       job.result = options.cache_dir.empty() || co.keep_intermediates
                        ? compile_variant(*job.scene, co, job.diags)
-                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
-                                                job.diags);
+                       : compile_variant_cached(*job.scene, co, CacheOptions{options.cache_dir, {}},
+                                                &job.from_cache, job.diags);
     }
   };
   std::vector<std::thread> threads;
@@ -319,9 +319,13 @@ bool write_dumps(const Job& job, const std::string& name, const fs::path& dir, D
 std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
   std::set<std::string> deps;
   for (const Job& job : jobs) {
-    deps.insert(fs::absolute(job.request->scene_file).lexically_normal().string());
-    for (const auto& d : job.result->baked.fragment.dependencies) deps.insert(d);
-    for (const auto& d : job.result->baked.vertex.dependencies) deps.insert(d);
+    // The files as they were read: the scene by its real path, as the sources (preprocess.h).
+    std::error_code ec;
+    const fs::path scene = fs::weakly_canonical(job.request->scene_file, ec);
+    deps.insert(ec ? fs::absolute(job.request->scene_file).lexically_normal().string()
+                   : scene.string());
+    for (const auto& [d, sha] : job.result->baked.fragment.dependencies) deps.insert(d);
+    for (const auto& [d, sha] : job.result->baked.vertex.dependencies) deps.insert(d);
   }
   auto escape = [](const std::string& s) {
     std::string out;

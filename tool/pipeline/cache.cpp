@@ -5,8 +5,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "core/fsutil.h"
 #include "core/version.h"
@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bumped when an entry's layout or the key's material changes.
-constexpr const char* kCacheFormat = "shaderbake-cache-3";
+constexpr const char* kCacheFormat = "shaderbake-cache-4";
 
 bool is_compiler_library(const std::string& path) {
   std::string base = fs::path(path).filename().string();
@@ -204,7 +204,7 @@ bool store_entry(const fs::path& dir, const std::string& key, const CompiledVari
 }
 
 // An include's name in the key: relative to the shader directory, so that two checkouts (or
-// two machines) of the same master share entries.
+// two machines) of the same master share entries. Both are canonical (preprocess.h).
 std::string include_name(const fs::path& file, const fs::path& shader_dir) {
   fs::path rel = file.lexically_relative(shader_dir);
   return rel.empty() || *rel.begin() == ".." ? file.string() : rel.string();
@@ -239,23 +239,12 @@ std::string key_preamble(const CompileOptions& options) {
          (options.minify ? "1" : "0") + " driver " + (options.validation.driver ? "1" : "0") + "\n";
 }
 
-bool add_file(std::string* material, const std::string& label, const fs::path& file,
-              std::string* error) {
-  auto bytes = read_file(file, error);
-  if (!bytes) return false;
-  *material += label + " " + std::to_string(bytes->size()) + "\n" + *bytes + "\n";
-  return true;
-}
-
 // The direct key (as ccache's direct mode): the options, the tool and the scene's bytes, but
 // not the includes, which are only known after a bake. Its entry names the includes the bake
 // read, with their hashes, and the full key they gave; when every include still hashes the
 // same, the full key is known without baking.
-std::optional<std::string> direct_key(const Scene& scene, const CompileOptions& options,
-                                      std::string* error) {
-  std::string material = key_preamble(options) + "direct\n";
-  if (!add_file(&material, "scene", scene.file, error)) return std::nullopt;
-  return sha256_hex(material);
+std::string direct_key(const Scene& scene, const CompileOptions& options) {
+  return sha256_hex(key_preamble(options) + "direct\nscene " + scene.sha256 + "\n");
 }
 
 fs::path include_file(const std::string& name, const fs::path& shader_dir) {
@@ -263,16 +252,23 @@ fs::path include_file(const std::string& name, const fs::path& shader_dir) {
   return p.is_absolute() ? p : (shader_dir / p).lexically_normal();
 }
 
-std::set<std::string> baked_includes(const BakedShader& baked) {
-  std::set<std::string> out(baked.fragment.dependencies.begin(), baked.fragment.dependencies.end());
+// Every file the bake read -> the sha256 of the bytes it read (preprocess.h).
+std::map<std::string, std::string> baked_includes(const BakedShader& baked) {
+  std::map<std::string, std::string> out = baked.fragment.dependencies;
   out.insert(baked.vertex.dependencies.begin(), baked.vertex.dependencies.end());
   return out;
+}
+
+fs::path canonical_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::path real = fs::weakly_canonical(dir, ec);
+  return ec ? fs::absolute(dir).lexically_normal() : real;
 }
 
 // The full key a direct entry gives, with the includes it names, when they are unchanged.
 std::optional<std::string> lookup_direct(const fs::path& dir, const std::string& direct,
                                          const fs::path& shader_dir,
-                                         std::set<std::string>* includes) {
+                                         std::map<std::string, std::string>* includes) {
   std::string error;
   auto text = read_file(entry_path(dir, direct, ".direct"), &error);
   const std::string format = std::string(kCacheFormat) + " direct\n";
@@ -284,7 +280,7 @@ std::optional<std::string> lookup_direct(const fs::path& dir, const std::string&
       const fs::path file = include_file(inc.at(0), shader_dir);
       auto bytes = read_file(file, &error);
       if (!bytes || sha256_hex(*bytes) != inc.at(1)) return std::nullopt;
-      includes->insert(file.string());
+      (*includes)[file.string()] = inc.at(1);
     }
     return doc.at("key").get<std::string>();
   } catch (const nlohmann::json::exception&) {
@@ -292,45 +288,60 @@ std::optional<std::string> lookup_direct(const fs::path& dir, const std::string&
   }
 }
 
+// The direct entry names the hashes the bake recorded, never a second read of the files: an
+// include saved since the bake makes the entry a miss, never a stale hit.
 bool store_direct(const fs::path& dir, const std::string& direct, const std::string& key,
                   const BakedShader& baked, const fs::path& shader_dir, std::string* error) {
   nlohmann::json includes = nlohmann::json::array();
-  for (const auto& file : baked_includes(baked)) {
-    auto bytes = read_file(file, error);
-    if (!bytes) return false;
-    includes.push_back({include_name(file, shader_dir), sha256_hex(*bytes)});
+  for (const auto& [file, sha] : baked_includes(baked)) {
+    includes.push_back({include_name(file, shader_dir), sha});
   }
   nlohmann::json doc = {{"direct", direct}, {"key", key}, {"includes", includes}};
   return write_entry(entry_path(dir, direct, ".direct"),
                      std::string(kCacheFormat) + " direct\n" + doc.dump() + "\n", error);
 }
 
+// ccache's rule: an input whose bytes on disk are no longer the ones compiled (saved during
+// the compile) is named, and the result is not stored. The keys would still be right; this
+// keeps a half-saved or mid-edit state of a file out of a cache others may share.
+std::optional<std::string> changed_input(const Scene& scene, const BakedShader& baked) {
+  std::string error;
+  std::error_code ec;
+  if (!scene.file.empty() && fs::exists(scene.file, ec)) {  // not a scene parsed from memory
+    auto bytes = read_file(scene.file, &error);
+    if (!bytes || sha256_hex(*bytes) != scene.sha256) return scene.file;
+  }
+  for (const auto& [file, sha] : baked_includes(baked)) {
+    auto bytes = read_file(file, &error);
+    if (!bytes || sha256_hex(*bytes) != sha) return file;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
-                                             const CompileOptions& options, std::string* error) {
-  std::string material = key_preamble(options);
-  if (!add_file(&material, "scene", scene.file, error)) return std::nullopt;
-  const fs::path shader_dir = fs::absolute(options.shader_dir).lexically_normal();
-  for (const auto& file : baked_includes(baked)) {
-    if (!add_file(&material, "include " + include_name(file, shader_dir), file, error)) {
-      return std::nullopt;
-    }
+std::string variant_cache_key(const Scene& scene, const BakedShader& baked,
+                              const CompileOptions& options) {
+  std::string material = key_preamble(options) + "scene " + scene.sha256 + "\n";
+  const fs::path shader_dir = canonical_dir(options.shader_dir);
+  for (const auto& [file, sha] : baked_includes(baked)) {
+    material += "include " + include_name(file, shader_dir) + " " + sha + "\n";
   }
   return sha256_hex(material);
 }
 
 std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const CompileOptions& options,
-                                                      const fs::path& dir, bool* hit,
+                                                      const CacheOptions& cache, bool* hit,
                                                       Diagnostics& diags) {
-  auto start = sbrt::Clock::now();
   *hit = false;
-  const fs::path shader_dir = fs::absolute(options.shader_dir).lexically_normal();
-  std::string error;
-  auto direct = direct_key(scene, options, &error);
-  std::set<std::string> includes;
-  if (auto key = direct ? lookup_direct(dir, *direct, shader_dir, &includes) : std::nullopt) {
+  if (scene.sha256.empty()) return compile_variant(scene, options, diags);  // nothing to key
+  const fs::path& dir = cache.dir;
+  auto start = sbrt::Clock::now();
+  const fs::path shader_dir = canonical_dir(options.shader_dir);
+  const std::string direct = direct_key(scene, options);
+  std::map<std::string, std::string> includes;
+  if (auto key = lookup_direct(dir, direct, shader_dir, &includes)) {
     if (auto v = load_entry(dir, *key)) {
       v->baked.fragment.dependencies = std::move(includes);  // for the depfile
       v->stage_ms["cache"] = sbrt::ms_since(start);
@@ -341,13 +352,13 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
   auto bake_start = sbrt::Clock::now();
   auto baked = bake_scene(scene, bake_options(options), diags);
   if (!baked) return std::nullopt;
-  error.clear();
-  auto key = variant_cache_key(scene, *baked, options, &error);
+  const std::string key = variant_cache_key(scene, *baked, options);
   const double bake_ms = sbrt::ms_since(bake_start);
-  if (auto v = key ? load_entry(dir, *key) : std::nullopt) {
+  std::string error;
+  if (auto v = load_entry(dir, key)) {
     v->baked = std::move(*baked);
     v->stage_ms["bake"] = bake_ms;
-    if (direct) store_direct(dir, *direct, *key, v->baked, shader_dir, &error);
+    store_direct(dir, direct, key, v->baked, shader_dir, &error);
     v->stage_ms["cache"] = sbrt::ms_since(start);
     *hit = true;
     return v;
@@ -357,8 +368,11 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
   auto v = compile_baked(std::move(*baked), checked, diags);
   if (!v) return std::nullopt;
   v->stage_ms["bake"] = bake_ms;
-  if (!key || !store_entry(dir, *key, *v, &error) ||
-      (direct && !store_direct(dir, *direct, *key, v->baked, shader_dir, &error))) {
+  if (cache.before_store) cache.before_store();
+  if (auto changed = changed_input(scene, v->baked)) {
+    diags.warning(SourceLoc{*changed}, "changed during the compile: the result is not cached");
+  } else if (!store_entry(dir, key, *v, &error) ||
+             !store_direct(dir, direct, key, v->baked, shader_dir, &error)) {
     diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
   }
   return v;

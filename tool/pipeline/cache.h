@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -23,18 +24,29 @@ namespace sb {
 // upgraded library never reads another's entries.
 const std::string& tool_identity();
 
-// The cache key of one variant, from its scene and the sources its bake read. A second, direct
-// key of the scene and options alone finds it without baking while the sources are unchanged
-// (compile_variant_cached).
-std::optional<std::string> variant_cache_key(const Scene& scene, const BakedShader& baked,
-                                             const CompileOptions& options, std::string* error);
+// The cache key of one variant, from the hashes of exactly the bytes that were compiled: the
+// scene's text as parsed (Scene::sha256) and every source as the bake read it
+// (SourceText::dependencies). Nothing is read again, so a file saved during a compile can
+// never file the old shader under the new bytes. A second, direct key of the scene and options
+// alone finds it without baking while the sources are unchanged (compile_variant_cached).
+std::string variant_cache_key(const Scene& scene, const BakedShader& baked,
+                              const CompileOptions& options);
 
-// compile_variant() through the cache in `dir` (created when missing). *hit says whether the
-// result came from it. A cache that cannot be read or written is a warning, never an error:
-// the variant is then compiled as without a cache.
+struct CacheOptions {
+  std::filesystem::path dir;  // the local cache (created when missing)
+  // Tests only: runs after a miss is compiled and before it is stored, the window in which a
+  // user's save races the compile (cache_test.cpp).
+  std::function<void()> before_store;
+};
+
+// compile_variant() through the cache. *hit says whether the result came from it. A cache that
+// cannot be read or written is a warning, never an error: the variant is then compiled as
+// without a cache. An input that changed on disk during the compile is named in a warning and
+// its result is returned but not stored (ccache's rule). A scene not parsed from a text
+// (no Scene::sha256) is compiled without the cache.
 std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const CompileOptions& options,
-                                                      const std::filesystem::path& dir, bool* hit,
+                                                      const CacheOptions& cache, bool* hit,
                                                       Diagnostics& diags);
 
 // Mesa's check of one output pair, kept in the cache: a variant whose inputs changed but whose

@@ -5,6 +5,7 @@
 
 #include "core/fsutil.h"
 #include "core/limits.h"
+#include "pipeline/manifest.h"
 
 namespace sb {
 namespace {
@@ -119,32 +120,36 @@ class Preprocessor {
                std::vector<std::filesystem::path> roots)
       : flags_(flags), virtual_include_(vi), diags_(diags), roots_(std::move(roots)) {}
 
-  bool include_file(const std::filesystem::path& path, const SourceLoc& from);
+  // Reads `real` (a canonical path) and preprocesses it; `spelled` is the path as the includes
+  // wrote it, which diagnostics and the source map name while it is the same file.
+  bool include_file(const std::filesystem::path& real, const std::filesystem::path& spelled,
+                    const SourceLoc& from);
   SourceText take() { return std::move(out_); }
 
  private:
-  bool process_line(const std::string& line, const SourceLoc& loc, const std::filesystem::path& dir,
+  // The folders a file's includes are resolved against: the real one and the spelled one.
+  struct Folder {
+    std::filesystem::path real, spelled;
+  };
+  bool process_line(const std::string& line, const SourceLoc& loc, const Folder& dir,
                     std::vector<Conditional>& stack);
   bool directive(const std::string& word, const std::string& rest, const SourceLoc& loc,
-                 const std::filesystem::path& dir, std::vector<Conditional>& stack);
+                 const Folder& dir, std::vector<Conditional>& stack);
   std::optional<bool> condition(const std::string& expr, const SourceLoc& loc);
-  bool include(const std::string& rest, const SourceLoc& loc, const std::filesystem::path& dir);
-  // Whether `path` (written `name`) lies inside one of roots_, symbolic links resolved.
-  bool confined(const std::string& name, const std::filesystem::path& path) const;
+  bool include(const std::string& rest, const SourceLoc& loc, const Folder& dir);
+  // Whether the canonical `real` (written `name`) lies inside one of roots_.
+  bool confined(const std::string& name, const std::filesystem::path& real) const;
 
   const FeatureFlags& flags_;
   const VirtualInclude& virtual_include_;
   Diagnostics& diags_;
   std::vector<std::filesystem::path> roots_;  // canonical folders includes may come from
   SourceText out_;
-  std::vector<std::string> include_stack_;
+  std::vector<std::string> include_stack_;  // the real paths of the files open
 };
 
-bool Preprocessor::confined(const std::string& name, const std::filesystem::path& path) const {
-  if (std::filesystem::path(name).is_absolute()) return false;
-  std::error_code ec;
-  const auto real = std::filesystem::weakly_canonical(path, ec);
-  if (ec) return false;
+bool Preprocessor::confined(const std::string& name, const std::filesystem::path& real) const {
+  if (std::filesystem::path(name).is_absolute() || real.empty()) return false;
   for (const auto& root : roots_) {
     auto rel = real.lexically_relative(root);
     if (!rel.empty() && *rel.begin() != "..") return true;
@@ -152,10 +157,20 @@ bool Preprocessor::confined(const std::string& name, const std::filesystem::path
   return false;
 }
 
-bool Preprocessor::include_file(const std::filesystem::path& path, const SourceLoc& from) {
-  std::string name = path.lexically_normal().string();
+// The file the kernel opens for `path` (links and "../" resolved as it resolves them), or empty.
+std::filesystem::path real_path(const std::filesystem::path& path) {
+  std::error_code ec;
+  auto real = std::filesystem::weakly_canonical(path, ec);
+  return ec ? std::filesystem::path() : real;
+}
+
+bool Preprocessor::include_file(const std::filesystem::path& real,
+                                const std::filesystem::path& spelled, const SourceLoc& from) {
+  // "link/../x" spelled lexically is another file than the one read: then name the real one.
+  std::string name = spelled.lexically_normal().string();
+  if (real_path(name) != real) name = real.string();
   for (const auto& open : include_stack_) {
-    if (open == name) {
+    if (open == real.string()) {
       diags_.error(from, "include cycle: \"" + name + "\" includes itself");
       return false;
     }
@@ -166,14 +181,15 @@ bool Preprocessor::include_file(const std::filesystem::path& path, const SourceL
     return false;
   }
   std::string error;
-  auto text = read_file(path, &error);
+  auto text = real.empty() ? std::nullopt : read_file(real, &error);
   if (!text) {
+    if (real.empty()) error = "no such file or folder";
     diags_.error(from, "cannot open include file \"" + name + "\" (" + error + ")");
     return false;
   }
   std::istringstream in(*text);
-  out_.dependencies.insert(std::filesystem::absolute(path).lexically_normal().string());
-  include_stack_.push_back(name);
+  out_.dependencies[real.string()] = sha256_hex(*text);
+  include_stack_.push_back(real.string());
   std::vector<Conditional> stack;
   std::string line;
   int number = 0;
@@ -181,7 +197,9 @@ bool Preprocessor::include_file(const std::filesystem::path& path, const SourceL
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    ok = process_line(line, SourceLoc{name, number, 0}, path.parent_path(), stack) && ok;
+    ok = process_line(line, SourceLoc{name, number, 0}, {real.parent_path(), spelled.parent_path()},
+                      stack) &&
+         ok;
   }
   for (const auto& open : stack) {
     diags_.error(open.loc, "#if without #endif");
@@ -191,8 +209,8 @@ bool Preprocessor::include_file(const std::filesystem::path& path, const SourceL
   return ok;
 }
 
-bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc,
-                                const std::filesystem::path& dir, std::vector<Conditional>& stack) {
+bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc, const Folder& dir,
+                                std::vector<Conditional>& stack) {
   std::string t = trim(line);
   bool active = stack.empty() || stack.back().active;
   if (!t.empty() && t[0] == '#') {
@@ -217,7 +235,7 @@ bool Preprocessor::process_line(const std::string& line, const SourceLoc& loc,
 }
 
 bool Preprocessor::directive(const std::string& word, const std::string& rest, const SourceLoc& loc,
-                             const std::filesystem::path& dir, std::vector<Conditional>& stack) {
+                             const Folder& dir, std::vector<Conditional>& stack) {
   bool active = stack.empty() || stack.back().active;
   if (word == "include") return include(rest, loc, dir);
   if (word == "if") {
@@ -257,8 +275,7 @@ std::optional<bool> Preprocessor::condition(const std::string& expr, const Sourc
   return v;
 }
 
-bool Preprocessor::include(const std::string& rest, const SourceLoc& loc,
-                           const std::filesystem::path& dir) {
+bool Preprocessor::include(const std::string& rest, const SourceLoc& loc, const Folder& dir) {
   if (rest.size() < 2 || rest.front() != '"' || rest.find('"', 1) == std::string::npos) {
     diags_.error(loc, "expected #include \"file\"");
     return false;
@@ -273,12 +290,15 @@ bool Preprocessor::include(const std::string& rest, const SourceLoc& loc,
     out_.lines.insert(out_.lines.end(), lines->begin(), lines->end());
     return true;
   }
-  if (!confined(name, dir / name)) {
+  // Resolved once: the confinement check, the read, the depfile and the cache key all see the
+  // same file.
+  const std::filesystem::path real = real_path(dir.real / name);
+  if (!confined(name, real)) {
     diags_.error(loc, "#include \"" + name +
                           "\" is outside the shader folder and the include folders given");
     return false;
   }
-  return include_file(dir / name, loc);
+  return include_file(real, dir.spelled / name, loc);
 }
 
 }  // namespace
@@ -308,7 +328,7 @@ std::optional<SourceText> preprocess(const std::filesystem::path& file, const Fe
   auto folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
   roots.push_back(std::filesystem::weakly_canonical(folder, ec));
   Preprocessor pp(flags, virtual_include, diags, std::move(roots));
-  if (!pp.include_file(file, SourceLoc{file.string()})) return std::nullopt;
+  if (!pp.include_file(real_path(file), file, SourceLoc{file.string()})) return std::nullopt;
   return pp.take();
 }
 

@@ -6,7 +6,6 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -21,7 +20,10 @@ struct SourceLine {
 
 struct SourceText {
   std::vector<SourceLine> lines;
-  std::set<std::string> dependencies;  // every file read, for depfiles
+  // Every file read, by the path that was read (canonical: symbolic links and "../" resolved
+  // once, before the read) -> the sha256 of the bytes read. The depfile names these paths and
+  // the cache keys these hashes, so neither reads a file a second time (cache.h).
+  std::map<std::string, std::string> dependencies;
 
   std::string str() const;
   // The origin of 1-based output line `line` (column kept), for mapping compiler errors.

@@ -11,6 +11,7 @@
 #include "core/json_source.h"
 #include "core/limits.h"
 #include "runtime/live_settings.h"
+#include "runtime/variant_manifest.h"
 
 namespace sb {
 namespace {
@@ -767,6 +768,7 @@ std::optional<Scene> parse_scene(const std::string& text, const std::string& fil
   auto scene = SceneParser(*doc, local).parse();
   diags.append(local);
   if (local.has_errors()) return std::nullopt;
+  if (scene) scene->sha256 = sbrt::sha256_hex(text.data(), text.size());
   return scene;
 }
 

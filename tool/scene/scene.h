@@ -119,6 +119,9 @@ struct Sky {
 struct Scene {
   std::string name;
   std::string file;
+  // The sha256 of exactly the text this scene was parsed from: the cache keys it (cache.h), so
+  // a file saved after the load never names this scene's shader.
+  std::string sha256;
   CameraView camera;
   std::vector<CameraView> views;
   Settings settings;
