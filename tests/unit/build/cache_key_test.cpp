@@ -29,10 +29,7 @@ std::string key_of(const Scene& scene, const CompileOptions& options) {
   Diagnostics diags;
   auto baked = bake_scene(scene, bake_options(options), diags);
   EXPECT_TRUE(baked) << format_diagnostics(diags);
-  std::string error;
-  auto key = baked ? variant_cache_key(scene, *baked, options, &error) : std::nullopt;
-  EXPECT_TRUE(key) << error;
-  return key.value_or("");
+  return baked ? variant_cache_key(scene, *baked, options) : std::string();
 }
 
 TEST(CacheKey, EveryOptionIsPartOfTheKey) {
