@@ -5,7 +5,7 @@
 
 #include "core/fsutil.h"
 #include "core/limits.h"
-#include "pipeline/manifest.h"
+#include "runtime/variant_manifest.h"
 
 namespace sb {
 namespace {
@@ -188,7 +188,7 @@ bool Preprocessor::include_file(const std::filesystem::path& real,
     return false;
   }
   std::istringstream in(*text);
-  out_.dependencies[real.string()] = sha256_hex(*text);
+  out_.dependencies[real.string()] = sbrt::sha256_hex(text->data(), text->size());
   include_stack_.push_back(real.string());
   std::vector<Conditional> stack;
   std::string line;
