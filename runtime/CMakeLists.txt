@@ -4,6 +4,7 @@ add_library(shaderbake_runtime STATIC
   file_input.cpp
   gl_api.cpp
   gl_program.cpp
+  gl_version.cpp
   camera.cpp
   frame.cpp
   variant_manifest.cpp
@@ -23,7 +24,7 @@ target_link_libraries(shaderbake_runtime PUBLIC glm::glm nlohmann_json::nlohmann
 # libOSMesa and libEGL are opened at run time, not linked (hosts/host_library.h says why): only
 # their headers are used here.
 add_library(shaderbake_hosts STATIC hosts/osmesa_host.cpp hosts/egl_host.cpp
-  hosts/render_target.cpp hosts/host_library.cpp)
+  hosts/render_target.cpp hosts/host_library.cpp hosts/host_factory.cpp)
 target_compile_options(shaderbake_hosts PRIVATE ${SB_WARNINGS})
 target_include_directories(shaderbake_hosts PRIVATE
   $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>

@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <string_view>
 
-#include "runtime/gl_program.h"
+#include "runtime/gl_version.h"
+#include "runtime/limits.h"
 
 namespace sbrt {
 
 bool check_surface_size(int width, int height, std::string* error) {
-  constexpr int kMaxSide = 16384;
+  constexpr int kMaxSide = kMaxImageSide;
   if (width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide) return true;
   *error = "surface size " + std::to_string(width) + "x" + std::to_string(height) +
            " is outside 1.." + std::to_string(kMaxSide);
@@ -126,10 +127,6 @@ void load_framebuffers(Loader& l, GlApi* gl) {
   l.required(&gl->FramebufferRenderbuffer, "glFramebufferRenderbuffer",
              "glFramebufferRenderbufferEXT");
   l.required(&gl->DeleteRenderbuffers, "glDeleteRenderbuffers", "glDeleteRenderbuffersEXT");
-}
-
-bool at_least(const ContextInfo& info, int major, int minor) {
-  return info.major > major || (info.major == major && info.minor >= minor);
 }
 
 // Desktop contexts below 3.0 may still offer VAOs and precision queries by extension. The

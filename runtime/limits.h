@@ -22,5 +22,18 @@ inline constexpr std::size_t kMaxJsonPointerBytes = 256;
 inline constexpr std::size_t kMaxVariants = 1024;
 // Errors reported for one input; the rest are counted in one line.
 inline constexpr std::size_t kMaxErrorsReported = 100;
+// The largest side of an image read or written, a surface or a manifest texture: stb would
+// otherwise trust a header's 2^31 x 2^31.
+inline constexpr int kMaxImageSide = 16384;
+// The largest side of a frame the tool's and the viewers' --size asks for.
+inline constexpr int kMaxRenderSide = 8192;
+
+// The ray depths a variant can trace: a scene's max_depth and cfg_depth lie in this range,
+// and a variant whose depth is live sizes its trace stack for kMaxDepth.
+inline constexpr int kMinDepth = 1;
+inline constexpr int kMaxDepth = 8;
+constexpr bool depth_in_range(double depth) {
+  return depth >= kMinDepth && depth <= kMaxDepth;
+}
 
 }  // namespace sbrt

@@ -8,19 +8,13 @@
 #include <optional>
 #include <string>
 
+#include "runtime/limits.h"
 #include "runtime/variant_manifest.h"
 
 namespace sbrt {
 
 enum class Setting { kDepth, kShadows, kGlow, kNormalMaps, kColorMode };
 
-// The ray depths a variant can trace: a scene's max_depth and cfg_depth lie in this range,
-// and a variant whose depth is live sizes its trace stack for kMaxDepth.
-constexpr int kMinDepth = 1;
-constexpr int kMaxDepth = 8;
-constexpr bool depth_in_range(double depth) {
-  return depth >= kMinDepth && depth <= kMaxDepth;
-}
 std::string depth_range();  // "1..8", as messages print it
 
 // "depth" (or "max_depth"), "shadows", "glow", "normal_maps", "color_mode" -> Setting.

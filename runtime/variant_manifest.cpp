@@ -17,7 +17,6 @@
 #include "runtime/file_input.h"
 #include "runtime/json_text.h"
 #include "runtime/limits.h"
-#include "runtime/live_settings.h"
 
 namespace sbrt {
 namespace fs = std::filesystem;
@@ -596,8 +595,8 @@ void read_manifest(Reader& r, const json& root, VariantManifest* m) {
         if (t.contains("generator")) {
           r.string(t, p, "generator", &item->name);
         }
-        r.int32(t, p, "width", 1, 16384, &item->width);
-        r.int32(t, p, "height", 1, 16384, &item->height);
+        r.int32(t, p, "width", 1, kMaxImageSide, &item->width);
+        r.int32(t, p, "height", 1, kMaxImageSide, &item->height);
         if (t.contains("format")) {
           r.string(t, p, "format", &item->format);
           if (item->format != "png" && !item->is_data()) {

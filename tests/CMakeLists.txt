@@ -18,6 +18,16 @@ target_link_libraries(shaderbake_tests PRIVATE shaderbake_devtools GTest::gtest 
 add_dependencies(shaderbake_tests shaderbake shaderbake-viewer)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The floors (tests/layout): no include in tool/ or runtime/ runs back up or forms a loop, by the
+# "may use" rules of docs/architecture.md; the self-test shows that the check catches both.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layout.includes
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py --self-test)
+set_tests_properties(layout.includes layout.self_test PROPERTIES LABELS layout TIMEOUT 60)
+
 # The stability suite (tests/stability/): the shader's own intersection code run under OSMesa
 # and judged against the float64 reference, thesis formulas and robust ones side by side.
 file(GLOB SB_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)

@@ -4,7 +4,8 @@ configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/core/version.h @ONL
 # the developer tools and the tests link it; an application shipping variants links only
 # shaderbake_runtime. Headers are included by folder ("pipeline/bake.h").
 add_library(shaderbake_core STATIC
-  # core/: what every stage uses (diagnostics, files, the located JSON reader).
+  # core/: what every stage uses (diagnostics, files, the located JSON reader, images, the
+  # source text and its map).
   core/diagnostics.cpp
   core/fsutil.cpp
   core/json_source.cpp

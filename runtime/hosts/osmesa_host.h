@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/gl_api.h"
+#include "runtime/hosts/offscreen_host.h"
 #include "runtime/hosts/render_target.h"
 
 // Declared rather than including <GL/osmesa.h>, which drags <GL/gl.h> into every includer.
@@ -22,30 +23,30 @@ struct OsmesaOptions {
   int major = 0, minor = 0;
 };
 
-class OsmesaHost {
+class OsmesaHost final : public OffscreenHost {
  public:
   // Creates the context, makes it current and binds an FBO with a width x height RGBA8 colour
   // texture.
   static std::unique_ptr<OsmesaHost> create(const OsmesaOptions& options, std::string* error);
-  ~OsmesaHost();
+  ~OsmesaHost() override;
   OsmesaHost(const OsmesaHost&) = delete;
   OsmesaHost& operator=(const OsmesaHost&) = delete;
 
-  const GlApi& gl() const { return gl_; }
-  int width() const { return target_.width(); }
-  int height() const { return target_.height(); }
+  const GlApi& gl() const override { return gl_; }
+  int width() const override { return target_.width(); }
+  int height() const override { return target_.height(); }
   // The FBO to bind again after rendering elsewhere; read_rgba() reads whatever is bound.
-  unsigned framebuffer() const { return target_.framebuffer(); }
+  unsigned framebuffer() const override { return target_.framebuffer(); }
 
   // Only needed when several hosts share a thread: each create() makes its own context current
   // (and binds its FBO).
-  bool make_current();
+  bool make_current() override;
   // Reallocates the colour texture (contents are lost), rebinds the FBO and sets the viewport;
   // on failure the old size is restored.
-  bool resize(int width, int height);
+  bool resize(int width, int height) override;
   // Reads the current framebuffer (the host's FBO unless the caller bound another), top row
   // first. Empty on a GL error.
-  std::vector<uint8_t> read_rgba() const;
+  std::vector<uint8_t> read_rgba() const override;
 
  private:
   explicit OsmesaHost(osmesa_context* context) : context_(context) {}

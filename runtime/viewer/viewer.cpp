@@ -30,6 +30,7 @@
 
 #include "runtime/file_output.h"
 #include "runtime/gl_program.h"
+#include "runtime/limits.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_manifest.h"
 
@@ -50,7 +51,7 @@ struct ScriptStep {
 bool parse_size(const std::string& s, int* w, int* h) {
   char x = 0, extra = 0;
   return std::sscanf(s.c_str(), "%d%c%d%c", w, &x, h, &extra) == 3 && x == 'x' && *w > 0 &&
-         *h > 0 && *w <= 8192 && *h <= 8192;
+         *h > 0 && *w <= sbrt::kMaxRenderSide && *h <= sbrt::kMaxRenderSide;
 }
 
 bool parse_script(const std::string& text, std::deque<ScriptStep>* steps, std::string* error) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <tuple>
 
+#include "build/variant.h"
 #include "core/fsutil.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
@@ -30,7 +31,7 @@ const fs::path kGoldenDir = kSourceDir / "tests" / "golden" / "variants";
 using Param = std::tuple<const char*, Target>;
 
 std::string variant_name(const Param& p) {
-  return std::string(std::get<0>(p)) + "-" + target_info(std::get<1>(p)).name;
+  return variant_name(std::get<0>(p), std::get<1>(p));
 }
 
 class GoldenVariantsTest : public ::testing::TestWithParam<Param> {};

@@ -35,10 +35,6 @@ struct Job {
   ManifestFile data_file;
 };
 
-std::string variant_name(const Scene& scene, Target target) {
-  return scene.name + "-" + target_info(target).name;
-}
-
 std::string texture_file(const TextureDef& def) {
   return "textures/" + def.generator + "-" + std::to_string(def.width) + "x" +
          std::to_string(def.height) + ".png";
@@ -213,7 +209,7 @@ bool check_locations(const BuildOptions& options, const fs::path& manifest, Diag
 }
 
 std::string output_name(const Job& job) {
-  std::string name = variant_name(*job.scene, job.request->target);
+  std::string name = variant_name(job.scene->name, job.request->target);
   return job.request->force_mediump ? name + "-mediump" : name;
 }
 

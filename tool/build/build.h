@@ -8,19 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "build/variant.h"
 #include "core/diagnostics.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
 
 namespace sb {
-
-struct VariantRequest {
-  std::string scene_file;
-  Target target = Target::Glsl330;
-  OptLevel opt = kDefaultOptLevel;
-  bool force_mediump = false;  // ES targets: mediump fragment precision even where highp exists
-  bool minify = false;         // the minified form (pipeline/minify.h)
-};
 
 struct BuildOptions {
   std::filesystem::path output_dir;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "build/build.h"
+#include "build/variant.h"
 #include "core/diagnostics.h"
 #include "pipeline/pipeline.h"
 #include "scene/scene.h"

@@ -30,7 +30,7 @@ int run_build(const BuildArgs& a) {
   std::vector<VariantRequest> selected;
   for (const auto& r : *matrix) {
     std::string stem = std::filesystem::path(r.scene_file).stem().string();
-    std::string name = stem + "-" + target_info(r.target).name;
+    std::string name = variant_name(stem, r.target);
     bool wanted = a.variants.empty();
     for (const auto& v : a.variants) wanted = wanted || v == name || v == stem;
     if (wanted) selected.push_back(r);

@@ -7,6 +7,7 @@
 
 #include "core/fsutil.h"
 #include "render/render.h"
+#include "runtime/limits.h"
 
 namespace sb {
 
@@ -50,7 +51,7 @@ bool parse_size(const std::string& text, int* width, int* height) {
   char x = 0;
   std::istringstream in(text);
   return (in >> *width >> x >> *height) && x == 'x' && in.eof() && *width > 0 && *height > 0 &&
-         *width <= 8192 && *height <= 8192;
+         *width <= sbrt::kMaxRenderSide && *height <= sbrt::kMaxRenderSide;
 }
 
 bool parse_camera(std::string text, CameraView* view) {
@@ -82,7 +83,8 @@ void add_frame_options(CLI::App* cmd, FrameArgs* args) {
 
 bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error) {
   if (parse_size(args.size, width, height)) return true;
-  *error = kSizeError;
+  *error = "--size must be WxH with both sides in 1.." + std::to_string(sbrt::kMaxRenderSide) +
+           ", e.g. 800x600";
   return false;
 }
 

@@ -23,8 +23,6 @@ CLI::Validator output_dir();
 // A number option that must be finite (--time): "nan" and "inf" parse as doubles.
 CLI::Validator finite_number();
 
-inline constexpr const char* kSizeError =
-    "--size must be WxH with both sides in 1..8192, e.g. 800x600";
 inline constexpr const char* kCameraError =
     "--camera must be PX,PY,PZ:TX,TY,TZ: six finite numbers, the position apart from the target";
 
@@ -44,7 +42,7 @@ struct FrameArgs {
 // Registers --size, --view, --camera, --time and --set, in that order.
 void add_frame_options(CLI::App* cmd, FrameArgs* args);
 
-// --size: "800x600", both sides 1..8192.
+// --size: "800x600", both sides 1..kMaxRenderSide (runtime/limits.h).
 bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error);
 // --camera, "PX,PY,PZ:TX,TY,TZ" (':' or ',' between the two points), in world coordinates as
 // the scene file writes them. Leaves *camera alone when --camera is not given.

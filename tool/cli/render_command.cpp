@@ -14,8 +14,7 @@
 #include "pipeline/bake.h"
 #include "render/render.h"
 #include "runtime/clock.h"
-#include "runtime/hosts/egl_host.h"
-#include "runtime/hosts/osmesa_host.h"
+#include "runtime/hosts/host_factory.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_select.h"
 
@@ -85,14 +84,6 @@ int run_render(const RenderArgs& a) {
   return 0;
 }
 
-// A desktop (OSMesa) or ES (surfaceless EGL) context behind one interface.
-struct OffscreenContext {
-  std::unique_ptr<sbrt::OsmesaHost> osmesa;
-  std::unique_ptr<sbrt::EglHost> egl;
-  const sbrt::GlApi& gl() const { return osmesa ? osmesa->gl() : egl->gl(); }
-  std::vector<uint8_t> read_rgba() const { return osmesa ? osmesa->read_rgba() : egl->read_rgba(); }
-};
-
 // The ES version to ask EGL for: Mesa refuses a context above MESA_GLES_VERSION_OVERRIDE, and
 // gives ES 3.2 for a plain request.
 int egl_es_major() {
@@ -122,25 +113,13 @@ std::string pick_host(const RenderArgs& a, const sbrt::VariantManifest& m, std::
   return forced != nullptr && forced->host.es ? "egl" : "osmesa";
 }
 
-bool create_host(const std::string& kind, int width, int height, OffscreenContext* host,
-                 std::string* error) {
-  if (kind == "egl") {
-    sbrt::EglOptions o;
-    o.width = width;
-    o.height = height;
-    o.es_major = egl_es_major();
-    host->egl = sbrt::EglHost::create(o, error);
-    if (!host->egl) *error = "EGL: " + *error;
-    return host->egl != nullptr;
-  }
-  // No version or profile request: Mesa then gives its highest compatibility context, or the
-  // one MESA_GL_VERSION_OVERRIDE names (an explicit request above the override fails).
-  sbrt::OsmesaOptions o;
-  o.width = width;
-  o.height = height;
-  host->osmesa = sbrt::OsmesaHost::create(o, error);
-  if (!host->osmesa) *error = "OSMesa: " + *error;
-  return host->osmesa != nullptr;
+// "egl" or "osmesa" at width x height; null with *error when the context cannot be made.
+std::unique_ptr<sbrt::OffscreenHost> open_host(const std::string& kind, int width, int height,
+                                               std::string* error) {
+  const sbrt::HostKind k = kind != "egl"         ? sbrt::HostKind::Osmesa
+                           : egl_es_major() == 2 ? sbrt::HostKind::EglGles2
+                                                 : sbrt::HostKind::EglGles3;
+  return sbrt::create_host({k, width, height}, error);
 }
 
 // --scene for a directory: a scene file (its "name") or a scene name.
@@ -210,9 +189,9 @@ int run_render_dir(const RenderArgs& a) {
   if (!scene_ok) return ctx.fail("");
   const std::string kind = pick_host(a, *manifest, &error);
   if (kind.empty()) return ctx.fail(error);
-  OffscreenContext host;
-  if (!create_host(kind, width, height, &host, &error)) return ctx.fail(error);
-  const sbrt::GlApi& gl = host.gl();
+  auto host = open_host(kind, width, height, &error);
+  if (!host) return ctx.fail(error);
+  const sbrt::GlApi& gl = host->gl();
   const sbrt::ContextInfo info = sbrt::query_context(gl);
   std::vector<std::string> log;
   const auto start = sbrt::Clock::now();
@@ -233,7 +212,7 @@ int run_render_dir(const RenderArgs& a) {
   Image image;
   image.width = width;
   image.height = height;
-  image.rgba = host.read_rgba();
+  image.rgba = host->read_rgba();
   if (image.rgba.empty()) return ctx.fail("reading the frame back raised a GL error");
   if (!write_png_atomic(a.output, image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << width << "x" << height << ", " << info.version

@@ -104,9 +104,10 @@ std::optional<Image> decode_png(const std::string& bytes, std::string* error) {
   // Refuse before decoding what would not fit in memory: stb trusts the header's size.
   if (stbi_info_from_memory(data, static_cast<int>(bytes.size()), &width, &height,
                             &channels_in_file) &&
-      (width > kMaxImageSide || height > kMaxImageSide)) {
+      (width > sbrt::kMaxImageSide || height > sbrt::kMaxImageSide)) {
     set_error(error, "image is " + std::to_string(width) + "x" + std::to_string(height) +
-                         ", over the limit of " + std::to_string(kMaxImageSide) + " per side");
+                         ", over the limit of " + std::to_string(sbrt::kMaxImageSide) +
+                         " per side");
     return std::nullopt;
   }
   std::unique_ptr<stbi_uc, StbiFree> pixels(stbi_load_from_memory(

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/limits.h"
+
 namespace sb {
 
 // 8-bit RGBA, tightly packed, row 0 is the TOP row (the order PNG files and stb use).
@@ -36,9 +38,6 @@ bool data_texture_floats(const std::string& bytes, std::vector<float>* rgba);
 // std::filesystem::rename, so readers never see a half-written file. On failure returns false,
 // sets *error (when error is not null), and leaves no file behind.
 bool write_png_atomic(const std::filesystem::path& path, const Image& image, std::string* error);
-
-// The largest image side read or written; stb would otherwise trust a header's 2^31 x 2^31.
-inline constexpr int kMaxImageSide = 16384;
 
 // Reads a PNG (or any format stb_image understands). Always returns 4 channels; images with
 // fewer channels are expanded (grey to RGB, alpha 255). On failure returns std::nullopt and sets

@@ -31,6 +31,8 @@ inline constexpr std::size_t kMaxLights = 16;
 inline constexpr std::size_t kMaxMaterials = 256;
 inline constexpr std::size_t kMaxViews = 64;
 inline constexpr std::size_t kMaxTextures = 16;
+// The largest side of a generated texture, in pixels.
+inline constexpr int kMaxTextureSide = 8192;
 // RGBA bytes of all a scene's textures together (eight 2048x2048 textures).
 inline constexpr std::uint64_t kMaxTextureBytes = 128ull << 20;
 // Bytes of a scene's name.

@@ -6,6 +6,22 @@
 
 namespace sb {
 
+std::string SourceText::str() const {
+  std::string out;
+  for (const auto& l : lines) {
+    out += l.text;
+    out += '\n';
+  }
+  return out;
+}
+
+SourceLoc SourceText::origin(int line, int column) const {
+  if (line < 1 || line > static_cast<int>(lines.size())) return SourceLoc{};
+  SourceLoc loc = lines[line - 1].origin;
+  if (column > 0) loc.column = column;
+  return loc;
+}
+
 std::string source_map_json(const SourceText& text) {
   nlohmann::json files = nlohmann::json::array();
   nlohmann::json lines = nlohmann::json::array();

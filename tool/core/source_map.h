@@ -1,14 +1,29 @@
-// The source map of a baked shader: for every line, the file and line it came from, so that
+// Shader text that keeps every line's origin (SourceText) and its source map as a file, so that
 // a compiler error in baked code is reported where the user wrote it.
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "core/diagnostics.h"
-#include "pipeline/preprocess.h"
 
 namespace sb {
+
+struct SourceLine {
+  std::string text;
+  SourceLoc origin;
+};
+
+struct SourceText {
+  std::vector<SourceLine> lines;
+  std::set<std::string> dependencies;  // every file read, for depfiles
+
+  std::string str() const;
+  // The origin of 1-based output line `line` (column kept), for mapping compiler errors.
+  SourceLoc origin(int line, int column = 0) const;
+};
 
 std::string source_map_json(const SourceText& text);
 // Rebuilds SourceText from a shader and its map; lines without a map keep their own file.

@@ -12,22 +12,9 @@
 
 #include "core/diagnostics.h"
 #include "devtools/report_measure.h"
+#include "devtools/report_plan.h"
 
 namespace sb {
-
-enum class SweepSize { Quick, Full };
-
-struct ReportOptions {
-  std::filesystem::path output_dir;
-  std::vector<std::string> variants;  // "lite", "pro-glsl330", ...; empty: all
-  std::filesystem::path matrix_file;  // variants/variants.json (the scenes)
-  std::filesystem::path shader_dir;   // empty: the default
-  SweepSize sweep = SweepSize::Quick;
-  int width = 0, height = 0;  // 0: the sweep's default
-  int frames = 10;
-  int first_frame_reps = 5;
-  bool progress = true;  // config n of N, elapsed and estimate on stderr
-};
 
 struct ReportSummary {
   int programs = 0, configurations = 0, failed = 0;

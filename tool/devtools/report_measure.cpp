@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "runtime/clock.h"
-#include "runtime/hosts/osmesa_host.h"
+#include "runtime/hosts/host_factory.h"
 
 namespace sb {
 namespace {
@@ -48,7 +48,7 @@ bool measure_first_frames(const MeasureRequest& r, SceneProgram& program, Measur
 
 // Frame times after warm-up, and the image, at one point.
 PointMeasurement measure_point(const MeasureRequest& r, const FramePoint& p,
-                               const SceneProgram& program, const sbrt::OsmesaHost& host) {
+                               const SceneProgram& program, const sbrt::OffscreenHost& host) {
   program.apply(frame_state(r, p));
   for (int i = 0; i < r.warmup_frames; ++i) program.draw();
   std::vector<double> times;
@@ -112,12 +112,9 @@ std::optional<MeasureResult> measure_program(const MeasureRequest& r, Diagnostic
     return std::nullopt;
   }
   std::string error;
-  sbrt::OsmesaOptions options;
-  options.width = r.width;
-  options.height = r.height;
-  auto host = sbrt::OsmesaHost::create(options, &error);
+  auto host = sbrt::create_host({sbrt::HostKind::Osmesa, r.width, r.height}, &error);
   if (!host) {
-    diags.error({}, "OSMesa: " + error);
+    diags.error({}, error);
     return std::nullopt;
   }
   const sbrt::GlApi& gl = host->gl();
@@ -137,8 +134,7 @@ MachineInfo describe_machine() {
   m.cpu = cpu_model();
   m.cores = static_cast<int>(std::thread::hardware_concurrency());
   std::string error;
-  sbrt::OsmesaOptions options;
-  if (auto host = sbrt::OsmesaHost::create(options, &error)) {
+  if (auto host = sbrt::create_host({}, &error)) {
     const sbrt::GlApi& gl = host->gl();
     m.gl_vendor = gl_string(gl, GL_VENDOR);
     m.gl_renderer = gl_string(gl, GL_RENDERER);

@@ -45,7 +45,7 @@ ScenePoints scene_points(const Scene& scene, SweepSize sweep) {
 bool wanted(const ReportOptions& o, const std::string& scene, Target t) {
   if (o.variants.empty()) return true;
   for (const auto& v : o.variants) {
-    if (v == scene || v == scene + "-" + target_info(t).name) return true;
+    if (v == scene || v == variant_name(scene, t)) return true;
   }
   return false;
 }

@@ -3,6 +3,7 @@
 // frame points. Nothing here compiles or draws.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -11,11 +12,25 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-#include "devtools/report.h"
+#include "devtools/report_measure.h"
 #include "pipeline/target.h"
 #include "scene/scene.h"
 
 namespace sb {
+
+enum class SweepSize { Quick, Full };
+
+struct ReportOptions {
+  std::filesystem::path output_dir;
+  std::vector<std::string> variants;  // "lite", "pro-glsl330", ...; empty: all
+  std::filesystem::path matrix_file;  // variants/variants.json (the scenes)
+  std::filesystem::path shader_dir;   // empty: the default
+  SweepSize sweep = SweepSize::Quick;
+  int width = 0, height = 0;  // 0: the sweep's default
+  int frames = 10;
+  int first_frame_reps = 5;
+  bool progress = true;  // config n of N, elapsed and estimate on stderr
+};
 
 enum class ProgramKind { Raw, Shaderbake, Cli };
 

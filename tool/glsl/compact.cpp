@@ -315,6 +315,44 @@ std::string evaluated_before(const std::string& stmt, std::size_t begin, std::si
   return out + ' ' + stmt.substr(0, begin) + ' ' + stmt.substr(end);
 }
 
+// A copy moved into its call, with the index of the argument it becomes.
+struct CopyArg {
+  Copy copy;
+  std::size_t pos;
+};
+
+// Whether moving the copies of `group` into `call` keeps every value computed in the same order
+// (inline_copies_into says why).
+bool keeps_order(const std::string& stmt, const Call& call, const std::vector<CopyArg>& group,
+                 const std::set<std::string>& names) {
+  const std::size_t first = group.back().pos, last = group.front().pos;
+  std::vector<bool> in_group(call.args.size(), false);
+  for (const CopyArg& a : group) in_group[a.pos] = true;
+  bool calls_in_copies = false;
+  for (const CopyArg& a : group) calls_in_copies = calls_in_copies || !is_pure(a.copy.value, names);
+  if (calls_in_copies) {
+    // A copy that calls a shader function ran before the whole statement: it still must, so
+    // the call is the statement's first evaluation and the copies its first arguments.
+    static const std::regex kPlain(R"(^ *(?:return |if \(|\w[\w ]* \w+ = |\w+ = )?$)");
+    const std::string rest = stmt.substr(call.close);
+    if (!std::regex_match(stmt.substr(0, call.begin), kPlain) || (rest != ";" && rest != ")") ||
+        first != 0) {
+      return false;
+    }
+    for (std::size_t q = 0; q < last; ++q) {
+      if (!in_group[q]) return false;
+    }
+  } else {
+    // Nothing evaluated before a rewritten argument calls a shader function.
+    std::string before = evaluated_before(stmt, call.begin, call.close);
+    for (std::size_t q = 0; q < last; ++q) {
+      if (!in_group[q]) before += ' ' + call.args[q];
+    }
+    if (!user_calls(before, names).empty()) return false;
+  }
+  return true;
+}
+
 // glslang passes every argument through a temporary (SPIR-V passes pointers), which SPIRV-Cross
 // writes back as copies before the call: `T param = e;` for an `in` argument, and for an
 // `inout` one the same copy with `x = param;` after the call. The copies just before a
@@ -339,11 +377,7 @@ std::size_t inline_copies_into(std::vector<std::string>& lines, std::size_t s,
     return 0;
   }
   // The copies just before it, nearest first, while they fit one call.
-  struct Arg {
-    Copy copy;
-    std::size_t pos;  // its argument's index
-  };
-  std::vector<Arg> group;
+  std::vector<CopyArg> group;
   std::optional<Call> call;
   bool has_inout = false;
   for (std::size_t d = s; d-- > 0;) {
@@ -377,7 +411,7 @@ std::size_t inline_copies_into(std::vector<std::string>& lines, std::size_t s,
     if (reads != (inout ? 2u : 1u)) break;
     // Declarations between it and the statement may not shadow what it reads.
     bool shadowed = false;
-    for (const Arg& a : group) {
+    for (const CopyArg& a : group) {
       shadowed = shadowed || find_word(copy->value, a.copy.name) != std::string::npos;
     }
     if (shadowed) break;
@@ -385,34 +419,9 @@ std::size_t inline_copies_into(std::vector<std::string>& lines, std::size_t s,
     call = c;
     group.push_back({*copy, pos});
   }
-  if (group.empty()) return 0;
-  const std::size_t first = group.back().pos, last = group.front().pos;
-  std::vector<bool> in_group(call->args.size(), false);
-  for (const Arg& a : group) in_group[a.pos] = true;
-  bool calls_in_copies = false;
-  for (const Arg& a : group) calls_in_copies = calls_in_copies || !is_pure(a.copy.value, names);
-  if (calls_in_copies) {
-    // A copy that calls a shader function ran before the whole statement: it still must, so
-    // the call is the statement's first evaluation and the copies its first arguments.
-    static const std::regex kPlain(R"(^ *(?:return |if \(|\w[\w ]* \w+ = |\w+ = )?$)");
-    const std::string rest = stmt.substr(call->close);
-    if (!std::regex_match(stmt.substr(0, call->begin), kPlain) || (rest != ";" && rest != ")") ||
-        first != 0) {
-      return 0;
-    }
-    for (std::size_t q = 0; q < last; ++q) {
-      if (!in_group[q]) return 0;
-    }
-  } else {
-    // Nothing evaluated before a rewritten argument calls a shader function.
-    std::string before = evaluated_before(stmt, call->begin, call->close);
-    for (std::size_t q = 0; q < last; ++q) {
-      if (!in_group[q]) before += ' ' + call->args[q];
-    }
-    if (!user_calls(before, names).empty()) return 0;
-  }
+  if (group.empty() || !keeps_order(stmt, *call, group, names)) return 0;
   std::vector<std::string> args = call->args;
-  for (const Arg& a : group) args[a.pos] = a.copy.value;
+  for (const CopyArg& a : group) args[a.pos] = a.copy.value;
   std::string joined;
   for (std::size_t k = 0; k < args.size(); ++k) joined += (k ? ", " : "") + args[k];
   lines[s] = stmt.substr(0, call->open + 1) + joined + stmt.substr(call->close - 1);

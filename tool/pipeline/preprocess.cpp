@@ -283,22 +283,6 @@ bool Preprocessor::include(const std::string& rest, const SourceLoc& loc,
 
 }  // namespace
 
-std::string SourceText::str() const {
-  std::string out;
-  for (const auto& l : lines) {
-    out += l.text;
-    out += '\n';
-  }
-  return out;
-}
-
-SourceLoc SourceText::origin(int line, int column) const {
-  if (line < 1 || line > static_cast<int>(lines.size())) return SourceLoc{};
-  SourceLoc loc = lines[line - 1].origin;
-  if (column > 0) loc.column = column;
-  return loc;
-}
-
 std::optional<SourceText> preprocess(const std::filesystem::path& file, const FeatureFlags& flags,
                                      const VirtualInclude& virtual_include, Diagnostics& diags,
                                      const std::vector<std::filesystem::path>& include_dirs) {

@@ -6,27 +6,13 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/source_map.h"
 
 namespace sb {
-
-struct SourceLine {
-  std::string text;
-  SourceLoc origin;
-};
-
-struct SourceText {
-  std::vector<SourceLine> lines;
-  std::set<std::string> dependencies;  // every file read, for depfiles
-
-  std::string str() const;
-  // The origin of 1-based output line `line` (column kept), for mapping compiler errors.
-  SourceLoc origin(int line, int column = 0) const;
-};
 
 // Feature flags decide `#if` blocks. Every identifier in an #if must be a known flag, so a
 // typo is an error rather than a silently dropped block.

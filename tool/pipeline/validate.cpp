@@ -9,8 +9,7 @@
 #include "pipeline/spirv_compile.h"
 #include "runtime/clock.h"
 #include "runtime/gl_program.h"
-#include "runtime/hosts/egl_host.h"
-#include "runtime/hosts/osmesa_host.h"
+#include "runtime/hosts/host_factory.h"
 
 namespace sb {
 namespace {
@@ -76,22 +75,16 @@ bool validate_with_driver(const std::string& vertex, const std::string& fragment
                           ValidationReport* report, Diagnostics& diags) {
   std::string error;
   const TargetInfo& info = target_info(target);
-  if (!info.es) {
-    auto osmesa = sbrt::OsmesaHost::create({}, &error);
-    if (!osmesa) {
-      diags.error({}, "OSMesa: " + error);
-      return false;
-    }
-    return compile_on(osmesa->gl(), vertex, fragment, "Mesa (OSMesa)", report, diags);
-  }
-  sbrt::EglOptions options;
-  options.es_major = info.api_major;
-  auto egl = sbrt::EglHost::create(options, &error);
-  if (!egl) {
-    diags.error({}, "EGL: " + error);
+  const sbrt::HostKind kind = !info.es              ? sbrt::HostKind::Osmesa
+                              : info.api_major == 2 ? sbrt::HostKind::EglGles2
+                                                    : sbrt::HostKind::EglGles3;
+  auto host = sbrt::create_host({.kind = kind}, &error);
+  if (!host) {
+    diags.error({}, error);
     return false;
   }
-  return compile_on(egl->gl(), vertex, fragment, "Mesa (EGL GLES)", report, diags);
+  return compile_on(host->gl(), vertex, fragment, info.es ? "Mesa (EGL GLES)" : "Mesa (OSMesa)",
+                    report, diags);
 }
 
 }  // namespace

@@ -30,8 +30,8 @@
 #include <tuple>
 
 #include "core/fsutil.h"
-#include "render/render.h"
 #include "runtime/camera.h"
+#include "runtime/limits.h"
 #include "runtime/live_settings.h"
 #include "scene/scene_layout.h"
 #include "scene/textures.h"
@@ -784,9 +784,10 @@ std::optional<ReferenceResult> render_reference(const ReferenceRequest& request,
     diags.error({}, "reference: no scene");
     return std::nullopt;
   }
-  if (request.width <= 0 || request.height <= 0 || request.width > 16384 ||
-      request.height > 16384) {
-    diags.error({}, "reference: image size must be 1..16384 in each direction");
+  if (request.width <= 0 || request.height <= 0 || request.width > sbrt::kMaxImageSide ||
+      request.height > sbrt::kMaxImageSide) {
+    diags.error({}, "reference: image size must be 1.." + std::to_string(sbrt::kMaxImageSide) +
+                        " in each direction");
     return std::nullopt;
   }
   for (const auto& [name, value] : request.settings) {

@@ -9,9 +9,8 @@
 #include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
-#include "runtime/hosts/egl_host.h"
-#include "runtime/hosts/osmesa_host.h"
 #include "runtime/live_settings.h"
+#include "scene/scene_layout.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -24,21 +23,6 @@ sbrt::FrameState frame_state(const RenderRequest& r) {
 }
 
 }  // namespace
-
-std::map<std::string, int> scene_setting_values(const Scene& scene) {
-  using sbrt::Setting;
-  const Settings& s = scene.settings;
-  std::map<std::string, int> out;
-  auto add = [&](const auto& setting, Setting which, int value) {
-    if (setting.live) out[sbrt::setting_uniform(which)] = value;
-  };
-  add(s.max_depth, Setting::kDepth, s.max_depth.value);
-  add(s.shadows, Setting::kShadows, s.shadows.value ? 1 : 0);
-  add(s.glow, Setting::kGlow, s.glow.value ? 1 : 0);
-  add(s.normal_maps, Setting::kNormalMaps, s.normal_maps.value ? 1 : 0);
-  add(s.color_mode, Setting::kColorMode, static_cast<int>(s.color_mode.value));
-  return out;
-}
 
 bool parse_setting_override(const std::string& text, std::string* name, int* value,
                             std::string* error) {
@@ -174,24 +158,9 @@ template <typename Fn>
 auto on_host(ContextKind host, const RenderRequest& request, Diagnostics& diags, Fn fn)
     -> std::invoke_result_t<Fn, const sbrt::GlApi&, const ReadFn&> {
   std::string error;
-  if (host == ContextKind::Osmesa) {
-    sbrt::OsmesaOptions options;
-    options.width = request.width;
-    options.height = request.height;
-    auto h = sbrt::OsmesaHost::create(options, &error);
-    if (!h) {
-      diags.error({}, "OSMesa: " + error);
-      return std::nullopt;
-    }
-    return fn(h->gl(), ReadFn([&] { return h->read_rgba(); }));
-  }
-  sbrt::EglOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  options.es_major = host == ContextKind::EglGles2 ? 2 : 3;
-  auto h = sbrt::EglHost::create(options, &error);
+  auto h = sbrt::create_host({host, request.width, request.height}, &error);
   if (!h) {
-    diags.error({}, "EGL: " + error);
+    diags.error({}, error);
     return std::nullopt;
   }
   return fn(h->gl(), ReadFn([&] { return h->read_rgba(); }));

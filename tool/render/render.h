@@ -9,9 +9,10 @@
 
 #include "core/diagnostics.h"
 #include "core/image.h"
-#include "pipeline/preprocess.h"
+#include "core/source_map.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
+#include "runtime/hosts/host_factory.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -41,8 +42,6 @@ struct RenderResult {
   double frame_ms = 0;  // median of the frames after the first
 };
 
-// The live settings' values from the scene, by uniform name.
-std::map<std::string, int> scene_setting_values(const Scene& scene);
 // Parses "shadows=0", "depth=3", "color_mode=BRB" into uniform name and value.
 bool parse_setting_override(const std::string& text, std::string* name, int* value,
                             std::string* error);
@@ -62,7 +61,7 @@ struct FrameSpec {
 };
 
 // Which offscreen context a sweep renders in.
-enum class ContextKind { Osmesa, EglGles2, EglGles3 };
+using ContextKind = sbrt::HostKind;
 
 // Compiles request's shaders once in one context and renders every frame from them (the
 // request's view, time and settings are ignored): for sweeps over views and settings, where

@@ -425,8 +425,9 @@ void SceneParser::parse_textures(const Node& n) {
     double w = def.width, h = def.height;
     r_.read_positive(t, "width", &w, false);
     r_.read_positive(t, "height", &h, false);
-    if (w > 8192 || h > 8192 || w != std::floor(w) || h != std::floor(h)) {
-      r_.fail(t.pointer, "texture size must be whole pixels up to 8192");
+    if (w > kMaxTextureSide || h > kMaxTextureSide || w != std::floor(w) || h != std::floor(h)) {
+      r_.fail(t.pointer,
+              "texture size must be whole pixels up to " + std::to_string(kMaxTextureSide));
     }
     auto power_of_two = [](double v) {
       return v >= 1 && (static_cast<long>(v) & (static_cast<long>(v) - 1)) == 0;

@@ -131,4 +131,19 @@ SceneLayout layout_scene(const Scene& scene) {
   return out;
 }
 
+std::map<std::string, int> scene_setting_values(const Scene& scene) {
+  using sbrt::Setting;
+  const Settings& s = scene.settings;
+  std::map<std::string, int> out;
+  auto add = [&](const auto& setting, Setting which, int value) {
+    if (setting.live) out[sbrt::setting_uniform(which)] = value;
+  };
+  add(s.max_depth, Setting::kDepth, s.max_depth.value);
+  add(s.shadows, Setting::kShadows, s.shadows.value ? 1 : 0);
+  add(s.glow, Setting::kGlow, s.glow.value ? 1 : 0);
+  add(s.normal_maps, Setting::kNormalMaps, s.normal_maps.value ? 1 : 0);
+  add(s.color_mode, Setting::kColorMode, static_cast<int>(s.color_mode.value));
+  return out;
+}
+
 }  // namespace sb

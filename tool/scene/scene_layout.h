@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <glm/glm.hpp>
+#include <map>
 #include <vector>
 
 #include "core/diagnostics.h"
@@ -95,6 +96,9 @@ struct SceneLayout {
 };
 
 SceneLayout layout_scene(const Scene& scene);
+
+// The live settings' values from the scene, by uniform name.
+std::map<std::string, int> scene_setting_values(const Scene& scene);
 
 // Whether any material of the scene is of this kind.
 bool uses_material(const Scene& scene, MaterialKind kind);

@@ -18,6 +18,7 @@
 #include "pipeline/bake.h"
 #include "runtime/camera.h"
 #include "scene/scene.h"
+#include "scene/scene_layout.h"
 
 namespace sb {
 namespace {
