@@ -26,6 +26,9 @@ KNOWN = {
     # The pipeline asks the build's cache for a stored check (load_check/store_check): the
     # cache's storage layer is to move below the pipeline (issue 30, the cache's part).
     ("tool/pipeline/pipeline.cpp", "build/cache.h"),
+    # The preprocessor hashes each file it reads with build/manifest.h's sha256_hex: the hash
+    # is to move down to core/ (fsutil) beside the file reads.
+    ("tool/pipeline/preprocess.cpp", "build/manifest.h"),
 }
 
 
