@@ -44,6 +44,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(CURL REQUIRED)  # the remote cache (tool/store/http_store.cpp)
 # PNG files are written with libpng (zlib), read with stb_image.
 find_package(PNG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

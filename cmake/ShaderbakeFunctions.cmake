@@ -10,8 +10,11 @@
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
 #     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
 #     [NO_DRIVER_CHECK]              validate with glslang only, not with Mesa
-#     [CACHE_DIR dir | NO_CACHE])    the tool's content-addressed cache (`--cache`); default:
+#     [CACHE_DIR dir | NO_CACHE]     the tool's content-addressed cache (`--cache`); default:
 #                                    ${CMAKE_BINARY_DIR}/shaderbake-cache, shared by every call
+#     [CACHE_URL url])               a shared cache under it (`--cache-url`: a Bazel HTTP
+#                                    remote cache; README "Shared cache"); default: none, or
+#                                    $SHADERBAKE_CACHE_URL when the tool runs
 #
 # Creates the target NAME (built by default), whose output is OUTPUT_DIR/manifest.json, and sets
 # NAME_OUTPUT_DIR in the caller's scope. Each variant's command writes a depfile listing the
@@ -26,7 +29,7 @@ cmake_policy(VERSION 3.20)
 
 function(shaderbake_add_variants NAME)
   cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE;MINIFY"
-    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR" "SCENES;TARGETS")
+    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR;CACHE_URL" "SCENES;TARGETS")
   if(SB_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown arguments: ${SB_UNPARSED_ARGUMENTS}")
   endif()
@@ -82,6 +85,9 @@ function(shaderbake_add_variants NAME)
     endif()
     get_filename_component(cache_dir "${SB_CACHE_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
     list(APPEND extra --cache ${cache_dir})
+  endif()
+  if(SB_CACHE_URL)
+    list(APPEND extra --cache-url ${SB_CACHE_URL})
   endif()
 
   # Per-variant manifests and depfiles live in a hidden folder that install() leaves out.

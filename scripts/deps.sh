@@ -10,6 +10,7 @@ PACKAGES=(
   nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   libssl-dev libsdl2-dev xvfb ccache
   libcpp-httplib-dev chromium
+  libcurl4-openssl-dev nginx
 )
 
 # Node.js runs the web tests (playwright-core drives Debian's chromium); Debian's own when the

@@ -8,6 +8,10 @@ add_library(shaderbake_core STATIC
   core/diagnostics.cpp
   core/fsutil.cpp
   core/json_source.cpp
+  # store/: content-addressed blobs in a folder or on a Bazel remote-cache server (core only).
+  store/directory_store.cpp
+  store/http_store.cpp
+  store/action_cache.cpp
   # scene/: the scene file, its layout as rows, the generated textures.
   scene/scene.cpp
   scene/scene_layout.cpp
@@ -45,7 +49,7 @@ target_compile_options(shaderbake_core PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::glm shaderbake_runtime
   shaderbake_hosts PkgConfig::STB glslang::glslang glslang::SPIRV
   glslang::glslang-default-resource-limits SPIRV-Tools-opt spirv-cross-glsl spirv-cross-core
-  Threads::Threads OpenSSL::Crypto)
+  Threads::Threads OpenSSL::Crypto CURL::libcurl)
 
 # devtools/: what developers of shaders use beside the pipeline (the report, the Khronos CLI
 # baseline, the loopback server for the WebGL viewer). A library of its own, so that linking
@@ -71,6 +75,7 @@ add_executable(shaderbake
   cli/commands.cpp
   cli/bake_command.cpp
   cli/cli_args.cpp
+  cli/cache_args.cpp
   cli/command_context.cpp
   cli/render_command.cpp
   cli/compile_command.cpp

@@ -128,7 +128,7 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
     options.target = Target::Glsl330;
     options.opt = opt;
     options.shader_dir = kSourceDir / "shaders_src";
-    auto v = scene ? compile_variant_cached(*scene, options, {dir / "cache", {}}, hit, diags)
+    auto v = scene ? compile_variant_cached(*scene, options, {dir / "cache", nullptr, {}}, hit, diags)
                    : std::nullopt;
     EXPECT_TRUE(v) << format_diagnostics(diags);
     return v.value_or(CompiledVariant{});
@@ -166,9 +166,9 @@ CompiledVariant compile_lite(const fs::path& scene_file, const fs::path& shaders
   options.target = Target::Glsl330;
   options.shader_dir = shaders;
   options.validation.driver = false;
-  auto v =
-      scene ? compile_variant_cached(*scene, options, {cache, std::move(before_store)}, hit, diags)
-            : std::nullopt;
+  auto v = scene ? compile_variant_cached(*scene, options,
+                                          {cache, nullptr, std::move(before_store)}, hit, diags)
+                 : std::nullopt;
   EXPECT_TRUE(v) << format_diagnostics(diags);
   if (warnings) *warnings = format_diagnostics(diags);
   return v.value_or(CompiledVariant{});
@@ -245,7 +245,7 @@ TEST(CacheTest, SceneSavedAfterItsLoadNeverKeysTheOldShader) {
   options.shader_dir = shaders;
   options.validation.driver = false;
   bool hit = true;
-  auto old_shader = compile_variant_cached(*loaded, options, {dir / "cache", {}}, &hit, diags);
+  auto old_shader = compile_variant_cached(*loaded, options, {dir / "cache", nullptr, {}}, &hit, diags);
   ASSERT_TRUE(old_shader) << format_diagnostics(diags);
   EXPECT_FALSE(hit);
   EXPECT_NE(format_diagnostics(diags).find("changed during the compile"), std::string::npos);

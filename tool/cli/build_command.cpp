@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cache_args.h"
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
@@ -16,7 +17,7 @@ struct BuildArgs {
   std::string output;
   std::string dump;
   std::string depfile;
-  std::string cache;
+  CacheArgs cache;
   int jobs = 0;
   bool no_driver = false;
   bool timings = false;
@@ -43,19 +44,27 @@ int run_build(const BuildArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
-  options.cache_dir = a.cache;
+  std::string error;
+  auto remote = open_remote_cache(a.cache, &error);
+  if (!error.empty()) return ctx.fail(error);
+  options.cache_dir = a.cache.dir;
+  options.remote_cache = remote.get();
   options.jobs = a.jobs;
   options.validation.driver = !a.no_driver;
   auto built = build_variants(selected, options, ctx.diags);
   if (!built) return ctx.report();
   for (const auto& v : built->variants) {
     std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes"
-              << (v.from_cache ? ", cached)" : ")");
+              << (v.from_remote  ? ", cached, remote)"
+                  : v.from_cache ? ", cached)"
+                                 : ")");
     if (a.timings) {
       for (const auto& [stage, ms] : v.stage_ms) std::cout << " " << stage << "=" << ms << "ms";
     }
     std::cout << "\n";
   }
+  if (!options.cache_dir.empty() || remote)
+    std::cout << cache_stats_line(*built, remote.get()) << "\n";
   std::cout << built->variants.size() << " variants in " << built->wall_ms << " ms -> " << a.output
             << "/manifest.json\n";
   return ctx.report();
@@ -73,7 +82,7 @@ void register_build_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-j,--jobs", args->jobs, "Parallel jobs (default: one per core)");
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
-  cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
+  add_cache_options(cmd, &args->cache);
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
   cmd->add_flag("--timings", args->timings, "Print each variant's time per stage");
   cmd->add_flag("--minify", args->minify, kMinifyHelp);

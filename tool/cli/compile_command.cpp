@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/cache_args.h"
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
@@ -20,7 +21,7 @@ struct CompileArgs {
   std::string output;
   std::string dump;
   std::string depfile;
-  std::string cache;
+  CacheArgs cache;
   std::string manifest;
   std::string shader_dir;
   bool no_driver = false;
@@ -45,7 +46,11 @@ int run_compile(const CompileArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
-  options.cache_dir = a.cache;
+  std::string error;
+  auto remote = open_remote_cache(a.cache, &error);
+  if (!error.empty()) return ctx.fail(error);
+  options.cache_dir = a.cache.dir;
+  options.remote_cache = remote.get();
   options.manifest_path = a.manifest;
   options.shader_dir = a.shader_dir;
   options.validation.driver = !a.no_driver;
@@ -54,7 +59,11 @@ int run_compile(const CompileArgs& a) {
   if (!built) return ctx.report();
   for (const auto& v : built->variants) {
     std::cout << "compiled " << v.name << ": " << v.fragment_file << " (" << v.fragment_bytes
-              << " bytes), " << v.vertex_file << (v.from_cache ? " (cached)" : "") << "\n";
+              << " bytes), " << v.vertex_file
+              << (v.from_remote  ? " (cached, remote)"
+                  : v.from_cache ? " (cached)"
+                                 : "")
+              << "\n";
   }
   return ctx.report();
 }
@@ -73,7 +82,7 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
-  cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
+  add_cache_options(cmd, &args->cache);
   cmd->add_option("--manifest", args->manifest,
                   "Write the manifest here instead of DIR/manifest.json (paths stay relative "
                   "to DIR; merge several with `shaderbake manifest`)");

@@ -29,6 +29,7 @@ struct Job {
   const Scene* scene = nullptr;
   std::optional<CompiledVariant> result;
   bool from_cache = false;
+  bool from_remote = false;  // from_cache, and from the remote cache
   Diagnostics diags;
   // The data texture's file, where the bake made one: its bytes and manifest entry.
   std::string data_bytes;
@@ -75,9 +76,9 @@ struct TextureTask {
   Diagnostics diags;
 };
 
-void make_texture(TextureTask& task, const fs::path& cache_dir) {
-  if (!cache_dir.empty()) {
-    if (auto bytes = load_cached_file(cache_dir, task.file, &task.sha256)) {
+void make_texture(TextureTask& task, const CacheOptions& cache) {
+  if (!cache.dir.empty() || cache.remote) {
+    if (auto bytes = load_cached_file(cache, task.file, &task.sha256, task.diags)) {
       task.bytes = std::move(*bytes);
       return;
     }
@@ -91,7 +92,8 @@ void make_texture(TextureTask& task, const fs::path& cache_dir) {
   }
   task.bytes = std::move(*png);
   task.sha256 = sha256_hex(task.bytes);
-  if (!cache_dir.empty()) store_cached_file(cache_dir, task.file, task.bytes, task.diags);
+  if (!cache.dir.empty() || cache.remote)
+    store_cached_file(cache, task.file, task.bytes, task.diags);
 }
 
 // The textures the scenes' variants sample, as a bake of each scene names them (a bake takes
@@ -148,10 +150,12 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
   std::atomic<std::size_t> next{0};
   const std::size_t total = textures.size() + jobs.size();
   const std::vector<std::size_t> order = start_order(jobs);
+  const CacheOptions cache{options.cache_dir, options.remote_cache, {}};
+  const bool cached = !cache.dir.empty() || cache.remote;
   auto work = [&] {
     for (std::size_t i = next++; i < total; i = next++) {
       if (i < textures.size()) {
-        make_texture(textures[i], options.cache_dir);
+        make_texture(textures[i], cache);
         continue;
       }
       Job& job = jobs[order[i - textures.size()]];
@@ -164,10 +168,10 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
       // The cache keeps outputs only; --dump needs every stage run.
-      job.result = options.cache_dir.empty() || co.keep_intermediates
+      job.result = !cached || co.keep_intermediates
                        ? compile_variant(*job.scene, co, job.diags)
-                       : compile_variant_cached(*job.scene, co, CacheOptions{options.cache_dir, {}},
-                                                &job.from_cache, job.diags);
+                       : compile_variant_cached(*job.scene, co, cache, &job.from_cache, job.diags);
+      job.from_remote = job.result && job.result->stage_ms.count("remote") > 0;
     }
   };
   std::vector<std::thread> threads;
@@ -251,7 +255,7 @@ bool write_output(const fs::path& path, const std::string& text, Diagnostics& di
 // Textures a set of variants samples, written once each: name -> manifest file entry. Their
 // bytes come from the workers (TextureTask); one they did not plan is made here.
 bool write_textures(const std::vector<Job>& jobs, std::vector<TextureTask>& tasks,
-                    const fs::path& dir, const fs::path& cache_dir,
+                    const fs::path& dir, const CacheOptions& cache,
                     std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
                     nlohmann::json& listing, Diagnostics& diags) {
   std::map<std::string, ManifestFile> written;  // file path -> entry
@@ -266,7 +270,7 @@ bool write_textures(const std::vector<Job>& jobs, std::vector<TextureTask>& task
         for (auto& t : tasks) task = t.file == rel ? &t : task;
         if (task == nullptr) {
           task = &tasks.emplace_back(TextureTask{def, rel, {}, {}, {}});
-          make_texture(*task, cache_dir);
+          make_texture(*task, cache);
         }
         diags.append(task->diags);
         if (task->bytes.empty() || !write_output(dir / rel, task->bytes, diags)) return false;
@@ -414,6 +418,9 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::vector<TextureTask> texture_tasks = plan_textures(jobs, options);
   run_jobs(jobs, texture_tasks, options);
+  if (options.remote_cache) {  // its first failure, once, whatever thread met it
+    for (const auto& m : options.remote_cache->messages()) diags.warning(SourceLoc{}, m);
+  }
   bool ok = true;
   for (Job& job : jobs) {
     diags.append(job.diags);
@@ -430,7 +437,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, texture_tasks, options.output_dir, options.cache_dir, textures,
+  if (!write_textures(jobs, texture_tasks, options.output_dir,
+                      CacheOptions{options.cache_dir, options.remote_cache, {}}, textures,
                       texture_listing, diags) ||
       !write_data_textures(jobs, options.output_dir, texture_listing, diags)) {
     return std::nullopt;
@@ -452,7 +460,8 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     entries.push_back(manifest_variant_entry(name, *job.scene, *job.request, v, vert, frag,
                                              textures[job.scene],
                                              job.data_bytes.empty() ? nullptr : &job.data_file));
-    result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
+    result.variants.push_back(
+        {name, vert.path, frag.path, frag.bytes, job.from_cache, job.from_remote, v.stage_ms});
   }
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;

@@ -11,6 +11,7 @@
 #include "core/diagnostics.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/target.h"
+#include "store/action_cache.h"
 
 namespace sb {
 
@@ -28,6 +29,7 @@ struct BuildOptions {
   std::filesystem::path dump_dir;    // empty: no intermediates
   std::filesystem::path depfile;     // empty: none
   std::filesystem::path cache_dir;   // empty: no cache (pipeline/cache.h); unused with dump_dir
+  store::ActionCache* remote_cache = nullptr;  // the shared cache under cache_dir, or none
   // Where the manifest goes (its paths are relative to output_dir); empty:
   // output_dir/manifest.json. The CMake function writes one manifest per variant and merges them
   // with `shaderbake manifest`.
@@ -41,6 +43,7 @@ struct BuiltVariant {
   std::string vertex_file, fragment_file;
   std::size_t fragment_bytes = 0;
   bool from_cache = false;
+  bool from_remote = false;  // from the remote cache (from_cache too)
   std::map<std::string, double> stage_ms;
 };
 

@@ -13,6 +13,7 @@
 #include "pipeline/features.h"
 #include "pipeline/manifest.h"
 #include "runtime/clock.h"
+#include "store/action_cache.h"
 
 namespace sb {
 namespace {
@@ -130,6 +131,44 @@ std::string entry_check(const std::string& key, const std::string& vertex,
                     sha256_hex(data) + summary.dump());
 }
 
+// A variant from its stored parts, when they are well formed.
+std::optional<CompiledVariant> restore_variant(std::string vertex, std::string fragment,
+                                               std::string logs, const std::string& data,
+                                               const nlohmann::json& summary) {
+  CompiledVariant v;
+  if (!restore_summary(summary, &v.baked) || !data_texture_floats(data, &v.baked.data.rgba) ||
+      v.baked.data.rgba.size() !=
+          static_cast<std::size_t>(v.baked.data.width) * v.baked.data.height * 4) {
+    return std::nullopt;
+  }
+  v.vertex = std::move(vertex);
+  v.fragment = std::move(fragment);
+  v.validation.driver_logs = std::move(logs);
+  return v;
+}
+
+// A variant as the remote cache's outputs (store/action_cache.h), and back.
+std::vector<store::NamedBlob> variant_blobs(const CompiledVariant& v) {
+  return {{"vertex.glsl", v.vertex},
+          {"fragment.glsl", v.fragment},
+          {"driver_logs.txt", v.validation.driver_logs},
+          {"data.rgba32f", data_texture_bytes(v.baked.data.rgba)},
+          {"baked.json", baked_summary(v.baked).dump()}};
+}
+
+std::optional<CompiledVariant> variant_from_blobs(std::vector<store::NamedBlob> blobs) {
+  std::map<std::string, std::string> parts;
+  for (auto& b : blobs) parts[b.name] = std::move(b.bytes);
+  for (const char* name :
+       {"vertex.glsl", "fragment.glsl", "driver_logs.txt", "data.rgba32f", "baked.json"}) {
+    if (!parts.count(name)) return std::nullopt;
+  }
+  auto summary = nlohmann::json::parse(parts["baked.json"], nullptr, false);
+  if (summary.is_discarded()) return std::nullopt;
+  return restore_variant(std::move(parts["vertex.glsl"]), std::move(parts["fragment.glsl"]),
+                         std::move(parts["driver_logs.txt"]), parts["data.rgba32f"], summary);
+}
+
 // The entry for `key`, when it is whole and its contents are what it says.
 std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string& key) {
   std::string error;
@@ -143,7 +182,6 @@ std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string
   auto head =
       nlohmann::json::parse(text->begin() + line1 + 1, text->begin() + line2, nullptr, false);
   if (!head.is_object()) return std::nullopt;
-  CompiledVariant v;
   try {
     if (head.at("key") != key) return std::nullopt;
     std::size_t sizes[4] = {};
@@ -157,22 +195,18 @@ std::optional<CompiledVariant> load_entry(const fs::path& dir, const std::string
       rest -= sizes[i];
     }
     if (rest != 0) return std::nullopt;
-    v.vertex = text->substr(at, sizes[0]);
-    v.fragment = text->substr(at + sizes[0], sizes[1]);
-    v.validation.driver_logs = text->substr(at + sizes[0] + sizes[1], sizes[2]);
+    std::string vertex = text->substr(at, sizes[0]);
+    std::string fragment = text->substr(at + sizes[0], sizes[1]);
+    std::string logs = text->substr(at + sizes[0] + sizes[1], sizes[2]);
     const std::string data = text->substr(at + sizes[0] + sizes[1] + sizes[2]);
     const nlohmann::json& summary = head.at("baked");
-    if (head.at("check") !=
-            entry_check(key, v.vertex, v.fragment, v.validation.driver_logs, data, summary) ||
-        !restore_summary(summary, &v.baked) || !data_texture_floats(data, &v.baked.data.rgba) ||
-        v.baked.data.rgba.size() !=
-            static_cast<std::size_t>(v.baked.data.width) * v.baked.data.height * 4) {
+    if (head.at("check") != entry_check(key, vertex, fragment, logs, data, summary)) {
       return std::nullopt;
     }
+    return restore_variant(std::move(vertex), std::move(fragment), std::move(logs), data, summary);
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
-  return v;
 }
 
 bool write_entry(const fs::path& path, const std::string& text, std::string* error) {
@@ -318,6 +352,16 @@ std::optional<std::string> changed_input(const Scene& scene, const BakedShader& 
   return std::nullopt;
 }
 
+// The variant stored for `key` in the remote cache, its fetch timed as "remote".
+std::optional<CompiledVariant> load_remote(const CacheOptions& cache, const std::string& key) {
+  if (!cache.remote) return std::nullopt;
+  const auto start = sbrt::Clock::now();
+  auto blobs = cache.remote->get(key, key);  // the key is a sha256: the action's hash
+  auto v = blobs ? variant_from_blobs(std::move(*blobs)) : std::nullopt;
+  if (v) v->stage_ms["remote"] = sbrt::ms_since(start);
+  return v;
+}
+
 }  // namespace
 
 std::string variant_cache_key(const Scene& scene, const BakedShader& baked,
@@ -337,11 +381,12 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
   *hit = false;
   if (scene.sha256.empty()) return compile_variant(scene, options, diags);  // nothing to key
   const fs::path& dir = cache.dir;
+  const bool local = !dir.empty();
   auto start = sbrt::Clock::now();
   const fs::path shader_dir = canonical_dir(options.shader_dir);
   const std::string direct = direct_key(scene, options);
   std::map<std::string, std::string> includes;
-  if (auto key = lookup_direct(dir, direct, shader_dir, &includes)) {
+  if (auto key = local ? lookup_direct(dir, direct, shader_dir, &includes) : std::nullopt) {
     if (auto v = load_entry(dir, *key)) {
       v->baked.fragment.dependencies = std::move(includes);  // for the depfile
       v->stage_ms["cache"] = sbrt::ms_since(start);
@@ -355,7 +400,7 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
   const std::string key = variant_cache_key(scene, *baked, options);
   const double bake_ms = sbrt::ms_since(bake_start);
   std::string error;
-  if (auto v = load_entry(dir, key)) {
+  if (auto v = local ? load_entry(dir, key) : std::nullopt) {
     v->baked = std::move(*baked);
     v->stage_ms["bake"] = bake_ms;
     store_direct(dir, direct, key, v->baked, shader_dir, &error);
@@ -363,18 +408,32 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
     *hit = true;
     return v;
   }
+  if (auto v = load_remote(cache, key)) {            // written back to the local cache
+    v->baked.fragment = std::move(baked->fragment);  // the sources read, for the depfile
+    v->baked.vertex = std::move(baked->vertex);
+    v->stage_ms["bake"] = bake_ms;
+    if (local && (!store_entry(dir, key, *v, &error) ||
+                  !store_direct(dir, direct, key, v->baked, shader_dir, &error))) {
+      diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
+    }
+    *hit = true;
+    return v;
+  }
   CompileOptions checked = options;  // Mesa's check of unchanged output texts is kept too
-  checked.validation.record_dir = dir;
+  if (local) checked.validation.record_dir = dir;
   auto v = compile_baked(std::move(*baked), checked, diags);
   if (!v) return std::nullopt;
   v->stage_ms["bake"] = bake_ms;
   if (cache.before_store) cache.before_store();
   if (auto changed = changed_input(scene, v->baked)) {
     diags.warning(SourceLoc{*changed}, "changed during the compile: the result is not cached");
-  } else if (!store_entry(dir, key, *v, &error) ||
-             !store_direct(dir, direct, key, v->baked, shader_dir, &error)) {
+    return v;
+  }
+  if (local && (!store_entry(dir, key, *v, &error) ||
+                !store_direct(dir, direct, key, v->baked, shader_dir, &error))) {
     diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
   }
+  if (cache.remote) cache.remote->put(key, key, variant_blobs(*v));
   return v;
 }
 
@@ -412,33 +471,60 @@ bool store_check(const fs::path& dir, Target target, const std::string& vertex,
       std::string(kCacheFormat) + " check " + key + " " + sha256_hex(logs) + "\n" + logs, error);
 }
 
+namespace {
+
+std::string file_key(const std::string& name) {
+  return sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
+}
+
 // A file entry is one line "FORMAT SHA256-OF-BYTES" and the bytes, checked when read.
-std::optional<std::string> load_cached_file(const fs::path& dir, const std::string& name,
-                                            std::string* sha256) {
-  std::string key = sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
+std::optional<std::string> load_local_file(const fs::path& dir, const std::string& key) {
   std::string error;
-  auto text = read_file(dir / key.substr(0, 2) / (key + ".file"), &error);
+  auto text = read_file(entry_path(dir, key, ".file"), &error);
   if (!text) return std::nullopt;
   std::size_t eol = text->find('\n');
   if (eol == std::string::npos) return std::nullopt;
   std::string head = text->substr(0, eol);
   text->erase(0, eol + 1);
-  *sha256 = sha256_hex(*text);
-  if (head != std::string(kCacheFormat) + " " + *sha256) return std::nullopt;
+  if (head != std::string(kCacheFormat) + " " + sha256_hex(*text)) return std::nullopt;
   return text;
 }
 
-void store_cached_file(const fs::path& dir, const std::string& name, const std::string& bytes,
-                       Diagnostics& diags) {
-  std::string key = sha256_hex(std::string(kCacheFormat) + "\n" + tool_identity() + "\n" + name);
-  fs::path path = dir / key.substr(0, 2) / (key + ".file");
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  std::string error;
-  if (!write_file_atomic(path, std::string(kCacheFormat) + " " + sha256_hex(bytes) + "\n" + bytes,
-                         &error)) {
-    diags.warning(SourceLoc{dir.string()}, "cache not used: " + error);
+bool store_local_file(const fs::path& dir, const std::string& key, const std::string& bytes,
+                      std::string* error) {
+  return write_entry(entry_path(dir, key, ".file"),
+                     std::string(kCacheFormat) + " " + sha256_hex(bytes) + "\n" + bytes, error);
+}
+
+}  // namespace
+
+std::optional<std::string> load_cached_file(const CacheOptions& cache, const std::string& name,
+                                            std::string* sha256, Diagnostics& diags) {
+  const std::string key = file_key(name);
+  std::optional<std::string> bytes;
+  if (!cache.dir.empty()) bytes = load_local_file(cache.dir, key);
+  if (!bytes && cache.remote) {
+    auto blobs = cache.remote->get(key, key);
+    if (blobs && blobs->size() == 1 && blobs->front().name == name) {
+      bytes = std::move(blobs->front().bytes);
+      std::string error;
+      if (!cache.dir.empty() && !store_local_file(cache.dir, key, *bytes, &error)) {
+        diags.warning(SourceLoc{cache.dir.string()}, "cache not used: " + error);
+      }
+    }
   }
+  if (bytes) *sha256 = sha256_hex(*bytes);
+  return bytes;
+}
+
+void store_cached_file(const CacheOptions& cache, const std::string& name, const std::string& bytes,
+                       Diagnostics& diags) {
+  const std::string key = file_key(name);
+  std::string error;
+  if (!cache.dir.empty() && !store_local_file(cache.dir, key, bytes, &error)) {
+    diags.warning(SourceLoc{cache.dir.string()}, "cache not used: " + error);
+  }
+  if (cache.remote) cache.remote->put(key, key, {{name, bytes}});
 }
 
 }  // namespace sb

@@ -16,6 +16,7 @@
 
 #include "core/diagnostics.h"
 #include "pipeline/pipeline.h"
+#include "store/action_cache.h"
 
 namespace sb {
 
@@ -33,7 +34,10 @@ std::string variant_cache_key(const Scene& scene, const BakedShader& baked,
                               const CompileOptions& options);
 
 struct CacheOptions {
-  std::filesystem::path dir;  // the local cache (created when missing)
+  std::filesystem::path dir;  // the local cache (created when missing); empty: none
+  // The shared cache under the local one (store/action_cache.h), or none: local -> remote ->
+  // compile, and a miss is written to both.
+  store::ActionCache* remote = nullptr;
   // Tests only: runs after a miss is compiled and before it is stored, the window in which a
   // user's save races the compile (cache_test.cpp).
   std::function<void()> before_store;
@@ -58,12 +62,12 @@ std::optional<std::string> load_check(const std::filesystem::path& dir, Target t
 bool store_check(const std::filesystem::path& dir, Target target, const std::string& vertex,
                  const std::string& fragment, const std::string& logs, std::string* error);
 
-// A generated output file through the cache in `dir`: the bytes this tool stored under `name`
+// A generated output file through the cache: the bytes this tool stored under `name`
 // (e.g. "textures/earth-1024x512.png") and their sha256 (checked), or std::nullopt. Generated
 // textures depend only on their name and the tool, so they need no other key.
-std::optional<std::string> load_cached_file(const std::filesystem::path& dir,
-                                            const std::string& name, std::string* sha256);
-void store_cached_file(const std::filesystem::path& dir, const std::string& name,
-                       const std::string& bytes, Diagnostics& diags);
+std::optional<std::string> load_cached_file(const CacheOptions& cache, const std::string& name,
+                                            std::string* sha256, Diagnostics& diags);
+void store_cached_file(const CacheOptions& cache, const std::string& name, const std::string& bytes,
+                       Diagnostics& diags);
 
 }  // namespace sb
