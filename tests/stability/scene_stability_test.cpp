@@ -141,7 +141,7 @@ TEST(StabilityScene, WholeSceneOffset) {
         print_row(name, "share of pixels > 1/255 vs offset 0", d[0].share_over, d[1].share_over,
                   "report", "report");
       }
-      // The README's claim: camera-relative, a scene modelled far away renders exactly as at 0.
+      // docs/fidelity.md: camera-relative, a scene modelled far away renders exactly as at 0.
       if (camera_relative) {
         EXPECT_EQ(d[1].max_diff, 0) << name << ": " << sb::format_diff(d[1]);
       }
@@ -156,7 +156,7 @@ sb::Scene load_file(const std::string& path) {
   return scene ? *scene : sb::Scene{};
 }
 
-// Stiff scenes nobody tuned for (issue 16, tests/data/stiff): a planet-sized ground sphere, a
+// Stiff scenes nobody tuned for (tests/data/stiff): a planet-sized ground sphere, a
 // metal torus at the camera, a tilted torus in a glass box on a textured floor (the box's
 // bottom in the floor plane), and coplanar, touching and nested surfaces. The raw master must
 // render each like the float64 reference: 40 dB and at most 0.5% of pixels over 2/255. The thesis's
@@ -269,12 +269,11 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
   }
   // Mesa's llvmpipe lowers mediump to fp16 (Mesa 22.3), so this is what an fp16 GPU shows. What
   // breaks: with float32's secondary-ray offsets every reflective surface and the floor's
-  // shadows are speckled with self-hits (the thesis column, 17.7 dB); the mediump variant's
-  // offsets follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors' and
-  // the glass's fine detail and the texture lookups' fp16 rounding (28.2 dB, 13.5% of pixels
-  // over 1/255). The bound is that measurement less a margin: a mediump variant is not a match
-  // for highp, but it draws the scene (with "no hit" at 1e30, fp16's infinity, it drew only the
-  // sky: 10.6 dB, 75% of pixels).
+  // shadows are speckled with self-hits (the thesis column); the mediump variant's offsets
+  // follow fp16's spacing (SB_MEDIUMP in common.glsl), which leaves the mirrors' and the
+  // glass's fine detail and the texture lookups' fp16 rounding. The bound is the measurement
+  // (docs/fidelity.md) less a margin: a mediump variant is not a match for highp, but it draws
+  // the scene.
   const std::string name = "glsl100es mediump vs highp (llvmpipe, EGL GLES)";
   check_row(name, "PSNR (dB)", diff[0].psnr, diff[1].psnr, at_least(25.0), Thesis::Fails);
   check_row(name, "share of pixels > 1/255", diff[0].share_over, diff[1].share_over, at_most(0.2),

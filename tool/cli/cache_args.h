@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "pipeline/build.h"
+#include "build/build.h"
 #include "store/action_cache.h"
 
 namespace sb {

@@ -1,9 +1,8 @@
 #include "pipeline/pipeline.h"
 
-#include "pipeline/cache.h"
+#include "glsl/minify.h"
 #include "pipeline/emit.h"
 #include "pipeline/fixups.h"
-#include "pipeline/minify.h"
 #include "pipeline/optimize.h"
 #include "pipeline/spirv_compile.h"
 #include "runtime/clock.h"
@@ -73,14 +72,14 @@ std::optional<std::string> compile_stage(const SourceText& source, Stage stage,
   return std::move(minified->text);
 }
 
-// validate_variant, or the record of a check that passed for the same texts (cache.h).
+// validate_variant, or the record of a check that passed for the same texts (validate.h).
 bool check_variant(const std::string& vertex, const std::string& fragment,
                    const CompileOptions& options, ValidationReport* report, Diagnostics& diags) {
   const ValidationOptions& vo = options.validation;
-  const bool recorded = vo.driver && !vo.record_dir.empty();
+  const bool recorded = vo.driver && vo.records != nullptr;
   if (recorded) {
     const auto start = sbrt::Clock::now();
-    if (auto logs = load_check(vo.record_dir, options.target, vertex, fragment)) {
+    if (auto logs = vo.records->load(options.target, vertex, fragment)) {
       report->driver_logs = std::move(*logs);
       report->reused = true;
       report->ms["reused"] = sbrt::ms_since(start);
@@ -90,8 +89,8 @@ bool check_variant(const std::string& vertex, const std::string& fragment,
   if (!validate_variant(vertex, fragment, options.target, vo, report, diags)) return false;
   std::string error;
   if (recorded &&
-      !store_check(vo.record_dir, options.target, vertex, fragment, report->driver_logs, &error)) {
-    diags.warning(SourceLoc{vo.record_dir.string()}, "cache not used: " + error);
+      !vo.records->store(options.target, vertex, fragment, report->driver_logs, &error)) {
+    diags.warning(SourceLoc{}, "cache not used: " + error);
   }
   return true;
 }

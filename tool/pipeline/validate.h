@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "core/diagnostics.h"
@@ -13,11 +14,23 @@
 
 namespace sb {
 
+// Where Mesa's checks that passed are kept, by the tool, the target and both texts, with the
+// driver's logs. The cache implements it (build/cache.h): the pipeline only asks, so it does
+// not depend on the cache above it.
+class CheckRecords {
+ public:
+  virtual ~CheckRecords() = default;
+  virtual std::optional<std::string> load(Target target, const std::string& vertex,
+                                          const std::string& fragment) const = 0;
+  virtual bool store(Target target, const std::string& vertex, const std::string& fragment,
+                     const std::string& logs, std::string* error) const = 0;
+};
+
 struct ValidationOptions {
   bool driver = true;  // compile and link with Mesa too
-  // With the driver: where passed checks are recorded (the --cache directory, cache.h
-  // load_check). A pair of texts recorded there is not checked again. Empty: every check runs.
-  std::filesystem::path record_dir;
+  // With the driver: the records of passed checks. A pair of texts recorded there is not
+  // checked again. Null: every check runs.
+  const CheckRecords* records = nullptr;
 };
 
 struct ValidationReport {
@@ -25,7 +38,7 @@ struct ValidationReport {
   // Where the check's time went (ms): "glslang", and "mesa" (the context's setup, the compile
   // and link, waiting for the driver). `--timings` prints them as validate:glslang, validate:mesa.
   std::map<std::string, double> ms;
-  bool reused = false;  // the check came from ValidationOptions::record_dir ("reused" in ms)
+  bool reused = false;  // the check came from ValidationOptions::records ("reused" in ms)
 };
 
 bool validate_variant(const std::string& vertex, const std::string& fragment, Target target,

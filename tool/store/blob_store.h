@@ -2,7 +2,7 @@
 // `cas` (a blob named by the sha256 of its bytes) and `ac` (a result record named by the sha256
 // of an action's key). A local folder (Bazel's --disk_cache layout) and an HTTP server that
 // speaks Bazel's HTTP cache protocol (GET and PUT on /cas/HASH and /ac/HASH: bazel-remote, or
-// nginx with WebDAV PUT) are the two stores. The cache's keys are made above (pipeline/cache.h);
+// nginx with WebDAV PUT) are the two stores. The cache's keys are made above (build/cache.h);
 // a store only moves bytes, and says whether it failed.
 #pragma once
 
