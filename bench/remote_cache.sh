@@ -14,6 +14,7 @@ tool=$(realpath "${1:-build/tool/shaderbake}")
 clients=${2:-8}
 shift 2 || shift $#
 work=$(mktemp -d)
+chmod 755 "$work"  # the nginx worker (nobody) passes through it
 export MESA_SHADER_CACHE_DISABLE=true
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 mkdir -p "$work/nginx/root" "$work/nginx/tmp"
@@ -53,6 +54,7 @@ for _ in $(seq 50); do curl -s -o /dev/null "$url/" && break; sleep 0.1; done
 # run N LABEL CACHE_PREFIX: N builds at once, cache dirs CACHE_PREFIX0.., one Markdown row.
 run() {
   local n=$1 label=$2 prefix=$3 i
+  shift 3
   for i in $(seq 0 $((n - 1))); do
     (
       start=$(date +%s%N)

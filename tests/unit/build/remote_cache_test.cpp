@@ -22,7 +22,7 @@
 #include "build/manifest.h"
 #include "core/fsutil.h"
 #include "store/action_cache.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace sb {
 namespace {
