@@ -16,6 +16,7 @@
 
 #include "core/diagnostics.h"
 #include "pipeline/pipeline.h"
+#include "store/action_cache.h"
 
 namespace sb {
 
@@ -33,7 +34,10 @@ std::string variant_cache_key(const Scene& scene, const BakedShader& baked,
                               const CompileOptions& options);
 
 struct CacheOptions {
-  std::filesystem::path dir;  // the local cache (created when missing)
+  std::filesystem::path dir;  // the local cache (created when missing); empty: none
+  // The shared cache under the local one (store/action_cache.h), or none: local -> remote ->
+  // compile, and a miss is written to both.
+  store::ActionCache* remote = nullptr;
   // Tests only: runs after a miss is compiled and before it is stored, the window in which a
   // user's save races the compile (cache_test.cpp).
   std::function<void()> before_store;
@@ -49,21 +53,28 @@ std::optional<CompiledVariant> compile_variant_cached(const Scene& scene,
                                                       const CacheOptions& cache, bool* hit,
                                                       Diagnostics& diags);
 
-// Mesa's check of one output pair, kept in the cache: a variant whose inputs changed but whose
-// output texts did not (a comment in an include, a scene edit that bakes to the same shader)
-// is not checked again. Keyed by the tool, the target and both texts; the record holds the
-// driver's logs, which load_check returns. compile_variant_cached uses these on a miss.
-std::optional<std::string> load_check(const std::filesystem::path& dir, Target target,
-                                      const std::string& vertex, const std::string& fragment);
-bool store_check(const std::filesystem::path& dir, Target target, const std::string& vertex,
-                 const std::string& fragment, const std::string& logs, std::string* error);
+// Mesa's check of one output pair, kept in the cache `dir` (validate.h's CheckRecords): a
+// variant whose inputs changed but whose output texts did not (a comment in an include, a scene
+// edit that bakes to the same shader) is not checked again. Keyed by the tool, the target and
+// both texts; the record holds the driver's logs. compile_variant_cached uses these on a miss.
+class CachedChecks : public CheckRecords {
+ public:
+  explicit CachedChecks(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  std::optional<std::string> load(Target target, const std::string& vertex,
+                                  const std::string& fragment) const override;
+  bool store(Target target, const std::string& vertex, const std::string& fragment,
+             const std::string& logs, std::string* error) const override;
 
-// A generated output file through the cache in `dir`: the bytes this tool stored under `name`
+ private:
+  std::filesystem::path dir_;
+};
+
+// A generated output file through the cache: the bytes this tool stored under `name`
 // (e.g. "textures/earth-1024x512.png") and their sha256 (checked), or std::nullopt. Generated
 // textures depend only on their name and the tool, so they need no other key.
-std::optional<std::string> load_cached_file(const std::filesystem::path& dir,
-                                            const std::string& name, std::string* sha256);
-void store_cached_file(const std::filesystem::path& dir, const std::string& name,
-                       const std::string& bytes, Diagnostics& diags);
+std::optional<std::string> load_cached_file(const CacheOptions& cache, const std::string& name,
+                                            std::string* sha256, Diagnostics& diags);
+void store_cached_file(const CacheOptions& cache, const std::string& name, const std::string& bytes,
+                       Diagnostics& diags);
 
 }  // namespace sb
