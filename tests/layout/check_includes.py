@@ -22,11 +22,7 @@ ROW = re.compile(r"^\|\s*`([a-z_/]+/)`\s*\|(.*)\|\s*$")
 
 # Arrows that still run the wrong way, each with what removes it. An entry whose arrow is gone
 # is an error too, so the list only shrinks.
-KNOWN = {
-    # The pipeline asks the build's cache for a stored check (load_check/store_check): the
-    # cache's storage layer is to move below the pipeline (issue 30, the cache's part).
-    ("tool/pipeline/pipeline.cpp", "build/cache.h"),
-}
+KNOWN = set()
 
 
 def folder_rules(root):
