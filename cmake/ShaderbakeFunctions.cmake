@@ -113,9 +113,11 @@ function(shaderbake_add_variants NAME)
   add_custom_target(${NAME} ALL DEPENDS ${manifest})
   set(${NAME}_OUTPUT_DIR ${SB_OUTPUT_DIR} PARENT_SCOPE)
 
+  # Nor the temporaries of a write that was killed (".NAME.tmp.HOST.PID.RANDOM", see
+  # runtime/file_output.h; hostile_io_test.cpp checks the pattern against that writer's names).
   if(SB_INSTALL_DESTINATION)
     install(DIRECTORY ${SB_OUTPUT_DIR}/ DESTINATION ${SB_INSTALL_DESTINATION}
-      PATTERN .shaderbake EXCLUDE)
+      PATTERN .shaderbake EXCLUDE PATTERN ".*.tmp.*" EXCLUDE)
   endif()
 endfunction()
 

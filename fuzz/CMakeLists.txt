@@ -19,8 +19,9 @@ if(SHADERBAKE_FUZZ)
     ${PROJECT_SOURCE_DIR})
   target_compile_definitions(sb_fuzz_core PRIVATE
     SHADERBAKE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders_src")
+  # The runtime's file writer encodes PNGs with libpng (runtime/CMakeLists.txt links the same).
   target_link_libraries(sb_fuzz_core PUBLIC nlohmann_json::nlohmann_json glm::glm PkgConfig::STB
-    OpenSSL::Crypto)
+    OpenSSL::Crypto PNG::PNG)
   pkg_check_modules(SB_FUZZ_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
   add_library(sb_fuzz_serve STATIC ${tool}/devtools/serve.cpp)
   target_link_libraries(sb_fuzz_serve PUBLIC sb_fuzz_core PkgConfig::SB_FUZZ_HTTPLIB)

@@ -1,10 +1,43 @@
 // `serve`'s request path without sockets: the bytes of one connection (keep-alive requests
-// included) through httplib's parser, the Host and method checks, the resolver and the file
-// handler, over a variant folder and a page folder with a file outside both.
+// included) through httplib's parser, the Host and method checks, the framing checks
+// (Content-Length, Transfer-Encoding: RFC 9112 6.1), the resolver and the file handler, which
+// streams a file larger than its chunk, over a variant folder and a page folder with a file
+// outside both. fuzz/serve.dict gives libFuzzer the header names and codings.
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
+#include <string_view>
 
 #include "devtools/serve.h"
 #include "fuzz/fuzz_support.h"
+
+namespace {
+
+bool starts_with_ci(std::string_view s, std::string_view prefix) {
+  if (s.size() < prefix.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(s[i])) != prefix[i]) return false;
+  }
+  return true;
+}
+
+// Whether the first request's head has a header line starting `name` (lower case, with ':').
+bool first_head_has(std::string_view raw, std::string_view name) {
+  const std::string_view head = raw.substr(0, raw.find("\r\n\r\n"));
+  for (std::size_t at = head.find("\r\n"); at != std::string_view::npos;
+       at = head.find("\r\n", at + 2)) {
+    if (starts_with_ci(head.substr(at + 2), name)) return true;
+  }
+  return false;
+}
+
+std::size_t count(std::string_view text, std::string_view what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string_view::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static sb::StaticServer* server = [] {
@@ -12,6 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::filesystem::create_directories(root / "variants");
     std::filesystem::create_directories(root / "web");
     std::ofstream(root / "variants" / "manifest.json") << "{}";
+    std::ofstream(root / "variants" / "big.frag") << std::string(200 << 10, 'x');
     std::ofstream(root / "web" / "index.html") << "<!doctype html>";
     std::ofstream(root / "secret.txt") << "outside";
     sb::ServeOptions options;
@@ -22,6 +56,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sb::Diagnostics diags;
     return sb::StaticServer::create(options, diags).release();
   }();
-  server->respond(sb::fuzz::as_text(data, size));
+  const std::string raw = sb::fuzz::as_text(data, size);
+  const std::string out = server->respond(raw);
+  // A request that states its length twice (Transfer-Encoding and Content-Length) is answered
+  // once and its connection closed: a request hidden in its body is never answered.
+  if (first_head_has(raw, "transfer-encoding:") && first_head_has(raw, "content-length:") &&
+      count(out, "HTTP/1.1 ") > 1) {
+    std::abort();
+  }
   return 0;
 }

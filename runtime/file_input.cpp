@@ -1,10 +1,12 @@
 #include "runtime/file_input.h"
 
 #include <fcntl.h>
+#include <stb_image.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 
 namespace sbrt {
@@ -58,6 +60,25 @@ std::optional<std::string> read_input_file(const std::filesystem::path& path, st
     return std::nullopt;
   }
   return out;
+}
+
+bool check_image_header(const std::string& bytes, int* width, int* height, std::string* error) {
+  int channels = 0;
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX) ||
+      !stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                             static_cast<int>(bytes.size()), width, height, &channels)) {
+    const char* reason = stbi_failure_reason();
+    *error = std::string("not an image: ") + (reason != nullptr ? reason : "unknown format");
+    return false;
+  }
+  const auto pixels = static_cast<std::uint64_t>(*width) * static_cast<std::uint64_t>(*height);
+  if (*width > kMaxImageSide || *height > kMaxImageSide || pixels > kMaxImagePixels) {
+    *error = "image is " + std::to_string(*width) + "x" + std::to_string(*height) +
+             ", over the limit of " + std::to_string(kMaxImagePixels) + " pixels (" +
+             std::to_string(kMaxImageSide) + " per side)";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace sbrt

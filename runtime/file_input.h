@@ -16,4 +16,9 @@ namespace sbrt {
 std::optional<std::string> read_input_file(const std::filesystem::path& path, std::string* error,
                                            std::uintmax_t max_bytes = kMaxInputBytes);
 
+// The size an image file's header states (PNG, or any format stb_image reads), read without
+// decoding; false with *error when it is not an image or is over kMaxImageSide per side or
+// kMaxImagePixels. Every image the runtime and the tool decode is checked here first.
+bool check_image_header(const std::string& bytes, int* width, int* height, std::string* error);
+
 }  // namespace sbrt

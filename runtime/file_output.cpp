@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <png.h>
+#include <signal.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -62,9 +63,47 @@ std::string random_part() {
 // pids repeat. The target's name is cut to 64 bytes so that the temporary name stays under
 // NAME_MAX; the leading dot hides it from globs like *.png.
 fs::path temporary_path_for(const fs::path& path) {
-  const std::string name = path.filename().string().substr(0, 64);
-  return path.parent_path() / ("." + name + ".tmp." + host_part() + "." +
-                               std::to_string(::getpid()) + "." + random_part());
+  return path.parent_path() /
+         (temporary_prefix_for(path) + std::to_string(::getpid()) + "." + random_part());
+}
+
+std::string temporary_prefix_for(const fs::path& path) {
+  return "." + path.filename().string().substr(0, 64) + kTemporaryInfix + host_part() + ".";
+}
+
+namespace {
+
+// The pid in a temporary's name after `prefix` ("123.0123456789abcdef" -> 123), 0 if none.
+pid_t temporary_pid(const std::string& name, const std::string& prefix) {
+  if (name.compare(0, prefix.size(), prefix) != 0) return 0;
+  const std::string rest = name.substr(prefix.size());
+  const auto dot = rest.find('.');
+  if (dot == 0 || dot == std::string::npos || rest.size() - dot - 1 != 16) return 0;
+  pid_t pid = 0;
+  for (std::size_t i = 0; i < dot; ++i) {
+    if (rest[i] < '0' || rest[i] > '9' || pid > 100000000) return 0;
+    pid = pid * 10 + (rest[i] - '0');
+  }
+  return pid;
+}
+
+}  // namespace
+
+int reclaim_stale_temporaries(const fs::path& path) {
+  const std::string prefix = temporary_prefix_for(path);
+  std::error_code ec;
+  int removed = 0;
+  fs::directory_iterator it(folder_of(path), ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const pid_t pid = temporary_pid(name, prefix);
+    // Only this host's writers, and only those that are gone: a live one is mid-write.
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::error_code kind_ec;
+    if (!it->is_regular_file(kind_ec) || ::unlink(it->path().c_str()) != 0) continue;
+    ++removed;
+  }
+  return removed;
 }
 
 namespace {
@@ -85,6 +124,11 @@ bool write_all(int fd, std::string_view content) {
 bool check_output_kind(const fs::path& path, std::string* error) {
   std::error_code ec;
   auto st = fs::status(path, ec);
+  // Not there is fine; a symlink loop or a name too long is not, and is never replaced.
+  if (ec && st.type() != fs::file_type::not_found) {
+    set_error(error, "cannot write " + path.string() + ": " + ec.message());
+    return false;
+  }
   if (fs::is_directory(st)) {
     set_error(error, "cannot write " + path.string() + ": it is a directory");
     return false;
@@ -129,6 +173,7 @@ bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string
     set_error(error, reason("write", path, err));
     return false;
   }
+  reclaim_stale_temporaries(path);
   return true;
 }
 

@@ -26,7 +26,17 @@ bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes
 // The temporary file write_file_atomic writes before its rename: beside `path`, named after it,
 // this host, this process and random bits, so that writers on machines sharing a folder never
 // pick the same name. Each call gives a new name.
+// Its name is temporary_prefix_for(path) + "PID.RANDOM", the prefix "." + the name (cut to 64
+// bytes) + kTemporaryInfix + "HOST.": a dot file, which install() leaves out
+// (cmake/ShaderbakeFunctions.cmake excludes the pattern ".*.tmp.*").
 std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+inline constexpr const char* kTemporaryInfix = ".tmp.";
+std::string temporary_prefix_for(const std::filesystem::path& path);
+
+// A killed writer leaves its temporary behind. After each write, the temporaries of `path` left
+// by this host's processes that no longer run are removed (a live one may be mid-write, and a
+// pid is only meaningful on its own host); returns how many.
+int reclaim_stale_temporaries(const std::filesystem::path& path);
 
 // 8-bit RGBA, tightly packed, top row first, as PNG bytes; nullopt when encoding fails.
 std::optional<std::string> encode_png(int width, int height, const std::uint8_t* rgba);

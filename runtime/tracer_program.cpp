@@ -196,16 +196,26 @@ bool TracerProgram::load_textures(const VariantManifest& m, std::string* error) 
       continue;
     }
     int width = 0, height = 0, channels = 0;
-    pixels.emplace_back(stbi_load(path.c_str(), &width, &height, &channels, 4));
-    if (!pixels.back()) {
-      *error =
-          path + ": error: cannot decode the texture for " + s.name + ": " + stbi_failure_reason();
+    // The header's size is checked (the limit, the manifest's size) before anything is
+    // decoded: a decoder allocates what the header says.
+    std::string read_error;
+    const auto png = read_input_file(path, &read_error);
+    if (!png || !check_image_header(*png, &width, &height, &read_error)) {
+      *error = png ? path + ": error: the texture for " + s.name + ": " + read_error : read_error;
       return false;
     }
     if (listed != nullptr && (listed->width != width || listed->height != height)) {
       *error = path + ": error: the texture is " + std::to_string(width) + "x" +
                std::to_string(height) + ", the manifest says " + std::to_string(listed->width) +
                "x" + std::to_string(listed->height);
+      return false;
+    }
+    pixels.emplace_back(stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png->data()),
+                                              static_cast<int>(png->size()), &width, &height,
+                                              &channels, 4));
+    if (!pixels.back()) {
+      *error =
+          path + ": error: cannot decode the texture for " + s.name + ": " + stbi_failure_reason();
       return false;
     }
     uploads.push_back({s.name, width, height, pixels.back().get(), s.unit});

@@ -26,3 +26,8 @@ cmake --build build-asan -j "$jobs"
 # generated scenes the first ten seeds run here (tests/gensuite/gensuite_test.cpp).
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'cmake|browser' -E 'MoreSeeds/'
+
+# The libFuzzer targets (fuzz/), so that the campaign of bench/fuzz.sh stays runnable: built with
+# clang-14 (-fsanitize=fuzzer,address,undefined) in a tree of their own, then each run for 5 s
+# from its committed seeds. A finding (a crash, a sanitizer report, a leak) fails the suite.
+FUZZ_BUILD_DIR="$PWD/build-fuzz-ci" FUZZ_CHECK=1 bash bench/fuzz.sh 5

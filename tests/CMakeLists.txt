@@ -64,6 +64,13 @@ foreach(mode find_package add_subdirectory)
   set_tests_properties(cmake_consumer.${mode} PROPERTIES TIMEOUT 900 LABELS cmake)
 endforeach()
 
+# Depfiles through an odd folder name read back by Ninja, and install() leaving out a killed
+# write's temporaries (issue 28): one variant, glslang only, a few seconds.
+add_test(NAME cmake_hostile
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_hostile/run.sh ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:shaderbake> ${CMAKE_CURRENT_BINARY_DIR}/cmake-hostile)
+set_tests_properties(cmake_hostile PROPERTIES TIMEOUT 300 LABELS cmake)
+
 # The WebGL runtime, the viewer and `shaderbake serve` in Debian's headless Chromium
 # (tests/web: node's test runner with playwright-core; scripts/test.sh runs `npm ci` there).
 # web.variants builds the variants web.viewer serves; web.viewer takes both cores (SwiftShader)

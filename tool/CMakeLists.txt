@@ -6,6 +6,7 @@ configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/core/version.h @ONL
 add_library(shaderbake_core STATIC
   # core/: what every stage uses (diagnostics, files, the located JSON reader).
   core/diagnostics.cpp
+  core/depfile.cpp
   core/fsutil.cpp
   core/json_source.cpp
   # scene/: the scene file, its layout as rows, the generated textures.

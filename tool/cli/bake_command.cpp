@@ -32,11 +32,15 @@ int run_bake(const BakeArgs& a) {
                                            : std::filesystem::path(a.shader_dir)};
   auto baked = bake_scene(*scene, options, ctx.diags);
   if (!baked) return ctx.report();
+  std::vector<std::filesystem::path> inputs{a.scene};
+  for (const auto& d : baked->fragment.dependencies) inputs.emplace_back(d);
+  if (!check_outputs_apart(inputs, {a.output, map_file}, &error)) return ctx.fail(error);
   // The source map first: a baked shader without its map could not report errors properly.
   if (!write_file_atomic(map_file, source_map_json(baked->fragment), &error) ||
       !write_file_atomic(a.output, baked->fragment.str(), &error)) {
     ctx.diags.error(SourceLoc{}, error);
-    std::filesystem::remove(map_file);  // the map of a shader that was not written
+    std::error_code ec;
+    std::filesystem::remove(map_file, ec);  // the map of a shader that was not written
   }
   return ctx.report();
 }

@@ -25,15 +25,18 @@ struct BuildArgs {
 
 int run_build(const BuildArgs& a) {
   CommandContext ctx;
-  auto matrix = load_variant_matrix(a.matrix, ctx.diags);
+  std::vector<SourceLoc> origins, selected_origins;
+  auto matrix = load_variant_matrix(a.matrix, ctx.diags, &origins);
   if (!matrix) return ctx.report();
   std::vector<VariantRequest> selected;
-  for (const auto& r : *matrix) {
+  for (std::size_t i = 0; i < matrix->size(); ++i) {
+    const VariantRequest& r = (*matrix)[i];
     std::string stem = std::filesystem::path(r.scene_file).stem().string();
     std::string name = stem + "-" + target_info(r.target).name;
     bool wanted = a.variants.empty();
     for (const auto& v : a.variants) wanted = wanted || v == name || v == stem;
     if (wanted) selected.push_back(r);
+    if (wanted) selected_origins.push_back(origins[i]);
     if (wanted && a.minify) selected.back().minify = true;
   }
   if (selected.empty()) {
@@ -45,6 +48,8 @@ int run_build(const BuildArgs& a) {
   options.depfile = a.depfile;
   options.cache_dir = a.cache;
   options.jobs = a.jobs;
+  options.inputs = {a.matrix};
+  options.origins = selected_origins;
   options.validation.driver = !a.no_driver;
   auto built = build_variants(selected, options, ctx.diags);
   if (!built) return ctx.report();

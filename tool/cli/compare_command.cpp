@@ -5,6 +5,7 @@
 
 #include "cli/command_context.h"
 #include "cli/commands.h"
+#include "core/fsutil.h"
 #include "render/image.h"
 
 namespace sb {
@@ -20,6 +21,9 @@ struct CompareArgs {
 int run_compare(const CompareArgs& args) {
   CommandContext ctx;
   std::string error;
+  if (!args.diff.empty() && !check_outputs_apart({args.a, args.b}, {args.diff}, &error)) {
+    return ctx.fail(error);
+  }
   auto a = read_png(args.a, &error);
   auto b = a ? read_png(args.b, &error) : std::nullopt;
   if (!a || !b) return ctx.fail(error);

@@ -21,8 +21,9 @@ struct ManifestArgs {
 int run_manifest(const ManifestArgs& a) {
   CommandContext ctx;
   std::vector<std::filesystem::path> parts(a.parts.begin(), a.parts.end());
-  auto merged = merge_manifests(parts, ctx.diags);
   std::string error;
+  if (!check_outputs_apart(parts, {a.output}, &error)) return ctx.fail(error);
+  auto merged = merge_manifests(parts, ctx.diags);
   if (merged && !write_file_atomic(a.output, merged->dump(2) + "\n", &error)) {
     ctx.diags.error(SourceLoc{a.output}, error);
   }

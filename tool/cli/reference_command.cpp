@@ -5,6 +5,7 @@
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
+#include "core/fsutil.h"
 #include "reference/reference.h"
 #include "render/render.h"
 
@@ -37,6 +38,9 @@ int run_reference(const ReferenceArgs& a) {
     if (ext != ".pfm" && ext != ".f32") return ctx.fail("--raw must end in .pfm or .f32");
   }
   request.time = a.frame.time;
+  std::vector<std::filesystem::path> outputs{a.output};
+  if (!a.raw.empty()) outputs.emplace_back(a.raw);
+  if (!check_outputs_apart({a.scene}, outputs, &error)) return ctx.fail(error);
   if (!resolve_settings(a.frame, &request.settings, &error)) return ctx.fail(error);
   auto result = render_reference(request, ctx.diags);
   if (!result) return ctx.fail("");

@@ -52,13 +52,17 @@ int run_render(const RenderArgs& a) {
   }
   request.time = a.frame.time;
   request.frames = a.frames;
+  std::string vertex_path =
+      a.vertex.empty() ? (default_shader_dir() / "quad.vert").string() : a.vertex;
+  if (!check_outputs_apart({a.shader, a.shader + ".map.json", a.scene, vertex_path}, {a.output},
+                           &error)) {
+    return ctx.fail(error);
+  }
   auto frag = read_file(a.shader, &error);
   if (!frag) return ctx.fail(error);
   std::string map_error;
   request.fragment =
       load_mapped_source(a.shader, *frag, read_file(a.shader + ".map.json", &map_error));
-  std::string vertex_path =
-      a.vertex.empty() ? (default_shader_dir() / "quad.vert").string() : a.vertex;
   auto vert = read_file(vertex_path, &error);
   if (!vert) return ctx.fail(error);
   request.vertex = load_mapped_source(vertex_path, *vert, std::nullopt);
@@ -194,6 +198,20 @@ FrameTimes draw_frames(const sbrt::GlApi& gl, sbrt::TracerProgram& tracer,
   return t;
 }
 
+// The files drawing from a variant directory reads: the manifest and every file it names,
+// and the scene file when one is given.
+std::vector<std::filesystem::path> manifest_files(const sbrt::VariantManifest& m,
+                                                  const std::string& scene) {
+  std::vector<std::filesystem::path> files{m.manifest_path};
+  if (!scene.empty()) files.emplace_back(scene);
+  for (const auto& t : m.textures) files.push_back(m.resolve(t.file.path));
+  for (const auto& v : m.variants) {
+    files.push_back(m.resolve(v.vertex.path));
+    files.push_back(m.resolve(v.fragment.path));
+  }
+  return files;
+}
+
 int run_render_dir(const RenderArgs& a) {
   CommandContext ctx;
   int width = 0, height = 0;
@@ -208,6 +226,9 @@ int run_render_dir(const RenderArgs& a) {
   bool scene_ok = true;
   const std::string scene = scene_name(a.scene, ctx.diags, &scene_ok);
   if (!scene_ok) return ctx.fail("");
+  if (!check_outputs_apart(manifest_files(*manifest, a.scene), {a.output}, &error)) {
+    return ctx.fail(error);
+  }
   const std::string kind = pick_host(a, *manifest, &error);
   if (kind.empty()) return ctx.fail(error);
   OffscreenContext host;
@@ -249,7 +270,8 @@ int run_render_dir(const RenderArgs& a) {
 }
 
 int run_render_any(const RenderArgs& a) {
-  if (std::filesystem::is_directory(a.shader)) return run_render_dir(a);
+  std::error_code ec;
+  if (std::filesystem::is_directory(a.shader, ec)) return run_render_dir(a);
   if (!a.variant.empty() || a.host != "auto" || !a.api.empty()) {
     return CommandContext().fail(
         "--variant, --host and --api need a variant directory, not a shader file");

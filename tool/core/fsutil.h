@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/limits.h"
 #include "runtime/file_input.h"
@@ -25,6 +26,15 @@ bool check_output_file(const std::filesystem::path& path, std::string* error,
 // Whether `dir` is a directory or can be created as one (its nearest existing ancestor is).
 bool check_output_dir(const std::filesystem::path& dir, std::string* error);
 bool make_output_dir(const std::filesystem::path& dir, std::string* error);
+
+// Whether a command's outputs are apart from its inputs and from each other, compared by the
+// identity of the file (device and inode, symlinks followed; for a file not there yet, the
+// identity of its nearest existing folder and the rest of the path), not by spelling: `-o S`
+// for an input ./S, a hard link, a symlink or "dir/../S" are all caught. Commands call it with
+// every file they read and every file they will write, before writing any. On a clash returns
+// false with *error "output X is also input Y" or "outputs X and Y are the same file".
+bool check_outputs_apart(const std::vector<std::filesystem::path>& inputs,
+                         const std::vector<std::filesystem::path>& outputs, std::string* error);
 
 using sbrt::write_file_atomic;
 std::optional<std::string> read_file(const std::filesystem::path& path, std::string* error,

@@ -1,9 +1,13 @@
 #include "devtools/serve.h"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <httplib.h>
 #include <poll.h>
+#include <sys/eventfd.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -135,6 +139,8 @@ class BoundedStream : public httplib::Stream {
  public:
   // Waits until a request starts arriving (true) or `until` passes.
   virtual bool wait_request(Clock::time_point until) = 0;
+  // Waits until the request's whole head has arrived (true), or `until` passes.
+  virtual bool wait_head(Clock::time_point until) = 0;
   void set_deadline(Clock::time_point t) { deadline_ = t; }
 
  protected:
@@ -143,10 +149,34 @@ class BoundedStream : public httplib::Stream {
 
 class SocketStream : public BoundedStream {
  public:
-  explicit SocketStream(int fd) : fd_(fd) {}
+  // `stop_fd` becomes readable when the server stops: every wait ends then.
+  SocketStream(int fd, int stop_fd) : fd_(fd), stop_fd_(stop_fd) {}
   bool wait_request(Clock::time_point until) override {
     deadline_ = until;
     return wait(POLLIN);
+  }
+  // The head is peeked at, not read: httplib then parses it from the socket as before. A head
+  // longer than the peek is left for httplib to refuse (its header limit is below it).
+  bool wait_head(Clock::time_point until) override {
+    deadline_ = until;
+    char buf[16384];
+    while (true) {
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_PEEK | MSG_DONTWAIT);
+      if (n == 0) return false;
+      if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) return false;
+      if (n > 0 && (static_cast<std::size_t>(n) == sizeof buf ||
+                    ::memmem(buf, static_cast<std::size_t>(n), "\r\n\r\n", 4) != nullptr)) {
+        return true;
+      }
+      // Readable already (a partial head): poll would return at once, so wait a little, or
+      // until the peer hangs up or the server stops.
+      pollfd p[2] = {{fd_, POLLRDHUP, 0}, {stop_fd_, POLLIN, 0}};
+      const int n_ready = ::poll(p, 2, std::min<int>(10, static_cast<int>(left_ms()) + 1));
+      if (n_ready > 0 && (p[1].revents != 0 || (p[0].revents & (POLLRDHUP | POLLHUP)) != 0)) {
+        return false;
+      }
+      if (left_ms() <= 0) return false;
+    }
   }
   bool is_readable() const override { return wait(POLLIN); }
   bool is_writable() const override { return wait(POLLOUT); }
@@ -165,15 +195,17 @@ class SocketStream : public BoundedStream {
   socket_t socket() const override { return fd_; }
 
  private:
+  long long left_ms() const {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
+  }
   bool wait(short events) const {
     while (true) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
+      const auto left = left_ms();
       if (left <= 0) return false;
-      pollfd p{fd_, events, 0};
-      const int n = ::poll(&p, 1, static_cast<int>(left));
+      pollfd p[2] = {{fd_, events, 0}, {stop_fd_, POLLIN, 0}};
+      const int n = ::poll(p, 2, static_cast<int>(left));
       if (n < 0 && errno == EINTR) continue;
-      return n > 0;
+      return n > 0 && p[1].revents == 0 && p[0].revents != 0;
     }
   }
   void address(int (*get)(int, sockaddr*, socklen_t*), std::string& ip, int& port) const {
@@ -195,6 +227,7 @@ class SocketStream : public BoundedStream {
   }
 
   int fd_;
+  int stop_fd_;
 };
 
 // Bytes received, bytes answered: the same request path without a socket.
@@ -202,6 +235,7 @@ class MemoryStream : public BoundedStream {
  public:
   explicit MemoryStream(const std::string& in) : in_(in) {}
   bool wait_request(Clock::time_point) override { return pos_ < in_.size(); }
+  bool wait_head(Clock::time_point) override { return true; }
   bool is_readable() const override { return pos_ < in_.size(); }
   bool is_writable() const override { return true; }
   ssize_t read(char* ptr, size_t size) override {
@@ -245,6 +279,18 @@ class BoundedServer : public httplib::Server {
     });
     set_payload_max_length(64 << 10);
   }
+  ~BoundedServer() override {
+    if (stop_fd_ >= 0) ::close(stop_fd_);
+  }
+  // Wakes every worker waiting on a client (SocketStream polls stop_fd_), then stops the
+  // listener: httplib joins its workers as it returns, which took up to request_seconds.
+  void stop_now() {
+    if (stop_fd_ >= 0) {
+      const std::uint64_t one = 1;
+      (void)!::write(stop_fd_, &one, sizeof one);
+    }
+    stop();
+  }
   void set_limits(const ServeLimits& limits) { limits_ = limits; }
   // httplib listens with a backlog of 5 (compiled into Debian's library): a burst of a few
   // dozen connections then waited seconds on SYN retries before the server even saw them.
@@ -258,6 +304,7 @@ class BoundedServer : public httplib::Server {
     for (int i = 0; i < limits_.requests_per_connection && !closed; ++i) {
       if (on_socket && svr_sock_ == INVALID_SOCKET) break;  // the server is stopping
       if (!strm.wait_request(after(limits_.idle_seconds))) break;
+      if (!strm.wait_head(after(limits_.head_seconds))) break;
       strm.set_deadline(after(limits_.request_seconds));
       const bool last = i + 1 == limits_.requests_per_connection;
       // Range requests are answered with the whole file (200): httplib's own ranges answered
@@ -270,7 +317,7 @@ class BoundedServer : public httplib::Server {
 
  private:
   bool process_and_close_socket(socket_t sock) override {
-    SocketStream strm(sock);
+    SocketStream strm(sock, stop_fd_);
     if (active_.fetch_add(1) < limits_.connections) {
       serve_connection(strm, true);
     } else {
@@ -293,6 +340,7 @@ class BoundedServer : public httplib::Server {
 
   ServeLimits limits_;
   std::atomic<int> active_{0};
+  int stop_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
 };
 
 }  // namespace
@@ -380,6 +428,59 @@ std::string content_type_for(const fs::path& file) {
   return "application/octet-stream";
 }
 
+namespace {
+
+// What a connection holds of a file being sent.
+constexpr std::size_t kServeChunkBytes = 64 << 10;
+
+std::string trimmed(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+bool has_body(const httplib::Request& req) {
+  return req.has_header("Transfer-Encoding") ||
+         (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0");
+}
+
+// Why a request's framing is refused, or "" (RFC 9112 6.1 and 6.3): Transfer-Encoding with
+// Content-Length, a transfer coding other than chunked, or Content-Length values (repeated
+// headers, or a comma-separated list) that are not one decimal number.
+std::string framing_error(const httplib::Request& req) {
+  const auto te = req.headers.equal_range("Transfer-Encoding");
+  const auto cl = req.headers.equal_range("Content-Length");
+  if (te.first != te.second && cl.first != cl.second) {
+    return "both Transfer-Encoding and Content-Length";
+  }
+  for (auto it = te.first; it != te.second; ++it) {
+    std::string coding = trimmed(it->second);
+    std::transform(coding.begin(), coding.end(), coding.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (coding != "chunked" || std::next(it) != te.second) {
+      return "unsupported Transfer-Encoding (only one \"chunked\")";
+    }
+  }
+  std::optional<std::string> length;
+  for (auto it = cl.first; it != cl.second; ++it) {
+    std::string_view values = it->second;
+    for (std::size_t start = 0; start <= values.size();) {
+      const std::size_t comma = std::min(values.find(',', start), values.size());
+      const std::string v = trimmed(values.substr(start, comma - start));
+      if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos) {
+        return "malformed Content-Length";
+      }
+      if (length && *length != v) return "conflicting Content-Length values";
+      length = v;
+      start = comma + 1;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 struct StaticServer::Impl {
   ServeOptions options;
   std::vector<ServeMount> mounts;
@@ -406,14 +507,31 @@ struct StaticServer::Impl {
     log(req, status, reason);
   }
 
+  // The file is sent in chunks read as the socket takes them: a connection holds one chunk,
+  // not the file (32 unread responses of a 16 MiB file took 583 MB when each held it whole).
   void serve_file(const httplib::Request& req, httplib::Response& res) {
     ResolvedFile r = resolve_request(mounts, req.target);
     if (r.status != ServeStatus::Ok) return refuse(req, res, http_status(r.status), r.reason);
-    std::string error;
-    auto data = read_file(r.file, &error);
-    if (!data) return refuse(req, res, 404, "unreadable");
+    const int fd = ::open(r.file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    struct stat st {};
+    if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      if (fd >= 0) ::close(fd);
+      return refuse(req, res, 404, "unreadable");
+    }
+    // A GET's body is not read (httplib reads bodies only where a handler takes one): the
+    // connection ends after the answer, so that body is never taken for a next request.
+    if (has_body(req)) res.set_header("Connection", "close");
     res.status = 200;
-    res.set_content(std::move(*data), content_type_for(r.file).c_str());
+    res.set_content_provider(
+        static_cast<std::size_t>(st.st_size), content_type_for(r.file),
+        [fd](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+          char chunk[kServeChunkBytes];
+          const ssize_t n =
+              ::pread(fd, chunk, std::min(length, sizeof chunk), static_cast<off_t>(offset));
+          // A file that shrank while it was sent: the connection is cut, never padded.
+          return n > 0 && sink.write(chunk, static_cast<std::size_t>(n));
+        },
+        [fd](bool) { ::close(fd); });
     log(req, 200, "");
   }
 
@@ -430,6 +548,12 @@ struct StaticServer::Impl {
       }
       if (!is_loopback_host_header(req.get_header_value("Host"))) {
         refuse(req, res, 403, "the Host header must name a loopback address");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      // A message whose length two headers state differently is where one parser sees a
+      // second request that another does not (RFC 9112 6.1, 6.3): 400, and the connection ends.
+      if (const std::string why = framing_error(req); !why.empty()) {
+        refuse(req, res, 400, why);
         return httplib::Server::HandlerResponse::Handled;
       }
       // Methods with a body get their own handlers below (httplib reads the body first, so
@@ -528,7 +652,7 @@ bool StaticServer::run() {
 }
 
 void StaticServer::stop() {
-  impl_->server.stop();
+  impl_->server.stop_now();
 }
 
 std::string StaticServer::respond(const std::string& raw) {

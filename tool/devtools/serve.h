@@ -46,10 +46,17 @@ bool is_loopback_host_header(std::string_view host_header);
 std::string content_type_for(const std::filesystem::path& file);
 
 // What one client may hold: slow or idle clients are cut off, so they cannot starve others.
+// A connection holds a worker thread, so the limits bound how long it may hold one without
+// progress: a request's head (its line and headers, a single packet from a browser) must
+// arrive within head_seconds of its first byte, so clients trickling headers (slowloris) are
+// cut off within a second and, below the connection limit, never delay the others. A
+// response is streamed from its file in bounded chunks: memory does not grow with file size
+// times connections.
 struct ServeLimits {
-  int connections = 32;               // served at once; more are answered 503 and closed
+  int connections = 128;              // held at once; more are answered 503 and closed
   int requests_per_connection = 100;  // keep-alive requests before the server closes
   double idle_seconds = 2;            // waiting for a request (first or next) before closing
+  double head_seconds = 1;            // from a request's first byte to the end of its head
   double request_seconds = 10;        // reading one request and writing its response, in all
 };
 
@@ -75,6 +82,8 @@ class StaticServer {
   std::string url() const;  // "http://127.0.0.1:PORT/"
   // Serves until stop() is called from another thread; false if the listener failed.
   bool run();
+  // Ends the listener and every connection at once (a worker waiting on a client wakes up),
+  // so that run() returns within a fraction of a second.
   void stop();
   // The bytes the server answers to `raw` bytes received on one connection (keep-alive
   // requests included): the socket path without a socket, for tests and fuzzing.

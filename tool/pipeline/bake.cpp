@@ -25,7 +25,7 @@ constexpr std::size_t kSphereGroup = 4;
 // Bounded objects above which "geometry": "auto" moves the tables into the data texture
 // (bench/results/bvh.md: past this, constants cost more compile time than the texture's
 // reads cost frame time).
-constexpr std::size_t kMaxCodeObjects = 1024;
+constexpr std::size_t kAutoCodeObjects = 1024;
 
 // The most objects in a BVH leaf. A SIMD rasteriser runs all of a leaf's slots whenever one
 // lane of a block reaches a leaf, so in a data texture one object a leaf is fastest: frame
@@ -203,7 +203,7 @@ void SceneBaker::emit_table(const Table& t) {
   line(t.type + " " + t.name + "_at(int i) { return " + t.name + "[i]; }", at);
 }
 
-// "texture" moves every table into the data texture, and so does "auto" past kMaxCodeObjects
+// "texture" moves every table into the data texture, and so does "auto" past kAutoCodeObjects
 // bounded objects. The flat loops over 10^4 rows would be unusable, so the hierarchy comes
 // with it.
 void SceneBaker::choose_geometry() {
@@ -211,14 +211,21 @@ void SceneBaker::choose_geometry() {
   const std::size_t bounded =
       l.spheres.size() + l.moving.size() + l.discs.size() + l.triangles.size() + l.tori.size();
   const Geometry mode = scene_.geometry.value;
-  data_mode_ = mode == Geometry::Texture || (mode == Geometry::Auto && bounded > kMaxCodeObjects);
-  if (!data_mode_) return;
+  data_mode_ = mode == Geometry::Texture || (mode == Geometry::Auto && bounded > kAutoCodeObjects);
   const SourceLoc at = or_scene(scene_.geometry.loc);
+  if (mode == Geometry::Code && bounded > kMaxCodeObjects) {
+    error_loc_ = at;
+    error_ = "\"geometry\": \"code\" with " + std::to_string(bounded) +
+             " bounded objects, over the limit of " + std::to_string(kMaxCodeObjects) +
+             " in code (\"auto\" or \"texture\" puts them in a data texture)";
+    return;
+  }
+  if (!data_mode_) return;
   if (scene_.acceleration.value == Acceleration::None) {
     error_loc_ = or_scene(scene_.acceleration.loc);
     error_ = "geometry in a texture needs the BVH, and acceleration is \"none\" (" +
              std::to_string(bounded) + " bounded objects; up to " +
-             std::to_string(kMaxCodeObjects) + " stay in the code)";
+             std::to_string(kAutoCodeObjects) + " stay in the code)";
     return;
   }
   if (options_.mediump) {

@@ -1,5 +1,6 @@
 #include "pipeline/build.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -8,6 +9,7 @@
 #include <thread>
 #include <tuple>
 
+#include "core/depfile.h"
 #include "core/fsutil.h"
 #include "core/json_source.h"
 #include "core/limits.h"
@@ -217,10 +219,45 @@ std::string output_name(const Job& job) {
   return job.request->force_mediump ? name + "-mediump" : name;
 }
 
+// Two requests that name one variant (two scenes with one "name", or one scene and target
+// listed twice) would write one file twice and a manifest its runtime refuses: refused before
+// compiling, at the second request.
+bool check_names(const std::vector<Job>& jobs, const BuildOptions& options, Diagnostics& diags) {
+  std::map<std::string, const Job*> seen;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
+    auto [it, added] = seen.emplace(output_name(job), &job);
+    if (added) continue;
+    const SourceLoc at =
+        i < options.origins.size() ? options.origins[i] : SourceLoc{job.request->scene_file};
+    diags.error(at, "variant \"" + it->first + "\" (scene " + job.request->scene_file +
+                        ") is already built from scene " + it->second->request->scene_file +
+                        ": each variant needs its own scene \"name\" or target");
+    return false;
+  }
+  return true;
+}
+
+// Every file the variants read: the scenes and what their bakes included.
+std::vector<std::string> dependencies(const std::vector<Job>& jobs) {
+  std::set<std::string> deps;
+  for (const Job& job : jobs) {
+    std::error_code ec;
+    const fs::path scene = fs::absolute(job.request->scene_file, ec);
+    deps.insert((ec ? fs::path(job.request->scene_file) : scene).lexically_normal().string());
+    for (const auto& d : job.result->baked.fragment.dependencies) deps.insert(d);
+    for (const auto& d : job.result->baked.vertex.dependencies) deps.insert(d);
+  }
+  return {deps.begin(), deps.end()};
+}
+
 // Every file the build is about to write, checked before the first is written, so that a
-// refused one (a directory or device in the way) leaves nothing behind.
-bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diagnostics& diags) {
-  std::vector<fs::path> files;
+// refused one (a directory or device in the way, an input, another output) leaves nothing
+// behind.
+bool check_files(const std::vector<Job>& jobs, const BuildOptions& options,
+                 const fs::path& manifest, Diagnostics& diags) {
+  std::vector<fs::path> files{manifest};
+  if (!options.depfile.empty()) files.push_back(options.depfile);
   for (const Job& job : jobs) {
     const std::string name = output_name(job);
     files.push_back(options.output_dir / (name + ".vert"));
@@ -239,6 +276,12 @@ bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diag
   for (const auto& f : files) {
     if (!check_output_file(f, &error, true)) return fail_on(f, error, diags);
   }
+  // Textures and data files are shared by variants: each is one output, listed once.
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  std::vector<fs::path> inputs = options.inputs;
+  for (const auto& d : dependencies(jobs)) inputs.emplace_back(d);
+  if (!check_outputs_apart(inputs, files, &error)) return fail_on({}, error, diags);
   return true;
 }
 
@@ -316,30 +359,11 @@ bool write_dumps(const Job& job, const std::string& name, const fs::path& dir, D
   return true;
 }
 
-std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
-  std::set<std::string> deps;
-  for (const Job& job : jobs) {
-    deps.insert(fs::absolute(job.request->scene_file).lexically_normal().string());
-    for (const auto& d : job.result->baked.fragment.dependencies) deps.insert(d);
-    for (const auto& d : job.result->baked.vertex.dependencies) deps.insert(d);
-  }
-  auto escape = [](const std::string& s) {
-    std::string out;
-    for (char c : s) {
-      if (c == ' ') out += '\\';
-      out += c;
-    }
-    return out;
-  };
-  std::string text = escape(target.string()) + ":";
-  for (const auto& d : deps) text += " \\\n  " + escape(d);
-  return text + "\n";
-}
-
 }  // namespace
 
 std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& file,
-                                                               Diagnostics& diags) {
+                                                               Diagnostics& diags,
+                                                               std::vector<SourceLoc>* origins) {
   auto doc = load_json(file, diags);
   if (!doc) return std::nullopt;
   std::vector<VariantRequest> out;
@@ -387,6 +411,7 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       }
       out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt,
                      false, minify});
+      if (origins != nullptr) origins->push_back(doc->loc(tptr));
     }
   }
   return out;
@@ -408,6 +433,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     jobs[i].request = &requests[i];
     jobs[i].scene = &*scenes[requests[i].scene_file];
   }
+  if (!check_names(jobs, options, diags)) return std::nullopt;
   std::vector<TextureTask> texture_tasks = plan_textures(jobs, options);
   run_jobs(jobs, texture_tasks, options);
   bool ok = true;
@@ -417,8 +443,14 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   if (!ok) return std::nullopt;
   name_data_files(jobs);
-  if (!check_files(jobs, options, diags)) return std::nullopt;
+  if (!check_files(jobs, options, manifest, diags)) return std::nullopt;
   std::string error;
+  std::optional<std::string> depfile;
+  if (!options.depfile.empty() &&
+      !(depfile = depfile_text(manifest.string(), dependencies(jobs), &error))) {
+    fail_on(options.depfile, error, diags);
+    return std::nullopt;
+  }
   if (!make_output_dir(options.output_dir, &error) ||
       (manifest.has_parent_path() && !make_output_dir(manifest.parent_path(), &error))) {
     fail_on(options.output_dir, error, diags);
@@ -453,8 +485,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;
   }
-  if (!options.depfile.empty() &&
-      !write_output(options.depfile, depfile_text(jobs, manifest), diags)) {
+  if (!options.depfile.empty() && !write_output(options.depfile, *depfile, diags)) {
     return std::nullopt;
   }
   result.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -32,6 +32,12 @@ struct BuildOptions {
   // output_dir/manifest.json. The CMake function writes one manifest per variant and merges them
   // with `shaderbake manifest`.
   std::filesystem::path manifest_path;
+  // Files the caller read besides the scenes and their includes (the variants file): no
+  // output may be one of them.
+  std::vector<std::filesystem::path> inputs;
+  // Where each request was written (load_variant_matrix's `origins`), for errors about a
+  // request; empty: errors name the scene file.
+  std::vector<SourceLoc> origins;
   ValidationOptions validation;
   int jobs = 0;  // 0: one per core
 };
@@ -49,9 +55,11 @@ struct BuildResult {
   double wall_ms = 0;
 };
 
-// The (scene, target) list of a variants file such as variants/variants.json.
-std::optional<std::vector<VariantRequest>> load_variant_matrix(const std::filesystem::path& file,
-                                                               Diagnostics& diags);
+// The (scene, target) list of a variants file such as variants/variants.json; `origins`, when
+// given, gets each request's place in the file.
+std::optional<std::vector<VariantRequest>> load_variant_matrix(
+    const std::filesystem::path& file, Diagnostics& diags,
+    std::vector<SourceLoc>* origins = nullptr);
 
 std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& requests,
                                           const BuildOptions& options, Diagnostics& diags);

@@ -96,19 +96,9 @@ std::optional<Image> decode_png(const std::string& bytes, std::string* error) {
   int width = 0;
   int height = 0;
   int channels_in_file = 0;
-  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
-    set_error(error, "image file too large");
-    return std::nullopt;
-  }
-  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   // Refuse before decoding what would not fit in memory: stb trusts the header's size.
-  if (stbi_info_from_memory(data, static_cast<int>(bytes.size()), &width, &height,
-                            &channels_in_file) &&
-      (width > kMaxImageSide || height > kMaxImageSide)) {
-    set_error(error, "image is " + std::to_string(width) + "x" + std::to_string(height) +
-                         ", over the limit of " + std::to_string(kMaxImageSide) + " per side");
-    return std::nullopt;
-  }
+  if (!sbrt::check_image_header(bytes, &width, &height, error)) return std::nullopt;
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   std::unique_ptr<stbi_uc, StbiFree> pixels(stbi_load_from_memory(
       data, static_cast<int>(bytes.size()), &width, &height, &channels_in_file, 4));
   if (!pixels) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/limits.h"
+
 namespace sb {
 
 // 8-bit RGBA, tightly packed, row 0 is the TOP row (the order PNG files and stb use).
@@ -37,8 +39,10 @@ bool data_texture_floats(const std::string& bytes, std::vector<float>* rgba);
 // sets *error (when error is not null), and leaves no file behind.
 bool write_png_atomic(const std::filesystem::path& path, const Image& image, std::string* error);
 
-// The largest image side read or written; stb would otherwise trust a header's 2^31 x 2^31.
-inline constexpr int kMaxImageSide = 16384;
+// The largest image side read or written, and the most pixels read (runtime/limits.h); stb
+// would otherwise trust a header's 2^31 x 2^31.
+using sbrt::kMaxImagePixels;
+using sbrt::kMaxImageSide;
 
 // Reads a PNG (or any format stb_image understands). Always returns 4 channels; images with
 // fewer channels are expanded (grey to RGB, alpha 255). On failure returns std::nullopt and sets
