@@ -6,7 +6,7 @@
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "core/fsutil.h"
-#include "render/image.h"
+#include "core/image.h"
 
 namespace sb {
 namespace {
