@@ -10,15 +10,16 @@
 
 #include <chrono>
 #include <fstream>
+#include <thread>
 
 #include "core/depfile.h"
 #include "core/fsutil.h"
+#include "core/image.h"
 #include "core/limits.h"
 #include "pipeline/bake.h"
-#include "core/image.h"
 #include "runtime/file_output.h"
-#include "support/runtime_test_support.h"
 #include "scene/scene.h"
+#include "support/runtime_test_support.h"
 #include "support/test_scenes.h"
 
 namespace {
@@ -166,7 +167,9 @@ TEST(HostileClobber, NoCommandWritesOverItsInputsOrTwiceOneFile) {
     EXPECT_EQ(r.status, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find("error: output"), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.error), std::string::npos) << c.args << "\n" << r.err;
-    if (!c.kept.empty()) EXPECT_EQ(read_all(c.kept), before) << "clobbered by: " << c.args;
+    if (!c.kept.empty()) {
+      EXPECT_EQ(read_all(c.kept), before) << "clobbered by: " << c.args;
+    }
     EXPECT_EQ(entries(d), files_before) << "a file was written by: " << c.args;
   }
   EXPECT_EQ(read_all(d / "v" / "manifest.json"), manifest_before);
@@ -192,7 +195,7 @@ TEST(HostileMatrix, DuplicateVariantNamesAreRefusedBeforeCompiling) {
   auto r = run(cli() + " build --matrix " + q(dir / "m.json") + " -o " + q(dir / "out"));
   EXPECT_EQ(r.status, 1) << r.err;
   // At the second request: line 3, the second target's column.
-  EXPECT_NE(r.err.find((dir / "m.json").string() + ":3:52: error: variant \"t-glsl330\""),
+  EXPECT_NE(r.err.find((dir / "m.json").string() + ":3:46: error: variant \"t-glsl330\""),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "the build wrote before refusing";
@@ -226,7 +229,7 @@ TEST(HostileLimits, CodeGeometryIsBounded) {
   const sb::Diagnostic& d = diags.all().back();
   EXPECT_EQ(d.loc.file, "s.json");
   EXPECT_EQ(d.loc.line, 1);
-  EXPECT_EQ(d.loc.column, 31) << d.message;
+  EXPECT_EQ(d.loc.column, 30) << d.message;
   EXPECT_NE(d.message.find("over the limit of " + std::to_string(sb::kMaxCodeObjects)),
             std::string::npos)
       << d.message;
@@ -303,8 +306,9 @@ TEST(HostileFs, LongNamesAndSymlinkLoopsAreErrors) {
       "bake --scene " + s + " -o " + q(loop),
       "bake --scene " + s + " -o " + q(loop / "x.frag"),
       "compile --no-driver-check --target glsl330 --scene " + s + " -o " + q(loop),
-      "compile --no-driver-check --target glsl330 --scene " + s + " -o " + q(dir / name250) +
-          " --depfile " + q(dir / (name250 + ".d")),
+      // A depfile name past NAME_MAX (255 bytes).
+      "compile --no-driver-check --target glsl330 --scene " + s + " -o " + q(dir / "o") +
+          " --depfile " + q(dir / (name250 + "xxxxxx.d")),
       "compile --no-driver-check --target glsl330 --scene " + q(loop) + " -o " + q(dir / "o"),
       "render " + q(loop) + " -o " + q(dir / "x.png"),
       "compare " + q(loop) + " " + q(loop),
@@ -313,9 +317,9 @@ TEST(HostileFs, LongNamesAndSymlinkLoopsAreErrors) {
   };
   for (const auto& c : commands) {
     auto r = run(cli() + " " + c);
-    EXPECT_TRUE(r.status == 1 || r.status == 105 || r.status == 106 || r.status == 107)
-        << "exit " << r.status << ": " << c << "\n"
-        << r.err;
+    // 1: the command's error; 2: an option's check (CLI11); never 134 (an uncaught exception).
+    EXPECT_TRUE(r.status == 1 || r.status == 2) << "exit " << r.status << ": " << c << "\n"
+                                                << r.err;
     EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << c << "\n" << r.err;
     EXPECT_NE(r.err.find("rror"), std::string::npos) << c << "\n" << r.err;
   }

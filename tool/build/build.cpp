@@ -256,8 +256,7 @@ std::vector<std::string> dependencies(const std::vector<Job>& jobs) {
 // behind.
 bool check_files(const std::vector<Job>& jobs, const BuildOptions& options,
                  const fs::path& manifest, Diagnostics& diags) {
-  std::vector<fs::path> files{manifest};
-  if (!options.depfile.empty()) files.push_back(options.depfile);
+  std::vector<fs::path> files;
   for (const Job& job : jobs) {
     const std::string name = output_name(job);
     files.push_back(options.output_dir / (name + ".vert"));
@@ -276,9 +275,12 @@ bool check_files(const std::vector<Job>& jobs, const BuildOptions& options,
   for (const auto& f : files) {
     if (!check_output_file(f, &error, true)) return fail_on(f, error, diags);
   }
-  // Textures and data files are shared by variants: each is one output, listed once.
+  // Textures and data files are shared by variants: each is one output, listed once. The
+  // manifest and the depfile are not: naming one of those files twice is the clash to find.
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
+  files.push_back(manifest);
+  if (!options.depfile.empty()) files.push_back(options.depfile);
   std::vector<fs::path> inputs = options.inputs;
   for (const auto& d : dependencies(jobs)) inputs.emplace_back(d);
   if (!check_outputs_apart(inputs, files, &error)) return fail_on({}, error, diags);

@@ -264,6 +264,14 @@ class MemoryStream : public BoundedStream {
   std::string out_;
 };
 
+// Set by a handler whose answer ends the connection (a refusal, a request whose body is
+// left unread); httplib closes only on the request's own "Connection: close", so
+// serve_connection reads this after each request. A connection is served on one thread.
+thread_local bool t_close_after_response = false;
+// Whether the connection is a socket: httplib runs a content provider only while its listener
+// runs, so respond() (no listener) is answered from memory.
+thread_local bool t_on_socket = false;
+
 // httplib's server with the connection handling replaced (process_and_close_socket is its
 // hook): a connection limit, an idle limit between requests, a deadline per request and a
 // keep-alive count, from ServeLimits.
@@ -309,7 +317,10 @@ class BoundedServer : public httplib::Server {
       const bool last = i + 1 == limits_.requests_per_connection;
       // Range requests are answered with the whole file (200): httplib's own ranges answered
       // 200 with a partial body, and 200 ranges of one file made a 100 MB response.
-      if (!process_request(strm, last, closed, [](httplib::Request& req) { req.ranges.clear(); })) {
+      t_close_after_response = false;
+      t_on_socket = on_socket;
+      if (!process_request(strm, last, closed, [](httplib::Request& req) { req.ranges.clear(); }) ||
+          t_close_after_response) {
         break;
       }
     }
@@ -504,6 +515,7 @@ struct StaticServer::Impl {
     // none before the pre-routing checks): the connection ends here, so its bytes cannot be
     // parsed as the next request on a kept-alive socket.
     res.set_header("Connection", "close");
+    t_close_after_response = true;
     log(req, status, reason);
   }
 
@@ -520,8 +532,20 @@ struct StaticServer::Impl {
     }
     // A GET's body is not read (httplib reads bodies only where a handler takes one): the
     // connection ends after the answer, so that body is never taken for a next request.
-    if (has_body(req)) res.set_header("Connection", "close");
+    if (has_body(req)) {
+      res.set_header("Connection", "close");
+      t_close_after_response = true;
+    }
     res.status = 200;
+    if (!t_on_socket) {
+      ::close(fd);
+      std::string error;
+      auto data = read_file(r.file, &error);
+      if (!data) return refuse(req, res, 404, "unreadable");
+      res.set_content(std::move(*data), content_type_for(r.file).c_str());
+      log(req, 200, "");
+      return;
+    }
     res.set_content_provider(
         static_cast<std::size_t>(st.st_size), content_type_for(r.file),
         [fd](std::size_t offset, std::size_t length, httplib::DataSink& sink) {

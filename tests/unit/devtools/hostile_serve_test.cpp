@@ -54,7 +54,7 @@ TEST_F(HostileServe, RangesAreIgnoredAndDuplicateHostRefused) {
       "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-1,3-4,6-7\r\n"
       "Connection: close\r\n\r\n");
   EXPECT_EQ(ranged.rfind("HTTP/1.1 200", 0), 0u) << ranged;
-  EXPECT_NE(ranged.find("\r\n\r\n0123456789"), std::string::npos) << "the whole file";
+  EXPECT_NE(ranged.find("\r\n\r\n0123456789"), std::string::npos) << "the whole file:\n" << ranged;
   EXPECT_NE(ranged.find("Accept-Ranges: none"), std::string::npos);
   // 200 ranges of one file in a short request: one copy of the file, not 200.
   std::string many = "GET /variants/manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\nRange: bytes=0-9";
