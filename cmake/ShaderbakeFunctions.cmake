@@ -23,6 +23,13 @@
 # for the generator (CMP0116), and DEPFILE works with Make as well as Ninja (CMake >= 3.20).
 cmake_policy(PUSH)
 cmake_policy(VERSION 3.20)
+# Except with Ninja: there CMP0116 has CMake rewrite each depfile, and its rewrite (CMake 3.25)
+# drops the escapes of '#' and '$', so a path holding one (SHADER_DIR "sh#arp") made every
+# variant rebuild on every no-op build. Ninja reads the tool's depfile (gcc's escaping) itself,
+# its target named as Ninja names the output (--MT, below).
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  cmake_policy(SET CMP0116 OLD)
+endif()
 
 function(shaderbake_add_variants NAME)
   cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE;MINIFY"
@@ -93,9 +100,18 @@ function(shaderbake_add_variants NAME)
     foreach(target IN LISTS SB_TARGETS)
       set(variant ${stem}-${target})
       set(part ${parts_dir}/${variant}.json)
+      set(depfile_target)
+      if(CMAKE_GENERATOR MATCHES "Ninja")
+        # Ninja names an output under the build tree relative to its top.
+        file(RELATIVE_PATH rel ${CMAKE_BINARY_DIR} ${part})
+        set(depfile_target --MT ${part})
+        if(NOT rel MATCHES "^\\.\\./")
+          set(depfile_target --MT ${rel})
+        endif()
+      endif()
       add_custom_command(OUTPUT ${part}
         COMMAND ${tool} compile --scene ${scene_abs} --target ${target} ${opt_args}
-                -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${extra}
+                -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${depfile_target} ${extra}
         DEPENDS ${scene_abs} $<TARGET_FILE:${tool}>
         DEPFILE ${parts_dir}/${variant}.d
         COMMENT "shaderbake: compiling ${variant}"

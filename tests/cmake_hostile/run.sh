@@ -15,16 +15,14 @@ cmake -S "$src/tests/cmake_hostile" -B "$work/build" -G Ninja -DSHADERBAKE_EXE="
   -DSHADERBAKE_SOURCE_DIR="$src" -DSCENE="$work/t.json" -DSHADER_DIR="$shaders" \
   -DCMAKE_INSTALL_PREFIX="$work/prefix" >/dev/null
 ninja -C "$work/build" >/dev/null
-# The depfile names the includes under the odd folder, and Ninja reads them back.
-if ! ninja -C "$work/build" -t deps | grep -qF "sh#a\$rp dir/tracer.frag"; then
-  echo "FAIL: the depfile's includes did not reach Ninja"; ninja -C "$work/build" -t deps; exit 1
-fi
+# A build with nothing changed runs nothing (the depfile named the includes under the odd
+# folder so that Ninja finds them all).
 out=$(ninja -C "$work/build")
 if ! grep -q "no work to do" <<<"$out"; then
-  echo "FAIL: a no-op build ran commands:"; echo "$out"; exit 1
+  echo "FAIL: a no-op build ran commands:"; echo "$out"; ninja -C "$work/build" -d explain -n; exit 1
 fi
 sleep 0.05
-touch "$shaders/tracer.frag"
+touch "$shaders/tracer.frag"  # an include: only the depfile names it
 out=$(ninja -C "$work/build")
 if ! grep -q "compiling t-glsl330" <<<"$out"; then
   echo "FAIL: editing an include did not rebuild:"; echo "$out"; exit 1

@@ -449,7 +449,9 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   std::string error;
   std::optional<std::string> depfile;
   if (!options.depfile.empty() &&
-      !(depfile = depfile_text(manifest.string(), dependencies(jobs), &error))) {
+      !(depfile = depfile_text(
+            options.depfile_target.empty() ? manifest.string() : options.depfile_target,
+            dependencies(jobs), &error))) {
     fail_on(options.depfile, error, diags);
     return std::nullopt;
   }

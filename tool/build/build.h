@@ -27,7 +27,10 @@ struct BuildOptions {
   std::filesystem::path shader_dir;  // empty: the default master shader directory
   std::filesystem::path dump_dir;    // empty: no intermediates
   std::filesystem::path depfile;     // empty: none
-  std::filesystem::path cache_dir;   // empty: no cache (pipeline/cache.h); unused with dump_dir
+  // The depfile's target as the build tool spells the output (gcc's -MT); empty: the manifest
+  // path as given. Ninja compares it with its own spelling of the output.
+  std::string depfile_target;
+  std::filesystem::path cache_dir;  // empty: no cache (pipeline/cache.h); unused with dump_dir
   // Where the manifest goes (its paths are relative to output_dir); empty:
   // output_dir/manifest.json. The CMake function writes one manifest per variant and merges them
   // with `shaderbake manifest`.

@@ -20,6 +20,7 @@ struct CompileArgs {
   std::string output;
   std::string dump;
   std::string depfile;
+  std::string depfile_target;
   std::string cache;
   std::string manifest;
   std::string shader_dir;
@@ -45,6 +46,7 @@ int run_compile(const CompileArgs& a) {
   options.output_dir = a.output;
   options.dump_dir = a.dump;
   options.depfile = a.depfile;
+  options.depfile_target = a.depfile_target;
   options.cache_dir = a.cache;
   options.manifest_path = a.manifest;
   options.shader_dir = a.shader_dir;
@@ -73,6 +75,9 @@ void register_compile_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("-o,--output", args->output, "Output directory")->required();
   cmd->add_option("--dump", args->dump, "Write every stage's intermediate into this directory");
   cmd->add_option("--depfile,--MF", args->depfile, "Write a Make-style depfile");
+  cmd->add_option("--MT", args->depfile_target,
+                  "The depfile's target, as the build tool names the output (default: the "
+                  "manifest's path)");
   cmd->add_option("--cache", args->cache, "Restore unchanged variants from this cache (README)");
   cmd->add_option("--manifest", args->manifest,
                   "Write the manifest here instead of DIR/manifest.json (paths stay relative "
