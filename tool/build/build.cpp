@@ -168,8 +168,8 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
       // The cache keeps outputs only; --dump needs every stage run.
       job.result = options.cache_dir.empty() || co.keep_intermediates
                        ? compile_variant(*job.scene, co, job.diags)
-                       : compile_variant_cached(*job.scene, co, options.cache_dir, &job.from_cache,
-                                                job.diags);
+                       : compile_variant_cached(*job.scene, co, CacheOptions{options.cache_dir, {}},
+                                                &job.from_cache, job.diags);
     }
   };
   std::vector<std::thread> threads;
@@ -242,11 +242,17 @@ bool check_names(const std::vector<Job>& jobs, const BuildOptions& options, Diag
 std::vector<std::string> dependencies(const std::vector<Job>& jobs) {
   std::set<std::string> deps;
   for (const Job& job : jobs) {
+    // The files as they were read: the scene by its real path, as the sources (preprocess.h).
     std::error_code ec;
-    const fs::path scene = fs::absolute(job.request->scene_file, ec);
-    deps.insert((ec ? fs::path(job.request->scene_file) : scene).lexically_normal().string());
-    for (const auto& d : job.result->baked.fragment.dependencies) deps.insert(d);
-    for (const auto& d : job.result->baked.vertex.dependencies) deps.insert(d);
+    const fs::path scene = fs::weakly_canonical(job.request->scene_file, ec);
+    if (ec) {
+      const fs::path absolute = fs::absolute(job.request->scene_file, ec);
+      deps.insert((ec ? fs::path(job.request->scene_file) : absolute).lexically_normal().string());
+    } else {
+      deps.insert(scene.string());
+    }
+    for (const auto& [d, sha] : job.result->baked.fragment.dependencies) deps.insert(d);
+    for (const auto& [d, sha] : job.result->baked.vertex.dependencies) deps.insert(d);
   }
   return {deps.begin(), deps.end()};
 }

@@ -33,7 +33,7 @@ int run_bake(const BakeArgs& a) {
   auto baked = bake_scene(*scene, options, ctx.diags);
   if (!baked) return ctx.report();
   std::vector<std::filesystem::path> inputs{a.scene};
-  for (const auto& d : baked->fragment.dependencies) inputs.emplace_back(d);
+  for (const auto& [d, sha] : baked->fragment.dependencies) inputs.emplace_back(d);
   if (!check_outputs_apart(inputs, {a.output, map_file}, &error)) return ctx.fail(error);
   // The source map first: a baked shader without its map could not report errors properly.
   if (!write_file_atomic(map_file, source_map_json(baked->fragment), &error) ||
