@@ -23,8 +23,9 @@ using sbrt::kMaxVariants;
 inline constexpr std::size_t kMaxObjects = std::size_t{1} << 17;
 // Bounded objects a scene may keep in the shader's code ("geometry": "code"): each is constants
 // the compilers fold one by one, so past a few thousand a compile takes minutes and gigabytes
-// (16,384 spheres: 44.5 s; bench/results/limits.md). A scene over it is refused at its
-// "geometry" field; "auto" (the default) moves the tables to the data texture long before.
+// (16,384 spheres: 44.5 s; 4096: 2 s of CPU, 78 MB; bench/results/limits.md). A scene over it is
+// refused at its "geometry" field; "auto" (the default) moves the tables to the data texture long
+// before.
 inline constexpr std::size_t kMaxCodeObjects = 4096;
 // The data texture that holds a large scene's tables (geometry "texture"): its width, and its
 // most rows, 2048, the smallest GL_MAX_TEXTURE_SIZE that OpenGL ES 3.00 promises. Two million
