@@ -7,6 +7,7 @@ add_library(shaderbake_core STATIC
   # core/: what every stage uses (diagnostics, files, the located JSON reader, images, the
   # source text and its map).
   core/diagnostics.cpp
+  core/depfile.cpp
   core/fsutil.cpp
   core/json_source.cpp
   core/image.cpp
