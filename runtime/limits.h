@@ -21,11 +21,11 @@ inline constexpr std::size_t kMaxJsonPointerBytes = 256;
 // Variants (and textures) in one build, one variants file or one manifest.
 inline constexpr std::size_t kMaxVariants = 1024;
 // An image decoded (a manifest's texture, an image `compare` reads): at most this many pixels
-// and this long a side, checked against the file's header before anything is decoded, since a
-// decoder allocates what the header says. 8192x8192 is the largest texture a scene makes and
-// the largest `--size` frame (256 MiB of RGBA); a 16384^2 PNG of 255 KB would take 1 GiB.
+// (and kMaxImageSide per side, below), checked against the file's header before anything is
+// decoded, since a decoder allocates what the header says. 8192x8192 is the largest texture a
+// scene makes and the largest `--size` frame (256 MiB of RGBA); a 16384^2 PNG of 255 KB would
+// take 1 GiB.
 inline constexpr std::uint64_t kMaxImagePixels = 8192ull * 8192;
-inline constexpr int kMaxImageSide = 16384;
 // Errors reported for one input; the rest are counted in one line.
 inline constexpr std::size_t kMaxErrorsReported = 100;
 // The largest side of an image read or written, a surface or a manifest texture: stb would
