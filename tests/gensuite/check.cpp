@@ -1,6 +1,8 @@
 #include "gensuite/check.h"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <regex>
 
 #include "core/fsutil.h"
@@ -143,203 +145,255 @@ std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>
   return out;
 }
 
-SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
-  SceneReport report;
-  std::vector<std::string> labels;
-  std::vector<FrameSpec> frames = scene_frames(scene, &labels);
-  report.frames = static_cast<int>(frames.size());
-  Renderer renderer{scene, options, frames, &report.error};
+namespace {
 
-  Diagnostics diags;
-  auto raw = bake_scene(scene, BakeOptions{options.shader_dir}, diags);
-  if (!raw) {
-    report.error = "bake: " + format_diagnostics(diags);
-    return report;
+struct Job {
+  Target target;
+  OptLevel opt;
+};
+
+// One scene's checks: the raw master rendered once, then every other shape of the same code
+// compared with it (or with its own bake), each comparison recorded in the report.
+class SceneCheck {
+ public:
+  SceneCheck(const Scene& scene, const CheckOptions& options)
+      : scene_(scene),
+        options_(options),
+        frames_(scene_frames(scene, &labels_)),
+        renderer_{scene, options, frames_, &report_.error} {
+    report_.frames = static_cast<int>(frames_.size());
   }
-  report.acceleration = raw->acceleration;
-  auto wanted = [&](const std::string& what) {
-    return options.only.empty() || options.only == what;
-  };
-  std::vector<Image> master =
-      renderer.render(raw->vertex, raw->fragment, ContextKind::Osmesa, "raw master", &raw->data);
-  if (master.empty()) return report;
 
-  auto compare = [&](const std::vector<Image>& expected, const std::vector<Image>& actual,
-                     const std::string& what, Owed owed) {
-    for (std::size_t i = 0; i < expected.size() && i < actual.size(); ++i) {
-      std::string error;
-      auto d = compare_images(expected[i], actual[i], 2, &error);
-      Comparison c;
-      c.what = what;
-      c.frame = labels[i];
-      c.owed = owed;
-      if (!d) {
-        report.error = what + ": " + error;
-        return;
-      }
-      c.diff = *d;
-      if (!within_bound(c)) {
-        c.expected = expected[i];
-        c.actual = actual[i];
-      }
-      report.comparisons.push_back(std::move(c));
-    }
-  };
+  SceneReport run();
 
-  // The same scene through different code: the driver's freedom to fuse a * b + c into one
-  // fma where the text allows it (every GLSL without `precise`; llvmpipe fuses a product that
-  // has one use) makes two shapes of the same arithmetic round an ulp apart. With `precise` on
-  // every local of the #version 450 masters that freedom is gone, and the two must agree bit
-  // for bit: that is owed. Without it, the difference is bounded (within_bound, DriverShape).
-  std::vector<Image> master_precise;
-  auto compare_shapes = [&](const BakedShader& other, const std::string& what) {
-    compare(master,
-            renderer.render(other.vertex, other.fragment, ContextKind::Osmesa, what, &other.data),
-            what, Owed::DriverShape);
-    if (master_precise.empty()) {
-      master_precise = renderer.render(raw->vertex, with_precise(raw->fragment),
-                                       ContextKind::Osmesa, "raw master (precise)", &raw->data);
-    }
-    compare(master_precise,
-            renderer.render(other.vertex, with_precise(other.fragment), ContextKind::Osmesa,
-                            what + " (precise)", &other.data),
-            what + ", precise", Owed::Identical);
-  };
+ private:
+  bool wanted(const std::string& what) const {
+    return options_.only.empty() || options_.only == what;
+  }
+  void compare(const std::vector<Image>& expected, const std::vector<Image>& actual,
+               const std::string& what, Owed owed);
+  void compare_shapes(const BakedShader& other, const std::string& what);
+  bool compare_rebaked(const std::string& what, const std::function<void(Scene&)>& change);
+  bool check_rebakes();
+  std::vector<Job> jobs() const;
+  bool check_job(const Job& job);
+  bool check_softpipe();
+  void check_reference();
 
-  // The same scene baked another way: another shape of the same code (compare_shapes).
-  auto compare_rebaked = [&](const std::string& what, const auto& change) {
-    Scene other = scene;
-    change(other);
-    auto baked = bake_scene(other, BakeOptions{options.shader_dir}, diags);
-    if (!baked) {
-      report.error = "bake (" + what + "): " + format_diagnostics(diags);
-      return false;
+  const Scene& scene_;
+  const CheckOptions& options_;
+  std::vector<std::string> labels_;
+  std::vector<FrameSpec> frames_;
+  SceneReport report_;
+  Renderer renderer_;
+  Diagnostics diags_;
+  std::optional<BakedShader> raw_;
+  std::vector<Image> master_, master_precise_;
+  std::pair<std::string, std::string> glsl330_;  // the default level's vertex and fragment text
+  std::vector<Image> glsl330_images_;
+};
+
+void SceneCheck::compare(const std::vector<Image>& expected, const std::vector<Image>& actual,
+                         const std::string& what, Owed owed) {
+  for (std::size_t i = 0; i < expected.size() && i < actual.size(); ++i) {
+    std::string error;
+    auto d = compare_images(expected[i], actual[i], 2, &error);
+    Comparison c;
+    c.what = what;
+    c.frame = labels_[i];
+    c.owed = owed;
+    if (!d) {
+      report_.error = what + ": " + error;
+      return;
     }
-    compare_shapes(*baked, what);
-    return true;
-  };
+    c.diff = *d;
+    if (!within_bound(c)) {
+      c.expected = expected[i];
+      c.actual = actual[i];
+    }
+    report_.comparisons.push_back(std::move(c));
+  }
+}
+
+// The same scene through different code: the driver's freedom to fuse a * b + c into one
+// fma where the text allows it (every GLSL without `precise`; llvmpipe fuses a product that
+// has one use) makes two shapes of the same arithmetic round an ulp apart. With `precise` on
+// every local of the #version 450 masters that freedom is gone, and the two must agree bit
+// for bit: that is owed. Without it, the difference is bounded (within_bound, DriverShape).
+void SceneCheck::compare_shapes(const BakedShader& other, const std::string& what) {
+  compare(master_,
+          renderer_.render(other.vertex, other.fragment, ContextKind::Osmesa, what, &other.data),
+          what, Owed::DriverShape);
+  if (master_precise_.empty()) {
+    master_precise_ = renderer_.render(raw_->vertex, with_precise(raw_->fragment),
+                                       ContextKind::Osmesa, "raw master (precise)", &raw_->data);
+  }
+  compare(master_precise_,
+          renderer_.render(other.vertex, with_precise(other.fragment), ContextKind::Osmesa,
+                           what + " (precise)", &other.data),
+          what + ", precise", Owed::Identical);
+}
+
+// The same scene baked another way: another shape of the same code (compare_shapes).
+bool SceneCheck::compare_rebaked(const std::string& what,
+                                 const std::function<void(Scene&)>& change) {
+  Scene other = scene_;
+  change(other);
+  auto baked = bake_scene(other, BakeOptions{options_.shader_dir}, diags_);
+  if (!baked) {
+    report_.error = "bake (" + what + "): " + format_diagnostics(diags_);
+    return false;
+  }
+  compare_shapes(*baked, what);
+  return true;
+}
+
+bool SceneCheck::check_rebakes() {
   // The hierarchy against the flat loops: the same scene baked with "acceleration": "none".
-  if (raw->acceleration == "bvh" && wanted("bvh vs flat (raw)") &&
+  if (raw_->acceleration == "bvh" && wanted("bvh vs flat (raw)") &&
       !compare_rebaked("bvh vs flat (raw)",
                        [](Scene& s) { s.acceleration.value = Acceleration::None; })) {
-    return report;
+    return false;
   }
   // The tables in a data texture against in the code (both walk the hierarchy): the same
   // float32 values, read through texture() instead of from constants. Another shape of the
   // same code: a driver may fold and fuse a flat loop's constants (the planes', the tori's)
   // where a texture read leaves values unknown, so it is held to the shape bound, and owes
   // the same pixels with `precise`.
-  if (raw->acceleration == "bvh" && raw->data.empty() && wanted("texture vs code (raw)") &&
-      !compare_rebaked("texture vs code (raw)",
-                       [](Scene& s) { s.geometry.value = Geometry::Texture; })) {
-    return report;
-  }
+  return !(raw_->acceleration == "bvh" && raw_->data.empty() && wanted("texture vs code (raw)") &&
+           !compare_rebaked("texture vs code (raw)",
+                            [](Scene& s) { s.geometry.value = Geometry::Texture; }));
+}
 
-  struct Job {
-    Target target;
-    OptLevel opt;
-  };
+std::vector<Job> SceneCheck::jobs() const {
   std::vector<Job> jobs;
   for (Target t : all_targets()) jobs.push_back({t, kDefaultOptLevel});
-  if (options.opt_levels) {
+  if (options_.opt_levels) {
     for (OptLevel level : all_opt_levels()) {
       if (level != kDefaultOptLevel) jobs.push_back({Target::Glsl330, level});
     }
     // GLSL ES 1.00 where its loops are unrolled.
     jobs.push_back({Target::Glsl100es, OptLevel::Speed});
   }
-  std::pair<std::string, std::string> glsl330;  // the default level's vertex and fragment text
-  std::vector<Image> glsl330_images;
-  for (const Job& job : jobs) {
-    CompileOptions co;
-    co.target = job.target;
-    co.opt = job.opt;
-    co.shader_dir = options.shader_dir;
-    co.validation.driver = false;  // the renders below compile it with Mesa
-    std::string name = std::string(target_info(job.target).name);
-    if (job.opt != kDefaultOptLevel) name += " --opt " + std::string(opt_level_name(job.opt));
-    bool egl = options.egl && target_info(job.target).es && job.opt == kDefaultOptLevel;
-    // The target's own bake: GLSL ES 1.00 writes the tables as functions (bake.h), which is
-    // another shape of the same master.
-    BakeOptions bo = bake_options(co);
-    bool own_bake = bo.table_functions || bo.mediump;
-    std::string what = name + " vs its bake (OSMesa)";
-    std::string bake_what = name + "'s bake vs raw";
-    if (!wanted(what) && !(egl && wanted(name + " EGL GLES vs OSMesa")) &&
-        !(own_bake && (wanted(bake_what) || wanted(bake_what + ", precise")))) {
-      continue;
-    }
-    auto v = compile_variant(scene, co, diags);
-    if (!v) {
-      report.error = "compile " + name + ": " + format_diagnostics(diags);
-      return report;
-    }
-    std::vector<Image> baked = master;
-    if (own_bake) {
-      if (job.opt == kDefaultOptLevel) compare_shapes(v->baked, bake_what);
-      baked = renderer.render(v->baked.vertex, v->baked.fragment, ContextKind::Osmesa,
-                              name + "'s bake", &v->baked.data);
-    }
-    std::vector<Image> images = renderer.render(text(v->vertex), text(v->fragment),
-                                                ContextKind::Osmesa, name, &v->baked.data);
-    if (images.empty()) return report;
-    // GLSL ES 1.00's pipeline unrolls loops (no dynamic indexing) at the levels whose passes
-    // rewrite them: another shape of the code, which the driver may round differently (seed
-    // 101: one pixel, 1/255). Everything else keeps the master's loops and owes identity.
-    compare(baked, images, what,
-            unrolls_loops(job.target, job.opt) ? Owed::DriverShape : Owed::Identical);
-    if (job.target == Target::Glsl330 && job.opt == kDefaultOptLevel) {
-      glsl330 = {v->vertex, v->fragment};
-      glsl330_images = images;
-    }
-    if (egl) {
-      std::vector<Image> egl =
-          renderer.render(text(v->vertex), text(v->fragment), ContextKind::EglGles3,
-                          name + " (EGL)", &v->baked.data);
-      if (egl.empty()) return report;
-      compare(images, egl, name + " EGL GLES vs OSMesa", Owed::Identical);
-    }
-  }
+  return jobs;
+}
 
+// One target at one level against its bake; false when the scene's checks stop here.
+bool SceneCheck::check_job(const Job& job) {
+  CompileOptions co;
+  co.target = job.target;
+  co.opt = job.opt;
+  co.shader_dir = options_.shader_dir;
+  co.validation.driver = false;  // the renders below compile it with Mesa
+  std::string name = std::string(target_info(job.target).name);
+  if (job.opt != kDefaultOptLevel) name += " --opt " + std::string(opt_level_name(job.opt));
+  bool egl = options_.egl && target_info(job.target).es && job.opt == kDefaultOptLevel;
+  // The target's own bake: GLSL ES 1.00 writes the tables as functions (bake.h), which is
+  // another shape of the same master.
+  BakeOptions bo = bake_options(co);
+  bool own_bake = bo.table_functions || bo.mediump;
+  std::string what = name + " vs its bake (OSMesa)";
+  std::string bake_what = name + "'s bake vs raw";
+  if (!wanted(what) && !(egl && wanted(name + " EGL GLES vs OSMesa")) &&
+      !(own_bake && (wanted(bake_what) || wanted(bake_what + ", precise")))) {
+    return true;
+  }
+  auto v = compile_variant(scene_, co, diags_);
+  if (!v) {
+    report_.error = "compile " + name + ": " + format_diagnostics(diags_);
+    return false;
+  }
+  std::vector<Image> baked = master_;
+  if (own_bake) {
+    if (job.opt == kDefaultOptLevel) compare_shapes(v->baked, bake_what);
+    baked = renderer_.render(v->baked.vertex, v->baked.fragment, ContextKind::Osmesa,
+                             name + "'s bake", &v->baked.data);
+  }
+  std::vector<Image> images = renderer_.render(text(v->vertex), text(v->fragment),
+                                               ContextKind::Osmesa, name, &v->baked.data);
+  if (images.empty()) return false;
+  // GLSL ES 1.00's pipeline unrolls loops (no dynamic indexing) at the levels whose passes
+  // rewrite them: another shape of the code, which the driver may round differently (seed
+  // 101: one pixel, 1/255). Everything else keeps the master's loops and owes identity.
+  compare(baked, images, what,
+          unrolls_loops(job.target, job.opt) ? Owed::DriverShape : Owed::Identical);
+  if (job.target == Target::Glsl330 && job.opt == kDefaultOptLevel) {
+    glsl330_ = {v->vertex, v->fragment};
+    glsl330_images_ = images;
+  }
+  if (!egl) return true;
+  std::vector<Image> on_egl = renderer_.render(
+      text(v->vertex), text(v->fragment), ContextKind::EglGles3, name + " (EGL)", &v->baked.data);
+  if (on_egl.empty()) return false;
+  compare(images, on_egl, name + " EGL GLES vs OSMesa", Owed::Identical);
+  return true;
+}
+
+bool SceneCheck::check_softpipe() {
   const std::string softpipe_what = "glsl330 softpipe vs llvmpipe";
-  if (!options.softpipe_cli.empty() && !glsl330_images.empty() && wanted(softpipe_what)) {
-    std::vector<FrameSpec> plain;  // views and times: the CLI renders a shader file's defaults
-    std::vector<Image> llvmpipe;
-    std::vector<std::string> plain_labels;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      if (!frames[i].settings.empty()) continue;
-      plain.push_back(frames[i]);
-      llvmpipe.push_back(glsl330_images[i]);
-      plain_labels.push_back(labels[i]);
-    }
-    std::vector<Image> softpipe =
-        render_softpipe(options, glsl330.first, glsl330.second, plain, &report.error);
-    if (softpipe.empty()) return report;
-    std::swap(labels, plain_labels);  // compare() labels frames by index
-    compare(llvmpipe, softpipe, softpipe_what, Owed::OtherDriver);
-    std::swap(labels, plain_labels);
+  if (options_.softpipe_cli.empty() || glsl330_images_.empty() || !wanted(softpipe_what)) {
+    return true;
   }
+  std::vector<FrameSpec> plain;  // views and times: the CLI renders a shader file's defaults
+  std::vector<Image> llvmpipe;
+  std::vector<std::string> plain_labels;
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    if (!frames_[i].settings.empty()) continue;
+    plain.push_back(frames_[i]);
+    llvmpipe.push_back(glsl330_images_[i]);
+    plain_labels.push_back(labels_[i]);
+  }
+  std::vector<Image> softpipe =
+      render_softpipe(options_, glsl330_.first, glsl330_.second, plain, &report_.error);
+  if (softpipe.empty()) return false;
+  std::swap(labels_, plain_labels);  // compare() labels frames by index
+  compare(llvmpipe, softpipe, softpipe_what, Owed::OtherDriver);
+  std::swap(labels_, plain_labels);
+  return true;
+}
 
-  if (options.reference && wanted("raw vs float64")) {
-    std::vector<Image> ref;
-    for (const FrameSpec& f : frames) {
-      ReferenceRequest r;
-      r.scene = &scene;
-      r.view = f.view;
-      r.width = options.width;
-      r.height = options.height;
-      r.time = f.time;
-      r.settings = f.settings;
-      auto result = render_reference(r, diags);
-      if (!result) {
-        report.error = "reference: " + format_diagnostics(diags);
-        return report;
-      }
-      ref.push_back(result->image);
+void SceneCheck::check_reference() {
+  if (!options_.reference || !wanted("raw vs float64")) return;
+  std::vector<Image> ref;
+  for (const FrameSpec& f : frames_) {
+    ReferenceRequest r;
+    r.scene = &scene_;
+    r.view = f.view;
+    r.width = options_.width;
+    r.height = options_.height;
+    r.time = f.time;
+    r.settings = f.settings;
+    auto result = render_reference(r, diags_);
+    if (!result) {
+      report_.error = "reference: " + format_diagnostics(diags_);
+      return;
     }
-    compare(ref, master, "raw vs float64", Owed::Measured);
+    ref.push_back(result->image);
   }
-  return report;
+  compare(ref, master_, "raw vs float64", Owed::Measured);
+}
+
+SceneReport SceneCheck::run() {
+  raw_ = bake_scene(scene_, BakeOptions{options_.shader_dir}, diags_);
+  if (!raw_) {
+    report_.error = "bake: " + format_diagnostics(diags_);
+    return report_;
+  }
+  report_.acceleration = raw_->acceleration;
+  master_ = renderer_.render(raw_->vertex, raw_->fragment, ContextKind::Osmesa, "raw master",
+                             &raw_->data);
+  if (master_.empty() || !check_rebakes()) return report_;
+  for (const Job& job : jobs()) {
+    if (!check_job(job)) return report_;
+  }
+  if (check_softpipe()) check_reference();
+  return report_;
+}
+
+}  // namespace
+
+SceneReport check_scene(const Scene& scene, const CheckOptions& options) {
+  return SceneCheck(scene, options).run();
 }
 
 // softpipe against llvmpipe: the share of a frame's pixels over 2/255 allowed, above the worst

@@ -148,46 +148,16 @@ struct Worst {
   std::string where;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Args args;
-  if (!parse_args(argc, argv, &args)) {
-    std::fprintf(
-        stderr,
-        "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
-        "[--no-reference] [--softpipe] [--softpipe-every N] [--shrink-dir DIR] [--scene-dir DIR] "
-        "[--source-dir DIR]\n");
-    return 2;
-  }
-  CheckOptions options;
-  options.width = args.width;
-  options.height = args.height;
-  options.egl = args.egl;
-  options.reference = args.reference;
-  options.shader_dir = args.source_dir / "shaders_src";
-
+// What the sweep adds up over its scenes.
+struct Totals {
   long long frames = 0, pixels = 0, owed = 0, identical = 0, bvh_scenes = 0;
   int failed_scenes = 0;
   std::map<std::string, Worst> worst_share, worst_max;  // by comparison kind
   std::vector<double> ref_psnr;
   Worst lowest_ref{1e9, ""};  // the frame with the lowest raw-vs-float64 PSNR
-  for (int seed = args.first; seed < args.first + args.count; ++seed) {
-    SceneTraits traits;
-    json scene = generate_scene(static_cast<std::uint64_t>(seed), &traits);
-    if (!args.scene_dir.empty()) {
-      std::string error;
-      fs::create_directories(args.scene_dir);
-      fs::path out = args.scene_dir / ("gen" + std::to_string(seed) + ".json");
-      if (!write_file_atomic(out, scene.dump(2) + "\n", &error)) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return 1;
-      }
-    }
-    bool softpipe = args.softpipe_every > 0 && seed % args.softpipe_every == 0;
-    options.softpipe_cli = softpipe ? SB_SHADERBAKE_EXE : "";
-    SceneReport report;
-    std::vector<std::string> fails = failures(scene, options, &report);
+
+  // Adds one scene's comparisons; returns its lowest raw-vs-float64 PSNR (1e9: none).
+  double add(int seed, const SceneReport& report) {
     frames += report.frames;
     bvh_scenes += report.acceleration == "bvh";
     double scene_ref = 1e9;
@@ -210,40 +180,25 @@ int main(int argc, char** argv) {
         worst_max[kind] = {double(c.diff.max_diff), where};
     }
     if (scene_ref < 1e9) ref_psnr.push_back(scene_ref);
-    std::string patterns;
-    for (const auto& p : traits.patterns) patterns += " " + p;
-    std::printf("seed %d: %s, %d frames, float64 %.1f dB, %s%s\n", seed,
-                report.acceleration.c_str(), report.frames, scene_ref < 1e9 ? scene_ref : 0.0,
-                fails.empty() ? "pass" : ("FAIL: " + fails.front()).c_str(), patterns.c_str());
-    std::fflush(stdout);
-    if (fails.empty()) continue;
-    ++failed_scenes;
-    if (!args.shrink_dir.empty()) {
-      json small = shrink(scene, fails.front(), options);
-      std::string error;
-      fs::create_directories(args.shrink_dir);
-      fs::path out = args.shrink_dir / ("gen" + std::to_string(seed) + "-shrunk.json");
-      if (write_file_atomic(out, small.dump(2) + "\n", &error)) {
-        std::printf("  shrunk to %zu objects: %s\n", small["objects"].size(), out.c_str());
-      } else {
-        std::printf("  could not write the shrunk scene: %s\n", error.c_str());
-      }
+    return scene_ref;
+  }
+
+  void print_summary(const Args& args) {
+    std::sort(ref_psnr.begin(), ref_psnr.end());
+    std::printf(
+        "\nSUMMARY: %d scenes (seeds %d..%d), %lld frames at %dx%d, %lld pixel comparisons\n",
+        args.count, args.first, args.first + args.count - 1, frames, args.width, args.height,
+        pixels);
+    std::printf(
+        "SUMMARY: %lld bvh scenes; owed-identical comparisons: %lld of %lld at max diff 0 "
+        "(%.3f%%); scenes failing: %d\n",
+        bvh_scenes, identical, owed, owed ? 100.0 * identical / owed : 100.0, failed_scenes);
+    for (const auto& [kind, w] : worst_share) {
+      std::printf("WORST | %s | share over 2/255 %.4f%% (%s) | max diff %d (%s)\n", kind.c_str(),
+                  100.0 * w.value, w.where.c_str(), int(worst_max[kind].value),
+                  worst_max[kind].where.c_str());
     }
-  }
-  std::sort(ref_psnr.begin(), ref_psnr.end());
-  std::printf("\nSUMMARY: %d scenes (seeds %d..%d), %lld frames at %dx%d, %lld pixel comparisons\n",
-              args.count, args.first, args.first + args.count - 1, frames, args.width, args.height,
-              pixels);
-  std::printf(
-      "SUMMARY: %lld bvh scenes; owed-identical comparisons: %lld of %lld at max diff 0 "
-      "(%.3f%%); scenes failing: %d\n",
-      bvh_scenes, identical, owed, owed ? 100.0 * identical / owed : 100.0, failed_scenes);
-  for (const auto& [kind, w] : worst_share) {
-    std::printf("WORST | %s | share over 2/255 %.4f%% (%s) | max diff %d (%s)\n", kind.c_str(),
-                100.0 * w.value, w.where.c_str(), int(worst_max[kind].value),
-                worst_max[kind].where.c_str());
-  }
-  if (!ref_psnr.empty()) {
+    if (ref_psnr.empty()) return;
     auto at = [&](double q) {
       return ref_psnr[std::min(ref_psnr.size() - 1, std::size_t(q * ref_psnr.size()))];
     };
@@ -252,5 +207,69 @@ int main(int argc, char** argv) {
         "median %.1f dB\n",
         ref_psnr.front(), lowest_ref.where.c_str(), at(0.1), at(0.5));
   }
-  return failed_scenes == 0 ? 0 : 1;
+};
+
+bool write_scene(const fs::path& dir, int seed, const json& scene) {
+  std::string error;
+  fs::create_directories(dir);
+  fs::path out = dir / ("gen" + std::to_string(seed) + ".json");
+  if (write_file_atomic(out, scene.dump(2) + "\n", &error)) return true;
+  std::fprintf(stderr, "%s\n", error.c_str());
+  return false;
+}
+
+void write_shrunk(const Args& args, int seed, const json& scene, const std::string& failure,
+                  const CheckOptions& options) {
+  json small = shrink(scene, failure, options);
+  std::string error;
+  fs::create_directories(args.shrink_dir);
+  fs::path out = args.shrink_dir / ("gen" + std::to_string(seed) + "-shrunk.json");
+  if (write_file_atomic(out, small.dump(2) + "\n", &error)) {
+    std::printf("  shrunk to %zu objects: %s\n", small["objects"].size(), out.c_str());
+  } else {
+    std::printf("  could not write the shrunk scene: %s\n", error.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  if (!parse_args(argc, argv, &args)) {
+    std::fprintf(
+        stderr,
+        "usage: shaderbake_gensweep [--first N] [--count N] [--size WxH] [--no-egl] "
+        "[--no-reference] [--softpipe] [--softpipe-every N] [--shrink-dir DIR] [--scene-dir DIR] "
+        "[--source-dir DIR]\n");
+    return 2;
+  }
+  CheckOptions options;
+  options.width = args.width;
+  options.height = args.height;
+  options.egl = args.egl;
+  options.reference = args.reference;
+  options.shader_dir = args.source_dir / "shaders_src";
+
+  Totals totals;
+  for (int seed = args.first; seed < args.first + args.count; ++seed) {
+    SceneTraits traits;
+    json scene = generate_scene(static_cast<std::uint64_t>(seed), &traits);
+    if (!args.scene_dir.empty() && !write_scene(args.scene_dir, seed, scene)) return 1;
+    bool softpipe = args.softpipe_every > 0 && seed % args.softpipe_every == 0;
+    options.softpipe_cli = softpipe ? SB_SHADERBAKE_EXE : "";
+    SceneReport report;
+    std::vector<std::string> fails = failures(scene, options, &report);
+    const double scene_ref = totals.add(seed, report);
+    std::string patterns;
+    for (const auto& p : traits.patterns) patterns += " " + p;
+    std::printf("seed %d: %s, %d frames, float64 %.1f dB, %s%s\n", seed,
+                report.acceleration.c_str(), report.frames, scene_ref < 1e9 ? scene_ref : 0.0,
+                fails.empty() ? "pass" : ("FAIL: " + fails.front()).c_str(), patterns.c_str());
+    std::fflush(stdout);
+    if (fails.empty()) continue;
+    ++totals.failed_scenes;
+    if (!args.shrink_dir.empty()) write_shrunk(args, seed, scene, fails.front(), options);
+  }
+  totals.print_summary(args);
+  return totals.failed_scenes == 0 ? 0 : 1;
 }
