@@ -3,6 +3,8 @@
 # Does nothing when everything is already there.
 set -euo pipefail
 
+# libvulkan-dev and mesa-vulkan-drivers: `shaderbake gpustats` and its test run AMD's compiler
+# (ACO) on RADV's null device (tool/gpu); without them that test fails rather than skips.
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git python3
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross
@@ -10,6 +12,7 @@ PACKAGES=(
   nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
   libssl-dev libsdl2-dev xvfb ccache
   libcpp-httplib-dev chromium
+  libvulkan-dev mesa-vulkan-drivers
 )
 
 # Node.js runs the web tests (playwright-core drives Debian's chromium); Debian's own when the

@@ -47,6 +47,24 @@ target_link_libraries(shaderbake_core PUBLIC nlohmann_json::nlohmann_json glm::g
   glslang::glslang-default-resource-limits SPIRV-Tools-opt spirv-cross-glsl spirv-cross-core
   Threads::Threads OpenSSL::Crypto)
 
+# gpu/: AMD's compiler (ACO) through RADV's null device, a proxy for what a GPU makes of a
+# variant. libvulkan.so.1 is opened at run time (dlopen), so only the headers (libvulkan-dev)
+# are needed to build; without them the stage is built out and says so when asked to measure.
+find_path(SB_VULKAN_INCLUDE_DIR vulkan/vulkan.h)
+if(SB_VULKAN_INCLUDE_DIR)
+  set(SB_GPU_HOST_SOURCES gpu/vulkan_host.cpp gpu/vulkan_pipeline.cpp)
+else()
+  message(STATUS "vulkan/vulkan.h not found (libvulkan-dev): shaderbake gpustats is built out")
+  set(SB_GPU_HOST_SOURCES gpu/vulkan_unavailable.cpp)
+endif()
+add_library(shaderbake_gpu STATIC
+  gpu/gpustats.cpp
+  gpu/vulkan_spirv.cpp
+  ${SB_GPU_HOST_SOURCES}
+)
+target_compile_options(shaderbake_gpu PRIVATE ${SB_WARNINGS})
+target_link_libraries(shaderbake_gpu PUBLIC shaderbake_core)
+
 # devtools/: what developers of shaders use beside the pipeline (the report, the Khronos CLI
 # baseline, the loopback server for the WebGL viewer). A library of its own, so that linking
 # the core does not link an HTTP server. `serve` is on Debian's cpp-httplib
@@ -57,13 +75,14 @@ add_library(shaderbake_devtools STATIC
   devtools/report.cpp
   devtools/report_conclusions.cpp
   devtools/report_format.cpp
+  devtools/report_gpu.cpp
   devtools/report_measure.cpp
   devtools/report_plan.cpp
   devtools/report_writers.cpp
   devtools/serve.cpp
 )
 target_compile_options(shaderbake_devtools PRIVATE ${SB_WARNINGS})
-target_link_libraries(shaderbake_devtools PUBLIC shaderbake_core PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(shaderbake_devtools PUBLIC shaderbake_gpu shaderbake_core PRIVATE PkgConfig::HTTPLIB)
 
 # cli/: the thin executable, one file per command.
 add_executable(shaderbake
@@ -80,6 +99,7 @@ add_executable(shaderbake
   cli/report_command.cpp
   cli/manifest_command.cpp
   cli/serve_command.cpp
+  cli/gpustats_command.cpp
 )
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_devtools CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include "cli/command_context.h"
 #include "cli/commands.h"
 #include "devtools/report.h"
+#include "gpu/gpustats.h"
 
 namespace sb {
 namespace {
@@ -19,6 +20,7 @@ struct ReportArgs {
   std::string size;
   int frames = 10;
   int first_frame_reps = 5;
+  std::vector<std::string> gpu_families;
   bool quiet = false;
 };
 
@@ -31,6 +33,13 @@ int run_report_command(const ReportArgs& a) {
   o.frames = a.frames;
   o.first_frame_reps = a.first_frame_reps;
   o.progress = !a.quiet;
+  for (const auto& f : a.gpu_families) {
+    if (f == "none") continue;
+    if (!find_gpu_family(f)) {
+      return ctx.fail("unknown --gpu-families '" + f + "' (known: " + family_names() + ", none)");
+    }
+    o.gpu_families.push_back(f);
+  }
   if (a.sweep == "quick") {
     o.sweep = SweepSize::Quick;
   } else if (a.sweep == "full") {
@@ -74,6 +83,12 @@ void register_report_command(CLI::App& app, CommandRunners& runners) {
       ->capture_default_str();
   cmd->add_option("--first-frame-reps", args->first_frame_reps,
                   "Fresh compiles per program for time to first frame (>= 5)")
+      ->capture_default_str();
+  for (const auto& f : gpu_families()) args->gpu_families.push_back(f.name);
+  cmd->add_option("--gpu-families", args->gpu_families,
+                  "AMD families for ACO's statistics (tool/gpu), or none")
+      ->delimiter(',')
+      ->allow_extra_args(false)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
   runners["report"] = [args] { return run_report_command(*args); };

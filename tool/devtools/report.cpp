@@ -10,6 +10,7 @@
 
 #include "core/fsutil.h"
 #include "devtools/cli_baseline.h"
+#include "devtools/report_gpu.h"
 #include "devtools/report_plan.h"
 #include "devtools/report_writers.h"
 #include "pipeline/bake.h"
@@ -186,6 +187,7 @@ struct ReportRun {
   Progress progress;
   Diagnostics& diags;
   json programs = json::array(), configs = json::array(), references = json::array();
+  std::vector<GpuProgram> gpu_programs;  // what each program gave the driver, for ACO at the end
   ReportSummary summary;
 };
 
@@ -379,6 +381,7 @@ bool run_program(ReportRun& run, SceneRun& s, const ProgramSpec& p) {
   if (built) {
     m = measure_built(run, s, p, *built, pd);
     if (!record_build(run, p, *built, pj)) return false;
+    run.gpu_programs.push_back({p.id, built->vertex, built->fragment});
   }
   pj["status"] = m ? "ok" : "failed";
   if (m) {
@@ -423,7 +426,12 @@ json report_document(const ReportRun& run) {
       {"first_frame_reps", o.first_frame_reps},
       {"shader_cache_disabled", std::string(cache ? cache : "")},
       {"first_frame", "compile + link + texture upload + first draw + glFinish, fresh program"},
-      {"frame", "one draw + glFinish after warm-up, same program"}};
+      {"frame", "one draw + glFinish after warm-up, same program"},
+      {"gpu",
+       "ACO (RADV null device) statistics of the fragment stage per family: static "
+       "estimates of the Vulkan SPIR-V of the same GLSL (glslang, relaxed Vulkan rules), "
+       "not measured frames; create_ms with the shader cache off"},
+      {"gpu_families", o.gpu_families}};
   doc["tolerance"] = {
       {"threshold", kThreshold}, {"max_share_over", kMaxShareOver}, {"min_psnr", kMinPsnr}};
   const MachineInfo& m = run.machine;
@@ -476,6 +484,8 @@ std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& dia
     if (!run_scene(run, *scene)) return std::nullopt;
   }
   fs::remove_all(work, ec);
+  // One device per family for every program (tool/gpu), after the llvmpipe timings.
+  add_gpu_statistics(run.gpu_programs, o.gpu_families, run.programs);
   run.summary.wall_s = ms_since(start) / 1000.0;
   if (!write_report_files(o.output_dir, report_document(run), diags)) return std::nullopt;
   return run.summary;

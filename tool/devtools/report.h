@@ -26,6 +26,8 @@ struct ReportOptions {
   int width = 0, height = 0;  // 0: the sweep's default
   int frames = 10;
   int first_frame_reps = 5;
+  // AMD families every program also goes through ACO for (tool/gpu); empty: none.
+  std::vector<std::string> gpu_families;
   bool progress = true;  // config n of N, elapsed and estimate on stderr
 };
 

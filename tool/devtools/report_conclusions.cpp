@@ -69,6 +69,7 @@ void describe_shipped(const json& doc, const json& p, const json& c, json& h) {
   h["fragment_bytes"] = p["fragment_bytes"];
   h["walk"] = p["walk"];
   if (p.contains("minified_bytes")) h["minified_bytes"] = p["minified_bytes"];
+  if (p.contains("gpu")) h["gpu"] = p["gpu"];
   // Ratios only where the raw master of the same run rendered.
   if (c.contains("frame_ratio")) h["frame_ratio"] = c["frame_ratio"];
   for (const char* k : {"first_frame_ratio", "size_ratio"}) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "devtools/report_format.h"
+#include "devtools/report_gpu.h"
 
 namespace sb {
 namespace {
@@ -66,7 +67,7 @@ void md_method(const json& doc, std::ostringstream& md) {
 void md_headline_row(const json& h, std::ostringstream& md) {
   md << "| " << h["platform"].get<std::string>() << " | " << h["scene"].get<std::string>() << " | ";
   if (h["ship"].is_null()) {
-    md << "**none**: " << h["note"].get<std::string>() << " | | | | | | | | |\n";
+    md << "**none**: " << h["note"].get<std::string>() << " | | | | | | | | | |\n";
     return;
   }
   md << "`" << h["ship"].get<std::string>() << "` (" << h.value("walk", "?") << ") | "
@@ -85,14 +86,15 @@ void md_headline_row(const json& h, std::ostringstream& md) {
       md << ", does not run";
     }
   }
-  md << " |\n";
+  md << " | " << (h.contains("gpu") ? gpu_headline_cell(h["gpu"]) : "–") << " |\n";
 }
 
 void md_headline(const json& doc, std::ostringstream& md) {
   md << "## Which variant should I ship, and what does it cost?\n\n";
   md << "| Platform | Scene | Ship | Frame ms | × raw | First frame ms | × raw | Fragment bytes "
-        "(× raw) | vs float64 | vs raw | Khronos CLI instead |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "(× raw) | vs float64 | vs raw | Khronos CLI instead | ACO waves/SIMD per family, "
+        "spills |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& h : doc["headline"]) md_headline_row(h, md);
   for (const auto& h : doc["headline"]) {
     if (!h.contains("mediump")) continue;
@@ -212,6 +214,7 @@ std::string report_markdown(const json& doc) {
   md_headline(doc, md);
   md_targets(doc, md);
   md_walks(doc, md);
+  md_gpu_section(doc, md);
   md_programs(doc, md);
   md_configurations(doc, md);
   md_references(doc, md);
