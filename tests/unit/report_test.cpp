@@ -35,7 +35,9 @@ struct Report {
     dir_ = new fs::path(fs::temp_directory_path() / ("sb-report-" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     output_ = new std::string;
-    rc_ = run("report lite-glsl330 lite-glsl100es --size 48x36 -o " + dir_->string(), output_);
+    rc_ = run("report lite-glsl330 lite-glsl100es --size 48x36 --gpu-families vega10 -o " +
+                  dir_->string(),
+              output_);
     std::ifstream in(*dir_ / "results.json");
     doc_ = new json(json::parse(in, nullptr, false));
   }
@@ -244,6 +246,31 @@ void CheckWritesNothingOutsideItsDirectoryAndLeavesNoTemporaries() {
   }
 }
 
+// Every program that built also went through ACO on vega10 (tool/gpu), and the report says so.
+void CheckRecordsAcoStatisticsPerFamily() {
+  using R = Report;
+  ASSERT_TRUE(R::doc_->is_object());
+  EXPECT_EQ((*R::doc_)["method"]["gpu_families"], json::array({"vega10"}));
+  int measured = 0;
+  for (const auto& p : (*R::doc_)["programs"]) {
+    if (p["status"] != "ok") continue;
+    ASSERT_TRUE(p.contains("gpu")) << p["id"];
+    const json& f = p["gpu"]["families"]["vega10"];
+    ASSERT_FALSE(f.contains("error")) << p["id"] << ": " << f;
+    EXPECT_GE(f["vgprs"].get<double>(), 1) << p["id"];
+    EXPECT_LE(f["vgprs"].get<double>(), 256) << p["id"];
+    EXPECT_GE(f["waves"].get<double>(), 1) << p["id"];
+    EXPECT_LE(f["waves"].get<double>(), 10) << p["id"];
+    EXPECT_GT(f["instructions"].get<double>(), 100) << p["id"];
+    ++measured;
+  }
+  EXPECT_GE(measured, 4);
+  std::ifstream in(*R::dir_ / "report.md");
+  std::string md((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(md.find("## AMD compiler (ACO) per family"), std::string::npos);
+  EXPECT_NE(md.find("| vega10 (gfx9) |"), std::string::npos);
+}
+
 // One run of the report serves every check (ctest runs each TEST in its own process).
 TEST(Report, TinySweep) {
   Report::SetUp();
@@ -274,6 +301,10 @@ TEST(Report, TinySweep) {
   {
     SCOPED_TRACE("FlatAgainstBvhIsMeasured");
     CheckFlatAgainstBvhIsMeasured();
+  }
+  {
+    SCOPED_TRACE("RecordsAcoStatisticsPerFamily");
+    CheckRecordsAcoStatisticsPerFamily();
   }
   {
     SCOPED_TRACE("WritesNothingOutsideItsDirectoryAndLeavesNoTemporaries");

@@ -144,6 +144,12 @@ std::unique_ptr<VulkanNullDevice> VulkanNullDevice::open(const std::string& fami
   // Read by RADV when it enumerates devices (the family) and creates one (the cache).
   setenv("RADV_FORCE_FAMILY", family.c_str(), 1);
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  // And RADV's in-memory cache off (measured: without it a repeat creation takes 0.1 ms).
+  const char* debug = std::getenv("RADV_DEBUG");
+  std::string flags = debug ? debug : "";
+  if (flags.find("nocache") == std::string::npos) {
+    setenv("RADV_DEBUG", (flags.empty() ? "nocache" : flags + ",nocache").c_str(), 1);
+  }
   if (!create_instance(api, error)) return nullptr;
   VkPhysicalDevice physical = find_null_device(api, &host->device_name_);
   if (physical == VK_NULL_HANDLE) {
