@@ -1,4 +1,4 @@
-// The generated-scene equivalence suite (issue 16): seeded random scenes (tests/gensuite/
+// The generated-scene equivalence suite: seeded random scenes (tests/gensuite/
 // scene_gen.h), each checked by check_scene (check.h): optimised against raw with a maximum
 // difference of 0, EGL GLES against OSMesa the same, the hierarchy against the flat loops
 // within its measured shape bound, and the float64 reference measured. The scenes a sweep once
@@ -18,7 +18,7 @@
 #include "gensuite/check.h"
 #include "gensuite/scene_gen.h"
 #include "scene/scene.h"
-#include "unit/temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace sb::gen {
 namespace {
