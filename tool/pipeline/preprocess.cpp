@@ -3,9 +3,9 @@
 #include <cctype>
 #include <sstream>
 
+#include "build/manifest.h"  // sha256_hex
 #include "core/fsutil.h"
 #include "core/limits.h"
-#include "pipeline/manifest.h"
 
 namespace sb {
 namespace {
