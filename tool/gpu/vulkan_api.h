@@ -6,12 +6,10 @@
 #define VK_NO_PROTOTYPES
 #include <vulkan/vulkan.h>
 
-#include "gpu/vulkan_host.h"
-
 namespace sb {
 
 #define SB_VK_FN(name) PFN_##name name = nullptr
-struct VulkanNullDevice::Api {
+struct VulkanApi {
   VkInstance instance = VK_NULL_HANDLE;
   VkDevice device = VK_NULL_HANDLE;
   SB_VK_FN(vkGetInstanceProcAddr);

@@ -47,6 +47,8 @@ struct GpuProgramSpirv {
   std::vector<uint32_t> fragment;
 };
 
+struct VulkanApi;  // gpu/vulkan_api.h, private to gpu/
+
 class VulkanNullDevice {
  public:
   // Creates an instance and a device on RADV's null device for `family` (a RADV_FORCE_FAMILY
@@ -66,7 +68,7 @@ class VulkanNullDevice {
   std::optional<GpuPipelineStats> measure(const GpuProgramSpirv& program, int repeats,
                                           std::string* error);
 
-  struct Api;  // the entry points, resolved through vkGetInstanceProcAddr
+  using Api = VulkanApi;  // the entry points, resolved through vkGetInstanceProcAddr
 
  private:
   VulkanNullDevice() = default;

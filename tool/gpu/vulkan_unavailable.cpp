@@ -4,7 +4,7 @@
 
 namespace sb {
 
-struct VulkanNullDevice::Api {};
+struct VulkanApi {};
 
 std::optional<double> GpuExecutable::get(const std::string& wanted) const {
   for (const auto& s : statistics) {
