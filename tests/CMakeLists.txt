@@ -22,7 +22,7 @@ target_compile_options(shaderbake_stability PRIVATE ${SB_WARNINGS})
 target_compile_definitions(shaderbake_stability PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
-target_link_libraries(shaderbake_stability PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
+target_link_libraries(shaderbake_stability PRIVATE shaderbake_core shaderbake_gensuite GTest::gtest GTest::gtest_main Threads::Threads)
 add_dependencies(shaderbake_stability shaderbake)
 gtest_discover_tests(shaderbake_stability DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS stability)
 

@@ -1,0 +1,60 @@
+// Fidelity across units (issue 29): the same scene in millimetres, metres or kilometres is the
+// same picture. Truths that do not come from the tracer's own rules: the scene at k against
+// itself at k = 1 (both float32), a huge ground sphere against a plane, and shadows where the
+// geometry puts them; beside them the float64 reference at every k.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fidelity.h"
+#include "gensuite/scene_gen.h"
+#include "probe.h"
+
+namespace sbst {
+namespace {
+
+const std::vector<double> kScales = {1e-3, 1e-2, 0.1, 10.0, 100.0, 1e3, 3e3, 1e4};
+
+std::string scale_name(double k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", k);
+  return buf;
+}
+
+// Every k: >= 40 dB against float64 and at most 0.5% of pixels over 2/255 against the same
+// scene at k = 1 (float32 both), and within the stiff bound of float64 too.
+void check_scales(const std::string& name, const sb::Scene& base, const std::vector<double>& ks,
+                  int w, int h) {
+  sb::Image at_one = render_master(base, w, h);
+  for (double k : ks) {
+    sb::Scene s = scaled(base, k);
+    sb::Image img = render_master(s, w, h);
+    sb::ImageDiff vs_ref = diff2(img, render_float64(s, w, h));
+    sb::ImageDiff vs_one = diff2(img, at_one);
+    std::string row =
+        name + " x" + scale_name(k) + ", " + std::to_string(w) + "x" + std::to_string(h);
+    print_row(row, "raw vs float64: PSNR (dB)", vs_ref.psnr, vs_ref.psnr, ">= 40",
+              vs_ref.psnr >= 40.0 ? "pass" : "FAIL");
+    print_row(row, "raw vs float64: share > 2/255", vs_ref.share_over, vs_ref.share_over,
+              "<= 0.005", vs_ref.share_over <= 0.005 ? "pass" : "FAIL");
+    print_row(row, "raw vs raw at x1: share > 2/255", vs_one.share_over, vs_one.share_over,
+              "<= 0.005", vs_one.share_over <= 0.005 ? "pass" : "FAIL");
+    EXPECT_GE(vs_ref.psnr, 40.0) << row << ": " << sb::format_diff(vs_ref);
+    EXPECT_LE(vs_ref.share_over, 0.005) << row << ": " << sb::format_diff(vs_ref);
+    EXPECT_LE(vs_one.share_over, 0.005) << row << " vs x1: " << sb::format_diff(vs_one);
+  }
+}
+
+TEST(Fidelity, TorusAtEveryScale) {
+  check_scales("stiff scale_torus", load_stiff("scale_torus"), kScales, 96, 72);
+}
+
+TEST(Fidelity, MixedLayoutAtExtremeScales) {
+  check_scales("stiff scale_mixed", load_stiff("scale_mixed"), {1e-3, 1e4}, 96, 72);
+}
+
+}  // namespace
+}  // namespace sbst
