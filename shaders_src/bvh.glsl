@@ -221,7 +221,7 @@ Hit sb_find_closest(Ray ray) {
     if (sb_bvh_closer(t, key, c.hit.t, c.key, origin_scale)) {
       vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
       sb_record(c.hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
-      c.hit.scale = radii.x + radii.y;  // as the flat loop: offsets follow the torus's size
+      c.hit.scale = sb_torus_scale(radii);  // as the flat loop: offsets follow the torus's size
       sb_bvh_take(c, key, 0, 0);
     }
   }

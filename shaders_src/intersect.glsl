@@ -157,6 +157,14 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
   return tr > t_min ? min(best, tr) : best;
 }
 
+// The hit's scale for sb_offset_origin: the solver's roots, refined, are good to about 2^-13
+// of the torus's size (R + r), not to float32's 2^-24, so its secondary rays leave from
+// 2^-13 (R + r) off the surface, capped at 2^-8 of the tube's radius for a thin ring. Both in
+// units of the torus: the same at any scale.
+float sb_torus_scale(vec2 radii) {
+  return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
+}
+
 // A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
 // The ray origin moves to the bounding sphere's entry point (radius R + 2r) before the
 // quartic, forwards for a far origin and backwards for one inside the sphere: the quartic is
@@ -175,15 +183,20 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
   if (disc > 0.0) {
     float sq = sqrt(disc);
     float shift = -b - sq;
-    vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+    // In units of R (a torus of major radius 1): the quartic's coefficients grow like R^12
+    // in absolute units (qq^3 passes float32's range near R = 1.7e3) and the solver's
+    // thresholds are absolute; in units of R they are relative to the torus's own size.
+    float inv_r = 1.0 / big_r;
+    float s = small_r * inv_r;
+    vec3 ro = (sb_ray_point(f, ray.dir, shift) * frame) * inv_r;
     vec3 rd = ray.dir * frame;
-    vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
-    float tl_min = t_min - shift;
-    float tl = sb_torus_take(SB_INF, ro, rd, big_r, small_r, roots.x, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
-    t = tl < SB_INF ? tl + shift : SB_INF;
+    vec4 roots = sb_torus_roots(ro, rd, 1.0, s);
+    float tl_min = (t_min - shift) * inv_r;
+    float tl = sb_torus_take(SB_INF, ro, rd, 1.0, s, roots.x, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
+    t = tl < SB_INF ? tl * big_r + shift : SB_INF;
   }
   return t;
 }

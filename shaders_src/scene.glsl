@@ -133,7 +133,7 @@ Hit sb_find_closest(Ray ray) {
     if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
       sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
-      hit.scale = radii.x + radii.y;
+      hit.scale = sb_torus_scale(radii);
     }
   }
 #endif

@@ -74,9 +74,13 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r) {
   return roots;
 }
 
+// The gradient in units of R, as the intersection (its R^3 factor would overflow float32's
+// squares near R = 1e13 and underflow them for a tiny torus).
 vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
-  vec3 p = (p_world - centre) * frame;
-  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
+  float inv_r = 1.0 / big_r;
+  vec3 p = ((p_world - centre) * frame) * inv_r;
+  float s = small_r * inv_r;
+  vec3 n = p * (dot(p, p) - s * s - vec3(1.0, 1.0, -1.0));
   return normalize(frame * n);
 }
 #endif

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@ void check_scales(const std::string& name, const sb::Scene& base, const std::vec
     sb::Image img = render_master(s, w, h);
     sb::ImageDiff vs_ref = diff2(img, render_float64(s, w, h));
     sb::ImageDiff vs_one = diff2(img, at_one);
+    if (std::getenv("SB_STABILITY_IMAGES")) {
+      std::string stem = "/tmp/fidelity-" + name.substr(name.rfind(' ') + 1) + "-" + scale_name(k);
+      sb::write_png_atomic(stem + ".png", img, nullptr);
+      sb::write_png_atomic(stem + "-ref.png", render_float64(s, w, h), nullptr);
+    }
     std::string row =
         name + " x" + scale_name(k) + ", " + std::to_string(w) + "x" + std::to_string(h);
     print_row(row, "raw vs float64: PSNR (dB)", vs_ref.psnr, vs_ref.psnr, ">= 40",

@@ -46,7 +46,7 @@ using glm::dvec4;
 
 namespace {
 constexpr double kPi = 3.14159265358979;        // SB_PI
-constexpr double kEps = 1.0e-4;                 // SB_EPS
+constexpr double kEps = 1.0e-30;                // SB_EPS (highp: no absolute floor)
 constexpr double kEpsRel = 3.814697265625e-06;  // SB_EPS_REL
 double sign_of(double x) {
   return x >= 0.0 ? 1.0 : -1.0;
@@ -291,22 +291,32 @@ double hit_torus(const Ray& ray, const dvec3& centre, const dmat3& frame, double
   if (disc > 0.0) {
     double sq = std::sqrt(disc);
     double shift = -b - sq;
-    dvec3 ro = to_local(ray_point(f, ray.dir, shift), frame);
+    // In units of R, as the shader.
+    double inv_r = 1.0 / big_r;
+    double s = small_r * inv_r;
+    dvec3 ro = to_local(ray_point(f, ray.dir, shift), frame) * inv_r;
     dvec3 rd = to_local(ray.dir, frame);
-    dvec4 roots = torus_roots(ro, rd, big_r, small_r);
-    double tl_min = t_min - shift;
+    dvec4 roots = torus_roots(ro, rd, 1.0, s);
+    double tl_min = (t_min - shift) * inv_r;
     double tl = kRefInf;
-    for (int i = 0; i < 4; ++i) tl = torus_take(tl, ro, rd, big_r, small_r, roots[i], tl_min);
-    t = tl < kRefInf ? tl + shift : kRefInf;
+    for (int i = 0; i < 4; ++i) tl = torus_take(tl, ro, rd, 1.0, s, roots[i], tl_min);
+    t = tl < kRefInf ? tl * big_r + shift : kRefInf;
   }
   return t;
+}
+
+// sb_torus_scale
+double torus_scale(const dvec2& radii) {
+  return std::min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
 }
 
 // sb_torus_normal
 dvec3 torus_normal(const dvec3& p_world, const dvec3& centre, const dmat3& frame, double big_r,
                    double small_r) {
-  dvec3 p = to_local(p_world - centre, frame);
-  dvec3 n = p * (glm::dot(p, p) - small_r * small_r - big_r * big_r * dvec3(1.0, 1.0, -1.0));
+  double inv_r = 1.0 / big_r;
+  dvec3 p = to_local(p_world - centre, frame) * inv_r;
+  double s = small_r * inv_r;
+  dvec3 n = p * (glm::dot(p, p) - s * s - dvec3(1.0, 1.0, -1.0));
   return glm::normalize(frame * n);
 }
 
@@ -603,7 +613,7 @@ RefHit Tracer::find_closest(const Ray& ray) const {
       dvec3 n =
           ref::torus_normal(ray.origin + t * ray.dir, to.centre, to.frame, to.radii.x, to.radii.y);
       record(t, n, to.material, dvec2(0.0), dvec3(1.0, 0.0, 0.0));
-      hit.scale = to.radii.x + to.radii.y;
+      hit.scale = ref::torus_scale(to.radii);
     }
   }
   // sb_finish_hit: only scenes with textures compute sphere uv and tangents; without textures

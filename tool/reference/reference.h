@@ -66,6 +66,9 @@ double hit_torus(const Ray& ray, const glm::dvec3& centre, const glm::dmat3& fra
 glm::dvec3 torus_normal(const glm::dvec3& p_world, const glm::dvec3& centre,
                         const glm::dmat3& frame, double big_r, double small_r);
 
+// sb_torus_scale: the hit's scale (sb_offset_origin) for a torus of radii (R, r).
+double torus_scale(const glm::dvec2& radii);
+
 // Ground truth for the torus, independent of the quartic: sphere tracing of the exact signed
 // distance in float64 from the bounding sphere's entry point; t to ~1e-12 of the scale.
 double hit_torus_exact(const Ray& ray, const glm::dvec3& centre, const glm::dmat3& frame,
