@@ -1,5 +1,6 @@
 #include "runtime/frame.h"
 
+#include <cmath>
 #include <string>
 
 namespace sbrt {
@@ -75,6 +76,12 @@ void apply_frame(const GlApi& gl, unsigned program, const FrameState& state) {
     int loc = gl.GetUniformLocation(program, name.c_str());
     if (loc >= 0) gl.Uniform1i(loc, value);
   }
+}
+
+double phase_time(double t, double period) {
+  if (!(period > 0.0) || !std::isfinite(t)) return t;
+  double r = t - period * std::floor(t / period);
+  return r >= period || r < 0.0 ? 0.0 : r;
 }
 
 }  // namespace sbrt

@@ -13,6 +13,12 @@
 
 namespace sbrt {
 
+// The time the shader is given: t modulo the scene's time period (the manifest's
+// "time_period", 0 for none), reduced in double before it is rounded to float32's u_time, so
+// that frame n of an app running for days is frame n of one just started. Negative times
+// reduce into [0, period) too.
+double phase_time(double t, double period);
+
 struct FrameState {
   CameraBasis camera;
   float aspect = 1.0f;

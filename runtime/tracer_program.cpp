@@ -250,7 +250,7 @@ void TracerProgram::draw(const CameraBasis& camera, double time, int width, int 
   FrameState state;
   state.camera = camera;
   state.aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
-  state.time = static_cast<float>(time);
+  state.time = static_cast<float>(phase_time(time, variant_->time_period));
   state.settings = settings_.uniforms();
   gl_.Viewport(0, 0, width, height);
   gl_.UseProgram(program_);

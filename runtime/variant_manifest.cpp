@@ -389,6 +389,12 @@ void read_variant(Reader& r, const json& v, const std::string& ptr, ManifestVari
   // Optional (manifests before it are camera-relative to nothing): the world position of the
   // scene's (0, 0, 0).
   if (v.contains("origin")) r.vec3(v, ptr, "origin", &out->origin);
+  // Optional (0 when absent): the time period the host reduces the time by (frame.h).
+  if (v.contains("time_period")) {
+    float period = 0.0f;
+    if (r.number(v, ptr, "time_period", &period)) out->time_period = v["time_period"].get<double>();
+    if (out->time_period < 0.0) r.error(child(ptr, "time_period"), "must not be negative");
+  }
   if (const json* o = r.object(v, ptr, "options")) {
     r.string(*o, child(ptr, "options"), "opt", &out->opt);
     r.string(*o, child(ptr, "options"), "precision", &out->precision);

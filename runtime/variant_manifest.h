@@ -68,6 +68,7 @@ struct ManifestVariant {
   std::vector<std::string> features;
   int max_depth = 0;
   std::vector<ManifestView> views;
+  double time_period = 0.0;  // the scene's motions repeat after it (s); 0: none, or none found
   glm::dvec3 origin{0.0};  // world position of the scene's (0, 0, 0); views and u_eye are relative
   std::string opt, precision;
 

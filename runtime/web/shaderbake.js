@@ -87,6 +87,15 @@ export const TARGETS_FOR_WEBGL = {
   1: ['glsl100es']
 };
 
+// The time the shader is given (frame.h's sbrt::phase_time): t modulo the scene's time
+// period, reduced in double before it becomes float32's u_time, so that frame n of a page
+// left open for days is frame n of one just opened.
+export function phaseTime(t, period) {
+  if (!(period > 0) || !Number.isFinite(t)) return t;
+  const r = t - period * Math.floor(t / period);
+  return r >= period || r < 0 ? 0 : r;
+}
+
 // A manifest path must stay inside the variant directory, as the native runtime requires.
 export function checkRelativePath(path) {
   if (typeof path !== 'string' || path === '') return 'an empty path';
@@ -649,7 +658,7 @@ export class TracerRenderer extends EventTarget {
     set3('u_up', c.up);
     set1('u_focal', c.focal);
     set1('u_aspect', f32(f32(width) / f32(height)));
-    set1('u_time', f32(this.time));
+    set1('u_time', f32(phaseTime(this.time, this.variant.time_period || 0)));
     for (const [name, value] of Object.entries(this.settings)) {
       const loc = locations.get(name);
       if (loc) gl.uniform1i(loc, value);

@@ -234,7 +234,7 @@ TorusSurfaceFigures torus_surface_case(Formulas f, const dvec3& axis_in, bool sh
     if (glm::dot(d, n) < 0.0) d = -d;
     if (!shadow) d = glm::reflect(in, n);
     if (glm::dot(d, n) < 0.02 || (!shadow && glm::dot(in, n) >= 0.0)) continue;
-    double scale = f == Formulas::Robust ? big_r + small_r : 0.0;
+    double scale = f == Formulas::Robust ? sb::ref::torus_scale({big_r, small_r}) : 0.0;
     dvec3 o = f == Formulas::Robust ? sb::ref::offset_origin(p, n, eye, scale) : p + n * 1e-4;
     rays.push_back(to_float(o, d));
   }

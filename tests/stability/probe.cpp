@@ -139,7 +139,7 @@ void main() {
 std::string fragment_source(Formulas f) {
   std::string s = "#version 450\n#define SB_HAS_TORUS 1\n";
   s += f == Formulas::Thesis
-           ? "#define SB_PROBE_OFFSET(p, n, scale) ((p) + (n) * SB_EPS)\n"
+           ? "#define SB_PROBE_OFFSET(p, n, scale) ((p) + (n) * 1.0e-4)\n"
            : "#define SB_PROBE_OFFSET(p, n, scale) sb_offset_origin(p, n, ray.origin, scale)\n";
   s += read_source("common.glsl");
   s += read_source("torus.glsl");

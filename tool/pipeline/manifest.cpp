@@ -7,6 +7,7 @@
 #include "core/version.h"
 #include "runtime/live_settings.h"
 #include "runtime/variant_manifest.h"
+#include "scene/scene_layout.h"
 
 namespace sb {
 
@@ -124,6 +125,7 @@ nlohmann::json manifest_variant_entry(const std::string& name, const Scene& scen
           {"acceleration", {{"mode", v.baked.acceleration}, {"nodes", v.baked.bvh_nodes}}},
           {"views", views_json(scene)},
           {"origin", {scene.origin.x, scene.origin.y, scene.origin.z}},
+          {"time_period", time_period(scene)},
           {"options",
            {{"opt", opt_level_name(request.opt)},
             {"precision", force_mediump ? "mediump" : "highp"},

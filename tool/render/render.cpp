@@ -12,6 +12,7 @@
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 #include "runtime/live_settings.h"
+#include "scene/scene_layout.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -215,7 +216,7 @@ sbrt::FrameState scene_frame_state(const Scene& scene, const CameraView& view,
   s.camera = sbrt::camera_look_at(glm::vec3(view.position), glm::vec3(view.target),
                                   static_cast<float>(view.fov_y_deg));
   s.aspect = static_cast<float>(width) / static_cast<float>(height);
-  s.time = static_cast<float>(time);
+  s.time = static_cast<float>(sbrt::phase_time(time, time_period(scene)));
   s.settings = scene_setting_values(scene);
   for (const auto& [name, value] : overrides) s.settings[name] = value;
   return s;

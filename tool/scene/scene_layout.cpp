@@ -1,6 +1,8 @@
 #include "scene/scene_layout.h"
 
 #include <cmath>
+#include <numeric>
+#include <utility>
 
 #include "runtime/live_settings.h"
 
@@ -129,6 +131,59 @@ SceneLayout layout_scene(const Scene& scene) {
   out.trace_steps =
       uses_material(scene, MaterialKind::Glass) ? (1 << out.stack_size) - 1 : out.stack_size;
   return out;
+}
+
+namespace {
+
+// p / q as a fraction a / b with b <= 1000 (continued fractions), if one is within 1e-9.
+bool small_ratio(double x, long long* a, long long* b) {
+  long long h0 = 1, h1 = 0, k0 = 0, k1 = 1;  // convergents h/k
+  double r = x;
+  for (int i = 0; i < 32; ++i) {
+    double f = std::floor(r);
+    if (f > 1e9) return false;
+    long long ai = static_cast<long long>(f);
+    long long h = ai * h0 + h1, k = ai * k0 + k1;
+    if (k > 1000) return false;
+    h1 = h0, h0 = h, k1 = k0, k0 = k;
+    if (std::abs(static_cast<double>(h) / static_cast<double>(k) - x) <= 1e-9 * x) {
+      *a = h;
+      *b = k;
+      return true;
+    }
+    if (r - f <= 0.0) return false;
+    r = 1.0 / (r - f);
+  }
+  return false;
+}
+
+}  // namespace
+
+double time_period(const Scene& scene) {
+  std::vector<double> periods;
+  for (const Object& o : scene.objects) {
+    if (o.motion.type != MotionType::None && o.motion.omega > 0.0)
+      periods.push_back(2.0 * 3.14159265358979323846 / o.motion.omega);
+  }
+  if (periods.empty()) return 0.0;
+  // Every period as a whole multiple n_i of unit = periods[0] / lcm(b_i); then the common
+  // period is unit * lcm(n_i).
+  std::vector<std::pair<long long, long long>> ratios;
+  long long den = 1;
+  for (double p : periods) {
+    long long a = 0, b = 0;
+    if (!small_ratio(p / periods[0], &a, &b)) return 0.0;
+    ratios.emplace_back(a, b);
+    den = std::lcm(den, b);
+    if (den > 1000000) return 0.0;
+  }
+  long long multiple = 1;
+  for (auto [a, b] : ratios) {
+    multiple = std::lcm(multiple, a * (den / b));
+    if (static_cast<double>(multiple) * periods[0] / static_cast<double>(den) > kMaxTimePeriod)
+      return 0.0;
+  }
+  return static_cast<double>(multiple) * periods[0] / static_cast<double>(den);
 }
 
 }  // namespace sb

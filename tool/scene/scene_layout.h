@@ -103,4 +103,13 @@ bool uses_material(const Scene& scene, MaterialKind kind);
 // axes, a torus's local x and y).
 void orthonormal_basis(const glm::dvec3& n, glm::dvec3* u, glm::dvec3* v);
 
+// The scene's time period: the shortest time after which every motion is where it started
+// (a common multiple of the motions' periods, found as small rationals of the first: each
+// ratio's denominator at most 1000 and the result at most kMaxTimePeriod seconds); 0 when
+// nothing moves or the periods have no such common multiple. Hosts pass the time modulo it
+// (sbrt::phase_time), reduced in double, so that float32's u_time stays precise however long
+// an app runs.
+constexpr double kMaxTimePeriod = 1.0e4;
+double time_period(const Scene& scene);
+
 }  // namespace sb

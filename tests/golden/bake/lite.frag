@@ -178,15 +178,17 @@ const int SB_TRACE_STEPS = 255;
 
 const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
-// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
-// computed from: its coordinates, those of the ray that found it (the hit point's rounding
-// grows with both |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius,
-// since a point on it is known only to float32's spacing at |p - centre| = r, so a ray leaving
-// a planet-sized ground must clear that much to leave it). No acne and no leaks far out or on
-// huge objects, without a gap that shows (tests/stability: acne, leaks, the scene moved to
-// 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two hits apart
-// (sb_nearer in scene.glsl).
-const float SB_EPS = 1.0e-4;
+// 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
+// coordinates, those of the ray that found it (the hit point's rounding grows with both
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a torus's R + r, a
+// triangle's longest edge, since a point on them is known only to float32's spacing at their
+// own size). Every term is a length of the scene, so the offset scales with it and a scene in
+// other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
+// no absolute floor (highp's SB_EPS is only a guard against an offset of 0). No acne and no
+// leaks far out or on huge objects, without a gap that shows (tests/stability: acne, leaks,
+// the scene moved to 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two
+// hits apart (sb_nearer in scene.glsl).
+const float SB_EPS = 1.0e-30;
 const float SB_EPS_REL = 3.814697265625e-06;
 const float SB_INF = 1.0e30;
 const float SB_TINY = 1.0e-30;
@@ -205,7 +207,8 @@ struct Ray {
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius, 0 for flat objects.
+// (sb_offset_origin): a sphere's radius, a torus's R + r, a triangle's longest edge, 0 for
+// planes and discs (a point on them is as precise as its own coordinates).
 struct Hit {
   float t;
   vec3 normal;

@@ -446,15 +446,17 @@ const int SB_TRACE_STEPS = 255;
 
 const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
-// SB_EPS near the origin, else 2^-18 (64 float32 ulps) of the largest number the hit point was
-// computed from: its coordinates, those of the ray that found it (the hit point's rounding
-// grows with both |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius,
-// since a point on it is known only to float32's spacing at |p - centre| = r, so a ray leaving
-// a planet-sized ground must clear that much to leave it). No acne and no leaks far out or on
-// huge objects, without a gap that shows (tests/stability: acne, leaks, the scene moved to
-// 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two hits apart
-// (sb_nearer in scene.glsl).
-const float SB_EPS = 1.0e-4;
+// 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
+// coordinates, those of the ray that found it (the hit point's rounding grows with both
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a torus's R + r, a
+// triangle's longest edge, since a point on them is known only to float32's spacing at their
+// own size). Every term is a length of the scene, so the offset scales with it and a scene in
+// other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
+// no absolute floor (highp's SB_EPS is only a guard against an offset of 0). No acne and no
+// leaks far out or on huge objects, without a gap that shows (tests/stability: acne, leaks,
+// the scene moved to 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two
+// hits apart (sb_nearer in scene.glsl).
+const float SB_EPS = 1.0e-30;
 const float SB_EPS_REL = 3.814697265625e-06;
 const float SB_INF = 1.0e30;
 const float SB_TINY = 1.0e-30;
@@ -473,7 +475,8 @@ struct Ray {
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius, 0 for flat objects.
+// (sb_offset_origin): a sphere's radius, a torus's R + r, a triangle's longest edge, 0 for
+// planes and discs (a point on them is as precise as its own coordinates).
 struct Hit {
   float t;
   vec3 normal;
@@ -577,9 +580,13 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r) {
   return roots;
 }
 
+// The gradient in units of R, as the intersection (its R^3 factor would overflow float32's
+// squares near R = 1e13 and underflow them for a tiny torus).
 vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {
-  vec3 p = (p_world - centre) * frame;
-  vec3 n = p * (dot(p, p) - small_r * small_r - big_r * big_r * vec3(1.0, 1.0, -1.0));
+  float inv_r = 1.0 / big_r;
+  vec3 p = ((p_world - centre) * frame) * inv_r;
+  float s = small_r * inv_r;
+  vec3 n = p * (dot(p, p) - s * s - vec3(1.0, 1.0, -1.0));
   return normalize(frame * n);
 }
 // Ray/primitive intersections. Each returns the nearest t in (t_min, t_max), or SB_INF.
@@ -740,6 +747,14 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
   return tr > t_min ? min(best, tr) : best;
 }
 
+// The hit's scale for sb_offset_origin: the solver's roots, refined, are good to about 2^-13
+// of the torus's size (R + r), not to float32's 2^-24, so its secondary rays leave from
+// 2^-13 (R + r) off the surface, capped at 2^-8 of the tube's radius for a thin ring. Both in
+// units of the torus: the same at any scale.
+float sb_torus_scale(vec2 radii) {
+  return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
+}
+
 // A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
 // The ray origin moves to the bounding sphere's entry point (radius R + 2r) before the
 // quartic, forwards for a far origin and backwards for one inside the sphere: the quartic is
@@ -758,15 +773,20 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
   if (disc > 0.0) {
     float sq = sqrt(disc);
     float shift = -b - sq;
-    vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+    // In units of R (a torus of major radius 1): the quartic's coefficients grow like R^12
+    // in absolute units (qq^3 passes float32's range near R = 1.7e3) and the solver's
+    // thresholds are absolute; in units of R they are relative to the torus's own size.
+    float inv_r = 1.0 / big_r;
+    float s = small_r * inv_r;
+    vec3 ro = (sb_ray_point(f, ray.dir, shift) * frame) * inv_r;
     vec3 rd = ray.dir * frame;
-    vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
-    float tl_min = t_min - shift;
-    float tl = sb_torus_take(SB_INF, ro, rd, big_r, small_r, roots.x, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
-    t = tl < SB_INF ? tl + shift : SB_INF;
+    vec4 roots = sb_torus_roots(ro, rd, 1.0, s);
+    float tl_min = (t_min - shift) * inv_r;
+    float tl = sb_torus_take(SB_INF, ro, rd, 1.0, s, roots.x, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
+    t = tl < SB_INF ? tl * big_r + shift : SB_INF;
   }
   return t;
 }
@@ -941,7 +961,7 @@ Hit sb_find_closest(Ray ray) {
     if (sb_nearer(t, hit.t, origin_scale)) {
       vec3 n = sb_torus_normal(ray.origin + t * ray.dir, centre, frame, radii.x, radii.y);
       sb_record(hit, t, n, sb_torus_mat_at(i), vec2(0.0), vec3(1.0, 0.0, 0.0));
-      hit.scale = radii.x + radii.y;
+      hit.scale = sb_torus_scale(radii);
     }
   }
   sb_finish_hit(hit);

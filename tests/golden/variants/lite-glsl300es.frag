@@ -607,7 +607,7 @@ vec3 sb_light_pos(int i)
 vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 {
     vec3 m = max(abs(p), abs(from));
-    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)

@@ -181,25 +181,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2605 = 0.0;
+    float _2615 = 0.0;
     if (as < 2048.0)
     {
-        _2605 = 1.0;
+        _2615 = 1.0;
     }
     else
     {
-        float _2612 = 0.0;
+        float _2622 = 0.0;
         if (as < 32768.0)
         {
-            _2612 = 16.0;
+            _2622 = 16.0;
         }
         else
         {
-            _2612 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2622 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2605 = _2612;
+        _2615 = _2622;
     }
-    float q = _2605;
+    float q = _2615;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -213,29 +213,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _2686 = 0.0;
+        float _2696 = 0.0;
         if (q != 0.0)
         {
-            _2686 = c / q;
+            _2696 = c / q;
         }
         else
         {
-            _2686 = 0.0;
+            _2696 = 0.0;
         }
-        float t0 = _2686;
+        float t0 = _2696;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2707 = 0.0;
+        float _2717 = 0.0;
         if (near_t > t_min)
         {
-            _2707 = near_t;
+            _2717 = near_t;
         }
         else
         {
-            _2707 = (far_t > t_min) ? far_t : 1e+30;
+            _2717 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2707;
+        t = _2717;
     }
     return t;
 }
@@ -863,78 +863,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2870 = vec3(0.0);
+    vec3 _2880 = vec3(0.0);
     if (kz == 0)
     {
-        _2870 = v.yzx;
+        _2880 = v.yzx;
     }
     else
     {
-        vec3 _2878 = vec3(0.0);
+        vec3 _2888 = vec3(0.0);
         if (kz == 1)
         {
-            _2878 = v.zxy;
+            _2888 = v.zxy;
         }
         else
         {
-            _2878 = v;
+            _2888 = v;
         }
-        _2870 = _2878;
+        _2880 = _2888;
     }
-    return _2870;
+    return _2880;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2894 = p.x > q.x;
-    bool _2911 = false;
-    if (!_2894)
+    bool _2904 = p.x > q.x;
+    bool _2921 = false;
+    if (!_2904)
     {
-        bool _2902 = p.x == q.x;
-        bool _2910 = false;
-        if (_2902)
+        bool _2912 = p.x == q.x;
+        bool _2920 = false;
+        if (_2912)
         {
-            _2910 = p.y > q.y;
+            _2920 = p.y > q.y;
         }
         else
         {
-            _2910 = _2902;
+            _2920 = _2912;
         }
-        _2911 = _2910;
+        _2921 = _2920;
     }
     else
     {
-        _2911 = _2894;
+        _2921 = _2904;
     }
-    bool swap = _2911;
+    bool swap = _2921;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2938 = 0.0;
+    float _2948 = 0.0;
     if (swap)
     {
-        _2938 = -e;
+        _2948 = -e;
     }
     else
     {
-        _2938 = e;
+        _2948 = e;
     }
-    return _2938;
+    return _2948;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2958 = 0;
+    int _2968 = 0;
     if (ad.x > ad.y)
     {
-        _2958 = (ad.x > ad.z) ? 0 : 2;
+        _2968 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2958 = (ad.y > ad.z) ? 1 : 2;
+        _2968 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2958;
+    int kz = _2968;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -956,17 +956,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3093 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3104 = false;
-    if (_3093)
+    bool _3103 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3114 = false;
+    if (_3103)
     {
-        _3104 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3114 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3104 = _3093;
+        _3114 = _3103;
     }
-    bool outside = _3104;
+    bool outside = _3114;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1102,16 +1102,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _2445 = 0.0;
+        float _2450 = 0.0;
         if (d1 != 0.0)
         {
-            _2445 = c1 / d1;
+            _2450 = c1 / d1;
         }
         else
         {
-            _2445 = 0.0;
+            _2450 = 0.0;
         }
-        d2 = _2445;
+        d2 = _2450;
     }
     if (valid)
     {
@@ -1119,57 +1119,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _2482 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _2482.x;
-            roots.y = _2482.y;
+            vec2 _2487 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2487.x;
+            roots.y = _2487.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _2511 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _2511.x;
-            roots.w = _2511.y;
+            vec2 _2516 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2516.x;
+            roots.w = _2516.y;
         }
         if (po < 0.0)
         {
-            float _2524 = 0.0;
+            float _2529 = 0.0;
             if (roots.x < 1e+30)
             {
-                _2524 = 2.0 / roots.x;
+                _2529 = 2.0 / roots.x;
             }
             else
             {
-                _2524 = 1e+30;
+                _2529 = 1e+30;
             }
-            float _2535 = 0.0;
+            float _2540 = 0.0;
             if (roots.y < 1e+30)
             {
-                _2535 = 2.0 / roots.y;
+                _2540 = 2.0 / roots.y;
             }
             else
             {
-                _2535 = 1e+30;
+                _2540 = 1e+30;
             }
-            float _2546 = 0.0;
+            float _2551 = 0.0;
             if (roots.z < 1e+30)
             {
-                _2546 = 2.0 / roots.z;
+                _2551 = 2.0 / roots.z;
             }
             else
             {
-                _2546 = 1e+30;
+                _2551 = 1e+30;
             }
-            float _2557 = 0.0;
+            float _2562 = 0.0;
             if (roots.w < 1e+30)
             {
-                _2557 = 2.0 / roots.w;
+                _2562 = 2.0 / roots.w;
             }
             else
             {
-                _2557 = 1e+30;
+                _2562 = 1e+30;
             }
-            roots = vec4(_2524, _2535, _2546, _2557);
+            roots = vec4(_2529, _2540, _2551, _2562);
         }
     }
     return roots;
@@ -1182,26 +1182,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3197 = 0.0;
+    float _3207 = 0.0;
     if (df != 0.0)
     {
-        _3197 = f / df;
+        _3207 = f / df;
     }
     else
     {
-        _3197 = 0.0;
+        _3207 = 0.0;
     }
-    float dt = _3197;
-    float _3210 = 0.0;
+    float dt = _3207;
+    float _3220 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3210 = t - dt;
+        _3220 = t - dt;
     }
     else
     {
-        _3210 = t;
+        _3220 = t;
     }
-    return _3210;
+    return _3220;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1212,16 +1212,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3252 = 0.0;
+    float _3262 = 0.0;
     if (tr > t_min)
     {
-        _3252 = min(best, tr);
+        _3262 = min(best, tr);
     }
     else
     {
-        _3252 = best;
+        _3262 = best;
     }
-    return _3252;
+    return _3262;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1236,38 +1236,47 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
     {
         float sq = sqrt(disc);
         float shift = (-b) - sq;
-        vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+        float inv_r = 1.0 / big_r;
+        float s = small_r * inv_r;
+        vec3 ro = (sb_ray_point(f, ray.dir, shift) * frame) * inv_r;
         vec3 rd = ray.dir * frame;
-        vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
-        float tl_min = t_min - shift;
-        float tl = sb_torus_take(1e+30, ro, rd, big_r, small_r, roots.x, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
-        float _3402 = 0.0;
+        vec4 roots = sb_torus_roots(ro, rd, 1.0, s);
+        float tl_min = (t_min - shift) * inv_r;
+        float tl = sb_torus_take(1e+30, ro, rd, 1.0, s, roots.x, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
+        float _3432 = 0.0;
         if (tl < 1e+30)
         {
-            _3402 = tl + shift;
+            _3432 = (tl * big_r) + shift;
         }
         else
         {
-            _3402 = 1e+30;
+            _3432 = 1e+30;
         }
-        t = _3402;
+        t = _3432;
     }
     return t;
 }
 
 vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r)
 {
-    vec3 p = (p_world - centre) * frame;
-    vec3 n = p * (vec3(dot(p, p) - (small_r * small_r)) - (vec3(1.0, 1.0, -1.0) * (big_r * big_r)));
+    float inv_r = 1.0 / big_r;
+    vec3 p = ((p_world - centre) * frame) * inv_r;
+    float s = small_r * inv_r;
+    vec3 n = p * (vec3(dot(p, p) - (s * s)) - vec3(1.0, 1.0, -1.0));
     return normalize(frame * n);
 }
 
 int sb_torus_mat_at(int i)
 {
     return 9;
+}
+
+float sb_torus_scale(vec2 radii)
+{
+    return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -1279,16 +1288,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _3569 = vec3(0.0);
+    vec3 _3601 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _3569 = t * inversesqrt(len2);
+        _3601 = t * inversesqrt(len2);
     }
     else
     {
-        _3569 = vec3(1.0, 0.0, 0.0);
+        _3601 = vec3(1.0, 0.0, 0.0);
     }
-    return _3569;
+    return _3601;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1380,7 +1389,7 @@ Hit sb_find_closest(Ray ray)
         {
             vec3 n_1 = sb_torus_normal(ray.origin + (ray.dir * t_5), centre, frame, radii.x, radii.y);
             sb_record(hit, t_5, n_1, sb_torus_mat_at(i_4), vec2(0.0), vec3(1.0, 0.0, 0.0));
-            hit.scale = radii.x + radii.y;
+            hit.scale = sb_torus_scale(radii);
         }
     }
     sb_finish_hit(hit);
@@ -1411,17 +1420,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4509 = t_close > 0.0;
-        bool _4518 = false;
-        if (_4509)
+        bool _4539 = t_close > 0.0;
+        bool _4548 = false;
+        if (_4539)
         {
-            _4518 = t_close < (hit_t + sphere.w);
+            _4548 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4518 = _4509;
+            _4548 = _4539;
         }
-        if (_4518)
+        if (_4548)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1755,7 +1764,7 @@ vec3 sb_light_pos(int i)
 vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 {
     vec3 m = max(abs(p), abs(from));
-    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
@@ -1775,56 +1784,56 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 107)
             {
-                bool _4202 = false;
+                bool _4232 = false;
                 if (!blocked)
                 {
-                    _4202 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _4232 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _4202 = blocked;
+                    _4232 = blocked;
                 }
-                blocked = _4202;
+                blocked = _4232;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _4229 = false;
+        bool _4259 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4229 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4259 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4229 = blocked;
+            _4259 = blocked;
         }
-        blocked = _4229;
+        blocked = _4259;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _4254 = false;
+        bool _4284 = false;
         if (!blocked)
         {
             int param_8 = i_1;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _4254 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _4284 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _4254 = blocked;
+            _4284 = blocked;
         }
-        blocked = _4254;
+        blocked = _4284;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4283 = false;
+        bool _4313 = false;
         if (!blocked)
         {
             int param_12 = i_2;
@@ -1833,32 +1842,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4283 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4313 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4283 = blocked;
+            _4313 = blocked;
         }
-        blocked = _4283;
+        blocked = _4313;
     }
     for (int i_3 = 0; i_3 < 14; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _4317 = false;
+        bool _4347 = false;
         if (!blocked)
         {
-            _4317 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4347 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4317 = blocked;
+            _4347 = blocked;
         }
-        blocked = _4317;
+        blocked = _4347;
     }
     for (int i_4 = 0; i_4 < 1; i_4++)
     {
         vec2 radii = sb_torus_radii_at(i_4);
-        bool _4356 = false;
+        bool _4386 = false;
         if (!blocked)
         {
             int param_25 = i_4;
@@ -1869,13 +1878,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4356 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4386 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4356 = blocked;
+            _4386 = blocked;
         }
-        blocked = _4356;
+        blocked = _4386;
     }
     return blocked;
 }
@@ -1904,8 +1913,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _4381 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4381.x ? albedo.x : vec3(0.0).x, _4381.y ? albedo.y : vec3(0.0).y, _4381.z ? albedo.z : vec3(0.0).z);
+    bvec3 _4411 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4411.x ? albedo.x : vec3(0.0).x, _4411.y ? albedo.y : vec3(0.0).y, _4411.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1916,17 +1925,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _4422 = sb_on(cfg_shadows);
-            bool _4441 = false;
-            if (_4422)
+            bool _4452 = sb_on(cfg_shadows);
+            bool _4471 = false;
+            if (_4452)
             {
-                _4441 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _4471 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _4441 = _4422;
+                _4471 = _4452;
             }
-            if (_4441)
+            if (_4471)
             {
                 visible = 0.0;
             }
@@ -1976,9 +1985,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _4651 = vec3(0.0);
-    float _4761 = 0.0;
-    float _4793 = 0.0;
+    vec3 _4681 = vec3(0.0);
+    float _4791 = 0.0;
+    float _4823 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -1998,54 +2007,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _4651 = hit.normal;
+                _4681 = hit.normal;
             }
             else
             {
-                _4651 = -hit.normal;
+                _4681 = -hit.normal;
             }
-            vec3 n = _4651;
+            vec3 n = _4681;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _4681 = sb_on(cfg_normal_maps);
-            bool _4687 = false;
-            if (_4681)
+            bool _4711 = sb_on(cfg_normal_maps);
+            bool _4717 = false;
+            if (_4711)
             {
-                _4687 = m.normal_map >= 0;
+                _4717 = m.normal_map >= 0;
             }
             else
             {
-                _4687 = _4681;
+                _4717 = _4711;
             }
-            if (_4687)
+            if (_4717)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _4732 = level < cfg_depth;
-            bool _4738 = false;
-            if (_4732)
+            bool _4762 = level < cfg_depth;
+            bool _4768 = false;
+            if (_4762)
             {
-                _4738 = m.kind != 0.0;
+                _4768 = m.kind != 0.0;
             }
             else
             {
-                _4738 = _4732;
+                _4768 = _4762;
             }
-            bool _4744 = false;
-            if (_4738)
+            bool _4774 = false;
+            if (_4768)
             {
-                _4744 = m.kind != 4.0;
+                _4774 = m.kind != 4.0;
             }
             else
             {
-                _4744 = _4738;
+                _4774 = _4768;
             }
-            if (_4744)
+            if (_4774)
             {
                 alive = true;
                 level++;
@@ -2054,26 +2063,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _4761 = 1.0 / m.ior;
+                        _4791 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _4761 = m.ior;
+                        _4791 = m.ior;
                     }
-                    float eta = _4761;
+                    float eta = _4791;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _4793 = cos_i;
+                            _4823 = cos_i;
                         }
                         else
                         {
-                            _4793 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _4823 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_4793, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_4823, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

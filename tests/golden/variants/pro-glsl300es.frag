@@ -36,31 +36,31 @@ struct Material
     int normal_map;
 };
 
-const vec4 _634[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _654[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
-const vec4 _670[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _683[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _692[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _701[2] = int[](8, 6);
-const vec4 _712[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
-const vec4 _723[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
-const vec4 _731[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
-const int _740[1] = int[](1);
-const vec4 _751[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _760[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _769[1] = int[](3);
-const mat3 _812[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
-const int _821[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
-const vec3 _832[1] = vec3[](vec3(-6.5, -1.4, -13.0));
-const mat3 _852[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
-const vec2 _863[1] = vec2[](vec2(0.8, 0.28));
-const int _872[1] = int[](9);
-const vec4 _910[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
-const vec4 _932[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _946[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _960[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _1009[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _1018[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _638[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _658[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
+const vec4 _674[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _687[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _696[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _705[2] = int[](8, 6);
+const vec4 _716[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
+const vec4 _727[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
+const vec4 _735[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
+const int _744[1] = int[](1);
+const vec4 _755[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _764[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _773[1] = int[](3);
+const mat3 _816[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+const int _825[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
+const vec3 _836[1] = vec3[](vec3(-6.5, -1.4, -13.0));
+const mat3 _856[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+const vec2 _867[1] = vec2[](vec2(0.8, 0.28));
+const int _876[1] = int[](9);
+const vec4 _914[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
+const vec4 _936[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _950[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _964[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _1013[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _1022[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -98,31 +98,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _634[i];
+    return _638[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1568 = 0.0;
+    float _1578 = 0.0;
     if (as < 2048.0)
     {
-        _1568 = 1.0;
+        _1578 = 1.0;
     }
     else
     {
-        float _1575 = 0.0;
+        float _1585 = 0.0;
         if (as < 32768.0)
         {
-            _1575 = 16.0;
+            _1585 = 16.0;
         }
         else
         {
-            _1575 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1585 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1568 = _1575;
+        _1578 = _1585;
     }
-    float q = _1568;
+    float q = _1578;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -136,29 +136,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1649 = 0.0;
+        float _1659 = 0.0;
         if (q != 0.0)
         {
-            _1649 = c / q;
+            _1659 = c / q;
         }
         else
         {
-            _1649 = 0.0;
+            _1659 = 0.0;
         }
-        float t0 = _1649;
+        float t0 = _1659;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1670 = 0.0;
+        float _1680 = 0.0;
         if (near_t > t_min)
         {
-            _1670 = near_t;
+            _1680 = near_t;
         }
         else
         {
-            _1670 = (far_t > t_min) ? far_t : 1e+30;
+            _1680 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1670;
+        t = _1680;
     }
     return t;
 }
@@ -193,22 +193,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _654[i];
+    return _658[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _670[i];
+    return _674[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _683[i];
+    return _687[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _692[i];
+    return _696[i];
 }
 
 vec4 sb_moving_sphere(int i)
@@ -222,12 +222,12 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _701[i];
+    return _705[i];
 }
 
 vec4 sb_plane_at(int i)
 {
-    return _712[i];
+    return _716[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -244,27 +244,27 @@ float sb_hit_plane(Ray ray, vec4 plane, float t_min)
 
 vec4 sb_plane_u_at(int i)
 {
-    return _723[i];
+    return _727[i];
 }
 
 vec4 sb_plane_v_at(int i)
 {
-    return _731[i];
+    return _735[i];
 }
 
 int sb_plane_mat_at(int i)
 {
-    return _740[i];
+    return _744[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _760[i];
+    return _764[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _751[i];
+    return _755[i];
 }
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
@@ -280,88 +280,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _769[i];
+    return _773[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _812[i];
+    return _816[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1833 = vec3(0.0);
+    vec3 _1843 = vec3(0.0);
     if (kz == 0)
     {
-        _1833 = v.yzx;
+        _1843 = v.yzx;
     }
     else
     {
-        vec3 _1841 = vec3(0.0);
+        vec3 _1851 = vec3(0.0);
         if (kz == 1)
         {
-            _1841 = v.zxy;
+            _1851 = v.zxy;
         }
         else
         {
-            _1841 = v;
+            _1851 = v;
         }
-        _1833 = _1841;
+        _1843 = _1851;
     }
-    return _1833;
+    return _1843;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1857 = p.x > q.x;
-    bool _1874 = false;
-    if (!_1857)
+    bool _1867 = p.x > q.x;
+    bool _1884 = false;
+    if (!_1867)
     {
-        bool _1865 = p.x == q.x;
-        bool _1873 = false;
-        if (_1865)
+        bool _1875 = p.x == q.x;
+        bool _1883 = false;
+        if (_1875)
         {
-            _1873 = p.y > q.y;
+            _1883 = p.y > q.y;
         }
         else
         {
-            _1873 = _1865;
+            _1883 = _1875;
         }
-        _1874 = _1873;
+        _1884 = _1883;
     }
     else
     {
-        _1874 = _1857;
+        _1884 = _1867;
     }
-    bool swap = _1874;
+    bool swap = _1884;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1901 = 0.0;
+    float _1911 = 0.0;
     if (swap)
     {
-        _1901 = -e;
+        _1911 = -e;
     }
     else
     {
-        _1901 = e;
+        _1911 = e;
     }
-    return _1901;
+    return _1911;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1921 = 0;
+    int _1931 = 0;
     if (ad.x > ad.y)
     {
-        _1921 = (ad.x > ad.z) ? 0 : 2;
+        _1931 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1921 = (ad.y > ad.z) ? 1 : 2;
+        _1931 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1921;
+    int kz = _1931;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -383,17 +383,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2056 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2067 = false;
-    if (_2056)
+    bool _2066 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2077 = false;
+    if (_2066)
     {
-        _2067 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2077 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2067 = _2056;
+        _2077 = _2066;
     }
-    bool outside = _2067;
+    bool outside = _2077;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -405,22 +405,22 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _821[i];
+    return _825[i];
 }
 
 vec3 sb_torus_centre_at(int i)
 {
-    return _832[i];
+    return _836[i];
 }
 
 mat3 sb_torus_frame_at(int i)
 {
-    return _852[i];
+    return _856[i];
 }
 
 vec2 sb_torus_radii_at(int i)
 {
-    return _863[i];
+    return _867[i];
 }
 
 vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
@@ -477,16 +477,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _1408 = 0.0;
+        float _1413 = 0.0;
         if (d1 != 0.0)
         {
-            _1408 = c1 / d1;
+            _1413 = c1 / d1;
         }
         else
         {
-            _1408 = 0.0;
+            _1413 = 0.0;
         }
-        d2 = _1408;
+        d2 = _1413;
     }
     if (valid)
     {
@@ -494,57 +494,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _1445 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _1445.x;
-            roots.y = _1445.y;
+            vec2 _1450 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _1450.x;
+            roots.y = _1450.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _1474 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _1474.x;
-            roots.w = _1474.y;
+            vec2 _1479 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _1479.x;
+            roots.w = _1479.y;
         }
         if (po < 0.0)
         {
-            float _1487 = 0.0;
+            float _1492 = 0.0;
             if (roots.x < 1e+30)
             {
-                _1487 = 2.0 / roots.x;
+                _1492 = 2.0 / roots.x;
             }
             else
             {
-                _1487 = 1e+30;
+                _1492 = 1e+30;
             }
-            float _1498 = 0.0;
+            float _1503 = 0.0;
             if (roots.y < 1e+30)
             {
-                _1498 = 2.0 / roots.y;
+                _1503 = 2.0 / roots.y;
             }
             else
             {
-                _1498 = 1e+30;
+                _1503 = 1e+30;
             }
-            float _1509 = 0.0;
+            float _1514 = 0.0;
             if (roots.z < 1e+30)
             {
-                _1509 = 2.0 / roots.z;
+                _1514 = 2.0 / roots.z;
             }
             else
             {
-                _1509 = 1e+30;
+                _1514 = 1e+30;
             }
-            float _1520 = 0.0;
+            float _1525 = 0.0;
             if (roots.w < 1e+30)
             {
-                _1520 = 2.0 / roots.w;
+                _1525 = 2.0 / roots.w;
             }
             else
             {
-                _1520 = 1e+30;
+                _1525 = 1e+30;
             }
-            roots = vec4(_1487, _1498, _1509, _1520);
+            roots = vec4(_1492, _1503, _1514, _1525);
         }
     }
     return roots;
@@ -557,26 +557,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2160 = 0.0;
+    float _2170 = 0.0;
     if (df != 0.0)
     {
-        _2160 = f / df;
+        _2170 = f / df;
     }
     else
     {
-        _2160 = 0.0;
+        _2170 = 0.0;
     }
-    float dt = _2160;
-    float _2173 = 0.0;
+    float dt = _2170;
+    float _2183 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2173 = t - dt;
+        _2183 = t - dt;
     }
     else
     {
-        _2173 = t;
+        _2183 = t;
     }
-    return _2173;
+    return _2183;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -587,16 +587,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2215 = 0.0;
+    float _2225 = 0.0;
     if (tr > t_min)
     {
-        _2215 = min(best, tr);
+        _2225 = min(best, tr);
     }
     else
     {
-        _2215 = best;
+        _2225 = best;
     }
-    return _2215;
+    return _2225;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -611,38 +611,47 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
     {
         float sq = sqrt(disc);
         float shift = (-b) - sq;
-        vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+        float inv_r = 1.0 / big_r;
+        float s = small_r * inv_r;
+        vec3 ro = (sb_ray_point(f, ray.dir, shift) * frame) * inv_r;
         vec3 rd = ray.dir * frame;
-        vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
-        float tl_min = t_min - shift;
-        float tl = sb_torus_take(1e+30, ro, rd, big_r, small_r, roots.x, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
-        tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
-        float _2365 = 0.0;
+        vec4 roots = sb_torus_roots(ro, rd, 1.0, s);
+        float tl_min = (t_min - shift) * inv_r;
+        float tl = sb_torus_take(1e+30, ro, rd, 1.0, s, roots.x, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
+        tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
+        float _2395 = 0.0;
         if (tl < 1e+30)
         {
-            _2365 = tl + shift;
+            _2395 = (tl * big_r) + shift;
         }
         else
         {
-            _2365 = 1e+30;
+            _2395 = 1e+30;
         }
-        t = _2365;
+        t = _2395;
     }
     return t;
 }
 
 vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r)
 {
-    vec3 p = (p_world - centre) * frame;
-    vec3 n = p * (vec3(dot(p, p) - (small_r * small_r)) - (vec3(1.0, 1.0, -1.0) * (big_r * big_r)));
+    float inv_r = 1.0 / big_r;
+    vec3 p = ((p_world - centre) * frame) * inv_r;
+    float s = small_r * inv_r;
+    vec3 n = p * (vec3(dot(p, p) - (s * s)) - vec3(1.0, 1.0, -1.0));
     return normalize(frame * n);
 }
 
 int sb_torus_mat_at(int i)
 {
-    return _872[i];
+    return _876[i];
+}
+
+float sb_torus_scale(vec2 radii)
+{
+    return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -654,16 +663,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _2532 = vec3(0.0);
+    vec3 _2564 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _2532 = t * inversesqrt(len2);
+        _2564 = t * inversesqrt(len2);
     }
     else
     {
-        _2532 = vec3(1.0, 0.0, 0.0);
+        _2564 = vec3(1.0, 0.0, 0.0);
     }
-    return _2532;
+    return _2564;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -752,7 +761,7 @@ Hit sb_find_closest(Ray ray)
         {
             vec3 n_1 = sb_torus_normal(ray.origin + (ray.dir * t_5), centre, frame, radii.x, radii.y);
             sb_record(hit, t_5, n_1, sb_torus_mat_at(i_5), vec2(0.0), vec3(1.0, 0.0, 0.0));
-            hit.scale = radii.x + radii.y;
+            hit.scale = sb_torus_scale(radii);
         }
     }
     sb_finish_hit(hit);
@@ -766,12 +775,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _1009[i];
+    return _1013[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _1018[i];
+    return _1022[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -783,17 +792,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3434 = t_close > 0.0;
-        bool _3443 = false;
-        if (_3434)
+        bool _3464 = t_close > 0.0;
+        bool _3473 = false;
+        if (_3464)
         {
-            _3443 = t_close < (hit_t + sphere.w);
+            _3473 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3443 = _3434;
+            _3473 = _3464;
         }
-        if (_3443)
+        if (_3473)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -816,22 +825,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _910[i];
+    return _914[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _932[i];
+    return _936[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _946[i];
+    return _950[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _960[i];
+    return _964[i];
 }
 
 Material sb_material(int id)
@@ -903,7 +912,7 @@ vec3 sb_light_pos(int i)
 vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 {
     vec3 m = max(abs(p), abs(from));
-    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
@@ -918,58 +927,58 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 107; i++)
     {
-        bool _3129 = false;
+        bool _3159 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _3129 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _3159 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _3129 = blocked;
+            _3159 = blocked;
         }
-        blocked = _3129;
+        blocked = _3159;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _3154 = false;
+        bool _3184 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _3154 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _3184 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _3154 = blocked;
+            _3184 = blocked;
         }
-        blocked = _3154;
+        blocked = _3184;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _3179 = false;
+        bool _3209 = false;
         if (!blocked)
         {
             int param_8 = i_2;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _3179 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _3209 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _3179 = blocked;
+            _3209 = blocked;
         }
-        blocked = _3179;
+        blocked = _3209;
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        bool _3208 = false;
+        bool _3238 = false;
         if (!blocked)
         {
             int param_12 = i_3;
@@ -978,32 +987,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _3208 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _3238 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _3208 = blocked;
+            _3238 = blocked;
         }
-        blocked = _3208;
+        blocked = _3238;
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
         mat3 tri = sb_tri_at(i_4);
-        bool _3242 = false;
+        bool _3272 = false;
         if (!blocked)
         {
-            _3242 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _3272 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _3242 = blocked;
+            _3272 = blocked;
         }
-        blocked = _3242;
+        blocked = _3272;
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
         vec2 radii = sb_torus_radii_at(i_5);
-        bool _3281 = false;
+        bool _3311 = false;
         if (!blocked)
         {
             int param_25 = i_5;
@@ -1014,13 +1023,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _3281 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _3311 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _3281 = blocked;
+            _3311 = blocked;
         }
-        blocked = _3281;
+        blocked = _3311;
     }
     return blocked;
 }
@@ -1049,8 +1058,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _3306 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3306.x ? albedo.x : vec3(0.0).x, _3306.y ? albedo.y : vec3(0.0).y, _3306.z ? albedo.z : vec3(0.0).z);
+    bvec3 _3336 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3336.x ? albedo.x : vec3(0.0).x, _3336.y ? albedo.y : vec3(0.0).y, _3336.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1061,17 +1070,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _3347 = sb_on(cfg_shadows);
-            bool _3366 = false;
-            if (_3347)
+            bool _3377 = sb_on(cfg_shadows);
+            bool _3396 = false;
+            if (_3377)
             {
-                _3366 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _3396 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _3366 = _3347;
+                _3396 = _3377;
             }
-            if (_3366)
+            if (_3396)
             {
                 visible = 0.0;
             }
@@ -1113,9 +1122,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _3576 = vec3(0.0);
-    float _3686 = 0.0;
-    float _3718 = 0.0;
+    vec3 _3606 = vec3(0.0);
+    float _3716 = 0.0;
+    float _3748 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -1135,54 +1144,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3576 = hit.normal;
+                _3606 = hit.normal;
             }
             else
             {
-                _3576 = -hit.normal;
+                _3606 = -hit.normal;
             }
-            vec3 n = _3576;
+            vec3 n = _3606;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3606 = sb_on(cfg_normal_maps);
-            bool _3612 = false;
-            if (_3606)
+            bool _3636 = sb_on(cfg_normal_maps);
+            bool _3642 = false;
+            if (_3636)
             {
-                _3612 = m.normal_map >= 0;
+                _3642 = m.normal_map >= 0;
             }
             else
             {
-                _3612 = _3606;
+                _3642 = _3636;
             }
-            if (_3612)
+            if (_3642)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _3657 = level < cfg_depth;
-            bool _3663 = false;
-            if (_3657)
+            bool _3687 = level < cfg_depth;
+            bool _3693 = false;
+            if (_3687)
             {
-                _3663 = m.kind != 0.0;
+                _3693 = m.kind != 0.0;
             }
             else
             {
-                _3663 = _3657;
+                _3693 = _3687;
             }
-            bool _3669 = false;
-            if (_3663)
+            bool _3699 = false;
+            if (_3693)
             {
-                _3669 = m.kind != 4.0;
+                _3699 = m.kind != 4.0;
             }
             else
             {
-                _3669 = _3663;
+                _3699 = _3693;
             }
-            if (_3669)
+            if (_3699)
             {
                 alive = true;
                 level++;
@@ -1191,26 +1200,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _3686 = 1.0 / m.ior;
+                        _3716 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _3686 = m.ior;
+                        _3716 = m.ior;
                     }
-                    float eta = _3686;
+                    float eta = _3716;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _3718 = cos_i;
+                            _3748 = cos_i;
                         }
                         else
                         {
-                            _3718 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3748 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_3718, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_3748, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {
