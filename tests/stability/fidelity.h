@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "core/image.h"
 #include "reference/reference.h"
-#include "render/image.h"
 #include "scene/scene.h"
 
 namespace sbst {

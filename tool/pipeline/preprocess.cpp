@@ -5,7 +5,7 @@
 
 #include "core/fsutil.h"
 #include "core/limits.h"
-#include "pipeline/manifest.h"
+#include "build/manifest.h"
 
 namespace sb {
 namespace {
