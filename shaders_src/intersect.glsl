@@ -157,14 +157,6 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
   return tr > t_min ? min(best, tr) : best;
 }
 
-// The hit's scale for sb_offset_origin: the solver's roots, refined, are good to about 2^-13
-// of the torus's size (R + r), not to float32's 2^-24, so its secondary rays leave from
-// 2^-13 (R + r) off the surface, capped at 2^-8 of the tube's radius for a thin ring. Both in
-// units of the torus: the same at any scale.
-float sb_torus_scale(vec2 radii) {
-  return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
-}
-
 // A torus at `centre` whose local frame is (axis_x, axis_y, axis_z = the symmetry axis).
 // The ray origin moves to the bounding sphere's entry point (radius R + 2r) before the
 // quartic, forwards for a far origin and backwards for one inside the sphere: the quartic is

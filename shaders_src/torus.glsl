@@ -74,6 +74,14 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r) {
   return roots;
 }
 
+// The hit's scale for sb_offset_origin: the solver's roots, refined, are good to about 2^-13
+// of the torus's size (R + r), not to float32's 2^-24, so its secondary rays leave from
+// 2^-13 (R + r) off the surface, capped at 2^-8 of the tube's radius for a thin ring. Both in
+// units of the torus: the same at any scale.
+float sb_torus_scale(vec2 radii) {
+  return min(32.0 * (radii.x + radii.y), 1024.0 * radii.y);
+}
+
 // The gradient in units of R, as the intersection (its R^3 factor would overflow float32's
 // squares near R = 1e13 and underflow them for a tiny torus).
 vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float small_r) {

@@ -181,25 +181,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2615 = 0.0;
+    float _2629 = 0.0;
     if (as < 2048.0)
     {
-        _2615 = 1.0;
+        _2629 = 1.0;
     }
     else
     {
-        float _2622 = 0.0;
+        float _2636 = 0.0;
         if (as < 32768.0)
         {
-            _2622 = 16.0;
+            _2636 = 16.0;
         }
         else
         {
-            _2622 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2636 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2615 = _2622;
+        _2629 = _2636;
     }
-    float q = _2615;
+    float q = _2629;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -213,29 +213,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _2696 = 0.0;
+        float _2710 = 0.0;
         if (q != 0.0)
         {
-            _2696 = c / q;
+            _2710 = c / q;
         }
         else
         {
-            _2696 = 0.0;
+            _2710 = 0.0;
         }
-        float t0 = _2696;
+        float t0 = _2710;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2717 = 0.0;
+        float _2731 = 0.0;
         if (near_t > t_min)
         {
-            _2717 = near_t;
+            _2731 = near_t;
         }
         else
         {
-            _2717 = (far_t > t_min) ? far_t : 1e+30;
+            _2731 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2717;
+        t = _2731;
     }
     return t;
 }
@@ -863,78 +863,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2880 = vec3(0.0);
+    vec3 _2894 = vec3(0.0);
     if (kz == 0)
     {
-        _2880 = v.yzx;
+        _2894 = v.yzx;
     }
     else
     {
-        vec3 _2888 = vec3(0.0);
+        vec3 _2902 = vec3(0.0);
         if (kz == 1)
         {
-            _2888 = v.zxy;
+            _2902 = v.zxy;
         }
         else
         {
-            _2888 = v;
+            _2902 = v;
         }
-        _2880 = _2888;
+        _2894 = _2902;
     }
-    return _2880;
+    return _2894;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2904 = p.x > q.x;
-    bool _2921 = false;
-    if (!_2904)
+    bool _2918 = p.x > q.x;
+    bool _2935 = false;
+    if (!_2918)
     {
-        bool _2912 = p.x == q.x;
-        bool _2920 = false;
-        if (_2912)
+        bool _2926 = p.x == q.x;
+        bool _2934 = false;
+        if (_2926)
         {
-            _2920 = p.y > q.y;
+            _2934 = p.y > q.y;
         }
         else
         {
-            _2920 = _2912;
+            _2934 = _2926;
         }
-        _2921 = _2920;
+        _2935 = _2934;
     }
     else
     {
-        _2921 = _2904;
+        _2935 = _2918;
     }
-    bool swap = _2921;
+    bool swap = _2935;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2948 = 0.0;
+    float _2962 = 0.0;
     if (swap)
     {
-        _2948 = -e;
+        _2962 = -e;
     }
     else
     {
-        _2948 = e;
+        _2962 = e;
     }
-    return _2948;
+    return _2962;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2968 = 0;
+    int _2982 = 0;
     if (ad.x > ad.y)
     {
-        _2968 = (ad.x > ad.z) ? 0 : 2;
+        _2982 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2968 = (ad.y > ad.z) ? 1 : 2;
+        _2982 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2968;
+    int kz = _2982;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -956,17 +956,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3103 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3114 = false;
-    if (_3103)
+    bool _3117 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3128 = false;
+    if (_3117)
     {
-        _3114 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3128 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3114 = _3103;
+        _3128 = _3117;
     }
-    bool outside = _3114;
+    bool outside = _3128;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1182,26 +1182,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3207 = 0.0;
+    float _3221 = 0.0;
     if (df != 0.0)
     {
-        _3207 = f / df;
+        _3221 = f / df;
     }
     else
     {
-        _3207 = 0.0;
+        _3221 = 0.0;
     }
-    float dt = _3207;
-    float _3220 = 0.0;
+    float dt = _3221;
+    float _3234 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3220 = t - dt;
+        _3234 = t - dt;
     }
     else
     {
-        _3220 = t;
+        _3234 = t;
     }
-    return _3220;
+    return _3234;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1212,16 +1212,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3262 = 0.0;
+    float _3276 = 0.0;
     if (tr > t_min)
     {
-        _3262 = min(best, tr);
+        _3276 = min(best, tr);
     }
     else
     {
-        _3262 = best;
+        _3276 = best;
     }
-    return _3262;
+    return _3276;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)

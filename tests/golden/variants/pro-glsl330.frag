@@ -97,25 +97,25 @@ vec4 sb_sphere_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1578 = 0.0;
+    float _1592 = 0.0;
     if (as < 2048.0)
     {
-        _1578 = 1.0;
+        _1592 = 1.0;
     }
     else
     {
-        float _1585 = 0.0;
+        float _1599 = 0.0;
         if (as < 32768.0)
         {
-            _1585 = 16.0;
+            _1599 = 16.0;
         }
         else
         {
-            _1585 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1599 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1578 = _1585;
+        _1592 = _1599;
     }
-    float q = _1578;
+    float q = _1592;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -129,29 +129,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1659 = 0.0;
+        float _1673 = 0.0;
         if (q != 0.0)
         {
-            _1659 = c / q;
+            _1673 = c / q;
         }
         else
         {
-            _1659 = 0.0;
+            _1673 = 0.0;
         }
-        float t0 = _1659;
+        float t0 = _1673;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1680 = 0.0;
+        float _1694 = 0.0;
         if (near_t > t_min)
         {
-            _1680 = near_t;
+            _1694 = near_t;
         }
         else
         {
-            _1680 = (far_t > t_min) ? far_t : 1e+30;
+            _1694 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1680;
+        t = _1694;
     }
     return t;
 }
@@ -283,78 +283,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1843 = vec3(0.0);
+    vec3 _1857 = vec3(0.0);
     if (kz == 0)
     {
-        _1843 = v.yzx;
+        _1857 = v.yzx;
     }
     else
     {
-        vec3 _1851 = vec3(0.0);
+        vec3 _1865 = vec3(0.0);
         if (kz == 1)
         {
-            _1851 = v.zxy;
+            _1865 = v.zxy;
         }
         else
         {
-            _1851 = v;
+            _1865 = v;
         }
-        _1843 = _1851;
+        _1857 = _1865;
     }
-    return _1843;
+    return _1857;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1867 = p.x > q.x;
-    bool _1884 = false;
-    if (!_1867)
+    bool _1881 = p.x > q.x;
+    bool _1898 = false;
+    if (!_1881)
     {
-        bool _1875 = p.x == q.x;
-        bool _1883 = false;
-        if (_1875)
+        bool _1889 = p.x == q.x;
+        bool _1897 = false;
+        if (_1889)
         {
-            _1883 = p.y > q.y;
+            _1897 = p.y > q.y;
         }
         else
         {
-            _1883 = _1875;
+            _1897 = _1889;
         }
-        _1884 = _1883;
+        _1898 = _1897;
     }
     else
     {
-        _1884 = _1867;
+        _1898 = _1881;
     }
-    bool swap = _1884;
+    bool swap = _1898;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1911 = 0.0;
+    float _1925 = 0.0;
     if (swap)
     {
-        _1911 = -e;
+        _1925 = -e;
     }
     else
     {
-        _1911 = e;
+        _1925 = e;
     }
-    return _1911;
+    return _1925;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1931 = 0;
+    int _1945 = 0;
     if (ad.x > ad.y)
     {
-        _1931 = (ad.x > ad.z) ? 0 : 2;
+        _1945 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1931 = (ad.y > ad.z) ? 1 : 2;
+        _1945 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1931;
+    int kz = _1945;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -376,17 +376,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2066 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2077 = false;
-    if (_2066)
+    bool _2080 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2091 = false;
+    if (_2080)
     {
-        _2077 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2091 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2077 = _2066;
+        _2091 = _2080;
     }
-    bool outside = _2077;
+    bool outside = _2091;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -550,26 +550,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2170 = 0.0;
+    float _2184 = 0.0;
     if (df != 0.0)
     {
-        _2170 = f / df;
+        _2184 = f / df;
     }
     else
     {
-        _2170 = 0.0;
+        _2184 = 0.0;
     }
-    float dt = _2170;
-    float _2183 = 0.0;
+    float dt = _2184;
+    float _2197 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2183 = t - dt;
+        _2197 = t - dt;
     }
     else
     {
-        _2183 = t;
+        _2197 = t;
     }
-    return _2183;
+    return _2197;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -580,16 +580,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2225 = 0.0;
+    float _2239 = 0.0;
     if (tr > t_min)
     {
-        _2225 = min(best, tr);
+        _2239 = min(best, tr);
     }
     else
     {
-        _2225 = best;
+        _2239 = best;
     }
-    return _2225;
+    return _2239;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
