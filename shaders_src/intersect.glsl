@@ -175,15 +175,20 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
   if (disc > 0.0) {
     float sq = sqrt(disc);
     float shift = -b - sq;
-    vec3 ro = sb_ray_point(f, ray.dir, shift) * frame;
+    // In units of R (a torus of major radius 1): the quartic's coefficients grow like R^12
+    // in absolute units (qq^3 passes float32's range near R = 1.7e3) and the solver's
+    // thresholds are absolute; in units of R they are relative to the torus's own size.
+    float inv_r = 1.0 / big_r;
+    float s = small_r * inv_r;
+    vec3 ro = (sb_ray_point(f, ray.dir, shift) * frame) * inv_r;
     vec3 rd = ray.dir * frame;
-    vec4 roots = sb_torus_roots(ro, rd, big_r, small_r);
-    float tl_min = t_min - shift;
-    float tl = sb_torus_take(SB_INF, ro, rd, big_r, small_r, roots.x, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.y, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.z, tl_min);
-    tl = sb_torus_take(tl, ro, rd, big_r, small_r, roots.w, tl_min);
-    t = tl < SB_INF ? tl + shift : SB_INF;
+    vec4 roots = sb_torus_roots(ro, rd, 1.0, s);
+    float tl_min = (t_min - shift) * inv_r;
+    float tl = sb_torus_take(SB_INF, ro, rd, 1.0, s, roots.x, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
+    tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
+    t = tl < SB_INF ? tl * big_r + shift : SB_INF;
   }
   return t;
 }
