@@ -28,6 +28,9 @@ inline constexpr std::size_t kMaxVariants = 1024;
 inline constexpr std::uint64_t kMaxImagePixels = 8192ull * 8192;
 // Errors reported for one input; the rest are counted in one line.
 inline constexpr std::size_t kMaxErrorsReported = 100;
+// The largest side of an image read or written, a surface or a manifest texture: stb would
+// otherwise trust a header's 2^31 x 2^31.
+inline constexpr int kMaxImageSide = 16384;
 // The largest side of a frame the tool's and the viewers' --size asks for.
 inline constexpr int kMaxRenderSide = 8192;
 

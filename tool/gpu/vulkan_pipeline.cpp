@@ -6,6 +6,7 @@
 #include <spirv_cross/spirv_cross.hpp>
 
 #include "gpu/vulkan_api.h"
+#include "gpu/vulkan_host.h"
 
 namespace sb {
 namespace {
