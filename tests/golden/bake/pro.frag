@@ -448,7 +448,7 @@ const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
 // coordinates, those of the ray that found it (the hit point's rounding grows with both
-// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a torus's R + r, a
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a ring's R + r, a
 // triangle's longest edge, since a point on them is known only to float32's spacing at their
 // own size). Every term is a length of the scene, so the offset scales with it and a scene in
 // other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
@@ -475,7 +475,7 @@ struct Ray {
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius, a torus's R + r, a triangle's longest edge, 0 for
+// (sb_offset_origin): a sphere's radius, a ring's R + r, a triangle's longest edge, 0 for
 // planes and discs (a point on them is as precise as its own coordinates).
 struct Hit {
   float t;

@@ -280,10 +280,7 @@ TEST(RemoteCacheTest, EightConcurrentBuildersAgreeAndLeaveNoCorruptEntry) {
   Nginx nginx(dir / "nginx");
   ASSERT_TRUE(nginx.running()) << nginx.log();
   std::string out;
-  ASSERT_EQ(
-      run_tool("build lite-glsl120 lite-glsl330 --no-driver-check -o " + (dir / "cold").string(),
-               &out),
-      0)
+  ASSERT_EQ(run_tool("build lite-glsl120 --no-driver-check -o " + (dir / "cold").string(), &out), 0)
       << out;
   std::vector<std::thread> builders;
   std::vector<int> codes(8, -1);

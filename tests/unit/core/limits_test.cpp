@@ -69,8 +69,10 @@ TEST(Limits, WebViewerSizeIsTheRenderLimit) {
 
 TEST(Limits, SceneFormatTableSaysWhatTheHeadersSay) {
   EXPECT_EQ(doc_limit("texture size"), std::to_string(kMaxTextureSide) + " per side");
-  EXPECT_EQ(doc_limit("a PNG read \\(`compare`, tests\\)"),
-            std::to_string(sbrt::kMaxImageSide) + " per side");
+  EXPECT_EQ(doc_limit("an image decoded \\(`compare`, a manifest's texture\\), from its header "
+                      "before decoding"),
+            "8192 × 8192 pixels, " + std::to_string(sbrt::kMaxImageSide) + " per side");
+  EXPECT_EQ(sbrt::kMaxImagePixels, 8192ull * 8192);
   EXPECT_EQ(doc_limit("textures in a scene"), std::to_string(kMaxTextures));
   EXPECT_EQ(doc_limit("variants in a variants file, a build or a manifest"),
             std::to_string(sbrt::kMaxVariants));

@@ -96,7 +96,7 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
   const std::string call = "  vec3 color = sb_trace(sb_camera_ray(v_ray));\n";
   ASSERT_NE(master.find(call), std::string::npos);
   master.replace(master.find(call), call.size(),
-                 call + "  if (u_time < 0.0) color.y = sqrt(u_time);\n");
+                 call + "  if (u_time > 0.0) color.y = sqrt(-u_time);\n");
   ASSERT_TRUE(write_file_atomic(dir / "tracer.frag", master, &error)) << error;
 
   Scene scene = load("lite");
@@ -128,7 +128,8 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
       RenderRequest opt = raw;
       opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
       opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
-      for (double time : {0.0, -1.0}) {
+      // A time the hosts pass on unchanged (under lite's period; sbrt::phase_time).
+      for (double time : {0.0, 0.25}) {
         raw.time = opt.time = time;
         auto a = render_osmesa(raw, diags);
         auto b = render_osmesa(opt, diags);
