@@ -74,6 +74,13 @@ struct TextureTask {
   Diagnostics diags;
 };
 
+// The cache the generated textures go through: none with --dump, which leaves the cache alone
+// for the textures as for the variants (docs/cache.md; CacheTest.DumpLeavesTheCacheAlone).
+CacheOptions texture_cache(const BuildOptions& options) {
+  if (!options.dump_dir.empty()) return {};
+  return CacheOptions{options.cache_dir, options.remote_cache, {}};
+}
+
 void make_texture(TextureTask& task, const CacheOptions& cache) {
   if (!cache.dir.empty() || cache.remote) {
     if (auto bytes = load_cached_file(cache, task.file, &task.sha256, task.diags)) {
@@ -153,7 +160,7 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
   auto work = [&] {
     for (std::size_t i = next++; i < total; i = next++) {
       if (i < textures.size()) {
-        make_texture(textures[i], cache);
+        make_texture(textures[i], texture_cache(options));
         continue;
       }
       Job& job = jobs[order[i - textures.size()]];
@@ -471,8 +478,7 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   std::map<const Scene*, std::map<std::string, ManifestFile>> textures;
   nlohmann::json texture_listing = nlohmann::json::array();
-  if (!write_textures(jobs, texture_tasks, options.output_dir,
-                      CacheOptions{options.cache_dir, options.remote_cache, {}}, textures,
+  if (!write_textures(jobs, texture_tasks, options.output_dir, texture_cache(options), textures,
                       texture_listing, diags) ||
       !write_data_textures(jobs, options.output_dir, texture_listing, diags)) {
     return std::nullopt;

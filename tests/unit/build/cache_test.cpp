@@ -82,6 +82,29 @@ TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
   EXPECT_NE(slurp(dir / "hit/deps.d").find("intersect.glsl"), std::string::npos);
 }
 
+// `--dump` runs every stage and leaves the cache alone: no variant entry and no texture in it.
+TEST(CacheTest, DumpLeavesTheCacheAlone) {
+  fs::path dir = temp_dir("dump");
+  BuildOptions options;
+  options.output_dir = dir / "out";
+  options.dump_dir = dir / "dump";
+  options.shader_dir = kSourceDir / "shaders_src";
+  options.cache_dir = dir / "cache";
+  options.validation.driver = false;
+  Diagnostics diags;
+  VariantRequest request{(kSourceDir / "variants/lite.json").string(), Target::Glsl330,
+                         OptLevel::None, false, false};
+  ASSERT_TRUE(build_variants({request}, options, diags)) << format_diagnostics(diags);
+  EXPECT_TRUE(fs::exists(dir / "out/lite-glsl330.frag"));
+  int entries = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir / "cache", ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    entries += it->is_regular_file();
+  }
+  EXPECT_EQ(entries, 0) << "--dump wrote into the cache";
+}
+
 TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   fs::path dir = temp_dir("invalidate");
   fs::copy(kSourceDir / "shaders_src", dir / "shaders", fs::copy_options::recursive);
