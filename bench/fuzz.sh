@@ -42,6 +42,6 @@ for t in "${targets[@]}"; do
   grep -E '^stat::number_of_executed_units' "$log" || true
 done
 if [ "${FUZZ_CHECK:-0}" = 1 ] && [ "$failed" = 1 ]; then
-  tail -40 "$build"/fuzz-*.log >&2
+  tail -n 40 "$build"/fuzz-*.log >&2
   exit 1
 fi

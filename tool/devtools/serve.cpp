@@ -268,6 +268,10 @@ class MemoryStream : public BoundedStream {
 // left unread); httplib closes only on the request's own "Connection: close", so
 // serve_connection reads this after each request. A connection is served on one thread.
 thread_local bool t_close_after_response = false;
+// Set when a request reaches the handlers; a request httplib answered itself (a request line or
+// head it could not parse: 400, 414, ...) ends the connection too, since where the next request
+// starts in what follows is unknowable (RFC 9112 9.6; fuzz_serve's framing oracle found it).
+thread_local bool t_request_routed = false;
 // Whether the connection is a socket: httplib runs a content provider only while its listener
 // runs, so respond() (no listener) is answered from memory.
 thread_local bool t_on_socket = false;
@@ -318,9 +322,10 @@ class BoundedServer : public httplib::Server {
       // Range requests are answered with the whole file (200): httplib's own ranges answered
       // 200 with a partial body, and 200 ranges of one file made a 100 MB response.
       t_close_after_response = false;
+      t_request_routed = false;
       t_on_socket = on_socket;
       if (!process_request(strm, last, closed, [](httplib::Request& req) { req.ranges.clear(); }) ||
-          t_close_after_response) {
+          t_close_after_response || !t_request_routed) {
         break;
       }
     }
@@ -565,6 +570,7 @@ struct StaticServer::Impl {
                                 {"Cross-Origin-Resource-Policy", "same-origin"},
                                 {"Accept-Ranges", "none"}});
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      t_request_routed = true;
       // Two Host headers: which one a proxy or a browser believed is unknowable.
       if (req.get_header_value_count("Host") != 1) {
         refuse(req, res, 400, "a request needs exactly one Host header");
