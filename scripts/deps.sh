@@ -14,6 +14,7 @@ PACKAGES=(
   libcpp-httplib-dev chromium
   libcurl4-openssl-dev nginx
   libvulkan-dev mesa-vulkan-drivers
+  clang-14 libclang-rt-14-dev
 )
 
 # Node.js runs the web tests (playwright-core drives Debian's chromium); Debian's own when the
