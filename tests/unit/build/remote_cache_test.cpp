@@ -481,12 +481,10 @@ TEST(RemoteCacheTest, EveryServerFaultFallsBackToACorrectLocalBuild) {
     const std::string n = std::to_string(i++);
     server.set_fault(fault);
     auto remote = open_store(server.url(), 300, "s3cret-token");
-    const auto start = std::chrono::steady_clock::now();
+    // No wall-clock bound (tests never time): a stalled server is cut by the store's own
+    // request timeout, which the "Timeout" warning below says fired.
     auto built = build_lite(dir / ("out" + n), dir / ("cache" + n), remote.get(), &warnings);
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_TRUE(built) << n;
-    EXPECT_LT(s, 10.0) << "a stalled server held the build";
     for (const auto& v : built->variants) EXPECT_FALSE(v.from_remote) << n;
     EXPECT_EQ(differences(files_under(dir / ("out" + n)), cold), "") << n;
     EXPECT_NE(warnings.find(message), std::string::npos) << n << ": " << warnings;
