@@ -9,20 +9,6 @@
 
 namespace sb {
 
-std::optional<double> GpuExecutable::get(const std::string& wanted) const {
-  for (const auto& s : statistics) {
-    if (s.name == wanted) return s.value;
-  }
-  return std::nullopt;
-}
-
-const GpuExecutable* GpuPipelineStats::stage(const std::string& wanted) const {
-  for (const auto& e : executables) {
-    if (e.stage == wanted) return &e;
-  }
-  return nullptr;
-}
-
 namespace {
 
 sbrt::HostLibrary& vulkan_library() {

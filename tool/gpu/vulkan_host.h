@@ -31,14 +31,24 @@ struct GpuExecutable {
   std::string stage;  // "vertex", "fragment", or "other"
   std::vector<GpuStatistic> statistics;
   // The statistic named `name`, or nullopt when the driver does not report it.
-  std::optional<double> get(const std::string& name) const;
+  std::optional<double> get(const std::string& name) const {
+    for (const auto& s : statistics) {
+      if (s.name == name) return s.value;
+    }
+    return std::nullopt;
+  }
 };
 
 struct GpuPipelineStats {
   std::vector<GpuExecutable> executables;
   // vkCreateGraphicsPipelines wall time, one sample per fresh creation (the shader cache off).
   std::vector<double> create_ms;
-  const GpuExecutable* stage(const std::string& stage) const;
+  const GpuExecutable* stage(const std::string& stage) const {
+    for (const auto& e : executables) {
+      if (e.stage == stage) return &e;
+    }
+    return nullptr;
+  }
 };
 
 // The vertex and fragment stages as Vulkan SPIR-V (see gpu/vulkan_spirv.h).

@@ -6,20 +6,6 @@ namespace sb {
 
 struct VulkanApi {};
 
-std::optional<double> GpuExecutable::get(const std::string& wanted) const {
-  for (const auto& s : statistics) {
-    if (s.name == wanted) return s.value;
-  }
-  return std::nullopt;
-}
-
-const GpuExecutable* GpuPipelineStats::stage(const std::string& wanted) const {
-  for (const auto& e : executables) {
-    if (e.stage == wanted) return &e;
-  }
-  return nullptr;
-}
-
 std::unique_ptr<VulkanNullDevice> VulkanNullDevice::open(const std::string&, std::string* error) {
   *error =
       "built without the Vulkan headers (install libvulkan-dev and mesa-vulkan-drivers, "
