@@ -10,8 +10,11 @@
 #     [SHADER_DIR dir]               a master shader other than the one installed with the tool
 #     [INSTALL_DESTINATION dir]      install() the variant directory (variants, textures, manifest)
 #     [NO_DRIVER_CHECK]              validate with glslang only, not with Mesa
-#     [CACHE_DIR dir | NO_CACHE])    the tool's content-addressed cache (`--cache`); default:
+#     [CACHE_DIR dir | NO_CACHE]     the tool's content-addressed cache (`--cache`); default:
 #                                    ${CMAKE_BINARY_DIR}/shaderbake-cache, shared by every call
+#     [CACHE_URL url])               a shared cache under it (`--cache-url`: a Bazel HTTP
+#                                    remote cache; README "Shared cache"); default: none, or
+#                                    $SHADERBAKE_CACHE_URL when the tool runs
 #
 # Creates the target NAME (built by default), whose output is OUTPUT_DIR/manifest.json, and sets
 # NAME_OUTPUT_DIR in the caller's scope. Each variant's command writes a depfile listing the
@@ -23,10 +26,17 @@
 # for the generator (CMP0116), and DEPFILE works with Make as well as Ninja (CMake >= 3.20).
 cmake_policy(PUSH)
 cmake_policy(VERSION 3.20)
+# Except with Ninja: there CMP0116 has CMake rewrite each depfile, and its rewrite (CMake 3.25)
+# drops the escapes of '#' and '$', so a path holding one (SHADER_DIR "sh#arp") made every
+# variant rebuild on every no-op build. Ninja reads the tool's depfile (gcc's escaping) itself,
+# its target named as Ninja names the output (--MT, below).
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  cmake_policy(SET CMP0116 OLD)
+endif()
 
 function(shaderbake_add_variants NAME)
   cmake_parse_arguments(PARSE_ARGV 1 SB "NO_DRIVER_CHECK;NO_CACHE;MINIFY"
-    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR" "SCENES;TARGETS")
+    "OUTPUT_DIR;OPT;SHADER_DIR;INSTALL_DESTINATION;CACHE_DIR;CACHE_URL" "SCENES;TARGETS")
   if(SB_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "shaderbake_add_variants(${NAME}): unknown arguments: ${SB_UNPARSED_ARGUMENTS}")
   endif()
@@ -83,6 +93,9 @@ function(shaderbake_add_variants NAME)
     get_filename_component(cache_dir "${SB_CACHE_DIR}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
     list(APPEND extra --cache ${cache_dir})
   endif()
+  if(SB_CACHE_URL)
+    list(APPEND extra --cache-url ${SB_CACHE_URL})
+  endif()
 
   # Per-variant manifests and depfiles live in a hidden folder that install() leaves out.
   set(parts_dir ${SB_OUTPUT_DIR}/.shaderbake)
@@ -93,9 +106,18 @@ function(shaderbake_add_variants NAME)
     foreach(target IN LISTS SB_TARGETS)
       set(variant ${stem}-${target})
       set(part ${parts_dir}/${variant}.json)
+      set(depfile_target)
+      if(CMAKE_GENERATOR MATCHES "Ninja")
+        # Ninja names an output under the build tree relative to its top.
+        file(RELATIVE_PATH rel ${CMAKE_BINARY_DIR} ${part})
+        set(depfile_target --MT ${part})
+        if(NOT rel MATCHES "^\\.\\./")
+          set(depfile_target --MT ${rel})
+        endif()
+      endif()
       add_custom_command(OUTPUT ${part}
         COMMAND ${tool} compile --scene ${scene_abs} --target ${target} ${opt_args}
-                -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${extra}
+                -o ${SB_OUTPUT_DIR} --manifest ${part} --depfile ${parts_dir}/${variant}.d ${depfile_target} ${extra}
         DEPENDS ${scene_abs} $<TARGET_FILE:${tool}>
         DEPFILE ${parts_dir}/${variant}.d
         COMMENT "shaderbake: compiling ${variant}"
@@ -113,9 +135,11 @@ function(shaderbake_add_variants NAME)
   add_custom_target(${NAME} ALL DEPENDS ${manifest})
   set(${NAME}_OUTPUT_DIR ${SB_OUTPUT_DIR} PARENT_SCOPE)
 
+  # Nor the temporaries of a write that was killed (".NAME.tmp.HOST.PID.RANDOM", see
+  # runtime/file_output.h; hostile_io_test.cpp checks the pattern against that writer's names).
   if(SB_INSTALL_DESTINATION)
     install(DIRECTORY ${SB_OUTPUT_DIR}/ DESTINATION ${SB_INSTALL_DESTINATION}
-      PATTERN .shaderbake EXCLUDE)
+      PATTERN .shaderbake EXCLUDE PATTERN ".*.tmp.*" EXCLUDE)
   endif()
 endfunction()
 

@@ -18,6 +18,16 @@ target_link_libraries(shaderbake_tests PRIVATE shaderbake_devtools GTest::gtest 
 add_dependencies(shaderbake_tests shaderbake shaderbake-viewer)
 gtest_discover_tests(shaderbake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The floors (tests/layout): no include in tool/ or runtime/ runs back up or forms a loop, by the
+# "may use" rules of docs/architecture.md; the self-test shows that the check catches both.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layout.includes
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py --self-test)
+set_tests_properties(layout.includes layout.self_test PROPERTIES LABELS layout TIMEOUT 60)
+
 # The stability suite (tests/stability/): the shader's own intersection code run under OSMesa
 # and judged against the float64 reference, thesis formulas and robust ones side by side.
 file(GLOB SB_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
@@ -26,7 +36,7 @@ target_compile_options(shaderbake_stability PRIVATE ${SB_WARNINGS})
 target_compile_definitions(shaderbake_stability PRIVATE
   SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SB_SHADERBAKE_EXE="$<TARGET_FILE:shaderbake>")
-target_link_libraries(shaderbake_stability PRIVATE shaderbake_core GTest::gtest GTest::gtest_main Threads::Threads)
+target_link_libraries(shaderbake_stability PRIVATE shaderbake_core shaderbake_gensuite GTest::gtest GTest::gtest_main Threads::Threads)
 add_dependencies(shaderbake_stability shaderbake)
 gtest_discover_tests(shaderbake_stability DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS stability)
 
@@ -67,6 +77,13 @@ foreach(mode find_package add_subdirectory)
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode})
   set_tests_properties(cmake_consumer.${mode} PROPERTIES TIMEOUT 900 LABELS cmake)
 endforeach()
+
+# Depfiles through an odd folder name read back by Ninja, and install() leaving out a killed
+# write's temporaries (issue 28): one variant, glslang only, a few seconds.
+add_test(NAME cmake_hostile
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_hostile/run.sh ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:shaderbake> ${CMAKE_CURRENT_BINARY_DIR}/cmake-hostile)
+set_tests_properties(cmake_hostile PROPERTIES TIMEOUT 300 LABELS cmake)
 
 # The WebGL runtime, the viewer and `shaderbake serve` in Debian's headless Chromium
 # (tests/web: node's test runner with playwright-core; scripts/test.sh runs `npm ci` there).

@@ -1,5 +1,6 @@
 #include "build/build.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -10,6 +11,7 @@
 
 #include "build/cache.h"
 #include "build/manifest.h"
+#include "core/depfile.h"
 #include "core/fsutil.h"
 #include "core/image.h"
 #include "core/json_source.h"
@@ -29,15 +31,12 @@ struct Job {
   const Scene* scene = nullptr;
   std::optional<CompiledVariant> result;
   bool from_cache = false;
+  bool from_remote = false;  // from_cache, and from the remote cache
   Diagnostics diags;
   // The data texture's file, where the bake made one: its bytes and manifest entry.
   std::string data_bytes;
   ManifestFile data_file;
 };
-
-std::string variant_name(const Scene& scene, Target target) {
-  return scene.name + "-" + target_info(target).name;
-}
 
 std::string texture_file(const TextureDef& def) {
   return "textures/" + def.generator + "-" + std::to_string(def.width) + "x" +
@@ -76,14 +75,15 @@ struct TextureTask {
 };
 
 // The cache the generated textures go through: none with --dump, which leaves the cache alone
-// (README, "The cache"; tests/unit/cache_key_test.cpp), as the variants do.
-fs::path texture_cache(const BuildOptions& options) {
-  return options.dump_dir.empty() ? options.cache_dir : fs::path();
+// for the textures as for the variants (docs/cache.md; CacheTest.DumpLeavesTheCacheAlone).
+CacheOptions texture_cache(const BuildOptions& options) {
+  if (!options.dump_dir.empty()) return {};
+  return CacheOptions{options.cache_dir, options.remote_cache, {}};
 }
 
-void make_texture(TextureTask& task, const fs::path& cache_dir) {
-  if (!cache_dir.empty()) {
-    if (auto bytes = load_cached_file(cache_dir, task.file, &task.sha256)) {
+void make_texture(TextureTask& task, const CacheOptions& cache) {
+  if (!cache.dir.empty() || cache.remote) {
+    if (auto bytes = load_cached_file(cache, task.file, &task.sha256, task.diags)) {
       task.bytes = std::move(*bytes);
       return;
     }
@@ -97,7 +97,8 @@ void make_texture(TextureTask& task, const fs::path& cache_dir) {
   }
   task.bytes = std::move(*png);
   task.sha256 = sha256_hex(task.bytes);
-  if (!cache_dir.empty()) store_cached_file(cache_dir, task.file, task.bytes, task.diags);
+  if (!cache.dir.empty() || cache.remote)
+    store_cached_file(cache, task.file, task.bytes, task.diags);
 }
 
 // The textures the scenes' variants sample, as a bake of each scene names them (a bake takes
@@ -154,6 +155,8 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
   std::atomic<std::size_t> next{0};
   const std::size_t total = textures.size() + jobs.size();
   const std::vector<std::size_t> order = start_order(jobs);
+  const CacheOptions cache{options.cache_dir, options.remote_cache, {}};
+  const bool cached = !cache.dir.empty() || cache.remote;
   auto work = [&] {
     for (std::size_t i = next++; i < total; i = next++) {
       if (i < textures.size()) {
@@ -170,10 +173,10 @@ void run_jobs(std::vector<Job>& jobs, std::vector<TextureTask>& textures,
       co.validation = options.validation;
       co.keep_intermediates = !options.dump_dir.empty();
       // The cache keeps outputs only; --dump needs every stage run.
-      job.result = options.cache_dir.empty() || co.keep_intermediates
+      job.result = !cached || co.keep_intermediates
                        ? compile_variant(*job.scene, co, job.diags)
-                       : compile_variant_cached(*job.scene, co, CacheOptions{options.cache_dir, {}},
-                                                &job.from_cache, job.diags);
+                       : compile_variant_cached(*job.scene, co, cache, &job.from_cache, job.diags);
+      job.from_remote = job.result && job.result->stage_ms.count("remote") > 0;
     }
   };
   std::vector<std::thread> threads;
@@ -219,13 +222,53 @@ bool check_locations(const BuildOptions& options, const fs::path& manifest, Diag
 }
 
 std::string output_name(const Job& job) {
-  std::string name = variant_name(*job.scene, job.request->target);
+  std::string name = variant_name(job.scene->name, job.request->target);
   return job.request->force_mediump ? name + "-mediump" : name;
 }
 
+// Two requests that name one variant (two scenes with one "name", or one scene and target
+// listed twice) would write one file twice and a manifest its runtime refuses: refused before
+// compiling, at the second request.
+bool check_names(const std::vector<Job>& jobs, const BuildOptions& options, Diagnostics& diags) {
+  std::map<std::string, const Job*> seen;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
+    auto [it, added] = seen.emplace(output_name(job), &job);
+    if (added) continue;
+    const SourceLoc at =
+        i < options.origins.size() ? options.origins[i] : SourceLoc{job.request->scene_file};
+    diags.error(at, "variant \"" + it->first + "\" (scene " + job.request->scene_file +
+                        ") is already built from scene " + it->second->request->scene_file +
+                        ": each variant needs its own scene \"name\" or target");
+    return false;
+  }
+  return true;
+}
+
+// Every file the variants read: the scenes and what their bakes included.
+std::vector<std::string> dependencies(const std::vector<Job>& jobs) {
+  std::set<std::string> deps;
+  for (const Job& job : jobs) {
+    // The files as they were read: the scene by its real path, as the sources (preprocess.h).
+    std::error_code ec;
+    const fs::path scene = fs::weakly_canonical(job.request->scene_file, ec);
+    if (ec) {
+      const fs::path absolute = fs::absolute(job.request->scene_file, ec);
+      deps.insert((ec ? fs::path(job.request->scene_file) : absolute).lexically_normal().string());
+    } else {
+      deps.insert(scene.string());
+    }
+    for (const auto& [d, sha] : job.result->baked.fragment.dependencies) deps.insert(d);
+    for (const auto& [d, sha] : job.result->baked.vertex.dependencies) deps.insert(d);
+  }
+  return {deps.begin(), deps.end()};
+}
+
 // Every file the build is about to write, checked before the first is written, so that a
-// refused one (a directory or device in the way) leaves nothing behind.
-bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diagnostics& diags) {
+// refused one (a directory or device in the way, an input, another output) leaves nothing
+// behind.
+bool check_files(const std::vector<Job>& jobs, const BuildOptions& options,
+                 const fs::path& manifest, Diagnostics& diags) {
   std::vector<fs::path> files;
   for (const Job& job : jobs) {
     const std::string name = output_name(job);
@@ -245,6 +288,15 @@ bool check_files(const std::vector<Job>& jobs, const BuildOptions& options, Diag
   for (const auto& f : files) {
     if (!check_output_file(f, &error, true)) return fail_on(f, error, diags);
   }
+  // Textures and data files are shared by variants: each is one output, listed once. The
+  // manifest and the depfile are not: naming one of those files twice is the clash to find.
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  files.push_back(manifest);
+  if (!options.depfile.empty()) files.push_back(options.depfile);
+  std::vector<fs::path> inputs = options.inputs;
+  for (const auto& d : dependencies(jobs)) inputs.emplace_back(d);
+  if (!check_outputs_apart(inputs, files, &error)) return fail_on({}, error, diags);
   return true;
 }
 
@@ -257,7 +309,7 @@ bool write_output(const fs::path& path, const std::string& text, Diagnostics& di
 // Textures a set of variants samples, written once each: name -> manifest file entry. Their
 // bytes come from the workers (TextureTask); one they did not plan is made here.
 bool write_textures(const std::vector<Job>& jobs, std::vector<TextureTask>& tasks,
-                    const fs::path& dir, const fs::path& cache_dir,
+                    const fs::path& dir, const CacheOptions& cache,
                     std::map<const Scene*, std::map<std::string, ManifestFile>>& out,
                     nlohmann::json& listing, Diagnostics& diags) {
   std::map<std::string, ManifestFile> written;  // file path -> entry
@@ -272,7 +324,7 @@ bool write_textures(const std::vector<Job>& jobs, std::vector<TextureTask>& task
         for (auto& t : tasks) task = t.file == rel ? &t : task;
         if (task == nullptr) {
           task = &tasks.emplace_back(TextureTask{def, rel, {}, {}, {}});
-          make_texture(*task, cache_dir);
+          make_texture(*task, cache);
         }
         diags.append(task->diags);
         if (task->bytes.empty() || !write_output(dir / rel, task->bytes, diags)) return false;
@@ -322,34 +374,11 @@ bool write_dumps(const Job& job, const std::string& name, const fs::path& dir, D
   return true;
 }
 
-std::string depfile_text(const std::vector<Job>& jobs, const fs::path& target) {
-  std::set<std::string> deps;
-  for (const Job& job : jobs) {
-    // The files as they were read: the scene by its real path, as the sources (preprocess.h).
-    std::error_code ec;
-    const fs::path scene = fs::weakly_canonical(job.request->scene_file, ec);
-    deps.insert(ec ? fs::absolute(job.request->scene_file).lexically_normal().string()
-                   : scene.string());
-    for (const auto& [d, sha] : job.result->baked.fragment.dependencies) deps.insert(d);
-    for (const auto& [d, sha] : job.result->baked.vertex.dependencies) deps.insert(d);
-  }
-  auto escape = [](const std::string& s) {
-    std::string out;
-    for (char c : s) {
-      if (c == ' ') out += '\\';
-      out += c;
-    }
-    return out;
-  };
-  std::string text = escape(target.string()) + ":";
-  for (const auto& d : deps) text += " \\\n  " + escape(d);
-  return text + "\n";
-}
-
 }  // namespace
 
 std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& file,
-                                                               Diagnostics& diags) {
+                                                               Diagnostics& diags,
+                                                               std::vector<SourceLoc>* origins) {
   auto doc = load_json(file, diags);
   if (!doc) return std::nullopt;
   std::vector<VariantRequest> out;
@@ -397,6 +426,7 @@ std::optional<std::vector<VariantRequest>> load_variant_matrix(const fs::path& f
       }
       out.push_back({(file.parent_path() / v["scene"].get<std::string>()).string(), *target, opt,
                      false, minify});
+      if (origins != nullptr) origins->push_back(doc->loc(tptr));
     }
   }
   return out;
@@ -418,8 +448,12 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     jobs[i].request = &requests[i];
     jobs[i].scene = &*scenes[requests[i].scene_file];
   }
+  if (!check_names(jobs, options, diags)) return std::nullopt;
   std::vector<TextureTask> texture_tasks = plan_textures(jobs, options);
   run_jobs(jobs, texture_tasks, options);
+  if (options.remote_cache) {  // its first failure, once, whatever thread met it
+    for (const auto& m : options.remote_cache->messages()) diags.warning(SourceLoc{}, m);
+  }
   bool ok = true;
   for (Job& job : jobs) {
     diags.append(job.diags);
@@ -427,8 +461,16 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
   }
   if (!ok) return std::nullopt;
   name_data_files(jobs);
-  if (!check_files(jobs, options, diags)) return std::nullopt;
+  if (!check_files(jobs, options, manifest, diags)) return std::nullopt;
   std::string error;
+  std::optional<std::string> depfile;
+  if (!options.depfile.empty() &&
+      !(depfile = depfile_text(
+            options.depfile_target.empty() ? manifest.string() : options.depfile_target,
+            dependencies(jobs), &error))) {
+    fail_on(options.depfile, error, diags);
+    return std::nullopt;
+  }
   if (!make_output_dir(options.output_dir, &error) ||
       (manifest.has_parent_path() && !make_output_dir(manifest.parent_path(), &error))) {
     fail_on(options.output_dir, error, diags);
@@ -458,13 +500,13 @@ std::optional<BuildResult> build_variants(const std::vector<VariantRequest>& req
     entries.push_back(manifest_variant_entry(name, *job.scene, *job.request, v, vert, frag,
                                              textures[job.scene],
                                              job.data_bytes.empty() ? nullptr : &job.data_file));
-    result.variants.push_back({name, vert.path, frag.path, frag.bytes, job.from_cache, v.stage_ms});
+    result.variants.push_back(
+        {name, vert.path, frag.path, frag.bytes, job.from_cache, job.from_remote, v.stage_ms});
   }
   if (!write_output(manifest, manifest_document(entries, texture_listing).dump(2) + "\n", diags)) {
     return std::nullopt;
   }
-  if (!options.depfile.empty() &&
-      !write_output(options.depfile, depfile_text(jobs, manifest), diags)) {
+  if (!options.depfile.empty() && !write_output(options.depfile, *depfile, diags)) {
     return std::nullopt;
   }
   result.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -14,8 +14,7 @@
 #include "pipeline/bake.h"
 #include "render/render.h"
 #include "runtime/clock.h"
-#include "runtime/hosts/egl_host.h"
-#include "runtime/hosts/osmesa_host.h"
+#include "runtime/hosts/host_factory.h"
 #include "runtime/tracer_program.h"
 #include "runtime/variant_select.h"
 
@@ -52,13 +51,17 @@ int run_render(const RenderArgs& a) {
   }
   request.time = a.frame.time;
   request.frames = a.frames;
+  std::string vertex_path =
+      a.vertex.empty() ? (default_shader_dir() / "quad.vert").string() : a.vertex;
+  if (!check_outputs_apart({a.shader, a.shader + ".map.json", a.scene, vertex_path}, {a.output},
+                           &error)) {
+    return ctx.fail(error);
+  }
   auto frag = read_file(a.shader, &error);
   if (!frag) return ctx.fail(error);
   std::string map_error;
   request.fragment =
       load_mapped_source(a.shader, *frag, read_file(a.shader + ".map.json", &map_error));
-  std::string vertex_path =
-      a.vertex.empty() ? (default_shader_dir() / "quad.vert").string() : a.vertex;
   auto vert = read_file(vertex_path, &error);
   if (!vert) return ctx.fail(error);
   request.vertex = load_mapped_source(vertex_path, *vert, std::nullopt);
@@ -84,14 +87,6 @@ int run_render(const RenderArgs& a) {
   ctx.report();
   return 0;
 }
-
-// A desktop (OSMesa) or ES (surfaceless EGL) context behind one interface.
-struct OffscreenContext {
-  std::unique_ptr<sbrt::OsmesaHost> osmesa;
-  std::unique_ptr<sbrt::EglHost> egl;
-  const sbrt::GlApi& gl() const { return osmesa ? osmesa->gl() : egl->gl(); }
-  std::vector<uint8_t> read_rgba() const { return osmesa ? osmesa->read_rgba() : egl->read_rgba(); }
-};
 
 // The ES version to ask EGL for: Mesa refuses a context above MESA_GLES_VERSION_OVERRIDE, and
 // gives ES 3.2 for a plain request.
@@ -122,25 +117,13 @@ std::string pick_host(const RenderArgs& a, const sbrt::VariantManifest& m, std::
   return forced != nullptr && forced->host.es ? "egl" : "osmesa";
 }
 
-bool create_host(const std::string& kind, int width, int height, OffscreenContext* host,
-                 std::string* error) {
-  if (kind == "egl") {
-    sbrt::EglOptions o;
-    o.width = width;
-    o.height = height;
-    o.es_major = egl_es_major();
-    host->egl = sbrt::EglHost::create(o, error);
-    if (!host->egl) *error = "EGL: " + *error;
-    return host->egl != nullptr;
-  }
-  // No version or profile request: Mesa then gives its highest compatibility context, or the
-  // one MESA_GL_VERSION_OVERRIDE names (an explicit request above the override fails).
-  sbrt::OsmesaOptions o;
-  o.width = width;
-  o.height = height;
-  host->osmesa = sbrt::OsmesaHost::create(o, error);
-  if (!host->osmesa) *error = "OSMesa: " + *error;
-  return host->osmesa != nullptr;
+// "egl" or "osmesa" at width x height; null with *error when the context cannot be made.
+std::unique_ptr<sbrt::OffscreenHost> open_host(const std::string& kind, int width, int height,
+                                               std::string* error) {
+  const sbrt::HostKind k = kind != "egl"         ? sbrt::HostKind::Osmesa
+                           : egl_es_major() == 2 ? sbrt::HostKind::EglGles2
+                                                 : sbrt::HostKind::EglGles3;
+  return sbrt::create_host({k, width, height}, error);
 }
 
 // --scene for a directory: a scene file (its "name") or a scene name.
@@ -194,6 +177,20 @@ FrameTimes draw_frames(const sbrt::GlApi& gl, sbrt::TracerProgram& tracer,
   return t;
 }
 
+// The files drawing from a variant directory reads: the manifest and every file it names,
+// and the scene file when one is given.
+std::vector<std::filesystem::path> manifest_files(const sbrt::VariantManifest& m,
+                                                  const std::string& scene) {
+  std::vector<std::filesystem::path> files{m.manifest_path};
+  if (!scene.empty()) files.emplace_back(scene);
+  for (const auto& t : m.textures) files.push_back(m.resolve(t.file.path));
+  for (const auto& v : m.variants) {
+    files.push_back(m.resolve(v.vertex.path));
+    files.push_back(m.resolve(v.fragment.path));
+  }
+  return files;
+}
+
 int run_render_dir(const RenderArgs& a) {
   CommandContext ctx;
   int width = 0, height = 0;
@@ -208,11 +205,14 @@ int run_render_dir(const RenderArgs& a) {
   bool scene_ok = true;
   const std::string scene = scene_name(a.scene, ctx.diags, &scene_ok);
   if (!scene_ok) return ctx.fail("");
+  if (!check_outputs_apart(manifest_files(*manifest, a.scene), {a.output}, &error)) {
+    return ctx.fail(error);
+  }
   const std::string kind = pick_host(a, *manifest, &error);
   if (kind.empty()) return ctx.fail(error);
-  OffscreenContext host;
-  if (!create_host(kind, width, height, &host, &error)) return ctx.fail(error);
-  const sbrt::GlApi& gl = host.gl();
+  auto host = open_host(kind, width, height, &error);
+  if (!host) return ctx.fail(error);
+  const sbrt::GlApi& gl = host->gl();
   const sbrt::ContextInfo info = sbrt::query_context(gl);
   std::vector<std::string> log;
   const auto start = sbrt::Clock::now();
@@ -233,7 +233,7 @@ int run_render_dir(const RenderArgs& a) {
   Image image;
   image.width = width;
   image.height = height;
-  image.rgba = host.read_rgba();
+  image.rgba = host->read_rgba();
   if (image.rgba.empty()) return ctx.fail("reading the frame back raised a GL error");
   if (!write_png_atomic(a.output, image, &error)) return ctx.fail(error);
   std::cout << "rendered " << a.output << " (" << width << "x" << height << ", " << info.version
@@ -249,7 +249,8 @@ int run_render_dir(const RenderArgs& a) {
 }
 
 int run_render_any(const RenderArgs& a) {
-  if (std::filesystem::is_directory(a.shader)) return run_render_dir(a);
+  std::error_code ec;
+  if (std::filesystem::is_directory(a.shader, ec)) return run_render_dir(a);
   if (!a.variant.empty() || a.host != "auto" || !a.api.empty()) {
     return CommandContext().fail(
         "--variant, --host and --api need a variant directory, not a shader file");

@@ -21,6 +21,12 @@ using sbrt::kMaxVariants;
 // Objects in a scene: past 1024 their tables go into a data texture, whose 1024x2048 texels
 // hold about 400k triangles with their hierarchy; 131072 (2^17) keeps a bake within seconds.
 inline constexpr std::size_t kMaxObjects = std::size_t{1} << 17;
+// Bounded objects a scene may keep in the shader's code ("geometry": "code"): each is constants
+// the compilers fold one by one, so past a few thousand a compile takes minutes and gigabytes
+// (16,384 spheres: 44.5 s; 4096: 2 s of CPU, 78 MB; bench/results/limits.md). A scene over it is
+// refused at its "geometry" field; "auto" (the default) moves the tables to the data texture long
+// before.
+inline constexpr std::size_t kMaxCodeObjects = 4096;
 // The data texture that holds a large scene's tables (geometry "texture"): its width, and its
 // most rows, 2048, the smallest GL_MAX_TEXTURE_SIZE that OpenGL ES 3.00 promises. Two million
 // texels: about 400k triangles with their hierarchy.
@@ -31,6 +37,8 @@ inline constexpr std::size_t kMaxLights = 16;
 inline constexpr std::size_t kMaxMaterials = 256;
 inline constexpr std::size_t kMaxViews = 64;
 inline constexpr std::size_t kMaxTextures = 16;
+// The largest side of a generated texture, in pixels.
+inline constexpr int kMaxTextureSide = 8192;
 // RGBA bytes of all a scene's textures together (eight 2048x2048 textures).
 inline constexpr std::uint64_t kMaxTextureBytes = 128ull << 20;
 // Bytes of a scene's name.

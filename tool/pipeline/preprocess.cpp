@@ -5,7 +5,7 @@
 
 #include "core/fsutil.h"
 #include "core/limits.h"
-#include "build/manifest.h"
+#include "runtime/variant_manifest.h"
 
 namespace sb {
 namespace {
@@ -188,7 +188,7 @@ bool Preprocessor::include_file(const std::filesystem::path& real,
     return false;
   }
   std::istringstream in(*text);
-  out_.dependencies[real.string()] = sha256_hex(*text);
+  out_.dependencies[real.string()] = sbrt::sha256_hex(text->data(), text->size());
   include_stack_.push_back(real.string());
   std::vector<Conditional> stack;
   std::string line;
@@ -302,22 +302,6 @@ bool Preprocessor::include(const std::string& rest, const SourceLoc& loc, const 
 }
 
 }  // namespace
-
-std::string SourceText::str() const {
-  std::string out;
-  for (const auto& l : lines) {
-    out += l.text;
-    out += '\n';
-  }
-  return out;
-}
-
-SourceLoc SourceText::origin(int line, int column) const {
-  if (line < 1 || line > static_cast<int>(lines.size())) return SourceLoc{};
-  SourceLoc loc = lines[line - 1].origin;
-  if (column > 0) loc.column = column;
-  return loc;
-}
 
 std::optional<SourceText> preprocess(const std::filesystem::path& file, const FeatureFlags& flags,
                                      const VirtualInclude& virtual_include, Diagnostics& diags,

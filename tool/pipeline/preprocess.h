@@ -10,25 +10,9 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/source_map.h"
 
 namespace sb {
-
-struct SourceLine {
-  std::string text;
-  SourceLoc origin;
-};
-
-struct SourceText {
-  std::vector<SourceLine> lines;
-  // Every file read, by the path that was read (canonical: symbolic links and "../" resolved
-  // once, before the read) -> the sha256 of the bytes read. The depfile names these paths and
-  // the cache keys these hashes, so neither reads a file a second time (cache.h).
-  std::map<std::string, std::string> dependencies;
-
-  std::string str() const;
-  // The origin of 1-based output line `line` (column kept), for mapping compiler errors.
-  SourceLoc origin(int line, int column = 0) const;
-};
 
 // Feature flags decide `#if` blocks. Every identifier in an #if must be a known flag, so a
 // typo is an error rather than a silently dropped block.

@@ -1,7 +1,7 @@
 // What README's "The cache" says a key holds, each part on its own: the tool's identity (the
 // GNU build-id of the executable, read here with readelf, not through the tool), the target and
-// every option (--opt, --precision, --minify, --no-driver-check); and that `--dump` leaves the
-// cache alone.
+// every option (--opt, --precision, --minify, --no-driver-check). (That `--dump` leaves the
+// cache alone is CacheTest.DumpLeavesTheCacheAlone.)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,12 +11,10 @@
 #include <set>
 #include <string>
 
-#include "build/build.h"
 #include "build/cache.h"
 #include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
 #include "scene/scene.h"
-#include "support/temp_dir.h"
 
 namespace sb {
 namespace {
@@ -83,43 +81,6 @@ TEST(CacheKey, ToolIdentityHoldsTheExecutablesBuildId) {
   const std::string id = own_build_id();
   ASSERT_GE(id.size(), 16u) << "readelf found no build-id on this test executable";
   EXPECT_NE(tool_identity().find(id), std::string::npos) << tool_identity();
-}
-
-// README: "`--dump` runs every stage and leaves the cache alone": a dump build neither reads a
-// filled cache nor writes to it.
-TEST(CacheKey, DumpLeavesTheCacheAlone) {
-  const test::ScopedTempDir dir("sb_cache_dump");
-  auto listing = [&] {
-    std::map<std::string, std::uintmax_t> out;
-    if (!fs::exists(dir / "cache")) return out;
-    for (const auto& e : fs::recursive_directory_iterator(dir / "cache")) {
-      if (e.is_regular_file()) out[e.path().string()] = e.file_size();
-    }
-    return out;
-  };
-  auto build = [&](const std::string& out, bool dump) {
-    BuildOptions options;
-    options.output_dir = dir / out;
-    options.shader_dir = kSourceDir / "shaders_src";
-    options.cache_dir = dir / "cache";
-    if (dump) options.dump_dir = dir / (out + "-dump");
-    options.validation.driver = false;
-    options.jobs = 1;
-    Diagnostics diags;
-    auto built = build_variants(
-        {{(kSourceDir / "variants/lite.json").string(), Target::Glsl330, OptLevel::None}}, options,
-        diags);
-    EXPECT_TRUE(built && built->variants.size() == 1) << format_diagnostics(diags);
-    return built && !built->variants.empty() && built->variants[0].from_cache;
-  };
-  EXPECT_FALSE(build("dump-first", true));
-  EXPECT_TRUE(listing().empty()) << "a dump build wrote to an empty cache";
-  EXPECT_FALSE(build("fill", false));
-  const auto filled = listing();
-  EXPECT_FALSE(filled.empty());
-  EXPECT_FALSE(build("dump-again", true)) << "a dump build read the cache";
-  EXPECT_EQ(listing(), filled) << "a dump build changed the cache";
-  EXPECT_FALSE(fs::is_empty(dir / "dump-again-dump"));
 }
 
 }  // namespace

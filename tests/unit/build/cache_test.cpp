@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -82,6 +83,45 @@ TEST(CacheTest, HitGivesTheMissOutputsByteForByte) {
   EXPECT_NE(slurp(dir / "hit/deps.d").find("intersect.glsl"), std::string::npos);
 }
 
+// `--dump` runs every stage and leaves the cache alone: into an empty cache it writes no
+// variant entry and no texture, and a filled cache it neither reads (the variant is built, not
+// copied) nor changes.
+TEST(CacheTest, DumpLeavesTheCacheAlone) {
+  fs::path dir = temp_dir("dump");
+  auto listing = [&] {
+    std::map<std::string, std::uintmax_t> out;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir / "cache", ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->is_regular_file()) out[it->path().string()] = it->file_size();
+    }
+    return out;
+  };
+  auto build = [&](const std::string& out, bool dump) {
+    BuildOptions options;
+    options.output_dir = dir / out;
+    if (dump) options.dump_dir = dir / (out + "-dump");
+    options.shader_dir = kSourceDir / "shaders_src";
+    options.cache_dir = dir / "cache";
+    options.validation.driver = false;
+    Diagnostics diags;
+    VariantRequest request{(kSourceDir / "variants/lite.json").string(), Target::Glsl330,
+                           OptLevel::None, false, false};
+    auto built = build_variants({request}, options, diags);
+    EXPECT_TRUE(built && built->variants.size() == 1) << format_diagnostics(diags);
+    EXPECT_TRUE(fs::exists(dir / out / "lite-glsl330.frag"));
+    return built && !built->variants.empty() && built->variants[0].from_cache;
+  };
+  EXPECT_FALSE(build("dump-first", true));
+  EXPECT_TRUE(listing().empty()) << "--dump wrote into the cache";
+  EXPECT_FALSE(build("fill", false));
+  const auto filled = listing();
+  EXPECT_FALSE(filled.empty());
+  EXPECT_FALSE(build("dump-again", true)) << "--dump read the cache";
+  EXPECT_EQ(listing(), filled) << "--dump changed the cache";
+  EXPECT_FALSE(fs::is_empty(dir / "dump-again-dump"));
+}
+
 TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   fs::path dir = temp_dir("invalidate");
   fs::copy(kSourceDir / "shaders_src", dir / "shaders", fs::copy_options::recursive);
@@ -128,8 +168,9 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
     options.target = Target::Glsl330;
     options.opt = opt;
     options.shader_dir = kSourceDir / "shaders_src";
-    auto v = scene ? compile_variant_cached(*scene, options, {dir / "cache", {}}, hit, diags)
-                   : std::nullopt;
+    auto v = scene
+                 ? compile_variant_cached(*scene, options, {dir / "cache", nullptr, {}}, hit, diags)
+                 : std::nullopt;
     EXPECT_TRUE(v) << format_diagnostics(diags);
     return v.value_or(CompiledVariant{});
   };
@@ -166,9 +207,9 @@ CompiledVariant compile_lite(const fs::path& scene_file, const fs::path& shaders
   options.target = Target::Glsl330;
   options.shader_dir = shaders;
   options.validation.driver = false;
-  auto v =
-      scene ? compile_variant_cached(*scene, options, {cache, std::move(before_store)}, hit, diags)
-            : std::nullopt;
+  auto v = scene ? compile_variant_cached(*scene, options,
+                                          {cache, nullptr, std::move(before_store)}, hit, diags)
+                 : std::nullopt;
   EXPECT_TRUE(v) << format_diagnostics(diags);
   if (warnings) *warnings = format_diagnostics(diags);
   return v.value_or(CompiledVariant{});
@@ -245,7 +286,8 @@ TEST(CacheTest, SceneSavedAfterItsLoadNeverKeysTheOldShader) {
   options.shader_dir = shaders;
   options.validation.driver = false;
   bool hit = true;
-  auto old_shader = compile_variant_cached(*loaded, options, {dir / "cache", {}}, &hit, diags);
+  auto old_shader =
+      compile_variant_cached(*loaded, options, {dir / "cache", nullptr, {}}, &hit, diags);
   ASSERT_TRUE(old_shader) << format_diagnostics(diags);
   EXPECT_FALSE(hit);
   EXPECT_NE(format_diagnostics(diags).find("changed during the compile"), std::string::npos);

@@ -86,9 +86,9 @@ INSTANTIATE_TEST_SUITE_P(Targets, EveryTarget, ::testing::ValuesIn(all_targets()
 // Every variant ends with the master's NaN guard (SB_DISCARD_NAN): a colour that is not a
 // number leaves its pixel unwritten. The raw bake keeps the master as written. The guard must
 // survive spirv-opt, SPIRV-Cross, the fix-ups and the minifier on every target; the test's
-// master copy turns one channel of the colour into NaN for a negative time (sqrt of u_time; x,
-// y and z in turn, so a guard that tests one channel fails), so the variant's pixels stay as
-// the framebuffer was (all zero) while the raw master's are written.
+// master copy turns one channel of the colour into NaN at a positive time (sqrt of -u_time;
+// x, y and z in turn, so a guard that tests one channel fails), so the variant's pixels stay
+// as the framebuffer was (all zero) while the raw master's are written.
 TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
   const fs::path dir = temp_dir("nan_guard");
   fs::copy(source_dir() / "shaders_src", dir, fs::copy_options::recursive);
@@ -98,9 +98,9 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
   ASSERT_NE(master.find(call), std::string::npos);
   master.replace(master.find(call), call.size(),
                  call +
-                     "  if (u_time < -2.5) color.z = sqrt(u_time);\n"
-                     "  else if (u_time < -1.5) color.y = sqrt(u_time);\n"
-                     "  else if (u_time < 0.0) color.x = sqrt(u_time);\n");
+                     "  if (u_time > 0.6) color.z = sqrt(-u_time);\n"
+                     "  else if (u_time > 0.4) color.y = sqrt(-u_time);\n"
+                     "  else if (u_time > 0.1) color.x = sqrt(-u_time);\n");
   ASSERT_TRUE(write_file_atomic(dir / "tracer.frag", master, &error)) << error;
 
   Scene scene = load("lite");
@@ -132,12 +132,13 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
       RenderRequest opt = raw;
       opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
       opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
-      // NaN in x, y and z, then in no channel: one program each, drawn at four times into one
-      // framebuffer, cleared once, so the NaN frames come first.
+      // NaN in x, y and z, then in no channel: one program each, drawn at four times the hosts
+      // pass on unchanged (under lite's period; sbrt::phase_time) into one framebuffer, cleared
+      // once, so the NaN frames come first.
       std::vector<FrameSpec> times(4);
       for (std::size_t k = 0; k < times.size(); ++k) {
         times[k].view = raw.view;
-        times[k].time = k < 3 ? -1.0 - static_cast<double>(k) : 0.0;
+        times[k].time = k < 3 ? 0.25 * static_cast<double>(k + 1) : 0.0;
       }
       auto a = render_frames(raw, times, ContextKind::Osmesa, diags);
       auto b = render_frames(opt, times, ContextKind::Osmesa, diags);
