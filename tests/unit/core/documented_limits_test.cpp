@@ -129,7 +129,10 @@ TEST(DocumentedLimits, PngSide) {
       EXPECT_EQ(read->width, 16384);
     } else {
       EXPECT_FALSE(read);
-      EXPECT_NE(error.find("over the limit of 16384 per side"), std::string::npos) << error;
+      // docs/scene-format.md: 8192 x 8192 pixels (67108864), 16384 per side.
+      EXPECT_NE(error.find("16385x1, over the limit of 67108864 pixels (16384 per side)"),
+                std::string::npos)
+          << error;
     }
   }
 }
