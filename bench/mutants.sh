@@ -27,7 +27,7 @@ trap cleanup EXIT
 
 # name @@ file @@ perl substitution (perl -0pi -e) @@ ctest -R regex @@ what the bug is
 MUTANTS=(
-"bvh-torus-scale@@shaders_src/bvh.glsl@@s/\n *c\.hit\.scale = radii\.x \+ radii\.y;[^\n]*//@@KnownFailure\.CameraInABigTorus|Regression.*bvh_@@the BVH's torus hit loses its offset scale (Hit.scale = R + r)"
+"bvh-torus-scale@@shaders_src/bvh.glsl@@s/\n *c\.hit\.scale = sb_torus_scale\(radii\);[^\n]*//@@Regression.*bvh_@@the BVH's torus hit loses its offset scale (Hit.scale = sb_torus_scale)"
 "margin-ignores-origin@@shaders_src/scene.glsl@@s/SB_EPS_REL \* max\(best_t, origin_scale\)/SB_EPS_REL * best_t/@@CoincidentSurfaces\.@@the coincidence margin ignores the ray origin, in the shader only (flat loops)"
 "bvh-margin-ignores-origin@@shaders_src/bvh.glsl@@s/return SB_EPS_REL \* max\(hit_t, origin_scale\);/return SB_EPS_REL * hit_t;/@@CoincidentSurfaces\.@@the BVH's coincidence margin ignores the ray origin (shader only)"
 "nan-guard-y-only@@shaders_src/tracer.frag@@s/any\(notEqual\(color, color\)\)/color.y != color.y/@@AColourThatIsNotANumber@@the NaN guard tests only .y"
@@ -36,9 +36,9 @@ MUTANTS=(
 "cache-key-drops-driver-check@@tool/build/cache.cpp@@s/\(options\.validation\.driver \? \"1\" : \"0\"\)/std::string(\"1\")/@@CacheKey\.@@the cache key leaves out --no-driver-check"
 "cache-key-drops-build-ids@@tool/build/cache.cpp@@s/\n *dl_iterate_phdr\(append_build_ids, &ids\);//@@CacheKey\.@@the tool identity holds no build-ids"
 "cache-key-drops-opt@@tool/build/cache.cpp@@s/\" opt \" \+ std::string\(opt_level_name\(options\.opt\)\)/std::string(\" opt\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --opt"
-"texture-side-16384@@tool/scene/scene.cpp@@s/w > 8192 \|\| h > 8192/w > 16384 || h > 16384/@@DocumentedLimits\.@@textures may be 16384 a side"
+"texture-side-16384@@tool/core/limits.h@@s/kMaxTextureSide = 8192;/kMaxTextureSide = 16384;/@@DocumentedLimits\.@@textures may be 16384 a side"
 "include-depth-64@@tool/core/limits.h@@s/kMaxIncludeDepth = 32;/kMaxIncludeDepth = 64;/@@DocumentedLimits\.@@#include may nest 64 deep"
-"png-side-32768@@tool/core/image.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
+"png-side-32768@@runtime/limits.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
 "fixup-mediump-ignored@@tool/pipeline/fixups.cpp@@s/precision_fallback\(lines, ctx\.force_mediump\)/precision_fallback(lines, false)/@@GoldenFlavoursTest|Mediump|mediump|CompileTest\.|GlslOutput@@the ES fix-up ignores --precision mediump"
 "fixup-keeps-fragdata@@tool/pipeline/fixups.cpp@@s/replace_all\(text, \"gl_FragData\[0\]\", \"gl_FragColor\"\);//@@GoldenVariantsTest|CompileTest\.|GlslOutput@@glsl120 and glsl100es keep gl_FragData[0]"
 "bvh-walk-inverted@@shaders_src/bvh.glsl@@s/node = sb_bvh_next\(node, n, hit\);/node = sb_bvh_next(node, n, !hit);/@@Regression.*bvh_|BvhTest\.@@the BVH walk descends into the boxes it misses"

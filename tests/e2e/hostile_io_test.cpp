@@ -191,15 +191,23 @@ TEST(HostileMatrix, DuplicateVariantNamesAreRefusedBeforeCompiling) {
   write(dir / "m.json",
         "{\"variants\": [\n  {\"scene\": \"a.json\", \"targets\": [\"glsl330\"]},\n"
         "  {\"scene\": \"b.json\", \"targets\": [\"glsl120\", \"glsl330\"]}\n]}\n");
-  const auto start = std::chrono::steady_clock::now();
-  auto r = run(cli() + " build --matrix " + q(dir / "m.json") + " -o " + q(dir / "out"));
+  auto r = run(cli() + " build --matrix " + q(dir / "m.json") + " -o " + q(dir / "out") +
+               " --cache " + q(dir / "cache"));
   EXPECT_EQ(r.status, 1) << r.err;
   // At the second request: line 3, the second target's column.
   EXPECT_NE(r.err.find((dir / "m.json").string() + ":3:46: error: variant \"t-glsl330\""),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "the build wrote before refusing";
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20)) << "it compiled";
+  // Before compiling: a variant compiled through --cache is stored there, so the cache holds
+  // nothing (no clock: a refusal after compiling would leave entries, however fast it was).
+  std::error_code ec;
+  int entries = 0;
+  for (auto it = fs::recursive_directory_iterator(dir / "cache", ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    entries += it->is_regular_file();
+  }
+  EXPECT_EQ(entries, 0) << "the build compiled before refusing";
 }
 
 // ---- class 6: limits that hold --------------------------------------------------------------
@@ -278,15 +286,15 @@ TEST(HostileLimits, ImageHeadersAreCheckedBeforeDecoding) {
   EXPECT_TRUE(sbrt::check_image_header(png_header(8192, 8192), &w, &h, &error)) << error;
   EXPECT_EQ(w, 8192);
   EXPECT_FALSE(sbrt::check_image_header("not a png", &w, &h, &error));
-  // `compare` of two such files: refused at the header, quickly.
+  // `compare` of two such files: refused at the header. The files hold a header and 16 bytes
+  // that are no zlib stream, so a decoder that went on (after allocating the 1 GiB the header
+  // asks for) would fail with libpng's message, not the header check's asserted here.
   TempDir dir("bigpng");
   write(dir / "a.png", png_header(16384, 16384));
   write(dir / "b.png", png_header(16384, 16384));
-  const auto start = std::chrono::steady_clock::now();
   auto r = run(cli() + " compare " + q(dir / "a.png") + " " + q(dir / "b.png"));
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("16384x16384, over the limit"), std::string::npos) << r.err;
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
 // ---- class 7: file system errors are messages, never aborts ---------------------------------

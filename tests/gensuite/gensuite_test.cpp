@@ -216,47 +216,6 @@ TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
   }
 }
 
-// The camera inside the hole of a mirror torus with R + r = 140 at the world origin, where the
-// hit's scale (R + r), not its coordinates, sets the secondary rays' offset. Owed: the BVH walk
-// and the flat loops identical with `precise` (the BVH's torus hit without Hit.scale, mutant
-// bvh-torus-scale of bench/mutants.sh, moves a pixel by 160/255; every torus of the suite's
-// other scenes has R + r < 3, where the scale never decides). Known failure: the float32 torus
-// is badly conditioned there (raw against float64 8.2 dB at 40x30) and the texture bake breaks
-// the shape bound against the code bake (3.5% of pixels over 2/255, max 255).
-TEST(KnownFailure, CameraInABigTorus) {
-  Diagnostics diags;
-  auto scene = load_scene(
-      fs::path(SB_TEST_DATA_DIR) / "gensuite/known_failures/camera-in-big-torus.json", diags);
-  ASSERT_TRUE(scene) << format_diagnostics(diags);
-  auto run = [&](const std::string& only) {
-    CheckOptions options;
-    options.shader_dir = kSourceDir / "shaders_src";
-    options.egl = false;
-    options.reference = false;
-    options.opt_levels = false;
-    options.only = only;
-    SceneReport report = check_scene(*scene, options);
-    EXPECT_TRUE(report.error.empty()) << report.error;
-    EXPECT_EQ(report.acceleration, "bvh");
-    return report;
-  };
-  int shapes = 0, texture = 0, texture_outside = 0;
-  for (const Comparison& c : run("bvh vs flat (raw)").comparisons) {
-    if (c.what.rfind("bvh vs flat (raw)", 0) != 0) continue;
-    ++shapes;
-    EXPECT_TRUE(within_bound(c)) << c.what << ", " << c.frame << ": " << format_diff(c.diff);
-  }
-  EXPECT_EQ(shapes, 2);
-  for (const Comparison& c : run("texture vs code (raw)").comparisons) {
-    if (c.what != "texture vs code (raw)") continue;
-    ++texture;
-    texture_outside += !within_bound(c);
-  }
-  EXPECT_EQ(texture, 1);
-  EXPECT_EQ(texture_outside, 1) << "texture vs code now within its bound: move the scene up to "
-                                << "tests/data/gensuite/";
-}
-
 // The rotation of the other --opt levels reaches every target at every level within the seeds
 // that both builds run.
 TEST(Generator, FirstSeedsHoldEveryTargetAtEveryLevel) {

@@ -243,17 +243,17 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 bool sb_bvh_closer(float t, float key, float hit_t, float hit_key, float origin_scale)
 {
     float margin = sb_bvh_margin(hit_t, origin_scale);
-    bool _1432 = t < (hit_t - margin);
-    bool _1448 = false;
-    if (!_1432)
+    bool _1431 = t < (hit_t - margin);
+    bool _1447 = false;
+    if (!_1431)
     {
-        _1448 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
+        _1447 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
     }
     else
     {
-        _1448 = _1432;
+        _1447 = _1431;
     }
-    return _1448;
+    return _1447;
 }
 
 void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
@@ -441,25 +441,25 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, float origin_scale, inout BvhCloses
 
 int sb_bvh_next(int node, mat3 n, bool hit)
 {
-    bool _1403 = false;
+    bool _1402 = false;
     if (!hit)
     {
-        _1403 = n[2].y != 0.0;
+        _1402 = n[2].y != 0.0;
     }
     else
     {
-        _1403 = hit;
+        _1402 = hit;
     }
-    int _1404 = 0;
-    if (_1403)
+    int _1403 = 0;
+    if (_1402)
     {
-        _1404 = node + 1;
+        _1403 = node + 1;
     }
     else
     {
-        _1404 = int(n[2].x);
+        _1403 = int(n[2].x);
     }
-    return _1404;
+    return _1403;
 }
 
 vec4 sb_plane_at(int i)
@@ -538,16 +538,16 @@ Hit sb_find_closest(Ray ray)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale));
-        bool _1713 = false;
+        bool _1712 = false;
         if (hit)
         {
-            _1713 = n[2].y != 0.0;
+            _1712 = n[2].y != 0.0;
         }
         else
         {
-            _1713 = hit;
+            _1712 = hit;
         }
-        if (_1713)
+        if (_1712)
         {
             sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
         }
@@ -647,7 +647,7 @@ bool sb_on(int live)
 vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 {
     vec3 m = max(abs(p), abs(from));
-    return p + (n * max(0.0001, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
@@ -667,34 +667,34 @@ bool sb_bvh_leaf_blocks(Ray ray, BvhLeaf leaf, float max_t)
             int row = leaf.first + k;
             if (leaf.kind == 1)
             {
-                bool _1901 = false;
+                bool _1900 = false;
                 if (!blocked)
                 {
                     int param = row;
                     Ray param_1 = ray;
                     vec4 param_2 = sb_sphere_at(param);
                     float param_3 = 0.0;
-                    _1901 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+                    _1900 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
                 }
                 else
                 {
-                    _1901 = blocked;
+                    _1900 = blocked;
                 }
-                blocked = _1901;
+                blocked = _1900;
             }
             if (leaf.kind == 6)
             {
                 mat3 tri = sb_tri_at(row);
-                bool _1930 = false;
+                bool _1929 = false;
                 if (!blocked)
                 {
-                    _1930 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+                    _1929 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
                 }
                 else
                 {
-                    _1930 = blocked;
+                    _1929 = blocked;
                 }
-                blocked = _1930;
+                blocked = _1929;
             }
         }
     }
@@ -706,20 +706,20 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 1; i++)
     {
-        bool _1959 = false;
+        bool _1958 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_plane_at(param);
             float param_3 = 0.0;
-            _1959 = sb_hit_plane(param_1, param_2, param_3) < max_t;
+            _1958 = sb_hit_plane(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1959 = blocked;
+            _1958 = blocked;
         }
-        blocked = _1959;
+        blocked = _1958;
     }
     vec3 inv = sb_bvh_inverse(ray.dir);
     int base = sb_bvh_order(ray.dir);
@@ -732,16 +732,16 @@ bool sb_occluded(Ray ray, float max_t)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, max_t);
-        bool _2010 = false;
+        bool _2009 = false;
         if (hit)
         {
-            _2010 = n[2].y != 0.0;
+            _2009 = n[2].y != 0.0;
         }
         else
         {
-            _2010 = hit;
+            _2009 = hit;
         }
-        if (_2010)
+        if (_2009)
         {
             blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
         }
@@ -770,8 +770,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2054 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2054.x ? albedo.x : vec3(0.0).x, _2054.y ? albedo.y : vec3(0.0).y, _2054.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2053 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2053.x ? albedo.x : vec3(0.0).x, _2053.y ? albedo.y : vec3(0.0).y, _2053.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.1) * diffuse_weight;
     for (int i = 0; i < 2; i++)
     {
@@ -782,17 +782,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2096 = sb_on(cfg_shadows);
-            bool _2115 = false;
-            if (_2096)
+            bool _2095 = sb_on(cfg_shadows);
+            bool _2114 = false;
+            if (_2095)
             {
-                _2115 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2114 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2115 = _2096;
+                _2114 = _2095;
             }
-            if (_2115)
+            if (_2114)
             {
                 visible = 0.0;
             }
@@ -834,9 +834,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _2232 = vec3(0.0);
-    float _2303 = 0.0;
-    float _2335 = 0.0;
+    vec3 _2231 = vec3(0.0);
+    float _2302 = 0.0;
+    float _2334 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -852,36 +852,36 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2232 = hit.normal;
+                _2231 = hit.normal;
             }
             else
             {
-                _2232 = -hit.normal;
+                _2231 = -hit.normal;
             }
-            vec3 n = _2232;
+            vec3 n = _2231;
             vec3 albedo = m.albedo;
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2273 = level < cfg_depth;
-            bool _2279 = false;
-            if (_2273)
+            bool _2272 = level < cfg_depth;
+            bool _2278 = false;
+            if (_2272)
             {
-                _2279 = m.kind != 0.0;
+                _2278 = m.kind != 0.0;
             }
             else
             {
-                _2279 = _2273;
+                _2278 = _2272;
             }
-            bool _2285 = false;
-            if (_2279)
+            bool _2284 = false;
+            if (_2278)
             {
-                _2285 = m.kind != 4.0;
+                _2284 = m.kind != 4.0;
             }
             else
             {
-                _2285 = _2279;
+                _2284 = _2278;
             }
-            if (_2285)
+            if (_2284)
             {
                 alive = true;
                 level++;
@@ -890,26 +890,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2303 = 1.0 / m.ior;
+                        _2302 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2303 = m.ior;
+                        _2302 = m.ior;
                     }
-                    float eta = _2303;
+                    float eta = _2302;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2335 = cos_i;
+                            _2334 = cos_i;
                         }
                         else
                         {
-                            _2335 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2334 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2335, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2334, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

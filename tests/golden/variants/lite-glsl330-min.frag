@@ -79,7 +79,7 @@ N cZ(int P){N e=N(vec3(0.),0.,0.,1.,1.,vec3(1.),vec3(0.),-1,-1);if((P>=0)&&(P<11
 vec3 bI(int ag,vec2 w){vec3 i=vec3(1.);if(ag==0){i=texture(t_earth,w).xyz;}if(ag==1){i=texture(t_earth_normal,w).xyz;}if(ag==2){i=texture(t_moon,w).xyz;}if(ag==3){i=texture(t_moon_normal,w).xyz;}return i;}
 vec3 cI(vec3 f,vec3 E,vec3 ch){vec3 e=normalize((ch*2.)-vec3(1.));vec3 d=normalize(E-(f*dot(f,E)));vec3 n=cross(d,f);return normalize(((d*e.x)+(n*e.y))+(f*e.z));}
 vec3 cU(int a){vec3 j=vec3(0.);if(a==0){j=vec3(10.,12.,-2.);}if(a==1){j=vec3(-10.,9.,-6.);}if(a==2){j=vec3(-30.,22.,-72.);}return j;}
-vec3 aR(vec3 o,vec3 f,vec3 cj,float D){vec3 e=max(abs(o),abs(cj));return o+(f*max(.0001,3.8146973e-6*max(max(e.x,max(e.y,e.z)),D)));}
+vec3 aR(vec3 o,vec3 f,vec3 cj,float D){vec3 e=max(abs(o),abs(cj));return o+(f*max(1e-30,3.8146973e-6*max(max(e.x,max(e.y,e.z)),D)));}
 float bE(g b,vec4 k,float m){vec3 x=b.y-k.xyz;float n=-dot(x,b.h);return bK(x,x+(b.h*n),n,k.w*k.w,m);}
 bool c5(g b,float aa){bool u=false;for(int a=0;a<7;a++){bool ap=false;if(!u){int cp=a;g cq=b;vec4 cv=bJ(cp);float cw=0.;ap=bE(cq,cv,cw)<aa;}else{ap=u;}u=ap;}for(int v=0;v<2;v++){bool aq=false;if(!u){int cx=v;g cy=b;vec4 cz=bG(cx);float cA=0.;aq=bE(cy,cz,cA)<aa;}else{aq=u;}u=aq;}for(int l=0;l<1;l++){bool ar=false;if(!u){int cB=l;int cC=l;g cr=b;vec4 cs=bz(cB);vec3 ct=bA(cC);float cu=0.;ar=bC(cr,cs,ct,cu)<aa;}else{ar=u;}u=ar;}for(int G=0;G<2;G++){mat3 B=bL(G);bool as=false;if(!u){as=bF(b,B[0],B[1],B[2],0.)<aa;
 }else{as=u;}u=as;}return u;}

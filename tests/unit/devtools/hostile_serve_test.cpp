@@ -1,6 +1,7 @@
 // Hostile clients of `shaderbake serve` (issues 13 and 28): slow, idle, pipelining and
 // smuggling clients, on loopback sockets and through respond() (no socket). Each test is
-// bounded in time and in connections.
+// bounded in connections and asserts what the server does, never how fast: the watchdogs are
+// the sockets' 30 s receive timeout and ctest's TIMEOUT.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -365,50 +366,105 @@ TEST_F(HostileServeSocket, FilesAreStreamedWithBoundedMemory) {
   EXPECT_TRUE(r.compare(body + 4, std::string::npos, big) == 0) << "the streamed copy differs";
 }
 
-// Slowloris: 40 clients sending a header byte every 0.5 s. Normal GETs beside them are served
-// at once (before, they were answered 503 for 10 s), and the slow clients are cut off at the
-// head deadline.
-TEST_F(HostileServeSocket, SlowHeadsAreCutOffAndDoNotBlockGets) {
+// How a client's connection stands, without waiting: the server has sent nothing and keeps it
+// open, has sent bytes (an answer), or has closed it.
+enum class Peer { Open, Answered, Closed };
+
+Peer peer(int fd) {
+  char c = 0;
+  const ssize_t n = ::recv(fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
+  if (n > 0) return Peer::Answered;
+  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Peer::Open;
+  return Peer::Closed;  // 0 (closed), or ECONNRESET (closed with our bytes unread)
+}
+
+// Reads until the server ends the connection: true when it did (recv's 0, or ECONNRESET), false
+// at connect_to's 30 s receive timeout.
+bool ended(int fd) {
+  char buf[65536];
+  ssize_t n;
+  while ((n = ::recv(fd, buf, sizeof buf, 0)) > 0) {
+  }
+  return n == 0 || errno == ECONNRESET;
+}
+
+// Slowloris: 40 clients sending their heads a byte at a time. GETs beside them are served
+// while every one of them is still held (before, they were answered 503 for 10 s): every
+// deadline is an hour here, so a GET answered with the slow clients open did not wait for them.
+TEST_F(HostileServeSocket, SlowHeadsDoNotBlockGets) {
+  options_.limits.head_seconds = 3600;
+  options_.limits.idle_seconds = 3600;
+  options_.limits.request_seconds = 3600;
   start();
   std::vector<int> slow;
   for (int i = 0; i < 40; ++i) slow.push_back(open());
   const std::string head = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: abcdefgh";
-  const auto begin = std::chrono::steady_clock::now();
-  int served = 0;
   for (std::size_t byte = 0; byte < 6; ++byte) {
     for (int fd : slow) send_text(fd, head.substr(byte, 1));
-    const auto t0 = std::chrono::steady_clock::now();
     const std::string r = get();
     EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r.substr(0, 80);
-    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
-    served += r.rfind("HTTP/1.1 200", 0) == 0;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  EXPECT_EQ(served, 6);
-  // Every slow client was closed, within the head deadline (1 s) of its first byte.
-  for (int fd : slow) {
-    bool closed = false;
-    read_to_close(fd, &closed);
-    EXPECT_TRUE(closed);
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(10));
+  int held = 0;
+  for (int fd : slow) held += peer(fd) == Peer::Open;
+  EXPECT_EQ(held, 40) << "slow clients were answered or closed: the GETs may have waited on them";
 }
 
-// stop() ends run() within a second, whatever the connections are doing: idle, mid-head,
-// or being sent a response they do not read (before, Ctrl-C took 5-9 s).
-TEST_F(HostileServeSocket, StopIsPrompt) {
-  options_.limits.idle_seconds = 30;
-  options_.limits.request_seconds = 30;
+// Slow heads are cut off at the head deadline (1 s), unanswered: the clients keep sending a
+// byte every 0.1 s, and the idle and request limits are an hour, so only the head deadline can
+// close them. The head is long enough to last a minute: the test's only watchdog.
+TEST_F(HostileServeSocket, SlowHeadsAreCutOffAtTheHeadDeadline) {
+  options_.limits.head_seconds = 1;
+  options_.limits.idle_seconds = 3600;
+  options_.limits.request_seconds = 3600;
+  start();
+  std::vector<int> slow;
+  for (int i = 0; i < 40; ++i) slow.push_back(open());
+  const std::string head = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: " + std::string(600, 'a');
+  std::vector<Peer> seen(slow.size(), Peer::Open);
+  for (std::size_t byte = 0; byte < head.size(); ++byte) {
+    bool open_left = false;
+    for (std::size_t i = 0; i < slow.size(); ++i) {
+      if (seen[i] == Peer::Open) seen[i] = peer(slow[i]);
+      if (seen[i] != Peer::Open) continue;
+      send_text(slow[i], head.substr(byte, 1));
+      open_left = true;
+    }
+    if (!open_left) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), Peer::Closed), 40)
+      << std::count(seen.begin(), seen.end(), Peer::Open) << " still open, "
+      << std::count(seen.begin(), seen.end(), Peer::Answered) << " answered";
+  // And a GET after them is served.
+  const std::string r = get();
+  EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r.substr(0, 80);
+}
+
+// stop() ends run() and every connection, whatever they are doing: idle, mid-head, or being sent
+// a response they do not read (before, Ctrl-C took 5-9 s: it waited for them). Every deadline
+// is an hour here, so run() returning means stop() ended them rather than outwaited them; no
+// clock (a stop that waited would hang until ctest's TIMEOUT).
+TEST_F(HostileServeSocket, StopEndsEveryConnection) {
+  options_.limits.idle_seconds = 3600;
+  options_.limits.head_seconds = 3600;
+  options_.limits.request_seconds = 3600;
   write(dir_.path() / "variants" / "big.frag", std::string(16 << 20, 'x'));
   start();
-  send_text(open(), "GET /big.frag HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
-  send_text(open(), "GET / HTTP/1.1\r\n");
-  open();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto t0 = std::chrono::steady_clock::now();
+  const int streaming = open();
+  send_text(streaming, "GET /big.frag HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  const int mid_head = open();
+  send_text(mid_head, "GET / HTTP/1.1\r\n");
+  const int idle = open();
+  // The response has begun, so its worker is in the middle of sending it.
+  char first = 0;
+  ASSERT_EQ(::recv(streaming, &first, 1, 0), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the other two accepted
   server_->stop();
   thread_.join();
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_TRUE(ended(streaming)) << "the streamed response's connection was left open";
+  EXPECT_TRUE(ended(mid_head)) << "the mid-head connection was left open";
+  EXPECT_TRUE(ended(idle)) << "the idle connection was left open";
 }
 
 }  // namespace
