@@ -428,8 +428,12 @@ bool within_bound(const Comparison& c) {
       // Another shape of the same arithmetic on the same driver: a last-bit difference that
       // a reflection or refraction can carry further: a few pixels far off where a ray changes
       // course, or many a step or three off where the ulp is large (bench/results/gensuite.md,
-      // docs/fidelity.md). So at most 2% of pixels over 2/255, or none over 4/255.
-      return c.diff.share_over <= 0.02 || c.diff.max_diff <= 4;
+      // docs/fidelity.md). So at most 2% of pixels over 2/255, or none over 4/255; and in
+      // either case at most half of the pixels changed at all, so that a frame that differs on
+      // every pixel (however little) fails. Measured: at most 27.6% changed (seed 421's
+      // bvh-planet-mirror-torus.json, 2.42% over 2/255, max 3/255; 2026-12-23).
+      return (c.diff.share_over <= 0.02 || c.diff.max_diff <= 4) &&
+             c.share_changed <= kShapeChangedShare;
     case Owed::OtherDriver:
       // softpipe against llvmpipe, glsl330: another rasteriser and shader compiler. Measured
       // by bench/gensuite.sh with --softpipe, stated in docs/fidelity.md.

@@ -83,6 +83,10 @@ std::vector<std::pair<Target, OptLevel>> other_level_jobs();
 // stated in docs/fidelity.md (tests/gensuite/check.cpp says where the figure comes from).
 bool within_bound(const Comparison& c);
 
+// The share of a frame's pixels another shape of the same code may change at all (by any
+// amount): within_bound's DriverShape arm.
+inline constexpr double kShapeChangedShare = 0.5;
+
 // Writes a failing comparison's images (expected, actual, diff) as PNGs into dir; returns the
 // paths written, one per line, for a failure message.
 std::string write_failure_images(const Comparison& c, const std::filesystem::path& dir,

@@ -223,6 +223,29 @@ TEST(Generator, FirstSeedsHoldEveryTargetAtEveryLevel) {
   EXPECT_GE(static_cast<std::size_t>(kFirstSeeds), other_level_jobs().size());
 }
 
+// The shape bound passes what was measured and fails a frame that differs on every pixel, by
+// however little (before, one 4/255 off everywhere passed).
+TEST(Bounds, AFrameThatDiffersOnEveryPixelFailsTheShapeBound) {
+  Comparison c;
+  c.owed = Owed::DriverShape;
+  c.diff.max_diff = 3;
+  c.diff.share_over = 0.0242;  // bvh-planet-mirror-torus.json, as measured
+  c.share_changed = 0.2758;
+  EXPECT_TRUE(within_bound(c));
+  for (int max_diff : {1, 4}) {
+    c.diff.max_diff = max_diff;
+    c.diff.share_over = max_diff > 2 ? 1.0 : 0.0;
+    c.share_changed = 1.0;
+    EXPECT_FALSE(within_bound(c)) << "every pixel " << max_diff << "/255 off";
+  }
+  c.diff.max_diff = 99;
+  c.diff.share_over = 0.0142;  // bvh-camera-in-glass.json
+  c.share_changed = 0.1217;
+  EXPECT_TRUE(within_bound(c));
+  c.diff.share_over = 0.021;
+  EXPECT_FALSE(within_bound(c));
+}
+
 // The generator is deterministic: a seed names one scene, on every machine.
 TEST(Generator, SameSeedSameScene) {
   EXPECT_EQ(generate_scene_text(7), generate_scene_text(7));
