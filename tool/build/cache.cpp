@@ -296,7 +296,9 @@ std::map<std::string, std::string> baked_includes(const BakedShader& baked) {
 fs::path canonical_dir(const fs::path& dir) {
   std::error_code ec;
   fs::path real = fs::weakly_canonical(dir, ec);
-  return ec ? fs::absolute(dir).lexically_normal() : real;
+  if (!ec) return real;
+  fs::path absolute = fs::absolute(dir, ec);  // fails only without a working directory
+  return (ec ? dir : absolute).lexically_normal();
 }
 
 // The full key a direct entry gives, with the includes it names, when they are unchanged.

@@ -41,13 +41,22 @@ bool add_pair(const fs::path& frag, std::vector<GpuProgram>* out, Diagnostics& d
 
 bool collect_inputs(const GpuStatsArgs& a, std::vector<GpuProgram>* out, Diagnostics& diags) {
   for (const auto& input : a.inputs) {
-    if (!fs::is_directory(input)) {
+    std::error_code ec;
+    if (!fs::is_directory(input, ec)) {
       if (!add_pair(input, out, diags)) return false;
       continue;
     }
     std::vector<fs::path> frags;
-    for (const auto& e : fs::directory_iterator(input)) {
-      if (e.is_regular_file() && e.path().extension() == ".frag") frags.push_back(e.path());
+    fs::directory_iterator it(input, ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      std::error_code file_ec;
+      if (it->is_regular_file(file_ec) && it->path().extension() == ".frag") {
+        frags.push_back(it->path());
+      }
+    }
+    if (ec) {
+      diags.error({input}, "cannot read this directory: " + ec.message());
+      return false;
     }
     std::sort(frags.begin(), frags.end());
     if (frags.empty()) diags.error({input}, "no .frag files in this directory");

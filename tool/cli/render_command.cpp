@@ -129,7 +129,8 @@ std::unique_ptr<sbrt::OffscreenHost> open_host(const std::string& kind, int widt
 // --scene for a directory: a scene file (its "name") or a scene name.
 std::string scene_name(const std::string& scene, Diagnostics& diags, bool* ok) {
   *ok = true;
-  if (scene.empty() || !std::filesystem::is_regular_file(scene)) return scene;
+  std::error_code ec;
+  if (scene.empty() || !std::filesystem::is_regular_file(scene, ec)) return scene;
   auto loaded = load_scene(scene, diags);
   *ok = loaded.has_value();
   return loaded ? loaded->name : std::string();

@@ -77,9 +77,9 @@ std::string cpu_model() {
 
 // A GPU is only named when the machine has one; every figure here is llvmpipe either way.
 std::string gpu_note() {
-  bool nvidia = fs::exists("/dev/nvidia0");
-  bool dri = false;
   std::error_code ec;
+  bool nvidia = fs::exists("/dev/nvidia0", ec);
+  bool dri = false;
   if (fs::is_directory("/dev/dri", ec)) {
     for (const auto& e : fs::directory_iterator("/dev/dri", ec)) {
       dri = dri || e.path().filename().string().rfind("renderD", 0) == 0;
