@@ -594,6 +594,10 @@ struct StaticServer::Impl {
         method_not_allowed(req, res);
         return httplib::Server::HandlerResponse::Handled;
       }
+      // Every request with a body ends its connection (this server takes none: a GET's is
+      // left unread, the others are refused), and so does one whose body httplib then fails to
+      // read: it answers that 400 itself, where no handler of ours could close.
+      if (has_body(req)) t_close_after_response = true;
       return httplib::Server::HandlerResponse::Unhandled;
     });
     // [\s\S]: a decoded path may hold a newline, which "." does not match.

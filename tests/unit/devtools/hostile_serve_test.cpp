@@ -332,6 +332,22 @@ TEST_F(HostileServe, ConflictingFramingIsRefusedAndCloses) {
   EXPECT_EQ(count(s->respond(hidden + hidden), "HTTP/1.1 200"), 2u);
 }
 
+// A body httplib fails to read (a chunk size that is not hex, a length cut short) is answered
+// by httplib itself, 400 without "Connection: close", after the request was routed: its
+// connection ends all the same, since where the next request starts is unknowable
+// (fuzz_serve's framing oracle found it after 283k runs: fuzz/corpus/serve/body-unreadable).
+TEST_F(HostileServe, ABodyThatCannotBeReadEndsTheConnection) {
+  auto s = server();
+  const std::string hidden = "GET /manifest.json HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  for (const std::string body : {"zz\r\n", "5\r\nab", "4\r\nabcd\r\nq\r\n"}) {
+    const std::string out =
+        s->respond("POST /x HTTP/1.1\r\nHost: 127.0.0.1\r\nTransfer-Encoding: chunked\r\n\r\n" +
+                   body + hidden);
+    EXPECT_EQ(out.rfind("HTTP/1.1 4", 0), 0u) << body << "\n->\n" << out;
+    EXPECT_EQ(count(out, "HTTP/1.1 "), 1u) << "the hidden request was answered:\n" << out;
+  }
+}
+
 long rss_bytes() {
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
