@@ -5,9 +5,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace sbrt {
 namespace {
@@ -30,6 +33,31 @@ bool read_all(int fd, std::string* out) {
     done += static_cast<std::size_t>(n);
   }
   out->resize(done);
+  return true;
+}
+
+// A PNG's chunks each fit in the bytes that follow them. stb trusts a chunk's stated length
+// and allocates for it before reading: a 45-byte file whose IDAT claims 2 GB allocated 2 GB
+// (fuzz_png: 3 executions a second under ASan). Files that are not PNGs, and PNGs that end
+// without IEND, are left to stb.
+bool png_chunks_fit(const std::string& bytes, std::string* error) {
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.compare(0, 8, kSignature, 8) != 0) return true;
+  std::size_t at = 8;
+  while (bytes.size() - at >= 8) {
+    std::uint32_t length = 0;
+    for (int i = 0; i < 4; ++i) length = length << 8 | static_cast<unsigned char>(bytes[at + i]);
+    const std::string type = bytes.substr(at + 4, 4);
+    const std::size_t left = bytes.size() - at - 8;
+    if (length > left) {
+      *error = "not an image: PNG chunk \"" + type + "\" at byte " + std::to_string(at) +
+               " claims " + std::to_string(length) + " bytes, and " + std::to_string(left) +
+               " follow (truncated or corrupt)";
+      return false;
+    }
+    if (type == "IEND") return true;
+    at += 8 + static_cast<std::size_t>(length) + std::min<std::size_t>(4, left - length);
+  }
   return true;
 }
 
@@ -64,6 +92,7 @@ std::optional<std::string> read_input_file(const std::filesystem::path& path, st
 
 bool check_image_header(const std::string& bytes, int* width, int* height, std::string* error) {
   int channels = 0;
+  if (!png_chunks_fit(bytes, error)) return false;
   if (bytes.size() > static_cast<std::size_t>(INT_MAX) ||
       !stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
                              static_cast<int>(bytes.size()), width, height, &channels)) {

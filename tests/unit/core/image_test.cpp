@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fsutil.h"
 #include "scene/textures.h"
 
 namespace sb {
@@ -145,6 +146,28 @@ TEST_F(ImageFileTest, ReadExpandsGreyToRgba) {
     EXPECT_EQ(read->rgba[i * 4 + 2], grey[i]);
     EXPECT_EQ(read->rgba[i * 4 + 3], 255);
   }
+}
+
+// A chunk that claims more bytes than the file has is refused before stb allocates for it
+// (a 45-byte PNG whose IDAT claimed 2 GB allocated 2 GB); a valid file with every chunk in
+// place still decodes, and one cut inside a chunk is refused by name.
+TEST_F(ImageFileTest, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  const std::uint8_t grey[6] = {0, 50, 100, 150, 200, 250};
+  const std::string path = (dir_ / "grey.png").string();
+  ASSERT_NE(stbi_write_png(path.c_str(), 3, 2, 1, grey, 3), 0);
+  std::string error;
+  const auto bytes = read_file(path, &error);
+  ASSERT_TRUE(bytes) << error;
+  ASSERT_TRUE(decode_png(*bytes, &error)) << error;
+  // The IDAT's length field (after the signature, IHDR's 25 bytes) set to 0x7e00000c.
+  std::string huge = *bytes;
+  ASSERT_EQ(huge.substr(37, 4), "IDAT");
+  huge.replace(33, 4, std::string("\x7e\x00\x00\x0c", 4));
+  EXPECT_FALSE(decode_png(huge, &error));
+  EXPECT_NE(error.find("PNG chunk \"IDAT\" at byte 33 claims 2113929228 bytes"), std::string::npos)
+      << error;
+  EXPECT_FALSE(decode_png(bytes->substr(0, 45), &error));
+  EXPECT_NE(error.find("\"IDAT\""), std::string::npos) << error;
 }
 
 TEST(CompareImages, IdenticalImagesMatchExactly) {
