@@ -35,7 +35,8 @@ inline constexpr int kMaxImageSide = 16384;
 inline constexpr int kMaxRenderSide = 8192;
 
 // The ray depths a variant can trace: a scene's max_depth and cfg_depth lie in this range,
-// and a variant whose depth is live sizes its trace stack for kMaxDepth.
+// and a variant whose depth is live sizes its trace stack for the scene's "max" (kMaxDepth
+// when it gives none; the manifest's max_depth).
 inline constexpr int kMinDepth = 1;
 inline constexpr int kMaxDepth = 8;
 constexpr bool depth_in_range(double depth) {

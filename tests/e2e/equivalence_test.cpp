@@ -72,7 +72,7 @@ std::vector<Frame> frames(const SceneSweep& sweep) {
     EXPECT_NE(v, nullptr) << sweep.name << " has no view " << view;
     if (!v) continue;
     for (int shadows : {1, 0}) {
-      for (int depth : {1, 8}) {
+      for (int depth : {1, s.settings.max_depth_limit}) {
         Frame f;
         f.label = view + " shadows=" + std::to_string(shadows) + " depth=" + std::to_string(depth);
         f.spec.view = *v;

@@ -128,7 +128,8 @@ std::vector<FrameSpec> scene_frames(const Scene& scene, std::vector<std::string>
   // Each live setting at another value than the scene's, on the first view.
   const Settings& s = scene.settings;
   std::vector<std::pair<std::string, int>> other;
-  if (s.max_depth.live) other.push_back({"cfg_depth", s.max_depth.value == 8 ? 1 : 8});
+  const int deepest = s.max_depth_limit;
+  if (s.max_depth.live) other.push_back({"cfg_depth", s.max_depth.value == deepest ? 1 : deepest});
   if (s.shadows.live) other.push_back({"cfg_shadows", s.shadows.value ? 0 : 1});
   if (s.glow.live) other.push_back({"cfg_glow", s.glow.value ? 0 : 1});
   if (s.normal_maps.live) other.push_back({"cfg_normal_maps", s.normal_maps.value ? 0 : 1});

@@ -144,7 +144,7 @@ describe('the viewer controls (lite, WebGL 2)', () => {
     assert.equal(compareImages(original, await grabFrame(page), 0).differing, 0);
   });
 
-  test('- and + change the ray depth (1..8): depth 1 is the OSMesa render at depth 1', async () => {
+  test('- and + change the ray depth (1..5, lite\'s max): depth 1 is the OSMesa render at depth 1', async () => {
     for (let i = 0; i < 5; ++i) await page.keyboard.press('-');  // 4 -> 1, and stays at 1
     assert.equal((await info(page)).settings.cfg_depth, 1);
     assert.match(await text(page, '#settings'), /depth 1/);
@@ -154,6 +154,11 @@ describe('the viewer controls (lite, WebGL 2)', () => {
     for (let i = 0; i < 3; ++i) await page.keyboard.press('+');
     assert.equal((await info(page)).settings.cfg_depth, 4);
     assert.equal(compareImages(original, await grabFrame(page), 0).differing, 0);
+    // The scene's "max" (the trace stack's size) bounds it: 5, and + stays there.
+    for (let i = 0; i < 3; ++i) await page.keyboard.press('+');
+    assert.equal((await info(page)).settings.cfg_depth, 5);
+    await page.keyboard.press('-');
+    assert.equal((await info(page)).settings.cfg_depth, 4);
   });
 
   test('] and [ cycle the colour mode: BRB swaps the channels exactly', async () => {

@@ -39,7 +39,7 @@ nlohmann::json live_settings(const Scene& scene, const BakedShader& baked) {
       e.update({{"type", "int"},
                 {"default", s.max_depth.value},
                 {"min", sbrt::kMinDepth},
-                {"max", sbrt::kMaxDepth}});
+                {"max", s.max_depth_limit}});
     } else if (is(name, Setting::kColorMode)) {
       e.update({{"type", "int"},
                 {"default", static_cast<int>(s.color_mode.value)},

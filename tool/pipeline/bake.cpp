@@ -705,7 +705,7 @@ void SceneBaker::emit_settings() {
   boolean(s.shadows, sbrt::Setting::kShadows, Feature::kShadows);
   boolean(s.glow, sbrt::Setting::kGlow, Feature::kGlowOn);
   boolean(s.normal_maps, sbrt::Setting::kNormalMaps, Feature::kNormalMapsOn);
-  out_.max_depth = layout_.stack_size;
+  out_.max_depth = layout_.max_depth;
   const std::string depth = sbrt::setting_uniform(sbrt::Setting::kDepth);
   if (s.max_depth.live) {
     line("uniform int " + depth + ";", or_scene(s.max_depth.loc));
@@ -715,7 +715,9 @@ void SceneBaker::emit_settings() {
     line("const int " + depth + " = " + std::to_string(s.max_depth.value) + ";",
          or_scene(s.max_depth.loc));
   }
-  line("const int SB_STACK_SIZE = " + std::to_string(out_.max_depth) + ";",
+  line("const int SB_MAX_DEPTH = " + std::to_string(layout_.max_depth) + ";",
+       or_scene(s.max_depth.loc));
+  line("const int SB_STACK_SIZE = " + std::to_string(layout_.stack_size) + ";",
        or_scene(s.max_depth.loc));
 }
 

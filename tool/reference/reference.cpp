@@ -708,9 +708,9 @@ dvec3 Tracer::trace(Ray primary) const {
   Ray ray = primary;
   dvec3 coeff(1.0);
   int level = 1;
-  std::vector<Pending> stack(static_cast<std::size_t>(l_.stack_size),
-                             Pending{Ray{}, dvec3(0.0), 0});
-  int stack_size = 0;
+  // Unbounded, and each entry keeps its level: the shader's fixed stack without levels
+  // (trace.glsl) must match this plain form, not share its bound.
+  std::vector<Pending> stack;
   for (int step = 0; step < l_.trace_steps; step++) {
     bool alive = false;
     RefHit hit = find_closest(ray);
@@ -745,8 +745,7 @@ dvec3 Tracer::trace(Ray primary) const {
             Pending next{
                 Ray{ref::offset_origin(p, -n, ray.origin, hit.scale), glm::normalize(refracted)},
                 coeff * (dvec3(1.0) - fresnel) * albedo, level};
-            if (stack_size < l_.stack_size) stack[static_cast<std::size_t>(stack_size)] = next;
-            stack_size++;
+            stack.push_back(next);
             coeff *= fresnel;
           }
         }
@@ -756,14 +755,11 @@ dvec3 Tracer::trace(Ray primary) const {
       }
     }
     if (!alive) {
-      if (stack_size == 0) break;
-      stack_size--;
-      if (stack_size < l_.stack_size) {
-        const Pending& top = stack[static_cast<std::size_t>(stack_size)];
-        ray = top.ray;
-        coeff = top.coeff;
-        level = top.level;
-      }
+      if (stack.empty()) break;
+      ray = stack.back().ray;
+      coeff = stack.back().coeff;
+      level = stack.back().level;
+      stack.pop_back();
     }
   }
   return color;
@@ -806,6 +802,10 @@ std::optional<ReferenceResult> render_reference(const ReferenceRequest& request,
                           std::to_string(value));
       return std::nullopt;
     }
+  }
+  if (std::string deep = depth_override_error(*request.scene, request.settings); !deep.empty()) {
+    diags.error({}, "reference: " + deep);
+    return std::nullopt;
   }
   auto start = std::chrono::steady_clock::now();
   RefScene scene = build_scene(*request.scene, request.settings, request.time);

@@ -99,6 +99,10 @@ std::optional<Image> read_image(const ReadFn& read, const RenderRequest& request
 // Compiles, draws and reads back with whatever context `gl` is current in.
 std::optional<RenderResult> render_with(const sbrt::GlApi& gl, const RenderRequest& request,
                                         const ReadFn& read, Diagnostics& diags) {
+  if (std::string deep = depth_override_error(*request.scene, request.settings); !deep.empty()) {
+    diags.error({}, deep);
+    return std::nullopt;
+  }
   RenderResult result;
   result.gl_version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
   result.gl_renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));

@@ -256,7 +256,9 @@ class SceneParser {
   int texture_index(const Node& n, const char* key);
   int material_index(const Node& n);
   template <typename T, typename F>
-  void parse_setting(const Node& settings, const char* key, Setting<T>* out, F read_value);
+  void parse_setting(const Node& settings, const char* key, Setting<T>* out, F read_value,
+                     std::initializer_list<const char*> keys = {"value", "mode"});
+  void parse_depth_limit(const Node& settings);
 
   Reader r_;
   const JsonDocument& doc_;
@@ -347,11 +349,11 @@ void SceneParser::parse_camera(const Node& n, CameraView* view) {
 
 template <typename T, typename F>
 void SceneParser::parse_setting(const Node& settings, const char* key, Setting<T>* out,
-                                F read_value) {
+                                F read_value, std::initializer_list<const char*> keys) {
   auto f = r_.field(settings, key, false);
   if (!f) return;
   out->loc = r_.loc(*f);
-  if (!r_.expect_object(*f, {"value", "mode"})) return;
+  if (!r_.expect_object(*f, keys)) return;
   if (auto v = r_.field(*f, "value", true)) read_value(*v, &out->value);
   std::string mode = "pinned";
   if (r_.read_string(*f, "mode", &mode, false)) {
@@ -359,6 +361,28 @@ void SceneParser::parse_setting(const Node& settings, const char* key, Setting<T
       r_.fail(f->pointer + "/mode", "mode must be \"pinned\" or \"live\", got \"" + mode + "\"");
     }
     out->live = mode == "live";
+  }
+}
+
+// max_depth's optional "max" (a live depth only): at least its value, at most the runtime's.
+void SceneParser::parse_depth_limit(const Node& settings) {
+  auto f = r_.field(settings, "max_depth", false);
+  if (!f || !f->value->is_object()) return;
+  auto v = r_.field(*f, "max", false);
+  if (!v) return;
+  auto d = r_.number(*v);
+  if (!d) return;
+  Setting<int>& depth = scene_.settings.max_depth;
+  if (*d != std::floor(*d) || !sbrt::depth_in_range(*d)) {
+    r_.fail(v->pointer,
+            "max must be an integer in " + sbrt::depth_range() + ", got " + Reader::format(*d));
+  } else if (!depth.live) {
+    r_.fail(v->pointer, "max applies to a live max_depth only (a pinned depth is its value)");
+  } else if (*d < depth.value) {
+    r_.fail(v->pointer, "max (" + Reader::format(*d) + ") is below the depth's value (" +
+                            std::to_string(depth.value) + ")");
+  } else {
+    scene_.settings.max_depth_limit = static_cast<int>(*d);
   }
 }
 
@@ -371,16 +395,19 @@ void SceneParser::parse_settings(const Node& n) {
     }
     *out = v.value->get<bool>();
   };
-  parse_setting(n, "max_depth", &scene_.settings.max_depth, [this](const Node& v, int* out) {
-    auto d = r_.number(v);
-    if (!d) return;
-    if (*d != std::floor(*d) || !sbrt::depth_in_range(*d)) {
-      r_.fail(v.pointer, "max_depth must be an integer in " + sbrt::depth_range() + ", got " +
-                             Reader::format(*d));
-      return;
-    }
-    *out = static_cast<int>(*d);
-  });
+  parse_setting(n, "max_depth", &scene_.settings.max_depth,
+                [this](const Node& v, int* out) {
+                  auto d = r_.number(v);
+                  if (!d) return;
+                  if (*d != std::floor(*d) || !sbrt::depth_in_range(*d)) {
+                    r_.fail(v.pointer, "max_depth must be an integer in " + sbrt::depth_range() +
+                                           ", got " + Reader::format(*d));
+                    return;
+                  }
+                  *out = static_cast<int>(*d);
+                },
+                {"value", "mode", "max"});
+  parse_depth_limit(n);
   parse_setting(n, "shadows", &scene_.settings.shadows, read_bool);
   parse_setting(n, "glow", &scene_.settings.glow, read_bool);
   parse_setting(n, "normal_maps", &scene_.settings.normal_maps, read_bool);

@@ -37,6 +37,9 @@ struct Setting {
 
 struct Settings {
   Setting<int> max_depth{8, false, {}};
+  // max_depth's "max": the deepest a live max_depth may be set to. It sizes the trace stack
+  // (scene_layout.h), so a scene that never needs depth 8 keeps fewer rays in registers.
+  int max_depth_limit = 8;
   Setting<bool> shadows{true, false, {}};
   Setting<bool> glow{true, false, {}};
   Setting<bool> normal_maps{true, false, {}};

@@ -1,5 +1,6 @@
 #include "scene/scene_layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <utility>
@@ -127,9 +128,10 @@ SceneLayout layout_scene(const Scene& scene) {
   add_surfaces(scene, &out);
   add_glows(scene, &out);
   const Setting<int>& depth = scene.settings.max_depth;
-  out.stack_size = depth.live ? sbrt::kMaxDepth : depth.value;
+  out.max_depth = depth.live ? scene.settings.max_depth_limit : depth.value;
+  out.stack_size = std::max(1, out.max_depth - 1);
   out.trace_steps =
-      uses_material(scene, MaterialKind::Glass) ? (1 << out.stack_size) - 1 : out.stack_size;
+      uses_material(scene, MaterialKind::Glass) ? (1 << out.max_depth) - 1 : out.max_depth;
   return out;
 }
 
@@ -199,6 +201,16 @@ double time_period(const Scene& scene) {
       return 0.0;
   }
   return static_cast<double>(multiple) * periods[0] / static_cast<double>(den);
+}
+
+std::string depth_override_error(const Scene& scene, const std::map<std::string, int>& settings) {
+  auto it = settings.find(sbrt::setting_uniform(sbrt::Setting::kDepth));
+  const Setting<int>& depth = scene.settings.max_depth;
+  if (it == settings.end() || !depth.live || it->second <= scene.settings.max_depth_limit) {
+    return {};
+  }
+  return "depth " + std::to_string(it->second) + " is deeper than scene \"" + scene.name +
+         "\" allows: its max_depth has \"max\": " + std::to_string(scene.settings.max_depth_limit);
 }
 
 }  // namespace sb

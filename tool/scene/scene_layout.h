@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "core/diagnostics.h"
@@ -87,15 +88,25 @@ struct SceneLayout {
   std::vector<TorusRow> tori;
   // In static-sphere order; none when the scene pins glow off.
   std::vector<GlowRow> glows;
-  // The deepest ray level the shader can trace (the trace stack's size): a live depth may be
-  // raised up to the runtime's limit, so it needs the largest stack.
-  int stack_size = 8;
+  // The deepest ray level the shader can trace: a pinned depth's value, or a live depth's
+  // "max" (the runtime's limit, 8, when the scene gives none).
+  int max_depth = 8;
+  // The trace stack's entries: max_depth - 1 (at least 1). A pending ray is pushed with the
+  // level of the ray that goes on, and every later push on that path is one level deeper, so
+  // the stack's levels rise strictly from bottom to top, each in 2..max_depth: at most
+  // max_depth - 1 wait at once. Each entry costs AMD's compiler about 9 VGPRs
+  // (bench/results/gpustats.md).
+  int stack_size = 7;
   // The trace loop's bound: a ray tree of depth D has at most 2^D - 1 segments when surfaces
   // split rays (glass), D otherwise.
   int trace_steps = 8;
 };
 
 SceneLayout layout_scene(const Scene& scene);
+
+// Why the live depth in `settings` ("cfg_depth" -> N) cannot be traced by this scene's shader
+// (deeper than its max_depth's "max": the trace stack would overflow); empty when it can.
+std::string depth_override_error(const Scene& scene, const std::map<std::string, int>& settings);
 
 // The live settings' values from the scene, by uniform name.
 std::map<std::string, int> scene_setting_values(const Scene& scene);

@@ -12,7 +12,8 @@ uniform int cfg_shadows;  // 0 or 1
 uniform int cfg_glow;  // 0 or 1
 uniform int cfg_normal_maps;  // 0 or 1
 uniform int cfg_depth;
-const int SB_STACK_SIZE = 8;
+const int SB_MAX_DEPTH = 5;
+const int SB_STACK_SIZE = 4;
 const int SB_NUM_SPHERES = 108;
 const int SB_NUM_SPHERE_CASTERS = 107;
 const int SB_NUM_MOVING = 2;
@@ -441,7 +442,7 @@ vec3 sb_apply_color_mode(vec3 c) {
   if (cfg_color_mode == 4) r = c.ggr;
   return r;
 }
-const int SB_TRACE_STEPS = 255;
+const int SB_TRACE_STEPS = 31;
 // Types and constants shared by every part of the tracer.
 
 const float SB_PI = 3.14159265358979;
@@ -1043,13 +1044,25 @@ vec3 sb_glow(Ray ray, float hit_t) {
 // the reflected one; the loop ends when the current ray dies and the stack is empty.
 // Written for GLSL ES 1.00: the loop has a constant bound (a ray tree of depth D has at most
 // 2^D - 1 segments), and the stack is read and written through constant-bound select loops.
+// Every stack entry lives in registers, so it holds what it must and no more: SB_STACK_SIZE is
+// SB_MAX_DEPTH - 1 (scene_layout.h says why that is enough), and an entry keeps no level.
 
-// A refracted ray waiting for its turn.
+// A refracted ray waiting for its turn. The levels of the rays waiting rise strictly from the
+// bottom of the stack to its top, each in 2..SB_MAX_DEPTH, so their set says each one's level:
+// pending_levels holds it as a sum of 2^level, and the top's level is its highest bit.
 struct Pending {
   Ray ray;
   vec3 coeff;
-  int level;
 };
+
+// 2^level (level in 0..SB_MAX_DEPTH), with GLSL ES 1.00's integer arithmetic.
+int sb_level_bit(int level) {
+  int bit = 1;
+  SB_UNROLL for (int k = 1; k < SB_MAX_DEPTH + 1; k++) {
+    if (k <= level) bit *= 2;
+  }
+  return bit;
+}
 
 vec3 sb_trace(Ray primary) {
   vec3 color = vec3(0.0);
@@ -1058,9 +1071,10 @@ vec3 sb_trace(Ray primary) {
   int level = 1;
   Pending stack[SB_STACK_SIZE];
   SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
-    stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+    stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
   }
   int stack_size = 0;
+  int pending_levels = 0;
   for (int step = 0; step < SB_TRACE_STEPS; step++) {
     bool alive = false;
     Hit hit = sb_find_closest(ray);
@@ -1093,11 +1107,12 @@ vec3 sb_trace(Ray primary) {
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
             Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
-                                   coeff * (vec3(1.0) - fresnel) * albedo, level);
+                                   coeff * (vec3(1.0) - fresnel) * albedo);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
             }
             stack_size++;
+            pending_levels += sb_level_bit(level);
             coeff *= fresnel;
           }
         }
@@ -1113,9 +1128,18 @@ vec3 sb_trace(Ray primary) {
         if (i == stack_size) {
           ray = stack[i].ray;
           coeff = stack[i].coeff;
-          level = stack[i].level;
         }
       }
+      // The top's level: the highest bit of pending_levels.
+      int top_bit = 0;
+      SB_UNROLL for (int k = 2; k < SB_MAX_DEPTH + 1; k++) {
+        int bit = sb_level_bit(k);
+        if (pending_levels >= bit) {
+          level = k;
+          top_bit = bit;
+        }
+      }
+      pending_levels -= top_bit;
     }
   }
   return color;

@@ -29,29 +29,28 @@ struct Material
     int normal_map;
 };
 
-const vec4 _300[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _317[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
-const vec4 _333[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _346[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _355[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _365[2] = int[](7, 5);
-const vec4 _378[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _388[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _398[1] = int[](2);
-const mat3 _414[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
-const int _423[2] = int[](6, 6);
-const vec4 _457[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
-const vec4 _479[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _493[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _507[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _559[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _568[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _303[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _320[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
+const vec4 _336[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _349[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _358[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _368[2] = int[](7, 5);
+const vec4 _381[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _391[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _401[1] = int[](2);
+const mat3 _417[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
+const int _426[2] = int[](6, 6);
+const vec4 _460[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 _482[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _496[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _510[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _562[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _571[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform sampler2D t_sky;
@@ -82,31 +81,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _300[i];
+    return _303[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _710 = 0.0;
+    float _713 = 0.0;
     if (as < 2048.0)
     {
-        _710 = 1.0;
+        _713 = 1.0;
     }
     else
     {
-        float _717 = 0.0;
+        float _720 = 0.0;
         if (as < 32768.0)
         {
-            _717 = 16.0;
+            _720 = 16.0;
         }
         else
         {
-            _717 = (as < 524288.0) ? 256.0 : 4096.0;
+            _720 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _710 = _717;
+        _713 = _720;
     }
-    float q = _710;
+    float q = _713;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -120,29 +119,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _791 = 0.0;
+        float _794 = 0.0;
         if (q != 0.0)
         {
-            _791 = c / q;
+            _794 = c / q;
         }
         else
         {
-            _791 = 0.0;
+            _794 = 0.0;
         }
-        float t0 = _791;
+        float t0 = _794;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _812 = 0.0;
+        float _815 = 0.0;
         if (near_t > t_min)
         {
-            _812 = near_t;
+            _815 = near_t;
         }
         else
         {
-            _812 = (far_t > t_min) ? far_t : 1e+30;
+            _815 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _812;
+        t = _815;
     }
     return t;
 }
@@ -177,22 +176,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _317[i];
+    return _320[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _333[i];
+    return _336[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _346[i];
+    return _349[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _355[i];
+    return _358[i];
 }
 
 vec4 sb_moving_sphere(int i)
@@ -206,17 +205,17 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _365[i];
+    return _368[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _388[i];
+    return _391[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _378[i];
+    return _381[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -244,88 +243,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _398[i];
+    return _401[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _414[i];
+    return _417[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _976 = vec3(0.0);
+    vec3 _979 = vec3(0.0);
     if (kz == 0)
     {
-        _976 = v.yzx;
+        _979 = v.yzx;
     }
     else
     {
-        vec3 _984 = vec3(0.0);
+        vec3 _987 = vec3(0.0);
         if (kz == 1)
         {
-            _984 = v.zxy;
+            _987 = v.zxy;
         }
         else
         {
-            _984 = v;
+            _987 = v;
         }
-        _976 = _984;
+        _979 = _987;
     }
-    return _976;
+    return _979;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1001 = p.x > q.x;
-    bool _1018 = false;
-    if (!_1001)
+    bool _1004 = p.x > q.x;
+    bool _1021 = false;
+    if (!_1004)
     {
-        bool _1009 = p.x == q.x;
-        bool _1017 = false;
-        if (_1009)
+        bool _1012 = p.x == q.x;
+        bool _1020 = false;
+        if (_1012)
         {
-            _1017 = p.y > q.y;
+            _1020 = p.y > q.y;
         }
         else
         {
-            _1017 = _1009;
+            _1020 = _1012;
         }
-        _1018 = _1017;
+        _1021 = _1020;
     }
     else
     {
-        _1018 = _1001;
+        _1021 = _1004;
     }
-    bool swap = _1018;
+    bool swap = _1021;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1045 = 0.0;
+    float _1048 = 0.0;
     if (swap)
     {
-        _1045 = -e;
+        _1048 = -e;
     }
     else
     {
-        _1045 = e;
+        _1048 = e;
     }
-    return _1045;
+    return _1048;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1065 = 0;
+    int _1068 = 0;
     if (ad.x > ad.y)
     {
-        _1065 = (ad.x > ad.z) ? 0 : 2;
+        _1068 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1065 = (ad.y > ad.z) ? 1 : 2;
+        _1068 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1065;
+    int kz = _1068;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -347,17 +346,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1200 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1211 = false;
-    if (_1200)
+    bool _1203 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1214 = false;
+    if (_1203)
     {
-        _1211 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1214 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1211 = _1200;
+        _1214 = _1203;
     }
-    bool outside = _1211;
+    bool outside = _1214;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -369,7 +368,7 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _423[i];
+    return _426[i];
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -381,16 +380,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1408 = vec3(0.0);
+    vec3 _1411 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1408 = t * inversesqrt(len2);
+        _1411 = t * inversesqrt(len2);
     }
     else
     {
-        _1408 = vec3(1.0, 0.0, 0.0);
+        _1411 = vec3(1.0, 0.0, 0.0);
     }
-    return _1408;
+    return _1411;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -467,12 +466,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _559[i];
+    return _562[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _568[i];
+    return _571[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -484,17 +483,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2073 = t_close > 0.0;
-        bool _2082 = false;
-        if (_2073)
+        bool _2076 = t_close > 0.0;
+        bool _2085 = false;
+        if (_2076)
         {
-            _2082 = t_close < (hit_t + sphere.w);
+            _2085 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2082 = _2073;
+            _2085 = _2076;
         }
-        if (_2082)
+        if (_2085)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -517,22 +516,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _457[i];
+    return _460[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _479[i];
+    return _482[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _493[i];
+    return _496[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _507[i];
+    return _510[i];
 }
 
 Material sb_material(int id)
@@ -615,41 +614,41 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 7; i++)
     {
-        bool _1832 = false;
+        bool _1835 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _1832 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _1835 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1832 = blocked;
+            _1835 = blocked;
         }
-        blocked = _1832;
+        blocked = _1835;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _1857 = false;
+        bool _1860 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _1857 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _1860 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _1857 = blocked;
+            _1860 = blocked;
         }
-        blocked = _1857;
+        blocked = _1860;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _1886 = false;
+        bool _1889 = false;
         if (!blocked)
         {
             int param_8 = i_2;
@@ -658,27 +657,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _1886 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _1889 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _1886 = blocked;
+            _1889 = blocked;
         }
-        blocked = _1886;
+        blocked = _1889;
     }
     for (int i_3 = 0; i_3 < 2; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _1920 = false;
+        bool _1923 = false;
         if (!blocked)
         {
-            _1920 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _1923 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _1920 = blocked;
+            _1923 = blocked;
         }
-        blocked = _1920;
+        blocked = _1923;
     }
     return blocked;
 }
@@ -707,8 +706,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _1945 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_1945.x ? albedo.x : vec3(0.0).x, _1945.y ? albedo.y : vec3(0.0).y, _1945.z ? albedo.z : vec3(0.0).z);
+    bvec3 _1948 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_1948.x ? albedo.x : vec3(0.0).x, _1948.y ? albedo.y : vec3(0.0).y, _1948.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -719,17 +718,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _1986 = sb_on(cfg_shadows);
-            bool _2005 = false;
-            if (_1986)
+            bool _1989 = sb_on(cfg_shadows);
+            bool _2008 = false;
+            if (_1989)
             {
-                _2005 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2008 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2005 = _1986;
+                _2008 = _1989;
             }
-            if (_2005)
+            if (_2008)
             {
                 visible = 0.0;
             }
@@ -746,6 +745,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -765,16 +777,17 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0));
-    for (int i = 0; i < 8; i++)
+    Pending stack[4] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _2214 = vec3(0.0);
-    float _2325 = 0.0;
-    float _2357 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _2240 = vec3(0.0);
+    float _2351 = 0.0;
+    float _2383 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -793,54 +806,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2214 = hit.normal;
+                _2240 = hit.normal;
             }
             else
             {
-                _2214 = -hit.normal;
+                _2240 = -hit.normal;
             }
-            vec3 n = _2214;
+            vec3 n = _2240;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2244 = sb_on(cfg_normal_maps);
-            bool _2250 = false;
-            if (_2244)
+            bool _2270 = sb_on(cfg_normal_maps);
+            bool _2276 = false;
+            if (_2270)
             {
-                _2250 = m.normal_map >= 0;
+                _2276 = m.normal_map >= 0;
             }
             else
             {
-                _2250 = _2244;
+                _2276 = _2270;
             }
-            if (_2250)
+            if (_2276)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2295 = level < cfg_depth;
-            bool _2301 = false;
-            if (_2295)
+            bool _2321 = level < cfg_depth;
+            bool _2327 = false;
+            if (_2321)
             {
-                _2301 = m.kind != 0.0;
+                _2327 = m.kind != 0.0;
             }
             else
             {
-                _2301 = _2295;
+                _2327 = _2321;
             }
-            bool _2307 = false;
-            if (_2301)
+            bool _2333 = false;
+            if (_2327)
             {
-                _2307 = m.kind != 4.0;
+                _2333 = m.kind != 4.0;
             }
             else
             {
-                _2307 = _2301;
+                _2333 = _2327;
             }
-            if (_2307)
+            if (_2333)
             {
                 alive = true;
                 level++;
@@ -849,28 +862,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2325 = 1.0 / m.ior;
+                        _2351 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2325 = m.ior;
+                        _2351 = m.ior;
                     }
-                    float eta = _2325;
+                    float eta = _2351;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2357 = cos_i;
+                            _2383 = cos_i;
                         }
                         else
                         {
-                            _2357 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2383 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2357, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_2383, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -878,6 +891,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -899,15 +913,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

@@ -40,7 +40,6 @@ struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D t_sky;
@@ -181,25 +180,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2629 = 0.0;
+    float _2632 = 0.0;
     if (as < 2048.0)
     {
-        _2629 = 1.0;
+        _2632 = 1.0;
     }
     else
     {
-        float _2636 = 0.0;
+        float _2639 = 0.0;
         if (as < 32768.0)
         {
-            _2636 = 16.0;
+            _2639 = 16.0;
         }
         else
         {
-            _2636 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2639 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2629 = _2636;
+        _2632 = _2639;
     }
-    float q = _2629;
+    float q = _2632;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -213,29 +212,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _2710 = 0.0;
+        float _2713 = 0.0;
         if (q != 0.0)
         {
-            _2710 = c / q;
+            _2713 = c / q;
         }
         else
         {
-            _2710 = 0.0;
+            _2713 = 0.0;
         }
-        float t0 = _2710;
+        float t0 = _2713;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2731 = 0.0;
+        float _2734 = 0.0;
         if (near_t > t_min)
         {
-            _2731 = near_t;
+            _2734 = near_t;
         }
         else
         {
-            _2731 = (far_t > t_min) ? far_t : 1e+30;
+            _2734 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2731;
+        t = _2734;
     }
     return t;
 }
@@ -863,78 +862,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2894 = vec3(0.0);
+    vec3 _2897 = vec3(0.0);
     if (kz == 0)
     {
-        _2894 = v.yzx;
+        _2897 = v.yzx;
     }
     else
     {
-        vec3 _2902 = vec3(0.0);
+        vec3 _2905 = vec3(0.0);
         if (kz == 1)
         {
-            _2902 = v.zxy;
+            _2905 = v.zxy;
         }
         else
         {
-            _2902 = v;
+            _2905 = v;
         }
-        _2894 = _2902;
+        _2897 = _2905;
     }
-    return _2894;
+    return _2897;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2918 = p.x > q.x;
-    bool _2935 = false;
-    if (!_2918)
+    bool _2921 = p.x > q.x;
+    bool _2938 = false;
+    if (!_2921)
     {
-        bool _2926 = p.x == q.x;
-        bool _2934 = false;
-        if (_2926)
+        bool _2929 = p.x == q.x;
+        bool _2937 = false;
+        if (_2929)
         {
-            _2934 = p.y > q.y;
+            _2937 = p.y > q.y;
         }
         else
         {
-            _2934 = _2926;
+            _2937 = _2929;
         }
-        _2935 = _2934;
+        _2938 = _2937;
     }
     else
     {
-        _2935 = _2918;
+        _2938 = _2921;
     }
-    bool swap = _2935;
+    bool swap = _2938;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2962 = 0.0;
+    float _2965 = 0.0;
     if (swap)
     {
-        _2962 = -e;
+        _2965 = -e;
     }
     else
     {
-        _2962 = e;
+        _2965 = e;
     }
-    return _2962;
+    return _2965;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2982 = 0;
+    int _2985 = 0;
     if (ad.x > ad.y)
     {
-        _2982 = (ad.x > ad.z) ? 0 : 2;
+        _2985 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2982 = (ad.y > ad.z) ? 1 : 2;
+        _2985 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2982;
+    int kz = _2985;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -956,17 +955,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3117 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3128 = false;
-    if (_3117)
+    bool _3120 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3131 = false;
+    if (_3120)
     {
-        _3128 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3131 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3128 = _3117;
+        _3131 = _3120;
     }
-    bool outside = _3128;
+    bool outside = _3131;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1102,16 +1101,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _2450 = 0.0;
+        float _2453 = 0.0;
         if (d1 != 0.0)
         {
-            _2450 = c1 / d1;
+            _2453 = c1 / d1;
         }
         else
         {
-            _2450 = 0.0;
+            _2453 = 0.0;
         }
-        d2 = _2450;
+        d2 = _2453;
     }
     if (valid)
     {
@@ -1119,57 +1118,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _2487 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _2487.x;
-            roots.y = _2487.y;
+            vec2 _2490 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2490.x;
+            roots.y = _2490.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _2516 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _2516.x;
-            roots.w = _2516.y;
+            vec2 _2519 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2519.x;
+            roots.w = _2519.y;
         }
         if (po < 0.0)
         {
-            float _2529 = 0.0;
+            float _2532 = 0.0;
             if (roots.x < 1e+30)
             {
-                _2529 = 2.0 / roots.x;
+                _2532 = 2.0 / roots.x;
             }
             else
             {
-                _2529 = 1e+30;
+                _2532 = 1e+30;
             }
-            float _2540 = 0.0;
+            float _2543 = 0.0;
             if (roots.y < 1e+30)
             {
-                _2540 = 2.0 / roots.y;
+                _2543 = 2.0 / roots.y;
             }
             else
             {
-                _2540 = 1e+30;
+                _2543 = 1e+30;
             }
-            float _2551 = 0.0;
+            float _2554 = 0.0;
             if (roots.z < 1e+30)
             {
-                _2551 = 2.0 / roots.z;
+                _2554 = 2.0 / roots.z;
             }
             else
             {
-                _2551 = 1e+30;
+                _2554 = 1e+30;
             }
-            float _2562 = 0.0;
+            float _2565 = 0.0;
             if (roots.w < 1e+30)
             {
-                _2562 = 2.0 / roots.w;
+                _2565 = 2.0 / roots.w;
             }
             else
             {
-                _2562 = 1e+30;
+                _2565 = 1e+30;
             }
-            roots = vec4(_2529, _2540, _2551, _2562);
+            roots = vec4(_2532, _2543, _2554, _2565);
         }
     }
     return roots;
@@ -1182,26 +1181,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3221 = 0.0;
+    float _3224 = 0.0;
     if (df != 0.0)
     {
-        _3221 = f / df;
+        _3224 = f / df;
     }
     else
     {
-        _3221 = 0.0;
+        _3224 = 0.0;
     }
-    float dt = _3221;
-    float _3234 = 0.0;
+    float dt = _3224;
+    float _3237 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3234 = t - dt;
+        _3237 = t - dt;
     }
     else
     {
-        _3234 = t;
+        _3237 = t;
     }
-    return _3234;
+    return _3237;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1212,16 +1211,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3276 = 0.0;
+    float _3279 = 0.0;
     if (tr > t_min)
     {
-        _3276 = min(best, tr);
+        _3279 = min(best, tr);
     }
     else
     {
-        _3276 = best;
+        _3279 = best;
     }
-    return _3276;
+    return _3279;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1246,16 +1245,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _3432 = 0.0;
+        float _3435 = 0.0;
         if (tl < 1e+30)
         {
-            _3432 = (tl * big_r) + shift;
+            _3435 = (tl * big_r) + shift;
         }
         else
         {
-            _3432 = 1e+30;
+            _3435 = 1e+30;
         }
-        t = _3432;
+        t = _3435;
     }
     return t;
 }
@@ -1288,16 +1287,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _3601 = vec3(0.0);
+    vec3 _3604 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _3601 = t * inversesqrt(len2);
+        _3604 = t * inversesqrt(len2);
     }
     else
     {
-        _3601 = vec3(1.0, 0.0, 0.0);
+        _3604 = vec3(1.0, 0.0, 0.0);
     }
-    return _3601;
+    return _3604;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1420,17 +1419,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4539 = t_close > 0.0;
-        bool _4548 = false;
-        if (_4539)
+        bool _4542 = t_close > 0.0;
+        bool _4551 = false;
+        if (_4542)
         {
-            _4548 = t_close < (hit_t + sphere.w);
+            _4551 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4548 = _4539;
+            _4551 = _4542;
         }
-        if (_4548)
+        if (_4551)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1784,56 +1783,56 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 107)
             {
-                bool _4232 = false;
+                bool _4235 = false;
                 if (!blocked)
                 {
-                    _4232 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _4235 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _4232 = blocked;
+                    _4235 = blocked;
                 }
-                blocked = _4232;
+                blocked = _4235;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _4259 = false;
+        bool _4262 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4259 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4262 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4259 = blocked;
+            _4262 = blocked;
         }
-        blocked = _4259;
+        blocked = _4262;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _4284 = false;
+        bool _4287 = false;
         if (!blocked)
         {
             int param_8 = i_1;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _4284 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _4287 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _4284 = blocked;
+            _4287 = blocked;
         }
-        blocked = _4284;
+        blocked = _4287;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4313 = false;
+        bool _4316 = false;
         if (!blocked)
         {
             int param_12 = i_2;
@@ -1842,32 +1841,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4313 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4316 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4313 = blocked;
+            _4316 = blocked;
         }
-        blocked = _4313;
+        blocked = _4316;
     }
     for (int i_3 = 0; i_3 < 14; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _4347 = false;
+        bool _4350 = false;
         if (!blocked)
         {
-            _4347 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4350 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4347 = blocked;
+            _4350 = blocked;
         }
-        blocked = _4347;
+        blocked = _4350;
     }
     for (int i_4 = 0; i_4 < 1; i_4++)
     {
         vec2 radii = sb_torus_radii_at(i_4);
-        bool _4386 = false;
+        bool _4389 = false;
         if (!blocked)
         {
             int param_25 = i_4;
@@ -1878,13 +1877,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4386 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4389 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4386 = blocked;
+            _4389 = blocked;
         }
-        blocked = _4386;
+        blocked = _4389;
     }
     return blocked;
 }
@@ -1913,8 +1912,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _4411 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4411.x ? albedo.x : vec3(0.0).x, _4411.y ? albedo.y : vec3(0.0).y, _4411.z ? albedo.z : vec3(0.0).z);
+    bvec3 _4414 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4414.x ? albedo.x : vec3(0.0).x, _4414.y ? albedo.y : vec3(0.0).y, _4414.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1925,17 +1924,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _4452 = sb_on(cfg_shadows);
-            bool _4471 = false;
-            if (_4452)
+            bool _4455 = sb_on(cfg_shadows);
+            bool _4474 = false;
+            if (_4455)
             {
-                _4471 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _4474 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _4471 = _4452;
+                _4474 = _4455;
             }
-            if (_4471)
+            if (_4474)
             {
                 visible = 0.0;
             }
@@ -1952,6 +1951,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1971,24 +1983,21 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8];
-    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    for (int i = 0; i < 8; i++)
+    Pending stack[4];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _4681 = vec3(0.0);
-    float _4791 = 0.0;
-    float _4823 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _4705 = vec3(0.0);
+    float _4815 = 0.0;
+    float _4847 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -2007,54 +2016,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _4681 = hit.normal;
+                _4705 = hit.normal;
             }
             else
             {
-                _4681 = -hit.normal;
+                _4705 = -hit.normal;
             }
-            vec3 n = _4681;
+            vec3 n = _4705;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _4711 = sb_on(cfg_normal_maps);
-            bool _4717 = false;
-            if (_4711)
+            bool _4735 = sb_on(cfg_normal_maps);
+            bool _4741 = false;
+            if (_4735)
             {
-                _4717 = m.normal_map >= 0;
+                _4741 = m.normal_map >= 0;
             }
             else
             {
-                _4717 = _4711;
+                _4741 = _4735;
             }
-            if (_4717)
+            if (_4741)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _4762 = level < cfg_depth;
-            bool _4768 = false;
-            if (_4762)
+            bool _4786 = level < cfg_depth;
+            bool _4792 = false;
+            if (_4786)
             {
-                _4768 = m.kind != 0.0;
+                _4792 = m.kind != 0.0;
             }
             else
             {
-                _4768 = _4762;
+                _4792 = _4786;
             }
-            bool _4774 = false;
-            if (_4768)
+            bool _4798 = false;
+            if (_4792)
             {
-                _4774 = m.kind != 4.0;
+                _4798 = m.kind != 4.0;
             }
             else
             {
-                _4774 = _4768;
+                _4798 = _4792;
             }
-            if (_4774)
+            if (_4798)
             {
                 alive = true;
                 level++;
@@ -2063,28 +2072,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _4791 = 1.0 / m.ior;
+                        _4815 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _4791 = m.ior;
+                        _4815 = m.ior;
                     }
-                    float eta = _4791;
+                    float eta = _4815;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _4823 = cos_i;
+                            _4847 = cos_i;
                         }
                         else
                         {
-                            _4823 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _4847 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_4823, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_4847, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -2092,6 +2101,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -2113,15 +2123,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

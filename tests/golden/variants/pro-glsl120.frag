@@ -29,37 +29,36 @@ struct Material
     int normal_map;
 };
 
-const vec4 _638[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _658[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
-const vec4 _674[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _687[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _696[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _705[2] = int[](8, 6);
-const vec4 _716[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
-const vec4 _727[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
-const vec4 _735[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
-const int _744[1] = int[](1);
-const vec4 _755[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _764[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _773[1] = int[](3);
-const mat3 _816[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
-const int _825[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
-const vec3 _836[1] = vec3[](vec3(-6.5, -1.4, -13.0));
-const mat3 _856[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
-const vec2 _867[1] = vec2[](vec2(0.8, 0.28));
-const int _876[1] = int[](9);
-const vec4 _914[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
-const vec4 _936[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _950[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _964[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _1013[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _1022[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _641[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _661[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
+const vec4 _677[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _690[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _699[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _708[2] = int[](8, 6);
+const vec4 _719[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
+const vec4 _730[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
+const vec4 _738[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
+const int _747[1] = int[](1);
+const vec4 _758[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _767[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _776[1] = int[](3);
+const mat3 _819[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+const int _828[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
+const vec3 _839[1] = vec3[](vec3(-6.5, -1.4, -13.0));
+const mat3 _859[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+const vec2 _870[1] = vec2[](vec2(0.8, 0.28));
+const int _879[1] = int[](9);
+const vec4 _917[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
+const vec4 _939[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _953[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _967[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _1016[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _1025[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform sampler2D t_sky;
@@ -90,31 +89,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _638[i];
+    return _641[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1592 = 0.0;
+    float _1595 = 0.0;
     if (as < 2048.0)
     {
-        _1592 = 1.0;
+        _1595 = 1.0;
     }
     else
     {
-        float _1599 = 0.0;
+        float _1602 = 0.0;
         if (as < 32768.0)
         {
-            _1599 = 16.0;
+            _1602 = 16.0;
         }
         else
         {
-            _1599 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1602 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1592 = _1599;
+        _1595 = _1602;
     }
-    float q = _1592;
+    float q = _1595;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -128,29 +127,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1673 = 0.0;
+        float _1676 = 0.0;
         if (q != 0.0)
         {
-            _1673 = c / q;
+            _1676 = c / q;
         }
         else
         {
-            _1673 = 0.0;
+            _1676 = 0.0;
         }
-        float t0 = _1673;
+        float t0 = _1676;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1694 = 0.0;
+        float _1697 = 0.0;
         if (near_t > t_min)
         {
-            _1694 = near_t;
+            _1697 = near_t;
         }
         else
         {
-            _1694 = (far_t > t_min) ? far_t : 1e+30;
+            _1697 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1694;
+        t = _1697;
     }
     return t;
 }
@@ -185,22 +184,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _658[i];
+    return _661[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _674[i];
+    return _677[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _687[i];
+    return _690[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _696[i];
+    return _699[i];
 }
 
 vec4 sb_moving_sphere(int i)
@@ -214,12 +213,12 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _705[i];
+    return _708[i];
 }
 
 vec4 sb_plane_at(int i)
 {
-    return _716[i];
+    return _719[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -236,27 +235,27 @@ float sb_hit_plane(Ray ray, vec4 plane, float t_min)
 
 vec4 sb_plane_u_at(int i)
 {
-    return _727[i];
+    return _730[i];
 }
 
 vec4 sb_plane_v_at(int i)
 {
-    return _735[i];
+    return _738[i];
 }
 
 int sb_plane_mat_at(int i)
 {
-    return _744[i];
+    return _747[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _764[i];
+    return _767[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _755[i];
+    return _758[i];
 }
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
@@ -272,88 +271,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _773[i];
+    return _776[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _816[i];
+    return _819[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1857 = vec3(0.0);
+    vec3 _1860 = vec3(0.0);
     if (kz == 0)
     {
-        _1857 = v.yzx;
+        _1860 = v.yzx;
     }
     else
     {
-        vec3 _1865 = vec3(0.0);
+        vec3 _1868 = vec3(0.0);
         if (kz == 1)
         {
-            _1865 = v.zxy;
+            _1868 = v.zxy;
         }
         else
         {
-            _1865 = v;
+            _1868 = v;
         }
-        _1857 = _1865;
+        _1860 = _1868;
     }
-    return _1857;
+    return _1860;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1881 = p.x > q.x;
-    bool _1898 = false;
-    if (!_1881)
+    bool _1884 = p.x > q.x;
+    bool _1901 = false;
+    if (!_1884)
     {
-        bool _1889 = p.x == q.x;
-        bool _1897 = false;
-        if (_1889)
+        bool _1892 = p.x == q.x;
+        bool _1900 = false;
+        if (_1892)
         {
-            _1897 = p.y > q.y;
+            _1900 = p.y > q.y;
         }
         else
         {
-            _1897 = _1889;
+            _1900 = _1892;
         }
-        _1898 = _1897;
+        _1901 = _1900;
     }
     else
     {
-        _1898 = _1881;
+        _1901 = _1884;
     }
-    bool swap = _1898;
+    bool swap = _1901;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1925 = 0.0;
+    float _1928 = 0.0;
     if (swap)
     {
-        _1925 = -e;
+        _1928 = -e;
     }
     else
     {
-        _1925 = e;
+        _1928 = e;
     }
-    return _1925;
+    return _1928;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1945 = 0;
+    int _1948 = 0;
     if (ad.x > ad.y)
     {
-        _1945 = (ad.x > ad.z) ? 0 : 2;
+        _1948 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1945 = (ad.y > ad.z) ? 1 : 2;
+        _1948 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1945;
+    int kz = _1948;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -375,17 +374,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2080 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2091 = false;
-    if (_2080)
+    bool _2083 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2094 = false;
+    if (_2083)
     {
-        _2091 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2094 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2091 = _2080;
+        _2094 = _2083;
     }
-    bool outside = _2091;
+    bool outside = _2094;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -397,22 +396,22 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _825[i];
+    return _828[i];
 }
 
 vec3 sb_torus_centre_at(int i)
 {
-    return _836[i];
+    return _839[i];
 }
 
 mat3 sb_torus_frame_at(int i)
 {
-    return _856[i];
+    return _859[i];
 }
 
 vec2 sb_torus_radii_at(int i)
 {
-    return _867[i];
+    return _870[i];
 }
 
 vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
@@ -469,16 +468,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _1413 = 0.0;
+        float _1416 = 0.0;
         if (d1 != 0.0)
         {
-            _1413 = c1 / d1;
+            _1416 = c1 / d1;
         }
         else
         {
-            _1413 = 0.0;
+            _1416 = 0.0;
         }
-        d2 = _1413;
+        d2 = _1416;
     }
     if (valid)
     {
@@ -486,57 +485,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _1450 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _1450.x;
-            roots.y = _1450.y;
+            vec2 _1453 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _1453.x;
+            roots.y = _1453.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _1479 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _1479.x;
-            roots.w = _1479.y;
+            vec2 _1482 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _1482.x;
+            roots.w = _1482.y;
         }
         if (po < 0.0)
         {
-            float _1492 = 0.0;
+            float _1495 = 0.0;
             if (roots.x < 1e+30)
             {
-                _1492 = 2.0 / roots.x;
+                _1495 = 2.0 / roots.x;
             }
             else
             {
-                _1492 = 1e+30;
+                _1495 = 1e+30;
             }
-            float _1503 = 0.0;
+            float _1506 = 0.0;
             if (roots.y < 1e+30)
             {
-                _1503 = 2.0 / roots.y;
+                _1506 = 2.0 / roots.y;
             }
             else
             {
-                _1503 = 1e+30;
+                _1506 = 1e+30;
             }
-            float _1514 = 0.0;
+            float _1517 = 0.0;
             if (roots.z < 1e+30)
             {
-                _1514 = 2.0 / roots.z;
+                _1517 = 2.0 / roots.z;
             }
             else
             {
-                _1514 = 1e+30;
+                _1517 = 1e+30;
             }
-            float _1525 = 0.0;
+            float _1528 = 0.0;
             if (roots.w < 1e+30)
             {
-                _1525 = 2.0 / roots.w;
+                _1528 = 2.0 / roots.w;
             }
             else
             {
-                _1525 = 1e+30;
+                _1528 = 1e+30;
             }
-            roots = vec4(_1492, _1503, _1514, _1525);
+            roots = vec4(_1495, _1506, _1517, _1528);
         }
     }
     return roots;
@@ -549,26 +548,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2184 = 0.0;
+    float _2187 = 0.0;
     if (df != 0.0)
     {
-        _2184 = f / df;
+        _2187 = f / df;
     }
     else
     {
-        _2184 = 0.0;
+        _2187 = 0.0;
     }
-    float dt = _2184;
-    float _2197 = 0.0;
+    float dt = _2187;
+    float _2200 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2197 = t - dt;
+        _2200 = t - dt;
     }
     else
     {
-        _2197 = t;
+        _2200 = t;
     }
-    return _2197;
+    return _2200;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -579,16 +578,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2239 = 0.0;
+    float _2242 = 0.0;
     if (tr > t_min)
     {
-        _2239 = min(best, tr);
+        _2242 = min(best, tr);
     }
     else
     {
-        _2239 = best;
+        _2242 = best;
     }
-    return _2239;
+    return _2242;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -613,16 +612,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _2395 = 0.0;
+        float _2398 = 0.0;
         if (tl < 1e+30)
         {
-            _2395 = (tl * big_r) + shift;
+            _2398 = (tl * big_r) + shift;
         }
         else
         {
-            _2395 = 1e+30;
+            _2398 = 1e+30;
         }
-        t = _2395;
+        t = _2398;
     }
     return t;
 }
@@ -638,7 +637,7 @@ vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float s
 
 int sb_torus_mat_at(int i)
 {
-    return _876[i];
+    return _879[i];
 }
 
 float sb_torus_scale(vec2 radii)
@@ -655,16 +654,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _2564 = vec3(0.0);
+    vec3 _2567 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _2564 = t * inversesqrt(len2);
+        _2567 = t * inversesqrt(len2);
     }
     else
     {
-        _2564 = vec3(1.0, 0.0, 0.0);
+        _2567 = vec3(1.0, 0.0, 0.0);
     }
-    return _2564;
+    return _2567;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -767,12 +766,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _1013[i];
+    return _1016[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _1022[i];
+    return _1025[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -784,17 +783,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3464 = t_close > 0.0;
-        bool _3473 = false;
-        if (_3464)
+        bool _3467 = t_close > 0.0;
+        bool _3476 = false;
+        if (_3467)
         {
-            _3473 = t_close < (hit_t + sphere.w);
+            _3476 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3473 = _3464;
+            _3476 = _3467;
         }
-        if (_3473)
+        if (_3476)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -817,22 +816,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _914[i];
+    return _917[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _936[i];
+    return _939[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _950[i];
+    return _953[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _964[i];
+    return _967[i];
 }
 
 Material sb_material(int id)
@@ -919,58 +918,58 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 107; i++)
     {
-        bool _3159 = false;
+        bool _3162 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _3159 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _3162 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _3159 = blocked;
+            _3162 = blocked;
         }
-        blocked = _3159;
+        blocked = _3162;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _3184 = false;
+        bool _3187 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _3184 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _3187 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _3184 = blocked;
+            _3187 = blocked;
         }
-        blocked = _3184;
+        blocked = _3187;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _3209 = false;
+        bool _3212 = false;
         if (!blocked)
         {
             int param_8 = i_2;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _3209 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _3212 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _3209 = blocked;
+            _3212 = blocked;
         }
-        blocked = _3209;
+        blocked = _3212;
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        bool _3238 = false;
+        bool _3241 = false;
         if (!blocked)
         {
             int param_12 = i_3;
@@ -979,32 +978,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _3238 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _3241 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _3238 = blocked;
+            _3241 = blocked;
         }
-        blocked = _3238;
+        blocked = _3241;
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
         mat3 tri = sb_tri_at(i_4);
-        bool _3272 = false;
+        bool _3275 = false;
         if (!blocked)
         {
-            _3272 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _3275 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _3272 = blocked;
+            _3275 = blocked;
         }
-        blocked = _3272;
+        blocked = _3275;
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
         vec2 radii = sb_torus_radii_at(i_5);
-        bool _3311 = false;
+        bool _3314 = false;
         if (!blocked)
         {
             int param_25 = i_5;
@@ -1015,13 +1014,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _3311 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _3314 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _3311 = blocked;
+            _3314 = blocked;
         }
-        blocked = _3311;
+        blocked = _3314;
     }
     return blocked;
 }
@@ -1050,8 +1049,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _3336 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3336.x ? albedo.x : vec3(0.0).x, _3336.y ? albedo.y : vec3(0.0).y, _3336.z ? albedo.z : vec3(0.0).z);
+    bvec3 _3339 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3339.x ? albedo.x : vec3(0.0).x, _3339.y ? albedo.y : vec3(0.0).y, _3339.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1062,17 +1061,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _3377 = sb_on(cfg_shadows);
-            bool _3396 = false;
-            if (_3377)
+            bool _3380 = sb_on(cfg_shadows);
+            bool _3399 = false;
+            if (_3380)
             {
-                _3396 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _3399 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _3396 = _3377;
+                _3399 = _3380;
             }
-            if (_3396)
+            if (_3399)
             {
                 visible = 0.0;
             }
@@ -1089,6 +1088,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1108,16 +1120,17 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0));
-    for (int i = 0; i < 8; i++)
+    Pending stack[4] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _3606 = vec3(0.0);
-    float _3716 = 0.0;
-    float _3748 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _3631 = vec3(0.0);
+    float _3741 = 0.0;
+    float _3773 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -1136,54 +1149,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3606 = hit.normal;
+                _3631 = hit.normal;
             }
             else
             {
-                _3606 = -hit.normal;
+                _3631 = -hit.normal;
             }
-            vec3 n = _3606;
+            vec3 n = _3631;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3636 = sb_on(cfg_normal_maps);
-            bool _3642 = false;
-            if (_3636)
+            bool _3661 = sb_on(cfg_normal_maps);
+            bool _3667 = false;
+            if (_3661)
             {
-                _3642 = m.normal_map >= 0;
+                _3667 = m.normal_map >= 0;
             }
             else
             {
-                _3642 = _3636;
+                _3667 = _3661;
             }
-            if (_3642)
+            if (_3667)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _3687 = level < cfg_depth;
-            bool _3693 = false;
-            if (_3687)
+            bool _3712 = level < cfg_depth;
+            bool _3718 = false;
+            if (_3712)
             {
-                _3693 = m.kind != 0.0;
+                _3718 = m.kind != 0.0;
             }
             else
             {
-                _3693 = _3687;
+                _3718 = _3712;
             }
-            bool _3699 = false;
-            if (_3693)
+            bool _3724 = false;
+            if (_3718)
             {
-                _3699 = m.kind != 4.0;
+                _3724 = m.kind != 4.0;
             }
             else
             {
-                _3699 = _3693;
+                _3724 = _3718;
             }
-            if (_3699)
+            if (_3724)
             {
                 alive = true;
                 level++;
@@ -1192,28 +1205,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _3716 = 1.0 / m.ior;
+                        _3741 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _3716 = m.ior;
+                        _3741 = m.ior;
                     }
-                    float eta = _3716;
+                    float eta = _3741;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _3748 = cos_i;
+                            _3773 = cos_i;
                         }
                         else
                         {
-                            _3748 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3773 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_3748, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_3773, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -1221,6 +1234,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -1242,15 +1256,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

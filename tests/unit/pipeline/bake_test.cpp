@@ -209,7 +209,8 @@ TEST(BakeTest, PinnedSettingsBecomeConstants) {
   ASSERT_TRUE(baked) << format_diagnostics(diags);
   const std::string text = baked->fragment.str();
   EXPECT_TRUE(contains(text, "const int cfg_depth = 3;"));
-  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 3;"));
+  EXPECT_TRUE(contains(text, "const int SB_MAX_DEPTH = 3;"));
+  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 2;"));  // levels 2 and 3 may wait
   EXPECT_TRUE(contains(text, "const int SB_TRACE_STEPS = 7;"));  // glass: 2^3 - 1
   EXPECT_TRUE(contains(text, "vec3 sb_apply_color_mode(vec3 c) { return c.ggr; }"));
   EXPECT_FALSE(contains(text, "cfg_color_mode"));

@@ -78,6 +78,82 @@ TEST(Reference, MatchesTheShaderToWithinFloat32) {
   }
 }
 
+// A grid of glass balls with a high index (F0 = 0.72): a ray reflects from ball to ball, and
+// every hit leaves its refracted ray waiting with a weight that shows, so at depth D rays of
+// every level 2..D wait at once, as many as the shader's stack holds (max_depth - 1, kept
+// without their levels: trace.glsl). The reference keeps an unbounded stack with a level per
+// entry: the two agree only if no ray is lost, and a stack one entry short, the same text
+// otherwise, must not (6% of pixels when written).
+std::string glass_grid_scene() {
+  std::string objects = R"({"type": "plane", "point": [0, -2, 0], "normal": [0, 1, 0],
+                            "material": "floor"},
+                           {"type": "sphere", "centre": [0, 1, -9], "radius": 2,
+                            "material": "red"})";
+  for (int x = -2; x < 2; ++x) {
+    for (int y = 0; y < 3; ++y) {
+      for (int z = 0; z < 3; ++z) {
+        objects +=
+            ", {\"type\": \"sphere\", \"radius\": 0.55, \"material\": \"glass\", "
+            "\"centre\": [" +
+            std::to_string(x * 1.3 + 0.65) + ", " + std::to_string(y * 1.3 - 0.5) + ", " +
+            std::to_string(-3 - z * 1.3) + "]}";
+      }
+    }
+  }
+  return R"({
+    "name": "glass_grid",
+    "camera": {"position": [0.3, 1.0, 1.5], "target": [0, 0.7, -4]},
+    "settings": {"max_depth": {"value": 5, "mode": "live", "max": 5}},
+    "materials": {
+      "glass": {"type": "glass", "ior": 12, "color": [1, 1, 1]},
+      "red": {"type": "diffuse", "color": [0.9, 0.2, 0.1]},
+      "floor": {"type": "diffuse", "color": [0.3, 0.7, 0.3]}
+    },
+    "lights": [{"position": [4, 8, 3], "color": [0.9, 0.9, 0.9]}],
+    "objects": [)" +
+         objects + "]}";
+}
+
+TEST(Reference, TheTraceStackLosesNoRayAtItsFullDepth) {
+  const std::string text = glass_grid_scene();
+  Diagnostics diags;
+  auto scene = parse_scene(text, "glass_grid.json", diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  auto baked = bake_scene(*scene, BakeOptions{kSourceDir / "shaders_src"}, diags);
+  ASSERT_TRUE(baked) << format_diagnostics(diags);
+  const std::string full = "const int SB_STACK_SIZE = 4;";
+  ASSERT_NE(baked->fragment.str().find(full), std::string::npos);
+  ReferenceResult ref = reference(*scene, "default", 160, 120, 2, {{"cfg_depth", 5}});
+  auto render = [&](const SourceText& fragment) {
+    RenderRequest r;
+    r.scene = &*scene;
+    r.vertex = baked->vertex;
+    r.fragment = fragment;
+    r.width = 160;
+    r.height = 120;
+    r.view = scene->camera;
+    r.settings = {{"cfg_depth", 5}};
+    auto gpu = render_osmesa(r, diags);
+    EXPECT_TRUE(gpu) << format_diagnostics(diags);
+    std::string error;
+    auto d = compare_images(ref.image, gpu ? gpu->image : Image{}, 1, &error);
+    EXPECT_TRUE(d) << error;
+    return d ? *d : ImageDiff{};
+  };
+  ImageDiff right = render(baked->fragment);
+  std::printf("stack 4 vs reference: %s\n", format_diff(right).c_str());
+  // The bound MatchesTheShaderToWithinFloat32 holds the shader to.
+  EXPECT_GE(right.psnr, 45.0);
+  EXPECT_LE(right.share_over, 0.01);
+  SourceText short_stack = baked->fragment;
+  for (SourceLine& line : short_stack.lines) {
+    if (line.text == full) line.text = "const int SB_STACK_SIZE = 3;";
+  }
+  ImageDiff lost = render(short_stack);
+  std::printf("stack 3 vs reference: %s\n", format_diff(lost).c_str());
+  EXPECT_GT(lost.share_over, 0.05) << "the scene does not fill the stack: the test sees nothing";
+}
+
 TEST(Reference, SettingsChangeTheImage) {
   Scene scene = load("lite");
   ReferenceResult on = reference(scene, "front", 48, 36, 2, {{"cfg_shadows", 1}});

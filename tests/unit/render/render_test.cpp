@@ -320,7 +320,7 @@ TEST(RenderTest, ShadowsChangeTheFloorButNotTheSky) {
 
 TEST(RenderTest, DepthChangesTheMirror) {
   const Image& d1 = render("mirror", {{"cfg_depth", 1}});
-  const Image& d8 = render("mirror", {{"cfg_depth", 8}});
+  const Image& d8 = render("mirror", {{"cfg_depth", 5}});  // lite's "max"
   const std::vector<int> mirror =
       mask("mirror", 0.0, [](int o) { return is_type(o, ObjectType::Triangle); });
   ASSERT_GT(mirror.size(), 1000u);
@@ -332,6 +332,24 @@ TEST(RenderTest, DepthChangesTheMirror) {
       mask("mirror", 0.0, [](int o) { return is_type(o, ObjectType::Disc); });
   ASSERT_GT(floor.size(), 300u);
   EXPECT_EQ(count_changed(d1, d8, floor, 0), 0);
+}
+
+TEST(RenderTest, DepthAboveTheScenesMaxIsRefused) {
+  // lite's live depth has "max": 5 (its trace stack holds 4 waiting rays): depth 6 would lose
+  // rays, so it is an error, not a wrong picture.
+  RenderRequest request;
+  request.scene = &lite().scene;
+  request.vertex = lite().shader.vertex;
+  request.fragment = lite().shader.fragment;
+  request.width = 8;
+  request.height = 6;
+  request.view = view("mirror");
+  request.settings = {{"cfg_depth", 6}};
+  Diagnostics diags;
+  EXPECT_FALSE(render_osmesa(request, diags));
+  EXPECT_NE(format_diagnostics(diags).find("depth 6 is deeper than scene \"lite\" allows"),
+            std::string::npos)
+      << format_diagnostics(diags);
 }
 
 void expect_swizzle(const Image& rgb, const Image& out, const char* mode,

@@ -97,12 +97,29 @@ TEST(SceneLayoutTest, GlowRowsOnlyWhereGlowCanBeOn) {
 TEST(SceneLayoutTest, TraceStepsCoverEveryGlassSplit) {
   // Pinned depth 3 with glass: a ray tree of 2^3 - 1 segments.
   SceneLayout pinned = layout_scene(mixed_scene(kPinned));
-  EXPECT_EQ(pinned.stack_size, 3);
+  EXPECT_EQ(pinned.max_depth, 3);
+  EXPECT_EQ(pinned.stack_size, 2);  // levels 2 and 3 may wait
   EXPECT_EQ(pinned.trace_steps, 7);
-  // A live depth can be raised to the runtime's limit, so the stack is sized for it.
+  // A live depth can be raised to the runtime's limit, 8, so the stack is sized for it...
   SceneLayout live = layout_scene(mixed_scene(kLive));
-  EXPECT_EQ(live.stack_size, sbrt::kMaxDepth);
-  EXPECT_EQ(live.trace_steps, (1 << sbrt::kMaxDepth) - 1);
+  EXPECT_EQ(live.max_depth, 8);
+  EXPECT_EQ(live.stack_size, 7);
+  EXPECT_EQ(live.trace_steps, 255);
+  // ...or to the scene's "max".
+  SceneLayout capped = layout_scene(mixed_scene(
+      R"({"max_depth": {"value": 3, "mode": "live", "max": 5}, "glow": {"value": true}})"));
+  EXPECT_EQ(capped.max_depth, 5);
+  EXPECT_EQ(capped.stack_size, 4);
+  EXPECT_EQ(capped.trace_steps, 31);
+  EXPECT_EQ(depth_override_error(mixed_scene(kLive), {{"cfg_depth", 8}}), "");
+  EXPECT_EQ(
+      depth_override_error(mixed_scene(R"({"max_depth": {"value": 3, "mode": "live", "max": 5}})"),
+                           {{"cfg_depth", 6}}),
+      "depth 6 is deeper than scene \"mixed\" allows: its max_depth has \"max\": 5");
+  // Depth 1 traces primary rays only; the stack keeps one (unused) entry.
+  SceneLayout one = layout_scene(mixed_scene(R"({"max_depth": {"value": 1}})"));
+  EXPECT_EQ(one.stack_size, 1);
+  EXPECT_EQ(one.trace_steps, 1);
   // Without glass no surface splits a ray: one segment per level.
   Scene no_glass = mixed_scene(kPinned);
   for (Material& m : no_glass.materials) {

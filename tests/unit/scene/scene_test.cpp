@@ -335,6 +335,31 @@ TEST(SceneErrorTest, DepthBoundsAreAccepted) {
   }
 }
 
+TEST(SceneErrorTest, DepthMaxIsALiveDepthsLimit) {
+  // 'max' is the deepest a live depth may be set to: it sizes the trace stack.
+  Diagnostics diags;
+  auto scene = parse_scene(
+      with_line3(R"(  "settings": {"max_depth": {"value": 3, "mode": "live", "max": 6}},)"),
+      "ok.json", diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  EXPECT_EQ(scene->settings.max_depth_limit, 6);
+  // Without it, a live depth may go to 8.
+  scene = parse_scene(with_line3(R"(  "settings": {"max_depth": {"value": 3, "mode": "live"}},)"),
+                      "ok.json", diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  EXPECT_EQ(scene->settings.max_depth_limit, 8);
+  expect_error(
+      with_line3(R"(  "settings": {"max_depth": {"value": 3, "mode": "live", "max": 2}},)"),
+      {3, 65, "/settings/max_depth/max", "max (2) is below the depth's value (3)"});
+  expect_error(
+      with_line3(R"(  "settings": {"max_depth": {"value": 3, "mode": "live", "max": 9}},)"),
+      {3, 65, "/settings/max_depth/max", "max must be an integer in 1..8, got 9"});
+  expect_error(with_line3(R"(  "settings": {"max_depth": {"value": 3, "max": 5}},)"),
+               {3, 49, "/settings/max_depth/max", "max applies to a live max_depth only"});
+  expect_error(with_line3(R"(  "settings": {"glow": {"value": true, "max": 5}},)"),
+               {3, 47, "/settings/glow/max", "unknown field 'max'"});
+}
+
 TEST(SceneErrorTest, UnknownColourMode) {
   expect_error(with_line3(R"(  "settings": {"color_mode": {"value": "BGR"}},)"),
                {3, 40, "/settings/color_mode/value", "unknown colour mode \"BGR\""});
