@@ -103,9 +103,13 @@ CompileResult compile_program(const GlApi& gl, const std::string& vertex_src,
       compile_stage(gl, GL_VERTEX_SHADER, "vertex shader", vertex_src, &result.log);
   const GLuint fragment =
       compile_stage(gl, GL_FRAGMENT_SHADER, "fragment shader", fragment_src, &result.log);
+  const auto compiled = std::chrono::steady_clock::now();
   if (vertex != 0 && fragment != 0) {
     result.program = link_stages(gl, vertex, fragment, attrib_locations, &result.log);
   }
+  const auto linked = std::chrono::steady_clock::now();
+  result.compile_ms = std::chrono::duration<double, std::milli>(compiled - start).count();
+  result.link_ms = std::chrono::duration<double, std::milli>(linked - compiled).count();
   // Attached shaders live on inside the program; the rest are freed now.
   if (vertex != 0) gl.DeleteShader(vertex);
   if (fragment != 0) gl.DeleteShader(fragment);

@@ -22,6 +22,7 @@ struct CompileResult {
   // MESA_SHADER_CACHE_DISABLE=true before the first context when the warnings matter.
   std::string log;
   double compile_link_ms = 0;
+  double compile_ms = 0, link_ms = 0;  // the parts: both stages' glCompileShader; glLinkProgram
 };
 
 // Compiles both stages and links them. attrib_locations are bound before linking so that

@@ -136,6 +136,8 @@ std::unique_ptr<TracerProgram> TracerProgram::load(const GlApi& gl, const Varian
     tracer->program_ = compiled.program;
     tracer->driver_log_ = compiled.log;
     tracer->compile_link_ms_ = compiled.compile_link_ms;
+    tracer->compile_ms_ = compiled.compile_ms;
+    tracer->link_ms_ = compiled.link_ms;
     tracer->settings_ = LiveSettings(v);
     std::string setup_error;
     if (!tracer->load_textures(m, &setup_error) || !tracer->quad_.create(gl, &setup_error)) {

@@ -40,6 +40,8 @@ class TracerProgram {
   const std::string& driver_log() const { return driver_log_; }  // the chosen one's info logs
   double compile_link_ms() const { return compile_link_ms_; }
   double texture_ms() const { return texture_ms_; }
+  double compile_ms() const { return compile_ms_; }  // the parts of compile_link_ms
+  double link_ms() const { return link_ms_; }
 
   LiveSettings& settings() { return settings_; }
   const LiveSettings& settings() const { return settings_; }
@@ -59,7 +61,7 @@ class TracerProgram {
   FullscreenQuad quad_;
   LiveSettings settings_;
   std::string choice_, driver_log_;
-  double compile_link_ms_ = 0, texture_ms_ = 0;
+  double compile_link_ms_ = 0, texture_ms_ = 0, compile_ms_ = 0, link_ms_ = 0;
 };
 
 // The camera of a manifest view (position, target, vertical field of view).

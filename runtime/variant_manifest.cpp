@@ -76,6 +76,12 @@ class Reader {
     if (count_ <= static_cast<int>(kMaxErrorsReported)) problems_.push_back({ptr, message});
   }
   int count() const { return count_; }
+  // The problems as "/pointer: message" lines, without positions.
+  std::string plain() const {
+    std::string out;
+    for (const auto& p : problems_) out += (out.empty() ? "" : "\n") + p.ptr + ": " + p.message;
+    return out;
+  }
 
   // Appends the problems to *errors, each "FILE:LINE:COL: error: /pointer: message" at the
   // value the pointer names, or at the object that lacks it. The positions come from parsing
@@ -617,6 +623,16 @@ void read_manifest(Reader& r, const json& root, VariantManifest* m) {
                                          std::to_string(texels * 16) + " bytes");
         }
       });
+  if (root.contains("references")) {
+    read_list<ManifestReference>(r, root, "", "references", &m->references,
+                                 [&](const json& t, const std::string& p, ManifestReference* item) {
+                                   read_file_entry(r, t, p, &item->file);
+                                   r.string(t, p, "scene", &item->scene);
+                                   r.string(t, p, "view", &item->view);
+                                   r.int32(t, p, "width", 1, kMaxImageSide, &item->width);
+                                   r.int32(t, p, "height", 1, kMaxImageSide, &item->height);
+                                 });
+  }
   read_list<ManifestVariant>(r, root, "", "variants", &m->variants,
                              [&](const json& v, const std::string& p, ManifestVariant* item) {
                                read_variant(r, v, p, item);
@@ -639,11 +655,16 @@ void check_manifest_files(Reader& r, const VariantManifest& m, const ManifestChe
   for (std::size_t i = 0; i < m.textures.size(); ++i) {
     files.check_file(m.textures[i].file, child("/textures", i));
   }
+  for (std::size_t i = 0; i < m.references.size(); ++i) {
+    files.check_file(m.references[i].file, child("/references", i));
+  }
   for (std::size_t i = 0; i < m.variants.size(); ++i) {
     const ManifestVariant& v = m.variants[i];
     const std::string p = child("/variants", i);
-    files.check_file(v.vertex, child(child(p, "files"), "vertex"));
-    files.check_file(v.fragment, child(child(p, "files"), "fragment"));
+    if (check.variant_files) {
+      files.check_file(v.vertex, child(child(p, "files"), "vertex"));
+      files.check_file(v.fragment, child(child(p, "files"), "fragment"));
+    }
     for (std::size_t s = 0; s < v.samplers.size(); ++s) {
       files.check_path(v.samplers[s].file, child(child(child(p, "samplers"), s), "file"));
     }
@@ -680,6 +701,23 @@ std::vector<std::string> VariantManifest::scenes() const {
     if (std::find(out.begin(), out.end(), v.scene) == out.end()) out.push_back(v.scene);
   }
   return out;
+}
+
+const ManifestReference* VariantManifest::find_reference(const std::string& scene,
+                                                         const std::string& view) const {
+  for (const auto& r : references) {
+    if (r.scene == scene && r.view == view) return &r;
+  }
+  return nullptr;
+}
+
+std::string check_variant_files(const VariantManifest& m, const ManifestVariant& v) {
+  std::vector<std::string> ignored;
+  Reader r(m.manifest_path.string(), &ignored);
+  FileChecker files(r, m.dir, true);
+  files.check_file(v.vertex, "/files/vertex");
+  files.check_file(v.fragment, "/files/fragment");
+  return r.plain();
 }
 
 std::string sha256_hex(const void* data, std::size_t size) {

@@ -86,6 +86,14 @@ struct ManifestTexture {
   bool is_data() const { return format == "rgba32f"; }
 };
 
+// A reference image (`shaderbake build --references`): the scene's raw master drawn on
+// OSMesa (llvmpipe) at one view, a PNG, which a field self-test compares a host's pixels with.
+struct ManifestReference {
+  ManifestFile file;
+  std::string scene, view;
+  int width = 0, height = 0;
+};
+
 struct VariantManifest {
   std::filesystem::path dir;            // the variant directory
   std::filesystem::path manifest_path;  // dir / "manifest.json"
@@ -93,10 +101,12 @@ struct VariantManifest {
   std::string tool_version;
   std::vector<ManifestTexture> textures;
   std::vector<ManifestVariant> variants;
+  std::vector<ManifestReference> references;  // none unless built with --references
 
   const ManifestVariant* find_variant(const std::string& name) const;
   // The scene names in manifest order, without repeats.
   std::vector<std::string> scenes() const;
+  const ManifestReference* find_reference(const std::string& scene, const std::string& view) const;
   // The absolute path of a file the manifest names (already checked to stay inside dir).
   std::filesystem::path resolve(const std::string& relative) const { return dir / relative; }
 };
@@ -105,7 +115,14 @@ struct ManifestCheck {
   // Checking the files' bytes (sha256) reads every texture; tests of the structure alone can
   // skip it, a host about to upload them should not.
   bool verify_hashes = true;
+  // The variants' shader files (false: left to check_variant_files, variant by variant, so
+  // that a self-test reports a changed shader as that variant's failure).
+  bool variant_files = true;
 };
+
+// "" when the variant's vertex and fragment files are inside the directory, regular, and of the
+// manifest's size and sha256; else one "/files/...: what is wrong" line per problem.
+std::string check_variant_files(const VariantManifest& manifest, const ManifestVariant& variant);
 
 // Reads dir/manifest.json. On any problem returns nullopt and appends one line per problem to
 // *errors, each "PATH/manifest.json:LINE:COL: error: /json/pointer: what is wrong" at the value

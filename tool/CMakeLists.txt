@@ -86,7 +86,9 @@ add_library(shaderbake_devtools STATIC
   devtools/report_gpu.cpp
   devtools/report_measure.cpp
   devtools/report_plan.cpp
+  devtools/references.cpp
   devtools/report_writers.cpp
+  devtools/selftest.cpp
   devtools/serve.cpp
 )
 target_compile_options(shaderbake_devtools PRIVATE ${SB_WARNINGS})
@@ -109,6 +111,7 @@ add_executable(shaderbake
   cli/manifest_command.cpp
   cli/serve_command.cpp
   cli/gpustats_command.cpp
+  cli/selftest_command.cpp
 )
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_devtools CLI11::CLI11)

@@ -1,5 +1,7 @@
 #include "runtime/hosts/host_factory.h"
 
+#include <cstdlib>
+
 #include "runtime/hosts/egl_host.h"
 #include "runtime/hosts/osmesa_host.h"
 
@@ -22,6 +24,11 @@ std::unique_ptr<OffscreenHost> create_host(const HostOptions& options, std::stri
   host = EglHost::create(o, error);
   if (!host) *error = "EGL: " + *error;
   return host;
+}
+
+HostKind egl_kind_from_environment() {
+  const char* cap = std::getenv("MESA_GLES_VERSION_OVERRIDE");
+  return cap != nullptr && cap[0] == '2' ? HostKind::EglGles2 : HostKind::EglGles3;
 }
 
 }  // namespace sbrt

@@ -22,6 +22,10 @@ struct HostOptions {
 // context, or the one MESA_GL_VERSION_OVERRIDE names.
 std::unique_ptr<OffscreenHost> create_host(const HostOptions& options, std::string* error);
 
+// The EGL kind to ask for: Mesa refuses a context above MESA_GLES_VERSION_OVERRIDE and gives
+// ES 3.2 for a plain request, so EglGles2 when that variable starts with 2, else EglGles3.
+HostKind egl_kind_from_environment();
+
 }  // namespace sbrt
 
 #endif  // SHADERBAKE_RUNTIME_HOST_FACTORY_H_

@@ -7,6 +7,7 @@
 #include "cli/cli_args.h"
 #include "cli/command_context.h"
 #include "cli/commands.h"
+#include "devtools/references.h"
 
 namespace sb {
 namespace {
@@ -22,6 +23,7 @@ struct BuildArgs {
   bool no_driver = false;
   bool timings = false;
   bool minify = false;
+  bool references = false;
 };
 
 int run_build(const BuildArgs& a) {
@@ -58,6 +60,10 @@ int run_build(const BuildArgs& a) {
   options.validation.driver = !a.no_driver;
   auto built = build_variants(selected, options, ctx.diags);
   if (!built) return ctx.report();
+  const std::filesystem::path manifest = std::filesystem::path(a.output) / "manifest.json";
+  if (a.references && !add_reference_images(selected, a.output, manifest, ctx.diags)) {
+    return ctx.report();
+  }
   for (const auto& v : built->variants) {
     std::cout << "built " << v.name << " (" << v.fragment_bytes << " bytes"
               << (v.from_remote  ? ", cached, remote)"
@@ -91,6 +97,9 @@ void register_build_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_flag("--no-driver-check", args->no_driver, "Skip compiling with Mesa (glslang only)");
   cmd->add_flag("--timings", args->timings, "Print each variant's time per stage");
   cmd->add_flag("--minify", args->minify, kMinifyHelp);
+  cmd->add_flag("--references", args->references,
+                "Also write each scene's raw master, drawn on OSMesa at 64x48 per view, as "
+                "references/SCENE-VIEW.png (what `selftest` compares a host's pixels with)");
   runners["build"] = [args] { return run_build(*args); };
 }
 

@@ -21,6 +21,7 @@ void register_commands(CLI::App& app) {
   register_report_command(app, runners());
   register_manifest_command(app, runners());
   register_gpustats_command(app, runners());
+  register_selftest_command(app, runners());
 }
 
 int run_selected_command(CLI::App& app) {

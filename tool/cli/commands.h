@@ -24,5 +24,6 @@ void register_reference_command(CLI::App& app, CommandRunners& runners);
 void register_report_command(CLI::App& app, CommandRunners& runners);
 void register_manifest_command(CLI::App& app, CommandRunners& runners);
 void register_gpustats_command(CLI::App& app, CommandRunners& runners);
+void register_selftest_command(CLI::App& app, CommandRunners& runners);
 
 }  // namespace sb

@@ -88,13 +88,6 @@ int run_render(const RenderArgs& a) {
   return 0;
 }
 
-// The ES version to ask EGL for: Mesa refuses a context above MESA_GLES_VERSION_OVERRIDE, and
-// gives ES 3.2 for a plain request.
-int egl_es_major() {
-  const char* cap = std::getenv("MESA_GLES_VERSION_OVERRIDE");
-  return cap != nullptr && cap[0] == '2' ? 2 : 3;
-}
-
 // --host / --api / the forced variant's API -> "osmesa" or "egl"; "" with *error if unknown.
 std::string pick_host(const RenderArgs& a, const sbrt::VariantManifest& m, std::string* error) {
   if (a.host != "auto" && a.host != "osmesa" && a.host != "egl") {
@@ -120,9 +113,8 @@ std::string pick_host(const RenderArgs& a, const sbrt::VariantManifest& m, std::
 // "egl" or "osmesa" at width x height; null with *error when the context cannot be made.
 std::unique_ptr<sbrt::OffscreenHost> open_host(const std::string& kind, int width, int height,
                                                std::string* error) {
-  const sbrt::HostKind k = kind != "egl"         ? sbrt::HostKind::Osmesa
-                           : egl_es_major() == 2 ? sbrt::HostKind::EglGles2
-                                                 : sbrt::HostKind::EglGles3;
+  const sbrt::HostKind k =
+      kind != "egl" ? sbrt::HostKind::Osmesa : sbrt::egl_kind_from_environment();
   return sbrt::create_host({k, width, height}, error);
 }
 
