@@ -22,6 +22,8 @@ struct ReportArgs {
   int first_frame_reps = 5;
   std::vector<std::string> gpu_families;
   bool quiet = false;
+  std::vector<std::string> field;
+  bool field_only = false;
 };
 
 int run_report_command(const ReportArgs& a) {
@@ -33,6 +35,9 @@ int run_report_command(const ReportArgs& a) {
   o.frames = a.frames;
   o.first_frame_reps = a.first_frame_reps;
   o.progress = !a.quiet;
+  for (const auto& f : a.field) o.field.emplace_back(f);
+  o.field_only = a.field_only;
+  if (a.field_only && a.field.empty()) return ctx.fail("--field-only needs --field DIR...");
   for (const auto& f : a.gpu_families) {
     if (f == "none") continue;
     if (!find_gpu_family(f)) {
@@ -60,6 +65,10 @@ int run_report_command(const ReportArgs& a) {
   }
   auto summary = run_report(o, ctx.diags);
   if (!summary) return ctx.report();
+  if (a.field_only) {
+    std::cout << "report: field records -> " << a.output << "/index.html, report.md\n";
+    return ctx.report();
+  }
   std::cout << "report: " << summary->programs << " programs, " << summary->configurations
             << " configurations (" << summary->failed << " programs failed) in " << summary->wall_s
             << " s -> " << a.output << "/index.html, report.md, results.json\n";
@@ -91,6 +100,11 @@ void register_report_command(CLI::App& app, CommandRunners& runners) {
       ->allow_extra_args(false)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  cmd->add_option("--field", args->field,
+                  "Field records (selftest, the web page, serve --collect): directories of "
+                  "*.json or files, merged into per-renderer tables")
+      ->check(CLI::ExistingPath);
+  cmd->add_flag("--field-only", args->field_only, "Only the --field records: no sweep");
   runners["report"] = [args] { return run_report_command(*args); };
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/fsutil.h"
 #include "devtools/cli_baseline.h"
+#include "devtools/field_report.h"
 #include "devtools/report_gpu.h"
 #include "devtools/report_plan.h"
 #include "devtools/report_writers.h"
@@ -468,6 +469,14 @@ bool write_report_files(const fs::path& dir, const json& doc, Diagnostics& diags
 
 std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& diags) {
   auto start = Clock::now();
+  std::optional<json> field;
+  if (!o.field.empty() && !(field = merge_field_records(o.field, diags))) return std::nullopt;
+  if (o.field_only) {
+    std::error_code ec;
+    fs::create_directories(o.output_dir, ec);
+    if (!write_report_files(o.output_dir, json{{"field", *field}}, diags)) return std::nullopt;
+    return ReportSummary{0, 0, 0, ms_since(start) / 1000.0};
+  }
   auto sweep = plan_sweep(o, diags);
   if (!sweep) return std::nullopt;
   std::error_code ec;
@@ -487,7 +496,9 @@ std::optional<ReportSummary> run_report(const ReportOptions& o, Diagnostics& dia
   // One device per family for every program (tool/gpu), after the llvmpipe timings.
   add_gpu_statistics(run.gpu_programs, o.gpu_families, run.programs);
   run.summary.wall_s = ms_since(start) / 1000.0;
-  if (!write_report_files(o.output_dir, report_document(run), diags)) return std::nullopt;
+  json doc = report_document(run);
+  if (field) doc["field"] = *field;
+  if (!write_report_files(o.output_dir, doc, diags)) return std::nullopt;
   return run.summary;
 }
 

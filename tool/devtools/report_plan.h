@@ -32,6 +32,10 @@ struct ReportOptions {
   // AMD families every program also goes through ACO for (tool/gpu); empty: none.
   std::vector<std::string> gpu_families;
   bool progress = true;  // config n of N, elapsed and estimate on stderr
+  // Field records (devtools/field_report.h) to merge into the report; with field_only, the
+  // report is those records alone (no sweep).
+  std::vector<std::filesystem::path> field;
+  bool field_only = false;
 };
 
 enum class ProgramKind { Raw, Shaderbake, Cli };

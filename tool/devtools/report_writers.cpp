@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "devtools/field_report.h"
 #include "devtools/report_format.h"
 #include "devtools/report_gpu.h"
 
@@ -210,8 +211,13 @@ void md_references(const json& doc, std::ostringstream& md) {
 
 std::string report_markdown(const json& doc) {
   std::ostringstream md;
+  if (!doc.contains("programs")) {  // `report --field-only`: the field records alone
+    md << "# shaderbake field report\n\n" << field_markdown(doc["field"]);
+    return md.str();
+  }
   md_method(doc, md);
   md_headline(doc, md);
+  if (doc.contains("field")) md << field_markdown(doc["field"]);
   md_targets(doc, md);
   md_walks(doc, md);
   md_gpu_section(doc, md);
@@ -517,10 +523,29 @@ void scene_thumbnails(const json& doc, const std::string& scene, const std::stri
   h << "</div>\n";
 }
 
+// Error against frame time per scene, one point per renderer and variant of the field records.
+void field_plots(const json& field, std::ostringstream& h) {
+  for (const std::string& scene : field_scenes(field)) {
+    std::vector<Point> pts;
+    for (const FieldPoint& p : field_points(field, scene)) {
+      pts.push_back({p.frame_ms, p.frame_ms, p.frame_ms, p.rmse, p.label});
+    }
+    if (pts.empty()) continue;
+    h << scatter_svg(pts, scene + ": error against frame time on each renderer (field records)",
+                     "RMSE vs the build's reference (0–255)");
+  }
+}
+
 }  // namespace
 
 std::string report_html(const json& doc) {
   std::ostringstream h;
+  if (!doc.contains("programs")) {
+    h << kPageHead << "<h1>shaderbake field report</h1>\n";
+    field_plots(doc["field"], h);
+    h << md_table_to_html(report_markdown(doc)) << "</body></html>\n";
+    return h.str();
+  }
   const json& m = doc["machine"];
   h << kPageHead;
   h << "<h1>shaderbake report</h1>\n<p><b>Machine</b>: " << html_escape(m["cpu"]) << ", "
@@ -533,6 +558,7 @@ std::string report_html(const json& doc) {
     scene_plots(doc, scene, point, h);
     scene_thumbnails(doc, scene, point, h);
   }
+  if (doc.contains("field")) field_plots(doc["field"], h);
   h << md_table_to_html(report_markdown(doc));
   h << "</body></html>\n";
   return h.str();
