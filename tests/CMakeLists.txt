@@ -64,6 +64,16 @@ target_compile_definitions(shaderbake_gensweep PRIVATE SB_SOURCE_DIR="${PROJECT_
 add_dependencies(shaderbake_gensweep shaderbake)
 target_link_libraries(shaderbake_gensweep PRIVATE shaderbake_gensuite)
 
+# The field self-test through the CLI (tests/field/field_test.py): every native host here
+# writes a record and `report --field` merges them; broken variants are failure entries;
+# hostile records are refused.
+foreach(part hosts broken records)
+  add_test(NAME field.${part}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/field/field_test.py
+      $<TARGET_FILE:shaderbake> ${PROJECT_SOURCE_DIR} ${part})
+  set_tests_properties(field.${part} PROPERTIES LABELS field TIMEOUT 300)
+endforeach()
+
 # The report's page opens in headless Chromium without console errors and shows its plots.
 add_test(NAME report.html
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)

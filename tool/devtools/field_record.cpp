@@ -3,6 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <set>
+#include <sstream>
 
 namespace sb {
 namespace {
@@ -64,7 +65,9 @@ class Check {
   bool number(const json& v, const std::string& ptr, double lo, double hi) {
     if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo ||
         v.get<double>() > hi) {
-      return fail(ptr, "expected a number in " + std::to_string(lo) + ".." + std::to_string(hi));
+      std::ostringstream range;
+      range << "expected a number in " << lo << ".." << hi;
+      return fail(ptr, range.str());
     }
     return true;
   }
