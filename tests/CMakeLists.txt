@@ -110,7 +110,7 @@ add_test(NAME web.variants
           -o ${SB_WEB_DIR}/variants)
 set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900
   LABELS "web;browser")
-foreach(suite serve viewer runtime)
+foreach(suite serve viewer runtime field)
   if(SB_NODE_EXECUTABLE)
     add_test(NAME web.${suite}
       COMMAND ${SB_NODE_EXECUTABLE} --test --test-reporter=spec

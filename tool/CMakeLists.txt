@@ -80,6 +80,7 @@ target_link_libraries(shaderbake_gpu PUBLIC shaderbake_core)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(shaderbake_devtools STATIC
   devtools/cli_baseline.cpp
+  devtools/collect.cpp
   devtools/field_record.cpp
   devtools/field_report.cpp
   devtools/report.cpp

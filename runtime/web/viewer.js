@@ -13,11 +13,39 @@
 //   deterministic=1     for tests: fixed time (time=T, default 0), no animation loop; frames
 //                       are drawn on demand and through window.sbApi
 //   time=T              scene time in seconds (deterministic mode)
+//   selftest=1          run the self-test (selftest.js) at once, as the button does: every
+//                       variant this WebGL can run, timed and checked against the build's
+//                       reference images; the record is offered as a download and posted to
+//                       `serve --collect`; window.sbSelftest = {record, posted} when done
 //
 // window.sbReady is true once the first frame is drawn (window.sbError holds the message if
 // loading failed); window.sbApi is the test hook (see makeApi below).
 
+import {runSelftest, shareRecord} from './selftest.js';
 import {SETTING_UNIFORMS, TracerRenderer} from './shaderbake.js';
+
+async function startSelftest() {
+  const status = document.getElementById('selftest-status');
+  const button = document.getElementById('selftest-button');
+  button.disabled = true;
+  status.textContent = 'self-test running…';
+  try {
+    const record = await runSelftest({manifestUrl: params.get('manifest') || undefined,
+                                      webgl: Number(params.get('webgl') || 0),
+                                      frames: Number(params.get('frames') || 0)});
+    const posted = await shareRecord(record, document.getElementById('selftest'));
+    const counts = {};
+    for (const v of record.variants) counts[v.status] = (counts[v.status] || 0) + 1;
+    status.textContent = `self-test: ${JSON.stringify(counts)}; ` +
+        (posted.status === 201 ? `stored by the server as ${posted.text}` :
+                                 `not collected (${posted.status} ${posted.text})`);
+    window.sbSelftest = {record, posted};
+  } catch (e) {
+    status.textContent = `self-test failed: ${e.message}`;
+    window.sbSelftest = {error: e.message};
+  }
+  button.disabled = false;
+}
 
 const params = new URLSearchParams(location.search);
 const deterministic = ['1', 'true', 'yes'].includes(params.get('deterministic') || '');
@@ -432,6 +460,8 @@ async function main() {
     button.addEventListener('click', () => ACTIONS[button.dataset.action]());
   }
   window.sbApi = makeApi();
+  document.getElementById('selftest-button').addEventListener('click', startSelftest);
+  if (params.get('selftest') === '1') startSelftest();
   setStatus(deterministic ? 'ready (deterministic mode)' : 'running');
   renderer.draw();
   updateHud();

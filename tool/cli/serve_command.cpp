@@ -20,6 +20,7 @@ struct ServeArgs {
   std::string host = "127.0.0.1";
   int port = 8080;
   bool quiet = false;
+  std::string collect;
 };
 
 int run_serve(const ServeArgs& a) {
@@ -38,6 +39,7 @@ int run_serve(const ServeArgs& a) {
   options.host = a.host;
   options.port = a.port;
   options.log_requests = !a.quiet;
+  options.collect_dir = a.collect;
   auto server = StaticServer::create(options, ctx.diags);
   ctx.report();
   if (!server) return 1;
@@ -72,6 +74,9 @@ void register_serve_command(CLI::App& app, CommandRunners& runners) {
   cmd->add_option("--web-root", args->web_root, "Directory of the viewer page")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Do not log requests");
+  cmd->add_option("--collect", args->collect,
+                  "Store the field records the page's self-test POSTs to /collect here (a "
+                  "directory outside the served ones; never served)");
   runners["serve"] = [args] { return run_serve(*args); };
 }
 

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "runtime/json_text.h"
+
 namespace sb {
 namespace {
 
@@ -207,6 +209,26 @@ bool check_field_record(const json& r, std::string* error) {
     return c.fail("/variants", "expected an array of at most 256");
   for (std::size_t i = 0; i < v.size() && c.ok(); ++i) check_variant(c, v[i], at("/variants", i));
   return c.ok();
+}
+
+}  // namespace sb
+
+namespace sb {
+
+std::optional<nlohmann::json> parse_field_record(const std::string& text, std::string* error) {
+  if (text.size() > kMaxFieldRecordBytes) {
+    *error = "a record is at most " + std::to_string(kMaxFieldRecordBytes) + " bytes";
+    return std::nullopt;
+  }
+  sbrt::JsonSyntaxError syntax;
+  auto doc = sbrt::parse_located_json(text, sbrt::JsonLimits{}, &syntax,
+                                      [](const std::string&) { return false; });
+  if (!doc) {
+    *error = "not valid JSON: " + syntax.message;
+    return std::nullopt;
+  }
+  if (!check_field_record(doc->root, error)) return std::nullopt;
+  return std::move(doc->root);
 }
 
 }  // namespace sb

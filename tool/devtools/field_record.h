@@ -5,6 +5,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace sb {
@@ -14,5 +15,13 @@ inline constexpr std::size_t kMaxFieldRecordBytes = 1 << 20;
 
 // True when `record` is a valid field record; else false with *error "/json/pointer: why".
 bool check_field_record(const nlohmann::json& record, std::string* error);
+
+}  // namespace sb
+
+namespace sb {
+
+// The text of a record, parsed within limits (at most kMaxFieldRecordBytes, runtime/json_text's
+// nesting and value limits, no duplicate members) and checked; nullopt with *error otherwise.
+std::optional<nlohmann::json> parse_field_record(const std::string& text, std::string* error);
 
 }  // namespace sb

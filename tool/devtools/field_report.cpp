@@ -113,16 +113,12 @@ bool read_record(const fs::path& file, std::vector<json>* out, Diagnostics& diag
     diags.error(SourceLoc{file.string(), 0, 0}, error);
     return false;
   }
-  json record = json::parse(*text, nullptr, false);
-  if (record.is_discarded()) {
-    diags.error(SourceLoc{file.string(), 0, 0}, "not valid JSON");
-    return false;
-  }
-  if (!check_field_record(record, &error)) {
+  auto record = parse_field_record(*text, &error);
+  if (!record) {
     diags.error(SourceLoc{file.string(), 0, 0}, "not a field record: " + error);
     return false;
   }
-  out->push_back(std::move(record));
+  out->push_back(std::move(*record));
   return true;
 }
 

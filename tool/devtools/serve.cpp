@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "core/fsutil.h"
+#include "devtools/collect.h"
 
 namespace sb {
 namespace fs = std::filesystem;
@@ -503,6 +504,7 @@ struct StaticServer::Impl {
   BoundedServer server;
   int port = 0;
   std::mutex log_mutex;
+  std::unique_ptr<RecordCollector> collector;  // with --collect
 
   void log(const httplib::Request& req, int status, const std::string& reason) {
     if (!options.log_requests) return;
@@ -607,6 +609,11 @@ struct StaticServer::Impl {
     auto reject = [this](const httplib::Request& req, httplib::Response& res) {
       method_not_allowed(req, res);
     };
+    if (collector) {
+      server.Post("/collect", [this](const httplib::Request& req, httplib::Response& res) {
+        collect(req, res);
+      });
+    }
     server.Post(any, reject);
     server.Put(any, reject);
     server.Patch(any, reject);
@@ -614,11 +621,60 @@ struct StaticServer::Impl {
     server.Options(any, reject);
   }
 
+  // A record from the page: only from a page this server gave (an Origin, when sent, names
+  // loopback; a cross-site form cannot send application/json without a preflight, which gets
+  // 405), then checked and stored by the collector.
+  void collect(const httplib::Request& req, httplib::Response& res) {
+    const std::string origin = req.get_header_value("Origin");
+    const std::string scheme = "http://";
+    if (!origin.empty() &&
+        (origin.rfind(scheme, 0) != 0 || !is_loopback_host_header(origin.substr(scheme.size())))) {
+      refuse(req, res, 403, "records are taken only from this server's own page");
+      return;
+    }
+    const CollectReply reply = collector->accept(req.get_header_value("Content-Type"), req.body);
+    if (reply.status != 201) {
+      refuse(req, res, reply.status, reply.body);
+      return;
+    }
+    res.status = 201;
+    res.set_content(reply.body + "\n", "text/plain; charset=utf-8");
+    log(req, 201, "stored " + reply.body);
+  }
+
   void method_not_allowed(const httplib::Request& req, httplib::Response& res) {
     res.set_header("Allow", "GET, HEAD");
     refuse(req, res, 405, "read-only server: only GET and HEAD");
   }
 };
+
+namespace {
+
+// The collect folder exists and is neither inside a served root nor holds one: nothing stored
+// is ever served back.
+bool collect_dir_apart(const ServeOptions& o, Diagnostics& diags) {
+  std::error_code ec;
+  const fs::path dir = fs::canonical(o.collect_dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    diags.error(SourceLoc{o.collect_dir.string()}, "--collect needs an existing directory");
+    return false;
+  }
+  for (const fs::path& root : {o.variants_dir, o.web_dir}) {
+    const fs::path served = fs::canonical(root, ec);
+    const auto inside = [](const fs::path& a, const fs::path& b) {
+      const fs::path rel = a.lexically_relative(b);
+      return !rel.empty() && *rel.begin() != "..";
+    };
+    if (ec || inside(dir, served) || inside(served, dir)) {
+      diags.error(SourceLoc{o.collect_dir.string()},
+                  "--collect must lie outside the served folders (" + root.string() + ")");
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 StaticServer::StaticServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 StaticServer::~StaticServer() = default;
@@ -646,8 +702,12 @@ std::unique_ptr<StaticServer> StaticServer::create(const ServeOptions& options,
     diags.warning(SourceLoc{options.variants_dir.string()},
                   "no manifest.json here (build one with `shaderbake build -o DIR`)");
   }
+  if (!options.collect_dir.empty() && !collect_dir_apart(options, diags)) return nullptr;
   auto impl = std::make_unique<Impl>();
   impl->options = options;
+  if (!options.collect_dir.empty()) {
+    impl->collector = std::make_unique<RecordCollector>(options.collect_dir);
+  }
   impl->server.set_limits(options.limits);
   impl->mounts = {{"/variants/", options.variants_dir}, {"/", options.web_dir}};
   impl->install_handlers();
