@@ -23,7 +23,8 @@ if(SHADERBAKE_FUZZ)
   target_link_libraries(sb_fuzz_core PUBLIC nlohmann_json::nlohmann_json glm::glm PkgConfig::STB
     OpenSSL::Crypto PNG::PNG)
   pkg_check_modules(SB_FUZZ_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-  add_library(sb_fuzz_serve STATIC ${tool}/devtools/serve.cpp)
+  add_library(sb_fuzz_serve STATIC ${tool}/devtools/serve.cpp ${tool}/devtools/collect.cpp
+    ${tool}/devtools/field_record.cpp)
   target_link_libraries(sb_fuzz_serve PUBLIC sb_fuzz_core PkgConfig::SB_FUZZ_HTTPLIB)
   foreach(name IN LISTS SB_FUZZ_TARGETS)
     set(SB_FUZZ_LIBS_${name} sb_fuzz_core)

@@ -2,7 +2,8 @@
 // included) through httplib's parser, the Host and method checks, the framing checks
 // (Content-Length, Transfer-Encoding: RFC 9112 6.1), the resolver and the file handler, which
 // streams a file larger than its chunk, over a variant folder and a page folder with a file
-// outside both. fuzz/serve.dict gives libFuzzer the header names and codings.
+// outside both; and POST /collect (`serve --collect`): the record check and the store.
+// fuzz/serve.dict gives libFuzzer the header names and codings.
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -44,6 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto root = sb::fuzz::scratch_dir() / "serve";
     std::filesystem::create_directories(root / "variants");
     std::filesystem::create_directories(root / "web");
+    std::filesystem::create_directories(root / "collect");
     std::ofstream(root / "variants" / "manifest.json") << "{}";
     std::ofstream(root / "variants" / "big.frag") << std::string(200 << 10, 'x');
     std::ofstream(root / "web" / "index.html") << "<!doctype html>";
@@ -53,11 +55,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.web_dir = root / "web";
     options.log_requests = false;
     options.bind = false;
+    options.collect_dir = root / "collect";
     sb::Diagnostics diags;
     return sb::StaticServer::create(options, diags).release();
   }();
   const std::string raw = sb::fuzz::as_text(data, size);
   const std::string out = server->respond(raw);
+  // Only a valid record is stored, and only under a name the server chose.
+  for (const auto& e :
+       std::filesystem::directory_iterator(sb::fuzz::scratch_dir() / "serve" / "collect")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("record-", 0) != 0 && name.rfind(".record-", 0) != 0) std::abort();
+  }
   // A request that states its length twice (Transfer-Encoding and Content-Length) is answered
   // once and its connection closed: a request hidden in its body is never answered.
   if (first_head_has(raw, "transfer-encoding:") && first_head_has(raw, "content-length:") &&
