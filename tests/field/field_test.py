@@ -218,6 +218,27 @@ def records(work):
     run(["report", "--field", os.path.join(work, "good.json"), "--field-only", "-o",
          os.path.join(work, "out-good")])
     check(True, "the unchanged record is accepted")
+    ship(work, good)
+
+
+def ship(work, good):
+    """The ship choice: the fastest variant whose every view has at most 1% of pixels over
+    2/255; one a hair over loses to a slower one that matches."""
+    for share, want in ((0.0101, "lite-glsl120"), (0.01, "lite-glsl330")):
+        doc = json.loads(json.dumps(good))
+        for v in doc["variants"]:
+            for view in v.get("views", []):
+                view["median_frame_ms"] = 1.0 if v["name"] == "lite-glsl330" else 5.0
+                if v["name"] == "lite-glsl330":
+                    view["over_2_255"] = share
+        path = os.path.join(work, "ship.json")
+        open(path, "w").write(json.dumps(doc))
+        out = os.path.join(work, "ship-%s" % share)
+        run(["report", "--field", path, "--field-only", "-o", out])
+        md = open(os.path.join(out, "report.md")).read()
+        row = [l for l in md.split("### Which variant")[1].splitlines() if l.startswith("| llvmpipe")]
+        check(len(row) == 1 and ("| " + want + " |") in row[0],
+              "share %.4f over 2/255 ships %s: %s" % (share, want, row))
 
 
 with tempfile.TemporaryDirectory(prefix="sb-field-") as work:
