@@ -236,7 +236,8 @@ def ship(work, good):
         out = os.path.join(work, "ship-%s" % share)
         run(["report", "--field", path, "--field-only", "-o", out])
         md = open(os.path.join(out, "report.md")).read()
-        row = [l for l in md.split("### Which variant")[1].splitlines() if l.startswith("| llvmpipe")]
+        section = md.split("### Which variant")[1].split("### lite on each renderer")[0]
+        row = [l for l in section.splitlines() if l.startswith("| llvmpipe")]
         check(len(row) == 1 and ("| " + want + " |") in row[0],
               "share %.4f over 2/255 ships %s: %s" % (share, want, row))
 
