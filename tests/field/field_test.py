@@ -155,6 +155,12 @@ def broken(work):
     records = os.path.join(work, "records")
     os.mkdir(records)
     shutil.copy(out, records)
+    # A reference image changed after the build: the manifest is refused, as a texture would be.
+    with open(os.path.join(variants, "references", "lite-front.png"), "ab") as f:
+        f.write(b"x")
+    p = run(["selftest", variants, "--frames", "1"], ok=False)
+    check(p.returncode != 0 and "/references/" in p.stderr and not p.stdout,
+          "a changed reference image is an error at its manifest entry: " + p.stderr.strip()[:200])
     report = os.path.join(work, "report")
     run(["report", "--field", records, "--field-only", "-o", report])
     md = open(os.path.join(report, "report.md")).read()

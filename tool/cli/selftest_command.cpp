@@ -45,8 +45,10 @@ int run_selftest_command(const SelftestArgs& a) {
   o.dir = a.dir;
   o.host = egl ? sbrt::egl_kind_from_environment() : sbrt::HostKind::Osmesa;
   o.frames = a.frames;
-  auto record = run_selftest(o, ctx.diags);
-  if (!record) return ctx.fail("");
+  std::vector<std::string> manifest_errors;
+  auto record = run_selftest(o, ctx.diags, &manifest_errors);
+  for (const auto& e : manifest_errors) std::cerr << e << "\n";
+  if (!record) return manifest_errors.empty() ? ctx.fail("") : 1;
   print_summary(*record);
   const std::string text = record->dump(2) + "\n";
   if (a.output.empty()) {

@@ -177,15 +177,12 @@ std::string context_name(sbrt::HostKind kind) {
   return "osmesa";
 }
 
-std::optional<json> run_selftest(const SelftestOptions& o, Diagnostics& diags) {
-  std::vector<std::string> errors;
+std::optional<json> run_selftest(const SelftestOptions& o, Diagnostics& diags,
+                                 std::vector<std::string>* manifest_errors) {
   sbrt::ManifestCheck check;
   check.variant_files = false;  // each variant's own files: its failure entry
-  auto m = sbrt::load_variant_manifest(o.dir, &errors, check);
-  if (!m) {
-    for (const auto& e : errors) diags.error(SourceLoc{}, e);
-    return std::nullopt;
-  }
+  auto m = sbrt::load_variant_manifest(o.dir, manifest_errors, check);
+  if (!m) return std::nullopt;
   std::string error;
   auto manifest_text = read_file(m->manifest_path, &error);
   int width = kReferenceWidth, height = kReferenceHeight;

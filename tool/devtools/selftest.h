@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/diagnostics.h"
 #include "runtime/hosts/host_factory.h"
@@ -19,10 +20,12 @@ struct SelftestOptions {
   int frames = 5;  // timed frames per view after the first (the median is recorded)
 };
 
-// The record; nullopt with diags when the manifest cannot be read or no context can be made.
-// A variant that fails (a changed file, a driver rejection, a GL error) is a "failed" entry with
-// its log, never an error here.
-std::optional<nlohmann::json> run_selftest(const SelftestOptions& options, Diagnostics& diags);
+// The record. nullopt when the manifest cannot be read (its lines, each
+// "DIR/manifest.json:LINE:COL: error: ...", appended to *manifest_errors) or no context can be
+// made (in diags). A variant that fails (a changed shader, a driver rejection, a GL error) is a
+// "failed" entry with its log, never an error here.
+std::optional<nlohmann::json> run_selftest(const SelftestOptions& options, Diagnostics& diags,
+                                           std::vector<std::string>* manifest_errors);
 
 // "osmesa", "egl-gles2", "egl-gles3": the record's host.context.
 std::string context_name(sbrt::HostKind kind);
