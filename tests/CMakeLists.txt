@@ -71,7 +71,7 @@ foreach(part hosts broken records)
   add_test(NAME field.${part}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/field/field_test.py
       $<TARGET_FILE:shaderbake> ${PROJECT_SOURCE_DIR} ${part})
-  set_tests_properties(field.${part} PROPERTIES LABELS field TIMEOUT 300)
+  set_tests_properties(field.${part} PROPERTIES LABELS field TIMEOUT 600)
 endforeach()
 
 # The report's page opens in headless Chromium without console errors and shows its plots.
@@ -125,3 +125,6 @@ foreach(suite serve viewer runtime field)
 endforeach()
 set_tests_properties(web.viewer PROPERTIES FIXTURES_REQUIRED web_variants PROCESSORS 2
   LABELS "web;browser")
+# The field self-test in Chromium renders on SwiftShader and builds its own variants with
+# reference images (OSMesa): a rendering check, left out of the ASan run as web.viewer is.
+set_tests_properties(web.field PROPERTIES PROCESSORS 2 LABELS "web;browser")

@@ -37,7 +37,8 @@ def check(cond, what):
 
 def build(work):
     out = os.path.join(work, "v")
-    run(["build", "lite", "-o", out, "-j", "2", "--references"])
+    # Mesa checks each variant in the self-test itself: the build skips its own check.
+    run(["build", "lite", "-o", out, "-j", "2", "--references", "--no-driver-check"])
     return out
 
 
