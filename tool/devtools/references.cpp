@@ -1,6 +1,5 @@
 #include "devtools/references.h"
 
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 

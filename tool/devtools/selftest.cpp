@@ -1,8 +1,8 @@
 #include "devtools/selftest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
-#include <set>
 
 #include "core/fsutil.h"
 #include "core/image.h"
