@@ -13,6 +13,7 @@
 // in the message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -55,9 +56,10 @@ const SceneSweep kSweeps[] = {
 };
 
 // The live settings (both scenes have all five live) and the time, eight combinations rendered
-// at every view: each value of each setting at least once (depth 1..8, colour modes 0..4,
-// shadows, glow and normal maps on and off, every pair of those three in all four ways), and
-// times 0, 0.6, 1.7 and 3.1, at which the scenes' moving spheres are in different places.
+// at every view: each value of each setting at least once (depth 1..8, or up to the scene's
+// max, colour modes 0..4, shadows, glow and normal maps on and off, every pair of those three
+// in all four ways), and times 0, 0.6, 1.7 and 3.1, at which the scenes' moving spheres are in
+// different places.
 struct Combination {
   int shadows, glow, normal_maps, color_mode, depth;
   double time;
@@ -91,11 +93,14 @@ std::vector<Frame> frames(const SceneSweep& sweep) {
     EXPECT_NE(v, nullptr) << sweep.name << " has no view " << view;
     if (!v) continue;
     for (const Combination& c : kCombinations) {
+      // A depth above the scene's max is refused by render (the runtimes clamp it): the
+      // combinations' 1..8 become 1..max_depth_limit (lite and pro: 5).
+      const int depth = std::min(c.depth, s.settings.max_depth_limit);
       Frame f;
       char label[160];
       std::snprintf(label, sizeof label,
                     "%s t=%.1f shadows=%d glow=%d normal_maps=%d color_mode=%d depth=%d",
-                    view.c_str(), c.time, c.shadows, c.glow, c.normal_maps, c.color_mode, c.depth);
+                    view.c_str(), c.time, c.shadows, c.glow, c.normal_maps, c.color_mode, depth);
       f.label = label;
       f.spec.view = *v;
       f.spec.time = c.time;
@@ -103,7 +108,7 @@ std::vector<Frame> frames(const SceneSweep& sweep) {
                          {"cfg_glow", c.glow},
                          {"cfg_normal_maps", c.normal_maps},
                          {"cfg_color_mode", c.color_mode},
-                         {"cfg_depth", c.depth}};
+                         {"cfg_depth", depth}};
       out.push_back(f);
     }
   }
