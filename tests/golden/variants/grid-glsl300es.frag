@@ -56,7 +56,6 @@ struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D sb_data;
@@ -87,17 +86,17 @@ int sb_bvh_order(vec3 dir)
 {
     vec3 a = abs(dir);
     int order = (dir.z < 0.0) ? 5 : 4;
-    bool _1256 = a.x >= a.y;
-    bool _1264 = false;
-    if (_1256)
+    bool _1259 = a.x >= a.y;
+    bool _1267 = false;
+    if (_1259)
     {
-        _1264 = a.x >= a.z;
+        _1267 = a.x >= a.z;
     }
     else
     {
-        _1264 = _1256;
+        _1267 = _1259;
     }
-    if (_1264)
+    if (_1267)
     {
         order = int(dir.x < 0.0);
     }
@@ -174,25 +173,25 @@ vec4 sb_bvh_sphere(int kind, int row)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _578 = 0.0;
+    float _581 = 0.0;
     if (as < 2048.0)
     {
-        _578 = 1.0;
+        _581 = 1.0;
     }
     else
     {
-        float _585 = 0.0;
+        float _588 = 0.0;
         if (as < 32768.0)
         {
-            _585 = 16.0;
+            _588 = 16.0;
         }
         else
         {
-            _585 = (as < 524288.0) ? 256.0 : 4096.0;
+            _588 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _578 = _585;
+        _581 = _588;
     }
-    float q = _578;
+    float q = _581;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -206,29 +205,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _659 = 0.0;
+        float _662 = 0.0;
         if (q != 0.0)
         {
-            _659 = c / q;
+            _662 = c / q;
         }
         else
         {
-            _659 = 0.0;
+            _662 = 0.0;
         }
-        float t0 = _659;
+        float t0 = _662;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _680 = 0.0;
+        float _683 = 0.0;
         if (near_t > t_min)
         {
-            _680 = near_t;
+            _683 = near_t;
         }
         else
         {
-            _680 = (far_t > t_min) ? far_t : 1e+30;
+            _683 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _680;
+        t = _683;
     }
     return t;
 }
@@ -243,17 +242,17 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 bool sb_bvh_closer(float t, float key, float hit_t, float hit_key, float origin_scale)
 {
     float margin = sb_bvh_margin(hit_t, origin_scale);
-    bool _1431 = t < (hit_t - margin);
-    bool _1447 = false;
-    if (!_1431)
+    bool _1434 = t < (hit_t - margin);
+    bool _1450 = false;
+    if (!_1434)
     {
-        _1447 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
+        _1450 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
     }
     else
     {
-        _1447 = _1431;
+        _1450 = _1434;
     }
-    return _1447;
+    return _1450;
 }
 
 void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
@@ -290,78 +289,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _798 = vec3(0.0);
+    vec3 _801 = vec3(0.0);
     if (kz == 0)
     {
-        _798 = v.yzx;
+        _801 = v.yzx;
     }
     else
     {
-        vec3 _806 = vec3(0.0);
+        vec3 _809 = vec3(0.0);
         if (kz == 1)
         {
-            _806 = v.zxy;
+            _809 = v.zxy;
         }
         else
         {
-            _806 = v;
+            _809 = v;
         }
-        _798 = _806;
+        _801 = _809;
     }
-    return _798;
+    return _801;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _822 = p.x > q.x;
-    bool _839 = false;
-    if (!_822)
+    bool _825 = p.x > q.x;
+    bool _842 = false;
+    if (!_825)
     {
-        bool _830 = p.x == q.x;
-        bool _838 = false;
-        if (_830)
+        bool _833 = p.x == q.x;
+        bool _841 = false;
+        if (_833)
         {
-            _838 = p.y > q.y;
+            _841 = p.y > q.y;
         }
         else
         {
-            _838 = _830;
+            _841 = _833;
         }
-        _839 = _838;
+        _842 = _841;
     }
     else
     {
-        _839 = _822;
+        _842 = _825;
     }
-    bool swap = _839;
+    bool swap = _842;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _866 = 0.0;
+    float _869 = 0.0;
     if (swap)
     {
-        _866 = -e;
+        _869 = -e;
     }
     else
     {
-        _866 = e;
+        _869 = e;
     }
-    return _866;
+    return _869;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _886 = 0;
+    int _889 = 0;
     if (ad.x > ad.y)
     {
-        _886 = (ad.x > ad.z) ? 0 : 2;
+        _889 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _886 = (ad.y > ad.z) ? 1 : 2;
+        _889 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _886;
+    int kz = _889;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -383,17 +382,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1021 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1032 = false;
-    if (_1021)
+    bool _1024 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1035 = false;
+    if (_1024)
     {
-        _1032 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1035 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1032 = _1021;
+        _1035 = _1024;
     }
-    bool outside = _1032;
+    bool outside = _1035;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -441,25 +440,25 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, float origin_scale, inout BvhCloses
 
 int sb_bvh_next(int node, mat3 n, bool hit)
 {
-    bool _1402 = false;
+    bool _1405 = false;
     if (!hit)
     {
-        _1402 = n[2].y != 0.0;
+        _1405 = n[2].y != 0.0;
     }
     else
     {
-        _1402 = hit;
+        _1405 = hit;
     }
-    int _1403 = 0;
-    if (_1402)
+    int _1406 = 0;
+    if (_1405)
     {
-        _1403 = node + 1;
+        _1406 = node + 1;
     }
     else
     {
-        _1403 = int(n[2].x);
+        _1406 = int(n[2].x);
     }
-    return _1403;
+    return _1406;
 }
 
 vec4 sb_plane_at(int i)
@@ -538,16 +537,16 @@ Hit sb_find_closest(Ray ray)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale));
-        bool _1712 = false;
+        bool _1715 = false;
         if (hit)
         {
-            _1712 = n[2].y != 0.0;
+            _1715 = n[2].y != 0.0;
         }
         else
         {
-            _1712 = hit;
+            _1715 = hit;
         }
-        if (_1712)
+        if (_1715)
         {
             sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
         }
@@ -667,34 +666,34 @@ bool sb_bvh_leaf_blocks(Ray ray, BvhLeaf leaf, float max_t)
             int row = leaf.first + k;
             if (leaf.kind == 1)
             {
-                bool _1900 = false;
+                bool _1903 = false;
                 if (!blocked)
                 {
                     int param = row;
                     Ray param_1 = ray;
                     vec4 param_2 = sb_sphere_at(param);
                     float param_3 = 0.0;
-                    _1900 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+                    _1903 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
                 }
                 else
                 {
-                    _1900 = blocked;
+                    _1903 = blocked;
                 }
-                blocked = _1900;
+                blocked = _1903;
             }
             if (leaf.kind == 6)
             {
                 mat3 tri = sb_tri_at(row);
-                bool _1929 = false;
+                bool _1932 = false;
                 if (!blocked)
                 {
-                    _1929 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+                    _1932 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
                 }
                 else
                 {
-                    _1929 = blocked;
+                    _1932 = blocked;
                 }
-                blocked = _1929;
+                blocked = _1932;
             }
         }
     }
@@ -706,20 +705,20 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 1; i++)
     {
-        bool _1958 = false;
+        bool _1961 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_plane_at(param);
             float param_3 = 0.0;
-            _1958 = sb_hit_plane(param_1, param_2, param_3) < max_t;
+            _1961 = sb_hit_plane(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1958 = blocked;
+            _1961 = blocked;
         }
-        blocked = _1958;
+        blocked = _1961;
     }
     vec3 inv = sb_bvh_inverse(ray.dir);
     int base = sb_bvh_order(ray.dir);
@@ -732,16 +731,16 @@ bool sb_occluded(Ray ray, float max_t)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, max_t);
-        bool _2009 = false;
+        bool _2012 = false;
         if (hit)
         {
-            _2009 = n[2].y != 0.0;
+            _2012 = n[2].y != 0.0;
         }
         else
         {
-            _2009 = hit;
+            _2012 = hit;
         }
-        if (_2009)
+        if (_2012)
         {
             blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
         }
@@ -770,8 +769,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2053 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2053.x ? albedo.x : vec3(0.0).x, _2053.y ? albedo.y : vec3(0.0).y, _2053.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2056 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2056.x ? albedo.x : vec3(0.0).x, _2056.y ? albedo.y : vec3(0.0).y, _2056.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.1) * diffuse_weight;
     for (int i = 0; i < 2; i++)
     {
@@ -782,17 +781,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2095 = sb_on(cfg_shadows);
-            bool _2114 = false;
-            if (_2095)
+            bool _2098 = sb_on(cfg_shadows);
+            bool _2117 = false;
+            if (_2098)
             {
-                _2114 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2117 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2114 = _2095;
+                _2117 = _2098;
             }
-            if (_2114)
+            if (_2117)
             {
                 visible = 0.0;
             }
@@ -809,6 +808,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 9; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -828,15 +840,16 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0));
-    for (int i = 0; i < 8; i++)
+    Pending stack[7] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)));
+    for (int i = 0; i < 7; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _2231 = vec3(0.0);
-    float _2302 = 0.0;
-    float _2334 = 0.0;
+    int pending_levels = 0;
+    vec3 _2258 = vec3(0.0);
+    float _2329 = 0.0;
+    float _2361 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -852,36 +865,36 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2231 = hit.normal;
+                _2258 = hit.normal;
             }
             else
             {
-                _2231 = -hit.normal;
+                _2258 = -hit.normal;
             }
-            vec3 n = _2231;
+            vec3 n = _2258;
             vec3 albedo = m.albedo;
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2272 = level < cfg_depth;
-            bool _2278 = false;
-            if (_2272)
+            bool _2299 = level < cfg_depth;
+            bool _2305 = false;
+            if (_2299)
             {
-                _2278 = m.kind != 0.0;
+                _2305 = m.kind != 0.0;
             }
             else
             {
-                _2278 = _2272;
+                _2305 = _2299;
             }
-            bool _2284 = false;
-            if (_2278)
+            bool _2311 = false;
+            if (_2305)
             {
-                _2284 = m.kind != 4.0;
+                _2311 = m.kind != 4.0;
             }
             else
             {
-                _2284 = _2278;
+                _2311 = _2305;
             }
-            if (_2284)
+            if (_2311)
             {
                 alive = true;
                 level++;
@@ -890,28 +903,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2302 = 1.0 / m.ior;
+                        _2329 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2302 = m.ior;
+                        _2329 = m.ior;
                     }
-                    float eta = _2302;
+                    float eta = _2329;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2334 = cos_i;
+                            _2361 = cos_i;
                         }
                         else
                         {
-                            _2334 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2361 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2334, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_2361, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 7; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -919,6 +932,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -940,15 +954,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 7; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 9; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

@@ -35,7 +35,6 @@ struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D t_sky;
@@ -75,25 +74,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _878 = 0.0;
+    float _881 = 0.0;
     if (as < 2048.0)
     {
-        _878 = 1.0;
+        _881 = 1.0;
     }
     else
     {
-        float _885 = 0.0;
+        float _888 = 0.0;
         if (as < 32768.0)
         {
-            _885 = 16.0;
+            _888 = 16.0;
         }
         else
         {
-            _885 = (as < 524288.0) ? 256.0 : 4096.0;
+            _888 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _878 = _885;
+        _881 = _888;
     }
-    float q = _878;
+    float q = _881;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -107,29 +106,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _959 = 0.0;
+        float _962 = 0.0;
         if (q != 0.0)
         {
-            _959 = c / q;
+            _962 = c / q;
         }
         else
         {
-            _959 = 0.0;
+            _962 = 0.0;
         }
-        float t0 = _959;
+        float t0 = _962;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _980 = 0.0;
+        float _983 = 0.0;
         if (near_t > t_min)
         {
-            _980 = near_t;
+            _983 = near_t;
         }
         else
         {
-            _980 = (far_t > t_min) ? far_t : 16384.0;
+            _983 = (far_t > t_min) ? far_t : 16384.0;
         }
-        t = _980;
+        t = _983;
     }
     return t;
 }
@@ -289,78 +288,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1144 = vec3(0.0);
+    vec3 _1147 = vec3(0.0);
     if (kz == 0)
     {
-        _1144 = v.yzx;
+        _1147 = v.yzx;
     }
     else
     {
-        vec3 _1152 = vec3(0.0);
+        vec3 _1155 = vec3(0.0);
         if (kz == 1)
         {
-            _1152 = v.zxy;
+            _1155 = v.zxy;
         }
         else
         {
-            _1152 = v;
+            _1155 = v;
         }
-        _1144 = _1152;
+        _1147 = _1155;
     }
-    return _1144;
+    return _1147;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1169 = p.x > q.x;
-    bool _1186 = false;
-    if (!_1169)
+    bool _1172 = p.x > q.x;
+    bool _1189 = false;
+    if (!_1172)
     {
-        bool _1177 = p.x == q.x;
-        bool _1185 = false;
-        if (_1177)
+        bool _1180 = p.x == q.x;
+        bool _1188 = false;
+        if (_1180)
         {
-            _1185 = p.y > q.y;
+            _1188 = p.y > q.y;
         }
         else
         {
-            _1185 = _1177;
+            _1188 = _1180;
         }
-        _1186 = _1185;
+        _1189 = _1188;
     }
     else
     {
-        _1186 = _1169;
+        _1189 = _1172;
     }
-    bool swap = _1186;
+    bool swap = _1189;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1213 = 0.0;
+    float _1216 = 0.0;
     if (swap)
     {
-        _1213 = -e;
+        _1216 = -e;
     }
     else
     {
-        _1213 = e;
+        _1216 = e;
     }
-    return _1213;
+    return _1216;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1233 = 0;
+    int _1236 = 0;
     if (ad.x > ad.y)
     {
-        _1233 = (ad.x > ad.z) ? 0 : 2;
+        _1236 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1233 = (ad.y > ad.z) ? 1 : 2;
+        _1236 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1233;
+    int kz = _1236;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -382,17 +381,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 16384.0;
-    bool _1368 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1379 = false;
-    if (_1368)
+    bool _1371 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1382 = false;
+    if (_1371)
     {
-        _1379 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1382 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1379 = _1368;
+        _1382 = _1371;
     }
-    bool outside = _1379;
+    bool outside = _1382;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -420,16 +419,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1576 = vec3(0.0);
+    vec3 _1579 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1576 = t * inversesqrt(len2);
+        _1579 = t * inversesqrt(len2);
     }
     else
     {
-        _1576 = vec3(1.0, 0.0, 0.0);
+        _1579 = vec3(1.0, 0.0, 0.0);
     }
-    return _1576;
+    return _1579;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -526,17 +525,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2281 = t_close > 0.0;
-        bool _2290 = false;
-        if (_2281)
+        bool _2284 = t_close > 0.0;
+        bool _2293 = false;
+        if (_2284)
         {
-            _2290 = t_close < (hit_t + sphere.w);
+            _2293 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2290 = _2281;
+            _2293 = _2284;
         }
-        if (_2290)
+        if (_2293)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -822,39 +821,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2038 = false;
+                bool _2041 = false;
                 if (!blocked)
                 {
-                    _2038 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2041 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2038 = blocked;
+                    _2041 = blocked;
                 }
-                blocked = _2038;
+                blocked = _2041;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2065 = false;
+        bool _2068 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2065 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2068 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2065 = blocked;
+            _2068 = blocked;
         }
-        blocked = _2065;
+        blocked = _2068;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2094 = false;
+        bool _2097 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -863,27 +862,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2094 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2097 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2094 = blocked;
+            _2097 = blocked;
         }
-        blocked = _2094;
+        blocked = _2097;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2128 = false;
+        bool _2131 = false;
         if (!blocked)
         {
-            _2128 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2131 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2128 = blocked;
+            _2131 = blocked;
         }
-        blocked = _2128;
+        blocked = _2131;
     }
     return blocked;
 }
@@ -912,8 +911,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2153 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2153.x ? albedo.x : vec3(0.0).x, _2153.y ? albedo.y : vec3(0.0).y, _2153.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2156 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2156.x ? albedo.x : vec3(0.0).x, _2156.y ? albedo.y : vec3(0.0).y, _2156.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -924,17 +923,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2194 = sb_on(cfg_shadows);
-            bool _2213 = false;
-            if (_2194)
+            bool _2197 = sb_on(cfg_shadows);
+            bool _2216 = false;
+            if (_2197)
             {
-                _2213 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2216 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2213 = _2194;
+                _2216 = _2197;
             }
-            if (_2213)
+            if (_2216)
             {
                 visible = 0.0;
             }
@@ -951,6 +950,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -970,24 +982,21 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8];
-    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    for (int i = 0; i < 8; i++)
+    Pending stack[4];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _2423 = vec3(0.0);
-    float _2534 = 0.0;
-    float _2566 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _2448 = vec3(0.0);
+    float _2559 = 0.0;
+    float _2591 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -1006,54 +1015,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2423 = hit.normal;
+                _2448 = hit.normal;
             }
             else
             {
-                _2423 = -hit.normal;
+                _2448 = -hit.normal;
             }
-            vec3 n = _2423;
+            vec3 n = _2448;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2453 = sb_on(cfg_normal_maps);
-            bool _2459 = false;
-            if (_2453)
+            bool _2478 = sb_on(cfg_normal_maps);
+            bool _2484 = false;
+            if (_2478)
             {
-                _2459 = m.normal_map >= 0;
+                _2484 = m.normal_map >= 0;
             }
             else
             {
-                _2459 = _2453;
+                _2484 = _2478;
             }
-            if (_2459)
+            if (_2484)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2504 = level < cfg_depth;
-            bool _2510 = false;
-            if (_2504)
+            bool _2529 = level < cfg_depth;
+            bool _2535 = false;
+            if (_2529)
             {
-                _2510 = m.kind != 0.0;
+                _2535 = m.kind != 0.0;
             }
             else
             {
-                _2510 = _2504;
+                _2535 = _2529;
             }
-            bool _2516 = false;
-            if (_2510)
+            bool _2541 = false;
+            if (_2535)
             {
-                _2516 = m.kind != 4.0;
+                _2541 = m.kind != 4.0;
             }
             else
             {
-                _2516 = _2510;
+                _2541 = _2535;
             }
-            if (_2516)
+            if (_2541)
             {
                 alive = true;
                 level++;
@@ -1062,28 +1071,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2534 = 1.0 / m.ior;
+                        _2559 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2534 = m.ior;
+                        _2559 = m.ior;
                     }
-                    float eta = _2534;
+                    float eta = _2559;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2566 = cos_i;
+                            _2591 = cos_i;
                         }
                         else
                         {
-                            _2566 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2591 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2566, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_2591, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -1091,6 +1100,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -1112,15 +1122,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;
