@@ -62,7 +62,8 @@ run_tests() {
   return 1
 }
 
-echo "scratch copy of $(git -C "$SRC" rev-parse --short HEAD) in $TREE"
+COMMIT="$(git -C "$SRC" rev-parse --short HEAD)"  # the copy's commit, whatever HEAD does later
+echo "scratch copy of $COMMIT in $TREE"
 git -C "$SRC" worktree add --detach "$TREE" HEAD >/dev/null
 export CCACHE_BASEDIR="$TREE" CCACHE_NOHASHDIR=true
 cmake -S "$TREE" -B "$TREE/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$SCRATCH/cmake.log"
@@ -83,7 +84,7 @@ write_table() {
   {
     echo "# Mutation bench (bench/mutants.sh)"
     echo
-    echo "\`nice bash bench/mutants.sh ${selected[*]}\` at $(git -C "$SRC" rev-parse --short HEAD), started $STARTED,"
+    echo "\`nice bash bench/mutants.sh ${selected[*]}\` at $COMMIT, started $STARTED,"
     echo "$(nproc) cores: **$killed of $total killed** (of ${#picked[@]} picked). Each mutant is one perl"
     echo "substitution on a scratch copy (the script lists them), then the tests of its regex;"
     echo "killed by: the first failing tests."
