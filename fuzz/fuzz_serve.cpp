@@ -23,11 +23,18 @@ bool starts_with_ci(std::string_view s, std::string_view prefix) {
 }
 
 // Whether the first request's head has a header line starting `name` (lower case, with ':').
+// Lines end at LF, with or without CR, and the head at the first empty line, as httplib reads
+// them (RFC 9112 2.2 lets a recipient take a bare LF): a head that ended at "\n\r\n" was
+// taken to run on into the next request's headers.
 bool first_head_has(std::string_view raw, std::string_view name) {
-  const std::string_view head = raw.substr(0, raw.find("\r\n\r\n"));
-  for (std::size_t at = head.find("\r\n"); at != std::string_view::npos;
-       at = head.find("\r\n", at + 2)) {
-    if (starts_with_ci(head.substr(at + 2), name)) return true;
+  std::size_t at = raw.find('\n');  // past the request line
+  while (at != std::string_view::npos) {
+    const std::size_t end = raw.find('\n', at + 1);
+    std::string_view line = raw.substr(at + 1, end == std::string_view::npos ? end : end - at - 1);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty()) return false;
+    if (starts_with_ci(line, name)) return true;
+    at = end;
   }
   return false;
 }

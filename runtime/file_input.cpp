@@ -36,13 +36,17 @@ bool read_all(int fd, std::string* out) {
   return true;
 }
 
-// A PNG's chunks each fit in the bytes that follow them. stb trusts a chunk's stated length
-// and allocates for it before reading: a 45-byte file whose IDAT claims 2 GB allocated 2 GB
-// (fuzz_png: 3 executions a second under ASan). Files that are not PNGs, and PNGs that end
-// without IEND, are left to stb.
+// The file is a PNG (every image this product reads or writes is one: stb would also take a
+// TGA, which has no signature, and fuzz_png's 17 bytes decoded to 14.8 million pixels), and
+// its chunks each fit in the bytes that follow them: stb trusts a chunk's stated length and
+// allocates for it before reading (a 45-byte file whose IDAT claimed 2 GB allocated 2 GB). A
+// PNG that ends without IEND is left to stb.
 bool png_chunks_fit(const std::string& bytes, std::string* error) {
   static const char kSignature[] = "\x89PNG\r\n\x1a\n";
-  if (bytes.compare(0, 8, kSignature, 8) != 0) return true;
+  if (bytes.compare(0, 8, kSignature, 8) != 0) {
+    *error = "not an image: not a PNG file (no PNG signature)";
+    return false;
+  }
   std::size_t at = 8;
   while (bytes.size() - at >= 8) {
     std::uint32_t length = 0;

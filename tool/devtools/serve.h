@@ -69,7 +69,7 @@ struct ServeOptions {
   bool bind = true;  // false: no socket, only respond() (tests and the fuzz target)
   // `--collect DIR`: POST /collect stores field records there (devtools/collect.h); the
   // folder must lie outside both served roots. Empty: every POST is 405.
-  std::filesystem::path collect_dir;
+  std::filesystem::path collect_dir{};
   ServeLimits limits{};
 };
 

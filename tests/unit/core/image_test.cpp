@@ -168,6 +168,10 @@ TEST_F(ImageFileTest, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
       << error;
   EXPECT_FALSE(decode_png(bytes->substr(0, 45), &error));
   EXPECT_NE(error.find("\"IDAT\""), std::string::npos) << error;
+  // Not a PNG: stb would read these 17 bytes as a 14.8-million-pixel TGA (fuzz_png).
+  const std::string tga("\x89\x00\x02\x63\x00\x00\x00\x00\x00\x45\x68\xdd\x0f\x0f\x0f\x0f\x0f", 17);
+  EXPECT_FALSE(decode_png(tga, &error));
+  EXPECT_NE(error.find("not a PNG file"), std::string::npos) << error;
 }
 
 TEST(CompareImages, IdenticalImagesMatchExactly) {

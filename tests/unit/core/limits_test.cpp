@@ -41,13 +41,15 @@ std::string doc_limit(const std::string& what) {
 TEST(Limits, ManifestSchemaTextureSidesAreTheImageLimit) {
   const std::string dump = read_json("schema/manifest.schema.json").dump();
   // The "maximum" of a texture's width and height (nlohmann dumps keys in order).
-  const std::regex side(R"re("(width|height)":\{"maximum":(\d+),"minimum":1)re");
+  const std::regex side(
+      R"re("(width|height)":\{(?:"description":"[^"]*",)?"maximum":(\d+),"minimum":1)re");
   int found = 0;
   for (auto it = std::sregex_iterator(dump.begin(), dump.end(), side); it != std::sregex_iterator();
        ++it, ++found) {
     EXPECT_EQ(std::stoi((*it)[2].str()), sbrt::kMaxImageSide) << (*it)[0].str();
   }
-  EXPECT_EQ(found, 2) << "schema/manifest.schema.json: a texture's width and height";
+  // A texture's and a reference image's (issue 33) width and height.
+  EXPECT_EQ(found, 4) << "schema/manifest.schema.json: the textures' and references' sides";
 }
 
 TEST(Limits, SceneSchemaTextureSizesStopAtTheTextureLimit) {
