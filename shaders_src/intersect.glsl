@@ -20,12 +20,18 @@ vec3 sb_ray_point(vec3 f, vec3 dir, float s) {
 
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
-// two roots come from the stable q = b' + sign(b') sqrt(disc).
-float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
-  float disc = r2 - dot(perp, perp);
+// two roots come from the stable q = b' + sign(b') sqrt(disc). c = |f|^2 - r^2 is measured
+// from the surface point P of the sphere's row (common.glsl): with fp = origin - P and
+// arm = P - C, c = fp.(fp + 2 arm), which does not cancel where |f|^2 and r^2 do (an origin
+// near a sphere far larger than the scene: |f|^2 - r^2 at r = 6.4e6 rounds at 2.4e6, and the
+// surface moved by 0.2 units). The near root is c / q. With c exact, b^2 - c is the better
+// discriminant where b^2 < r^2 (the ray's closest approach is nearer than a radius: a ground
+// sphere near the horizon, where r^2 - |perp|^2 rounds at r^2 and moved the hit point below
+// the surface by 0.05 units at r = 1e6); the far small sphere keeps r^2 - |perp|^2.
+float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
+  float disc = b * b < r2 ? b * b - c : r2 - dot(perp, perp);
   float t = SB_INF;
   if (disc >= 0.0) {
-    float c = dot(f, f) - r2;
     float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
     float t0 = q != 0.0 ? c / q : 0.0;
     float t1 = q;
@@ -37,9 +43,12 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 f = ray.origin - sphere.xyz;
+  vec3 fp = ray.origin - sphere.xyz;
+  vec3 arm = sb_sphere_arm(sphere);
+  vec3 f = fp + arm;
   float b = -dot(f, ray.dir);
-  return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+  float c = dot(fp, fp + 2.0 * arm);
+  return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
 }
 
 // Shadow rays, the hottest loop (every caster for every light): the same test with the plain
@@ -47,9 +56,12 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
 // distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
 // subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
-  vec3 f = ray.origin - sphere.xyz;
+  vec3 fp = ray.origin - sphere.xyz;
+  vec3 arm = sb_sphere_arm(sphere);
+  vec3 f = fp + arm;
   float b = -dot(f, ray.dir);
-  return sb_sphere_roots(f, f + b * ray.dir, b, sphere.w * sphere.w, t_min);
+  float c = dot(fp, fp + 2.0 * arm);
+  return sb_sphere_roots(f + b * ray.dir, b, dot(arm, arm), c, t_min);
 }
 
 // Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).

@@ -5,10 +5,14 @@
 
 // Sphere: the textbook quadratic, b^2 - c. c = |f|^2 - r^2 cancels catastrophically when
 // the sphere is far away compared with its radius.
+// The row is (P, k) (common.glsl); the thesis's test takes the centre (1 + k) P and the
+// radius |k| |P|.
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 f = ray.origin - sphere.xyz;
+  vec3 centre = sphere.xyz - sb_sphere_arm(sphere);
+  float radius = abs(sphere.w) * length(sphere.xyz);
+  vec3 f = ray.origin - centre;
   float b = dot(f, ray.dir);
-  float c = dot(f, f) - sphere.w * sphere.w;
+  float c = dot(f, f) - radius * radius;
   float disc = b * b - c;
   float t = SB_INF;
   if (disc >= 0.0) {

@@ -7,7 +7,7 @@
 vec4 sb_moving_sphere(int i) {
   vec4 base = sb_moving_base_at(i), u = sb_moving_u_at(i), v = sb_moving_v_at(i);
   float angle = u.w * u_time + v.w;
-  return vec4(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
+  return sb_sphere_row(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
 }
 #endif
 
@@ -34,9 +34,9 @@ bool sb_nearer(float t, float best_t, float origin_scale) {
 // Sphere texture coordinates come from the normal, so they are computed once for the
 // closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
-  vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
+  vec3 n = normalize((ray.origin - sphere.xyz + t * ray.dir) + sb_sphere_arm(sphere));
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-  hit.scale = sphere.w;
+  hit.scale = sb_sphere_scale(sphere);
 }
 
 void sb_finish_hit(inout Hit hit) {

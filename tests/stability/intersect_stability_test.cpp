@@ -17,6 +17,7 @@
 
 #include "probe.h"
 #include "reference/reference.h"
+#include "scene/scene_layout.h"
 
 namespace sbst {
 namespace {
@@ -345,7 +346,7 @@ SphereFigures far_sphere_case(Formulas f, double distance) {
   auto rays = cone_rays(eye, centre, radius, 200, 1.2);
   ProbeParams p;
   p.mode = ProbeMode::Sphere;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   auto out = probe(f, rays, p);
   SphereFigures fig;
   fig.rays = static_cast<int>(rays.size());
@@ -387,7 +388,7 @@ TEST(StabilitySphere, GrazingAndFalseHitRays) {
   dvec3 centre(0.3, -0.2, 0.1);
   ProbeParams p;
   p.mode = ProbeMode::Sphere;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   for (double side : {-1.0, 1.0}) {
     for (int k = 1; k <= 6; ++k) {
       Rng rng(1000 + k + (side > 0.0 ? 100 : 0));
@@ -435,7 +436,7 @@ TEST(StabilitySphere, CameraInside) {
     }
     ProbeParams p;
     p.mode = ProbeMode::Sphere;
-    p.a = vec4(vec3(centre), static_cast<float>(radius));
+    p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
     double worst[2] = {0, 0};
     int bad[2] = {0, 0};
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
@@ -481,7 +482,7 @@ SurfaceFigures surface_case(const dvec3& centre, double radius, double camera, d
   }
   ProbeParams p;
   p.mode = ProbeMode::Secondary;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   SurfaceFigures fig;
   for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
     auto out = probe(f, rays, p);

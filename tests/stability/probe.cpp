@@ -99,15 +99,16 @@ void main() {
     r = vec4(t, SB_INF, SB_INF, 0.0);
     if (t < SB_INF) {
       vec3 p = ray.origin + t * ray.dir;
-      vec3 normal = (p - u_a.xyz) / u_a.w;
+      vec3 normal = normalize((p - u_a.xyz) + sb_sphere_arm(u_a));
       bool entering = dot(ray.dir, normal) < 0.0;
       vec3 n = entering ? normal : -normal;
-      Ray reflected = Ray(SB_PROBE_OFFSET(p, n, u_a.w), normalize(reflect(ray.dir, n)));
+      float scale = sb_sphere_scale(u_a);
+      Ray reflected = Ray(SB_PROBE_OFFSET(p, n, scale), normalize(reflect(ray.dir, n)));
       r.y = sb_hit_sphere(reflected, u_a, 0.0);
       r.w = sb_hit_sphere_shadow(reflected, u_a, 0.0);
       vec3 refracted = refract(ray.dir, n, entering ? 1.0 / 1.5 : 1.5);
       if (dot(refracted, refracted) > 0.0) {
-        r.z = sb_hit_sphere(Ray(SB_PROBE_OFFSET(p, -n, u_a.w), normalize(refracted)), u_a, 0.0);
+        r.z = sb_hit_sphere(Ray(SB_PROBE_OFFSET(p, -n, scale), normalize(refracted)), u_a, 0.0);
       }
     }
   } else if (u_mode == 8) {

@@ -163,9 +163,10 @@ sb::Scene load_file(const std::string& path) {
 // intersections are printed beside it, and asserted to fail where the table says they do.
 TEST(StabilityScene, StiffScenesAgainstFloat64) {
   const int w = 120, h = 90;
-  // What the thesis's formulas do on each: the planet renders within the bound with them too
-  // (81 dB), so this scene does not tell them apart (the ray-level rows for a sphere of radius
-  // 5000 do); the torus at the camera is speckled with self-hits; in the glass box 1.3% of
+  // What the thesis's formulas do on each: on the planet they read the ground's centre back
+  // from the sphere table's surface row ((1 + k) P, common.glsl), which rounds at its radius
+  // (5e-4 at 5000) past their fixed 1e-4 offset: shadow acne, 18.4 dB (measured; while the
+  // table held the centre, exact integers here by luck, they passed at 81 dB); the torus at the camera is speckled with self-hits; in the glass box 1.3% of
   // pixels are off, though the PSNR holds. The coincident cases (coplanar: a disc, a triangle
   // and a box's bottom in the floor, a disc on a box's top; touching spheres, boxes and floor;
   // nested glass spheres and boxes) are settled by the coincidence rule of scene.glsl, which
@@ -173,7 +174,7 @@ TEST(StabilityScene, StiffScenesAgainstFloat64) {
   const struct {
     const char* name;
     Thesis psnr, share;
-  } cases[] = {{"planet", Thesis::Passes, Thesis::Passes},
+  } cases[] = {{"planet", Thesis::Fails, Thesis::Fails},
                {"torus_camera", Thesis::Fails, Thesis::Fails},
                {"torus_glass", Thesis::Passes, Thesis::Fails},
                {"coplanar", Thesis::Passes, Thesis::Passes},

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -92,12 +93,17 @@ TEST(Fidelity, ShadowsWhereGeometrySaysAtEveryScale) {
   }
 }
 
-// A ground sphere far larger than the scene: its quadratic is known only to float32's spacing
-// at its radius, so its secondary rays leave 2^-18 r above it. Asserted where that lift is
-// below the scene's detail (r = 1e5: 0.4 units over a unit sphere at height 2 still leaves the
-// umbra), reported beyond (issue 29: not yet scale-free; README "Units").
+// A ground sphere far larger than the scene (issue 29): the sphere table measures ray origins
+// from the surface point nearest the camera (sb::sphere_surface_row), so its rays leave from
+// the scene's own precision and it casts the shadows a plane does. The truths are the plane
+// and the closed-form umbra, neither of which shares the tracer's sphere or offset rules.
+// r = 1e5 is reported beside them: its horizon lies sqrt(2 h / r) = 6e-3 rad below the
+// plane's, a row of pixels the float64 reference draws too (the sphere's own geometry).
 TEST(Fidelity, ShadowsOnAHugeGroundSphere) {
-  check_shadow("analytic umbra, ground sphere r=1e5", shadow_scene(1e5), 1.0, 96, 72);
+  for (double r : {1e5, 1e6, 6.371e6}) {
+    check_shadow("analytic umbra, ground sphere r=" + std::to_string(r), shadow_scene(r), 1.0, 96,
+                 72);
+  }
   sb::Scene sphere_ground = load_stiff("ground_sphere");
   sb::Scene plane_ground = sphere_ground;
   sb::Object& g = plane_ground.objects[0];
@@ -105,13 +111,30 @@ TEST(Fidelity, ShadowsOnAHugeGroundSphere) {
   g.point = g.centre + dvec3(0.0, g.radius, 0.0);
   g.normal = dvec3(0.0, 1.0, 0.0);
   sb::Image plane = render_master(plane_ground, 96, 72);
+  sb::Image plane64 = render_float64(plane_ground, 96, 72);
   for (double r : {1e5, 1e6, 6.371e6}) {
     sb::Scene s = sphere_ground;
     s.objects[0].centre = g.point - dvec3(0.0, r, 0.0);
     s.objects[0].radius = r;
-    sb::ImageDiff d = diff2(render_master(s, 96, 72), plane);
-    print_row("stiff ground_sphere r=" + std::to_string(r) + " vs a plane", "share > 2/255",
-              d.share_over, d.share_over, "<= 0.005", "report (not yet held)");
+    sb::Image img = render_master(s, 96, 72);
+    if (std::getenv("SB_STABILITY_IMAGES")) {
+      sb::write_png_atomic("/tmp/fidelity-ground-" + std::to_string(r) + ".png", img, nullptr);
+      sb::write_png_atomic("/tmp/fidelity-ground-plane.png", plane, nullptr);
+    }
+    sb::ImageDiff d = diff2(img, plane);
+    sb::ImageDiff d64 = diff2(render_float64(s, 96, 72), plane64);
+    std::string row = "stiff ground_sphere r=" + std::to_string(r);
+    print_row(row + " vs a plane",
+              "share > 2/255 (float64's: " + std::to_string(d64.share_over) + ")", d.share_over,
+              d.share_over, "<= 0.005 from r = 1e6",
+              r < 1e6 ? "report" : (d.share_over <= 0.005 ? "pass" : "FAIL"));
+    if (r >= 1e6) {
+      EXPECT_LE(d.share_over, 0.005) << row << " vs a plane: " << sb::format_diff(d);
+    } else {
+      sb::ImageDiff own = diff2(img, render_float64(s, 96, 72));
+      check_row(row + ", raw vs float64", "share of pixels > 2/255", own.share_over, own.share_over,
+                at_most(0.005), Thesis::Passes);
+    }
   }
 }
 

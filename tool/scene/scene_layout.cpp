@@ -1,5 +1,6 @@
 #include "scene/scene_layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <utility>
@@ -119,6 +120,20 @@ void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
   dvec3 helper = std::abs(n.y) < 0.9 ? dvec3(0.0, 1.0, 0.0) : dvec3(1.0, 0.0, 0.0);
   *u = glm::normalize(glm::cross(helper, n));
   *v = glm::cross(n, *u);
+}
+
+dvec4 sphere_surface_row(const dvec4& sphere) {
+  const dvec3 c(sphere);
+  const double r = sphere.w, lc = glm::length(c);
+  const double eps = std::max(r * 0x1p-40, 1e-30);
+  double s = lc - r;
+  if (std::abs(s) < eps) s = -eps;
+  const dvec3 e = lc > 0.0 ? c / lc : dvec3(0.0, 1.0, 0.0);
+  return dvec4(e * s, r / s);
+}
+
+double sphere_scale(const dvec4& sphere) {
+  return glm::length(dvec3(sphere_surface_row(sphere)));
 }
 
 SceneLayout layout_scene(const Scene& scene) {
