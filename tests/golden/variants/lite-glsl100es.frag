@@ -72,78 +72,94 @@ mat4 sb_sphere_group_at(int i)
 {
     if (i == 0)
     {
-        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+        return mat4(vec4(0.0, -1.226179, -10.510105, 0.14175831), vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876), vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805), vec4(1.4919094, -2.2378643, -7.832525, 0.07245116));
     }
-    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+    return mat4(vec4(-4.257887, -2.0816338, -13.246759, 0.05686222), vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925), vec4(-1.7084417, -2.467749, -6.833767, 0.053591706), vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
+}
+
+vec3 sb_sphere_arm(vec4 row)
+{
+    return row.xyz * (-row.w);
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _878 = 0.0;
+    float _970 = 0.0;
     if (as < 2048.0)
     {
-        _878 = 1.0;
+        _970 = 1.0;
     }
     else
     {
-        float _885 = 0.0;
+        float _977 = 0.0;
         if (as < 32768.0)
         {
-            _885 = 16.0;
+            _977 = 16.0;
         }
         else
         {
-            _885 = (as < 524288.0) ? 256.0 : 4096.0;
+            _977 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _878 = _885;
+        _970 = _977;
     }
-    float q = _878;
+    float q = _970;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
 }
 
-float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
+float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min)
 {
-    float disc = r2 - dot(perp, perp);
+    float _1028 = 0.0;
+    if ((b * b) < r2)
+    {
+        _1028 = (b * b) - c;
+    }
+    else
+    {
+        _1028 = r2 - dot(perp, perp);
+    }
+    float disc = _1028;
     float t = 1e+30;
     if (disc >= 0.0)
     {
-        float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _959 = 0.0;
+        float _1060 = 0.0;
         if (q != 0.0)
         {
-            _959 = c / q;
+            _1060 = c / q;
         }
         else
         {
-            _959 = 0.0;
+            _1060 = 0.0;
         }
-        float t0 = _959;
+        float t0 = _1060;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _980 = 0.0;
+        float _1081 = 0.0;
         if (near_t > t_min)
         {
-            _980 = near_t;
+            _1081 = near_t;
         }
         else
         {
-            _980 = (far_t > t_min) ? far_t : 1e+30;
+            _1081 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _980;
+        t = _1081;
     }
     return t;
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 f = ray.origin - sphere.xyz;
+    vec3 fp = ray.origin - sphere.xyz;
+    vec3 arm = sb_sphere_arm(sphere);
+    vec3 f = fp + arm;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+    float c = dot(fp, fp + (arm * 2.0));
+    return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -161,10 +177,16 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
     hit.scale = 0.0;
 }
 
+float sb_sphere_scale(vec4 row)
+{
+    return length(row.xyz);
+}
+
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
-    hit.scale = sphere.w;
+    vec3 n = normalize(((ray.origin - sphere.xyz) + (ray.dir * t)) + sb_sphere_arm(sphere));
+    sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+    hit.scale = sb_sphere_scale(sphere);
 }
 
 int sb_sphere_mat_at(int i)
@@ -227,13 +249,41 @@ vec4 sb_moving_v_at(int i)
     return vec4(0.0, 0.6, 0.0, 0.0);
 }
 
+vec4 sb_sphere_row(vec3 centre, float radius)
+{
+    float lc = length(centre);
+    float eps = radius * 9.094947e-13;
+    float s = lc - radius;
+    float _883 = 0.0;
+    if (abs(s) < eps)
+    {
+        _883 = -eps;
+    }
+    else
+    {
+        _883 = s;
+    }
+    s = _883;
+    vec3 _894 = vec3(0.0);
+    if (lc > 0.0)
+    {
+        _894 = centre / vec3(lc);
+    }
+    else
+    {
+        _894 = vec3(0.0, 1.0, 0.0);
+    }
+    vec3 e = _894;
+    return vec4(e * s, radius / s);
+}
+
 vec4 sb_moving_sphere(int i)
 {
     vec4 base = sb_moving_base_at(i);
     vec4 u = sb_moving_u_at(i);
     vec4 v = sb_moving_v_at(i);
     float angle = (u.w * u_time) + v.w;
-    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+    return sb_sphere_row((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
 }
 
 int sb_moving_mat_at(int i)
@@ -294,78 +344,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1144 = vec3(0.0);
+    vec3 _1270 = vec3(0.0);
     if (kz == 0)
     {
-        _1144 = v.yzx;
+        _1270 = v.yzx;
     }
     else
     {
-        vec3 _1152 = vec3(0.0);
+        vec3 _1278 = vec3(0.0);
         if (kz == 1)
         {
-            _1152 = v.zxy;
+            _1278 = v.zxy;
         }
         else
         {
-            _1152 = v;
+            _1278 = v;
         }
-        _1144 = _1152;
+        _1270 = _1278;
     }
-    return _1144;
+    return _1270;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1169 = p.x > q.x;
-    bool _1186 = false;
-    if (!_1169)
+    bool _1295 = p.x > q.x;
+    bool _1312 = false;
+    if (!_1295)
     {
-        bool _1177 = p.x == q.x;
-        bool _1185 = false;
-        if (_1177)
+        bool _1303 = p.x == q.x;
+        bool _1311 = false;
+        if (_1303)
         {
-            _1185 = p.y > q.y;
+            _1311 = p.y > q.y;
         }
         else
         {
-            _1185 = _1177;
+            _1311 = _1303;
         }
-        _1186 = _1185;
+        _1312 = _1311;
     }
     else
     {
-        _1186 = _1169;
+        _1312 = _1295;
     }
-    bool swap = _1186;
+    bool swap = _1312;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1213 = 0.0;
+    float _1339 = 0.0;
     if (swap)
     {
-        _1213 = -e;
+        _1339 = -e;
     }
     else
     {
-        _1213 = e;
+        _1339 = e;
     }
-    return _1213;
+    return _1339;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1233 = 0;
+    int _1359 = 0;
     if (ad.x > ad.y)
     {
-        _1233 = (ad.x > ad.z) ? 0 : 2;
+        _1359 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1233 = (ad.y > ad.z) ? 1 : 2;
+        _1359 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1233;
+    int kz = _1359;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -387,17 +437,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1368 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1379 = false;
-    if (_1368)
+    bool _1494 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1505 = false;
+    if (_1494)
     {
-        _1379 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1505 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1379 = _1368;
+        _1505 = _1494;
     }
-    bool outside = _1379;
+    bool outside = _1505;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -425,16 +475,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1576 = vec3(0.0);
+    vec3 _1702 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1576 = t * inversesqrt(len2);
+        _1702 = t * inversesqrt(len2);
     }
     else
     {
-        _1576 = vec3(1.0, 0.0, 0.0);
+        _1702 = vec3(1.0, 0.0, 0.0);
     }
-    return _1576;
+    return _1702;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -531,17 +581,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2281 = t_close > 0.0;
-        bool _2290 = false;
-        if (_2281)
+        bool _2408 = t_close > 0.0;
+        bool _2417 = false;
+        if (_2408)
         {
-            _2290 = t_close < (hit_t + sphere.w);
+            _2417 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2290 = _2281;
+            _2417 = _2408;
         }
-        if (_2290)
+        if (_2417)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -812,9 +862,11 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 f = ray.origin - sphere.xyz;
+    vec3 fp = ray.origin - sphere.xyz;
+    vec3 arm = sb_sphere_arm(sphere);
+    vec3 f = fp + arm;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
+    return sb_sphere_roots(f + (ray.dir * b), b, dot(arm, arm), dot(fp, fp + (arm * 2.0)), t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -827,39 +879,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2038 = false;
+                bool _2165 = false;
                 if (!blocked)
                 {
-                    _2038 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2165 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2038 = blocked;
+                    _2165 = blocked;
                 }
-                blocked = _2038;
+                blocked = _2165;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2065 = false;
+        bool _2192 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2065 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2192 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2065 = blocked;
+            _2192 = blocked;
         }
-        blocked = _2065;
+        blocked = _2192;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2094 = false;
+        bool _2221 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -868,27 +920,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2094 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2221 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2094 = blocked;
+            _2221 = blocked;
         }
-        blocked = _2094;
+        blocked = _2221;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2128 = false;
+        bool _2255 = false;
         if (!blocked)
         {
-            _2128 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2255 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2128 = blocked;
+            _2255 = blocked;
         }
-        blocked = _2128;
+        blocked = _2255;
     }
     return blocked;
 }
@@ -917,8 +969,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2153 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2153.x ? albedo.x : vec3(0.0).x, _2153.y ? albedo.y : vec3(0.0).y, _2153.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2280 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2280.x ? albedo.x : vec3(0.0).x, _2280.y ? albedo.y : vec3(0.0).y, _2280.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -929,17 +981,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2194 = sb_on(cfg_shadows);
-            bool _2213 = false;
-            if (_2194)
+            bool _2321 = sb_on(cfg_shadows);
+            bool _2340 = false;
+            if (_2321)
             {
-                _2213 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2340 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2213 = _2194;
+                _2340 = _2321;
             }
-            if (_2213)
+            if (_2340)
             {
                 visible = 0.0;
             }
@@ -989,9 +1041,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _2423 = vec3(0.0);
-    float _2534 = 0.0;
-    float _2566 = 0.0;
+    vec3 _2550 = vec3(0.0);
+    float _2661 = 0.0;
+    float _2693 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -1011,54 +1063,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2423 = hit.normal;
+                _2550 = hit.normal;
             }
             else
             {
-                _2423 = -hit.normal;
+                _2550 = -hit.normal;
             }
-            vec3 n = _2423;
+            vec3 n = _2550;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2453 = sb_on(cfg_normal_maps);
-            bool _2459 = false;
-            if (_2453)
+            bool _2580 = sb_on(cfg_normal_maps);
+            bool _2586 = false;
+            if (_2580)
             {
-                _2459 = m.normal_map >= 0;
+                _2586 = m.normal_map >= 0;
             }
             else
             {
-                _2459 = _2453;
+                _2586 = _2580;
             }
-            if (_2459)
+            if (_2586)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2504 = level < cfg_depth;
-            bool _2510 = false;
-            if (_2504)
+            bool _2631 = level < cfg_depth;
+            bool _2637 = false;
+            if (_2631)
             {
-                _2510 = m.kind != 0.0;
+                _2637 = m.kind != 0.0;
             }
             else
             {
-                _2510 = _2504;
+                _2637 = _2631;
             }
-            bool _2516 = false;
-            if (_2510)
+            bool _2643 = false;
+            if (_2637)
             {
-                _2516 = m.kind != 4.0;
+                _2643 = m.kind != 4.0;
             }
             else
             {
-                _2516 = _2510;
+                _2643 = _2637;
             }
-            if (_2516)
+            if (_2643)
             {
                 alive = true;
                 level++;
@@ -1067,26 +1119,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2534 = 1.0 / m.ior;
+                        _2661 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2534 = m.ior;
+                        _2661 = m.ior;
                     }
-                    float eta = _2534;
+                    float eta = _2661;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2566 = cos_i;
+                            _2693 = cos_i;
                         }
                         else
                         {
-                            _2566 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2693 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2566, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2693, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {
