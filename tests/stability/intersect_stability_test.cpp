@@ -254,8 +254,15 @@ TorusSurfaceFigures torus_surface_case(Formulas f, const dvec3& axis_in, bool sh
     sb::ref::Ray r = widen(rays[i]);
     double truth = sb::ref::hit_torus_exact(r, centre, frame, big_r, small_r, 0.0);
     double t = out[i].x;
-    if (is_hit(t) && t < 1e-2 * small_r && !(is_hit(truth) && truth < 2e-2 * small_r))
+    if (is_hit(t) && t < 1e-2 * small_r && !(is_hit(truth) && truth < 2e-2 * small_r)) {
       ++fig.self_hits;
+      if (std::getenv("SB_DEBUG_TORUS_SELF") && f == Formulas::Robust)
+        std::printf(
+            "self-hit %s: o (%.9g %.9g %.9g) d (%.9g %.9g %.9g) t32 %.7g truth %.7g quartic64 "
+            "%.7g\n",
+            formulas_name(f), r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z, t,
+            truth, sb::ref::hit_torus(r, centre, frame, big_r, small_r, 0.0));
+    }
     if (is_hit(t) != is_hit(truth)) {
       ++fig.wrong;
       if (std::getenv("SB_DEBUG_TORUS") && fig.wrong < 6)
@@ -291,7 +298,14 @@ TEST(StabilityTorus, RaysFromTheSurfaceAnyAxis) {
       // (clearance above 64 ulps of R + r); twice the offset (sb_torus_scale) moved it to another
       // axis, 4x and 8x left it (measured). Was zero with the absolute 1e-4 floor, which broke the
       // torus away from unit size (docs/fidelity.md, units). One ray, not a share, so a regression
-      // fails.
+      // fails. The ray, measured (SB_DEBUG_TORUS_SELF=1 prints it): it leaves the tube's outer
+      // equator at dot(d, n) = 0.034, from the offset 1.34e-4 above it; the quartic's pair of
+      // roots behind it (the chord through the tube, the nearer at t = -3.9e-3) comes out of the
+      // float32 solver about 6e-3 late, and two Newton steps at that near-double root leave it
+      // at t = +2.34e-3, where the ray is 2.2e-4 above the tube (float64: no hit). A zero bound
+      // needs the refined root to be accepted only where the quartic's distance estimate
+      // |f| / |grad f| is within float32's noise of the tube (not built: its threshold meets
+      // that noise for the thin ring, r = 1% of R).
       check_row(name, "self-hits (t < 1e-2 r) of " + std::to_string(ro.rays), th.self_hits,
                 ro.self_hits, at_most(1.0), Thesis::Fails);
       check_row(name, "misclassified share", share[0], share[1], at_most(1.0 / 8192),
