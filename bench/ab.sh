@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # An interleaved A/B of two builds of the tool, each with its own master (shaders_src), on the
 # scenes of bench/bvh_scenes.py (plus pro forced to the BVH in constants and in a texture, and
-# lite and pro as shipped):
+# lite and pro as shipped, and the earth-sized ground of tests/data/stiff):
 # each scene and target compiled by both, then rendered A, B, A, B, ... (ROUNDS each, 21
 # frames a render, medians), so that both see the same machine. Prints Markdown rows:
 # compile s, fragment bytes, first frame ms, frame ms (A / B, and A / B as a ratio), and the
@@ -23,6 +23,7 @@ export MESA_SHADER_CACHE_DISABLE=true
 
 python3 bench/bvh_scenes.py "$work/scenes" >/dev/null
 for v in lite pro; do cp "variants/$v.json" "$work/scenes/$v.json"; done  # as shipped
+cp tests/data/stiff/ground_sphere.json "$work/scenes/ground_sphere.json"  # rows (P, k)
 for mode in bvh tex; do
   geometry=$([ $mode = tex ] && echo texture || echo code)
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("$schema",None);

@@ -4,7 +4,7 @@ const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
 // coordinates, those of the ray that found it (the hit point's rounding grows with both
-// |origin| and t), and the hit's own scale (Hit.scale: a sphere's |P|, a ring's R + r, a
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a ring's R + r, a
 // triangle's longest edge, since a point on them is known only to float32's spacing at their
 // own size). Every term is a length of the scene, so the offset scales with it and a scene in
 // other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
@@ -41,17 +41,16 @@ struct Ray {
   vec3 dir;
 };
 
-// A sphere row (the sphere table, sb_moving_sphere): (P, k), P the point of the sphere's
-// surface nearest the frame's origin (the default camera) and k = r / s, s = |C| - r the
-// origin's signed height above it; the centre is (1 + k) P, the radius |k| |P|
-// (sb::sphere_surface_row, which bakes it in double). The tests measure ray origins from P, a
-// point near them for a ground sphere far larger than the scene, so its surface is known to
-// float32's spacing at the scene's coordinates instead of at its radius (issue 29).
+// A sphere row (the sphere table, sb_moving_sphere): (centre, radius), or, in a scene with a
+// sphere far larger than its distance from the camera (SB_SURFACE_SPHERES; sb::surface_spheres
+// decides), (P, k): P the point of the sphere's surface nearest the frame's origin (the default
+// camera) and k = r / s, s = |C| - r the origin's signed height above it; the centre is
+// (1 + k) P, the radius |k| |P| (sb::sphere_surface_row bakes it in double). Its tests measure
+// ray origins from P, a point near them for a ground sphere far larger than the scene, so its
+// surface is known to float32's spacing at the scene's coordinates instead of at its radius
+// (issue 29), at the cost of a few more operations a test (ordinary scenes keep the centre).
+#if SB_SURFACE_SPHERES
 vec3 sb_sphere_arm(vec4 row) { return -row.w * row.xyz; }  // P - C: |arm| = r
-
-// The size a hit point's precision follows on it (Hit.scale): |P|, as the point's own rounding
-// (sb_offset_origin takes its coordinates too) and the arm's.
-float sb_sphere_scale(vec4 row) { return length(row.xyz); }
 
 // The row of a sphere whose centre is computed at run time (a moving sphere), as the bake's.
 vec4 sb_sphere_row(vec3 centre, float radius) {
@@ -62,11 +61,16 @@ vec4 sb_sphere_row(vec3 centre, float radius) {
   vec3 e = lc > 0.0 ? centre / lc : vec3(0.0, 1.0, 0.0);
   return vec4(e * s, radius / s);
 }
+#else
+vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
+#endif
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's |P| (sb_sphere_scale), a ring's R + r, a triangle's longest edge, 0 for
-// planes and discs (a point on them is as precise as its own coordinates).
+// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
+// R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
+// its own coordinates).
 struct Hit {
   float t;
   vec3 normal;

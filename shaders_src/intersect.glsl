@@ -18,17 +18,57 @@ vec3 sb_ray_point(vec3 f, vec3 dir, float s) {
   return (f + s_hi * d_hi) + (s_hi * (dir - d_hi) + (s - s_hi) * dir);
 }
 
+#if !SB_SURFACE_SPHERES
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
-// two roots come from the stable q = b' + sign(b') sqrt(disc). c = |f|^2 - r^2 is measured
-// from the surface point P of the sphere's row (common.glsl): with fp = origin - P and
-// arm = P - C, c = fp.(fp + 2 arm), which does not cancel where |f|^2 and r^2 do (an origin
-// near a sphere far larger than the scene: |f|^2 - r^2 at r = 6.4e6 rounds at 2.4e6, and the
-// surface moved by 0.2 units). The near root is c / q. With c exact, b^2 - c is the better
-// discriminant where b^2 < r^2 (the ray's closest approach is nearer than a radius: a ground
-// sphere near the horizon, where r^2 - |perp|^2 rounds at r^2 and moved the hit point below
-// the surface by 0.05 units at r = 1e6); the far small sphere keeps r^2 - |perp|^2.
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
+// two roots come from the stable q = b' + sign(b') sqrt(disc).
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
+  float disc = r2 - dot(perp, perp);
+  float t = SB_INF;
+  if (disc >= 0.0) {
+    float c = dot(f, f) - r2;
+    float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+    float t0 = q != 0.0 ? c / q : 0.0;
+    float t1 = q;
+    float near_t = min(t0, t1);
+    float far_t = max(t0, t1);
+    t = near_t > t_min ? near_t : (far_t > t_min ? far_t : SB_INF);
+  }
+  return t;
+}
+
+float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
+}
+
+// Shadow rays, the hottest loop (every caster for every light): the same test with the plain
+// f + b dir. A shadow ray starts on a surface of the (camera-relative) scene, so b is the
+// distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
+// subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
+float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
+  vec3 f = ray.origin - sphere.xyz;
+  float b = -dot(f, ray.dir);
+  return sb_sphere_roots(f, f + b * ray.dir, b, sphere.w * sphere.w, t_min);
+}
+#else
+// The same tests on rows (P, k) (common.glsl): c = |f|^2 - r^2 is measured from the surface
+// point P, with fp = origin - P and arm = P - C: c = fp.(fp + 2 arm), which does not cancel
+// where |f|^2 and r^2 do (an origin near a sphere far larger than the scene: |f|^2 - r^2 at
+// r = 6.4e6 rounds at 2.4e6, and the ground moved by 0.2 units). With c exact, b^2 - c is the
+// better discriminant where b^2 < r^2 (the ray's closest approach is nearer than a radius: a
+// ground near the horizon, where r^2 - |perp|^2 rounds at r^2 and put hit points 0.05 units
+// below the surface at r = 1e6); a far small sphere keeps r^2 - |perp|^2. The shadow test
+// takes the plain f + b dir, as above.
+float sb_sphere_surface_test(Ray ray, vec4 sphere, bool shadow, float t_min) {
+  vec3 fp = ray.origin - sphere.xyz;
+  vec3 arm = sb_sphere_arm(sphere);
+  vec3 f = fp + arm;
+  float b = -dot(f, ray.dir);
+  float c = dot(fp, f + arm);
+  float r2 = dot(arm, arm);
+  vec3 perp = shadow ? f + b * ray.dir : sb_ray_point(f, ray.dir, b);
   float disc = b * b < r2 ? b * b - c : r2 - dot(perp, perp);
   float t = SB_INF;
   if (disc >= 0.0) {
@@ -43,26 +83,13 @@ float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
-  float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+  return sb_sphere_surface_test(ray, sphere, false, t_min);
 }
 
-// Shadow rays, the hottest loop (every caster for every light): the same test with the plain
-// f + b dir. A shadow ray starts on a surface of the (camera-relative) scene, so b is the
-// distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
-// subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
-  float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(f + b * ray.dir, b, dot(arm, arm), c, t_min);
+  return sb_sphere_surface_test(ray, sphere, true, t_min);
 }
+#endif
 
 // Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
 float sb_hit_plane(Ray ray, vec4 plane, float t_min) {

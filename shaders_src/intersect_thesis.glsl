@@ -5,11 +5,16 @@
 
 // Sphere: the textbook quadratic, b^2 - c. c = |f|^2 - r^2 cancels catastrophically when
 // the sphere is far away compared with its radius.
-// The row is (P, k) (common.glsl); the thesis's test takes the centre (1 + k) P and the
+// A row (P, k) (common.glsl, SB_SURFACE_SPHERES) is read back as the centre (1 + k) P and the
 // radius |k| |P|.
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
+#if SB_SURFACE_SPHERES
   vec3 centre = sphere.xyz - sb_sphere_arm(sphere);
   float radius = abs(sphere.w) * length(sphere.xyz);
+#else
+  vec3 centre = sphere.xyz;
+  float radius = sphere.w;
+#endif
   vec3 f = ray.origin - centre;
   float b = dot(f, ray.dir);
   float c = dot(f, f) - radius * radius;

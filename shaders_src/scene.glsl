@@ -34,9 +34,14 @@ bool sb_nearer(float t, float best_t, float origin_scale) {
 // Sphere texture coordinates come from the normal, so they are computed once for the
 // closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
+#if SB_SURFACE_SPHERES
   vec3 n = normalize((ray.origin - sphere.xyz + t * ray.dir) + sb_sphere_arm(sphere));
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-  hit.scale = sb_sphere_scale(sphere);
+#else
+  vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
+  sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
+  hit.scale = sphere.w;
+#endif
 }
 
 void sb_finish_hit(inout Hit hit) {

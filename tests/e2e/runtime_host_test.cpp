@@ -55,16 +55,6 @@ const Host kHosts[] = {
      "chose lite-glsl300es: host OpenGL ES 3.0, GLSL ES 3.00", ""},
 };
 
-// GLSL ES 1.00 bakes the scene tables as functions (and reads spheres four rows per lookup),
-// another shape of the same code, which llvmpipe may fuse into multiply-adds differently: held
-// to one 8-bit step, as docs/fidelity.md states and Equivalence asserts (kDriverShapeBound).
-// Measured on lite since the sphere rows (issue 29): max 1, no pixel over 1/255.
-void expect_es100_shape(const fs::path& a, const fs::path& b) {
-  if (auto d = sbrt_test::diff_pngs(a, b, 1)) {
-    EXPECT_LE(d->max_diff, 1) << a << " vs " << b << ": " << sb::format_diff(*d);
-  }
-}
-
 TEST(RuntimeHost, EachEmulatedHostPicksItsVariantAndAllDrawTheSameImage) {
   TempDir out("hosts");
   for (const Host& h : kHosts) {
@@ -77,12 +67,7 @@ TEST(RuntimeHost, EachEmulatedHostPicksItsVariantAndAllDrawTheSameImage) {
     EXPECT_EQ(r.out.find('\n'), r.out.find("\nrendered ")) << r.out;
   }
   for (const Host& h : kHosts) {
-    const fs::path png = out / (std::string(h.name) + ".png");
-    if (std::string(h.name) == "es2") {
-      expect_es100_shape(out / "gl21.png", png);
-    } else {
-      sbrt_test::expect_identical(out / "gl21.png", png);
-    }
+    sbrt_test::expect_identical(out / "gl21.png", out / (std::string(h.name) + ".png"));
   }
 }
 
@@ -144,7 +129,7 @@ TEST(RuntimeHost, ADriverRejectionFallsBackToTheNextVariant) {
   auto good = render(sbrt_test::lite_variants(), "", dir / "good.png", "");
   ASSERT_EQ(good.status, 0) << good.out << good.err;
   sbrt_test::expect_identical(dir / "good.png", dir / "gl.png");
-  expect_es100_shape(dir / "good.png", dir / "es.png");
+  sbrt_test::expect_identical(dir / "good.png", dir / "es.png");
   // With every candidate broken there is nothing to fall back to: an error, no image.
   break_variant(dir / "v", "lite-glsl120");
   auto none = render(dir / "v", "", dir / "none.png", "");

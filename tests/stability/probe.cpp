@@ -102,7 +102,7 @@ void main() {
       vec3 normal = normalize((p - u_a.xyz) + sb_sphere_arm(u_a));
       bool entering = dot(ray.dir, normal) < 0.0;
       vec3 n = entering ? normal : -normal;
-      float scale = sb_sphere_scale(u_a);
+      float scale = 0.0;  // scene.glsl's sb_record_sphere for rows (P, k)
       Ray reflected = Ray(SB_PROBE_OFFSET(p, n, scale), normalize(reflect(ray.dir, n)));
       r.y = sb_hit_sphere(reflected, u_a, 0.0);
       r.w = sb_hit_sphere_shadow(reflected, u_a, 0.0);
@@ -138,7 +138,9 @@ void main() {
 )";
 
 std::string fragment_source(Formulas f) {
-  std::string s = "#version 450\n#define SB_HAS_TORUS 1\n";
+  // Sphere rows (P, k) (sb::sphere_surface_row), the form a scene with a ground sphere far
+  // larger than its distance from the camera is baked in: the tests below probe that form.
+  std::string s = "#version 450\n#define SB_HAS_TORUS 1\n#define SB_SURFACE_SPHERES 1\n";
   s += f == Formulas::Thesis
            ? "#define SB_PROBE_OFFSET(p, n, scale) ((p) + (n) * 1.0e-4)\n"
            : "#define SB_PROBE_OFFSET(p, n, scale) sb_offset_origin(p, n, ray.origin, scale)\n";

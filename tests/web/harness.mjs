@@ -46,13 +46,17 @@ export function sceneFile(scene) {
   return fs.existsSync(own) ? own : path.join(SOURCE_DIR, 'variants', `${scene}.json`);
 }
 
-export async function renderOsmesa(variantsDir, variant, scene, size, view, out, sets = []) {
+// `time` (seconds) goes to `shaderbake render --time`, which reduces it to the scene's phase in
+// double (sbrt::phase_time) as the JS runtime's phaseTime does.
+export async function renderOsmesa(
+    variantsDir, variant, scene, size, view, out, sets = [], time = null) {
   const args = [
     'render', path.join(variantsDir, `${variant}.frag`), '--vertex',
     path.join(variantsDir, `${variant}.vert`), '--scene',
     sceneFile(scene), '--size', size, '--view', view, '-o', out
   ];
   for (const s of sets) args.push('--set', s);
+  if (time !== null) args.push('--time', String(time));
   await shaderbake(args);
   return out;
 }

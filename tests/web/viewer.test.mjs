@@ -11,6 +11,7 @@ import path from 'node:path';
 import {after, before, describe, test} from 'node:test';
 
 import {compareImages, describeDiff, grabFrame, launchBrowser, openViewer, readPng, renderOsmesa, requireEnvironment, sha256File, shaderbake, startServer, VARIANTS_DIR, WORK_DIR, writePng} from './harness.mjs';
+import {phaseTime} from '../../runtime/web/shaderbake.js';
 
 const SIZE = '160x120';
 const VIEW = 'front';
@@ -38,12 +39,12 @@ let browser;
 const references = new Map();
 let renderChain = Promise.resolve();
 
-function reference(variant, scene, sets = []) {
-  const key = [variant, ...sets].join(' ');
+function reference(variant, scene, sets = [], time = null) {
+  const key = [variant, ...sets, ...(time === null ? [] : [`t${time}`])].join(' ');
   if (!references.has(key)) {
     const out = path.join(WORK_DIR, `osmesa-${key.replace(/[^a-z0-9-]+/gi, '_')}.png`);
-    const p =
-        renderChain.then(() => renderOsmesa(VARIANTS_DIR, variant, scene, SIZE, VIEW, out, sets));
+    const p = renderChain.then(
+        () => renderOsmesa(VARIANTS_DIR, variant, scene, SIZE, VIEW, out, sets, time));
     renderChain = p.catch(() => {});
     references.set(key, p);
   }
@@ -248,6 +249,36 @@ describe('the viewer controls (lite, WebGL 2)', () => {
     await cdp.detach();
   });
 });
+
+// A page left open for days (issue 29): the runtime hands the shader phaseTime(t, period),
+// reduced in double, so a time of 1e6 s (11.6 days) or 1.2e8 s draws exactly the frame of its
+// phase, and that frame is the OSMesa render at the same time, which the C++ side reduces with
+// sbrt::phase_time. lite's moon orbits with the manifest's time_period of 20 s.
+test('a page open for days: time 1e6 s draws its phase exactly, and the OSMesa render at 1e6 s',
+     async () => {
+       const manifest =
+           JSON.parse(fs.readFileSync(path.join(VARIANTS_DIR, 'manifest.json'), 'utf8'));
+       const period =
+           manifest.variants.find((v) => v.name === 'lite-glsl300es').time_period;
+       assert.equal(period, 20);
+       const late = [1e6 + 7.25, 123456789.25];
+       for (const t of late) reference('lite-glsl300es', 'lite', [], t);
+       assert.equal(phaseTime(late[0], period), 7.25);
+       assert.equal(phaseTime(late[1], period), 9.25);
+       const {page} =
+           await openViewer(browser, viewerUrl(server.url, {scene: 'lite', webgl: '2'}));
+       const start = await grabFrame(page);
+       for (const t of late) {
+         await page.evaluate((x) => window.sbApi.setTime(x), t);
+         const frame = await grabFrame(page);
+         assert.ok(compareImages(start, frame, 0).differing > 20, `t = ${t}: the moon did not move`);
+         await page.evaluate((x) => window.sbApi.setTime(x), phaseTime(t, period));
+         assert.equal(compareImages(frame, await grabFrame(page), 0).differing, 0, `t = ${t}`);
+         await expectMatchesReference(
+             frame, await reference('lite-glsl300es', 'lite', [], t), `lite-glsl300es-t${t}`);
+       }
+       await page.close();
+     });
 
 test('context loss: lost, restored, the same image again', async () => {
   const {page} = await openViewer(browser, viewerUrl(server.url, {scene: 'lite', webgl: '2'}));

@@ -559,8 +559,10 @@ void SceneBaker::reorder_for(BvhTree& tree, const std::vector<BvhPrimitive>& pri
 }
 
 void SceneBaker::emit_spheres() {
-  Table sphere = table_of("vec4", "sb_sphere", layout_.spheres, [](const SphereRow& r) {
-    return vec4_literal(sphere_surface_row(r.sphere));
+  const bool surface = surface_spheres(layout_);
+  features_.set(Feature::kSurfaceSpheres, surface);
+  Table sphere = table_of("vec4", "sb_sphere", layout_.spheres, [surface](const SphereRow& r) {
+    return vec4_literal(surface ? sphere_surface_row(r.sphere) : r.sphere);
   });
   // Where the tables are functions, the spheres are also read four rows per lookup.
   Table sphere_group{"mat4", "sb_sphere_group", {}};

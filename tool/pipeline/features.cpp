@@ -32,6 +32,8 @@ const std::array<FeatureInfo, kFeatureCount>& feature_table() {
       {Feature::kMediump, "SB_MEDIUMP", nullptr},
       // A compiled variant leaves a pixel whose colour is not a number unwritten (discard).
       {Feature::kDiscardNan, "SB_DISCARD_NAN", nullptr},
+      // The sphere rows are (P, k), measured from the surface (sb::surface_spheres).
+      {Feature::kSurfaceSpheres, "SB_SURFACE_SPHERES", nullptr},
   }};
   // A row out of enum order would give a flag another feature's value.
   static_assert(

@@ -38,6 +38,7 @@ enum class Feature {
   kNormalMapsOn,
   kMediump,
   kDiscardNan,
+  kSurfaceSpheres,
 };
 
 struct FeatureInfo {
@@ -46,7 +47,7 @@ struct FeatureInfo {
   const char* manifest;  // the manifest's name ("glass"), or nullptr when it is not listed
 };
 
-constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::kDiscardNan) + 1;
+constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::kSurfaceSpheres) + 1;
 
 // Every feature, in enum order.
 const std::array<FeatureInfo, kFeatureCount>& feature_table();

@@ -91,10 +91,10 @@ double hit_sphere(const Ray& ray, const dvec4& sphere, double t_min) {
   double b = -glm::dot(f, ray.dir);
   dvec3 perp = ray_point(f, ray.dir, b);
   double r2 = sphere.w * sphere.w;
-  double c = glm::dot(f, f) - r2;
-  double disc = b * b < r2 ? b * b - c : r2 - glm::dot(perp, perp);
+  double disc = r2 - glm::dot(perp, perp);
   double t = kRefInf;
   if (disc >= 0.0) {
+    double c = glm::dot(f, f) - r2;
     double q = b + sign_of(b) * std::sqrt(disc);
     double t0 = q != 0.0 ? c / q : 0.0;
     double t1 = q;
@@ -489,7 +489,7 @@ dvec3 sample_bilinear(const Texture& t, const dvec2& uv) {
 
 class Tracer {
  public:
-  explicit Tracer(const RefScene& s) : s_(s), l_(s.layout) {}
+  explicit Tracer(const RefScene& s) : s_(s), l_(s.layout), surface_(surface_spheres(l_)) {}
   dvec3 trace(Ray primary) const;
   dvec3 apply_color_mode(const dvec3& c) const;
 
@@ -508,6 +508,7 @@ class Tracer {
   }
   const RefScene& s_;
   const SceneLayout& l_;
+  bool surface_;  // the shader's sphere rows are (P, k) (SB_SURFACE_SPHERES)
 };
 
 // textures.glsl: sb_direction_uv
@@ -566,11 +567,11 @@ RefHit Tracer::find_closest(const Ray& ray) const {
   bool sphere_hit = false;
   auto record_sphere = [&](double t, const dvec4& sphere, int material) {
     hit.t = t;
-    hit.normal = glm::normalize(ray.origin + t * ray.dir - dvec3(sphere));
+    hit.normal = (ray.origin + t * ray.dir - dvec3(sphere)) / sphere.w;
     hit.material = material;
     hit.uv = dvec2(-1.0);
     hit.tangent = dvec3(0.0);
-    hit.scale = sphere_scale(sphere);
+    hit.scale = surface_ ? 0.0 : sphere.w;  // rows (P, k): common.glsl
     sphere_hit = true;
   };
   auto record = [&](double t, const dvec3& normal, int material, const dvec2& uv,

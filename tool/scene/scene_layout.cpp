@@ -132,8 +132,12 @@ dvec4 sphere_surface_row(const dvec4& sphere) {
   return dvec4(e * s, r / s);
 }
 
-double sphere_scale(const dvec4& sphere) {
-  return glm::length(dvec3(sphere_surface_row(sphere)));
+bool surface_spheres(const SceneLayout& layout) {
+  for (const SphereRow& s : layout.spheres) {
+    const double height = std::abs(glm::length(dvec3(s.sphere)) - s.sphere.w);
+    if (s.sphere.w > kSurfaceSphereRatio * height) return true;
+  }
+  return false;
 }
 
 SceneLayout layout_scene(const Scene& scene) {

@@ -98,18 +98,22 @@ struct SceneLayout {
 SceneLayout layout_scene(const Scene& scene);
 
 // A sphere (centre C, radius r, in the frame whose origin is the default camera) as the
-// shader's sphere table holds it (common.glsl, sb_sphere_arm): (P, k), P the point of its
-// surface nearest the origin and k = r / s, where s = |C| - r is the origin's signed height
-// above the surface (negative inside). The centre is (1 + k) P and the radius |k| |P|, and
-// P - C = -k P, so the shader measures every ray origin from a point on the surface instead of
-// from the centre: a ground sphere of radius 6.4e6 is then known near the camera to float32's
-// spacing at the scene's own coordinates, not at its radius (issue 29). An origin closer than
-// 2^-40 r to the surface (s = 0 would put P at 0 and k at infinity) is taken to be 2^-40 r
-// inside it, a move far below float32's spacing at r.
+// shader's sphere table holds it in a scene with surface_spheres() (common.glsl,
+// SB_SURFACE_SPHERES): (P, k), P the point of its surface nearest the origin and k = r / s,
+// where s = |C| - r is the origin's signed height above the surface (negative inside). The
+// centre is (1 + k) P and the radius |k| |P|, and P - C = -k P, so the shader measures every
+// ray origin from a point on the surface instead of from the centre: a ground sphere of radius
+// 6.4e6 is then known near the camera to float32's spacing at the scene's own coordinates, not
+// at its radius (issue 29). An origin closer than 2^-40 r to the surface (s = 0 would put P at
+// 0 and k at infinity) is taken to be 2^-40 r inside it, a move far below float32's spacing at r.
 glm::dvec4 sphere_surface_row(const glm::dvec4& sphere);
 
-// The size the precision of a point on that sphere follows (Hit.scale, sb_sphere_scale): |P|.
-double sphere_scale(const glm::dvec4& sphere);
+// Whether the scene's spheres are baked as sphere_surface_row()s: when a static sphere's radius
+// is more than kSurfaceSphereRatio times the default camera's distance from its surface (a
+// ground or a planet under the scene). Other scenes keep (centre, radius), whose test is a few
+// operations cheaper and whose offsets (2^-18 r) stay below the scene's detail there.
+constexpr double kSurfaceSphereRatio = 64.0;
+bool surface_spheres(const SceneLayout& layout);
 
 // The live settings' values from the scene, by uniform name.
 std::map<std::string, int> scene_setting_values(const Scene& scene);

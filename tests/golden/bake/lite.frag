@@ -21,14 +21,14 @@ const int SB_NUM_DISCS = 1;
 const int SB_NUM_TRIANGLES = 2;
 uniform float u_time;
 const vec4 sb_sphere[8] = vec4[](
-  vec4(0.0, -1.226179, -10.510105, 0.14175831),
-  vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876),
-  vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805),
-  vec4(1.4919094, -2.2378643, -7.832525, 0.07245116),
-  vec4(-4.257887, -2.0816338, -13.246759, 0.05686222),
-  vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925),
-  vec4(-1.7084417, -2.467749, -6.833767, 0.053591706),
-  vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
+  vec4(0.0, -1.4, -12.0, 1.5),
+  vec4(3.2, -2.0, -10.8, 1.0),
+  vec4(-2.8, -2.0, -10.0, 1.0),
+  vec4(1.6, -2.4, -8.4, 0.6),
+  vec4(-4.5, -2.2, -14.0, 0.8),
+  vec4(-0.4, -2.5, -7.8, 0.5),
+  vec4(-1.8, -2.6, -7.2, 0.4),
+  vec4(-30.0, 22.0, -72.0, 5.0));
 vec4 sb_sphere_at(int i) { return sb_sphere[i]; }
 const int sb_sphere_mat[8] = int[](
   1,
@@ -180,7 +180,7 @@ const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
 // coordinates, those of the ray that found it (the hit point's rounding grows with both
-// |origin| and t), and the hit's own scale (Hit.scale: a sphere's |P|, a ring's R + r, a
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a ring's R + r, a
 // triangle's longest edge, since a point on them is known only to float32's spacing at their
 // own size). Every term is a length of the scene, so the offset scales with it and a scene in
 // other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
@@ -205,32 +205,22 @@ struct Ray {
   vec3 dir;
 };
 
-// A sphere row (the sphere table, sb_moving_sphere): (P, k), P the point of the sphere's
-// surface nearest the frame's origin (the default camera) and k = r / s, s = |C| - r the
-// origin's signed height above it; the centre is (1 + k) P, the radius |k| |P|
-// (sb::sphere_surface_row, which bakes it in double). The tests measure ray origins from P, a
-// point near them for a ground sphere far larger than the scene, so its surface is known to
-// float32's spacing at the scene's coordinates instead of at its radius (issue 29).
-vec3 sb_sphere_arm(vec4 row) { return -row.w * row.xyz; }  // P - C: |arm| = r
-
-// The size a hit point's precision follows on it (Hit.scale): |P|, as the point's own rounding
-// (sb_offset_origin takes its coordinates too) and the arm's.
-float sb_sphere_scale(vec4 row) { return length(row.xyz); }
-
-// The row of a sphere whose centre is computed at run time (a moving sphere), as the bake's.
-vec4 sb_sphere_row(vec3 centre, float radius) {
-  float lc = length(centre);
-  float eps = radius * 9.094947017729282e-13;  // 2^-40 r
-  float s = lc - radius;
-  s = abs(s) < eps ? -eps : s;
-  vec3 e = lc > 0.0 ? centre / lc : vec3(0.0, 1.0, 0.0);
-  return vec4(e * s, radius / s);
-}
+// A sphere row (the sphere table, sb_moving_sphere): (centre, radius), or, in a scene with a
+// sphere far larger than its distance from the camera (SB_SURFACE_SPHERES; sb::surface_spheres
+// decides), (P, k): P the point of the sphere's surface nearest the frame's origin (the default
+// camera) and k = r / s, s = |C| - r the origin's signed height above it; the centre is
+// (1 + k) P, the radius |k| |P| (sb::sphere_surface_row bakes it in double). Its tests measure
+// ray origins from P, a point near them for a ground sphere far larger than the scene, so its
+// surface is known to float32's spacing at the scene's coordinates instead of at its radius
+// (issue 29), at the cost of a few more operations a test (ordinary scenes keep the centre).
+vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's |P| (sb_sphere_scale), a ring's R + r, a triangle's longest edge, 0 for
-// planes and discs (a point on them is as precise as its own coordinates).
+// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
+// R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
+// its own coordinates).
 struct Hit {
   float t;
   vec3 normal;
@@ -281,18 +271,12 @@ vec3 sb_ray_point(vec3 f, vec3 dir, float s) {
 
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
-// two roots come from the stable q = b' + sign(b') sqrt(disc). c = |f|^2 - r^2 is measured
-// from the surface point P of the sphere's row (common.glsl): with fp = origin - P and
-// arm = P - C, c = fp.(fp + 2 arm), which does not cancel where |f|^2 and r^2 do (an origin
-// near a sphere far larger than the scene: |f|^2 - r^2 at r = 6.4e6 rounds at 2.4e6, and the
-// surface moved by 0.2 units). The near root is c / q. With c exact, b^2 - c is the better
-// discriminant where b^2 < r^2 (the ray's closest approach is nearer than a radius: a ground
-// sphere near the horizon, where r^2 - |perp|^2 rounds at r^2 and moved the hit point below
-// the surface by 0.05 units at r = 1e6); the far small sphere keeps r^2 - |perp|^2.
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
-  float disc = b * b < r2 ? b * b - c : r2 - dot(perp, perp);
+// two roots come from the stable q = b' + sign(b') sqrt(disc).
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
+  float disc = r2 - dot(perp, perp);
   float t = SB_INF;
   if (disc >= 0.0) {
+    float c = dot(f, f) - r2;
     float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
     float t0 = q != 0.0 ? c / q : 0.0;
     float t1 = q;
@@ -304,12 +288,9 @@ float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
+  vec3 f = ray.origin - sphere.xyz;
   float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+  return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 // Shadow rays, the hottest loop (every caster for every light): the same test with the plain
@@ -317,12 +298,9 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
 // distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
 // subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
+  vec3 f = ray.origin - sphere.xyz;
   float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(f + b * ray.dir, b, dot(arm, arm), c, t_min);
+  return sb_sphere_roots(f, f + b * ray.dir, b, sphere.w * sphere.w, t_min);
 }
 
 // Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
@@ -502,9 +480,9 @@ bool sb_nearer(float t, float best_t, float origin_scale) {
 // Sphere texture coordinates come from the normal, so they are computed once for the
 // closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
-  vec3 n = normalize((ray.origin - sphere.xyz + t * ray.dir) + sb_sphere_arm(sphere));
+  vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-  hit.scale = sb_sphere_scale(sphere);
+  hit.scale = sphere.w;
 }
 
 void sb_finish_hit(inout Hit hit) {

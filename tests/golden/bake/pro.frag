@@ -23,114 +23,114 @@ const int SB_NUM_TRIANGLES = 14;
 const int SB_NUM_TORI = 1;
 uniform float u_time;
 const vec4 sb_sphere[108] = vec4[](
-  vec4(0.0, -1.226179, -10.510105, 0.14175831),
-  vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876),
-  vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805),
-  vec4(1.4919094, -2.2378643, -7.832525, 0.07245116),
-  vec4(-4.257887, -2.0816338, -13.246759, 0.05686222),
-  vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925),
-  vec4(-1.7084417, -2.467749, -6.833767, 0.053591706),
-  vec4(11.265046, -4.0652122, -11.754831, 0.020856872),
-  vec4(13.2375965, -3.8577309, -10.399859, 0.030398505),
-  vec4(11.089405, -3.9365494, -10.263216, 0.02881982),
-  vec4(13.069788, -4.032075, -8.813871, 0.023046449),
-  vec4(10.728944, -3.8045902, -8.803533, 0.038219582),
-  vec4(12.493927, -3.900718, -7.137587, 0.031861335),
-  vec4(10.38291, -3.9814749, -7.542467, 0.029769143),
-  vec4(11.7100115, -3.764583, -5.548564, 0.042612117),
-  vec4(9.678755, -3.841538, -6.204084, 0.041249637),
-  vec4(10.957388, -3.9395938, -4.1609845, 0.034370612),
-  vec4(9.0197525, -4.023213, -5.079912, 0.03151393),
-  vec4(9.806917, -3.7920718, -2.8085182, 0.048239656),
-  vec4(8.012588, -3.871046, -3.9455996, 0.046228845),
-  vec4(8.727703, -3.9719522, -1.662924, 0.038532127),
-  vec4(6.8769503, -3.70586, -2.9449859, 0.06587947),
-  vec4(7.285237, -3.8057206, -0.63538986, 0.057618354),
-  vec4(5.84386, -3.8883197, -2.171769, 0.054440007),
-  vec4(5.7387986, -3.6184394, 0.18806666, 0.08472179),
-  vec4(4.5205455, -3.6932561, -1.4717625, 0.08305515),
-  vec4(4.3297358, -3.797605, 0.8275517, 0.073044695),
-  vec4(3.330529, -3.8890533, -0.9961599, 0.06709772),
-  vec4(2.6894536, -3.5706673, 1.2297468, 0.113237314),
-  vec4(1.946063, -3.657334, -0.63574404, 0.10736395),
-  vec4(1.1899713, -3.7904494, 1.5060719, 0.08826146),
-  vec4(0.6239351, -3.4134953, -0.45196408, 0.15717162),
-  vec4(-0.37898543, -3.589215, 1.5096996, 0.121415146),
-  vec4(-0.6531694, -3.7091339, -0.47314072, 0.10537938),
-  vec4(-1.8778088, -3.4473338, 1.345558, 0.13856104),
-  vec4(-1.9206481, -3.5650082, -0.6274414, 0.12201709),
-  vec4(-3.5325134, -3.771284, 1.0716925, 0.0805338),
-  vec4(-3.330529, -3.8890533, -0.9961599, 0.06709772),
-  vec4(-5.013756, -3.6662397, 0.5312589, 0.084217176),
-  vec4(-4.559679, -3.7717936, -1.4845034, 0.073759735),
-  vec4(-6.646397, -3.9340491, -0.19551031, 0.04853802),
-  vec4(-5.7200904, -3.6667244, -2.125772, 0.07725572),
-  vec4(-7.967064, -3.8211906, -1.1117054, 0.053336628),
-  vec4(-7.002993, -3.9170902, -2.9989624, 0.04669531),
-  vec4(-9.162669, -3.7140841, -2.1849225, 0.05678813),
-  vec4(-7.9706297, -3.8032348, -3.9249384, 0.051736258),
-  vec4(-10.442231, -3.9319987, -3.4727027, 0.03636859),
-  vec4(-9.0197525, -4.023213, -5.079912, 0.03151393),
-  vec4(-11.327672, -3.81945, -4.8245177, 0.04072579),
-  vec4(-9.719132, -3.9057837, -6.2299657, 0.036923822),
-  vec4(-12.251719, -4.0202327, -6.3875403, 0.026060048),
-  vec4(-10.265655, -3.7924929, -7.457289, 0.041531283),
-  vec4(-12.763498, -3.9055102, -7.9293985, 0.030595202),
-  vec4(-10.841581, -3.9905272, -8.895956, 0.027433177),
-  vec4(-13.0774355, -3.7937129, -9.521494, 0.034606516),
-  vec4(-11.0536175, -3.8754027, -10.230095, 0.032150783),
-  vec4(-13.37638, -3.9807746, -11.296608, 0.023670087),
-  vec4(-11.265046, -4.0652122, -11.754831, 0.020856872),
-  vec4(-13.2718315, -3.8677075, -12.925441, 0.027740616),
-  vec4(-11.125185, -3.9492507, -13.106637, 0.025510997),
-  vec4(-13.12642, -4.0495462, -14.708934, 0.018632647),
-  vec4(-10.816332, -3.8355784, -14.4295435, 0.029831605),
-  vec4(-12.60621, -3.9357736, -16.266235, 0.022670584),
-  vec4(-10.476712, -4.017445, -15.906142, 0.020549148),
-  vec4(-11.893865, -3.823689, -17.744839, 0.026495615),
-  vec4(-9.833635, -3.9030106, -17.114702, 0.024849897),
-  vec4(-11.125354, -3.999984, -19.33342, 0.018754076),
-  vec4(-9.151459, -4.0819597, -18.452425, 0.016668487),
-  vec4(-10.052913, -3.8871915, -20.59087, 0.022589156),
-  vec4(-8.211098, -3.9669507, -19.464504, 0.02093531),
-  vec4(-8.924685, -4.0615983, -21.93066, 0.015610096),
-  vec4(-7.150514, -3.8532784, -20.350187, 0.025101135),
-  vec4(-7.5579877, -3.9482026, -22.8829, 0.019451234),
-  vec4(-6.05454, -4.0284996, -21.331398, 0.017748618),
-  vec4(-6.083512, -3.8357885, -23.653866, 0.023257675),
-  vec4(-4.790849, -3.9140925, -21.92479, 0.021948224),
-  vec4(-4.5690007, -4.007464, -24.475525, 0.01685252),
-  vec4(-3.501245, -4.088398, -22.596527, 0.015067508),
-  vec4(-2.9331992, -3.8942776, -24.853819, 0.020728473),
-  vec4(-2.1141572, -3.9732418, -22.85448, 0.019318758),
-  vec4(-1.2763228, -4.065507, -25.26922, 0.014633587),
-  vec4(-0.7053277, -3.858787, -22.934872, 0.023637695),
-  vec4(0.4172385, -3.9514942, -25.223785, 0.01860204),
-  vec4(0.70988756, -4.0312176, -23.083145, 0.017062478),
-  vec4(2.0905719, -3.83793, -24.965612, 0.02268669),
-  vec4(2.1096027, -3.915736, -22.805246, 0.02151931),
-  vec4(3.7540503, -4.0077953, -24.743095, 0.016768502),
-  vec4(3.501245, -4.088398, -22.596527, 0.015067508),
-  vec4(5.324003, -3.8931038, -24.069666, 0.021036213),
-  vec4(4.8013997, -3.971746, -21.973072, 0.019702682),
-  vec4(6.865028, -4.063458, -23.439997, 0.015145197),
-  vec4(6.014073, -3.855175, -21.188822, 0.024596805),
-  vec4(8.23031, -3.94745, -22.38915, 0.019645644),
-  vec4(7.1996207, -4.027073, -20.489944, 0.018109197),
-  vec4(9.451746, -3.8312614, -21.172966, 0.024466788),
-  vec4(8.191918, -3.908824, -19.419039, 0.023325669),
-  vec4(10.625869, -4.0011473, -20.031265, 0.018457862),
-  vec4(9.151459, -4.0819597, -18.452425, 0.016668487),
-  vec4(11.516266, -3.88304, -18.539928, 0.02368252),
-  vec4(9.858175, -3.9616601, -17.157412, 0.022298682),
-  vec4(12.355698, -4.054352, -17.147203, 0.017425327),
-  vec4(10.395526, -3.840472, -15.782882, 0.02851941),
-  vec4(12.856048, -3.9338295, -15.469479, 0.023176033),
-  vec4(10.904724, -4.0137687, -14.547463, 0.0214839),
-  vec4(13.14036, -3.811967, -13.741533, 0.029652182),
-  vec4(11.093456, -3.8893702, -13.069257, 0.028444124),
-  vec4(13.385754, -3.9835644, -12.156959, 0.022953236),
-  vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
+  vec4(0.0, -1.4, -12.0, 1.5),
+  vec4(3.2, -2.0, -10.8, 1.0),
+  vec4(-2.8, -2.0, -10.0, 1.0),
+  vec4(1.6, -2.4, -8.4, 0.6),
+  vec4(-4.5, -2.2, -14.0, 0.8),
+  vec4(-0.4, -2.5, -7.8, 0.5),
+  vec4(-1.8, -2.6, -7.2, 0.4),
+  vec4(11.5, -4.15, -12.0, 0.35),
+  vec4(13.64, -3.975, -10.716, 0.525),
+  vec4(11.409, -4.05, -10.559, 0.45),
+  vec4(13.371, -4.125, -9.017, 0.375),
+  vec4(11.139, -3.95, -9.14, 0.55),
+  vec4(12.892, -4.025, -7.365, 0.475),
+  vec4(10.692, -4.1, -7.767, 0.4),
+  vec4(12.209, -3.925, -5.785, 0.575),
+  vec4(10.078, -4.0, -6.46, 0.5),
+  vec4(11.334, -4.075, -4.304, 0.425),
+  vec4(9.304, -4.15, -5.24, 0.35),
+  vec4(10.28, -3.975, -2.944, 0.525),
+  vec4(8.383, -4.05, -4.128, 0.45),
+  vec4(9.064, -4.125, -1.727, 0.375),
+  vec4(7.33, -3.95, -3.139, 0.55),
+  vec4(7.705, -4.025, -0.672, 0.475),
+  vec4(6.162, -4.1, -2.29, 0.4),
+  vec4(6.225, -3.925, 0.204, 0.575),
+  vec4(4.896, -4.0, -1.594, 0.5),
+  vec4(4.646, -4.075, 0.888, 0.425),
+  vec4(3.554, -4.15, -1.063, 0.35),
+  vec4(2.994, -3.975, 1.369, 0.525),
+  vec4(2.155, -4.05, -0.704, 0.45),
+  vec4(1.295, -4.125, 1.639, 0.375),
+  vec4(0.722, -3.95, -0.523, 0.55),
+  vec4(-0.425, -4.025, 1.693, 0.475),
+  vec4(-0.722, -4.1, -0.523, 0.4),
+  vec4(-2.138, -3.925, 1.532, 0.575),
+  vec4(-2.155, -4.0, -0.704, 0.5),
+  vec4(-3.817, -4.075, 1.158, 0.425),
+  vec4(-3.554, -4.15, -1.063, 0.35),
+  vec4(-5.436, -3.975, 0.576, 0.525),
+  vec4(-4.896, -4.05, -1.594, 0.45),
+  vec4(-6.969, -4.125, -0.205, 0.375),
+  vec4(-6.162, -3.95, -2.29, 0.55),
+  vec4(-8.392, -4.025, -1.171, 0.475),
+  vec4(-7.33, -4.1, -3.139, 0.4),
+  vec4(-9.683, -3.925, -2.309, 0.575),
+  vec4(-8.383, -4.0, -4.128, 0.5),
+  vec4(-10.822, -4.075, -3.599, 0.425),
+  vec4(-9.304, -4.15, -5.24, 0.35),
+  vec4(-11.789, -3.975, -5.021, 0.525),
+  vec4(-10.078, -4.05, -6.46, 0.45),
+  vec4(-12.571, -4.125, -6.554, 0.375),
+  vec4(-10.692, -3.95, -7.767, 0.55),
+  vec4(-13.154, -4.025, -8.172, 0.475),
+  vec4(-11.139, -4.1, -9.14, 0.4),
+  vec4(-13.53, -3.925, -9.851, 0.575),
+  vec4(-11.409, -4.0, -10.559, 0.5),
+  vec4(-13.693, -4.075, -11.564, 0.425),
+  vec4(-11.5, -4.15, -12.0, 0.35),
+  vec4(-13.64, -3.975, -13.284, 0.525),
+  vec4(-11.409, -4.05, -13.441, 0.45),
+  vec4(-13.371, -4.125, -14.983, 0.375),
+  vec4(-11.139, -3.95, -14.86, 0.55),
+  vec4(-12.892, -4.025, -16.635, 0.475),
+  vec4(-10.692, -4.1, -16.233, 0.4),
+  vec4(-12.209, -3.925, -18.215, 0.575),
+  vec4(-10.078, -4.0, -17.54, 0.5),
+  vec4(-11.334, -4.075, -19.696, 0.425),
+  vec4(-9.304, -4.15, -18.76, 0.35),
+  vec4(-10.28, -3.975, -21.056, 0.525),
+  vec4(-8.383, -4.05, -19.872, 0.45),
+  vec4(-9.064, -4.125, -22.273, 0.375),
+  vec4(-7.33, -3.95, -20.861, 0.55),
+  vec4(-7.705, -4.025, -23.328, 0.475),
+  vec4(-6.162, -4.1, -21.71, 0.4),
+  vec4(-6.225, -3.925, -24.204, 0.575),
+  vec4(-4.896, -4.0, -22.406, 0.5),
+  vec4(-4.646, -4.075, -24.888, 0.425),
+  vec4(-3.554, -4.15, -22.937, 0.35),
+  vec4(-2.994, -3.975, -25.369, 0.525),
+  vec4(-2.155, -4.05, -23.296, 0.45),
+  vec4(-1.295, -4.125, -25.639, 0.375),
+  vec4(-0.722, -3.95, -23.477, 0.55),
+  vec4(0.425, -4.025, -25.693, 0.475),
+  vec4(0.722, -4.1, -23.477, 0.4),
+  vec4(2.138, -3.925, -25.532, 0.575),
+  vec4(2.155, -4.0, -23.296, 0.5),
+  vec4(3.817, -4.075, -25.158, 0.425),
+  vec4(3.554, -4.15, -22.937, 0.35),
+  vec4(5.436, -3.975, -24.576, 0.525),
+  vec4(4.896, -4.05, -22.406, 0.45),
+  vec4(6.969, -4.125, -23.795, 0.375),
+  vec4(6.162, -3.95, -21.71, 0.55),
+  vec4(8.392, -4.025, -22.829, 0.475),
+  vec4(7.33, -4.1, -20.861, 0.4),
+  vec4(9.683, -3.925, -21.691, 0.575),
+  vec4(8.383, -4.0, -19.872, 0.5),
+  vec4(10.822, -4.075, -20.401, 0.425),
+  vec4(9.304, -4.15, -18.76, 0.35),
+  vec4(11.789, -3.975, -18.979, 0.525),
+  vec4(10.078, -4.05, -17.54, 0.45),
+  vec4(12.571, -4.125, -17.446, 0.375),
+  vec4(10.692, -3.95, -16.233, 0.55),
+  vec4(13.154, -4.025, -15.828, 0.475),
+  vec4(11.139, -4.1, -14.86, 0.4),
+  vec4(13.53, -3.925, -14.149, 0.575),
+  vec4(11.409, -4.0, -13.441, 0.5),
+  vec4(13.693, -4.075, -12.436, 0.425),
+  vec4(-30.0, 22.0, -72.0, 5.0));
 vec4 sb_sphere_at(int i) { return sb_sphere[i]; }
 const int sb_sphere_mat[108] = int[](
   2,
@@ -448,7 +448,7 @@ const float SB_PI = 3.14159265358979;
 // Offset for secondary-ray origins, along the normal on the side the new ray leaves from:
 // 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
 // coordinates, those of the ray that found it (the hit point's rounding grows with both
-// |origin| and t), and the hit's own scale (Hit.scale: a sphere's |P|, a ring's R + r, a
+// |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, a ring's R + r, a
 // triangle's longest edge, since a point on them is known only to float32's spacing at their
 // own size). Every term is a length of the scene, so the offset scales with it and a scene in
 // other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
@@ -473,32 +473,22 @@ struct Ray {
   vec3 dir;
 };
 
-// A sphere row (the sphere table, sb_moving_sphere): (P, k), P the point of the sphere's
-// surface nearest the frame's origin (the default camera) and k = r / s, s = |C| - r the
-// origin's signed height above it; the centre is (1 + k) P, the radius |k| |P|
-// (sb::sphere_surface_row, which bakes it in double). The tests measure ray origins from P, a
-// point near them for a ground sphere far larger than the scene, so its surface is known to
-// float32's spacing at the scene's coordinates instead of at its radius (issue 29).
-vec3 sb_sphere_arm(vec4 row) { return -row.w * row.xyz; }  // P - C: |arm| = r
-
-// The size a hit point's precision follows on it (Hit.scale): |P|, as the point's own rounding
-// (sb_offset_origin takes its coordinates too) and the arm's.
-float sb_sphere_scale(vec4 row) { return length(row.xyz); }
-
-// The row of a sphere whose centre is computed at run time (a moving sphere), as the bake's.
-vec4 sb_sphere_row(vec3 centre, float radius) {
-  float lc = length(centre);
-  float eps = radius * 9.094947017729282e-13;  // 2^-40 r
-  float s = lc - radius;
-  s = abs(s) < eps ? -eps : s;
-  vec3 e = lc > 0.0 ? centre / lc : vec3(0.0, 1.0, 0.0);
-  return vec4(e * s, radius / s);
-}
+// A sphere row (the sphere table, sb_moving_sphere): (centre, radius), or, in a scene with a
+// sphere far larger than its distance from the camera (SB_SURFACE_SPHERES; sb::surface_spheres
+// decides), (P, k): P the point of the sphere's surface nearest the frame's origin (the default
+// camera) and k = r / s, s = |C| - r the origin's signed height above it; the centre is
+// (1 + k) P, the radius |k| |P| (sb::sphere_surface_row bakes it in double). Its tests measure
+// ray origins from P, a point near them for a ground sphere far larger than the scene, so its
+// surface is known to float32's spacing at the scene's coordinates instead of at its radius
+// (issue 29), at the cost of a few more operations a test (ordinary scenes keep the centre).
+vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's |P| (sb_sphere_scale), a ring's R + r, a triangle's longest edge, 0 for
-// planes and discs (a point on them is as precise as its own coordinates).
+// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
+// R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
+// its own coordinates).
 struct Hit {
   float t;
   vec3 normal;
@@ -641,18 +631,12 @@ vec3 sb_ray_point(vec3 f, vec3 dir, float s) {
 
 // Sphere, in the Ray Tracing Gems (2019) ch. 7 form: the discriminant is computed as
 // r^2 - |f - (f.d)d|^2, which does not cancel catastrophically for far spheres, and the
-// two roots come from the stable q = b' + sign(b') sqrt(disc). c = |f|^2 - r^2 is measured
-// from the surface point P of the sphere's row (common.glsl): with fp = origin - P and
-// arm = P - C, c = fp.(fp + 2 arm), which does not cancel where |f|^2 and r^2 do (an origin
-// near a sphere far larger than the scene: |f|^2 - r^2 at r = 6.4e6 rounds at 2.4e6, and the
-// surface moved by 0.2 units). The near root is c / q. With c exact, b^2 - c is the better
-// discriminant where b^2 < r^2 (the ray's closest approach is nearer than a radius: a ground
-// sphere near the horizon, where r^2 - |perp|^2 rounds at r^2 and moved the hit point below
-// the surface by 0.05 units at r = 1e6); the far small sphere keeps r^2 - |perp|^2.
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
-  float disc = b * b < r2 ? b * b - c : r2 - dot(perp, perp);
+// two roots come from the stable q = b' + sign(b') sqrt(disc).
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min) {
+  float disc = r2 - dot(perp, perp);
   float t = SB_INF;
   if (disc >= 0.0) {
+    float c = dot(f, f) - r2;
     float q = b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
     float t0 = q != 0.0 ? c / q : 0.0;
     float t1 = q;
@@ -664,12 +648,9 @@ float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min) {
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
+  vec3 f = ray.origin - sphere.xyz;
   float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+  return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 // Shadow rays, the hottest loop (every caster for every light): the same test with the plain
@@ -677,12 +658,9 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min) {
 // distance to a nearby occluder and b dir rounds at its small magnitude; an occluder far away
 // subtends too small an angle for a 2^-24 |b| error in its silhouette to show.
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min) {
-  vec3 fp = ray.origin - sphere.xyz;
-  vec3 arm = sb_sphere_arm(sphere);
-  vec3 f = fp + arm;
+  vec3 f = ray.origin - sphere.xyz;
   float b = -dot(f, ray.dir);
-  float c = dot(fp, fp + 2.0 * arm);
-  return sb_sphere_roots(f + b * ray.dir, b, dot(arm, arm), c, t_min);
+  return sb_sphere_roots(f, f + b * ray.dir, b, sphere.w * sphere.w, t_min);
 }
 
 // Plane dot(n, p) = d. Rays parallel to the plane miss (no division by zero).
@@ -925,9 +903,9 @@ bool sb_nearer(float t, float best_t, float origin_scale) {
 // Sphere texture coordinates come from the normal, so they are computed once for the
 // closest hit (sb_finish_hit) rather than for every candidate.
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material) {
-  vec3 n = normalize((ray.origin - sphere.xyz + t * ray.dir) + sb_sphere_arm(sphere));
+  vec3 n = (ray.origin + t * ray.dir - sphere.xyz) / sphere.w;
   sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-  hit.scale = sb_sphere_scale(sphere);
+  hit.scale = sphere.w;
 }
 
 void sb_finish_hit(inout Hit hit) {

@@ -72,94 +72,78 @@ mat4 sb_sphere_group_at(int i)
 {
     if (i == 0)
     {
-        return mat4(vec4(0.0, -1.226179, -10.510105, 0.14175831), vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876), vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805), vec4(1.4919094, -2.2378643, -7.832525, 0.07245116));
+        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
     }
-    return mat4(vec4(-4.257887, -2.0816338, -13.246759, 0.05686222), vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925), vec4(-1.7084417, -2.467749, -6.833767, 0.053591706), vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
-}
-
-vec3 sb_sphere_arm(vec4 row)
-{
-    return row.xyz * (-row.w);
+    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _970 = 0.0;
+    float _891 = 0.0;
     if (as < 2048.0)
     {
-        _970 = 1.0;
+        _891 = 1.0;
     }
     else
     {
-        float _977 = 0.0;
+        float _898 = 0.0;
         if (as < 32768.0)
         {
-            _977 = 16.0;
+            _898 = 16.0;
         }
         else
         {
-            _977 = (as < 524288.0) ? 256.0 : 4096.0;
+            _898 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _970 = _977;
+        _891 = _898;
     }
-    float q = _970;
+    float q = _891;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
 }
 
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min)
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
 {
-    float _1028 = 0.0;
-    if ((b * b) < r2)
-    {
-        _1028 = (b * b) - c;
-    }
-    else
-    {
-        _1028 = r2 - dot(perp, perp);
-    }
-    float disc = _1028;
+    float disc = r2 - dot(perp, perp);
     float t = 1e+30;
     if (disc >= 0.0)
     {
+        float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1060 = 0.0;
+        float _972 = 0.0;
         if (q != 0.0)
         {
-            _1060 = c / q;
+            _972 = c / q;
         }
         else
         {
-            _1060 = 0.0;
+            _972 = 0.0;
         }
-        float t0 = _1060;
+        float t0 = _972;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1081 = 0.0;
+        float _993 = 0.0;
         if (near_t > t_min)
         {
-            _1081 = near_t;
+            _993 = near_t;
         }
         else
         {
-            _1081 = (far_t > t_min) ? far_t : 1e+30;
+            _993 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1081;
+        t = _993;
     }
     return t;
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    float c = dot(fp, fp + (arm * 2.0));
-    return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -177,16 +161,10 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
     hit.scale = 0.0;
 }
 
-float sb_sphere_scale(vec4 row)
-{
-    return length(row.xyz);
-}
-
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    vec3 n = normalize(((ray.origin - sphere.xyz) + (ray.dir * t)) + sb_sphere_arm(sphere));
-    sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-    hit.scale = sb_sphere_scale(sphere);
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
 }
 
 int sb_sphere_mat_at(int i)
@@ -251,30 +229,7 @@ vec4 sb_moving_v_at(int i)
 
 vec4 sb_sphere_row(vec3 centre, float radius)
 {
-    float lc = length(centre);
-    float eps = radius * 9.094947e-13;
-    float s = lc - radius;
-    float _883 = 0.0;
-    if (abs(s) < eps)
-    {
-        _883 = -eps;
-    }
-    else
-    {
-        _883 = s;
-    }
-    s = _883;
-    vec3 _894 = vec3(0.0);
-    if (lc > 0.0)
-    {
-        _894 = centre / vec3(lc);
-    }
-    else
-    {
-        _894 = vec3(0.0, 1.0, 0.0);
-    }
-    vec3 e = _894;
-    return vec4(e * s, radius / s);
+    return vec4(centre, radius);
 }
 
 vec4 sb_moving_sphere(int i)
@@ -344,78 +299,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1270 = vec3(0.0);
+    vec3 _1157 = vec3(0.0);
     if (kz == 0)
     {
-        _1270 = v.yzx;
+        _1157 = v.yzx;
     }
     else
     {
-        vec3 _1278 = vec3(0.0);
+        vec3 _1165 = vec3(0.0);
         if (kz == 1)
         {
-            _1278 = v.zxy;
+            _1165 = v.zxy;
         }
         else
         {
-            _1278 = v;
+            _1165 = v;
         }
-        _1270 = _1278;
+        _1157 = _1165;
     }
-    return _1270;
+    return _1157;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1295 = p.x > q.x;
-    bool _1312 = false;
-    if (!_1295)
+    bool _1182 = p.x > q.x;
+    bool _1199 = false;
+    if (!_1182)
     {
-        bool _1303 = p.x == q.x;
-        bool _1311 = false;
-        if (_1303)
+        bool _1190 = p.x == q.x;
+        bool _1198 = false;
+        if (_1190)
         {
-            _1311 = p.y > q.y;
+            _1198 = p.y > q.y;
         }
         else
         {
-            _1311 = _1303;
+            _1198 = _1190;
         }
-        _1312 = _1311;
+        _1199 = _1198;
     }
     else
     {
-        _1312 = _1295;
+        _1199 = _1182;
     }
-    bool swap = _1312;
+    bool swap = _1199;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1339 = 0.0;
+    float _1226 = 0.0;
     if (swap)
     {
-        _1339 = -e;
+        _1226 = -e;
     }
     else
     {
-        _1339 = e;
+        _1226 = e;
     }
-    return _1339;
+    return _1226;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1359 = 0;
+    int _1246 = 0;
     if (ad.x > ad.y)
     {
-        _1359 = (ad.x > ad.z) ? 0 : 2;
+        _1246 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1359 = (ad.y > ad.z) ? 1 : 2;
+        _1246 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1359;
+    int kz = _1246;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -437,17 +392,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1494 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1505 = false;
-    if (_1494)
+    bool _1381 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1392 = false;
+    if (_1381)
     {
-        _1505 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1392 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1505 = _1494;
+        _1392 = _1381;
     }
-    bool outside = _1505;
+    bool outside = _1392;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -475,16 +430,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1702 = vec3(0.0);
+    vec3 _1589 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1702 = t * inversesqrt(len2);
+        _1589 = t * inversesqrt(len2);
     }
     else
     {
-        _1702 = vec3(1.0, 0.0, 0.0);
+        _1589 = vec3(1.0, 0.0, 0.0);
     }
-    return _1702;
+    return _1589;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -581,17 +536,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2408 = t_close > 0.0;
-        bool _2417 = false;
-        if (_2408)
+        bool _2293 = t_close > 0.0;
+        bool _2302 = false;
+        if (_2293)
         {
-            _2417 = t_close < (hit_t + sphere.w);
+            _2302 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2417 = _2408;
+            _2302 = _2293;
         }
-        if (_2417)
+        if (_2302)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -862,11 +817,9 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f + (ray.dir * b), b, dot(arm, arm), dot(fp, fp + (arm * 2.0)), t_min);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -879,39 +832,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2165 = false;
+                bool _2050 = false;
                 if (!blocked)
                 {
-                    _2165 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2050 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2165 = blocked;
+                    _2050 = blocked;
                 }
-                blocked = _2165;
+                blocked = _2050;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2192 = false;
+        bool _2077 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2192 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2077 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2192 = blocked;
+            _2077 = blocked;
         }
-        blocked = _2192;
+        blocked = _2077;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2221 = false;
+        bool _2106 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -920,27 +873,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2221 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2106 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2221 = blocked;
+            _2106 = blocked;
         }
-        blocked = _2221;
+        blocked = _2106;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2255 = false;
+        bool _2140 = false;
         if (!blocked)
         {
-            _2255 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2140 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2255 = blocked;
+            _2140 = blocked;
         }
-        blocked = _2255;
+        blocked = _2140;
     }
     return blocked;
 }
@@ -969,8 +922,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2280 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2280.x ? albedo.x : vec3(0.0).x, _2280.y ? albedo.y : vec3(0.0).y, _2280.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2165 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2165.x ? albedo.x : vec3(0.0).x, _2165.y ? albedo.y : vec3(0.0).y, _2165.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -981,17 +934,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2321 = sb_on(cfg_shadows);
-            bool _2340 = false;
-            if (_2321)
+            bool _2206 = sb_on(cfg_shadows);
+            bool _2225 = false;
+            if (_2206)
             {
-                _2340 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2225 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2340 = _2321;
+                _2225 = _2206;
             }
-            if (_2340)
+            if (_2225)
             {
                 visible = 0.0;
             }
@@ -1041,9 +994,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _2550 = vec3(0.0);
-    float _2661 = 0.0;
-    float _2693 = 0.0;
+    vec3 _2435 = vec3(0.0);
+    float _2546 = 0.0;
+    float _2578 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -1063,54 +1016,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2550 = hit.normal;
+                _2435 = hit.normal;
             }
             else
             {
-                _2550 = -hit.normal;
+                _2435 = -hit.normal;
             }
-            vec3 n = _2550;
+            vec3 n = _2435;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2580 = sb_on(cfg_normal_maps);
-            bool _2586 = false;
-            if (_2580)
+            bool _2465 = sb_on(cfg_normal_maps);
+            bool _2471 = false;
+            if (_2465)
             {
-                _2586 = m.normal_map >= 0;
+                _2471 = m.normal_map >= 0;
             }
             else
             {
-                _2586 = _2580;
+                _2471 = _2465;
             }
-            if (_2586)
+            if (_2471)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2631 = level < cfg_depth;
-            bool _2637 = false;
-            if (_2631)
+            bool _2516 = level < cfg_depth;
+            bool _2522 = false;
+            if (_2516)
             {
-                _2637 = m.kind != 0.0;
+                _2522 = m.kind != 0.0;
             }
             else
             {
-                _2637 = _2631;
+                _2522 = _2516;
             }
-            bool _2643 = false;
-            if (_2637)
+            bool _2528 = false;
+            if (_2522)
             {
-                _2643 = m.kind != 4.0;
+                _2528 = m.kind != 4.0;
             }
             else
             {
-                _2643 = _2637;
+                _2528 = _2522;
             }
-            if (_2643)
+            if (_2528)
             {
                 alive = true;
                 level++;
@@ -1119,26 +1072,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2661 = 1.0 / m.ior;
+                        _2546 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2661 = m.ior;
+                        _2546 = m.ior;
                     }
-                    float eta = _2661;
+                    float eta = _2546;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2693 = cos_i;
+                            _2578 = cos_i;
                         }
                         else
                         {
-                            _2693 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2578 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2693, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2578, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

@@ -36,23 +36,23 @@ struct Material
     int normal_map;
 };
 
-const vec4 _315[8] = vec4[](vec4(0.0, -1.226179, -10.510105, 0.14175831), vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876), vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805), vec4(1.4919094, -2.2378643, -7.832525, 0.07245116), vec4(-4.257887, -2.0816338, -13.246759, 0.05686222), vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925), vec4(-1.7084417, -2.467749, -6.833767, 0.053591706), vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
-const int _332[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
-const vec4 _351[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _364[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _375[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _385[2] = int[](7, 5);
-const vec4 _398[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _409[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _419[1] = int[](2);
-const mat3 _437[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
-const int _446[2] = int[](6, 6);
-const vec4 _481[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
-const vec4 _504[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _518[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _532[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _590[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _599[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _305[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _322[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
+const vec4 _338[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _351[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _360[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _370[2] = int[](7, 5);
+const vec4 _383[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _393[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _403[1] = int[](2);
+const mat3 _419[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
+const int _428[2] = int[](6, 6);
+const vec4 _462[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 _484[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _498[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _512[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _564[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _573[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -89,92 +89,76 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _315[i];
-}
-
-vec3 sb_sphere_arm(vec4 row)
-{
-    return row.xyz * (-row.w);
+    return _305[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _802 = 0.0;
+    float _723 = 0.0;
     if (as < 2048.0)
     {
-        _802 = 1.0;
+        _723 = 1.0;
     }
     else
     {
-        float _809 = 0.0;
+        float _730 = 0.0;
         if (as < 32768.0)
         {
-            _809 = 16.0;
+            _730 = 16.0;
         }
         else
         {
-            _809 = (as < 524288.0) ? 256.0 : 4096.0;
+            _730 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _802 = _809;
+        _723 = _730;
     }
-    float q = _802;
+    float q = _723;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
 }
 
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min)
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
 {
-    float _860 = 0.0;
-    if ((b * b) < r2)
-    {
-        _860 = (b * b) - c;
-    }
-    else
-    {
-        _860 = r2 - dot(perp, perp);
-    }
-    float disc = _860;
+    float disc = r2 - dot(perp, perp);
     float t = 1e+30;
     if (disc >= 0.0)
     {
+        float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _892 = 0.0;
+        float _804 = 0.0;
         if (q != 0.0)
         {
-            _892 = c / q;
+            _804 = c / q;
         }
         else
         {
-            _892 = 0.0;
+            _804 = 0.0;
         }
-        float t0 = _892;
+        float t0 = _804;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _913 = 0.0;
+        float _825 = 0.0;
         if (near_t > t_min)
         {
-            _913 = near_t;
+            _825 = near_t;
         }
         else
         {
-            _913 = (far_t > t_min) ? far_t : 1e+30;
+            _825 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _913;
+        t = _825;
     }
     return t;
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    float c = dot(fp, fp + (arm * 2.0));
-    return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -192,64 +176,35 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
     hit.scale = 0.0;
 }
 
-float sb_sphere_scale(vec4 row)
-{
-    return length(row.xyz);
-}
-
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    vec3 n = normalize(((ray.origin - sphere.xyz) + (ray.dir * t)) + sb_sphere_arm(sphere));
-    sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-    hit.scale = sb_sphere_scale(sphere);
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
 }
 
 int sb_sphere_mat_at(int i)
 {
-    return _332[i];
+    return _322[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _351[i];
+    return _338[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _364[i];
+    return _351[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _375[i];
+    return _360[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
 {
-    float lc = length(centre);
-    float eps = radius * 9.094947e-13;
-    float s = lc - radius;
-    float _717 = 0.0;
-    if (abs(s) < eps)
-    {
-        _717 = -eps;
-    }
-    else
-    {
-        _717 = s;
-    }
-    s = _717;
-    vec3 _728 = vec3(0.0);
-    if (lc > 0.0)
-    {
-        _728 = centre / vec3(lc);
-    }
-    else
-    {
-        _728 = vec3(0.0, 1.0, 0.0);
-    }
-    vec3 e = _728;
-    return vec4(e * s, radius / s);
+    return vec4(centre, radius);
 }
 
 vec4 sb_moving_sphere(int i)
@@ -263,17 +218,17 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _385[i];
+    return _370[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _409[i];
+    return _393[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _398[i];
+    return _383[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -301,88 +256,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _419[i];
+    return _403[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _437[i];
+    return _419[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1102 = vec3(0.0);
+    vec3 _989 = vec3(0.0);
     if (kz == 0)
     {
-        _1102 = v.yzx;
+        _989 = v.yzx;
     }
     else
     {
-        vec3 _1110 = vec3(0.0);
+        vec3 _997 = vec3(0.0);
         if (kz == 1)
         {
-            _1110 = v.zxy;
+            _997 = v.zxy;
         }
         else
         {
-            _1110 = v;
+            _997 = v;
         }
-        _1102 = _1110;
+        _989 = _997;
     }
-    return _1102;
+    return _989;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1127 = p.x > q.x;
-    bool _1144 = false;
-    if (!_1127)
+    bool _1014 = p.x > q.x;
+    bool _1031 = false;
+    if (!_1014)
     {
-        bool _1135 = p.x == q.x;
-        bool _1143 = false;
-        if (_1135)
+        bool _1022 = p.x == q.x;
+        bool _1030 = false;
+        if (_1022)
         {
-            _1143 = p.y > q.y;
+            _1030 = p.y > q.y;
         }
         else
         {
-            _1143 = _1135;
+            _1030 = _1022;
         }
-        _1144 = _1143;
+        _1031 = _1030;
     }
     else
     {
-        _1144 = _1127;
+        _1031 = _1014;
     }
-    bool swap = _1144;
+    bool swap = _1031;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1171 = 0.0;
+    float _1058 = 0.0;
     if (swap)
     {
-        _1171 = -e;
+        _1058 = -e;
     }
     else
     {
-        _1171 = e;
+        _1058 = e;
     }
-    return _1171;
+    return _1058;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1191 = 0;
+    int _1078 = 0;
     if (ad.x > ad.y)
     {
-        _1191 = (ad.x > ad.z) ? 0 : 2;
+        _1078 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1191 = (ad.y > ad.z) ? 1 : 2;
+        _1078 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1191;
+    int kz = _1078;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -404,17 +359,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1326 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1337 = false;
-    if (_1326)
+    bool _1213 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1224 = false;
+    if (_1213)
     {
-        _1337 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1224 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1337 = _1326;
+        _1224 = _1213;
     }
-    bool outside = _1337;
+    bool outside = _1224;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -426,7 +381,7 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _446[i];
+    return _428[i];
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -438,16 +393,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1534 = vec3(0.0);
+    vec3 _1421 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1534 = t * inversesqrt(len2);
+        _1421 = t * inversesqrt(len2);
     }
     else
     {
-        _1534 = vec3(1.0, 0.0, 0.0);
+        _1421 = vec3(1.0, 0.0, 0.0);
     }
-    return _1534;
+    return _1421;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -524,12 +479,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _590[i];
+    return _564[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _599[i];
+    return _573[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -541,17 +496,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2200 = t_close > 0.0;
-        bool _2209 = false;
-        if (_2200)
+        bool _2085 = t_close > 0.0;
+        bool _2094 = false;
+        if (_2085)
         {
-            _2209 = t_close < (hit_t + sphere.w);
+            _2094 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2209 = _2200;
+            _2094 = _2085;
         }
-        if (_2209)
+        if (_2094)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -574,22 +529,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _481[i];
+    return _462[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _504[i];
+    return _484[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _518[i];
+    return _498[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _532[i];
+    return _512[i];
 }
 
 Material sb_material(int id)
@@ -662,11 +617,9 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f + (ray.dir * b), b, dot(arm, arm), dot(fp, fp + (arm * 2.0)), t_min);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -674,41 +627,41 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 7; i++)
     {
-        bool _1959 = false;
+        bool _1844 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _1959 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _1844 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1959 = blocked;
+            _1844 = blocked;
         }
-        blocked = _1959;
+        blocked = _1844;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _1984 = false;
+        bool _1869 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _1984 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _1869 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _1984 = blocked;
+            _1869 = blocked;
         }
-        blocked = _1984;
+        blocked = _1869;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _2013 = false;
+        bool _1898 = false;
         if (!blocked)
         {
             int param_8 = i_2;
@@ -717,27 +670,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2013 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _1898 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2013 = blocked;
+            _1898 = blocked;
         }
-        blocked = _2013;
+        blocked = _1898;
     }
     for (int i_3 = 0; i_3 < 2; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _2047 = false;
+        bool _1932 = false;
         if (!blocked)
         {
-            _2047 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _1932 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2047 = blocked;
+            _1932 = blocked;
         }
-        blocked = _2047;
+        blocked = _1932;
     }
     return blocked;
 }
@@ -766,8 +719,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2072 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2072.x ? albedo.x : vec3(0.0).x, _2072.y ? albedo.y : vec3(0.0).y, _2072.z ? albedo.z : vec3(0.0).z);
+    bvec3 _1957 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_1957.x ? albedo.x : vec3(0.0).x, _1957.y ? albedo.y : vec3(0.0).y, _1957.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -778,17 +731,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2113 = sb_on(cfg_shadows);
-            bool _2132 = false;
-            if (_2113)
+            bool _1998 = sb_on(cfg_shadows);
+            bool _2017 = false;
+            if (_1998)
             {
-                _2132 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2017 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2132 = _2113;
+                _2017 = _1998;
             }
-            if (_2132)
+            if (_2017)
             {
                 visible = 0.0;
             }
@@ -830,9 +783,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _2341 = vec3(0.0);
-    float _2452 = 0.0;
-    float _2484 = 0.0;
+    vec3 _2226 = vec3(0.0);
+    float _2337 = 0.0;
+    float _2369 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -852,54 +805,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2341 = hit.normal;
+                _2226 = hit.normal;
             }
             else
             {
-                _2341 = -hit.normal;
+                _2226 = -hit.normal;
             }
-            vec3 n = _2341;
+            vec3 n = _2226;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2371 = sb_on(cfg_normal_maps);
-            bool _2377 = false;
-            if (_2371)
+            bool _2256 = sb_on(cfg_normal_maps);
+            bool _2262 = false;
+            if (_2256)
             {
-                _2377 = m.normal_map >= 0;
+                _2262 = m.normal_map >= 0;
             }
             else
             {
-                _2377 = _2371;
+                _2262 = _2256;
             }
-            if (_2377)
+            if (_2262)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2422 = level < cfg_depth;
-            bool _2428 = false;
-            if (_2422)
+            bool _2307 = level < cfg_depth;
+            bool _2313 = false;
+            if (_2307)
             {
-                _2428 = m.kind != 0.0;
+                _2313 = m.kind != 0.0;
             }
             else
             {
-                _2428 = _2422;
+                _2313 = _2307;
             }
-            bool _2434 = false;
-            if (_2428)
+            bool _2319 = false;
+            if (_2313)
             {
-                _2434 = m.kind != 4.0;
+                _2319 = m.kind != 4.0;
             }
             else
             {
-                _2434 = _2428;
+                _2319 = _2313;
             }
-            if (_2434)
+            if (_2319)
             {
                 alive = true;
                 level++;
@@ -908,26 +861,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2452 = 1.0 / m.ior;
+                        _2337 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2452 = m.ior;
+                        _2337 = m.ior;
                     }
-                    float eta = _2452;
+                    float eta = _2337;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2484 = cos_i;
+                            _2369 = cos_i;
                         }
                         else
                         {
-                            _2484 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2369 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2484, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2369, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

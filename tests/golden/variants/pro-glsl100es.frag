@@ -79,49 +79,49 @@ mat4 sb_sphere_group_at(int i)
             {
                 if (i == 0)
                 {
-                    return mat4(vec4(0.0, -1.226179, -10.510105, 0.14175831), vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876), vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805), vec4(1.4919094, -2.2378643, -7.832525, 0.07245116));
+                    return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
                 }
                 if (i == 1)
                 {
-                    return mat4(vec4(-4.257887, -2.0816338, -13.246759, 0.05686222), vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925), vec4(-1.7084417, -2.467749, -6.833767, 0.053591706), vec4(11.265046, -4.0652122, -11.754831, 0.020856872));
+                    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35));
                 }
-                return mat4(vec4(13.2375965, -3.8577309, -10.399859, 0.030398505), vec4(11.089405, -3.9365494, -10.263216, 0.02881982), vec4(13.069788, -4.032075, -8.813871, 0.023046449), vec4(10.728944, -3.8045902, -8.803533, 0.038219582));
+                return mat4(vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55));
             }
             if (i == 3)
             {
-                return mat4(vec4(12.493927, -3.900718, -7.137587, 0.031861335), vec4(10.38291, -3.9814749, -7.542467, 0.029769143), vec4(11.7100115, -3.764583, -5.548564, 0.042612117), vec4(9.678755, -3.841538, -6.204084, 0.041249637));
+                return mat4(vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5));
             }
             if (i == 4)
             {
-                return mat4(vec4(10.957388, -3.9395938, -4.1609845, 0.034370612), vec4(9.0197525, -4.023213, -5.079912, 0.03151393), vec4(9.806917, -3.7920718, -2.8085182, 0.048239656), vec4(8.012588, -3.871046, -3.9455996, 0.046228845));
+                return mat4(vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45));
             }
-            return mat4(vec4(8.727703, -3.9719522, -1.662924, 0.038532127), vec4(6.8769503, -3.70586, -2.9449859, 0.06587947), vec4(7.285237, -3.8057206, -0.63538986, 0.057618354), vec4(5.84386, -3.8883197, -2.171769, 0.054440007));
+            return mat4(vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4));
         }
         if (i < 9)
         {
             if (i == 6)
             {
-                return mat4(vec4(5.7387986, -3.6184394, 0.18806666, 0.08472179), vec4(4.5205455, -3.6932561, -1.4717625, 0.08305515), vec4(4.3297358, -3.797605, 0.8275517, 0.073044695), vec4(3.330529, -3.8890533, -0.9961599, 0.06709772));
+                return mat4(vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35));
             }
             if (i == 7)
             {
-                return mat4(vec4(2.6894536, -3.5706673, 1.2297468, 0.113237314), vec4(1.946063, -3.657334, -0.63574404, 0.10736395), vec4(1.1899713, -3.7904494, 1.5060719, 0.08826146), vec4(0.6239351, -3.4134953, -0.45196408, 0.15717162));
+                return mat4(vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55));
             }
-            return mat4(vec4(-0.37898543, -3.589215, 1.5096996, 0.121415146), vec4(-0.6531694, -3.7091339, -0.47314072, 0.10537938), vec4(-1.8778088, -3.4473338, 1.345558, 0.13856104), vec4(-1.9206481, -3.5650082, -0.6274414, 0.12201709));
+            return mat4(vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5));
         }
         if (i == 9)
         {
-            return mat4(vec4(-3.5325134, -3.771284, 1.0716925, 0.0805338), vec4(-3.330529, -3.8890533, -0.9961599, 0.06709772), vec4(-5.013756, -3.6662397, 0.5312589, 0.084217176), vec4(-4.559679, -3.7717936, -1.4845034, 0.073759735));
+            return mat4(vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45));
         }
         if (i == 10)
         {
-            return mat4(vec4(-6.646397, -3.9340491, -0.19551031, 0.04853802), vec4(-5.7200904, -3.6667244, -2.125772, 0.07725572), vec4(-7.967064, -3.8211906, -1.1117054, 0.053336628), vec4(-7.002993, -3.9170902, -2.9989624, 0.04669531));
+            return mat4(vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4));
         }
         if (i == 11)
         {
-            return mat4(vec4(-9.162669, -3.7140841, -2.1849225, 0.05678813), vec4(-7.9706297, -3.8032348, -3.9249384, 0.051736258), vec4(-10.442231, -3.9319987, -3.4727027, 0.03636859), vec4(-9.0197525, -4.023213, -5.079912, 0.03151393));
+            return mat4(vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35));
         }
-        return mat4(vec4(-11.327672, -3.81945, -4.8245177, 0.04072579), vec4(-9.719132, -3.9057837, -6.2299657, 0.036923822), vec4(-12.251719, -4.0202327, -6.3875403, 0.026060048), vec4(-10.265655, -3.7924929, -7.457289, 0.041531283));
+        return mat4(vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55));
     }
     if (i < 20)
     {
@@ -129,138 +129,122 @@ mat4 sb_sphere_group_at(int i)
         {
             if (i == 13)
             {
-                return mat4(vec4(-12.763498, -3.9055102, -7.9293985, 0.030595202), vec4(-10.841581, -3.9905272, -8.895956, 0.027433177), vec4(-13.0774355, -3.7937129, -9.521494, 0.034606516), vec4(-11.0536175, -3.8754027, -10.230095, 0.032150783));
+                return mat4(vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5));
             }
             if (i == 14)
             {
-                return mat4(vec4(-13.37638, -3.9807746, -11.296608, 0.023670087), vec4(-11.265046, -4.0652122, -11.754831, 0.020856872), vec4(-13.2718315, -3.8677075, -12.925441, 0.027740616), vec4(-11.125185, -3.9492507, -13.106637, 0.025510997));
+                return mat4(vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45));
             }
-            return mat4(vec4(-13.12642, -4.0495462, -14.708934, 0.018632647), vec4(-10.816332, -3.8355784, -14.4295435, 0.029831605), vec4(-12.60621, -3.9357736, -16.266235, 0.022670584), vec4(-10.476712, -4.017445, -15.906142, 0.020549148));
+            return mat4(vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4));
         }
         if (i == 16)
         {
-            return mat4(vec4(-11.893865, -3.823689, -17.744839, 0.026495615), vec4(-9.833635, -3.9030106, -17.114702, 0.024849897), vec4(-11.125354, -3.999984, -19.33342, 0.018754076), vec4(-9.151459, -4.0819597, -18.452425, 0.016668487));
+            return mat4(vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35));
         }
         if (i == 17)
         {
-            return mat4(vec4(-10.052913, -3.8871915, -20.59087, 0.022589156), vec4(-8.211098, -3.9669507, -19.464504, 0.02093531), vec4(-8.924685, -4.0615983, -21.93066, 0.015610096), vec4(-7.150514, -3.8532784, -20.350187, 0.025101135));
+            return mat4(vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55));
         }
         if (i == 18)
         {
-            return mat4(vec4(-7.5579877, -3.9482026, -22.8829, 0.019451234), vec4(-6.05454, -4.0284996, -21.331398, 0.017748618), vec4(-6.083512, -3.8357885, -23.653866, 0.023257675), vec4(-4.790849, -3.9140925, -21.92479, 0.021948224));
+            return mat4(vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5));
         }
-        return mat4(vec4(-4.5690007, -4.007464, -24.475525, 0.01685252), vec4(-3.501245, -4.088398, -22.596527, 0.015067508), vec4(-2.9331992, -3.8942776, -24.853819, 0.020728473), vec4(-2.1141572, -3.9732418, -22.85448, 0.019318758));
+        return mat4(vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45));
     }
     if (i < 23)
     {
         if (i == 20)
         {
-            return mat4(vec4(-1.2763228, -4.065507, -25.26922, 0.014633587), vec4(-0.7053277, -3.858787, -22.934872, 0.023637695), vec4(0.4172385, -3.9514942, -25.223785, 0.01860204), vec4(0.70988756, -4.0312176, -23.083145, 0.017062478));
+            return mat4(vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4));
         }
         if (i == 21)
         {
-            return mat4(vec4(2.0905719, -3.83793, -24.965612, 0.02268669), vec4(2.1096027, -3.915736, -22.805246, 0.02151931), vec4(3.7540503, -4.0077953, -24.743095, 0.016768502), vec4(3.501245, -4.088398, -22.596527, 0.015067508));
+            return mat4(vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35));
         }
-        return mat4(vec4(5.324003, -3.8931038, -24.069666, 0.021036213), vec4(4.8013997, -3.971746, -21.973072, 0.019702682), vec4(6.865028, -4.063458, -23.439997, 0.015145197), vec4(6.014073, -3.855175, -21.188822, 0.024596805));
+        return mat4(vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55));
     }
     if (i == 23)
     {
-        return mat4(vec4(8.23031, -3.94745, -22.38915, 0.019645644), vec4(7.1996207, -4.027073, -20.489944, 0.018109197), vec4(9.451746, -3.8312614, -21.172966, 0.024466788), vec4(8.191918, -3.908824, -19.419039, 0.023325669));
+        return mat4(vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5));
     }
     if (i == 24)
     {
-        return mat4(vec4(10.625869, -4.0011473, -20.031265, 0.018457862), vec4(9.151459, -4.0819597, -18.452425, 0.016668487), vec4(11.516266, -3.88304, -18.539928, 0.02368252), vec4(9.858175, -3.9616601, -17.157412, 0.022298682));
+        return mat4(vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45));
     }
     if (i == 25)
     {
-        return mat4(vec4(12.355698, -4.054352, -17.147203, 0.017425327), vec4(10.395526, -3.840472, -15.782882, 0.02851941), vec4(12.856048, -3.9338295, -15.469479, 0.023176033), vec4(10.904724, -4.0137687, -14.547463, 0.0214839));
+        return mat4(vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4));
     }
-    return mat4(vec4(13.14036, -3.811967, -13.741533, 0.029652182), vec4(11.093456, -3.8893702, -13.069257, 0.028444124), vec4(13.385754, -3.9835644, -12.156959, 0.022953236), vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
-}
-
-vec3 sb_sphere_arm(vec4 row)
-{
-    return row.xyz * (-row.w);
+    return mat4(vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2944 = 0.0;
+    float _2642 = 0.0;
     if (as < 2048.0)
     {
-        _2944 = 1.0;
+        _2642 = 1.0;
     }
     else
     {
-        float _2951 = 0.0;
+        float _2649 = 0.0;
         if (as < 32768.0)
         {
-            _2951 = 16.0;
+            _2649 = 16.0;
         }
         else
         {
-            _2951 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2649 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2944 = _2951;
+        _2642 = _2649;
     }
-    float q = _2944;
+    float q = _2642;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
 }
 
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min)
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
 {
-    float _3002 = 0.0;
-    if ((b * b) < r2)
-    {
-        _3002 = (b * b) - c;
-    }
-    else
-    {
-        _3002 = r2 - dot(perp, perp);
-    }
-    float disc = _3002;
+    float disc = r2 - dot(perp, perp);
     float t = 1e+30;
     if (disc >= 0.0)
     {
+        float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _3034 = 0.0;
+        float _2723 = 0.0;
         if (q != 0.0)
         {
-            _3034 = c / q;
+            _2723 = c / q;
         }
         else
         {
-            _3034 = 0.0;
+            _2723 = 0.0;
         }
-        float t0 = _3034;
+        float t0 = _2723;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _3055 = 0.0;
+        float _2744 = 0.0;
         if (near_t > t_min)
         {
-            _3055 = near_t;
+            _2744 = near_t;
         }
         else
         {
-            _3055 = (far_t > t_min) ? far_t : 1e+30;
+            _2744 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _3055;
+        t = _2744;
     }
     return t;
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    float c = dot(fp, fp + (arm * 2.0));
-    return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -278,16 +262,10 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
     hit.scale = 0.0;
 }
 
-float sb_sphere_scale(vec4 row)
-{
-    return length(row.xyz);
-}
-
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    vec3 n = normalize(((ray.origin - sphere.xyz) + (ray.dir * t)) + sb_sphere_arm(sphere));
-    sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-    hit.scale = sb_sphere_scale(sphere);
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
 }
 
 int sb_sphere_mat_at(int i)
@@ -752,30 +730,7 @@ vec4 sb_moving_v_at(int i)
 
 vec4 sb_sphere_row(vec3 centre, float radius)
 {
-    float lc = length(centre);
-    float eps = radius * 9.094947e-13;
-    float s = lc - radius;
-    float _2439 = 0.0;
-    if (abs(s) < eps)
-    {
-        _2439 = -eps;
-    }
-    else
-    {
-        _2439 = s;
-    }
-    s = _2439;
-    vec3 _2450 = vec3(0.0);
-    if (lc > 0.0)
-    {
-        _2450 = centre / vec3(lc);
-    }
-    else
-    {
-        _2450 = vec3(0.0, 1.0, 0.0);
-    }
-    vec3 e = _2450;
-    return vec4(e * s, radius / s);
+    return vec4(centre, radius);
 }
 
 vec4 sb_moving_sphere(int i)
@@ -913,78 +868,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _3244 = vec3(0.0);
+    vec3 _2907 = vec3(0.0);
     if (kz == 0)
     {
-        _3244 = v.yzx;
+        _2907 = v.yzx;
     }
     else
     {
-        vec3 _3252 = vec3(0.0);
+        vec3 _2915 = vec3(0.0);
         if (kz == 1)
         {
-            _3252 = v.zxy;
+            _2915 = v.zxy;
         }
         else
         {
-            _3252 = v;
+            _2915 = v;
         }
-        _3244 = _3252;
+        _2907 = _2915;
     }
-    return _3244;
+    return _2907;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _3268 = p.x > q.x;
-    bool _3285 = false;
-    if (!_3268)
+    bool _2931 = p.x > q.x;
+    bool _2948 = false;
+    if (!_2931)
     {
-        bool _3276 = p.x == q.x;
-        bool _3284 = false;
-        if (_3276)
+        bool _2939 = p.x == q.x;
+        bool _2947 = false;
+        if (_2939)
         {
-            _3284 = p.y > q.y;
+            _2947 = p.y > q.y;
         }
         else
         {
-            _3284 = _3276;
+            _2947 = _2939;
         }
-        _3285 = _3284;
+        _2948 = _2947;
     }
     else
     {
-        _3285 = _3268;
+        _2948 = _2931;
     }
-    bool swap = _3285;
+    bool swap = _2948;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _3312 = 0.0;
+    float _2975 = 0.0;
     if (swap)
     {
-        _3312 = -e;
+        _2975 = -e;
     }
     else
     {
-        _3312 = e;
+        _2975 = e;
     }
-    return _3312;
+    return _2975;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _3332 = 0;
+    int _2995 = 0;
     if (ad.x > ad.y)
     {
-        _3332 = (ad.x > ad.z) ? 0 : 2;
+        _2995 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _3332 = (ad.y > ad.z) ? 1 : 2;
+        _2995 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _3332;
+    int kz = _2995;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -1006,17 +961,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3467 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3478 = false;
-    if (_3467)
+    bool _3130 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3141 = false;
+    if (_3130)
     {
-        _3478 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3141 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3478 = _3467;
+        _3141 = _3130;
     }
-    bool outside = _3478;
+    bool outside = _3141;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1152,16 +1107,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _2766 = 0.0;
+        float _2463 = 0.0;
         if (d1 != 0.0)
         {
-            _2766 = c1 / d1;
+            _2463 = c1 / d1;
         }
         else
         {
-            _2766 = 0.0;
+            _2463 = 0.0;
         }
-        d2 = _2766;
+        d2 = _2463;
     }
     if (valid)
     {
@@ -1169,57 +1124,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _2803 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _2803.x;
-            roots.y = _2803.y;
+            vec2 _2500 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2500.x;
+            roots.y = _2500.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _2832 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _2832.x;
-            roots.w = _2832.y;
+            vec2 _2529 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2529.x;
+            roots.w = _2529.y;
         }
         if (po < 0.0)
         {
-            float _2844 = 0.0;
+            float _2542 = 0.0;
             if (roots.x < 1e+30)
             {
-                _2844 = 2.0 / roots.x;
+                _2542 = 2.0 / roots.x;
             }
             else
             {
-                _2844 = 1e+30;
+                _2542 = 1e+30;
             }
-            float _2855 = 0.0;
+            float _2553 = 0.0;
             if (roots.y < 1e+30)
             {
-                _2855 = 2.0 / roots.y;
+                _2553 = 2.0 / roots.y;
             }
             else
             {
-                _2855 = 1e+30;
+                _2553 = 1e+30;
             }
-            float _2866 = 0.0;
+            float _2564 = 0.0;
             if (roots.z < 1e+30)
             {
-                _2866 = 2.0 / roots.z;
+                _2564 = 2.0 / roots.z;
             }
             else
             {
-                _2866 = 1e+30;
+                _2564 = 1e+30;
             }
-            float _2877 = 0.0;
+            float _2575 = 0.0;
             if (roots.w < 1e+30)
             {
-                _2877 = 2.0 / roots.w;
+                _2575 = 2.0 / roots.w;
             }
             else
             {
-                _2877 = 1e+30;
+                _2575 = 1e+30;
             }
-            roots = vec4(_2844, _2855, _2866, _2877);
+            roots = vec4(_2542, _2553, _2564, _2575);
         }
     }
     return roots;
@@ -1232,26 +1187,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3571 = 0.0;
+    float _3234 = 0.0;
     if (df != 0.0)
     {
-        _3571 = f / df;
+        _3234 = f / df;
     }
     else
     {
-        _3571 = 0.0;
+        _3234 = 0.0;
     }
-    float dt = _3571;
-    float _3584 = 0.0;
+    float dt = _3234;
+    float _3247 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3584 = t - dt;
+        _3247 = t - dt;
     }
     else
     {
-        _3584 = t;
+        _3247 = t;
     }
-    return _3584;
+    return _3247;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1262,16 +1217,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3626 = 0.0;
+    float _3289 = 0.0;
     if (tr > t_min)
     {
-        _3626 = min(best, tr);
+        _3289 = min(best, tr);
     }
     else
     {
-        _3626 = best;
+        _3289 = best;
     }
-    return _3626;
+    return _3289;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1296,16 +1251,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _3782 = 0.0;
+        float _3445 = 0.0;
         if (tl < 1e+30)
         {
-            _3782 = (tl * big_r) + shift;
+            _3445 = (tl * big_r) + shift;
         }
         else
         {
-            _3782 = 1e+30;
+            _3445 = 1e+30;
         }
-        t = _3782;
+        t = _3445;
     }
     return t;
 }
@@ -1338,16 +1293,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _3951 = vec3(0.0);
+    vec3 _3614 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _3951 = t * inversesqrt(len2);
+        _3614 = t * inversesqrt(len2);
     }
     else
     {
-        _3951 = vec3(1.0, 0.0, 0.0);
+        _3614 = vec3(1.0, 0.0, 0.0);
     }
-    return _3951;
+    return _3614;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1470,17 +1425,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4890 = t_close > 0.0;
-        bool _4899 = false;
-        if (_4890)
+        bool _4551 = t_close > 0.0;
+        bool _4560 = false;
+        if (_4551)
         {
-            _4899 = t_close < (hit_t + sphere.w);
+            _4560 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4899 = _4890;
+            _4560 = _4551;
         }
-        if (_4899)
+        if (_4560)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1819,11 +1774,9 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f + (ray.dir * b), b, dot(arm, arm), dot(fp, fp + (arm * 2.0)), t_min);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -1836,56 +1789,56 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 107)
             {
-                bool _4583 = false;
+                bool _4244 = false;
                 if (!blocked)
                 {
-                    _4583 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _4244 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _4583 = blocked;
+                    _4244 = blocked;
                 }
-                blocked = _4583;
+                blocked = _4244;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _4610 = false;
+        bool _4271 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4610 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4271 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4610 = blocked;
+            _4271 = blocked;
         }
-        blocked = _4610;
+        blocked = _4271;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _4635 = false;
+        bool _4296 = false;
         if (!blocked)
         {
             int param_8 = i_1;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _4635 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _4296 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _4635 = blocked;
+            _4296 = blocked;
         }
-        blocked = _4635;
+        blocked = _4296;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4664 = false;
+        bool _4325 = false;
         if (!blocked)
         {
             int param_12 = i_2;
@@ -1894,32 +1847,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4664 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4325 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4664 = blocked;
+            _4325 = blocked;
         }
-        blocked = _4664;
+        blocked = _4325;
     }
     for (int i_3 = 0; i_3 < 14; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _4698 = false;
+        bool _4359 = false;
         if (!blocked)
         {
-            _4698 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4359 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4698 = blocked;
+            _4359 = blocked;
         }
-        blocked = _4698;
+        blocked = _4359;
     }
     for (int i_4 = 0; i_4 < 1; i_4++)
     {
         vec2 radii = sb_torus_radii_at(i_4);
-        bool _4737 = false;
+        bool _4398 = false;
         if (!blocked)
         {
             int param_25 = i_4;
@@ -1930,13 +1883,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4737 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4398 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4737 = blocked;
+            _4398 = blocked;
         }
-        blocked = _4737;
+        blocked = _4398;
     }
     return blocked;
 }
@@ -1965,8 +1918,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _4762 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4762.x ? albedo.x : vec3(0.0).x, _4762.y ? albedo.y : vec3(0.0).y, _4762.z ? albedo.z : vec3(0.0).z);
+    bvec3 _4423 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4423.x ? albedo.x : vec3(0.0).x, _4423.y ? albedo.y : vec3(0.0).y, _4423.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1977,17 +1930,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _4803 = sb_on(cfg_shadows);
-            bool _4822 = false;
-            if (_4803)
+            bool _4464 = sb_on(cfg_shadows);
+            bool _4483 = false;
+            if (_4464)
             {
-                _4822 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _4483 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _4822 = _4803;
+                _4483 = _4464;
             }
-            if (_4822)
+            if (_4483)
             {
                 visible = 0.0;
             }
@@ -2037,9 +1990,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _5032 = vec3(0.0);
-    float _5142 = 0.0;
-    float _5174 = 0.0;
+    vec3 _4693 = vec3(0.0);
+    float _4803 = 0.0;
+    float _4835 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -2059,54 +2012,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _5032 = hit.normal;
+                _4693 = hit.normal;
             }
             else
             {
-                _5032 = -hit.normal;
+                _4693 = -hit.normal;
             }
-            vec3 n = _5032;
+            vec3 n = _4693;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _5062 = sb_on(cfg_normal_maps);
-            bool _5068 = false;
-            if (_5062)
+            bool _4723 = sb_on(cfg_normal_maps);
+            bool _4729 = false;
+            if (_4723)
             {
-                _5068 = m.normal_map >= 0;
+                _4729 = m.normal_map >= 0;
             }
             else
             {
-                _5068 = _5062;
+                _4729 = _4723;
             }
-            if (_5068)
+            if (_4729)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _5113 = level < cfg_depth;
-            bool _5119 = false;
-            if (_5113)
+            bool _4774 = level < cfg_depth;
+            bool _4780 = false;
+            if (_4774)
             {
-                _5119 = m.kind != 0.0;
+                _4780 = m.kind != 0.0;
             }
             else
             {
-                _5119 = _5113;
+                _4780 = _4774;
             }
-            bool _5125 = false;
-            if (_5119)
+            bool _4786 = false;
+            if (_4780)
             {
-                _5125 = m.kind != 4.0;
+                _4786 = m.kind != 4.0;
             }
             else
             {
-                _5125 = _5119;
+                _4786 = _4780;
             }
-            if (_5125)
+            if (_4786)
             {
                 alive = true;
                 level++;
@@ -2115,26 +2068,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _5142 = 1.0 / m.ior;
+                        _4803 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _5142 = m.ior;
+                        _4803 = m.ior;
                     }
-                    float eta = _5142;
+                    float eta = _4803;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _5174 = cos_i;
+                            _4835 = cos_i;
                         }
                         else
                         {
-                            _5174 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _4835 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_5174, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_4835, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

@@ -36,31 +36,31 @@ struct Material
     int normal_map;
 };
 
-const vec4 _872[108] = vec4[](vec4(0.0, -1.226179, -10.510105, 0.14175831), vec4(2.9202867, -1.8251791, -9.8559675, 0.095782876), vec4(-2.5352356, -1.8108827, -9.054413, 0.104433805), vec4(1.4919094, -2.2378643, -7.832525, 0.07245116), vec4(-4.257887, -2.0816338, -13.246759, 0.05686222), vec4(-0.37561157, -2.3475723, -7.3244257, 0.064929925), vec4(-1.7084417, -2.467749, -6.833767, 0.053591706), vec4(11.265046, -4.0652122, -11.754831, 0.020856872), vec4(13.2375965, -3.8577309, -10.399859, 0.030398505), vec4(11.089405, -3.9365494, -10.263216, 0.02881982), vec4(13.069788, -4.032075, -8.813871, 0.023046449), vec4(10.728944, -3.8045902, -8.803533, 0.038219582), vec4(12.493927, -3.900718, -7.137587, 0.031861335), vec4(10.38291, -3.9814749, -7.542467, 0.029769143), vec4(11.7100115, -3.764583, -5.548564, 0.042612117), vec4(9.678755, -3.841538, -6.204084, 0.041249637), vec4(10.957388, -3.9395938, -4.1609845, 0.034370612), vec4(9.0197525, -4.023213, -5.079912, 0.03151393), vec4(9.806917, -3.7920718, -2.8085182, 0.048239656), vec4(8.012588, -3.871046, -3.9455996, 0.046228845), vec4(8.727703, -3.9719522, -1.662924, 0.038532127), vec4(6.8769503, -3.70586, -2.9449859, 0.06587947), vec4(7.285237, -3.8057206, -0.63538986, 0.057618354), vec4(5.84386, -3.8883197, -2.171769, 0.054440007), vec4(5.7387986, -3.6184394, 0.18806666, 0.08472179), vec4(4.5205455, -3.6932561, -1.4717625, 0.08305515), vec4(4.3297358, -3.797605, 0.8275517, 0.073044695), vec4(3.330529, -3.8890533, -0.9961599, 0.06709772), vec4(2.6894536, -3.5706673, 1.2297468, 0.113237314), vec4(1.946063, -3.657334, -0.63574404, 0.10736395), vec4(1.1899713, -3.7904494, 1.5060719, 0.08826146), vec4(0.6239351, -3.4134953, -0.45196408, 0.15717162), vec4(-0.37898543, -3.589215, 1.5096996, 0.121415146), vec4(-0.6531694, -3.7091339, -0.47314072, 0.10537938), vec4(-1.8778088, -3.4473338, 1.345558, 0.13856104), vec4(-1.9206481, -3.5650082, -0.6274414, 0.12201709), vec4(-3.5325134, -3.771284, 1.0716925, 0.0805338), vec4(-3.330529, -3.8890533, -0.9961599, 0.06709772), vec4(-5.013756, -3.6662397, 0.5312589, 0.084217176), vec4(-4.559679, -3.7717936, -1.4845034, 0.073759735), vec4(-6.646397, -3.9340491, -0.19551031, 0.04853802), vec4(-5.7200904, -3.6667244, -2.125772, 0.07725572), vec4(-7.967064, -3.8211906, -1.1117054, 0.053336628), vec4(-7.002993, -3.9170902, -2.9989624, 0.04669531), vec4(-9.162669, -3.7140841, -2.1849225, 0.05678813), vec4(-7.9706297, -3.8032348, -3.9249384, 0.051736258), vec4(-10.442231, -3.9319987, -3.4727027, 0.03636859), vec4(-9.0197525, -4.023213, -5.079912, 0.03151393), vec4(-11.327672, -3.81945, -4.8245177, 0.04072579), vec4(-9.719132, -3.9057837, -6.2299657, 0.036923822), vec4(-12.251719, -4.0202327, -6.3875403, 0.026060048), vec4(-10.265655, -3.7924929, -7.457289, 0.041531283), vec4(-12.763498, -3.9055102, -7.9293985, 0.030595202), vec4(-10.841581, -3.9905272, -8.895956, 0.027433177), vec4(-13.0774355, -3.7937129, -9.521494, 0.034606516), vec4(-11.0536175, -3.8754027, -10.230095, 0.032150783), vec4(-13.37638, -3.9807746, -11.296608, 0.023670087), vec4(-11.265046, -4.0652122, -11.754831, 0.020856872), vec4(-13.2718315, -3.8677075, -12.925441, 0.027740616), vec4(-11.125185, -3.9492507, -13.106637, 0.025510997), vec4(-13.12642, -4.0495462, -14.708934, 0.018632647), vec4(-10.816332, -3.8355784, -14.4295435, 0.029831605), vec4(-12.60621, -3.9357736, -16.266235, 0.022670584), vec4(-10.476712, -4.017445, -15.906142, 0.020549148), vec4(-11.893865, -3.823689, -17.744839, 0.026495615), vec4(-9.833635, -3.9030106, -17.114702, 0.024849897), vec4(-11.125354, -3.999984, -19.33342, 0.018754076), vec4(-9.151459, -4.0819597, -18.452425, 0.016668487), vec4(-10.052913, -3.8871915, -20.59087, 0.022589156), vec4(-8.211098, -3.9669507, -19.464504, 0.02093531), vec4(-8.924685, -4.0615983, -21.93066, 0.015610096), vec4(-7.150514, -3.8532784, -20.350187, 0.025101135), vec4(-7.5579877, -3.9482026, -22.8829, 0.019451234), vec4(-6.05454, -4.0284996, -21.331398, 0.017748618), vec4(-6.083512, -3.8357885, -23.653866, 0.023257675), vec4(-4.790849, -3.9140925, -21.92479, 0.021948224), vec4(-4.5690007, -4.007464, -24.475525, 0.01685252), vec4(-3.501245, -4.088398, -22.596527, 0.015067508), vec4(-2.9331992, -3.8942776, -24.853819, 0.020728473), vec4(-2.1141572, -3.9732418, -22.85448, 0.019318758), vec4(-1.2763228, -4.065507, -25.26922, 0.014633587), vec4(-0.7053277, -3.858787, -22.934872, 0.023637695), vec4(0.4172385, -3.9514942, -25.223785, 0.01860204), vec4(0.70988756, -4.0312176, -23.083145, 0.017062478), vec4(2.0905719, -3.83793, -24.965612, 0.02268669), vec4(2.1096027, -3.915736, -22.805246, 0.02151931), vec4(3.7540503, -4.0077953, -24.743095, 0.016768502), vec4(3.501245, -4.088398, -22.596527, 0.015067508), vec4(5.324003, -3.8931038, -24.069666, 0.021036213), vec4(4.8013997, -3.971746, -21.973072, 0.019702682), vec4(6.865028, -4.063458, -23.439997, 0.015145197), vec4(6.014073, -3.855175, -21.188822, 0.024596805), vec4(8.23031, -3.94745, -22.38915, 0.019645644), vec4(7.1996207, -4.027073, -20.489944, 0.018109197), vec4(9.451746, -3.8312614, -21.172966, 0.024466788), vec4(8.191918, -3.908824, -19.419039, 0.023325669), vec4(10.625869, -4.0011473, -20.031265, 0.018457862), vec4(9.151459, -4.0819597, -18.452425, 0.016668487), vec4(11.516266, -3.88304, -18.539928, 0.02368252), vec4(9.858175, -3.9616601, -17.157412, 0.022298682), vec4(12.355698, -4.054352, -17.147203, 0.017425327), vec4(10.395526, -3.840472, -15.782882, 0.02851941), vec4(12.856048, -3.9338295, -15.469479, 0.023176033), vec4(10.904724, -4.0137687, -14.547463, 0.0214839), vec4(13.14036, -3.811967, -13.741533, 0.029652182), vec4(11.093456, -3.8893702, -13.069257, 0.028444124), vec4(13.385754, -3.9835644, -12.156959, 0.022953236), vec4(-28.149136, 20.642698, -67.55792, 0.065752104));
-const int _892[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
-const vec4 _911[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _924[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _935[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _944[2] = int[](8, 6);
-const vec4 _957[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
-const vec4 _968[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
-const vec4 _976[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
-const int _985[1] = int[](1);
-const vec4 _996[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _1005[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _1014[1] = int[](3);
-const mat3 _1059[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
-const int _1068[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
-const vec3 _1080[1] = vec3[](vec3(-6.5, -1.4, -13.0));
-const mat3 _1100[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
-const vec2 _1111[1] = vec2[](vec2(0.8, 0.28));
-const int _1120[1] = int[](9);
-const vec4 _1161[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
-const vec4 _1184[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _1198[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _1212[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _1268[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _1277[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _643[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _663[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
+const vec4 _679[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _692[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _701[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _710[2] = int[](8, 6);
+const vec4 _721[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
+const vec4 _732[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
+const vec4 _740[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
+const int _749[1] = int[](1);
+const vec4 _760[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _769[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _778[1] = int[](3);
+const mat3 _821[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+const int _830[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
+const vec3 _841[1] = vec3[](vec3(-6.5, -1.4, -13.0));
+const mat3 _861[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+const vec2 _872[1] = vec2[](vec2(0.8, 0.28));
+const int _881[1] = int[](9);
+const vec4 _919[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
+const vec4 _941[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _955[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _969[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _1018[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _1027[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -98,92 +98,76 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _872[i];
-}
-
-vec3 sb_sphere_arm(vec4 row)
-{
-    return row.xyz * (-row.w);
+    return _643[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1907 = 0.0;
+    float _1605 = 0.0;
     if (as < 2048.0)
     {
-        _1907 = 1.0;
+        _1605 = 1.0;
     }
     else
     {
-        float _1914 = 0.0;
+        float _1612 = 0.0;
         if (as < 32768.0)
         {
-            _1914 = 16.0;
+            _1612 = 16.0;
         }
         else
         {
-            _1914 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1612 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1907 = _1914;
+        _1605 = _1612;
     }
-    float q = _1907;
+    float q = _1605;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
 }
 
-float sb_sphere_roots(vec3 perp, float b, float r2, float c, float t_min)
+float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
 {
-    float _1965 = 0.0;
-    if ((b * b) < r2)
-    {
-        _1965 = (b * b) - c;
-    }
-    else
-    {
-        _1965 = r2 - dot(perp, perp);
-    }
-    float disc = _1965;
+    float disc = r2 - dot(perp, perp);
     float t = 1e+30;
     if (disc >= 0.0)
     {
+        float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1997 = 0.0;
+        float _1686 = 0.0;
         if (q != 0.0)
         {
-            _1997 = c / q;
+            _1686 = c / q;
         }
         else
         {
-            _1997 = 0.0;
+            _1686 = 0.0;
         }
-        float t0 = _1997;
+        float t0 = _1686;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2018 = 0.0;
+        float _1707 = 0.0;
         if (near_t > t_min)
         {
-            _2018 = near_t;
+            _1707 = near_t;
         }
         else
         {
-            _2018 = (far_t > t_min) ? far_t : 1e+30;
+            _1707 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2018;
+        t = _1707;
     }
     return t;
 }
 
 float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    float c = dot(fp, fp + (arm * 2.0));
-    return sb_sphere_roots(sb_ray_point(f, ray.dir, b), b, dot(arm, arm), c, t_min);
+    return sb_sphere_roots(f, sb_ray_point(f, ray.dir, b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_nearer(float t, float best_t, float origin_scale)
@@ -201,64 +185,35 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
     hit.scale = 0.0;
 }
 
-float sb_sphere_scale(vec4 row)
-{
-    return length(row.xyz);
-}
-
 void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material)
 {
-    vec3 n = normalize(((ray.origin - sphere.xyz) + (ray.dir * t)) + sb_sphere_arm(sphere));
-    sb_record(hit, t, n, material, vec2(-1.0), vec3(0.0));
-    hit.scale = sb_sphere_scale(sphere);
+    sb_record(hit, t, ((ray.origin + (ray.dir * t)) - sphere.xyz) / vec3(sphere.w), material, vec2(-1.0), vec3(0.0));
+    hit.scale = sphere.w;
 }
 
 int sb_sphere_mat_at(int i)
 {
-    return _892[i];
+    return _663[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _911[i];
+    return _679[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _924[i];
+    return _692[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _935[i];
+    return _701[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
 {
-    float lc = length(centre);
-    float eps = radius * 9.094947e-13;
-    float s = lc - radius;
-    float _1404 = 0.0;
-    if (abs(s) < eps)
-    {
-        _1404 = -eps;
-    }
-    else
-    {
-        _1404 = s;
-    }
-    s = _1404;
-    vec3 _1415 = vec3(0.0);
-    if (lc > 0.0)
-    {
-        _1415 = centre / vec3(lc);
-    }
-    else
-    {
-        _1415 = vec3(0.0, 1.0, 0.0);
-    }
-    vec3 e = _1415;
-    return vec4(e * s, radius / s);
+    return vec4(centre, radius);
 }
 
 vec4 sb_moving_sphere(int i)
@@ -272,12 +227,12 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _944[i];
+    return _710[i];
 }
 
 vec4 sb_plane_at(int i)
 {
-    return _957[i];
+    return _721[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -294,27 +249,27 @@ float sb_hit_plane(Ray ray, vec4 plane, float t_min)
 
 vec4 sb_plane_u_at(int i)
 {
-    return _968[i];
+    return _732[i];
 }
 
 vec4 sb_plane_v_at(int i)
 {
-    return _976[i];
+    return _740[i];
 }
 
 int sb_plane_mat_at(int i)
 {
-    return _985[i];
+    return _749[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _1005[i];
+    return _769[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _996[i];
+    return _760[i];
 }
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
@@ -330,88 +285,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _1014[i];
+    return _778[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _1059[i];
+    return _821[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2207 = vec3(0.0);
+    vec3 _1870 = vec3(0.0);
     if (kz == 0)
     {
-        _2207 = v.yzx;
+        _1870 = v.yzx;
     }
     else
     {
-        vec3 _2215 = vec3(0.0);
+        vec3 _1878 = vec3(0.0);
         if (kz == 1)
         {
-            _2215 = v.zxy;
+            _1878 = v.zxy;
         }
         else
         {
-            _2215 = v;
+            _1878 = v;
         }
-        _2207 = _2215;
+        _1870 = _1878;
     }
-    return _2207;
+    return _1870;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2231 = p.x > q.x;
-    bool _2248 = false;
-    if (!_2231)
+    bool _1894 = p.x > q.x;
+    bool _1911 = false;
+    if (!_1894)
     {
-        bool _2239 = p.x == q.x;
-        bool _2247 = false;
-        if (_2239)
+        bool _1902 = p.x == q.x;
+        bool _1910 = false;
+        if (_1902)
         {
-            _2247 = p.y > q.y;
+            _1910 = p.y > q.y;
         }
         else
         {
-            _2247 = _2239;
+            _1910 = _1902;
         }
-        _2248 = _2247;
+        _1911 = _1910;
     }
     else
     {
-        _2248 = _2231;
+        _1911 = _1894;
     }
-    bool swap = _2248;
+    bool swap = _1911;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2275 = 0.0;
+    float _1938 = 0.0;
     if (swap)
     {
-        _2275 = -e;
+        _1938 = -e;
     }
     else
     {
-        _2275 = e;
+        _1938 = e;
     }
-    return _2275;
+    return _1938;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2295 = 0;
+    int _1958 = 0;
     if (ad.x > ad.y)
     {
-        _2295 = (ad.x > ad.z) ? 0 : 2;
+        _1958 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2295 = (ad.y > ad.z) ? 1 : 2;
+        _1958 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2295;
+    int kz = _1958;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -433,17 +388,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2430 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2441 = false;
-    if (_2430)
+    bool _2093 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2104 = false;
+    if (_2093)
     {
-        _2441 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2104 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2441 = _2430;
+        _2104 = _2093;
     }
-    bool outside = _2441;
+    bool outside = _2104;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -455,22 +410,22 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _1068[i];
+    return _830[i];
 }
 
 vec3 sb_torus_centre_at(int i)
 {
-    return _1080[i];
+    return _841[i];
 }
 
 mat3 sb_torus_frame_at(int i)
 {
-    return _1100[i];
+    return _861[i];
 }
 
 vec2 sb_torus_radii_at(int i)
 {
-    return _1111[i];
+    return _872[i];
 }
 
 vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
@@ -527,16 +482,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _1729 = 0.0;
+        float _1426 = 0.0;
         if (d1 != 0.0)
         {
-            _1729 = c1 / d1;
+            _1426 = c1 / d1;
         }
         else
         {
-            _1729 = 0.0;
+            _1426 = 0.0;
         }
-        d2 = _1729;
+        d2 = _1426;
     }
     if (valid)
     {
@@ -544,57 +499,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _1766 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _1766.x;
-            roots.y = _1766.y;
+            vec2 _1463 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _1463.x;
+            roots.y = _1463.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _1795 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _1795.x;
-            roots.w = _1795.y;
+            vec2 _1492 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _1492.x;
+            roots.w = _1492.y;
         }
         if (po < 0.0)
         {
-            float _1807 = 0.0;
+            float _1505 = 0.0;
             if (roots.x < 1e+30)
             {
-                _1807 = 2.0 / roots.x;
+                _1505 = 2.0 / roots.x;
             }
             else
             {
-                _1807 = 1e+30;
+                _1505 = 1e+30;
             }
-            float _1818 = 0.0;
+            float _1516 = 0.0;
             if (roots.y < 1e+30)
             {
-                _1818 = 2.0 / roots.y;
+                _1516 = 2.0 / roots.y;
             }
             else
             {
-                _1818 = 1e+30;
+                _1516 = 1e+30;
             }
-            float _1829 = 0.0;
+            float _1527 = 0.0;
             if (roots.z < 1e+30)
             {
-                _1829 = 2.0 / roots.z;
+                _1527 = 2.0 / roots.z;
             }
             else
             {
-                _1829 = 1e+30;
+                _1527 = 1e+30;
             }
-            float _1840 = 0.0;
+            float _1538 = 0.0;
             if (roots.w < 1e+30)
             {
-                _1840 = 2.0 / roots.w;
+                _1538 = 2.0 / roots.w;
             }
             else
             {
-                _1840 = 1e+30;
+                _1538 = 1e+30;
             }
-            roots = vec4(_1807, _1818, _1829, _1840);
+            roots = vec4(_1505, _1516, _1527, _1538);
         }
     }
     return roots;
@@ -607,26 +562,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2534 = 0.0;
+    float _2197 = 0.0;
     if (df != 0.0)
     {
-        _2534 = f / df;
+        _2197 = f / df;
     }
     else
     {
-        _2534 = 0.0;
+        _2197 = 0.0;
     }
-    float dt = _2534;
-    float _2547 = 0.0;
+    float dt = _2197;
+    float _2210 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2547 = t - dt;
+        _2210 = t - dt;
     }
     else
     {
-        _2547 = t;
+        _2210 = t;
     }
-    return _2547;
+    return _2210;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -637,16 +592,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2589 = 0.0;
+    float _2252 = 0.0;
     if (tr > t_min)
     {
-        _2589 = min(best, tr);
+        _2252 = min(best, tr);
     }
     else
     {
-        _2589 = best;
+        _2252 = best;
     }
-    return _2589;
+    return _2252;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -671,16 +626,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _2745 = 0.0;
+        float _2408 = 0.0;
         if (tl < 1e+30)
         {
-            _2745 = (tl * big_r) + shift;
+            _2408 = (tl * big_r) + shift;
         }
         else
         {
-            _2745 = 1e+30;
+            _2408 = 1e+30;
         }
-        t = _2745;
+        t = _2408;
     }
     return t;
 }
@@ -696,7 +651,7 @@ vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float s
 
 int sb_torus_mat_at(int i)
 {
-    return _1120[i];
+    return _881[i];
 }
 
 float sb_torus_scale(vec2 radii)
@@ -713,16 +668,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _2914 = vec3(0.0);
+    vec3 _2577 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _2914 = t * inversesqrt(len2);
+        _2577 = t * inversesqrt(len2);
     }
     else
     {
-        _2914 = vec3(1.0, 0.0, 0.0);
+        _2577 = vec3(1.0, 0.0, 0.0);
     }
-    return _2914;
+    return _2577;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -825,12 +780,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _1268[i];
+    return _1018[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _1277[i];
+    return _1027[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -842,17 +797,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3815 = t_close > 0.0;
-        bool _3824 = false;
-        if (_3815)
+        bool _3476 = t_close > 0.0;
+        bool _3485 = false;
+        if (_3476)
         {
-            _3824 = t_close < (hit_t + sphere.w);
+            _3485 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3824 = _3815;
+            _3485 = _3476;
         }
-        if (_3824)
+        if (_3485)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -875,22 +830,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _1161[i];
+    return _919[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _1184[i];
+    return _941[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _1198[i];
+    return _955[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _1212[i];
+    return _969[i];
 }
 
 Material sb_material(int id)
@@ -967,11 +922,9 @@ vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
-    vec3 fp = ray.origin - sphere.xyz;
-    vec3 arm = sb_sphere_arm(sphere);
-    vec3 f = fp + arm;
+    vec3 f = ray.origin - sphere.xyz;
     float b = -dot(f, ray.dir);
-    return sb_sphere_roots(f + (ray.dir * b), b, dot(arm, arm), dot(fp, fp + (arm * 2.0)), t_min);
+    return sb_sphere_roots(f, f + (ray.dir * b), b, sphere.w * sphere.w, t_min);
 }
 
 bool sb_occluded(Ray ray, float max_t)
@@ -979,58 +932,58 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 107; i++)
     {
-        bool _3510 = false;
+        bool _3171 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _3510 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _3171 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _3510 = blocked;
+            _3171 = blocked;
         }
-        blocked = _3510;
+        blocked = _3171;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _3535 = false;
+        bool _3196 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _3535 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _3196 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _3535 = blocked;
+            _3196 = blocked;
         }
-        blocked = _3535;
+        blocked = _3196;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _3560 = false;
+        bool _3221 = false;
         if (!blocked)
         {
             int param_8 = i_2;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _3560 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _3221 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _3560 = blocked;
+            _3221 = blocked;
         }
-        blocked = _3560;
+        blocked = _3221;
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        bool _3589 = false;
+        bool _3250 = false;
         if (!blocked)
         {
             int param_12 = i_3;
@@ -1039,32 +992,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _3589 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _3250 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _3589 = blocked;
+            _3250 = blocked;
         }
-        blocked = _3589;
+        blocked = _3250;
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
         mat3 tri = sb_tri_at(i_4);
-        bool _3623 = false;
+        bool _3284 = false;
         if (!blocked)
         {
-            _3623 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _3284 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _3623 = blocked;
+            _3284 = blocked;
         }
-        blocked = _3623;
+        blocked = _3284;
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
         vec2 radii = sb_torus_radii_at(i_5);
-        bool _3662 = false;
+        bool _3323 = false;
         if (!blocked)
         {
             int param_25 = i_5;
@@ -1075,13 +1028,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _3662 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _3323 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _3662 = blocked;
+            _3323 = blocked;
         }
-        blocked = _3662;
+        blocked = _3323;
     }
     return blocked;
 }
@@ -1110,8 +1063,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _3687 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3687.x ? albedo.x : vec3(0.0).x, _3687.y ? albedo.y : vec3(0.0).y, _3687.z ? albedo.z : vec3(0.0).z);
+    bvec3 _3348 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3348.x ? albedo.x : vec3(0.0).x, _3348.y ? albedo.y : vec3(0.0).y, _3348.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1122,17 +1075,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _3728 = sb_on(cfg_shadows);
-            bool _3747 = false;
-            if (_3728)
+            bool _3389 = sb_on(cfg_shadows);
+            bool _3408 = false;
+            if (_3389)
             {
-                _3747 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _3408 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _3747 = _3728;
+                _3408 = _3389;
             }
-            if (_3747)
+            if (_3408)
             {
                 visible = 0.0;
             }
@@ -1174,9 +1127,9 @@ vec3 sb_trace(Ray primary)
         stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
     }
     int stack_size = 0;
-    vec3 _3957 = vec3(0.0);
-    float _4067 = 0.0;
-    float _4099 = 0.0;
+    vec3 _3618 = vec3(0.0);
+    float _3728 = 0.0;
+    float _3760 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -1196,54 +1149,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3957 = hit.normal;
+                _3618 = hit.normal;
             }
             else
             {
-                _3957 = -hit.normal;
+                _3618 = -hit.normal;
             }
-            vec3 n = _3957;
+            vec3 n = _3618;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3987 = sb_on(cfg_normal_maps);
-            bool _3993 = false;
-            if (_3987)
+            bool _3648 = sb_on(cfg_normal_maps);
+            bool _3654 = false;
+            if (_3648)
             {
-                _3993 = m.normal_map >= 0;
+                _3654 = m.normal_map >= 0;
             }
             else
             {
-                _3993 = _3987;
+                _3654 = _3648;
             }
-            if (_3993)
+            if (_3654)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _4038 = level < cfg_depth;
-            bool _4044 = false;
-            if (_4038)
+            bool _3699 = level < cfg_depth;
+            bool _3705 = false;
+            if (_3699)
             {
-                _4044 = m.kind != 0.0;
+                _3705 = m.kind != 0.0;
             }
             else
             {
-                _4044 = _4038;
+                _3705 = _3699;
             }
-            bool _4050 = false;
-            if (_4044)
+            bool _3711 = false;
+            if (_3705)
             {
-                _4050 = m.kind != 4.0;
+                _3711 = m.kind != 4.0;
             }
             else
             {
-                _4050 = _4044;
+                _3711 = _3705;
             }
-            if (_4050)
+            if (_3711)
             {
                 alive = true;
                 level++;
@@ -1252,26 +1205,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _4067 = 1.0 / m.ior;
+                        _3728 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _4067 = m.ior;
+                        _3728 = m.ior;
                     }
-                    float eta = _4067;
+                    float eta = _3728;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _4099 = cos_i;
+                            _3760 = cos_i;
                         }
                         else
                         {
-                            _4099 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3760 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_4099, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_3760, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
                         for (int i_1 = 0; i_1 < 8; i_1++)
                         {

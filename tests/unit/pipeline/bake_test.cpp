@@ -262,11 +262,10 @@ TEST(BakeTest, SourceMapLeadsSphereRowsToTheSceneFile) {
   ASSERT_TRUE(baked) << format_diagnostics(diags);
   const std::string json = read_text(kSourceDir / "variants" / "lite.json");
   // The earth: {"type": "sphere", "centre": [0, 1.6, 0], "radius": 1.5, ...}, baked relative
-  // to the default camera at (0, 3, 12) as its surface point nearest the camera and r / s
-  // (sb::sphere_surface_row): centre (0, -1.4, -12), s = |centre| - 1.5.
+  // to the default camera at (0, 3, 12).
   const int scene_line = line_of(json, "\"centre\": [0, 1.6, 0], \"radius\": 1.5");
   ASSERT_GT(scene_line, 0);
-  const std::string row = "  vec4(0.0, -1.226179, -10.510105, 0.14175831),";
+  const std::string row = "  vec4(0.0, -1.4, -12.0, 1.5),";
   int baked_line = 0;
   for (std::size_t i = 0; i < baked->fragment.lines.size(); ++i) {
     if (baked->fragment.lines[i].text == row) baked_line = static_cast<int>(i) + 1;
@@ -324,8 +323,8 @@ TEST(BakeTest, DefaultedSettingsStillHaveAnOrigin) {
 
 TEST(BakeTest, GlslErrorInAnIncludeIsReportedThere) {
   ShaderCopy copy;
-  const int broken = copy.edit("intersect.glsl", "float c = dot(fp, fp + 2.0 * arm);",
-                               "float c = dot(fp, fp + * 2.0 * arm);");
+  const int broken = copy.edit("intersect.glsl", "float disc = r2 - dot(perp, perp);",
+                               "float disc = r2 - * dot(perp, perp);");
   ASSERT_GT(broken, 0);
   Scene scene = load("lite");
   Diagnostics diags;
