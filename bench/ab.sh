@@ -23,7 +23,9 @@ export MESA_SHADER_CACHE_DISABLE=true
 
 python3 bench/bvh_scenes.py "$work/scenes" >/dev/null
 for v in lite pro; do cp "variants/$v.json" "$work/scenes/$v.json"; done  # as shipped
-cp tests/data/stiff/ground_sphere.json "$work/scenes/ground_sphere.json"  # rows (P, k)
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("$schema",None);
+d["name"]="ground_sphere"; print(json.dumps(d))' tests/data/stiff/ground_sphere.json \
+  >"$work/scenes/ground_sphere.json"  # an earth-sized ground: sphere rows (P, k)
 for mode in bvh tex; do
   geometry=$([ $mode = tex ] && echo texture || echo code)
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("$schema",None);

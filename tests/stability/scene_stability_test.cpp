@@ -166,11 +166,12 @@ TEST(StabilityScene, StiffScenesAgainstFloat64) {
   // What the thesis's formulas do on each: on the planet they read the ground's centre back
   // from the sphere table's surface row ((1 + k) P, common.glsl), which rounds at its radius
   // (5e-4 at 5000) past their fixed 1e-4 offset: shadow acne, 18.4 dB (measured; while the
-  // table held the centre, exact integers here by luck, they passed at 81 dB); the torus at the camera is speckled with self-hits; in the glass box 1.3% of
-  // pixels are off, though the PSNR holds. The coincident cases (coplanar: a disc, a triangle
-  // and a box's bottom in the floor, a disc on a box's top; touching spheres, boxes and floor;
-  // nested glass spheres and boxes) are settled by the coincidence rule of scene.glsl, which
-  // both share; behind two layers of glass the thesis's offsets still lose 0.64% of pixels.
+  // table held the centre, exact integers here by luck, they passed at 81 dB); the torus at the
+  // camera is speckled with self-hits; in the glass box 1.3% of pixels are off, though the PSNR
+  // holds. The coincident cases (coplanar: a disc, a triangle and a box's bottom in the floor, a
+  // disc on a box's top; touching spheres, boxes and floor; nested glass spheres and boxes) are
+  // settled by the coincidence rule of scene.glsl, which both share; behind two layers of glass the
+  // thesis's offsets still lose 0.64% of pixels.
   const struct {
     const char* name;
     Thesis psnr, share;
