@@ -40,7 +40,6 @@ struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D t_sky;
@@ -80,25 +79,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _891 = 0.0;
+    float _894 = 0.0;
     if (as < 2048.0)
     {
-        _891 = 1.0;
+        _894 = 1.0;
     }
     else
     {
-        float _898 = 0.0;
+        float _901 = 0.0;
         if (as < 32768.0)
         {
-            _898 = 16.0;
+            _901 = 16.0;
         }
         else
         {
-            _898 = (as < 524288.0) ? 256.0 : 4096.0;
+            _901 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _891 = _898;
+        _894 = _901;
     }
-    float q = _891;
+    float q = _894;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -112,29 +111,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _972 = 0.0;
+        float _975 = 0.0;
         if (q != 0.0)
         {
-            _972 = c / q;
+            _975 = c / q;
         }
         else
         {
-            _972 = 0.0;
+            _975 = 0.0;
         }
-        float t0 = _972;
+        float t0 = _975;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _993 = 0.0;
+        float _996 = 0.0;
         if (near_t > t_min)
         {
-            _993 = near_t;
+            _996 = near_t;
         }
         else
         {
-            _993 = (far_t > t_min) ? far_t : 1e+30;
+            _996 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _993;
+        t = _996;
     }
     return t;
 }
@@ -299,78 +298,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1157 = vec3(0.0);
+    vec3 _1160 = vec3(0.0);
     if (kz == 0)
     {
-        _1157 = v.yzx;
+        _1160 = v.yzx;
     }
     else
     {
-        vec3 _1165 = vec3(0.0);
+        vec3 _1168 = vec3(0.0);
         if (kz == 1)
         {
-            _1165 = v.zxy;
+            _1168 = v.zxy;
         }
         else
         {
-            _1165 = v;
+            _1168 = v;
         }
-        _1157 = _1165;
+        _1160 = _1168;
     }
-    return _1157;
+    return _1160;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1182 = p.x > q.x;
-    bool _1199 = false;
-    if (!_1182)
+    bool _1185 = p.x > q.x;
+    bool _1202 = false;
+    if (!_1185)
     {
-        bool _1190 = p.x == q.x;
-        bool _1198 = false;
-        if (_1190)
+        bool _1193 = p.x == q.x;
+        bool _1201 = false;
+        if (_1193)
         {
-            _1198 = p.y > q.y;
+            _1201 = p.y > q.y;
         }
         else
         {
-            _1198 = _1190;
+            _1201 = _1193;
         }
-        _1199 = _1198;
+        _1202 = _1201;
     }
     else
     {
-        _1199 = _1182;
+        _1202 = _1185;
     }
-    bool swap = _1199;
+    bool swap = _1202;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1226 = 0.0;
+    float _1229 = 0.0;
     if (swap)
     {
-        _1226 = -e;
+        _1229 = -e;
     }
     else
     {
-        _1226 = e;
+        _1229 = e;
     }
-    return _1226;
+    return _1229;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1246 = 0;
+    int _1249 = 0;
     if (ad.x > ad.y)
     {
-        _1246 = (ad.x > ad.z) ? 0 : 2;
+        _1249 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1246 = (ad.y > ad.z) ? 1 : 2;
+        _1249 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1246;
+    int kz = _1249;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -392,17 +391,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1381 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1392 = false;
-    if (_1381)
+    bool _1384 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1395 = false;
+    if (_1384)
     {
-        _1392 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1395 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1392 = _1381;
+        _1395 = _1384;
     }
-    bool outside = _1392;
+    bool outside = _1395;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -430,16 +429,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1589 = vec3(0.0);
+    vec3 _1592 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1589 = t * inversesqrt(len2);
+        _1592 = t * inversesqrt(len2);
     }
     else
     {
-        _1589 = vec3(1.0, 0.0, 0.0);
+        _1592 = vec3(1.0, 0.0, 0.0);
     }
-    return _1589;
+    return _1592;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -536,17 +535,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2293 = t_close > 0.0;
-        bool _2302 = false;
-        if (_2293)
+        bool _2296 = t_close > 0.0;
+        bool _2305 = false;
+        if (_2296)
         {
-            _2302 = t_close < (hit_t + sphere.w);
+            _2305 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2302 = _2293;
+            _2305 = _2296;
         }
-        if (_2302)
+        if (_2305)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -832,39 +831,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2050 = false;
+                bool _2053 = false;
                 if (!blocked)
                 {
-                    _2050 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2053 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2050 = blocked;
+                    _2053 = blocked;
                 }
-                blocked = _2050;
+                blocked = _2053;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2077 = false;
+        bool _2080 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2077 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2080 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2077 = blocked;
+            _2080 = blocked;
         }
-        blocked = _2077;
+        blocked = _2080;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2106 = false;
+        bool _2109 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -873,27 +872,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2106 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2109 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2106 = blocked;
+            _2109 = blocked;
         }
-        blocked = _2106;
+        blocked = _2109;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2140 = false;
+        bool _2143 = false;
         if (!blocked)
         {
-            _2140 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2143 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2140 = blocked;
+            _2143 = blocked;
         }
-        blocked = _2140;
+        blocked = _2143;
     }
     return blocked;
 }
@@ -922,8 +921,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2165 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2165.x ? albedo.x : vec3(0.0).x, _2165.y ? albedo.y : vec3(0.0).y, _2165.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2168 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2168.x ? albedo.x : vec3(0.0).x, _2168.y ? albedo.y : vec3(0.0).y, _2168.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -934,17 +933,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2206 = sb_on(cfg_shadows);
-            bool _2225 = false;
-            if (_2206)
+            bool _2209 = sb_on(cfg_shadows);
+            bool _2228 = false;
+            if (_2209)
             {
-                _2225 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2228 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2225 = _2206;
+                _2228 = _2209;
             }
-            if (_2225)
+            if (_2228)
             {
                 visible = 0.0;
             }
@@ -961,6 +960,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -980,24 +992,21 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8];
-    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[4] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[5] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[6] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    stack[7] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0);
-    for (int i = 0; i < 8; i++)
+    Pending stack[4];
+    stack[0] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[1] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[2] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    stack[3] = Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _2435 = vec3(0.0);
-    float _2546 = 0.0;
-    float _2578 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _2460 = vec3(0.0);
+    float _2571 = 0.0;
+    float _2603 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -1016,54 +1025,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2435 = hit.normal;
+                _2460 = hit.normal;
             }
             else
             {
-                _2435 = -hit.normal;
+                _2460 = -hit.normal;
             }
-            vec3 n = _2435;
+            vec3 n = _2460;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2465 = sb_on(cfg_normal_maps);
-            bool _2471 = false;
-            if (_2465)
+            bool _2490 = sb_on(cfg_normal_maps);
+            bool _2496 = false;
+            if (_2490)
             {
-                _2471 = m.normal_map >= 0;
+                _2496 = m.normal_map >= 0;
             }
             else
             {
-                _2471 = _2465;
+                _2496 = _2490;
             }
-            if (_2471)
+            if (_2496)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2516 = level < cfg_depth;
-            bool _2522 = false;
-            if (_2516)
+            bool _2541 = level < cfg_depth;
+            bool _2547 = false;
+            if (_2541)
             {
-                _2522 = m.kind != 0.0;
+                _2547 = m.kind != 0.0;
             }
             else
             {
-                _2522 = _2516;
+                _2547 = _2541;
             }
-            bool _2528 = false;
-            if (_2522)
+            bool _2553 = false;
+            if (_2547)
             {
-                _2528 = m.kind != 4.0;
+                _2553 = m.kind != 4.0;
             }
             else
             {
-                _2528 = _2522;
+                _2553 = _2547;
             }
-            if (_2528)
+            if (_2553)
             {
                 alive = true;
                 level++;
@@ -1072,28 +1081,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2546 = 1.0 / m.ior;
+                        _2571 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2546 = m.ior;
+                        _2571 = m.ior;
                     }
-                    float eta = _2546;
+                    float eta = _2571;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2578 = cos_i;
+                            _2603 = cos_i;
                         }
                         else
                         {
-                            _2578 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2603 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2578, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_2603, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -1101,6 +1110,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -1122,15 +1132,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

@@ -36,29 +36,28 @@ struct Material
     int normal_map;
 };
 
-const vec4 _305[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _322[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
-const vec4 _338[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _351[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _360[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _370[2] = int[](7, 5);
-const vec4 _383[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _393[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _403[1] = int[](2);
-const mat3 _419[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
-const int _428[2] = int[](6, 6);
-const vec4 _462[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
-const vec4 _484[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _498[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _512[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _564[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _573[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _308[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _325[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
+const vec4 _341[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _354[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _363[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _373[2] = int[](7, 5);
+const vec4 _386[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _396[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _406[1] = int[](2);
+const mat3 _422[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
+const int _431[2] = int[](6, 6);
+const vec4 _465[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 _487[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _501[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _515[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _567[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _576[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D t_sky;
@@ -89,31 +88,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _305[i];
+    return _308[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _723 = 0.0;
+    float _726 = 0.0;
     if (as < 2048.0)
     {
-        _723 = 1.0;
+        _726 = 1.0;
     }
     else
     {
-        float _730 = 0.0;
+        float _733 = 0.0;
         if (as < 32768.0)
         {
-            _730 = 16.0;
+            _733 = 16.0;
         }
         else
         {
-            _730 = (as < 524288.0) ? 256.0 : 4096.0;
+            _733 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _723 = _730;
+        _726 = _733;
     }
-    float q = _723;
+    float q = _726;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -127,29 +126,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _804 = 0.0;
+        float _807 = 0.0;
         if (q != 0.0)
         {
-            _804 = c / q;
+            _807 = c / q;
         }
         else
         {
-            _804 = 0.0;
+            _807 = 0.0;
         }
-        float t0 = _804;
+        float t0 = _807;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _825 = 0.0;
+        float _828 = 0.0;
         if (near_t > t_min)
         {
-            _825 = near_t;
+            _828 = near_t;
         }
         else
         {
-            _825 = (far_t > t_min) ? far_t : 1e+30;
+            _828 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _825;
+        t = _828;
     }
     return t;
 }
@@ -184,22 +183,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _322[i];
+    return _325[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _338[i];
+    return _341[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _351[i];
+    return _354[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _360[i];
+    return _363[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -218,17 +217,17 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _370[i];
+    return _373[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _393[i];
+    return _396[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _383[i];
+    return _386[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -256,88 +255,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _403[i];
+    return _406[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _419[i];
+    return _422[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _989 = vec3(0.0);
+    vec3 _992 = vec3(0.0);
     if (kz == 0)
     {
-        _989 = v.yzx;
+        _992 = v.yzx;
     }
     else
     {
-        vec3 _997 = vec3(0.0);
+        vec3 _1000 = vec3(0.0);
         if (kz == 1)
         {
-            _997 = v.zxy;
+            _1000 = v.zxy;
         }
         else
         {
-            _997 = v;
+            _1000 = v;
         }
-        _989 = _997;
+        _992 = _1000;
     }
-    return _989;
+    return _992;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1014 = p.x > q.x;
-    bool _1031 = false;
-    if (!_1014)
+    bool _1017 = p.x > q.x;
+    bool _1034 = false;
+    if (!_1017)
     {
-        bool _1022 = p.x == q.x;
-        bool _1030 = false;
-        if (_1022)
+        bool _1025 = p.x == q.x;
+        bool _1033 = false;
+        if (_1025)
         {
-            _1030 = p.y > q.y;
+            _1033 = p.y > q.y;
         }
         else
         {
-            _1030 = _1022;
+            _1033 = _1025;
         }
-        _1031 = _1030;
+        _1034 = _1033;
     }
     else
     {
-        _1031 = _1014;
+        _1034 = _1017;
     }
-    bool swap = _1031;
+    bool swap = _1034;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1058 = 0.0;
+    float _1061 = 0.0;
     if (swap)
     {
-        _1058 = -e;
+        _1061 = -e;
     }
     else
     {
-        _1058 = e;
+        _1061 = e;
     }
-    return _1058;
+    return _1061;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1078 = 0;
+    int _1081 = 0;
     if (ad.x > ad.y)
     {
-        _1078 = (ad.x > ad.z) ? 0 : 2;
+        _1081 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1078 = (ad.y > ad.z) ? 1 : 2;
+        _1081 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1078;
+    int kz = _1081;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -359,17 +358,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1213 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1224 = false;
-    if (_1213)
+    bool _1216 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1227 = false;
+    if (_1216)
     {
-        _1224 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1227 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1224 = _1213;
+        _1227 = _1216;
     }
-    bool outside = _1224;
+    bool outside = _1227;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -381,7 +380,7 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _428[i];
+    return _431[i];
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -393,16 +392,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1421 = vec3(0.0);
+    vec3 _1424 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1421 = t * inversesqrt(len2);
+        _1424 = t * inversesqrt(len2);
     }
     else
     {
-        _1421 = vec3(1.0, 0.0, 0.0);
+        _1424 = vec3(1.0, 0.0, 0.0);
     }
-    return _1421;
+    return _1424;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -479,12 +478,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _564[i];
+    return _567[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _573[i];
+    return _576[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -496,17 +495,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2085 = t_close > 0.0;
-        bool _2094 = false;
-        if (_2085)
+        bool _2088 = t_close > 0.0;
+        bool _2097 = false;
+        if (_2088)
         {
-            _2094 = t_close < (hit_t + sphere.w);
+            _2097 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2094 = _2085;
+            _2097 = _2088;
         }
-        if (_2094)
+        if (_2097)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -529,22 +528,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _462[i];
+    return _465[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _484[i];
+    return _487[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _498[i];
+    return _501[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _512[i];
+    return _515[i];
 }
 
 Material sb_material(int id)
@@ -627,41 +626,41 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 7; i++)
     {
-        bool _1844 = false;
+        bool _1847 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _1844 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _1847 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1844 = blocked;
+            _1847 = blocked;
         }
-        blocked = _1844;
+        blocked = _1847;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _1869 = false;
+        bool _1872 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _1869 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _1872 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _1869 = blocked;
+            _1872 = blocked;
         }
-        blocked = _1869;
+        blocked = _1872;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _1898 = false;
+        bool _1901 = false;
         if (!blocked)
         {
             int param_8 = i_2;
@@ -670,27 +669,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _1898 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _1901 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _1898 = blocked;
+            _1901 = blocked;
         }
-        blocked = _1898;
+        blocked = _1901;
     }
     for (int i_3 = 0; i_3 < 2; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _1932 = false;
+        bool _1935 = false;
         if (!blocked)
         {
-            _1932 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _1935 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _1932 = blocked;
+            _1935 = blocked;
         }
-        blocked = _1932;
+        blocked = _1935;
     }
     return blocked;
 }
@@ -719,8 +718,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _1957 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_1957.x ? albedo.x : vec3(0.0).x, _1957.y ? albedo.y : vec3(0.0).y, _1957.z ? albedo.z : vec3(0.0).z);
+    bvec3 _1960 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_1960.x ? albedo.x : vec3(0.0).x, _1960.y ? albedo.y : vec3(0.0).y, _1960.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -731,17 +730,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _1998 = sb_on(cfg_shadows);
-            bool _2017 = false;
-            if (_1998)
+            bool _2001 = sb_on(cfg_shadows);
+            bool _2020 = false;
+            if (_2001)
             {
-                _2017 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2020 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2017 = _1998;
+                _2020 = _2001;
             }
-            if (_2017)
+            if (_2020)
             {
                 visible = 0.0;
             }
@@ -758,6 +757,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -777,16 +789,17 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0));
-    for (int i = 0; i < 8; i++)
+    Pending stack[4] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _2226 = vec3(0.0);
-    float _2337 = 0.0;
-    float _2369 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _2252 = vec3(0.0);
+    float _2363 = 0.0;
+    float _2395 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -805,54 +818,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2226 = hit.normal;
+                _2252 = hit.normal;
             }
             else
             {
-                _2226 = -hit.normal;
+                _2252 = -hit.normal;
             }
-            vec3 n = _2226;
+            vec3 n = _2252;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2256 = sb_on(cfg_normal_maps);
-            bool _2262 = false;
-            if (_2256)
+            bool _2282 = sb_on(cfg_normal_maps);
+            bool _2288 = false;
+            if (_2282)
             {
-                _2262 = m.normal_map >= 0;
+                _2288 = m.normal_map >= 0;
             }
             else
             {
-                _2262 = _2256;
+                _2288 = _2282;
             }
-            if (_2262)
+            if (_2288)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2307 = level < cfg_depth;
-            bool _2313 = false;
-            if (_2307)
+            bool _2333 = level < cfg_depth;
+            bool _2339 = false;
+            if (_2333)
             {
-                _2313 = m.kind != 0.0;
+                _2339 = m.kind != 0.0;
             }
             else
             {
-                _2313 = _2307;
+                _2339 = _2333;
             }
-            bool _2319 = false;
-            if (_2313)
+            bool _2345 = false;
+            if (_2339)
             {
-                _2319 = m.kind != 4.0;
+                _2345 = m.kind != 4.0;
             }
             else
             {
-                _2319 = _2313;
+                _2345 = _2339;
             }
-            if (_2319)
+            if (_2345)
             {
                 alive = true;
                 level++;
@@ -861,28 +874,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2337 = 1.0 / m.ior;
+                        _2363 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2337 = m.ior;
+                        _2363 = m.ior;
                     }
-                    float eta = _2337;
+                    float eta = _2363;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2369 = cos_i;
+                            _2395 = cos_i;
                         }
                         else
                         {
-                            _2369 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2395 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2369, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_2395, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -890,6 +903,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -911,15 +925,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;

@@ -36,37 +36,36 @@ struct Material
     int normal_map;
 };
 
-const vec4 _643[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _663[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
-const vec4 _679[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _692[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _701[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _710[2] = int[](8, 6);
-const vec4 _721[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
-const vec4 _732[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
-const vec4 _740[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
-const int _749[1] = int[](1);
-const vec4 _760[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _769[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _778[1] = int[](3);
-const mat3 _821[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
-const int _830[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
-const vec3 _841[1] = vec3[](vec3(-6.5, -1.4, -13.0));
-const mat3 _861[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
-const vec2 _872[1] = vec2[](vec2(0.8, 0.28));
-const int _881[1] = int[](9);
-const vec4 _919[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
-const vec4 _941[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _955[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _969[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _1018[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _1027[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _646[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _666[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
+const vec4 _682[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _695[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _704[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _713[2] = int[](8, 6);
+const vec4 _724[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
+const vec4 _735[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
+const vec4 _743[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
+const int _752[1] = int[](1);
+const vec4 _763[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _772[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _781[1] = int[](3);
+const mat3 _824[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+const int _833[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
+const vec3 _844[1] = vec3[](vec3(-6.5, -1.4, -13.0));
+const mat3 _864[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+const vec2 _875[1] = vec2[](vec2(0.8, 0.28));
+const int _884[1] = int[](9);
+const vec4 _922[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
+const vec4 _944[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _958[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _972[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _1021[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _1030[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
     Ray ray;
     vec3 coeff;
-    int level;
 };
 
 uniform highp sampler2D t_sky;
@@ -98,31 +97,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _643[i];
+    return _646[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1605 = 0.0;
+    float _1608 = 0.0;
     if (as < 2048.0)
     {
-        _1605 = 1.0;
+        _1608 = 1.0;
     }
     else
     {
-        float _1612 = 0.0;
+        float _1615 = 0.0;
         if (as < 32768.0)
         {
-            _1612 = 16.0;
+            _1615 = 16.0;
         }
         else
         {
-            _1612 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1615 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1605 = _1612;
+        _1608 = _1615;
     }
-    float q = _1605;
+    float q = _1608;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -136,29 +135,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1686 = 0.0;
+        float _1689 = 0.0;
         if (q != 0.0)
         {
-            _1686 = c / q;
+            _1689 = c / q;
         }
         else
         {
-            _1686 = 0.0;
+            _1689 = 0.0;
         }
-        float t0 = _1686;
+        float t0 = _1689;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1707 = 0.0;
+        float _1710 = 0.0;
         if (near_t > t_min)
         {
-            _1707 = near_t;
+            _1710 = near_t;
         }
         else
         {
-            _1707 = (far_t > t_min) ? far_t : 1e+30;
+            _1710 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1707;
+        t = _1710;
     }
     return t;
 }
@@ -193,22 +192,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _663[i];
+    return _666[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _679[i];
+    return _682[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _692[i];
+    return _695[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _701[i];
+    return _704[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -227,12 +226,12 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _710[i];
+    return _713[i];
 }
 
 vec4 sb_plane_at(int i)
 {
-    return _721[i];
+    return _724[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -249,27 +248,27 @@ float sb_hit_plane(Ray ray, vec4 plane, float t_min)
 
 vec4 sb_plane_u_at(int i)
 {
-    return _732[i];
+    return _735[i];
 }
 
 vec4 sb_plane_v_at(int i)
 {
-    return _740[i];
+    return _743[i];
 }
 
 int sb_plane_mat_at(int i)
 {
-    return _749[i];
+    return _752[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _769[i];
+    return _772[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _760[i];
+    return _763[i];
 }
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
@@ -285,88 +284,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _778[i];
+    return _781[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _821[i];
+    return _824[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1870 = vec3(0.0);
+    vec3 _1873 = vec3(0.0);
     if (kz == 0)
     {
-        _1870 = v.yzx;
+        _1873 = v.yzx;
     }
     else
     {
-        vec3 _1878 = vec3(0.0);
+        vec3 _1881 = vec3(0.0);
         if (kz == 1)
         {
-            _1878 = v.zxy;
+            _1881 = v.zxy;
         }
         else
         {
-            _1878 = v;
+            _1881 = v;
         }
-        _1870 = _1878;
+        _1873 = _1881;
     }
-    return _1870;
+    return _1873;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1894 = p.x > q.x;
-    bool _1911 = false;
-    if (!_1894)
+    bool _1897 = p.x > q.x;
+    bool _1914 = false;
+    if (!_1897)
     {
-        bool _1902 = p.x == q.x;
-        bool _1910 = false;
-        if (_1902)
+        bool _1905 = p.x == q.x;
+        bool _1913 = false;
+        if (_1905)
         {
-            _1910 = p.y > q.y;
+            _1913 = p.y > q.y;
         }
         else
         {
-            _1910 = _1902;
+            _1913 = _1905;
         }
-        _1911 = _1910;
+        _1914 = _1913;
     }
     else
     {
-        _1911 = _1894;
+        _1914 = _1897;
     }
-    bool swap = _1911;
+    bool swap = _1914;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1938 = 0.0;
+    float _1941 = 0.0;
     if (swap)
     {
-        _1938 = -e;
+        _1941 = -e;
     }
     else
     {
-        _1938 = e;
+        _1941 = e;
     }
-    return _1938;
+    return _1941;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1958 = 0;
+    int _1961 = 0;
     if (ad.x > ad.y)
     {
-        _1958 = (ad.x > ad.z) ? 0 : 2;
+        _1961 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1958 = (ad.y > ad.z) ? 1 : 2;
+        _1961 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1958;
+    int kz = _1961;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -388,17 +387,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2093 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2104 = false;
-    if (_2093)
+    bool _2096 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2107 = false;
+    if (_2096)
     {
-        _2104 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2107 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2104 = _2093;
+        _2107 = _2096;
     }
-    bool outside = _2104;
+    bool outside = _2107;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -410,22 +409,22 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _830[i];
+    return _833[i];
 }
 
 vec3 sb_torus_centre_at(int i)
 {
-    return _841[i];
+    return _844[i];
 }
 
 mat3 sb_torus_frame_at(int i)
 {
-    return _861[i];
+    return _864[i];
 }
 
 vec2 sb_torus_radii_at(int i)
 {
-    return _872[i];
+    return _875[i];
 }
 
 vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
@@ -482,16 +481,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _1426 = 0.0;
+        float _1429 = 0.0;
         if (d1 != 0.0)
         {
-            _1426 = c1 / d1;
+            _1429 = c1 / d1;
         }
         else
         {
-            _1426 = 0.0;
+            _1429 = 0.0;
         }
-        d2 = _1426;
+        d2 = _1429;
     }
     if (valid)
     {
@@ -499,57 +498,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _1463 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _1463.x;
-            roots.y = _1463.y;
+            vec2 _1466 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _1466.x;
+            roots.y = _1466.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _1492 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _1492.x;
-            roots.w = _1492.y;
+            vec2 _1495 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _1495.x;
+            roots.w = _1495.y;
         }
         if (po < 0.0)
         {
-            float _1505 = 0.0;
+            float _1508 = 0.0;
             if (roots.x < 1e+30)
             {
-                _1505 = 2.0 / roots.x;
+                _1508 = 2.0 / roots.x;
             }
             else
             {
-                _1505 = 1e+30;
+                _1508 = 1e+30;
             }
-            float _1516 = 0.0;
+            float _1519 = 0.0;
             if (roots.y < 1e+30)
             {
-                _1516 = 2.0 / roots.y;
+                _1519 = 2.0 / roots.y;
             }
             else
             {
-                _1516 = 1e+30;
+                _1519 = 1e+30;
             }
-            float _1527 = 0.0;
+            float _1530 = 0.0;
             if (roots.z < 1e+30)
             {
-                _1527 = 2.0 / roots.z;
+                _1530 = 2.0 / roots.z;
             }
             else
             {
-                _1527 = 1e+30;
+                _1530 = 1e+30;
             }
-            float _1538 = 0.0;
+            float _1541 = 0.0;
             if (roots.w < 1e+30)
             {
-                _1538 = 2.0 / roots.w;
+                _1541 = 2.0 / roots.w;
             }
             else
             {
-                _1538 = 1e+30;
+                _1541 = 1e+30;
             }
-            roots = vec4(_1505, _1516, _1527, _1538);
+            roots = vec4(_1508, _1519, _1530, _1541);
         }
     }
     return roots;
@@ -562,26 +561,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2197 = 0.0;
+    float _2200 = 0.0;
     if (df != 0.0)
     {
-        _2197 = f / df;
+        _2200 = f / df;
     }
     else
     {
-        _2197 = 0.0;
+        _2200 = 0.0;
     }
-    float dt = _2197;
-    float _2210 = 0.0;
+    float dt = _2200;
+    float _2213 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2210 = t - dt;
+        _2213 = t - dt;
     }
     else
     {
-        _2210 = t;
+        _2213 = t;
     }
-    return _2210;
+    return _2213;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -592,16 +591,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2252 = 0.0;
+    float _2255 = 0.0;
     if (tr > t_min)
     {
-        _2252 = min(best, tr);
+        _2255 = min(best, tr);
     }
     else
     {
-        _2252 = best;
+        _2255 = best;
     }
-    return _2252;
+    return _2255;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -626,16 +625,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _2408 = 0.0;
+        float _2411 = 0.0;
         if (tl < 1e+30)
         {
-            _2408 = (tl * big_r) + shift;
+            _2411 = (tl * big_r) + shift;
         }
         else
         {
-            _2408 = 1e+30;
+            _2411 = 1e+30;
         }
-        t = _2408;
+        t = _2411;
     }
     return t;
 }
@@ -651,7 +650,7 @@ vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float s
 
 int sb_torus_mat_at(int i)
 {
-    return _881[i];
+    return _884[i];
 }
 
 float sb_torus_scale(vec2 radii)
@@ -668,16 +667,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _2577 = vec3(0.0);
+    vec3 _2580 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _2577 = t * inversesqrt(len2);
+        _2580 = t * inversesqrt(len2);
     }
     else
     {
-        _2577 = vec3(1.0, 0.0, 0.0);
+        _2580 = vec3(1.0, 0.0, 0.0);
     }
-    return _2577;
+    return _2580;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -780,12 +779,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _1018[i];
+    return _1021[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _1027[i];
+    return _1030[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -797,17 +796,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3476 = t_close > 0.0;
-        bool _3485 = false;
-        if (_3476)
+        bool _3479 = t_close > 0.0;
+        bool _3488 = false;
+        if (_3479)
         {
-            _3485 = t_close < (hit_t + sphere.w);
+            _3488 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3485 = _3476;
+            _3488 = _3479;
         }
-        if (_3485)
+        if (_3488)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -830,22 +829,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _919[i];
+    return _922[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _941[i];
+    return _944[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _955[i];
+    return _958[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _969[i];
+    return _972[i];
 }
 
 Material sb_material(int id)
@@ -932,58 +931,58 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 107; i++)
     {
-        bool _3171 = false;
+        bool _3174 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _3171 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _3174 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _3171 = blocked;
+            _3174 = blocked;
         }
-        blocked = _3171;
+        blocked = _3174;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _3196 = false;
+        bool _3199 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _3196 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _3199 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _3196 = blocked;
+            _3199 = blocked;
         }
-        blocked = _3196;
+        blocked = _3199;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _3221 = false;
+        bool _3224 = false;
         if (!blocked)
         {
             int param_8 = i_2;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _3221 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _3224 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _3221 = blocked;
+            _3224 = blocked;
         }
-        blocked = _3221;
+        blocked = _3224;
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        bool _3250 = false;
+        bool _3253 = false;
         if (!blocked)
         {
             int param_12 = i_3;
@@ -992,32 +991,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _3250 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _3253 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _3250 = blocked;
+            _3253 = blocked;
         }
-        blocked = _3250;
+        blocked = _3253;
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
         mat3 tri = sb_tri_at(i_4);
-        bool _3284 = false;
+        bool _3287 = false;
         if (!blocked)
         {
-            _3284 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _3287 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _3284 = blocked;
+            _3287 = blocked;
         }
-        blocked = _3284;
+        blocked = _3287;
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
         vec2 radii = sb_torus_radii_at(i_5);
-        bool _3323 = false;
+        bool _3326 = false;
         if (!blocked)
         {
             int param_25 = i_5;
@@ -1028,13 +1027,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _3323 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _3326 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _3323 = blocked;
+            _3326 = blocked;
         }
-        blocked = _3323;
+        blocked = _3326;
     }
     return blocked;
 }
@@ -1063,8 +1062,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _3348 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3348.x ? albedo.x : vec3(0.0).x, _3348.y ? albedo.y : vec3(0.0).y, _3348.z ? albedo.z : vec3(0.0).z);
+    bvec3 _3351 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3351.x ? albedo.x : vec3(0.0).x, _3351.y ? albedo.y : vec3(0.0).y, _3351.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1075,17 +1074,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _3389 = sb_on(cfg_shadows);
-            bool _3408 = false;
-            if (_3389)
+            bool _3392 = sb_on(cfg_shadows);
+            bool _3411 = false;
+            if (_3392)
             {
-                _3408 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _3411 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _3408 = _3389;
+                _3411 = _3392;
             }
-            if (_3408)
+            if (_3411)
             {
                 visible = 0.0;
             }
@@ -1102,6 +1101,19 @@ vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
     float m = clamp(1.0 - cos_theta, 0.0, 1.0);
     float m2 = m * m;
     return f0 + ((vec3(1.0) - f0) * ((m2 * m2) * m));
+}
+
+int sb_level_bit(int level)
+{
+    int bit = 1;
+    for (int k = 1; k < 6; k++)
+    {
+        if (k <= level)
+        {
+            bit *= 2;
+        }
+    }
+    return bit;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1121,16 +1133,17 @@ vec3 sb_trace(Ray primary)
     Ray ray = primary;
     vec3 coeff = vec3(1.0);
     int level = 1;
-    Pending stack[8] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0), 0));
-    for (int i = 0; i < 8; i++)
+    Pending stack[4] = Pending[](Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)), Pending(Ray(vec3(0.0), vec3(0.0)), vec3(0.0)));
+    for (int i = 0; i < 4; i++)
     {
-        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0), 0);
+        stack[i] = Pending(Ray(vec3(0.0), vec3(0.0, 0.0, 1.0)), vec3(0.0));
     }
     int stack_size = 0;
-    vec3 _3618 = vec3(0.0);
-    float _3728 = 0.0;
-    float _3760 = 0.0;
-    for (int _step = 0; _step < 255; _step++)
+    int pending_levels = 0;
+    vec3 _3643 = vec3(0.0);
+    float _3753 = 0.0;
+    float _3785 = 0.0;
+    for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
         Hit hit = sb_find_closest(ray);
@@ -1149,54 +1162,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3618 = hit.normal;
+                _3643 = hit.normal;
             }
             else
             {
-                _3618 = -hit.normal;
+                _3643 = -hit.normal;
             }
-            vec3 n = _3618;
+            vec3 n = _3643;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3648 = sb_on(cfg_normal_maps);
-            bool _3654 = false;
-            if (_3648)
+            bool _3673 = sb_on(cfg_normal_maps);
+            bool _3679 = false;
+            if (_3673)
             {
-                _3654 = m.normal_map >= 0;
+                _3679 = m.normal_map >= 0;
             }
             else
             {
-                _3654 = _3648;
+                _3679 = _3673;
             }
-            if (_3654)
+            if (_3679)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _3699 = level < cfg_depth;
-            bool _3705 = false;
-            if (_3699)
+            bool _3724 = level < cfg_depth;
+            bool _3730 = false;
+            if (_3724)
             {
-                _3705 = m.kind != 0.0;
+                _3730 = m.kind != 0.0;
             }
             else
             {
-                _3705 = _3699;
+                _3730 = _3724;
             }
-            bool _3711 = false;
-            if (_3705)
+            bool _3736 = false;
+            if (_3730)
             {
-                _3711 = m.kind != 4.0;
+                _3736 = m.kind != 4.0;
             }
             else
             {
-                _3711 = _3705;
+                _3736 = _3730;
             }
-            if (_3711)
+            if (_3736)
             {
                 alive = true;
                 level++;
@@ -1205,28 +1218,28 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _3728 = 1.0 / m.ior;
+                        _3753 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _3728 = m.ior;
+                        _3753 = m.ior;
                     }
-                    float eta = _3728;
+                    float eta = _3753;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _3760 = cos_i;
+                            _3785 = cos_i;
                         }
                         else
                         {
-                            _3760 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3785 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_3760, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo, level);
-                        for (int i_1 = 0; i_1 < 8; i_1++)
+                        vec3 fresnel = sb_fresnel_schlick(_3785, vec3(f0 * f0));
+                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
                             {
@@ -1234,6 +1247,7 @@ vec3 sb_trace(Ray primary)
                             }
                         }
                         stack_size++;
+                        pending_levels += sb_level_bit(level);
                         coeff *= fresnel;
                     }
                 }
@@ -1255,15 +1269,25 @@ vec3 sb_trace(Ray primary)
                 break;
             }
             stack_size--;
-            for (int i_2 = 0; i_2 < 8; i_2++)
+            for (int i_2 = 0; i_2 < 4; i_2++)
             {
                 if (i_2 == stack_size)
                 {
                     ray = stack[i_2].ray;
                     coeff = stack[i_2].coeff;
-                    level = stack[i_2].level;
                 }
             }
+            int top_bit = 0;
+            for (int k = 2; k < 6; k++)
+            {
+                int bit = sb_level_bit(k);
+                if (pending_levels >= bit)
+                {
+                    level = k;
+                    top_bit = bit;
+                }
+            }
+            pending_levels -= top_bit;
         }
     }
     return color;
