@@ -19,7 +19,8 @@
 
 namespace sb {
 
-// A sphere: (centre, radius). The shader's table holds it as sphere_surface_row() gives it.
+// A sphere: (centre, radius). In a scene with surface_spheres() the shader's table holds it as
+// sphere_surface_row() gives it.
 struct SphereRow {
   glm::dvec4 sphere{0.0};
   int material = 0;
