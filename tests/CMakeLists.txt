@@ -64,6 +64,16 @@ target_compile_definitions(shaderbake_gensweep PRIVATE SB_SOURCE_DIR="${PROJECT_
 add_dependencies(shaderbake_gensweep shaderbake)
 target_link_libraries(shaderbake_gensweep PRIVATE shaderbake_gensuite)
 
+# The field self-test through the CLI (tests/field/field_test.py): every native host here
+# writes a record and `report --field` merges them; broken variants are failure entries;
+# hostile records are refused.
+foreach(part hosts broken records)
+  add_test(NAME field.${part}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/field/field_test.py
+      $<TARGET_FILE:shaderbake> ${PROJECT_SOURCE_DIR} ${part})
+  set_tests_properties(field.${part} PROPERTIES LABELS field TIMEOUT 600)
+endforeach()
+
 # The report's page opens in headless Chromium without console errors and shows its plots.
 add_test(NAME report.html
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/run.sh $<TARGET_FILE:shaderbake>)
@@ -100,7 +110,7 @@ add_test(NAME web.variants
           -o ${SB_WEB_DIR}/variants)
 set_tests_properties(web.variants PROPERTIES FIXTURES_SETUP web_variants TIMEOUT 900
   LABELS "web;browser")
-foreach(suite serve viewer runtime)
+foreach(suite serve viewer runtime field)
   if(SB_NODE_EXECUTABLE)
     add_test(NAME web.${suite}
       COMMAND ${SB_NODE_EXECUTABLE} --test --test-reporter=spec
@@ -115,3 +125,6 @@ foreach(suite serve viewer runtime)
 endforeach()
 set_tests_properties(web.viewer PROPERTIES FIXTURES_REQUIRED web_variants PROCESSORS 2
   LABELS "web;browser")
+# The field self-test in Chromium renders on SwiftShader and builds its own variants with
+# reference images (OSMesa): a rendering check, left out of the ASan run as web.viewer is.
+set_tests_properties(web.field PROPERTIES PROCESSORS 2 LABELS "web;browser")

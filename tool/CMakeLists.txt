@@ -80,13 +80,18 @@ target_link_libraries(shaderbake_gpu PUBLIC shaderbake_core)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(shaderbake_devtools STATIC
   devtools/cli_baseline.cpp
+  devtools/collect.cpp
+  devtools/field_record.cpp
+  devtools/field_report.cpp
   devtools/report.cpp
   devtools/report_conclusions.cpp
   devtools/report_format.cpp
   devtools/report_gpu.cpp
   devtools/report_measure.cpp
   devtools/report_plan.cpp
+  devtools/references.cpp
   devtools/report_writers.cpp
+  devtools/selftest.cpp
   devtools/serve.cpp
 )
 target_compile_options(shaderbake_devtools PRIVATE ${SB_WARNINGS})
@@ -109,6 +114,7 @@ add_executable(shaderbake
   cli/manifest_command.cpp
   cli/serve_command.cpp
   cli/gpustats_command.cpp
+  cli/selftest_command.cpp
 )
 target_compile_options(shaderbake PRIVATE ${SB_WARNINGS})
 target_link_libraries(shaderbake PRIVATE shaderbake_devtools CLI11::CLI11)
