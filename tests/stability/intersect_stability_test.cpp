@@ -17,6 +17,7 @@
 
 #include "probe.h"
 #include "reference/reference.h"
+#include "scene/scene_layout.h"
 
 namespace sbst {
 namespace {
@@ -253,8 +254,15 @@ TorusSurfaceFigures torus_surface_case(Formulas f, const dvec3& axis_in, bool sh
     sb::ref::Ray r = widen(rays[i]);
     double truth = sb::ref::hit_torus_exact(r, centre, frame, big_r, small_r, 0.0);
     double t = out[i].x;
-    if (is_hit(t) && t < 1e-2 * small_r && !(is_hit(truth) && truth < 2e-2 * small_r))
+    if (is_hit(t) && t < 1e-2 * small_r && !(is_hit(truth) && truth < 2e-2 * small_r)) {
       ++fig.self_hits;
+      if (std::getenv("SB_DEBUG_TORUS_SELF") && f == Formulas::Robust)
+        std::printf(
+            "self-hit %s: o (%.9g %.9g %.9g) d (%.9g %.9g %.9g) t32 %.7g truth %.7g quartic64 "
+            "%.7g\n",
+            formulas_name(f), r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z, t,
+            truth, sb::ref::hit_torus(r, centre, frame, big_r, small_r, 0.0));
+    }
     if (is_hit(t) != is_hit(truth)) {
       ++fig.wrong;
       if (std::getenv("SB_DEBUG_TORUS") && fig.wrong < 6)
@@ -290,7 +298,14 @@ TEST(StabilityTorus, RaysFromTheSurfaceAnyAxis) {
       // (clearance above 64 ulps of R + r); twice the offset (sb_torus_scale) moved it to another
       // axis, 4x and 8x left it (measured). Was zero with the absolute 1e-4 floor, which broke the
       // torus away from unit size (docs/fidelity.md, units). One ray, not a share, so a regression
-      // fails.
+      // fails. The ray, measured (SB_DEBUG_TORUS_SELF=1 prints it): it leaves the tube's outer
+      // equator at dot(d, n) = 0.034, from the offset 1.34e-4 above it; the quartic's pair of
+      // roots behind it (the chord through the tube, the nearer at t = -3.9e-3) comes out of the
+      // float32 solver about 6e-3 late, and two Newton steps at that near-double root leave it
+      // at t = +2.34e-3, where the ray is 2.2e-4 above the tube (float64: no hit). A zero bound
+      // needs the refined root to be accepted only where the quartic's distance estimate
+      // |f| / |grad f| is within float32's noise of the tube (not built: its threshold meets
+      // that noise for the thin ring, r = 1% of R).
       check_row(name, "self-hits (t < 1e-2 r) of " + std::to_string(ro.rays), th.self_hits,
                 ro.self_hits, at_most(1.0), Thesis::Fails);
       check_row(name, "misclassified share", share[0], share[1], at_most(1.0 / 8192),
@@ -345,7 +360,7 @@ SphereFigures far_sphere_case(Formulas f, double distance) {
   auto rays = cone_rays(eye, centre, radius, 200, 1.2);
   ProbeParams p;
   p.mode = ProbeMode::Sphere;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   auto out = probe(f, rays, p);
   SphereFigures fig;
   fig.rays = static_cast<int>(rays.size());
@@ -387,7 +402,7 @@ TEST(StabilitySphere, GrazingAndFalseHitRays) {
   dvec3 centre(0.3, -0.2, 0.1);
   ProbeParams p;
   p.mode = ProbeMode::Sphere;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   for (double side : {-1.0, 1.0}) {
     for (int k = 1; k <= 6; ++k) {
       Rng rng(1000 + k + (side > 0.0 ? 100 : 0));
@@ -435,7 +450,7 @@ TEST(StabilitySphere, CameraInside) {
     }
     ProbeParams p;
     p.mode = ProbeMode::Sphere;
-    p.a = vec4(vec3(centre), static_cast<float>(radius));
+    p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
     double worst[2] = {0, 0};
     int bad[2] = {0, 0};
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
@@ -481,7 +496,7 @@ SurfaceFigures surface_case(const dvec3& centre, double radius, double camera, d
   }
   ProbeParams p;
   p.mode = ProbeMode::Secondary;
-  p.a = vec4(vec3(centre), static_cast<float>(radius));
+  p.a = vec4(sb::sphere_surface_row(dvec4(centre, radius)));  // the table's row
   SurfaceFigures fig;
   for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
     auto out = probe(f, rays, p);

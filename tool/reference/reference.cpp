@@ -489,7 +489,7 @@ dvec3 sample_bilinear(const Texture& t, const dvec2& uv) {
 
 class Tracer {
  public:
-  explicit Tracer(const RefScene& s) : s_(s), l_(s.layout) {}
+  explicit Tracer(const RefScene& s) : s_(s), l_(s.layout), surface_(surface_spheres(l_)) {}
   dvec3 trace(Ray primary) const;
   dvec3 apply_color_mode(const dvec3& c) const;
 
@@ -508,6 +508,7 @@ class Tracer {
   }
   const RefScene& s_;
   const SceneLayout& l_;
+  bool surface_;  // the shader's sphere rows are (P, k) (SB_SURFACE_SPHERES)
 };
 
 // textures.glsl: sb_direction_uv
@@ -570,7 +571,7 @@ RefHit Tracer::find_closest(const Ray& ray) const {
     hit.material = material;
     hit.uv = dvec2(-1.0);
     hit.tangent = dvec3(0.0);
-    hit.scale = sphere.w;
+    hit.scale = surface_ ? 0.0 : sphere.w;  // rows (P, k): common.glsl
     sphere_hit = true;
   };
   auto record = [&](double t, const dvec3& normal, int material, const dvec2& uv,

@@ -122,6 +122,24 @@ void orthonormal_basis(const dvec3& n, dvec3* u, dvec3* v) {
   *v = glm::cross(n, *u);
 }
 
+dvec4 sphere_surface_row(const dvec4& sphere) {
+  const dvec3 c(sphere);
+  const double r = sphere.w, lc = glm::length(c);
+  const double eps = std::max(r * 0x1p-40, 1e-30);
+  double s = lc - r;
+  if (std::abs(s) < eps) s = -eps;
+  const dvec3 e = lc > 0.0 ? c / lc : dvec3(0.0, 1.0, 0.0);
+  return dvec4(e * s, r / s);
+}
+
+bool surface_spheres(const SceneLayout& layout) {
+  for (const SphereRow& s : layout.spheres) {
+    const double height = std::abs(glm::length(dvec3(s.sphere)) - s.sphere.w);
+    if (s.sphere.w > kSurfaceSphereRatio * height) return true;
+  }
+  return false;
+}
+
 SceneLayout layout_scene(const Scene& scene) {
   SceneLayout out;
   add_spheres(scene, &out);
