@@ -474,10 +474,22 @@ struct Ray {
   vec3 dir;
 };
 
+// A sphere row (the sphere table, sb_moving_sphere): (centre, radius), or, in a scene with a
+// sphere far larger than its distance from the camera (SB_SURFACE_SPHERES; sb::surface_spheres
+// decides), (P, k): P the point of the sphere's surface nearest the frame's origin (the default
+// camera) and k = r / s, s = |C| - r the origin's signed height above it; the centre is
+// (1 + k) P, the radius |k| |P| (sb::sphere_surface_row bakes it in double). Its tests measure
+// ray origins from P, a point near them for a ground sphere far larger than the scene, so its
+// surface is known to float32's spacing at the scene's coordinates instead of at its radius
+// (issue 29), at the cost of a few more operations a test (ordinary scenes keep the centre).
+vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
+
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius, a ring's R + r, a triangle's longest edge, 0 for
-// planes and discs (a point on them is as precise as its own coordinates).
+// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
+// R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
+// its own coordinates).
 struct Hit {
   float t;
   vec3 normal;
@@ -866,7 +878,7 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded) {
 vec4 sb_moving_sphere(int i) {
   vec4 base = sb_moving_base_at(i), u = sb_moving_u_at(i), v = sb_moving_v_at(i);
   float angle = u.w * u_time + v.w;
-  return vec4(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
+  return sb_sphere_row(base.xyz + u.xyz * cos(angle) + v.xyz * sin(angle), base.w);
 }
 
 void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent) {

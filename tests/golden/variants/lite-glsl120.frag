@@ -29,23 +29,23 @@ struct Material
     int normal_map;
 };
 
-const vec4 _303[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _320[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
-const vec4 _336[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _349[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _358[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _368[2] = int[](7, 5);
-const vec4 _381[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _391[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _401[1] = int[](2);
-const mat3 _417[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
-const int _426[2] = int[](6, 6);
-const vec4 _460[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
-const vec4 _482[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _496[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _510[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _562[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _571[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _308[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _325[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
+const vec4 _341[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _354[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _363[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _373[2] = int[](7, 5);
+const vec4 _386[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _396[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _406[1] = int[](2);
+const mat3 _422[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
+const int _431[2] = int[](6, 6);
+const vec4 _465[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 _487[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _501[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _515[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _567[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _576[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -80,31 +80,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _303[i];
+    return _308[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _713 = 0.0;
+    float _726 = 0.0;
     if (as < 2048.0)
     {
-        _713 = 1.0;
+        _726 = 1.0;
     }
     else
     {
-        float _720 = 0.0;
+        float _733 = 0.0;
         if (as < 32768.0)
         {
-            _720 = 16.0;
+            _733 = 16.0;
         }
         else
         {
-            _720 = (as < 524288.0) ? 256.0 : 4096.0;
+            _733 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _713 = _720;
+        _726 = _733;
     }
-    float q = _713;
+    float q = _726;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -118,29 +118,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _794 = 0.0;
+        float _807 = 0.0;
         if (q != 0.0)
         {
-            _794 = c / q;
+            _807 = c / q;
         }
         else
         {
-            _794 = 0.0;
+            _807 = 0.0;
         }
-        float t0 = _794;
+        float t0 = _807;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _815 = 0.0;
+        float _828 = 0.0;
         if (near_t > t_min)
         {
-            _815 = near_t;
+            _828 = near_t;
         }
         else
         {
-            _815 = (far_t > t_min) ? far_t : 1e+30;
+            _828 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _815;
+        t = _828;
     }
     return t;
 }
@@ -175,22 +175,27 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _320[i];
+    return _325[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _336[i];
+    return _341[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _349[i];
+    return _354[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _358[i];
+    return _363[i];
+}
+
+vec4 sb_sphere_row(vec3 centre, float radius)
+{
+    return vec4(centre, radius);
 }
 
 vec4 sb_moving_sphere(int i)
@@ -199,22 +204,22 @@ vec4 sb_moving_sphere(int i)
     vec4 u = sb_moving_u_at(i);
     vec4 v = sb_moving_v_at(i);
     float angle = (u.w * u_time) + v.w;
-    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+    return sb_sphere_row((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
 }
 
 int sb_moving_mat_at(int i)
 {
-    return _368[i];
+    return _373[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _391[i];
+    return _396[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _381[i];
+    return _386[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -242,88 +247,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _401[i];
+    return _406[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _417[i];
+    return _422[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _979 = vec3(0.0);
+    vec3 _992 = vec3(0.0);
     if (kz == 0)
     {
-        _979 = v.yzx;
+        _992 = v.yzx;
     }
     else
     {
-        vec3 _987 = vec3(0.0);
+        vec3 _1000 = vec3(0.0);
         if (kz == 1)
         {
-            _987 = v.zxy;
+            _1000 = v.zxy;
         }
         else
         {
-            _987 = v;
+            _1000 = v;
         }
-        _979 = _987;
+        _992 = _1000;
     }
-    return _979;
+    return _992;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1004 = p.x > q.x;
-    bool _1021 = false;
-    if (!_1004)
+    bool _1017 = p.x > q.x;
+    bool _1034 = false;
+    if (!_1017)
     {
-        bool _1012 = p.x == q.x;
-        bool _1020 = false;
-        if (_1012)
+        bool _1025 = p.x == q.x;
+        bool _1033 = false;
+        if (_1025)
         {
-            _1020 = p.y > q.y;
+            _1033 = p.y > q.y;
         }
         else
         {
-            _1020 = _1012;
+            _1033 = _1025;
         }
-        _1021 = _1020;
+        _1034 = _1033;
     }
     else
     {
-        _1021 = _1004;
+        _1034 = _1017;
     }
-    bool swap = _1021;
+    bool swap = _1034;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1048 = 0.0;
+    float _1061 = 0.0;
     if (swap)
     {
-        _1048 = -e;
+        _1061 = -e;
     }
     else
     {
-        _1048 = e;
+        _1061 = e;
     }
-    return _1048;
+    return _1061;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1068 = 0;
+    int _1081 = 0;
     if (ad.x > ad.y)
     {
-        _1068 = (ad.x > ad.z) ? 0 : 2;
+        _1081 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1068 = (ad.y > ad.z) ? 1 : 2;
+        _1081 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1068;
+    int kz = _1081;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -345,17 +350,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1203 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1214 = false;
-    if (_1203)
+    bool _1216 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1227 = false;
+    if (_1216)
     {
-        _1214 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1227 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1214 = _1203;
+        _1227 = _1216;
     }
-    bool outside = _1214;
+    bool outside = _1227;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -367,7 +372,7 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _426[i];
+    return _431[i];
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -379,16 +384,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1411 = vec3(0.0);
+    vec3 _1424 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1411 = t * inversesqrt(len2);
+        _1424 = t * inversesqrt(len2);
     }
     else
     {
-        _1411 = vec3(1.0, 0.0, 0.0);
+        _1424 = vec3(1.0, 0.0, 0.0);
     }
-    return _1411;
+    return _1424;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -465,12 +470,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _562[i];
+    return _567[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _571[i];
+    return _576[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -482,17 +487,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2076 = t_close > 0.0;
-        bool _2085 = false;
-        if (_2076)
+        bool _2088 = t_close > 0.0;
+        bool _2097 = false;
+        if (_2088)
         {
-            _2085 = t_close < (hit_t + sphere.w);
+            _2097 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2085 = _2076;
+            _2097 = _2088;
         }
-        if (_2085)
+        if (_2097)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -515,22 +520,22 @@ vec3 sb_background(vec3 dir)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    return _460[i];
+    return _465[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _482[i];
+    return _487[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _496[i];
+    return _501[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _510[i];
+    return _515[i];
 }
 
 Material sb_material(int id)
@@ -613,41 +618,41 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 7; i++)
     {
-        bool _1835 = false;
+        bool _1847 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _1835 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _1847 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1835 = blocked;
+            _1847 = blocked;
         }
-        blocked = _1835;
+        blocked = _1847;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _1860 = false;
+        bool _1872 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _1860 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _1872 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _1860 = blocked;
+            _1872 = blocked;
         }
-        blocked = _1860;
+        blocked = _1872;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _1889 = false;
+        bool _1901 = false;
         if (!blocked)
         {
             int param_8 = i_2;
@@ -656,27 +661,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _1889 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _1901 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _1889 = blocked;
+            _1901 = blocked;
         }
-        blocked = _1889;
+        blocked = _1901;
     }
     for (int i_3 = 0; i_3 < 2; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _1923 = false;
+        bool _1935 = false;
         if (!blocked)
         {
-            _1923 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _1935 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _1923 = blocked;
+            _1935 = blocked;
         }
-        blocked = _1923;
+        blocked = _1935;
     }
     return blocked;
 }
@@ -705,8 +710,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _1948 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_1948.x ? albedo.x : vec3(0.0).x, _1948.y ? albedo.y : vec3(0.0).y, _1948.z ? albedo.z : vec3(0.0).z);
+    bvec3 _1960 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_1960.x ? albedo.x : vec3(0.0).x, _1960.y ? albedo.y : vec3(0.0).y, _1960.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -717,17 +722,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _1989 = sb_on(cfg_shadows);
-            bool _2008 = false;
-            if (_1989)
+            bool _2001 = sb_on(cfg_shadows);
+            bool _2020 = false;
+            if (_2001)
             {
-                _2008 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2020 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2008 = _1989;
+                _2020 = _2001;
             }
-            if (_2008)
+            if (_2020)
             {
                 visible = 0.0;
             }
@@ -783,9 +788,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2240 = vec3(0.0);
-    float _2351 = 0.0;
-    float _2383 = 0.0;
+    vec3 _2252 = vec3(0.0);
+    float _2363 = 0.0;
+    float _2395 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -805,54 +810,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2240 = hit.normal;
+                _2252 = hit.normal;
             }
             else
             {
-                _2240 = -hit.normal;
+                _2252 = -hit.normal;
             }
-            vec3 n = _2240;
+            vec3 n = _2252;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2270 = sb_on(cfg_normal_maps);
-            bool _2276 = false;
-            if (_2270)
+            bool _2282 = sb_on(cfg_normal_maps);
+            bool _2288 = false;
+            if (_2282)
             {
-                _2276 = m.normal_map >= 0;
+                _2288 = m.normal_map >= 0;
             }
             else
             {
-                _2276 = _2270;
+                _2288 = _2282;
             }
-            if (_2276)
+            if (_2288)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2321 = level < cfg_depth;
-            bool _2327 = false;
-            if (_2321)
-            {
-                _2327 = m.kind != 0.0;
-            }
-            else
-            {
-                _2327 = _2321;
-            }
-            bool _2333 = false;
-            if (_2327)
-            {
-                _2333 = m.kind != 4.0;
-            }
-            else
-            {
-                _2333 = _2327;
-            }
+            bool _2333 = level < cfg_depth;
+            bool _2339 = false;
             if (_2333)
+            {
+                _2339 = m.kind != 0.0;
+            }
+            else
+            {
+                _2339 = _2333;
+            }
+            bool _2345 = false;
+            if (_2339)
+            {
+                _2345 = m.kind != 4.0;
+            }
+            else
+            {
+                _2345 = _2339;
+            }
+            if (_2345)
             {
                 alive = true;
                 level++;
@@ -861,26 +866,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2351 = 1.0 / m.ior;
+                        _2363 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2351 = m.ior;
+                        _2363 = m.ior;
                     }
-                    float eta = _2351;
+                    float eta = _2363;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2383 = cos_i;
+                            _2395 = cos_i;
                         }
                         else
                         {
-                            _2383 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2395 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2383, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2395, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

@@ -180,25 +180,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2632 = 0.0;
+    float _2645 = 0.0;
     if (as < 2048.0)
     {
-        _2632 = 1.0;
+        _2645 = 1.0;
     }
     else
     {
-        float _2639 = 0.0;
+        float _2652 = 0.0;
         if (as < 32768.0)
         {
-            _2639 = 16.0;
+            _2652 = 16.0;
         }
         else
         {
-            _2639 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2652 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2632 = _2639;
+        _2645 = _2652;
     }
-    float q = _2632;
+    float q = _2645;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -212,29 +212,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _2713 = 0.0;
+        float _2726 = 0.0;
         if (q != 0.0)
         {
-            _2713 = c / q;
+            _2726 = c / q;
         }
         else
         {
-            _2713 = 0.0;
+            _2726 = 0.0;
         }
-        float t0 = _2713;
+        float t0 = _2726;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2734 = 0.0;
+        float _2747 = 0.0;
         if (near_t > t_min)
         {
-            _2734 = near_t;
+            _2747 = near_t;
         }
         else
         {
-            _2734 = (far_t > t_min) ? far_t : 1e+30;
+            _2747 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2734;
+        t = _2747;
     }
     return t;
 }
@@ -727,13 +727,18 @@ vec4 sb_moving_v_at(int i)
     return vec4(0.0, 0.6, 0.0, 0.0);
 }
 
+vec4 sb_sphere_row(vec3 centre, float radius)
+{
+    return vec4(centre, radius);
+}
+
 vec4 sb_moving_sphere(int i)
 {
     vec4 base = sb_moving_base_at(i);
     vec4 u = sb_moving_u_at(i);
     vec4 v = sb_moving_v_at(i);
     float angle = (u.w * u_time) + v.w;
-    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+    return sb_sphere_row((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
 }
 
 int sb_moving_mat_at(int i)
@@ -862,78 +867,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2897 = vec3(0.0);
+    vec3 _2910 = vec3(0.0);
     if (kz == 0)
     {
-        _2897 = v.yzx;
+        _2910 = v.yzx;
     }
     else
     {
-        vec3 _2905 = vec3(0.0);
+        vec3 _2918 = vec3(0.0);
         if (kz == 1)
         {
-            _2905 = v.zxy;
+            _2918 = v.zxy;
         }
         else
         {
-            _2905 = v;
+            _2918 = v;
         }
-        _2897 = _2905;
+        _2910 = _2918;
     }
-    return _2897;
+    return _2910;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2921 = p.x > q.x;
-    bool _2938 = false;
-    if (!_2921)
+    bool _2934 = p.x > q.x;
+    bool _2951 = false;
+    if (!_2934)
     {
-        bool _2929 = p.x == q.x;
-        bool _2937 = false;
-        if (_2929)
+        bool _2942 = p.x == q.x;
+        bool _2950 = false;
+        if (_2942)
         {
-            _2937 = p.y > q.y;
+            _2950 = p.y > q.y;
         }
         else
         {
-            _2937 = _2929;
+            _2950 = _2942;
         }
-        _2938 = _2937;
+        _2951 = _2950;
     }
     else
     {
-        _2938 = _2921;
+        _2951 = _2934;
     }
-    bool swap = _2938;
+    bool swap = _2951;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2965 = 0.0;
+    float _2978 = 0.0;
     if (swap)
     {
-        _2965 = -e;
+        _2978 = -e;
     }
     else
     {
-        _2965 = e;
+        _2978 = e;
     }
-    return _2965;
+    return _2978;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2985 = 0;
+    int _2998 = 0;
     if (ad.x > ad.y)
     {
-        _2985 = (ad.x > ad.z) ? 0 : 2;
+        _2998 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2985 = (ad.y > ad.z) ? 1 : 2;
+        _2998 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2985;
+    int kz = _2998;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -955,17 +960,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3120 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3131 = false;
-    if (_3120)
+    bool _3133 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3144 = false;
+    if (_3133)
     {
-        _3131 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3144 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3131 = _3120;
+        _3144 = _3133;
     }
-    bool outside = _3131;
+    bool outside = _3144;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1101,16 +1106,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _2453 = 0.0;
+        float _2466 = 0.0;
         if (d1 != 0.0)
         {
-            _2453 = c1 / d1;
+            _2466 = c1 / d1;
         }
         else
         {
-            _2453 = 0.0;
+            _2466 = 0.0;
         }
-        d2 = _2453;
+        d2 = _2466;
     }
     if (valid)
     {
@@ -1118,57 +1123,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _2490 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _2490.x;
-            roots.y = _2490.y;
+            vec2 _2503 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2503.x;
+            roots.y = _2503.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _2519 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _2519.x;
-            roots.w = _2519.y;
+            vec2 _2532 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2532.x;
+            roots.w = _2532.y;
         }
         if (po < 0.0)
         {
-            float _2532 = 0.0;
+            float _2545 = 0.0;
             if (roots.x < 1e+30)
             {
-                _2532 = 2.0 / roots.x;
+                _2545 = 2.0 / roots.x;
             }
             else
             {
-                _2532 = 1e+30;
+                _2545 = 1e+30;
             }
-            float _2543 = 0.0;
+            float _2556 = 0.0;
             if (roots.y < 1e+30)
             {
-                _2543 = 2.0 / roots.y;
+                _2556 = 2.0 / roots.y;
             }
             else
             {
-                _2543 = 1e+30;
+                _2556 = 1e+30;
             }
-            float _2554 = 0.0;
+            float _2567 = 0.0;
             if (roots.z < 1e+30)
             {
-                _2554 = 2.0 / roots.z;
+                _2567 = 2.0 / roots.z;
             }
             else
             {
-                _2554 = 1e+30;
+                _2567 = 1e+30;
             }
-            float _2565 = 0.0;
+            float _2578 = 0.0;
             if (roots.w < 1e+30)
             {
-                _2565 = 2.0 / roots.w;
+                _2578 = 2.0 / roots.w;
             }
             else
             {
-                _2565 = 1e+30;
+                _2578 = 1e+30;
             }
-            roots = vec4(_2532, _2543, _2554, _2565);
+            roots = vec4(_2545, _2556, _2567, _2578);
         }
     }
     return roots;
@@ -1181,26 +1186,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3224 = 0.0;
+    float _3237 = 0.0;
     if (df != 0.0)
     {
-        _3224 = f / df;
+        _3237 = f / df;
     }
     else
     {
-        _3224 = 0.0;
+        _3237 = 0.0;
     }
-    float dt = _3224;
-    float _3237 = 0.0;
+    float dt = _3237;
+    float _3250 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3237 = t - dt;
+        _3250 = t - dt;
     }
     else
     {
-        _3237 = t;
+        _3250 = t;
     }
-    return _3237;
+    return _3250;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1211,16 +1216,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3279 = 0.0;
+    float _3292 = 0.0;
     if (tr > t_min)
     {
-        _3279 = min(best, tr);
+        _3292 = min(best, tr);
     }
     else
     {
-        _3279 = best;
+        _3292 = best;
     }
-    return _3279;
+    return _3292;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1245,16 +1250,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _3435 = 0.0;
+        float _3448 = 0.0;
         if (tl < 1e+30)
         {
-            _3435 = (tl * big_r) + shift;
+            _3448 = (tl * big_r) + shift;
         }
         else
         {
-            _3435 = 1e+30;
+            _3448 = 1e+30;
         }
-        t = _3435;
+        t = _3448;
     }
     return t;
 }
@@ -1287,16 +1292,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _3604 = vec3(0.0);
+    vec3 _3617 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _3604 = t * inversesqrt(len2);
+        _3617 = t * inversesqrt(len2);
     }
     else
     {
-        _3604 = vec3(1.0, 0.0, 0.0);
+        _3617 = vec3(1.0, 0.0, 0.0);
     }
-    return _3604;
+    return _3617;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1419,17 +1424,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4542 = t_close > 0.0;
-        bool _4551 = false;
-        if (_4542)
+        bool _4554 = t_close > 0.0;
+        bool _4563 = false;
+        if (_4554)
         {
-            _4551 = t_close < (hit_t + sphere.w);
+            _4563 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4551 = _4542;
+            _4563 = _4554;
         }
-        if (_4551)
+        if (_4563)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1783,56 +1788,56 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 107)
             {
-                bool _4235 = false;
+                bool _4247 = false;
                 if (!blocked)
                 {
-                    _4235 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _4247 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _4235 = blocked;
+                    _4247 = blocked;
                 }
-                blocked = _4235;
+                blocked = _4247;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _4262 = false;
+        bool _4274 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4262 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4274 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4262 = blocked;
+            _4274 = blocked;
         }
-        blocked = _4262;
+        blocked = _4274;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _4287 = false;
+        bool _4299 = false;
         if (!blocked)
         {
             int param_8 = i_1;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _4287 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _4299 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _4287 = blocked;
+            _4299 = blocked;
         }
-        blocked = _4287;
+        blocked = _4299;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4316 = false;
+        bool _4328 = false;
         if (!blocked)
         {
             int param_12 = i_2;
@@ -1841,32 +1846,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4316 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4328 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4316 = blocked;
+            _4328 = blocked;
         }
-        blocked = _4316;
+        blocked = _4328;
     }
     for (int i_3 = 0; i_3 < 14; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _4350 = false;
+        bool _4362 = false;
         if (!blocked)
         {
-            _4350 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4362 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4350 = blocked;
+            _4362 = blocked;
         }
-        blocked = _4350;
+        blocked = _4362;
     }
     for (int i_4 = 0; i_4 < 1; i_4++)
     {
         vec2 radii = sb_torus_radii_at(i_4);
-        bool _4389 = false;
+        bool _4401 = false;
         if (!blocked)
         {
             int param_25 = i_4;
@@ -1877,13 +1882,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4389 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4401 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4389 = blocked;
+            _4401 = blocked;
         }
-        blocked = _4389;
+        blocked = _4401;
     }
     return blocked;
 }
@@ -1912,8 +1917,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _4414 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4414.x ? albedo.x : vec3(0.0).x, _4414.y ? albedo.y : vec3(0.0).y, _4414.z ? albedo.z : vec3(0.0).z);
+    bvec3 _4426 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4426.x ? albedo.x : vec3(0.0).x, _4426.y ? albedo.y : vec3(0.0).y, _4426.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -1924,17 +1929,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _4455 = sb_on(cfg_shadows);
-            bool _4474 = false;
-            if (_4455)
+            bool _4467 = sb_on(cfg_shadows);
+            bool _4486 = false;
+            if (_4467)
             {
-                _4474 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _4486 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _4474 = _4455;
+                _4486 = _4467;
             }
-            if (_4474)
+            if (_4486)
             {
                 visible = 0.0;
             }
@@ -1994,9 +1999,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _4705 = vec3(0.0);
-    float _4815 = 0.0;
-    float _4847 = 0.0;
+    vec3 _4717 = vec3(0.0);
+    float _4827 = 0.0;
+    float _4859 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -2016,54 +2021,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _4705 = hit.normal;
+                _4717 = hit.normal;
             }
             else
             {
-                _4705 = -hit.normal;
+                _4717 = -hit.normal;
             }
-            vec3 n = _4705;
+            vec3 n = _4717;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _4735 = sb_on(cfg_normal_maps);
-            bool _4741 = false;
-            if (_4735)
+            bool _4747 = sb_on(cfg_normal_maps);
+            bool _4753 = false;
+            if (_4747)
             {
-                _4741 = m.normal_map >= 0;
+                _4753 = m.normal_map >= 0;
             }
             else
             {
-                _4741 = _4735;
+                _4753 = _4747;
             }
-            if (_4741)
+            if (_4753)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _4786 = level < cfg_depth;
-            bool _4792 = false;
-            if (_4786)
-            {
-                _4792 = m.kind != 0.0;
-            }
-            else
-            {
-                _4792 = _4786;
-            }
-            bool _4798 = false;
-            if (_4792)
-            {
-                _4798 = m.kind != 4.0;
-            }
-            else
-            {
-                _4798 = _4792;
-            }
+            bool _4798 = level < cfg_depth;
+            bool _4804 = false;
             if (_4798)
+            {
+                _4804 = m.kind != 0.0;
+            }
+            else
+            {
+                _4804 = _4798;
+            }
+            bool _4810 = false;
+            if (_4804)
+            {
+                _4810 = m.kind != 4.0;
+            }
+            else
+            {
+                _4810 = _4804;
+            }
+            if (_4810)
             {
                 alive = true;
                 level++;
@@ -2072,26 +2077,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _4815 = 1.0 / m.ior;
+                        _4827 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _4815 = m.ior;
+                        _4827 = m.ior;
                     }
-                    float eta = _4815;
+                    float eta = _4827;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _4847 = cos_i;
+                            _4859 = cos_i;
                         }
                         else
                         {
-                            _4847 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _4859 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_4847, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_4859, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
