@@ -74,25 +74,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _881 = 0.0;
+    float _894 = 0.0;
     if (as < 2048.0)
     {
-        _881 = 1.0;
+        _894 = 1.0;
     }
     else
     {
-        float _888 = 0.0;
+        float _901 = 0.0;
         if (as < 32768.0)
         {
-            _888 = 16.0;
+            _901 = 16.0;
         }
         else
         {
-            _888 = (as < 524288.0) ? 256.0 : 4096.0;
+            _901 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _881 = _888;
+        _894 = _901;
     }
-    float q = _881;
+    float q = _894;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -106,29 +106,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _962 = 0.0;
+        float _975 = 0.0;
         if (q != 0.0)
         {
-            _962 = c / q;
+            _975 = c / q;
         }
         else
         {
-            _962 = 0.0;
+            _975 = 0.0;
         }
-        float t0 = _962;
+        float t0 = _975;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _983 = 0.0;
+        float _996 = 0.0;
         if (near_t > t_min)
         {
-            _983 = near_t;
+            _996 = near_t;
         }
         else
         {
-            _983 = (far_t > t_min) ? far_t : 16384.0;
+            _996 = (far_t > t_min) ? far_t : 16384.0;
         }
-        t = _983;
+        t = _996;
     }
     return t;
 }
@@ -221,13 +221,18 @@ vec4 sb_moving_v_at(int i)
     return vec4(0.0, 0.6, 0.0, 0.0);
 }
 
+vec4 sb_sphere_row(vec3 centre, float radius)
+{
+    return vec4(centre, radius);
+}
+
 vec4 sb_moving_sphere(int i)
 {
     vec4 base = sb_moving_base_at(i);
     vec4 u = sb_moving_u_at(i);
     vec4 v = sb_moving_v_at(i);
     float angle = (u.w * u_time) + v.w;
-    return vec4((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
+    return sb_sphere_row((base.xyz + (u.xyz * cos(angle))) + (v.xyz * sin(angle)), base.w);
 }
 
 int sb_moving_mat_at(int i)
@@ -288,78 +293,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1147 = vec3(0.0);
+    vec3 _1160 = vec3(0.0);
     if (kz == 0)
     {
-        _1147 = v.yzx;
+        _1160 = v.yzx;
     }
     else
     {
-        vec3 _1155 = vec3(0.0);
+        vec3 _1168 = vec3(0.0);
         if (kz == 1)
         {
-            _1155 = v.zxy;
+            _1168 = v.zxy;
         }
         else
         {
-            _1155 = v;
+            _1168 = v;
         }
-        _1147 = _1155;
+        _1160 = _1168;
     }
-    return _1147;
+    return _1160;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1172 = p.x > q.x;
-    bool _1189 = false;
-    if (!_1172)
+    bool _1185 = p.x > q.x;
+    bool _1202 = false;
+    if (!_1185)
     {
-        bool _1180 = p.x == q.x;
-        bool _1188 = false;
-        if (_1180)
+        bool _1193 = p.x == q.x;
+        bool _1201 = false;
+        if (_1193)
         {
-            _1188 = p.y > q.y;
+            _1201 = p.y > q.y;
         }
         else
         {
-            _1188 = _1180;
+            _1201 = _1193;
         }
-        _1189 = _1188;
+        _1202 = _1201;
     }
     else
     {
-        _1189 = _1172;
+        _1202 = _1185;
     }
-    bool swap = _1189;
+    bool swap = _1202;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1216 = 0.0;
+    float _1229 = 0.0;
     if (swap)
     {
-        _1216 = -e;
+        _1229 = -e;
     }
     else
     {
-        _1216 = e;
+        _1229 = e;
     }
-    return _1216;
+    return _1229;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1236 = 0;
+    int _1249 = 0;
     if (ad.x > ad.y)
     {
-        _1236 = (ad.x > ad.z) ? 0 : 2;
+        _1249 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1236 = (ad.y > ad.z) ? 1 : 2;
+        _1249 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1236;
+    int kz = _1249;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -381,17 +386,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 16384.0;
-    bool _1371 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1382 = false;
-    if (_1371)
+    bool _1384 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1395 = false;
+    if (_1384)
     {
-        _1382 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1395 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1382 = _1371;
+        _1395 = _1384;
     }
-    bool outside = _1382;
+    bool outside = _1395;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -419,16 +424,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1579 = vec3(0.0);
+    vec3 _1592 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1579 = t * inversesqrt(len2);
+        _1592 = t * inversesqrt(len2);
     }
     else
     {
-        _1579 = vec3(1.0, 0.0, 0.0);
+        _1592 = vec3(1.0, 0.0, 0.0);
     }
-    return _1579;
+    return _1592;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -525,17 +530,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2284 = t_close > 0.0;
-        bool _2293 = false;
-        if (_2284)
+        bool _2296 = t_close > 0.0;
+        bool _2305 = false;
+        if (_2296)
         {
-            _2293 = t_close < (hit_t + sphere.w);
+            _2305 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2293 = _2284;
+            _2305 = _2296;
         }
-        if (_2293)
+        if (_2305)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -821,39 +826,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2041 = false;
+                bool _2053 = false;
                 if (!blocked)
                 {
-                    _2041 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2053 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2041 = blocked;
+                    _2053 = blocked;
                 }
-                blocked = _2041;
+                blocked = _2053;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2068 = false;
+        bool _2080 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2068 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2080 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2068 = blocked;
+            _2080 = blocked;
         }
-        blocked = _2068;
+        blocked = _2080;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2097 = false;
+        bool _2109 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -862,27 +867,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2097 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2109 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2097 = blocked;
+            _2109 = blocked;
         }
-        blocked = _2097;
+        blocked = _2109;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2131 = false;
+        bool _2143 = false;
         if (!blocked)
         {
-            _2131 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2143 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2131 = blocked;
+            _2143 = blocked;
         }
-        blocked = _2131;
+        blocked = _2143;
     }
     return blocked;
 }
@@ -911,8 +916,8 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2156 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2156.x ? albedo.x : vec3(0.0).x, _2156.y ? albedo.y : vec3(0.0).y, _2156.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2168 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2168.x ? albedo.x : vec3(0.0).x, _2168.y ? albedo.y : vec3(0.0).y, _2168.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -923,17 +928,17 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2197 = sb_on(cfg_shadows);
-            bool _2216 = false;
-            if (_2197)
+            bool _2209 = sb_on(cfg_shadows);
+            bool _2228 = false;
+            if (_2209)
             {
-                _2216 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
+                _2228 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
             }
             else
             {
-                _2216 = _2197;
+                _2228 = _2209;
             }
-            if (_2216)
+            if (_2228)
             {
                 visible = 0.0;
             }
@@ -993,9 +998,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2448 = vec3(0.0);
-    float _2559 = 0.0;
-    float _2591 = 0.0;
+    vec3 _2460 = vec3(0.0);
+    float _2571 = 0.0;
+    float _2603 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1015,54 +1020,54 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2448 = hit.normal;
+                _2460 = hit.normal;
             }
             else
             {
-                _2448 = -hit.normal;
+                _2460 = -hit.normal;
             }
-            vec3 n = _2448;
+            vec3 n = _2460;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2478 = sb_on(cfg_normal_maps);
-            bool _2484 = false;
-            if (_2478)
+            bool _2490 = sb_on(cfg_normal_maps);
+            bool _2496 = false;
+            if (_2490)
             {
-                _2484 = m.normal_map >= 0;
+                _2496 = m.normal_map >= 0;
             }
             else
             {
-                _2484 = _2478;
+                _2496 = _2490;
             }
-            if (_2484)
+            if (_2496)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2529 = level < cfg_depth;
-            bool _2535 = false;
-            if (_2529)
-            {
-                _2535 = m.kind != 0.0;
-            }
-            else
-            {
-                _2535 = _2529;
-            }
-            bool _2541 = false;
-            if (_2535)
-            {
-                _2541 = m.kind != 4.0;
-            }
-            else
-            {
-                _2541 = _2535;
-            }
+            bool _2541 = level < cfg_depth;
+            bool _2547 = false;
             if (_2541)
+            {
+                _2547 = m.kind != 0.0;
+            }
+            else
+            {
+                _2547 = _2541;
+            }
+            bool _2553 = false;
+            if (_2547)
+            {
+                _2553 = m.kind != 4.0;
+            }
+            else
+            {
+                _2553 = _2547;
+            }
+            if (_2553)
             {
                 alive = true;
                 level++;
@@ -1071,26 +1076,26 @@ vec3 sb_trace(Ray primary)
                 {
                     if (entering)
                     {
-                        _2559 = 1.0 / m.ior;
+                        _2571 = 1.0 / m.ior;
                     }
                     else
                     {
-                        _2559 = m.ior;
+                        _2571 = m.ior;
                     }
-                    float eta = _2559;
+                    float eta = _2571;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (m.ior - 1.0) / (m.ior + 1.0);
                         if (entering)
                         {
-                            _2591 = cos_i;
+                            _2603 = cos_i;
                         }
                         else
                         {
-                            _2591 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2603 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2591, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2603, vec3(f0 * f0));
                         Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
