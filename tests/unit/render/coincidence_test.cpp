@@ -8,10 +8,8 @@
 
 #include <string>
 
-#include "pipeline/bake.h"
-#include "reference/reference.h"
-#include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_pair.h"
 
 namespace sb {
 namespace {
@@ -50,28 +48,13 @@ void expect_winner(double x, double d, const char* acceleration, const std::stri
   Diagnostics diags;
   auto scene = parse_scene(two_planes(x, d, acceleration), "coincident.json", diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags);
-  auto baked = bake_scene(*scene, BakeOptions{std::string(SB_SOURCE_DIR) + "/shaders_src"}, diags);
-  ASSERT_TRUE(baked) << format_diagnostics(diags);
-  RenderRequest request;
-  request.scene = &*scene;
-  request.vertex = baked->vertex;
-  request.fragment = baked->fragment;
-  request.data = &baked->data;
-  request.width = request.height = kSize;
-  request.view = scene->camera;
-  auto gpu = render_osmesa(request, diags);
-  ASSERT_TRUE(gpu) << format_diagnostics(diags);
-  ReferenceRequest ref;
-  ref.scene = &*scene;
-  ref.view = scene->camera;
-  ref.width = ref.height = kSize;
-  auto cpu = render_reference(ref, diags);
-  ASSERT_TRUE(cpu) << format_diagnostics(diags);
+  auto pair = sb_test::render_pair(*scene, kSize, diags);
+  ASSERT_TRUE(pair) << format_diagnostics(diags);
   const std::size_t centre = (static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4;
-  for (const auto* image : {&gpu->image, &cpu->image}) {
+  for (const auto* image : {&pair->gpu, &pair->cpu}) {
     const int r = image->rgba[centre], g = image->rgba[centre + 1];
     EXPECT_EQ(r > g ? "red" : "green", want)
-        << what << (image == &gpu->image ? ", shader" : ", float64") << ": rgb " << r << " " << g
+        << what << (image == &pair->gpu ? ", shader" : ", float64") << ": rgb " << r << " " << g
         << " " << int(image->rgba[centre + 2]);
   }
 }

@@ -8,10 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "pipeline/bake.h"
-#include "reference/reference.h"
-#include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_pair.h"
 
 namespace sb {
 namespace {
@@ -43,28 +41,14 @@ void expect_centre(const std::string& text, double r, double g, double b, const 
   Diagnostics diags;
   auto scene = parse_scene(text, "analytic.json", diags);
   ASSERT_TRUE(scene) << format_diagnostics(diags);
-  auto baked = bake_scene(*scene, BakeOptions{std::string(SB_SOURCE_DIR) + "/shaders_src"}, diags);
-  ASSERT_TRUE(baked) << format_diagnostics(diags);
-  RenderRequest request;
-  request.scene = &*scene;
-  request.vertex = baked->vertex;
-  request.fragment = baked->fragment;
-  request.width = request.height = kSize;
-  request.view = scene->camera;
-  auto gpu = render_osmesa(request, diags);
-  ASSERT_TRUE(gpu) << format_diagnostics(diags);
-  ReferenceRequest ref;
-  ref.scene = &*scene;
-  ref.view = scene->camera;
-  ref.width = ref.height = kSize;
-  auto cpu = render_reference(ref, diags);
-  ASSERT_TRUE(cpu) << format_diagnostics(diags);
+  auto pair = sb_test::render_pair(*scene, kSize, diags);
+  ASSERT_TRUE(pair) << format_diagnostics(diags);
   const double expected[3] = {r, g, b};
   std::size_t centre = (static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4;
   for (int c = 0; c < 3; ++c) {
     double want = std::round(expected[c] * 255.0);
-    EXPECT_NEAR(gpu->image.rgba[centre + c], want, 1.0) << what << ", shader, channel " << c;
-    EXPECT_NEAR(cpu->image.rgba[centre + c], want, 1.0) << what << ", float64, channel " << c;
+    EXPECT_NEAR(pair->gpu.rgba[centre + c], want, 1.0) << what << ", shader, channel " << c;
+    EXPECT_NEAR(pair->cpu.rgba[centre + c], want, 1.0) << what << ", float64, channel " << c;
   }
 }
 
