@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The shared cache (issue 32) on loopback: Debian's nginx with WebDAV (as README "Shared cache"
+# The shared cache (issue 32) on loopback: Debian's nginx with WebDAV (as docs/cache.md "Shared cache"
 # configures it) in a temporary prefix, and the whole matrix (`shaderbake build`) as
 #   miss          empty local cache, empty server: compile, write both
 #   local hit     the same local cache again

@@ -180,10 +180,10 @@ INSTANTIATE_TEST_SUITE_P(Shrunk, Regression, ::testing::ValuesIn(regression_file
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Regression);
 
 // A known failure, kept in the suite so that it fails the day it starts passing (then move the
-// scene up into tests/data/gensuite/ and the README's exception goes): seed 2015 shrunk, a
-// tilted plane and a sphere at x, z = 33136 with "origin": "world", whose texture bake and code
-// bake are other shapes of the same code and break the shape bound there (5.2% of pixels over
-// 2/255 at 80x60; bench/results/gensuite.md, session 11). With `precise` they are identical.
+// scene up into tests/data/gensuite/ and the exception in docs/scene-format.md goes): seed 2015
+// shrunk, a tilted plane and a sphere at x, z = 33136 with "origin": "world", whose texture bake
+// and code bake are other shapes of the same code and break the shape bound there (5.2% of pixels
+// over 2/255 at 80x60; bench/results/gensuite.md, session 11). With `precise` they are identical.
 TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
   Diagnostics diags;
   auto scene = load_scene(
@@ -210,8 +210,9 @@ TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
     if (std::string(what).find("precise") != std::string::npos) {
       EXPECT_EQ(outside, 0) << what << ": owed identical";
     } else {
-      EXPECT_GT(outside, 0) << what << " now passes its bound: seed 2015 is fixed; move it to "
-                            << "tests/data/gensuite/ and drop the README's exception";
+      EXPECT_GT(outside, 0)
+          << what << " now passes its bound: seed 2015 is fixed; move it to "
+          << "tests/data/gensuite/ and drop the exception in docs/scene-format.md";
     }
   }
 }

@@ -33,10 +33,11 @@ std::string plural(std::uint64_t n, const char* one, const char* many) {
 }  // namespace
 
 void add_cache_options(CLI::App* cmd, CacheArgs* args) {
-  cmd->add_option("--cache", args->dir, "Restore unchanged variants from this cache (README)");
+  cmd->add_option("--cache", args->dir,
+                  "Restore unchanged variants from this cache (docs/cache.md)");
   cmd->add_option("--cache-url", args->url,
                   "A shared cache under --cache: a Bazel HTTP remote cache such as bazel-remote "
-                  "or nginx with WebDAV (default: $SHADERBAKE_CACHE_URL; README)");
+                  "or nginx with WebDAV (default: $SHADERBAKE_CACHE_URL; docs/cache.md)");
   cmd->add_flag("--cache-read-only", args->read_only,
                 "Read the shared cache, never write it (untrusted builders)");
 }

@@ -1,6 +1,6 @@
 // `compile` and `build`: the local cache (--cache DIR) and the shared one under it (--cache-url
 // URL, Bazel's HTTP remote-cache protocol: store/action_cache.h), from the options and the
-// environment (README, "Shared cache").
+// environment (docs/cache.md, "Shared cache").
 #pragma once
 
 #include <CLI/CLI.hpp>

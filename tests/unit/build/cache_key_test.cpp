@@ -1,4 +1,4 @@
-// What README's "The cache" says a key holds, each part on its own: the tool's identity (the
+// What docs/cache.md says a key holds, each part on its own: the tool's identity (the
 // GNU build-id of the executable, read here with readelf, not through the tool), the target and
 // every option (--opt, --precision, --minify, --no-driver-check). (That `--dump` leaves the
 // cache alone is CacheTest.DumpLeavesTheCacheAlone.)

@@ -60,7 +60,7 @@ bool accepts_connections(int port) {
 }
 
 // Debian's nginx on 127.0.0.1, a free port, with a temporary prefix and config: a WebDAV
-// store as the README's "Shared cache" section configures it, its worker as `nobody` when the
+// store as docs/cache.md's "Shared cache" section configures it, its worker as `nobody` when the
 // test runs as root. Stopped when the test ends.
 class Nginx {
  public:
