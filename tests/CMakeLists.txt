@@ -26,7 +26,14 @@ add_test(NAME layout.includes
           ${PROJECT_SOURCE_DIR})
 add_test(NAME layout.self_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.py --self-test)
-set_tests_properties(layout.includes layout.self_test PROPERTIES LABELS layout TIMEOUT 60)
+# Every test name README.md and docs/*.md give exists, and every absolute they state names one.
+add_test(NAME layout.claims
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_claims.py
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.claims_self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_claims.py --self-test)
+set_tests_properties(layout.includes layout.self_test layout.claims layout.claims_self_test
+  PROPERTIES LABELS layout TIMEOUT 60)
 
 # The stability suite (tests/stability/): the shader's own intersection code run under OSMesa
 # and judged against the float64 reference, thesis formulas and robust ones side by side.
