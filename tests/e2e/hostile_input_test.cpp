@@ -139,7 +139,7 @@ TEST(HostileParse, ValuesAreLimited) {
   // Value number kMaxJsonValues + 1 is the array's element kMaxJsonValues - 2 (the object and
   // the array count too), at column 14 + 2 * (kMaxJsonValues - 2).
   expect_at(diags.all()[0], 1, 14 + 2 * static_cast<int>(sb::kMaxJsonValues - 2),
-            "more values than the limit of " + std::to_string(sb::kMaxJsonValues));
+            "more values than the limit of 2097152");  // docs/scene-format.md's 2^21
 }
 
 // Each value's position is kept under its JSON pointer: a long member name above many values
@@ -177,9 +177,7 @@ TEST(HostileParse, CountsAreLimited) {
   }
   auto d = scene_error(replaced(
       kScene, R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", objects));
-  expect_at(d, 6, 14,
-            std::to_string(sb::kMaxObjects + 1) + " objects is over the limit of " +
-                std::to_string(sb::kMaxObjects));
+  expect_at(d, 6, 14, "131073 objects is over the limit of 131072");  // docs: 2^17
   std::string textures;
   for (int i = 0; i < 9; ++i) {
     textures += std::string(i ? "," : "") + "\"t" + std::to_string(i) +
@@ -189,6 +187,15 @@ TEST(HostileParse, CountsAreLimited) {
       replaced(kScene, "\"name\": \"t\",", "\"name\": \"t\", \"textures\": {" + textures + "},"));
   EXPECT_NE(d.message.find("over the limit of 128 MiB"), std::string::npos) << d.message;
   EXPECT_NE(d.message.find("/textures/t8"), std::string::npos) << d.message;
+}
+
+// A vec3 is an array of exactly 3 numbers (docs/scene-format.md, "Conventions"): fewer or more
+// are refused at the array, and so is a vec3 that is not an array.
+TEST(HostileParse, AVec3IsExactlyThreeNumbers) {
+  for (const std::string wrong : {"[]", "[0, 0]", "[0, 0, 0, 0]", "0"}) {
+    expect_at(scene_error(replaced(kScene, "\"centre\": [0, 0, 0]", "\"centre\": " + wrong)), 7, 34,
+              "/objects/0/centre: expected an array of 3 numbers");
+  }
 }
 
 TEST(HostileParse, DiagnosticsPrintedAreLimited) {

@@ -238,7 +238,7 @@ TEST(HostileLimits, CodeGeometryIsBounded) {
   EXPECT_EQ(d.loc.file, "s.json");
   EXPECT_EQ(d.loc.line, 1);
   EXPECT_EQ(d.loc.column, 30) << d.message;
-  EXPECT_NE(d.message.find("over the limit of " + std::to_string(sb::kMaxCodeObjects)),
+  EXPECT_NE(d.message.find("over the limit of 4096"),  // docs/scene-format.md
             std::string::npos)
       << d.message;
   // At the limit it bakes, and "auto" takes the same scene into a data texture.

@@ -5,7 +5,8 @@ The docs hold the tool to its word by naming, beside each claim, the test that a
 (`Suite.Name`, `Suite.*`, `Prefix/Suite.Name/param`, `.Name` after a `Suite.` in the same
 paragraph, `tests/web/viewer.test.mjs` and a "quoted test name" after it, a ctest name such as
 `cmake_consumer.*` or `layout.includes`). This check reads README.md, docs/*.md and
-bench/results/claims.md and fails, at file:line, on a name no test has:
+bench/results/claims.md (the audit table: its names only) and fails, at file:line, on a name no
+test has:
 
   - gtest names from TEST/TEST_F/TEST_P/TYPED_TEST(Suite, Name) in tests/**/*.cpp, with
     INSTANTIATE_TEST_SUITE_P(Prefix, Suite, ...) for the Prefix/ form; a /param tail must
@@ -31,6 +32,7 @@ import sys
 import tempfile
 
 DOCS = ("README.md", "docs/*.md", "bench/results/claims.md")
+NAMES_ONLY = {"bench/results/claims.md"}  # quotes the claims: its names are checked, not its words
 TEST_MACRO = re.compile(
     r"\b(?:TEST|TEST_F|TEST_P|TYPED_TEST|TYPED_TEST_P)\s*\(\s*(\w+)\s*,\s*(\w+)\s*\)")
 INSTANTIATE = re.compile(r"\bINSTANTIATE_(?:TEST_SUITE_P|TYPED_TEST_SUITE_P)\s*\(\s*(\w+)\s*,\s*(\w+)")
@@ -233,7 +235,8 @@ class Checker:
             before = self.checked
             self.check_web_quotes(text, first)
             names_test |= self.checked > before or bool(re.search(r"`tests/\w", text))
-            if names_test or MEASURED.search(text) or text.lstrip().startswith("#"):
+            if names_test or MEASURED.search(text) or text.lstrip().startswith("#") or \
+                    rel in NAMES_ONLY:
                 continue
             for number, line in unit:
                 hard, soft = HARD.search(line), SOFT.search(line)

@@ -179,6 +179,12 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
   EXPECT_FALSE(hit);
   EXPECT_FALSE(first.validation.reused);
   EXPECT_TRUE(first.validation.ms.count("mesa"));
+  // A hit restores Mesa's result as the miss recorded it (README: "byte for byte").
+  const CompiledVariant again = compile(scene_text, OptLevel::Speed, &hit);
+  EXPECT_TRUE(hit);
+  EXPECT_EQ(again.fragment, first.fragment);
+  EXPECT_FALSE(again.validation.ms.count("mesa")) << "a hit ran Mesa";
+  EXPECT_EQ(again.validation.driver_logs, first.validation.driver_logs);
   std::string more_views = scene_text;
   more_views.replace(more_views.find(view), view.size(),
                      view + "\"extra\": {\"position\": [1, 2, 3], \"target\": [0, 0, 0]}, ");

@@ -460,6 +460,14 @@ std::unique_ptr<store::ActionCache> open_store(const std::string& url, long time
   return std::make_unique<store::ActionCache>(store::open_http_store(o), false);
 }
 
+// docs/cache.md: "Connecting is given 1 s and a request 10 s in all" (the CLI's store takes
+// these defaults, tool/cli/cache_args.cpp).
+TEST(RemoteCacheTest, TimeoutsAreTheDocumentedOnes) {
+  const store::HttpStoreOptions o;
+  EXPECT_EQ(o.connect_timeout_ms, 1000);
+  EXPECT_EQ(o.request_timeout_ms, 10000);
+}
+
 // Each fault: one warning, a local compile, outputs byte-identical to a cold build, and a
 // local cache that serves the next build whole.
 TEST(RemoteCacheTest, EveryServerFaultFallsBackToACorrectLocalBuild) {

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <thread>
 
+#include "devtools/collect.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -86,6 +88,19 @@ TEST_F(ServeTest, MalformedAndMissing) {
   EXPECT_EQ(get("/variants/nope.json").status, sb::ServeStatus::NotFound);
   EXPECT_EQ(get("/variants/").status, sb::ServeStatus::NotFound);   // no index, no listing
   EXPECT_EQ(get("/etc/passwd").status, sb::ServeStatus::NotFound);  // under the web root
+}
+
+// docs/runtime.md: `serve --collect` takes at most 64 KiB a record (413 past it, before the
+// body is read as JSON) and 30 records a minute.
+TEST_F(ServeTest, CollectTakesAtMost64KiBAnd30RecordsAMinute) {
+  sb::RecordCollector collect(base_ / "collect");
+  const std::string at_limit = "{}" + std::string(65536 - 2, ' ');  // JSON, not a record
+  EXPECT_EQ(collect.accept("application/json", at_limit).status, 422);
+  EXPECT_EQ(collect.accept("application/json", at_limit + " ").status, 413);
+  const sb::CollectLimits limits;
+  EXPECT_EQ(limits.max_bytes, 65536u);
+  EXPECT_EQ(limits.per_window, 30);
+  EXPECT_EQ(limits.window, std::chrono::seconds(60));
 }
 
 TEST(ServeHosts, LoopbackOnly) {

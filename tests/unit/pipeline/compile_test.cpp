@@ -413,6 +413,23 @@ TEST(CompileErrorTest, UnwritableOutputDirectoryWritesNothing) {
   EXPECT_TRUE(diags.has_errors());
 }
 
+// README: "Nothing is written when a stage fails": glslang refusing an include, through the CLI,
+// leaves no output folder (and no file in it) behind.
+TEST(CompileErrorTest, AFailingStageWritesNothingFromTheCli) {
+  const fs::path dir =
+      broken_shader_dir("cli_stage", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
+                        "float denom = dot(plane.xyz, ray.dir) +;");
+  const fs::path out = temp_dir("cli_stage_out") / "out";
+  const std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --no-driver-check --scene " +
+                          (source_dir() / "variants/lite.json").string() +
+                          " --target glsl330 --shader-dir " + dir.string() + " -o " + out.string() +
+                          " --depfile " + (out.string() + ".d") + " 2>/dev/null";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".d"));
+  EXPECT_TRUE(fs::is_empty(out.parent_path())) << "a temporary was left behind";
+}
+
 TEST(CompileErrorTest, UnknownTargetIsAnErrorFromTheCli) {
   const fs::path never = temp_dir("unknown_target") / "never_written";
   std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
