@@ -67,7 +67,7 @@ vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// (sb_offset_length): a sphere's radius (0 for a row (P, k), whose points are as precise as
 // their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
 // R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
 // its own coordinates).
@@ -88,7 +88,12 @@ Hit sb_no_hit() {
   return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
+// How far off the surface a secondary ray leaving p starts, along the normal (the rule above).
+float sb_offset_length(vec3 p, vec3 from, float scale) {
   vec3 m = max(abs(p), abs(from));
-  return p + n * max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
+  return max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
+  return p + n * sb_offset_length(p, from, scale);
 }

@@ -23,7 +23,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 // Coincident surfaces (a box's bottom in the floor plane, touching objects): a candidate
 // replaces the hit so far only when it is nearer by more than SB_EPS_REL (64 float32 ulps) of
 // the larger of that hit's t and the ray origin's largest coordinate, the same spacing
-// sb_offset_origin treats as one point. Within it the earlier object wins, in the loops'
+// sb_offset_length treats as one point. Within it the earlier object wins, in the loops'
 // fixed order: spheres, moving spheres, planes, discs, triangles, tori, each table in scene
 // order. float32 and the float64 reference apply the same rule, so both pick the same surface
 // instead of whichever rounding puts in front, pixel by pixel.
@@ -152,21 +152,12 @@ Hit sb_find_closest(Ray ray) {
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
 #if SB_HAS_SPHERE_CASTERS
-#if SB_GROUPED_SPHERES
-  SB_SCENE_LOOP for (int g = 0; g < SB_NUM_SPHERE_CASTER_GROUPS; g++) {
-    mat4 group = sb_sphere_group_at(g);
-    SB_UNROLL for (int k = 0; k < 4; k++) {
-      // The casters are the table's first rows: a group may run into the emissive ones.
-      if (4 * g + k < SB_NUM_SPHERE_CASTERS) {
-        blocked = blocked || sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
-      }
-    }
-  }
-#else
+  // One sphere a lookup even where the closest-hit loop reads four (SB_GROUPED_SPHERES): a
+  // shadow ray is traced inside a branch some pixels skip, where a group's 16 values would
+  // take 16 vector registers beside everything the trace keeps (bench/results/gpustats.md).
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
-#endif
 #endif
 #if SB_HAS_MOVING_CASTERS
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {

@@ -74,7 +74,7 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r) {
   return roots;
 }
 
-// The hit's scale for sb_offset_origin: the solver's roots, refined, are good to about 2^-13
+// The hit's scale for sb_offset_length: the solver's roots, refined, are good to about 2^-13
 // of the torus's size (R + r), not to float32's 2^-24, so its secondary rays leave from
 // 2^-13 (R + r) off the surface, capped at 2^-8 of the tube's radius for a thin ring. Both in
 // units of the torus: the same at any scale.

@@ -60,7 +60,8 @@ vec3 sb_trace(Ray primary) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
 #endif
-      color += coeff * sb_shade(ray, p, n, hit.scale, m, albedo);
+      float lift = sb_offset_length(p, ray.origin, hit.scale);
+      color += coeff * sb_shade(ray.dir, p, n, p + n * lift, m, albedo);
       float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
       if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
         alive = true;
@@ -68,15 +69,16 @@ vec3 sb_trace(Ray primary) {
         vec3 reflected = reflect(ray.dir, n);
 #if SB_HAS_GLASS
         if (m.kind == SB_KIND_GLASS) {
-          float eta = entering ? 1.0 / m.ior : m.ior;
+          float ior = sb_ior(hit.material);
+          float eta = entering ? 1.0 / ior : ior;
           vec3 refracted = refract(ray.dir, n, eta);
           // Total internal reflection: refract() returns the zero vector.
           if (dot(refracted, refracted) > 0.0) {
-            float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+            float f0 = (ior - 1.0) / (ior + 1.0);
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
+            Pending next = Pending(Ray(p + -n * lift, normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -89,9 +91,9 @@ vec3 sb_trace(Ray primary) {
 #endif
         if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
 #if SB_HAS_METAL
-        if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+        if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, sb_metal_n(hit.material), sb_metal_k(hit.material));
 #endif
-        ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+        ray = Ray(p + n * lift, normalize(reflected));
       }
     }
     if (!alive) {

@@ -218,7 +218,7 @@ vec4 sb_sphere_row(vec3 centre, float radius) { return vec4(centre, radius); }
 
 // The closest hit found so far. uv and tangent are only meaningful for textured objects;
 // scale is the size of the object's own numbers that the hit point's precision follows
-// (sb_offset_origin): a sphere's radius (0 for a row (P, k), whose points are as precise as
+// (sb_offset_length): a sphere's radius (0 for a row (P, k), whose points are as precise as
 // their own coordinates: every point of the sphere is at least |P| from the origin), a ring's
 // R + r, a triangle's longest edge, 0 for planes and discs (a point on them is as precise as
 // its own coordinates).
@@ -239,9 +239,14 @@ Hit sb_no_hit() {
   return Hit(SB_INF, vec3(0.0, 1.0, 0.0), -1, vec2(0.0), vec3(1.0, 0.0, 0.0), 0.0);
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
+// How far off the surface a secondary ray leaving p starts, along the normal (the rule above).
+float sb_offset_length(vec3 p, vec3 from, float scale) {
   vec3 m = max(abs(p), abs(from));
-  return p + n * max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
+  return max(SB_EPS, SB_EPS_REL * max(max(m.x, max(m.y, m.z)), scale));
+}
+
+vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale) {
+  return p + n * sb_offset_length(p, from, scale);
 }
 // The primary ray. The vertex shader interpolates the ray through the canvas
 // (forward * focal + right * ratio * x + up * y, the thesis's 3.3 model), so the fragment
@@ -383,27 +388,33 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min) {
 // Materials: read from the baked tables through their NAME_at(id) accessors (a function of
 // constants on GLSL ES 1.00, which may not index arrays by a computed id).
 
+// What shading reads. What only the next ray reads (a glass's ior, a metal's n and k) is read
+// after the shadow rays, so that the registers do not hold it across them (sb_ior, sb_metal_n,
+// sb_metal_k).
 struct Material {
   vec3 albedo;
   float kind;
   float specular;
   float shininess;
-  float ior;
-  vec3 n;  // metal: real part of the complex index, per channel
-  vec3 k;  // metal: extinction coefficient, per channel
   int texture;
   int normal_map;
 };
 
+bool sb_material_known(int id) { return id >= 0 && id < SB_NUM_MATERIALS; }
+
 Material sb_material(int id) {
-  Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-  if (id >= 0 && id < SB_NUM_MATERIALS) {
+  Material m = Material(vec3(0.0), SB_KIND_DIFFUSE, 0.0, 1.0, -1, -1);
+  if (sb_material_known(id)) {
     vec4 albedo = sb_mat_albedo_at(id), spec = sb_mat_spec_at(id);
-    vec4 n = sb_mat_n_at(id), k = sb_mat_k_at(id);
-    m = Material(albedo.rgb, albedo.w, spec.x, spec.y, spec.z, n.rgb, k.rgb, int(n.w), int(k.w));
+    m = Material(albedo.rgb, albedo.w, spec.x, spec.y, int(sb_mat_n_at(id).w), int(sb_mat_k_at(id).w));
   }
   return m;
 }
+
+float sb_ior(int id) { return sb_material_known(id) ? sb_mat_spec_at(id).z : 1.0; }
+// A metal's complex index of refraction per channel: real part n, extinction k.
+vec3 sb_metal_n(int id) { return sb_material_known(id) ? sb_mat_n_at(id).rgb : vec3(1.0); }
+vec3 sb_metal_k(int id) { return sb_material_known(id) ? sb_mat_k_at(id).rgb : vec3(0.0); }
 // Fresnel reflectance: what share of light a surface reflects at a given angle. Scene-free
 // (no tables), so the stability probe (tests/stability) runs these very functions against
 // analytic values.
@@ -470,7 +481,7 @@ void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 
 // Coincident surfaces (a box's bottom in the floor plane, touching objects): a candidate
 // replaces the hit so far only when it is nearer by more than SB_EPS_REL (64 float32 ulps) of
 // the larger of that hit's t and the ray origin's largest coordinate, the same spacing
-// sb_offset_origin treats as one point. Within it the earlier object wins, in the loops'
+// sb_offset_length treats as one point. Within it the earlier object wins, in the loops'
 // fixed order: spheres, moving spheres, planes, discs, triangles, tori, each table in scene
 // order. float32 and the float64 reference apply the same rule, so both pick the same surface
 // instead of whichever rounding puts in front, pixel by pixel.
@@ -541,6 +552,9 @@ Hit sb_find_closest(Ray ray) {
 // baked last in each table and cast no shadow (a light sits inside the sun).
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
+  // One sphere a lookup even where the closest-hit loop reads four (SB_GROUPED_SPHERES): a
+  // shadow ray is traced inside a branch some pixels skip, where a group's 16 values would
+  // take 16 vector registers beside everything the trace keeps (bench/results/gpustats.md).
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
@@ -562,8 +576,19 @@ vec3 sb_background(vec3 dir) {
   return sb_sample_sky(sb_direction_uv(dir));
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo) {
+// above: where the shadow rays leave from (p lifted along n, as the reflected ray is).
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
+  // Every shadow ray first, then the lighting, so that what only the lighting reads (the
+  // highlight, the sum so far) is not held in registers across the shadow rays' loops.
+  float visible[SB_NUM_LIGHTS];
+  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+    visible[i] = 1.0;
+    vec3 to_light = sb_light_pos(i) - p;
+    float dist = length(to_light);
+    vec3 l = to_light / dist;
+    if (dot(n, l) > 0.0 && sb_on(cfg_shadows) && sb_occluded(Ray(above, l), dist)) visible[i] = 0.0;
+  }
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
   for (int i = 0; i < SB_NUM_LIGHTS; i++) {
@@ -572,11 +597,9 @@ vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo) {
     vec3 l = to_light / dist;
     float ndl = dot(n, l);
     if (ndl > 0.0) {
-      float visible = 1.0;
-      if (sb_on(cfg_shadows) && sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist)) visible = 0.0;
-      vec3 h = normalize(l - ray.dir);
+      vec3 h = normalize(l - dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-      color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
+      color += visible[i] * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
     }
   }
   return color;
@@ -651,22 +674,24 @@ vec3 sb_trace(Ray primary) {
       if (sb_on(cfg_normal_maps) && m.normal_map >= 0) {
         n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
       }
-      color += coeff * sb_shade(ray, p, n, hit.scale, m, albedo);
+      float lift = sb_offset_length(p, ray.origin, hit.scale);
+      color += coeff * sb_shade(ray.dir, p, n, p + n * lift, m, albedo);
       float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
       if (level < cfg_depth && m.kind != SB_KIND_DIFFUSE && m.kind != SB_KIND_EMISSIVE) {
         alive = true;
         level++;
         vec3 reflected = reflect(ray.dir, n);
         if (m.kind == SB_KIND_GLASS) {
-          float eta = entering ? 1.0 / m.ior : m.ior;
+          float ior = sb_ior(hit.material);
+          float eta = entering ? 1.0 / ior : ior;
           vec3 refracted = refract(ray.dir, n, eta);
           // Total internal reflection: refract() returns the zero vector.
           if (dot(refracted, refracted) > 0.0) {
-            float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+            float f0 = (ior - 1.0) / (ior + 1.0);
             // Leaving the dense medium, Schlick needs the angle on the outside.
             float cos_f = entering ? cos_i : clamp(-dot(normalize(refracted), n), 0.0, 1.0);
             vec3 fresnel = sb_fresnel_schlick(cos_f, vec3(f0 * f0));
-            Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)),
+            Pending next = Pending(Ray(p + -n * lift, normalize(refracted)),
                                    coeff * (vec3(1.0) - fresnel) * albedo);
             SB_UNROLL for (int i = 0; i < SB_STACK_SIZE; i++) {
               if (i == stack_size) stack[i] = next;
@@ -677,8 +702,8 @@ vec3 sb_trace(Ray primary) {
           }
         }
         if (m.kind == SB_KIND_MIRROR) coeff *= sb_fresnel_schlick(cos_i, albedo);
-        if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
-        ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+        if (m.kind == SB_KIND_METAL) coeff *= sb_fresnel_conductor(cos_i, sb_metal_n(hit.material), sb_metal_k(hit.material));
+        ray = Ray(p + n * lift, normalize(reflected));
       }
     }
     if (!alive) {

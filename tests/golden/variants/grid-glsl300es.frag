@@ -29,9 +29,6 @@ struct Material
     float kind;
     float specular;
     float shininess;
-    float ior;
-    vec3 n;
-    vec3 k;
     int _texture;
     int normal_map;
 };
@@ -86,17 +83,17 @@ int sb_bvh_order(vec3 dir)
 {
     vec3 a = abs(dir);
     int order = (dir.z < 0.0) ? 5 : 4;
-    bool _1259 = a.x >= a.y;
-    bool _1267 = false;
-    if (_1259)
+    bool _1304 = a.x >= a.y;
+    bool _1312 = false;
+    if (_1304)
     {
-        _1267 = a.x >= a.z;
+        _1312 = a.x >= a.z;
     }
     else
     {
-        _1267 = _1259;
+        _1312 = _1304;
     }
-    if (_1267)
+    if (_1312)
     {
         order = int(dir.x < 0.0);
     }
@@ -173,25 +170,25 @@ vec4 sb_bvh_sphere(int kind, int row)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _581 = 0.0;
+    float _589 = 0.0;
     if (as < 2048.0)
     {
-        _581 = 1.0;
+        _589 = 1.0;
     }
     else
     {
-        float _588 = 0.0;
+        float _596 = 0.0;
         if (as < 32768.0)
         {
-            _588 = 16.0;
+            _596 = 16.0;
         }
         else
         {
-            _588 = (as < 524288.0) ? 256.0 : 4096.0;
+            _596 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _581 = _588;
+        _589 = _596;
     }
-    float q = _581;
+    float q = _589;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -205,29 +202,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _662 = 0.0;
+        float _670 = 0.0;
         if (q != 0.0)
         {
-            _662 = c / q;
+            _670 = c / q;
         }
         else
         {
-            _662 = 0.0;
+            _670 = 0.0;
         }
-        float t0 = _662;
+        float t0 = _670;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _683 = 0.0;
+        float _691 = 0.0;
         if (near_t > t_min)
         {
-            _683 = near_t;
+            _691 = near_t;
         }
         else
         {
-            _683 = (far_t > t_min) ? far_t : 1e+30;
+            _691 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _683;
+        t = _691;
     }
     return t;
 }
@@ -242,17 +239,17 @@ float sb_hit_sphere(Ray ray, vec4 sphere, float t_min)
 bool sb_bvh_closer(float t, float key, float hit_t, float hit_key, float origin_scale)
 {
     float margin = sb_bvh_margin(hit_t, origin_scale);
-    bool _1434 = t < (hit_t - margin);
-    bool _1450 = false;
-    if (!_1434)
+    bool _1479 = t < (hit_t - margin);
+    bool _1495 = false;
+    if (!_1479)
     {
-        _1450 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
+        _1495 = ((t <= (hit_t + margin)) && (t < 1e+30)) && (key < hit_key);
     }
     else
     {
-        _1450 = _1434;
+        _1495 = _1479;
     }
-    return _1450;
+    return _1495;
 }
 
 void sb_record(inout Hit hit, float t, vec3 normal, int material, vec2 uv, vec3 tangent)
@@ -289,78 +286,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _801 = vec3(0.0);
+    vec3 _809 = vec3(0.0);
     if (kz == 0)
     {
-        _801 = v.yzx;
+        _809 = v.yzx;
     }
     else
     {
-        vec3 _809 = vec3(0.0);
+        vec3 _817 = vec3(0.0);
         if (kz == 1)
         {
-            _809 = v.zxy;
+            _817 = v.zxy;
         }
         else
         {
-            _809 = v;
+            _817 = v;
         }
-        _801 = _809;
+        _809 = _817;
     }
-    return _801;
+    return _809;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _825 = p.x > q.x;
-    bool _842 = false;
-    if (!_825)
+    bool _833 = p.x > q.x;
+    bool _850 = false;
+    if (!_833)
     {
-        bool _833 = p.x == q.x;
-        bool _841 = false;
-        if (_833)
+        bool _841 = p.x == q.x;
+        bool _849 = false;
+        if (_841)
         {
-            _841 = p.y > q.y;
+            _849 = p.y > q.y;
         }
         else
         {
-            _841 = _833;
+            _849 = _841;
         }
-        _842 = _841;
+        _850 = _849;
     }
     else
     {
-        _842 = _825;
+        _850 = _833;
     }
-    bool swap = _842;
+    bool swap = _850;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _869 = 0.0;
+    float _877 = 0.0;
     if (swap)
     {
-        _869 = -e;
+        _877 = -e;
     }
     else
     {
-        _869 = e;
+        _877 = e;
     }
-    return _869;
+    return _877;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _889 = 0;
+    int _897 = 0;
     if (ad.x > ad.y)
     {
-        _889 = (ad.x > ad.z) ? 0 : 2;
+        _897 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _889 = (ad.y > ad.z) ? 1 : 2;
+        _897 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _889;
+    int kz = _897;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -382,17 +379,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1024 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1035 = false;
-    if (_1024)
+    bool _1032 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1043 = false;
+    if (_1032)
     {
-        _1035 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1043 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1035 = _1024;
+        _1043 = _1032;
     }
-    bool outside = _1035;
+    bool outside = _1043;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -440,25 +437,25 @@ void sb_bvh_test_leaf(Ray ray, BvhLeaf leaf, float origin_scale, inout BvhCloses
 
 int sb_bvh_next(int node, mat3 n, bool hit)
 {
-    bool _1405 = false;
+    bool _1450 = false;
     if (!hit)
     {
-        _1405 = n[2].y != 0.0;
+        _1450 = n[2].y != 0.0;
     }
     else
     {
-        _1405 = hit;
+        _1450 = hit;
     }
-    int _1406 = 0;
-    if (_1405)
+    int _1451 = 0;
+    if (_1450)
     {
-        _1406 = node + 1;
+        _1451 = node + 1;
     }
     else
     {
-        _1406 = int(n[2].x);
+        _1451 = int(n[2].x);
     }
-    return _1406;
+    return _1451;
 }
 
 vec4 sb_plane_at(int i)
@@ -537,16 +534,16 @@ Hit sb_find_closest(Ray ray)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, c.hit.t + sb_bvh_margin(c.hit.t, origin_scale));
-        bool _1715 = false;
+        bool _1760 = false;
         if (hit)
         {
-            _1715 = n[2].y != 0.0;
+            _1760 = n[2].y != 0.0;
         }
         else
         {
-            _1715 = hit;
+            _1760 = hit;
         }
-        if (_1715)
+        if (_1760)
         {
             sb_bvh_test_leaf(ray, sb_bvh_leaf(n), origin_scale, c);
         }
@@ -590,6 +587,11 @@ vec3 sb_background(vec3 dir)
     return vec3(0.6, 0.75, 0.9);
 }
 
+bool sb_material_known(int id)
+{
+    return (id >= 0) && (id < 6);
+}
+
 vec4 sb_mat_albedo_at(int i)
 {
     return sb_data_at(4228 + i);
@@ -612,16 +614,22 @@ vec4 sb_mat_k_at(int i)
 
 Material sb_material(int id)
 {
-    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-    if ((id >= 0) && (id < 6))
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, -1, -1);
+    if (sb_material_known(id))
     {
         vec4 albedo = sb_mat_albedo_at(id);
         vec4 spec = sb_mat_spec_at(id);
-        vec4 n = sb_mat_n_at(id);
-        vec4 k = sb_mat_k_at(id);
-        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+        int param_3 = id;
+        int param_4 = id;
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, int(sb_mat_n_at(param_3).w), int(sb_mat_k_at(param_4).w));
     }
     return m;
+}
+
+float sb_offset_length(vec3 p, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale));
 }
 
 vec3 sb_light_pos(int i)
@@ -643,12 +651,6 @@ bool sb_on(int live)
     return live != 0;
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
-{
-    vec3 m = max(abs(p), abs(from));
-    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
-}
-
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
@@ -666,34 +668,34 @@ bool sb_bvh_leaf_blocks(Ray ray, BvhLeaf leaf, float max_t)
             int row = leaf.first + k;
             if (leaf.kind == 1)
             {
-                bool _1903 = false;
+                bool _1948 = false;
                 if (!blocked)
                 {
                     int param = row;
                     Ray param_1 = ray;
                     vec4 param_2 = sb_sphere_at(param);
                     float param_3 = 0.0;
-                    _1903 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+                    _1948 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
                 }
                 else
                 {
-                    _1903 = blocked;
+                    _1948 = blocked;
                 }
-                blocked = _1903;
+                blocked = _1948;
             }
             if (leaf.kind == 6)
             {
                 mat3 tri = sb_tri_at(row);
-                bool _1932 = false;
+                bool _1977 = false;
                 if (!blocked)
                 {
-                    _1932 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+                    _1977 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
                 }
                 else
                 {
-                    _1932 = blocked;
+                    _1977 = blocked;
                 }
-                blocked = _1932;
+                blocked = _1977;
             }
         }
     }
@@ -705,20 +707,20 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 1; i++)
     {
-        bool _1961 = false;
+        bool _2006 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_plane_at(param);
             float param_3 = 0.0;
-            _1961 = sb_hit_plane(param_1, param_2, param_3) < max_t;
+            _2006 = sb_hit_plane(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1961 = blocked;
+            _2006 = blocked;
         }
-        blocked = _1961;
+        blocked = _2006;
     }
     vec3 inv = sb_bvh_inverse(ray.dir);
     int base = sb_bvh_order(ray.dir);
@@ -731,16 +733,16 @@ bool sb_occluded(Ray ray, float max_t)
         }
         mat3 n = sb_bvh_node_at(base + node);
         bool hit = sb_bvh_box_hit(ray, inv, n, max_t);
-        bool _2012 = false;
+        bool _2057 = false;
         if (hit)
         {
-            _2012 = n[2].y != 0.0;
+            _2057 = n[2].y != 0.0;
         }
         else
         {
-            _2012 = hit;
+            _2057 = hit;
         }
-        if (_2012)
+        if (_2057)
         {
             blocked = sb_bvh_leaf_blocks(ray, sb_bvh_leaf(n), max_t);
         }
@@ -763,44 +765,75 @@ vec3 sb_light_color(int i)
     return v;
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 {
     if (m.kind == 4.0)
     {
         return albedo;
     }
-    bvec3 _2056 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2056.x ? albedo.x : vec3(0.0).x, _2056.y ? albedo.y : vec3(0.0).y, _2056.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.1) * diffuse_weight;
+    float visible[2] = float[](0.0, 0.0);
     for (int i = 0; i < 2; i++)
     {
+        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        float ndl = dot(n, l);
+        bool _2125 = dot(n, l) > 0.0;
+        bool _2133 = false;
+        if (_2125)
+        {
+            _2133 = sb_on(cfg_shadows);
+        }
+        else
+        {
+            _2133 = _2125;
+        }
+        bool _2143 = false;
+        if (_2133)
+        {
+            _2143 = sb_occluded(Ray(above, l), dist);
+        }
+        else
+        {
+            _2143 = _2133;
+        }
+        if (_2143)
+        {
+            visible[i] = 0.0;
+        }
+    }
+    bvec3 _2156 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2156.x ? albedo.x : vec3(0.0).x, _2156.y ? albedo.y : vec3(0.0).y, _2156.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.1) * diffuse_weight;
+    for (int i_1 = 0; i_1 < 2; i_1++)
+    {
+        vec3 to_light_1 = sb_light_pos(i_1) - p;
+        float dist_1 = length(to_light_1);
+        vec3 l_1 = to_light_1 / vec3(dist_1);
+        float ndl = dot(n, l_1);
         if (ndl > 0.0)
         {
-            float visible = 1.0;
-            bool _2098 = sb_on(cfg_shadows);
-            bool _2117 = false;
-            if (_2098)
-            {
-                _2117 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
-            }
-            else
-            {
-                _2117 = _2098;
-            }
-            if (_2117)
-            {
-                visible = 0.0;
-            }
-            vec3 h = normalize(l - ray.dir);
+            vec3 h = normalize(l_1 - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
+}
+
+float sb_ior(int id)
+{
+    int param = id;
+    float _1132 = 0.0;
+    if (sb_material_known(param))
+    {
+        _1132 = sb_mat_spec_at(id).z;
+    }
+    else
+    {
+        _1132 = 1.0;
+    }
+    return _1132;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -821,6 +854,36 @@ int sb_level_bit(int level)
         }
     }
     return bit;
+}
+
+vec3 sb_metal_n(int id)
+{
+    int param = id;
+    vec3 _1146 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1146 = sb_mat_n_at(id).xyz;
+    }
+    else
+    {
+        _1146 = vec3(1.0);
+    }
+    return _1146;
+}
+
+vec3 sb_metal_k(int id)
+{
+    int param = id;
+    vec3 _1161 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1161 = sb_mat_k_at(id).xyz;
+    }
+    else
+    {
+        _1161 = vec3(0.0);
+    }
+    return _1161;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -847,9 +910,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2258 = vec3(0.0);
-    float _2329 = 0.0;
-    float _2361 = 0.0;
+    vec3 _2332 = vec3(0.0);
+    float _2422 = 0.0;
+    float _2450 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -865,65 +928,67 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2258 = hit.normal;
+                _2332 = hit.normal;
             }
             else
             {
-                _2258 = -hit.normal;
+                _2332 = -hit.normal;
             }
-            vec3 n = _2258;
+            vec3 n = _2332;
             vec3 albedo = m.albedo;
-            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float lift = sb_offset_length(p, ray.origin, hit.scale);
+            color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2299 = level < cfg_depth;
-            bool _2305 = false;
-            if (_2299)
+            bool _2387 = level < cfg_depth;
+            bool _2393 = false;
+            if (_2387)
             {
-                _2305 = m.kind != 0.0;
+                _2393 = m.kind != 0.0;
             }
             else
             {
-                _2305 = _2299;
+                _2393 = _2387;
             }
-            bool _2311 = false;
-            if (_2305)
+            bool _2399 = false;
+            if (_2393)
             {
-                _2311 = m.kind != 4.0;
+                _2399 = m.kind != 4.0;
             }
             else
             {
-                _2311 = _2305;
+                _2399 = _2393;
             }
-            if (_2311)
+            if (_2399)
             {
                 alive = true;
                 level++;
                 vec3 reflected = reflect(ray.dir, n);
                 if (m.kind == 2.0)
                 {
+                    float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2329 = 1.0 / m.ior;
+                        _2422 = 1.0 / ior;
                     }
                     else
                     {
-                        _2329 = m.ior;
+                        _2422 = ior;
                     }
-                    float eta = _2329;
+                    float eta = _2422;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
-                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2361 = cos_i;
+                            _2450 = cos_i;
                         }
                         else
                         {
-                            _2361 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2450 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2361, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        vec3 fresnel = sb_fresnel_schlick(_2450, vec3(f0 * f0));
+                        Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 7; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -942,9 +1007,14 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 3.0)
                 {
-                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                    int param_18 = hit.material;
+                    int param_19 = hit.material;
+                    float param_20 = cos_i;
+                    vec3 param_21 = sb_metal_n(param_18);
+                    vec3 param_22 = sb_metal_k(param_19);
+                    coeff *= sb_fresnel_conductor(param_20, param_21, param_22);
                 }
-                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+                ray = Ray(p + (n * lift), normalize(reflected));
             }
         }
         if (!alive)

@@ -29,9 +29,6 @@ struct Material
     float kind;
     float specular;
     float shininess;
-    float ior;
-    vec3 n;
-    vec3 k;
     int _texture;
     int normal_map;
 };
@@ -79,25 +76,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _894 = 0.0;
+    float _942 = 0.0;
     if (as < 2048.0)
     {
-        _894 = 1.0;
+        _942 = 1.0;
     }
     else
     {
-        float _901 = 0.0;
+        float _949 = 0.0;
         if (as < 32768.0)
         {
-            _901 = 16.0;
+            _949 = 16.0;
         }
         else
         {
-            _901 = (as < 524288.0) ? 256.0 : 4096.0;
+            _949 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _894 = _901;
+        _942 = _949;
     }
-    float q = _894;
+    float q = _942;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -111,29 +108,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _975 = 0.0;
+        float _1023 = 0.0;
         if (q != 0.0)
         {
-            _975 = c / q;
+            _1023 = c / q;
         }
         else
         {
-            _975 = 0.0;
+            _1023 = 0.0;
         }
-        float t0 = _975;
+        float t0 = _1023;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _996 = 0.0;
+        float _1044 = 0.0;
         if (near_t > t_min)
         {
-            _996 = near_t;
+            _1044 = near_t;
         }
         else
         {
-            _996 = (far_t > t_min) ? far_t : 1e+30;
+            _1044 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _996;
+        t = _1044;
     }
     return t;
 }
@@ -298,78 +295,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1160 = vec3(0.0);
+    vec3 _1208 = vec3(0.0);
     if (kz == 0)
     {
-        _1160 = v.yzx;
+        _1208 = v.yzx;
     }
     else
     {
-        vec3 _1168 = vec3(0.0);
+        vec3 _1216 = vec3(0.0);
         if (kz == 1)
         {
-            _1168 = v.zxy;
+            _1216 = v.zxy;
         }
         else
         {
-            _1168 = v;
+            _1216 = v;
         }
-        _1160 = _1168;
+        _1208 = _1216;
     }
-    return _1160;
+    return _1208;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1185 = p.x > q.x;
-    bool _1202 = false;
-    if (!_1185)
+    bool _1233 = p.x > q.x;
+    bool _1250 = false;
+    if (!_1233)
     {
-        bool _1193 = p.x == q.x;
-        bool _1201 = false;
-        if (_1193)
+        bool _1241 = p.x == q.x;
+        bool _1249 = false;
+        if (_1241)
         {
-            _1201 = p.y > q.y;
+            _1249 = p.y > q.y;
         }
         else
         {
-            _1201 = _1193;
+            _1249 = _1241;
         }
-        _1202 = _1201;
+        _1250 = _1249;
     }
     else
     {
-        _1202 = _1185;
+        _1250 = _1233;
     }
-    bool swap = _1202;
+    bool swap = _1250;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1229 = 0.0;
+    float _1277 = 0.0;
     if (swap)
     {
-        _1229 = -e;
+        _1277 = -e;
     }
     else
     {
-        _1229 = e;
+        _1277 = e;
     }
-    return _1229;
+    return _1277;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1249 = 0;
+    int _1297 = 0;
     if (ad.x > ad.y)
     {
-        _1249 = (ad.x > ad.z) ? 0 : 2;
+        _1297 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1249 = (ad.y > ad.z) ? 1 : 2;
+        _1297 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1249;
+    int kz = _1297;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -391,17 +388,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1384 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1395 = false;
-    if (_1384)
+    bool _1432 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1443 = false;
+    if (_1432)
     {
-        _1395 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1443 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1395 = _1384;
+        _1443 = _1432;
     }
-    bool outside = _1395;
+    bool outside = _1443;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -429,16 +426,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1592 = vec3(0.0);
+    vec3 _1677 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1592 = t * inversesqrt(len2);
+        _1677 = t * inversesqrt(len2);
     }
     else
     {
-        _1592 = vec3(1.0, 0.0, 0.0);
+        _1677 = vec3(1.0, 0.0, 0.0);
     }
-    return _1592;
+    return _1677;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -535,17 +532,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2296 = t_close > 0.0;
-        bool _2305 = false;
-        if (_2296)
+        bool _2389 = t_close > 0.0;
+        bool _2398 = false;
+        if (_2389)
         {
-            _2305 = t_close < (hit_t + sphere.w);
+            _2398 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2305 = _2296;
+            _2398 = _2389;
         }
-        if (_2305)
+        if (_2398)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -564,6 +561,11 @@ vec3 sb_sample_sky(vec2 uv)
 vec3 sb_background(vec3 dir)
 {
     return sb_sample_sky(sb_direction_uv(dir));
+}
+
+bool sb_material_known(int id)
+{
+    return (id >= 0) && (id < 11);
 }
 
 vec4 sb_mat_albedo_at(int i)
@@ -748,14 +750,14 @@ vec4 sb_mat_k_at(int i)
 
 Material sb_material(int id)
 {
-    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-    if ((id >= 0) && (id < 11))
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, -1, -1);
+    if (sb_material_known(id))
     {
         vec4 albedo = sb_mat_albedo_at(id);
         vec4 spec = sb_mat_spec_at(id);
-        vec4 n = sb_mat_n_at(id);
-        vec4 k = sb_mat_k_at(id);
-        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+        int param_3 = id;
+        int param_4 = id;
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, int(sb_mat_n_at(param_3).w), int(sb_mat_k_at(param_4).w));
     }
     return m;
 }
@@ -790,6 +792,12 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
     return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
 }
 
+float sb_offset_length(vec3 p, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale));
+}
+
 vec3 sb_light_pos(int i)
 {
     vec3 v = vec3(0.0);
@@ -808,10 +816,37 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
+vec4 sb_sphere_at(int i)
 {
-    vec3 m = max(abs(p), abs(from));
-    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    if (i < 4)
+    {
+        if (i == 0)
+        {
+            return vec4(0.0, -1.4, -12.0, 1.5);
+        }
+        if (i == 1)
+        {
+            return vec4(3.2, -2.0, -10.8, 1.0);
+        }
+        if (i == 2)
+        {
+            return vec4(-2.8, -2.0, -10.0, 1.0);
+        }
+        return vec4(1.6, -2.4, -8.4, 0.6);
+    }
+    if (i == 4)
+    {
+        return vec4(-4.5, -2.2, -14.0, 0.8);
+    }
+    if (i == 5)
+    {
+        return vec4(-0.4, -2.5, -7.8, 0.5);
+    }
+    if (i == 6)
+    {
+        return vec4(-1.8, -2.6, -7.2, 0.4);
+    }
+    return vec4(-30.0, 22.0, -72.0, 5.0);
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
@@ -824,75 +859,72 @@ float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 bool sb_occluded(Ray ray, float max_t)
 {
     bool blocked = false;
-    for (int g = 0; g < 2; g++)
+    for (int i = 0; i < 7; i++)
     {
-        mat4 group = sb_sphere_group_at(g);
-        for (int k = 0; k < 4; k++)
-        {
-            if (((4 * g) + k) < 7)
-            {
-                bool _2053 = false;
-                if (!blocked)
-                {
-                    _2053 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
-                }
-                else
-                {
-                    _2053 = blocked;
-                }
-                blocked = _2053;
-            }
-        }
-    }
-    for (int i = 0; i < 2; i++)
-    {
-        bool _2080 = false;
+        bool _2119 = false;
         if (!blocked)
         {
-            int param_4 = i;
-            Ray param_5 = ray;
-            vec4 param_6 = sb_moving_sphere(param_4);
-            float param_7 = 0.0;
-            _2080 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            int param = i;
+            Ray param_1 = ray;
+            vec4 param_2 = sb_sphere_at(param);
+            float param_3 = 0.0;
+            _2119 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _2080 = blocked;
+            _2119 = blocked;
         }
-        blocked = _2080;
+        blocked = _2119;
     }
-    for (int i_1 = 0; i_1 < 1; i_1++)
+    for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _2109 = false;
+        bool _2144 = false;
         if (!blocked)
         {
-            int param_8 = i_1;
-            int param_9 = i_1;
+            int param_4 = i_1;
+            Ray param_5 = ray;
+            vec4 param_6 = sb_moving_sphere(param_4);
+            float param_7 = 0.0;
+            _2144 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+        }
+        else
+        {
+            _2144 = blocked;
+        }
+        blocked = _2144;
+    }
+    for (int i_2 = 0; i_2 < 1; i_2++)
+    {
+        bool _2173 = false;
+        if (!blocked)
+        {
+            int param_8 = i_2;
+            int param_9 = i_2;
             Ray param_10 = ray;
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2109 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2173 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2109 = blocked;
+            _2173 = blocked;
         }
-        blocked = _2109;
+        blocked = _2173;
     }
-    for (int i_2 = 0; i_2 < 2; i_2++)
+    for (int i_3 = 0; i_3 < 2; i_3++)
     {
-        mat3 tri = sb_tri_at(i_2);
-        bool _2143 = false;
+        mat3 tri = sb_tri_at(i_3);
+        bool _2207 = false;
         if (!blocked)
         {
-            _2143 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2207 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2143 = blocked;
+            _2207 = blocked;
         }
-        blocked = _2143;
+        blocked = _2207;
     }
     return blocked;
 }
@@ -915,44 +947,78 @@ vec3 sb_light_color(int i)
     return v;
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 {
     if (m.kind == 4.0)
     {
         return albedo;
     }
-    bvec3 _2168 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2168.x ? albedo.x : vec3(0.0).x, _2168.y ? albedo.y : vec3(0.0).y, _2168.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    float visible[3];
+    visible[0] = 0.0;
+    visible[1] = 0.0;
+    visible[2] = 0.0;
     for (int i = 0; i < 3; i++)
     {
+        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        float ndl = dot(n, l);
+        bool _2257 = dot(n, l) > 0.0;
+        bool _2264 = false;
+        if (_2257)
+        {
+            _2264 = sb_on(cfg_shadows);
+        }
+        else
+        {
+            _2264 = _2257;
+        }
+        bool _2274 = false;
+        if (_2264)
+        {
+            _2274 = sb_occluded(Ray(above, l), dist);
+        }
+        else
+        {
+            _2274 = _2264;
+        }
+        if (_2274)
+        {
+            visible[i] = 0.0;
+        }
+    }
+    bvec3 _2286 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2286.x ? albedo.x : vec3(0.0).x, _2286.y ? albedo.y : vec3(0.0).y, _2286.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i_1 = 0; i_1 < 3; i_1++)
+    {
+        vec3 to_light_1 = sb_light_pos(i_1) - p;
+        float dist_1 = length(to_light_1);
+        vec3 l_1 = to_light_1 / vec3(dist_1);
+        float ndl = dot(n, l_1);
         if (ndl > 0.0)
         {
-            float visible = 1.0;
-            bool _2209 = sb_on(cfg_shadows);
-            bool _2228 = false;
-            if (_2209)
-            {
-                _2228 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
-            }
-            else
-            {
-                _2228 = _2209;
-            }
-            if (_2228)
-            {
-                visible = 0.0;
-            }
-            vec3 h = normalize(l - ray.dir);
+            vec3 h = normalize(l_1 - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
+}
+
+float sb_ior(int id)
+{
+    int param = id;
+    float _1532 = 0.0;
+    if (sb_material_known(param))
+    {
+        _1532 = sb_mat_spec_at(id).z;
+    }
+    else
+    {
+        _1532 = 1.0;
+    }
+    return _1532;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -973,6 +1039,36 @@ int sb_level_bit(int level)
         }
     }
     return bit;
+}
+
+vec3 sb_metal_n(int id)
+{
+    int param = id;
+    vec3 _1546 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1546 = sb_mat_n_at(id).xyz;
+    }
+    else
+    {
+        _1546 = vec3(1.0);
+    }
+    return _1546;
+}
+
+vec3 sb_metal_k(int id)
+{
+    int param = id;
+    vec3 _1560 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1560 = sb_mat_k_at(id).xyz;
+    }
+    else
+    {
+        _1560 = vec3(0.0);
+    }
+    return _1560;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1003,9 +1099,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2460 = vec3(0.0);
-    float _2571 = 0.0;
-    float _2603 = 0.0;
+    vec3 _2553 = vec3(0.0);
+    float _2683 = 0.0;
+    float _2711 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1025,83 +1121,85 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2460 = hit.normal;
+                _2553 = hit.normal;
             }
             else
             {
-                _2460 = -hit.normal;
+                _2553 = -hit.normal;
             }
-            vec3 n = _2460;
+            vec3 n = _2553;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2490 = sb_on(cfg_normal_maps);
-            bool _2496 = false;
-            if (_2490)
+            bool _2583 = sb_on(cfg_normal_maps);
+            bool _2589 = false;
+            if (_2583)
             {
-                _2496 = m.normal_map >= 0;
+                _2589 = m.normal_map >= 0;
             }
             else
             {
-                _2496 = _2490;
+                _2589 = _2583;
             }
-            if (_2496)
+            if (_2589)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
-            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float lift = sb_offset_length(p, ray.origin, hit.scale);
+            color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2541 = level < cfg_depth;
-            bool _2547 = false;
-            if (_2541)
+            bool _2648 = level < cfg_depth;
+            bool _2654 = false;
+            if (_2648)
             {
-                _2547 = m.kind != 0.0;
+                _2654 = m.kind != 0.0;
             }
             else
             {
-                _2547 = _2541;
+                _2654 = _2648;
             }
-            bool _2553 = false;
-            if (_2547)
+            bool _2660 = false;
+            if (_2654)
             {
-                _2553 = m.kind != 4.0;
+                _2660 = m.kind != 4.0;
             }
             else
             {
-                _2553 = _2547;
+                _2660 = _2654;
             }
-            if (_2553)
+            if (_2660)
             {
                 alive = true;
                 level++;
                 vec3 reflected = reflect(ray.dir, n);
                 if (m.kind == 2.0)
                 {
+                    float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2571 = 1.0 / m.ior;
+                        _2683 = 1.0 / ior;
                     }
                     else
                     {
-                        _2571 = m.ior;
+                        _2683 = ior;
                     }
-                    float eta = _2571;
+                    float eta = _2683;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
-                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2603 = cos_i;
+                            _2711 = cos_i;
                         }
                         else
                         {
-                            _2603 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2711 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2603, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        vec3 fresnel = sb_fresnel_schlick(_2711, vec3(f0 * f0));
+                        Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -1120,9 +1218,14 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 3.0)
                 {
-                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                    int param_29 = hit.material;
+                    int param_30 = hit.material;
+                    float param_31 = cos_i;
+                    vec3 param_32 = sb_metal_n(param_29);
+                    vec3 param_33 = sb_metal_k(param_30);
+                    coeff *= sb_fresnel_conductor(param_31, param_32, param_33);
                 }
-                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+                ray = Ray(p + (n * lift), normalize(reflected));
             }
         }
         if (!alive)

@@ -22,30 +22,27 @@ struct Material
     float kind;
     float specular;
     float shininess;
-    float ior;
-    vec3 n;
-    vec3 k;
     int _texture;
     int normal_map;
 };
 
-const vec4 _308[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _325[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
-const vec4 _341[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _354[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _363[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _373[2] = int[](7, 5);
-const vec4 _386[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _396[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _406[1] = int[](2);
-const mat3 _422[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
-const int _431[2] = int[](6, 6);
-const vec4 _465[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
-const vec4 _487[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _501[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _515[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _567[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _576[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _320[8] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _337[8] = int[](1, 4, 3, 6, 8, 0, 10, 9);
+const vec4 _353[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _366[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _375[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _385[2] = int[](7, 5);
+const vec4 _398[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _408[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _418[1] = int[](2);
+const mat3 _434[2] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)));
+const int _443[2] = int[](6, 6);
+const vec4 _477[11] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0));
+const vec4 _499[11] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _513[11] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 2.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _527[11] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 3.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _579[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _588[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -80,31 +77,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _308[i];
+    return _320[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _726 = 0.0;
+    float _734 = 0.0;
     if (as < 2048.0)
     {
-        _726 = 1.0;
+        _734 = 1.0;
     }
     else
     {
-        float _733 = 0.0;
+        float _741 = 0.0;
         if (as < 32768.0)
         {
-            _733 = 16.0;
+            _741 = 16.0;
         }
         else
         {
-            _733 = (as < 524288.0) ? 256.0 : 4096.0;
+            _741 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _726 = _733;
+        _734 = _741;
     }
-    float q = _726;
+    float q = _734;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -118,29 +115,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _807 = 0.0;
+        float _815 = 0.0;
         if (q != 0.0)
         {
-            _807 = c / q;
+            _815 = c / q;
         }
         else
         {
-            _807 = 0.0;
+            _815 = 0.0;
         }
-        float t0 = _807;
+        float t0 = _815;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _828 = 0.0;
+        float _836 = 0.0;
         if (near_t > t_min)
         {
-            _828 = near_t;
+            _836 = near_t;
         }
         else
         {
-            _828 = (far_t > t_min) ? far_t : 1e+30;
+            _836 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _828;
+        t = _836;
     }
     return t;
 }
@@ -175,22 +172,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _325[i];
+    return _337[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _341[i];
+    return _353[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _354[i];
+    return _366[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _363[i];
+    return _375[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -209,17 +206,17 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _373[i];
+    return _385[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _396[i];
+    return _408[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _386[i];
+    return _398[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -247,88 +244,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _406[i];
+    return _418[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _422[i];
+    return _434[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _992 = vec3(0.0);
+    vec3 _1000 = vec3(0.0);
     if (kz == 0)
     {
-        _992 = v.yzx;
+        _1000 = v.yzx;
     }
     else
     {
-        vec3 _1000 = vec3(0.0);
+        vec3 _1008 = vec3(0.0);
         if (kz == 1)
         {
-            _1000 = v.zxy;
+            _1008 = v.zxy;
         }
         else
         {
-            _1000 = v;
+            _1008 = v;
         }
-        _992 = _1000;
+        _1000 = _1008;
     }
-    return _992;
+    return _1000;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1017 = p.x > q.x;
-    bool _1034 = false;
-    if (!_1017)
+    bool _1025 = p.x > q.x;
+    bool _1042 = false;
+    if (!_1025)
     {
-        bool _1025 = p.x == q.x;
-        bool _1033 = false;
-        if (_1025)
+        bool _1033 = p.x == q.x;
+        bool _1041 = false;
+        if (_1033)
         {
-            _1033 = p.y > q.y;
+            _1041 = p.y > q.y;
         }
         else
         {
-            _1033 = _1025;
+            _1041 = _1033;
         }
-        _1034 = _1033;
+        _1042 = _1041;
     }
     else
     {
-        _1034 = _1017;
+        _1042 = _1025;
     }
-    bool swap = _1034;
+    bool swap = _1042;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1061 = 0.0;
+    float _1069 = 0.0;
     if (swap)
     {
-        _1061 = -e;
+        _1069 = -e;
     }
     else
     {
-        _1061 = e;
+        _1069 = e;
     }
-    return _1061;
+    return _1069;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1081 = 0;
+    int _1089 = 0;
     if (ad.x > ad.y)
     {
-        _1081 = (ad.x > ad.z) ? 0 : 2;
+        _1089 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1081 = (ad.y > ad.z) ? 1 : 2;
+        _1089 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1081;
+    int kz = _1089;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -350,17 +347,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1216 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1227 = false;
-    if (_1216)
+    bool _1224 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1235 = false;
+    if (_1224)
     {
-        _1227 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1235 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1227 = _1216;
+        _1235 = _1224;
     }
-    bool outside = _1227;
+    bool outside = _1235;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -372,7 +369,7 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _431[i];
+    return _443[i];
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -384,16 +381,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1424 = vec3(0.0);
+    vec3 _1469 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1424 = t * inversesqrt(len2);
+        _1469 = t * inversesqrt(len2);
     }
     else
     {
-        _1424 = vec3(1.0, 0.0, 0.0);
+        _1469 = vec3(1.0, 0.0, 0.0);
     }
-    return _1424;
+    return _1469;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -470,12 +467,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _567[i];
+    return _579[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _576[i];
+    return _588[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -487,17 +484,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2088 = t_close > 0.0;
-        bool _2097 = false;
-        if (_2088)
+        bool _2162 = t_close > 0.0;
+        bool _2171 = false;
+        if (_2162)
         {
-            _2097 = t_close < (hit_t + sphere.w);
+            _2171 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2097 = _2088;
+            _2171 = _2162;
         }
-        if (_2097)
+        if (_2171)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -518,36 +515,41 @@ vec3 sb_background(vec3 dir)
     return sb_sample_sky(sb_direction_uv(dir));
 }
 
+bool sb_material_known(int id)
+{
+    return (id >= 0) && (id < 11);
+}
+
 vec4 sb_mat_albedo_at(int i)
 {
-    return _465[i];
+    return _477[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _487[i];
+    return _499[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _501[i];
+    return _513[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _515[i];
+    return _527[i];
 }
 
 Material sb_material(int id)
 {
-    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-    if ((id >= 0) && (id < 11))
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, -1, -1);
+    if (sb_material_known(id))
     {
         vec4 albedo = sb_mat_albedo_at(id);
         vec4 spec = sb_mat_spec_at(id);
-        vec4 n = sb_mat_n_at(id);
-        vec4 k = sb_mat_k_at(id);
-        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+        int param_3 = id;
+        int param_4 = id;
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, int(sb_mat_n_at(param_3).w), int(sb_mat_k_at(param_4).w));
     }
     return m;
 }
@@ -582,6 +584,12 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
     return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
 }
 
+float sb_offset_length(vec3 p, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale));
+}
+
 vec3 sb_light_pos(int i)
 {
     vec3 v = vec3(0.0);
@@ -600,12 +608,6 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
-{
-    vec3 m = max(abs(p), abs(from));
-    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
-}
-
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
@@ -618,41 +620,41 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 7; i++)
     {
-        bool _1847 = false;
+        bool _1892 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _1847 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _1892 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _1847 = blocked;
+            _1892 = blocked;
         }
-        blocked = _1847;
+        blocked = _1892;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _1872 = false;
+        bool _1917 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _1872 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _1917 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _1872 = blocked;
+            _1917 = blocked;
         }
-        blocked = _1872;
+        blocked = _1917;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _1901 = false;
+        bool _1946 = false;
         if (!blocked)
         {
             int param_8 = i_2;
@@ -661,27 +663,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _1901 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _1946 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _1901 = blocked;
+            _1946 = blocked;
         }
-        blocked = _1901;
+        blocked = _1946;
     }
     for (int i_3 = 0; i_3 < 2; i_3++)
     {
         mat3 tri = sb_tri_at(i_3);
-        bool _1935 = false;
+        bool _1980 = false;
         if (!blocked)
         {
-            _1935 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _1980 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _1935 = blocked;
+            _1980 = blocked;
         }
-        blocked = _1935;
+        blocked = _1980;
     }
     return blocked;
 }
@@ -704,44 +706,75 @@ vec3 sb_light_color(int i)
     return v;
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 {
     if (m.kind == 4.0)
     {
         return albedo;
     }
-    bvec3 _1960 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_1960.x ? albedo.x : vec3(0.0).x, _1960.y ? albedo.y : vec3(0.0).y, _1960.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    float visible[3] = float[](0.0, 0.0, 0.0);
     for (int i = 0; i < 3; i++)
     {
+        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        float ndl = dot(n, l);
+        bool _2030 = dot(n, l) > 0.0;
+        bool _2037 = false;
+        if (_2030)
+        {
+            _2037 = sb_on(cfg_shadows);
+        }
+        else
+        {
+            _2037 = _2030;
+        }
+        bool _2047 = false;
+        if (_2037)
+        {
+            _2047 = sb_occluded(Ray(above, l), dist);
+        }
+        else
+        {
+            _2047 = _2037;
+        }
+        if (_2047)
+        {
+            visible[i] = 0.0;
+        }
+    }
+    bvec3 _2059 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2059.x ? albedo.x : vec3(0.0).x, _2059.y ? albedo.y : vec3(0.0).y, _2059.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i_1 = 0; i_1 < 3; i_1++)
+    {
+        vec3 to_light_1 = sb_light_pos(i_1) - p;
+        float dist_1 = length(to_light_1);
+        vec3 l_1 = to_light_1 / vec3(dist_1);
+        float ndl = dot(n, l_1);
         if (ndl > 0.0)
         {
-            float visible = 1.0;
-            bool _2001 = sb_on(cfg_shadows);
-            bool _2020 = false;
-            if (_2001)
-            {
-                _2020 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
-            }
-            else
-            {
-                _2020 = _2001;
-            }
-            if (_2020)
-            {
-                visible = 0.0;
-            }
-            vec3 h = normalize(l - ray.dir);
+            vec3 h = normalize(l_1 - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
+}
+
+float sb_ior(int id)
+{
+    int param = id;
+    float _1324 = 0.0;
+    if (sb_material_known(param))
+    {
+        _1324 = sb_mat_spec_at(id).z;
+    }
+    else
+    {
+        _1324 = 1.0;
+    }
+    return _1324;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -762,6 +795,36 @@ int sb_level_bit(int level)
         }
     }
     return bit;
+}
+
+vec3 sb_metal_n(int id)
+{
+    int param = id;
+    vec3 _1338 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1338 = sb_mat_n_at(id).xyz;
+    }
+    else
+    {
+        _1338 = vec3(1.0);
+    }
+    return _1338;
+}
+
+vec3 sb_metal_k(int id)
+{
+    int param = id;
+    vec3 _1352 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _1352 = sb_mat_k_at(id).xyz;
+    }
+    else
+    {
+        _1352 = vec3(0.0);
+    }
+    return _1352;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -788,9 +851,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2252 = vec3(0.0);
-    float _2363 = 0.0;
-    float _2395 = 0.0;
+    vec3 _2326 = vec3(0.0);
+    float _2456 = 0.0;
+    float _2484 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -810,83 +873,85 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2252 = hit.normal;
+                _2326 = hit.normal;
             }
             else
             {
-                _2252 = -hit.normal;
+                _2326 = -hit.normal;
             }
-            vec3 n = _2252;
+            vec3 n = _2326;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2282 = sb_on(cfg_normal_maps);
-            bool _2288 = false;
-            if (_2282)
+            bool _2356 = sb_on(cfg_normal_maps);
+            bool _2362 = false;
+            if (_2356)
             {
-                _2288 = m.normal_map >= 0;
+                _2362 = m.normal_map >= 0;
             }
             else
             {
-                _2288 = _2282;
+                _2362 = _2356;
             }
-            if (_2288)
+            if (_2362)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
-            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float lift = sb_offset_length(p, ray.origin, hit.scale);
+            color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2333 = level < cfg_depth;
-            bool _2339 = false;
-            if (_2333)
+            bool _2421 = level < cfg_depth;
+            bool _2427 = false;
+            if (_2421)
             {
-                _2339 = m.kind != 0.0;
+                _2427 = m.kind != 0.0;
             }
             else
             {
-                _2339 = _2333;
+                _2427 = _2421;
             }
-            bool _2345 = false;
-            if (_2339)
+            bool _2433 = false;
+            if (_2427)
             {
-                _2345 = m.kind != 4.0;
+                _2433 = m.kind != 4.0;
             }
             else
             {
-                _2345 = _2339;
+                _2433 = _2427;
             }
-            if (_2345)
+            if (_2433)
             {
                 alive = true;
                 level++;
                 vec3 reflected = reflect(ray.dir, n);
                 if (m.kind == 2.0)
                 {
+                    float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2363 = 1.0 / m.ior;
+                        _2456 = 1.0 / ior;
                     }
                     else
                     {
-                        _2363 = m.ior;
+                        _2456 = ior;
                     }
-                    float eta = _2363;
+                    float eta = _2456;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
-                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2395 = cos_i;
+                            _2484 = cos_i;
                         }
                         else
                         {
-                            _2395 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2484 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2395, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        vec3 fresnel = sb_fresnel_schlick(_2484, vec3(f0 * f0));
+                        Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -905,9 +970,14 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 3.0)
                 {
-                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                    int param_29 = hit.material;
+                    int param_30 = hit.material;
+                    float param_31 = cos_i;
+                    vec3 param_32 = sb_metal_n(param_29);
+                    vec3 param_33 = sb_metal_k(param_30);
+                    coeff *= sb_fresnel_conductor(param_31, param_32, param_33);
                 }
-                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+                ray = Ray(p + (n * lift), normalize(reflected));
             }
         }
         if (!alive)

@@ -1,25 +1,25 @@
 #version 330
-struct G{float d;vec3 z;int D;vec2 w;vec3 F;float E;};
-struct g{vec3 y;vec3 h;};
-struct N{vec3 r;float K;float dl;float dk;float Z;vec3 f;vec3 o;int bb;int by;};
-const vec4 b1[8]=vec4[](vec4(0.,-1.4,-12.,1.5),vec4(3.2,-2.,-10.8,1.),vec4(-2.8,-2.,-10.,1.),vec4(1.6,-2.4,-8.4,.6),vec4(-4.5,-2.2,-14.,.8),vec4(-.4,-2.5,-7.8,.5),vec4(-1.8,-2.6,-7.2,.4),vec4(-30.,22.,-72.,5.));
-const int b2[8]=int[](1,4,3,6,8,0,10,9);
-const vec4 b3[2]=vec4[](vec4(0.,-.8,-12.,.4),vec4(4.8,-1.5,-14.5,.8));
-const vec4 b4[2]=vec4[](vec4(2.6,0.,0.,.31415927),vec4(0.,0.,0.,1.5707964));
-const vec4 b5[2]=vec4[](vec4(0.,0.,-2.6,0.),vec4(0.,.6,0.,0.));
-const int b6[2]=int[](7,5);
-const vec4 b7[1]=vec4[](vec4(0.,-3.,-12.,9.));
-const vec3 b8[1]=vec3[](vec3(0.,1.,0.));
-const int b9[1]=int[](2);
-const mat3 ca[2]=mat3[](mat3(vec3(-4.5,-3.,-18.),vec3(9.,0.,0.),vec3(9.,5.,0.)),mat3(vec3(-4.5,-3.,-18.),vec3(9.,5.,0.),vec3(0.,5.,0.)));
-const int cb[2]=int[](6,6);
-const vec4 cc[11]=vec4[](vec4(.15,.3,.85,0.),vec4(1.,1.,1.,0.),vec4(.5,.55,.6,0.),vec4(.96,.98,1.,2.),vec4(1.,1.,1.,3.),vec4(.15,.7,.2,0.),vec4(.9,.9,.92,1.),vec4(1.,1.,1.,0.),vec4(.85,.15,.12,0.),vec4(1.,.92,.65,4.),vec4(.9,.9,.9,0.));
-const vec4 cd[11]=vec4[](vec4(.5,30.,1.5,0.),vec4(.25,40.,1.5,0.),vec4(.1,30.,1.5,0.),vec4(.9,80.,1.5,0.),vec4(.8,60.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.6,30.,1.5,0.),vec4(.05,30.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.5,30.,1.5,0.));
-const vec4 ce[11]=vec4[](vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,0.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(.143,.374,1.442,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,2.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.));
-const vec4 cf[11]=vec4[](vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(3.983,2.385,1.603,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,3.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.));
-const vec4 cg[1]=vec4[](vec4(-30.,22.,-72.,5.));
-const vec4 ch[1]=vec4[](vec4(1.,.65,.25,14.));
-struct C{g b;vec3 A;};
+struct G{float d;vec3 A;int y;vec2 w;vec3 F;float V;};
+struct h{vec3 C;vec3 g;};
+struct O{vec3 s;float K;float dE;float dD;int bj;int bI;};
+const vec4 cf[8]=vec4[](vec4(0.,-1.4,-12.,1.5),vec4(3.2,-2.,-10.8,1.),vec4(-2.8,-2.,-10.,1.),vec4(1.6,-2.4,-8.4,.6),vec4(-4.5,-2.2,-14.,.8),vec4(-.4,-2.5,-7.8,.5),vec4(-1.8,-2.6,-7.2,.4),vec4(-30.,22.,-72.,5.));
+const int cg[8]=int[](1,4,3,6,8,0,10,9);
+const vec4 ch[2]=vec4[](vec4(0.,-.8,-12.,.4),vec4(4.8,-1.5,-14.5,.8));
+const vec4 ci[2]=vec4[](vec4(2.6,0.,0.,.31415927),vec4(0.,0.,0.,1.5707964));
+const vec4 cj[2]=vec4[](vec4(0.,0.,-2.6,0.),vec4(0.,.6,0.,0.));
+const int ck[2]=int[](7,5);
+const vec4 cl[1]=vec4[](vec4(0.,-3.,-12.,9.));
+const vec3 cm[1]=vec3[](vec3(0.,1.,0.));
+const int cn[1]=int[](2);
+const mat3 co[2]=mat3[](mat3(vec3(-4.5,-3.,-18.),vec3(9.,0.,0.),vec3(9.,5.,0.)),mat3(vec3(-4.5,-3.,-18.),vec3(9.,5.,0.),vec3(0.,5.,0.)));
+const int cp[2]=int[](6,6);
+const vec4 cq[11]=vec4[](vec4(.15,.3,.85,0.),vec4(1.,1.,1.,0.),vec4(.5,.55,.6,0.),vec4(.96,.98,1.,2.),vec4(1.,1.,1.,3.),vec4(.15,.7,.2,0.),vec4(.9,.9,.92,1.),vec4(1.,1.,1.,0.),vec4(.85,.15,.12,0.),vec4(1.,.92,.65,4.),vec4(.9,.9,.9,0.));
+const vec4 cr[11]=vec4[](vec4(.5,30.,1.5,0.),vec4(.25,40.,1.5,0.),vec4(.1,30.,1.5,0.),vec4(.9,80.,1.5,0.),vec4(.8,60.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.6,30.,1.5,0.),vec4(.05,30.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.5,30.,1.5,0.),vec4(.5,30.,1.5,0.));
+const vec4 cs[11]=vec4[](vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,0.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(.143,.374,1.442,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,2.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.),vec4(1.,1.,1.,-1.));
+const vec4 ct[11]=vec4[](vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(3.983,2.385,1.603,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,3.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.),vec4(0.,0.,0.,-1.));
+const vec4 cu[1]=vec4[](vec4(-30.,22.,-72.,5.));
+const vec4 cv[1]=vec4[](vec4(1.,.65,.25,14.));
+struct E{h b;vec3 B;};
 uniform sampler2D t_sky;
 uniform sampler2D t_earth;
 uniform sampler2D t_earth_normal;
@@ -34,64 +34,69 @@ uniform int cfg_normal_maps;
 uniform int cfg_depth;
 in vec3 v_ray;
 layout(location=0)out vec4 frag_color;
-g cQ(vec3 ci){return g(u_eye,normalize(ci));}
-G da(){return G(1e30,vec3(0.,1.,0.),-1,vec2(0.),vec3(1.,0.,0.),0.);}
-vec4 bM(int a){return b1[a];}
-vec3 dc(vec3 x,vec3 h,float aQ){float aJ=abs(aQ);float aD=0.;if(aJ<2048.){aD=1.;}else{float aE=0.;if(aJ<32768.){aE=16.;}else{aE=(aJ<524288.)?256.:4096.;}aD=aE;}float q=aD;float aR=floor(aQ/q)*q;vec3 bi=floor(h*4096.)*.00024414062;return(x+(bi*aR))+(((h-bi)*aR)+(h*(aQ-aR)));}
-float bN(vec3 x,vec3 ac,float m,float bz,float l){float bm=bz-dot(ac,ac);float d=1e30;if(bm>=0.){float i=dot(x,x)-bz;float q=m+(((m>=0.)?1.:(-1.))*sqrt(bm));float aF=0.;if(q!=0.){aF=i/q;}else{aF=0.;}float bQ=aF;float bR=q;float bx=min(bQ,bR);float bp=max(bQ,bR);float aG=0.;if(bx>l){aG=bx;}else{aG=(bp>l)?bp:1e30;}d=aG;}return d;}
-float bF(g b,vec4 k,float l){vec3 x=b.y-k.xyz;float m=-dot(x,b.h);return bN(x,dc(x,b.h,m),m,k.w*k.w,l);}
-bool ae(float d,float bh,float R){return d<(bh-(3.8146973e-6*max(bh,R)));}
-void aV(inout G c,float d,vec3 z,int D,vec2 w,vec3 F){c.d=d;c.z=z;c.D=D;c.w=w;c.F=F;c.E=0.;}
-void bK(inout G c,g b,float d,vec4 k,int D){aV(c,d,((b.y+(b.h*d))-k.xyz)/vec3(k.w),D,vec2(-1.),vec3(0.));c.E=k.w;}
-int df(int a){return b2[a];}
-vec4 c6(int a){return b3[a];}
-vec4 c8(int a){return b4[a];}
-vec4 c9(int a){return b5[a];}
-vec4 dg(vec3 cj,float cJ){return vec4(cj,cJ);}
-vec4 bJ(int a){vec4 bg=c6(a);vec4 M=c8(a);vec4 j=c9(a);float be=(M.w*u_time)+j.w;return dg((bg.xyz+(M.xyz*cos(be)))+(j.xyz*sin(be)),bg.w);}
-int c7(int a){return b6[a];}
-vec3 bC(int a){return b8[a];}
-vec4 bB(int a){return b7[a];}
-float cY(g b,vec4 aP,float l){float bj=dot(aP.xyz,b.h);float d=1e30;if(abs(bj)>1e-12){float bY=(aP.w-dot(aP.xyz,b.y))/bj;d=(bY>l)?bY:1e30;}return d;}
-float bE(g b,vec4 Y,vec3 z,float l){float d=cY(b,vec4(z,dot(z,Y.xyz)),l);if(d<1e30){vec3 q=(b.y-Y.xyz)+(b.h*d);d=(dot(q,q)<=(Y.w*Y.w))?d:1e30;}return d;}
-int cR(int a){return b9[a];}
-mat3 bO(int a){return ca[a];}
-vec3 af(vec3 j,int L){vec3 aH=vec3(0.);if(L==0){aH=j.yzx;}else{vec3 ak=vec3(0.);if(L==1){ak=j.zxy;}else{ak=j;}aH=ak;}return aH;}
-float aS(vec2 p,vec2 q){bool a3=p.x>q.x;bool am=false;if(!a3){bool a4=p.x==q.x;bool al=false;if(a4){al=p.y>q.y;}else{al=a4;}am=al;}else{am=a3;}bool aX=am;vec2 bu=aX?q:p;vec2 bs=aX?p:q;float bo=(bu.x*bs.y)-(bu.y*bs.x);float an=0.;if(aX){an=-bo;}else{an=bo;}return an;}
-float bH(g b,vec3 dn,vec3 ck,vec3 cl,float l){vec3 O=abs(b.h);int ao=0;if(O.x>O.y){ao=(O.x>O.z)?0:2;}else{ao=(O.y>O.z)?1:2;}int L=ao;vec3 t=af(b.h,L);vec3 I=af(dn-b.y,L);vec3 m=I+af(ck,L);vec3 i=I+af(cl,L);if(t.z<0.){t=t.yxz;I=I.yxz;m=m.yxz;i=i.yxz;}float aY=t.x/t.z;float aZ=t.y/t.z;float dm=1./t.z;vec2 bc=I.xy-(vec2(aY,aZ)*I.z);vec2 bf=m.xy-(vec2(aY,aZ)*m.z);vec2 J=i.xy-(vec2(aY,aZ)*i.z);float M=aS(J,bf);float j=aS(bc,J);float aj=aS(bf,bc);float d=1e30;bool a5=((M<0.)||(j<0.))||(aj<0.);bool ap=false;
-if(a5){ap=((M>0.)||(j>0.))||(aj>0.);}else{ap=a5;}bool ct=ap;float bk=(M+j)+aj;if((!ct)&&(bk!=0.)){float bZ=((((M*I.z)+(j*m.z))+(aj*i.z))*dm)/bk;d=(bZ>l)?bZ:1e30;}return d;}
-int dj(int a){return cb[a];}
-vec2 bA(vec3 t){return vec2(.5+(atan(t.z,t.x)/6.2831855),acos(clamp(t.y,-1.,1.))/3.1415927);}
-vec3 dh(vec3 f){vec3 d=vec3(-f.z,0.,f.x);float bt=dot(d,d);vec3 aq=vec3(0.);if(bt>1e-12){aq=d*inversesqrt(bt);}else{aq=vec3(1.,0.,0.);}return aq;}
-void cT(inout G c){if(all(equal(c.F,vec3(0.)))){c.w=bA(c.z);c.F=dh(c.z);}}
-G cS(g b){G c=da();float l=0.;vec3 aI=abs(b.y);float R=max(aI.x,max(aI.y,aI.z));int aW=-1;for(int a=0;a<8;a++){vec4 k=bM(a);float d=bF(b,k,l);if(ae(d,c.d,R)){bK(c,b,d,k,0);aW=a;}}if(aW>=0){c.D=df(aW);}for(int v=0;v<2;v++){vec4 bP=bJ(v);float bS=bF(b,bP,l);if(ae(bS,c.d,R)){bK(c,b,bS,bP,c7(v));}}for(int n=0;n<1;n++){vec3 f=bC(n);float bT=bE(b,bB(n),f,l);if(ae(bT,c.d,R)){aV(c,bT,f,cR(n),vec2(0.),vec3(1.,0.,0.));}}int a1=-1;for(int H=0;H<2;H++){mat3 B=bO(H);float bU=bH(b,B[0],B[1],B[2],l);if(ae(bU,c.d,R)){
-aV(c,bU,normalize(cross(B[1],B[2])),0,vec2(0.),normalize(B[1]));a1=H;}}if(a1>=0){c.D=dj(a1);}cT(c);return c;}
-bool aU(int cr){return cr!=0;}
-vec4 cX(int a){return cg[a];}
-vec4 cW(int a){return ch[a];}
-vec3 cV(g b,float cq){vec3 br=vec3(0.);for(int a=0;a<1;a++){vec4 k=cX(a);vec4 s=cW(a);vec3 bV=k.xyz-b.y;float a0=dot(bV,b.h);bool a7=a0>0.;bool ax=false;if(a7){ax=a0<(cq+k.w);}else{ax=a7;}if(ax){vec3 ac=bV-(b.h*a0);float t=max(length(ac)-k.w,0.);float a2=clamp(1.-(t/s.w),0.,1.);br+=(s.xyz*((a2*a2)*a2));}}return br;}
-vec3 dd(vec2 w){return texture(t_sky,w).xyz;}
-vec3 cP(vec3 h){return dd(bA(h));}
-vec4 c1(int a){return cc[a];}
-vec4 c4(int a){return cd[a];}
-vec4 c3(int a){return ce[a];}
-vec4 c2(int a){return cf[a];}
-N c5(int P){N e=N(vec3(0.),0.,0.,1.,1.,vec3(1.),vec3(0.),-1,-1);if((P>=0)&&(P<11)){vec4 r=c1(P);vec4 V=c4(P);vec4 f=c3(P);vec4 o=c2(P);e=N(r.xyz,r.w,V.x,V.y,V.z,f.xyz,o.xyz,int(f.w),int(o.w));}return e;}
-vec3 bL(int ag,vec2 w){vec3 i=vec3(1.);if(ag==0){i=texture(t_earth,w).xyz;}if(ag==1){i=texture(t_earth_normal,w).xyz;}if(ag==2){i=texture(t_moon,w).xyz;}if(ag==3){i=texture(t_moon_normal,w).xyz;}return i;}
-vec3 cO(vec3 f,vec3 F,vec3 cm){vec3 e=normalize((cm*2.)-vec3(1.));vec3 d=normalize(F-(f*dot(f,F)));vec3 m=cross(d,f);return normalize(((d*e.x)+(m*e.y))+(f*e.z));}
-vec3 c0(int a){vec3 j=vec3(0.);if(a==0){j=vec3(10.,12.,-2.);}if(a==1){j=vec3(-10.,9.,-6.);}if(a==2){j=vec3(-30.,22.,-72.);}return j;}
-vec3 aT(vec3 p,vec3 f,vec3 co,float E){vec3 e=max(abs(p),abs(co));return p+(f*max(1e-30,3.8146973e-6*max(max(e.x,max(e.y,e.z)),E)));}
-float bG(g b,vec4 k,float l){vec3 x=b.y-k.xyz;float m=-dot(x,b.h);return bN(x,x+(b.h*m),m,k.w*k.w,l);}
-bool db(g b,float aa){bool u=false;for(int a=0;a<7;a++){bool ar=false;if(!u){int cu=a;g cv=b;vec4 cA=bM(cu);float cB=0.;ar=bG(cv,cA,cB)<aa;}else{ar=u;}u=ar;}for(int v=0;v<2;v++){bool as=false;if(!u){int cC=v;g cD=b;vec4 cE=bJ(cC);float cF=0.;as=bG(cD,cE,cF)<aa;}else{as=u;}u=as;}for(int n=0;n<1;n++){bool at=false;if(!u){int cG=n;int cH=n;g cw=b;vec4 cx=bB(cG);vec3 cy=bC(cH);float cz=0.;at=bE(cw,cx,cy,cz)<aa;}else{at=u;}u=at;}for(int H=0;H<2;H++){mat3 B=bO(H);bool au=false;if(!u){au=bH(b,B[0],B[1],B[2],0.)<aa;
-}else{au=u;}u=au;}return u;}
-vec3 cZ(int a){vec3 j=vec3(0.);if(a==0){j=vec3(.75);}if(a==1){j=vec3(.35,.3,.25);}if(a==2){j=vec3(.45,.4,.3);}return j;}
-vec3 de(g b,vec3 p,vec3 f,float E,N e,vec3 r){if(e.K==4.){return r;}bvec3 av=bvec3(e.K==0.);vec3 bl=vec3(av.x?r.x:vec3(0.).x,av.y?r.y:vec3(0.).y,av.z?r.z:vec3(0.).z);vec3 s=vec3(.12,.12,.14)*bl;for(int a=0;a<3;a++){vec3 bW=c0(a)-p;float bn=length(bW);vec3 aN=bW/vec3(bn);float bw=dot(f,aN);if(bw>0.){float b0=1.;bool a6=aU(cfg_shadows);bool aw=false;if(a6){aw=db(g(aT(p,f,b.y,E),aN),bn);}else{aw=a6;}if(aw){b0=0.;}vec3 cp=normalize(aN-b.h);float V=e.dl*pow(max(dot(f,cp),0.),e.dk);s+=((cZ(a)*b0)*((bl*bw)+vec3(V)));
-}}return s;}
-vec3 bD(float aL,vec3 T){float e=clamp(1.-aL,0.,1.);float bv=e*e;return T+((vec3(1.)-T)*((bv*bv)*e));}
-int bI(int Q){int S=1;for(int o=1;o<6;o++){if(o<=Q){S*=2;}}return S;}
-vec3 cU(float aL,vec3 f,vec3 o){float i=clamp(aL,0.,1.);float J=i*i;vec3 ab=(f*f)+(o*o);vec3 ai=(f*2.)*i;vec3 cM=((ab-ai)+vec3(J))/((ab+ai)+vec3(J));vec3 cL=(((ab*J)-ai)+vec3(1.))/(((ab*J)+ai)+vec3(1.));return(cM+cL)*.5;}
-vec3 di(g cI){vec3 s=vec3(0.);g b=cI;vec3 A=vec3(1.);int Q=1;C ah[4]=C[](C(g(vec3(0.),vec3(0.)),vec3(0.)),C(g(vec3(0.),vec3(0.)),vec3(0.)),C(g(vec3(0.),vec3(0.)),vec3(0.)),C(g(vec3(0.),vec3(0.)),vec3(0.)));for(int a=0;a<4;a++){ah[a]=C(g(vec3(0.),vec3(0.,0.,1.)),vec3(0.));}int W=0;int aO=0;vec3 ay=vec3(0.);float aB=0.;float aC=0.;for(int ba=0;ba<31;ba++){bool bd=false;G c=cS(b);if(aU(cfg_glow)){s+=(A*cV(b,c.d));}if(c.D<0){s+=(A*cP(b.h));}else{N e=c5(c.D);vec3 p=b.y+(b.h*c.d);bool aM=dot(b.h,c.z)<0.;
-if(aM){ay=c.z;}else{ay=-c.z;}vec3 f=ay;vec3 r=e.r;if(e.bb>=0){r*=bL(e.bb,c.w);}bool a8=aU(cfg_normal_maps);bool az=false;if(a8){az=e.by>=0;}else{az=a8;}if(az){f=cO(f,c.F,bL(e.by,c.w));}s+=(A*de(b,p,f,c.E,e,r));float aK=clamp(-dot(b.h,f),0.,1.);bool a9=Q<cfg_depth;bool X=false;if(a9){X=e.K!=0.;}else{X=a9;}bool aA=false;if(X){aA=e.K!=4.;}else{aA=X;}if(aA){bd=true;Q++;vec3 cK=reflect(b.h,f);if(e.K==2.){if(aM){aB=1./e.Z;}else{aB=e.Z;}float cn=aB;vec3 ad=refract(b.h,f,cn);if(dot(ad,ad)>0.){float T=(e.Z-1.)/(e.Z+1.);
-if(aM){aC=aK;}else{aC=clamp(-dot(normalize(ad),f),0.,1.);}vec3 bq=bD(aC,vec3(T*T));C cs=C(g(aT(p,-f,b.y,c.E),normalize(ad)),(A*(vec3(1.)-bq))*r);for(int v=0;v<4;v++){if(v==W){ah[v]=cs;}}W++;aO+=bI(Q);A*=bq;}}if(e.K==1.){A*=bD(aK,r);}if(e.K==3.){A*=cU(aK,e.f,e.o);}b=g(aT(p,f,b.y,c.E),normalize(cK));}}if(!bd){if(W==0){break;}W--;for(int n=0;n<4;n++){if(n==W){b=ah[n].b;A=ah[n].A;}}int bX=0;for(int o=2;o<6;o++){int S=bI(o);if(aO>=S){Q=o;bX=S;}}aO-=bX;}}return s;}
-vec3 cN(vec3 i){vec3 U=i;if(cfg_color_mode==1){U=i.zxz;}if(cfg_color_mode==2){U=i.zxx;}if(cfg_color_mode==3){U=i.xzz;}if(cfg_color_mode==4){U=i.yyx;}return U;}
-void main(){vec3 s=di(cQ(v_ray));if(any(notEqual(s,s))){discard;}frag_color=vec4(cN(clamp(s,vec3(0.),vec3(1.))),1.);}
+h c8(vec3 cx){return h(u_eye,normalize(cx));}
+G ds(){return G(1e30,vec3(0.,1.,0.),-1,vec2(0.),vec3(1.,0.,0.),0.);}
+vec4 b0(int a){return cf[a];}
+vec3 dv(vec3 x,vec3 g,float aY){float aP=abs(aY);float aK=0.;if(aP<2048.){aK=1.;}else{float aL=0.;if(aP<32768.){aL=16.;}else{aL=(aP<524288.)?256.:4096.;}aK=aL;}float r=aK;float aZ=floor(aY/r)*r;vec3 bq=floor(g*4096.)*.00024414062;return(x+(bq*aZ))+(((g-bq)*aZ)+(g*(aY-aZ)));}
+float b1(vec3 x,vec3 ad,float o,float bJ,float n){float bu=bJ-dot(ad,ad);float d=1e30;if(bu>=0.){float i=dot(x,x)-bJ;float r=o+(((o>=0.)?1.:(-1.))*sqrt(bu));float aM=0.;if(r!=0.){aM=i/r;}else{aM=0.;}float b4=aM;float b5=r;float bH=min(b4,b5);float bx=max(b4,b5);float aN=0.;if(bH>n){aN=bH;}else{aN=(bx>n)?bx:1e30;}d=aN;}return d;}
+float bP(h b,vec4 l,float n){vec3 x=b.C-l.xyz;float o=-dot(x,b.g);return b1(x,dv(x,b.g,o),o,l.w*l.w,n);}
+bool ag(float d,float bp,float R){return d<(bp-(3.8146973e-6*max(bp,R)));}
+void a2(inout G c,float d,vec3 A,int y,vec2 w,vec3 F){c.d=d;c.A=A;c.y=y;c.w=w;c.F=F;c.V=0.;}
+void bY(inout G c,h b,float d,vec4 l,int y){a2(c,d,((b.C+(b.g*d))-l.xyz)/vec3(l.w),y,vec2(-1.),vec3(0.));c.V=l.w;}
+int dy(int a){return cg[a];}
+vec4 dn(int a){return ch[a];}
+vec4 dq(int a){return ci[a];}
+vec4 dr(int a){return cj[a];}
+vec4 dz(vec3 cy,float c1){return vec4(cy,c1);}
+vec4 bX(int a){vec4 bo=dn(a);vec4 N=dq(a);vec4 j=dr(a);float bm=(N.w*u_time)+j.w;return dz((bo.xyz+(N.xyz*cos(bm)))+(j.xyz*sin(bm)),bo.w);}
+int dp(int a){return ck[a];}
+vec3 bM(int a){return cm[a];}
+vec4 bL(int a){return cl[a];}
+float dg(h b,vec4 aX,float n){float br=dot(aX.xyz,b.g);float d=1e30;if(abs(br)>1e-12){float cd=(aX.w-dot(aX.xyz,b.C))/br;d=(cd>n)?cd:1e30;}return d;}
+float bO(h b,vec4 Z,vec3 A,float n){float d=dg(b,vec4(A,dot(A,Z.xyz)),n);if(d<1e30){vec3 r=(b.C-Z.xyz)+(b.g*d);d=(dot(r,r)<=(Z.w*Z.w))?d:1e30;}return d;}
+int c9(int a){return cn[a];}
+mat3 b2(int a){return co[a];}
+vec3 ah(vec3 j,int L){vec3 an=vec3(0.);if(L==0){an=j.yzx;}else{vec3 ao=vec3(0.);if(L==1){ao=j.zxy;}else{ao=j;}an=ao;}return an;}
+float a0(vec2 q,vec2 r){bool bb=q.x>r.x;bool aq=false;if(!bb){bool bc=q.x==r.x;bool ap=false;if(bc){ap=q.y>r.y;}else{ap=bc;}aq=ap;}else{aq=bb;}bool a4=aq;vec2 bE=a4?r:q;vec2 bA=a4?q:r;float bw=(bE.x*bA.y)-(bE.y*bA.x);float ar=0.;if(a4){ar=-bw;}else{ar=bw;}return ar;}
+float bR(h b,vec3 dG,vec3 cA,vec3 cB,float n){vec3 P=abs(b.g);int as=0;if(P.x>P.y){as=(P.x>P.z)?0:2;}else{as=(P.y>P.z)?1:2;}int L=as;vec3 u=ah(b.g,L);vec3 I=ah(dG-b.C,L);vec3 o=I+ah(cA,L);vec3 i=I+ah(cB,L);if(u.z<0.){u=u.yxz;I=I.yxz;o=o.yxz;i=i.yxz;}float a5=u.x/u.z;float a6=u.y/u.z;float dF=1./u.z;vec2 bk=I.xy-(vec2(a5,a6)*I.z);vec2 bn=o.xy-(vec2(a5,a6)*o.z);vec2 J=i.xy-(vec2(a5,a6)*i.z);float N=a0(J,bn);float j=a0(bk,J);float am=a0(bn,bk);float d=1e30;bool bd=((N<0.)||(j<0.))||(am<0.);bool at=false;
+if(bd){at=((N>0.)||(j>0.))||(am>0.);}else{at=bd;}bool cJ=at;float bs=(N+j)+am;if((!cJ)&&(bs!=0.)){float ce=((((N*I.z)+(j*o.z))+(am*i.z))*dF)/bs;d=(ce>n)?ce:1e30;}return d;}
+int dC(int a){return cp[a];}
+vec2 bK(vec3 u){return vec2(.5+(atan(u.z,u.x)/6.2831855),acos(clamp(u.y,-1.,1.))/3.1415927);}
+vec3 dA(vec3 f){vec3 d=vec3(-f.z,0.,f.x);float bD=dot(d,d);vec3 ax=vec3(0.);if(bD>1e-12){ax=d*inversesqrt(bD);}else{ax=vec3(1.,0.,0.);}return ax;}
+void db(inout G c){if(all(equal(c.F,vec3(0.)))){c.w=bK(c.A);c.F=dA(c.A);}}
+G da(h b){G c=ds();float n=0.;vec3 aO=abs(b.C);float R=max(aO.x,max(aO.y,aO.z));int a3=-1;for(int a=0;a<8;a++){vec4 l=b0(a);float d=bP(b,l,n);if(ag(d,c.d,R)){bY(c,b,d,l,0);a3=a;}}if(a3>=0){c.y=dy(a3);}for(int k=0;k<2;k++){vec4 b3=bX(k);float b6=bP(b,b3,n);if(ag(b6,c.d,R)){bY(c,b,b6,b3,dp(k));}}for(int p=0;p<1;p++){vec3 f=bM(p);float b7=bO(b,bL(p),f,n);if(ag(b7,c.d,R)){a2(c,b7,f,c9(p),vec2(0.),vec3(1.,0.,0.));}}int a8=-1;for(int H=0;H<2;H++){mat3 D=b2(H);float b8=bR(b,D[0],D[1],D[2],n);if(ag(b8,c.d,R)){
+a2(c,b8,normalize(cross(D[1],D[2])),0,vec2(0.),normalize(D[1]));a8=H;}}if(a8>=0){c.y=dC(a8);}db(c);return c;}
+bool a1(int cH){return cH!=0;}
+vec4 df(int a){return cu[a];}
+vec4 de(int a){return cv[a];}
+vec3 dd(h b,float cG){vec3 bz=vec3(0.);for(int a=0;a<1;a++){vec4 l=df(a);vec4 t=de(a);vec3 b9=l.xyz-b.C;float a7=dot(b9,b.g);bool bf=a7>0.;bool aE=false;if(bf){aE=a7<(cG+l.w);}else{aE=bf;}if(aE){vec3 ad=b9-(b.g*a7);float u=max(length(ad)-l.w,0.);float ba=clamp(1.-(u/t.w),0.,1.);bz+=(t.xyz*((ba*ba)*ba));}}return bz;}
+vec3 dw(vec2 w){return texture(t_sky,w).xyz;}
+vec3 c7(vec3 g){return dw(bK(g));}
+bool af(int m){return(m>=0)&&(m<11);}
+vec4 dj(int a){return cq[a];}
+vec4 bW(int a){return cr[a];}
+vec4 bV(int a){return cs[a];}
+vec4 bU(int a){return ct[a];}
+O dk(int m){O e=O(vec3(0.),0.,0.,1.,-1,-1);if(af(m)){vec4 s=dj(m);vec4 aj=bW(m);int aU=m;int aV=m;e=O(s.xyz,s.w,aj.x,aj.y,int(bV(aU).w),int(bU(aV).w));}return e;}
+vec3 bZ(int ai,vec2 w){vec3 i=vec3(1.);if(ai==0){i=texture(t_earth,w).xyz;}if(ai==1){i=texture(t_earth_normal,w).xyz;}if(ai==2){i=texture(t_moon,w).xyz;}if(ai==3){i=texture(t_moon_normal,w).xyz;}return i;}
+vec3 c6(vec3 f,vec3 F,vec3 cC){vec3 e=normalize((cC*2.)-vec3(1.));vec3 d=normalize(F-(f*dot(f,F)));vec3 o=cross(d,f);return normalize(((d*e.x)+(o*e.y))+(f*e.z));}
+float du(vec3 q,vec3 cE,float V){vec3 e=max(abs(q),abs(cE));return max(1e-30,3.8146973e-6*max(max(e.x,max(e.y,e.z)),V));}
+vec3 bT(int a){vec3 j=vec3(0.);if(a==0){j=vec3(10.,12.,-2.);}if(a==1){j=vec3(-10.,9.,-6.);}if(a==2){j=vec3(-30.,22.,-72.);}return j;}
+float bQ(h b,vec4 l,float n){vec3 x=b.C-l.xyz;float o=-dot(x,b.g);return b1(x,x+(b.g*o),o,l.w*l.w,n);}
+bool dt(h b,float ab){bool v=false;for(int a=0;a<7;a++){bool ay=false;if(!v){int M=a;h cK=b;vec4 cP=b0(M);float aU=0.;ay=bQ(cK,cP,aU)<ab;}else{ay=v;}v=ay;}for(int k=0;k<2;k++){bool az=false;if(!v){int aV=k;h cV=b;vec4 cW=bX(aV);float cX=0.;az=bQ(cV,cW,cX)<ab;}else{az=v;}v=az;}for(int p=0;p<1;p++){bool aA=false;if(!v){int cY=p;int cZ=p;h cL=b;vec4 cM=bL(cY);vec3 cN=bM(cZ);float cO=0.;aA=bO(cL,cM,cN,cO)<ab;}else{aA=v;}v=aA;}for(int H=0;H<2;H++){mat3 D=b2(H);bool aB=false;if(!v){aB=bR(b,D[0],D[1],D[2],0.)<ab;
+}else{aB=v;}v=aB;}return v;}
+vec3 di(int a){vec3 j=vec3(0.);if(a==0){j=vec3(.75);}if(a==1){j=vec3(.35,.3,.25);}if(a==2){j=vec3(.45,.4,.3);}return j;}
+vec3 dx(vec3 g,vec3 q,vec3 f,vec3 cw,O e,vec3 s){if(e.K==4.){return s;}float a9[3]=float[](0.,0.,0.);for(int a=0;a<3;a++){a9[a]=1.;vec3 ca=bT(a)-q;float bv=length(ca);vec3 bB=ca/vec3(bv);bool be=dot(f,bB)>0.;bool X=false;if(be){X=a1(cfg_shadows);}else{X=be;}bool aC=false;if(X){aC=dt(h(cw,bB),bv);}else{aC=X;}if(aC){a9[a]=0.;}}bvec3 aD=bvec3(e.K==0.);vec3 bt=vec3(aD.x?s.x:vec3(0.).x,aD.y?s.y:vec3(0.).y,aD.z?s.z:vec3(0.).z);vec3 t=vec3(.12,.12,.14)*bt;for(int k=0;k<3;k++){vec3 cb=bT(k)-q;float cz=length(cb);
+vec3 bC=cb/vec3(cz);float bG=dot(f,bC);if(bG>0.){vec3 cF=normalize(bC-g);float aj=e.dE*pow(max(dot(f,cF),0.),e.dD);t+=((di(k)*a9[k])*((bt*bG)+vec3(aj)));}}return t;}
+float dh(int m){int M=m;float au=0.;if(af(M)){au=bW(m).z;}else{au=1.;}return au;}
+vec3 bN(float aR,vec3 T){float e=clamp(1.-aR,0.,1.);float bF=e*e;return T+((vec3(1.)-T)*((bF*bF)*e));}
+int bS(int Q){int S=1;for(int z=1;z<6;z++){if(z<=Q){S*=2;}}return S;}
+vec3 dm(int m){int M=m;vec3 av=vec3(0.);if(af(M)){av=bV(m).xyz;}else{av=vec3(1.);}return av;}
+vec3 dl(int m){int M=m;vec3 aw=vec3(0.);if(af(M)){aw=bU(m).xyz;}else{aw=vec3(0.);}return aw;}
+vec3 dc(float aR,vec3 f,vec3 z){float i=clamp(aR,0.,1.);float J=i*i;vec3 ac=(f*f)+(z*z);vec3 al=(f*2.)*i;vec3 c4=((ac-al)+vec3(J))/((ac+al)+vec3(J));vec3 c3=(((ac*J)-al)+vec3(1.))/(((ac*J)+al)+vec3(1.));return(c4+c3)*.5;}
+vec3 dB(h c0){vec3 t=vec3(0.);h b=c0;vec3 B=vec3(1.);int Q=1;E ak[4]=E[](E(h(vec3(0.),vec3(0.)),vec3(0.)),E(h(vec3(0.),vec3(0.)),vec3(0.)),E(h(vec3(0.),vec3(0.)),vec3(0.)),E(h(vec3(0.),vec3(0.)),vec3(0.)));for(int a=0;a<4;a++){ak[a]=E(h(vec3(0.),vec3(0.,0.,1.)),vec3(0.));}int W=0;int aW=0;vec3 aF=vec3(0.);float aI=0.;float aJ=0.;for(int bi=0;bi<31;bi++){bool bl=false;G c=da(b);if(a1(cfg_glow)){t+=(B*dd(b,c.d));}if(c.y<0){t+=(B*c7(b.g));}else{O e=dk(c.y);vec3 q=b.C+(b.g*c.d);bool aS=dot(b.g,c.A)<0.;
+if(aS){aF=c.A;}else{aF=-c.A;}vec3 f=aF;vec3 s=e.s;if(e.bj>=0){s*=bZ(e.bj,c.w);}bool bg=a1(cfg_normal_maps);bool aG=false;if(bg){aG=e.bI>=0;}else{aG=bg;}if(aG){f=c6(f,c.F,bZ(e.bI,c.w));}float aT=du(q,b.C,c.V);t+=(B*dx(b.g,q,f,q+(f*aT),e,s));float aQ=clamp(-dot(b.g,f),0.,1.);bool bh=Q<cfg_depth;bool Y=false;if(bh){Y=e.K!=0.;}else{Y=bh;}bool aH=false;if(Y){aH=e.K!=4.;}else{aH=Y;}if(aH){bl=true;Q++;vec3 c2=reflect(b.g,f);if(e.K==2.){float aa=dh(c.y);if(aS){aI=1./aa;}else{aI=aa;}float cD=aI;vec3 ae=refract(b.g,f,cD);
+if(dot(ae,ae)>0.){float T=(aa-1.)/(aa+1.);if(aS){aJ=aQ;}else{aJ=clamp(-dot(normalize(ae),f),0.,1.);}vec3 by=bN(aJ,vec3(T*T));E cI=E(h(q+((-f)*aT),normalize(ae)),(B*(vec3(1.)-by))*s);for(int k=0;k<4;k++){if(k==W){ak[k]=cI;}}W++;aW+=bS(Q);B*=by;}}if(e.K==1.){B*=bN(aQ,s);}if(e.K==3.){int cQ=c.y;int cR=c.y;float cS=aQ;vec3 cT=dm(cQ);vec3 cU=dl(cR);B*=dc(cS,cT,cU);}b=h(q+(f*aT),normalize(c2));}}if(!bl){if(W==0){break;}W--;for(int p=0;p<4;p++){if(p==W){b=ak[p].b;B=ak[p].B;}}int cc=0;for(int z=2;z<6;z++){
+int S=bS(z);if(aW>=S){Q=z;cc=S;}}aW-=cc;}}return t;}
+vec3 c5(vec3 i){vec3 U=i;if(cfg_color_mode==1){U=i.zxz;}if(cfg_color_mode==2){U=i.zxx;}if(cfg_color_mode==3){U=i.xzz;}if(cfg_color_mode==4){U=i.yyx;}return U;}
+void main(){vec3 t=dB(c8(v_ray));if(any(notEqual(t,t))){discard;}frag_color=vec4(c5(clamp(t,vec3(0.),vec3(1.))),1.);}

@@ -29,9 +29,6 @@ struct Material
     float kind;
     float specular;
     float shininess;
-    float ior;
-    vec3 n;
-    vec3 k;
     int _texture;
     int normal_map;
 };
@@ -180,25 +177,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _2645 = 0.0;
+    float _3193 = 0.0;
     if (as < 2048.0)
     {
-        _2645 = 1.0;
+        _3193 = 1.0;
     }
     else
     {
-        float _2652 = 0.0;
+        float _3200 = 0.0;
         if (as < 32768.0)
         {
-            _2652 = 16.0;
+            _3200 = 16.0;
         }
         else
         {
-            _2652 = (as < 524288.0) ? 256.0 : 4096.0;
+            _3200 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _2645 = _2652;
+        _3193 = _3200;
     }
-    float q = _2645;
+    float q = _3193;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -212,29 +209,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _2726 = 0.0;
+        float _3274 = 0.0;
         if (q != 0.0)
         {
-            _2726 = c / q;
+            _3274 = c / q;
         }
         else
         {
-            _2726 = 0.0;
+            _3274 = 0.0;
         }
-        float t0 = _2726;
+        float t0 = _3274;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _2747 = 0.0;
+        float _3295 = 0.0;
         if (near_t > t_min)
         {
-            _2747 = near_t;
+            _3295 = near_t;
         }
         else
         {
-            _2747 = (far_t > t_min) ? far_t : 1e+30;
+            _3295 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _2747;
+        t = _3295;
     }
     return t;
 }
@@ -867,78 +864,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _2910 = vec3(0.0);
+    vec3 _3458 = vec3(0.0);
     if (kz == 0)
     {
-        _2910 = v.yzx;
+        _3458 = v.yzx;
     }
     else
     {
-        vec3 _2918 = vec3(0.0);
+        vec3 _3466 = vec3(0.0);
         if (kz == 1)
         {
-            _2918 = v.zxy;
+            _3466 = v.zxy;
         }
         else
         {
-            _2918 = v;
+            _3466 = v;
         }
-        _2910 = _2918;
+        _3458 = _3466;
     }
-    return _2910;
+    return _3458;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _2934 = p.x > q.x;
-    bool _2951 = false;
-    if (!_2934)
+    bool _3482 = p.x > q.x;
+    bool _3499 = false;
+    if (!_3482)
     {
-        bool _2942 = p.x == q.x;
-        bool _2950 = false;
-        if (_2942)
+        bool _3490 = p.x == q.x;
+        bool _3498 = false;
+        if (_3490)
         {
-            _2950 = p.y > q.y;
+            _3498 = p.y > q.y;
         }
         else
         {
-            _2950 = _2942;
+            _3498 = _3490;
         }
-        _2951 = _2950;
+        _3499 = _3498;
     }
     else
     {
-        _2951 = _2934;
+        _3499 = _3482;
     }
-    bool swap = _2951;
+    bool swap = _3499;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _2978 = 0.0;
+    float _3526 = 0.0;
     if (swap)
     {
-        _2978 = -e;
+        _3526 = -e;
     }
     else
     {
-        _2978 = e;
+        _3526 = e;
     }
-    return _2978;
+    return _3526;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _2998 = 0;
+    int _3546 = 0;
     if (ad.x > ad.y)
     {
-        _2998 = (ad.x > ad.z) ? 0 : 2;
+        _3546 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _2998 = (ad.y > ad.z) ? 1 : 2;
+        _3546 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _2998;
+    int kz = _3546;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -960,17 +957,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3133 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3144 = false;
-    if (_3133)
+    bool _3681 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3692 = false;
+    if (_3681)
     {
-        _3144 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3692 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3144 = _3133;
+        _3692 = _3681;
     }
-    bool outside = _3144;
+    bool outside = _3692;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1106,16 +1103,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _2466 = 0.0;
+        float _3014 = 0.0;
         if (d1 != 0.0)
         {
-            _2466 = c1 / d1;
+            _3014 = c1 / d1;
         }
         else
         {
-            _2466 = 0.0;
+            _3014 = 0.0;
         }
-        d2 = _2466;
+        d2 = _3014;
     }
     if (valid)
     {
@@ -1123,57 +1120,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _2503 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _2503.x;
-            roots.y = _2503.y;
+            vec2 _3051 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _3051.x;
+            roots.y = _3051.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _2532 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _2532.x;
-            roots.w = _2532.y;
+            vec2 _3080 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _3080.x;
+            roots.w = _3080.y;
         }
         if (po < 0.0)
         {
-            float _2545 = 0.0;
+            float _3093 = 0.0;
             if (roots.x < 1e+30)
             {
-                _2545 = 2.0 / roots.x;
+                _3093 = 2.0 / roots.x;
             }
             else
             {
-                _2545 = 1e+30;
+                _3093 = 1e+30;
             }
-            float _2556 = 0.0;
+            float _3104 = 0.0;
             if (roots.y < 1e+30)
             {
-                _2556 = 2.0 / roots.y;
+                _3104 = 2.0 / roots.y;
             }
             else
             {
-                _2556 = 1e+30;
+                _3104 = 1e+30;
             }
-            float _2567 = 0.0;
+            float _3115 = 0.0;
             if (roots.z < 1e+30)
             {
-                _2567 = 2.0 / roots.z;
+                _3115 = 2.0 / roots.z;
             }
             else
             {
-                _2567 = 1e+30;
+                _3115 = 1e+30;
             }
-            float _2578 = 0.0;
+            float _3126 = 0.0;
             if (roots.w < 1e+30)
             {
-                _2578 = 2.0 / roots.w;
+                _3126 = 2.0 / roots.w;
             }
             else
             {
-                _2578 = 1e+30;
+                _3126 = 1e+30;
             }
-            roots = vec4(_2545, _2556, _2567, _2578);
+            roots = vec4(_3093, _3104, _3115, _3126);
         }
     }
     return roots;
@@ -1186,26 +1183,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3237 = 0.0;
+    float _3785 = 0.0;
     if (df != 0.0)
     {
-        _3237 = f / df;
+        _3785 = f / df;
     }
     else
     {
-        _3237 = 0.0;
+        _3785 = 0.0;
     }
-    float dt = _3237;
-    float _3250 = 0.0;
+    float dt = _3785;
+    float _3798 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3250 = t - dt;
+        _3798 = t - dt;
     }
     else
     {
-        _3250 = t;
+        _3798 = t;
     }
-    return _3250;
+    return _3798;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1216,16 +1213,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3292 = 0.0;
+    float _3840 = 0.0;
     if (tr > t_min)
     {
-        _3292 = min(best, tr);
+        _3840 = min(best, tr);
     }
     else
     {
-        _3292 = best;
+        _3840 = best;
     }
-    return _3292;
+    return _3840;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1250,16 +1247,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _3448 = 0.0;
+        float _3996 = 0.0;
         if (tl < 1e+30)
         {
-            _3448 = (tl * big_r) + shift;
+            _3996 = (tl * big_r) + shift;
         }
         else
         {
-            _3448 = 1e+30;
+            _3996 = 1e+30;
         }
-        t = _3448;
+        t = _3996;
     }
     return t;
 }
@@ -1292,16 +1289,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _3617 = vec3(0.0);
+    vec3 _4202 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _3617 = t * inversesqrt(len2);
+        _4202 = t * inversesqrt(len2);
     }
     else
     {
-        _3617 = vec3(1.0, 0.0, 0.0);
+        _4202 = vec3(1.0, 0.0, 0.0);
     }
-    return _3617;
+    return _4202;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1424,17 +1421,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4554 = t_close > 0.0;
-        bool _4563 = false;
-        if (_4554)
+        bool _5147 = t_close > 0.0;
+        bool _5156 = false;
+        if (_5147)
         {
-            _4563 = t_close < (hit_t + sphere.w);
+            _5156 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4563 = _4554;
+            _5156 = _5147;
         }
-        if (_4563)
+        if (_5156)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1453,6 +1450,11 @@ vec3 sb_sample_sky(vec2 uv)
 vec3 sb_background(vec3 dir)
 {
     return sb_sample_sky(sb_direction_uv(dir));
+}
+
+bool sb_material_known(int id)
+{
+    return (id >= 0) && (id < 15);
 }
 
 vec4 sb_mat_albedo_at(int i)
@@ -1701,14 +1703,14 @@ vec4 sb_mat_k_at(int i)
 
 Material sb_material(int id)
 {
-    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-    if ((id >= 0) && (id < 15))
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, -1, -1);
+    if (sb_material_known(id))
     {
         vec4 albedo = sb_mat_albedo_at(id);
         vec4 spec = sb_mat_spec_at(id);
-        vec4 n = sb_mat_n_at(id);
-        vec4 k = sb_mat_k_at(id);
-        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+        int param_3 = id;
+        int param_4 = id;
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, int(sb_mat_n_at(param_3).w), int(sb_mat_k_at(param_4).w));
     }
     return m;
 }
@@ -1747,6 +1749,12 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
     return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
 }
 
+float sb_offset_length(vec3 p, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale));
+}
+
 vec3 sb_light_pos(int i)
 {
     vec3 v = vec3(0.0);
@@ -1765,10 +1773,437 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
+vec4 sb_sphere_at(int i)
 {
-    vec3 m = max(abs(p), abs(from));
-    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
+    if (i < 54)
+    {
+        if (i < 27)
+        {
+            if (i < 13)
+            {
+                if (i < 6)
+                {
+                    if (i < 3)
+                    {
+                        if (i == 0)
+                        {
+                            return vec4(0.0, -1.4, -12.0, 1.5);
+                        }
+                        if (i == 1)
+                        {
+                            return vec4(3.2, -2.0, -10.8, 1.0);
+                        }
+                        return vec4(-2.8, -2.0, -10.0, 1.0);
+                    }
+                    if (i == 3)
+                    {
+                        return vec4(1.6, -2.4, -8.4, 0.6);
+                    }
+                    if (i == 4)
+                    {
+                        return vec4(-4.5, -2.2, -14.0, 0.8);
+                    }
+                    return vec4(-0.4, -2.5, -7.8, 0.5);
+                }
+                if (i < 9)
+                {
+                    if (i == 6)
+                    {
+                        return vec4(-1.8, -2.6, -7.2, 0.4);
+                    }
+                    if (i == 7)
+                    {
+                        return vec4(11.5, -4.15, -12.0, 0.35);
+                    }
+                    return vec4(13.64, -3.975, -10.716, 0.525);
+                }
+                if (i == 9)
+                {
+                    return vec4(11.409, -4.05, -10.559, 0.45);
+                }
+                if (i == 10)
+                {
+                    return vec4(13.371, -4.125, -9.017, 0.375);
+                }
+                if (i == 11)
+                {
+                    return vec4(11.139, -3.95, -9.14, 0.55);
+                }
+                return vec4(12.892, -4.025, -7.365, 0.475);
+            }
+            if (i < 20)
+            {
+                if (i < 16)
+                {
+                    if (i == 13)
+                    {
+                        return vec4(10.692, -4.1, -7.767, 0.4);
+                    }
+                    if (i == 14)
+                    {
+                        return vec4(12.209, -3.925, -5.785, 0.575);
+                    }
+                    return vec4(10.078, -4.0, -6.46, 0.5);
+                }
+                if (i == 16)
+                {
+                    return vec4(11.334, -4.075, -4.304, 0.425);
+                }
+                if (i == 17)
+                {
+                    return vec4(9.304, -4.15, -5.24, 0.35);
+                }
+                if (i == 18)
+                {
+                    return vec4(10.28, -3.975, -2.944, 0.525);
+                }
+                return vec4(8.383, -4.05, -4.128, 0.45);
+            }
+            if (i < 23)
+            {
+                if (i == 20)
+                {
+                    return vec4(9.064, -4.125, -1.727, 0.375);
+                }
+                if (i == 21)
+                {
+                    return vec4(7.33, -3.95, -3.139, 0.55);
+                }
+                return vec4(7.705, -4.025, -0.672, 0.475);
+            }
+            if (i == 23)
+            {
+                return vec4(6.162, -4.1, -2.29, 0.4);
+            }
+            if (i == 24)
+            {
+                return vec4(6.225, -3.925, 0.204, 0.575);
+            }
+            if (i == 25)
+            {
+                return vec4(4.896, -4.0, -1.594, 0.5);
+            }
+            return vec4(4.646, -4.075, 0.888, 0.425);
+        }
+        if (i < 40)
+        {
+            if (i < 33)
+            {
+                if (i < 30)
+                {
+                    if (i == 27)
+                    {
+                        return vec4(3.554, -4.15, -1.063, 0.35);
+                    }
+                    if (i == 28)
+                    {
+                        return vec4(2.994, -3.975, 1.369, 0.525);
+                    }
+                    return vec4(2.155, -4.05, -0.704, 0.45);
+                }
+                if (i == 30)
+                {
+                    return vec4(1.295, -4.125, 1.639, 0.375);
+                }
+                if (i == 31)
+                {
+                    return vec4(0.722, -3.95, -0.523, 0.55);
+                }
+                return vec4(-0.425, -4.025, 1.693, 0.475);
+            }
+            if (i < 36)
+            {
+                if (i == 33)
+                {
+                    return vec4(-0.722, -4.1, -0.523, 0.4);
+                }
+                if (i == 34)
+                {
+                    return vec4(-2.138, -3.925, 1.532, 0.575);
+                }
+                return vec4(-2.155, -4.0, -0.704, 0.5);
+            }
+            if (i == 36)
+            {
+                return vec4(-3.817, -4.075, 1.158, 0.425);
+            }
+            if (i == 37)
+            {
+                return vec4(-3.554, -4.15, -1.063, 0.35);
+            }
+            if (i == 38)
+            {
+                return vec4(-5.436, -3.975, 0.576, 0.525);
+            }
+            return vec4(-4.896, -4.05, -1.594, 0.45);
+        }
+        if (i < 47)
+        {
+            if (i < 43)
+            {
+                if (i == 40)
+                {
+                    return vec4(-6.969, -4.125, -0.205, 0.375);
+                }
+                if (i == 41)
+                {
+                    return vec4(-6.162, -3.95, -2.29, 0.55);
+                }
+                return vec4(-8.392, -4.025, -1.171, 0.475);
+            }
+            if (i == 43)
+            {
+                return vec4(-7.33, -4.1, -3.139, 0.4);
+            }
+            if (i == 44)
+            {
+                return vec4(-9.683, -3.925, -2.309, 0.575);
+            }
+            if (i == 45)
+            {
+                return vec4(-8.383, -4.0, -4.128, 0.5);
+            }
+            return vec4(-10.822, -4.075, -3.599, 0.425);
+        }
+        if (i < 50)
+        {
+            if (i == 47)
+            {
+                return vec4(-9.304, -4.15, -5.24, 0.35);
+            }
+            if (i == 48)
+            {
+                return vec4(-11.789, -3.975, -5.021, 0.525);
+            }
+            return vec4(-10.078, -4.05, -6.46, 0.45);
+        }
+        if (i == 50)
+        {
+            return vec4(-12.571, -4.125, -6.554, 0.375);
+        }
+        if (i == 51)
+        {
+            return vec4(-10.692, -3.95, -7.767, 0.55);
+        }
+        if (i == 52)
+        {
+            return vec4(-13.154, -4.025, -8.172, 0.475);
+        }
+        return vec4(-11.139, -4.1, -9.14, 0.4);
+    }
+    if (i < 81)
+    {
+        if (i < 67)
+        {
+            if (i < 60)
+            {
+                if (i < 57)
+                {
+                    if (i == 54)
+                    {
+                        return vec4(-13.53, -3.925, -9.851, 0.575);
+                    }
+                    if (i == 55)
+                    {
+                        return vec4(-11.409, -4.0, -10.559, 0.5);
+                    }
+                    return vec4(-13.693, -4.075, -11.564, 0.425);
+                }
+                if (i == 57)
+                {
+                    return vec4(-11.5, -4.15, -12.0, 0.35);
+                }
+                if (i == 58)
+                {
+                    return vec4(-13.64, -3.975, -13.284, 0.525);
+                }
+                return vec4(-11.409, -4.05, -13.441, 0.45);
+            }
+            if (i < 63)
+            {
+                if (i == 60)
+                {
+                    return vec4(-13.371, -4.125, -14.983, 0.375);
+                }
+                if (i == 61)
+                {
+                    return vec4(-11.139, -3.95, -14.86, 0.55);
+                }
+                return vec4(-12.892, -4.025, -16.635, 0.475);
+            }
+            if (i == 63)
+            {
+                return vec4(-10.692, -4.1, -16.233, 0.4);
+            }
+            if (i == 64)
+            {
+                return vec4(-12.209, -3.925, -18.215, 0.575);
+            }
+            if (i == 65)
+            {
+                return vec4(-10.078, -4.0, -17.54, 0.5);
+            }
+            return vec4(-11.334, -4.075, -19.696, 0.425);
+        }
+        if (i < 74)
+        {
+            if (i < 70)
+            {
+                if (i == 67)
+                {
+                    return vec4(-9.304, -4.15, -18.76, 0.35);
+                }
+                if (i == 68)
+                {
+                    return vec4(-10.28, -3.975, -21.056, 0.525);
+                }
+                return vec4(-8.383, -4.05, -19.872, 0.45);
+            }
+            if (i == 70)
+            {
+                return vec4(-9.064, -4.125, -22.273, 0.375);
+            }
+            if (i == 71)
+            {
+                return vec4(-7.33, -3.95, -20.861, 0.55);
+            }
+            if (i == 72)
+            {
+                return vec4(-7.705, -4.025, -23.328, 0.475);
+            }
+            return vec4(-6.162, -4.1, -21.71, 0.4);
+        }
+        if (i < 77)
+        {
+            if (i == 74)
+            {
+                return vec4(-6.225, -3.925, -24.204, 0.575);
+            }
+            if (i == 75)
+            {
+                return vec4(-4.896, -4.0, -22.406, 0.5);
+            }
+            return vec4(-4.646, -4.075, -24.888, 0.425);
+        }
+        if (i == 77)
+        {
+            return vec4(-3.554, -4.15, -22.937, 0.35);
+        }
+        if (i == 78)
+        {
+            return vec4(-2.994, -3.975, -25.369, 0.525);
+        }
+        if (i == 79)
+        {
+            return vec4(-2.155, -4.05, -23.296, 0.45);
+        }
+        return vec4(-1.295, -4.125, -25.639, 0.375);
+    }
+    if (i < 94)
+    {
+        if (i < 87)
+        {
+            if (i < 84)
+            {
+                if (i == 81)
+                {
+                    return vec4(-0.722, -3.95, -23.477, 0.55);
+                }
+                if (i == 82)
+                {
+                    return vec4(0.425, -4.025, -25.693, 0.475);
+                }
+                return vec4(0.722, -4.1, -23.477, 0.4);
+            }
+            if (i == 84)
+            {
+                return vec4(2.138, -3.925, -25.532, 0.575);
+            }
+            if (i == 85)
+            {
+                return vec4(2.155, -4.0, -23.296, 0.5);
+            }
+            return vec4(3.817, -4.075, -25.158, 0.425);
+        }
+        if (i < 90)
+        {
+            if (i == 87)
+            {
+                return vec4(3.554, -4.15, -22.937, 0.35);
+            }
+            if (i == 88)
+            {
+                return vec4(5.436, -3.975, -24.576, 0.525);
+            }
+            return vec4(4.896, -4.05, -22.406, 0.45);
+        }
+        if (i == 90)
+        {
+            return vec4(6.969, -4.125, -23.795, 0.375);
+        }
+        if (i == 91)
+        {
+            return vec4(6.162, -3.95, -21.71, 0.55);
+        }
+        if (i == 92)
+        {
+            return vec4(8.392, -4.025, -22.829, 0.475);
+        }
+        return vec4(7.33, -4.1, -20.861, 0.4);
+    }
+    if (i < 101)
+    {
+        if (i < 97)
+        {
+            if (i == 94)
+            {
+                return vec4(9.683, -3.925, -21.691, 0.575);
+            }
+            if (i == 95)
+            {
+                return vec4(8.383, -4.0, -19.872, 0.5);
+            }
+            return vec4(10.822, -4.075, -20.401, 0.425);
+        }
+        if (i == 97)
+        {
+            return vec4(9.304, -4.15, -18.76, 0.35);
+        }
+        if (i == 98)
+        {
+            return vec4(11.789, -3.975, -18.979, 0.525);
+        }
+        if (i == 99)
+        {
+            return vec4(10.078, -4.05, -17.54, 0.45);
+        }
+        return vec4(12.571, -4.125, -17.446, 0.375);
+    }
+    if (i < 104)
+    {
+        if (i == 101)
+        {
+            return vec4(10.692, -3.95, -16.233, 0.55);
+        }
+        if (i == 102)
+        {
+            return vec4(13.154, -4.025, -15.828, 0.475);
+        }
+        return vec4(11.139, -4.1, -14.86, 0.4);
+    }
+    if (i == 104)
+    {
+        return vec4(13.53, -3.925, -14.149, 0.575);
+    }
+    if (i == 105)
+    {
+        return vec4(11.409, -4.0, -13.441, 0.5);
+    }
+    if (i == 106)
+    {
+        return vec4(13.693, -4.075, -12.436, 0.425);
+    }
+    return vec4(-30.0, 22.0, -72.0, 5.0);
 }
 
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
@@ -1781,114 +2216,111 @@ float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 bool sb_occluded(Ray ray, float max_t)
 {
     bool blocked = false;
-    for (int g = 0; g < 27; g++)
+    for (int i = 0; i < 107; i++)
     {
-        mat4 group = sb_sphere_group_at(g);
-        for (int k = 0; k < 4; k++)
-        {
-            if (((4 * g) + k) < 107)
-            {
-                bool _4247 = false;
-                if (!blocked)
-                {
-                    _4247 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
-                }
-                else
-                {
-                    _4247 = blocked;
-                }
-                blocked = _4247;
-            }
-        }
-    }
-    for (int i = 0; i < 2; i++)
-    {
-        bool _4274 = false;
+        bool _4813 = false;
         if (!blocked)
         {
-            int param_4 = i;
+            int param = i;
+            Ray param_1 = ray;
+            vec4 param_2 = sb_sphere_at(param);
+            float param_3 = 0.0;
+            _4813 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+        }
+        else
+        {
+            _4813 = blocked;
+        }
+        blocked = _4813;
+    }
+    for (int i_1 = 0; i_1 < 2; i_1++)
+    {
+        bool _4838 = false;
+        if (!blocked)
+        {
+            int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4274 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4838 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4274 = blocked;
+            _4838 = blocked;
         }
-        blocked = _4274;
-    }
-    for (int i_1 = 0; i_1 < 1; i_1++)
-    {
-        bool _4299 = false;
-        if (!blocked)
-        {
-            int param_8 = i_1;
-            Ray param_9 = ray;
-            vec4 param_10 = sb_plane_at(param_8);
-            float param_11 = 0.0;
-            _4299 = sb_hit_plane(param_9, param_10, param_11) < max_t;
-        }
-        else
-        {
-            _4299 = blocked;
-        }
-        blocked = _4299;
+        blocked = _4838;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4328 = false;
+        bool _4863 = false;
         if (!blocked)
         {
-            int param_12 = i_2;
-            int param_13 = i_2;
+            int param_8 = i_2;
+            Ray param_9 = ray;
+            vec4 param_10 = sb_plane_at(param_8);
+            float param_11 = 0.0;
+            _4863 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+        }
+        else
+        {
+            _4863 = blocked;
+        }
+        blocked = _4863;
+    }
+    for (int i_3 = 0; i_3 < 1; i_3++)
+    {
+        bool _4892 = false;
+        if (!blocked)
+        {
+            int param_12 = i_3;
+            int param_13 = i_3;
             Ray param_14 = ray;
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4328 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4892 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4328 = blocked;
+            _4892 = blocked;
         }
-        blocked = _4328;
+        blocked = _4892;
     }
-    for (int i_3 = 0; i_3 < 14; i_3++)
+    for (int i_4 = 0; i_4 < 14; i_4++)
     {
-        mat3 tri = sb_tri_at(i_3);
-        bool _4362 = false;
+        mat3 tri = sb_tri_at(i_4);
+        bool _4926 = false;
         if (!blocked)
         {
-            _4362 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4926 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4362 = blocked;
+            _4926 = blocked;
         }
-        blocked = _4362;
+        blocked = _4926;
     }
-    for (int i_4 = 0; i_4 < 1; i_4++)
+    for (int i_5 = 0; i_5 < 1; i_5++)
     {
-        vec2 radii = sb_torus_radii_at(i_4);
-        bool _4401 = false;
+        vec2 radii = sb_torus_radii_at(i_5);
+        bool _4965 = false;
         if (!blocked)
         {
-            int param_25 = i_4;
-            int param_26 = i_4;
+            int param_25 = i_5;
+            int param_26 = i_5;
             Ray param_27 = ray;
             vec3 param_28 = sb_torus_centre_at(param_25);
             mat3 param_29 = sb_torus_frame_at(param_26);
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4401 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4965 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4401 = blocked;
+            _4965 = blocked;
         }
-        blocked = _4401;
+        blocked = _4965;
     }
     return blocked;
 }
@@ -1911,44 +2343,78 @@ vec3 sb_light_color(int i)
     return v;
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 {
     if (m.kind == 4.0)
     {
         return albedo;
     }
-    bvec3 _4426 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4426.x ? albedo.x : vec3(0.0).x, _4426.y ? albedo.y : vec3(0.0).y, _4426.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    float visible[3];
+    visible[0] = 0.0;
+    visible[1] = 0.0;
+    visible[2] = 0.0;
     for (int i = 0; i < 3; i++)
     {
+        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        float ndl = dot(n, l);
+        bool _5015 = dot(n, l) > 0.0;
+        bool _5022 = false;
+        if (_5015)
+        {
+            _5022 = sb_on(cfg_shadows);
+        }
+        else
+        {
+            _5022 = _5015;
+        }
+        bool _5032 = false;
+        if (_5022)
+        {
+            _5032 = sb_occluded(Ray(above, l), dist);
+        }
+        else
+        {
+            _5032 = _5022;
+        }
+        if (_5032)
+        {
+            visible[i] = 0.0;
+        }
+    }
+    bvec3 _5044 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_5044.x ? albedo.x : vec3(0.0).x, _5044.y ? albedo.y : vec3(0.0).y, _5044.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i_1 = 0; i_1 < 3; i_1++)
+    {
+        vec3 to_light_1 = sb_light_pos(i_1) - p;
+        float dist_1 = length(to_light_1);
+        vec3 l_1 = to_light_1 / vec3(dist_1);
+        float ndl = dot(n, l_1);
         if (ndl > 0.0)
         {
-            float visible = 1.0;
-            bool _4467 = sb_on(cfg_shadows);
-            bool _4486 = false;
-            if (_4467)
-            {
-                _4486 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
-            }
-            else
-            {
-                _4486 = _4467;
-            }
-            if (_4486)
-            {
-                visible = 0.0;
-            }
-            vec3 h = normalize(l - ray.dir);
+            vec3 h = normalize(l_1 - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
+}
+
+float sb_ior(int id)
+{
+    int param = id;
+    float _4057 = 0.0;
+    if (sb_material_known(param))
+    {
+        _4057 = sb_mat_spec_at(id).z;
+    }
+    else
+    {
+        _4057 = 1.0;
+    }
+    return _4057;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -1969,6 +2435,36 @@ int sb_level_bit(int level)
         }
     }
     return bit;
+}
+
+vec3 sb_metal_n(int id)
+{
+    int param = id;
+    vec3 _4071 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _4071 = sb_mat_n_at(id).xyz;
+    }
+    else
+    {
+        _4071 = vec3(1.0);
+    }
+    return _4071;
+}
+
+vec3 sb_metal_k(int id)
+{
+    int param = id;
+    vec3 _4085 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _4085 = sb_mat_k_at(id).xyz;
+    }
+    else
+    {
+        _4085 = vec3(0.0);
+    }
+    return _4085;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1999,9 +2495,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _4717 = vec3(0.0);
-    float _4827 = 0.0;
-    float _4859 = 0.0;
+    vec3 _5310 = vec3(0.0);
+    float _5439 = 0.0;
+    float _5467 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -2021,83 +2517,85 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _4717 = hit.normal;
+                _5310 = hit.normal;
             }
             else
             {
-                _4717 = -hit.normal;
+                _5310 = -hit.normal;
             }
-            vec3 n = _4717;
+            vec3 n = _5310;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _4747 = sb_on(cfg_normal_maps);
-            bool _4753 = false;
-            if (_4747)
+            bool _5340 = sb_on(cfg_normal_maps);
+            bool _5346 = false;
+            if (_5340)
             {
-                _4753 = m.normal_map >= 0;
+                _5346 = m.normal_map >= 0;
             }
             else
             {
-                _4753 = _4747;
+                _5346 = _5340;
             }
-            if (_4753)
+            if (_5346)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
-            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float lift = sb_offset_length(p, ray.origin, hit.scale);
+            color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _4798 = level < cfg_depth;
-            bool _4804 = false;
-            if (_4798)
+            bool _5405 = level < cfg_depth;
+            bool _5411 = false;
+            if (_5405)
             {
-                _4804 = m.kind != 0.0;
+                _5411 = m.kind != 0.0;
             }
             else
             {
-                _4804 = _4798;
+                _5411 = _5405;
             }
-            bool _4810 = false;
-            if (_4804)
+            bool _5417 = false;
+            if (_5411)
             {
-                _4810 = m.kind != 4.0;
+                _5417 = m.kind != 4.0;
             }
             else
             {
-                _4810 = _4804;
+                _5417 = _5411;
             }
-            if (_4810)
+            if (_5417)
             {
                 alive = true;
                 level++;
                 vec3 reflected = reflect(ray.dir, n);
                 if (m.kind == 2.0)
                 {
+                    float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _4827 = 1.0 / m.ior;
+                        _5439 = 1.0 / ior;
                     }
                     else
                     {
-                        _4827 = m.ior;
+                        _5439 = ior;
                     }
-                    float eta = _4827;
+                    float eta = _5439;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
-                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _4859 = cos_i;
+                            _5467 = cos_i;
                         }
                         else
                         {
-                            _4859 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _5467 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_4859, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        vec3 fresnel = sb_fresnel_schlick(_5467, vec3(f0 * f0));
+                        Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -2116,9 +2614,14 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 3.0)
                 {
-                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                    int param_29 = hit.material;
+                    int param_30 = hit.material;
+                    float param_31 = cos_i;
+                    vec3 param_32 = sb_metal_n(param_29);
+                    vec3 param_33 = sb_metal_k(param_30);
+                    coeff *= sb_fresnel_conductor(param_31, param_32, param_33);
                 }
-                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+                ray = Ray(p + (n * lift), normalize(reflected));
             }
         }
         if (!alive)

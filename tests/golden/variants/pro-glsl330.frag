@@ -22,38 +22,35 @@ struct Material
     float kind;
     float specular;
     float shininess;
-    float ior;
-    vec3 n;
-    vec3 k;
     int _texture;
     int normal_map;
 };
 
-const vec4 _646[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
-const int _666[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
-const vec4 _682[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
-const vec4 _695[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
-const vec4 _704[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
-const int _713[2] = int[](8, 6);
-const vec4 _724[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
-const vec4 _735[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
-const vec4 _743[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
-const int _752[1] = int[](1);
-const vec4 _763[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
-const vec3 _772[1] = vec3[](vec3(0.0, 1.0, 0.0));
-const int _781[1] = int[](3);
-const mat3 _824[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
-const int _833[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
-const vec3 _844[1] = vec3[](vec3(-6.5, -1.4, -13.0));
-const mat3 _864[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
-const vec2 _875[1] = vec2[](vec2(0.8, 0.28));
-const int _884[1] = int[](9);
-const vec4 _922[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
-const vec4 _944[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
-const vec4 _958[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
-const vec4 _972[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
-const vec4 _1021[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
-const vec4 _1030[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
+const vec4 _658[108] = vec4[](vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6), vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(11.5, -4.15, -12.0, 0.35), vec4(13.64, -3.975, -10.716, 0.525), vec4(11.409, -4.05, -10.559, 0.45), vec4(13.371, -4.125, -9.017, 0.375), vec4(11.139, -3.95, -9.14, 0.55), vec4(12.892, -4.025, -7.365, 0.475), vec4(10.692, -4.1, -7.767, 0.4), vec4(12.209, -3.925, -5.785, 0.575), vec4(10.078, -4.0, -6.46, 0.5), vec4(11.334, -4.075, -4.304, 0.425), vec4(9.304, -4.15, -5.24, 0.35), vec4(10.28, -3.975, -2.944, 0.525), vec4(8.383, -4.05, -4.128, 0.45), vec4(9.064, -4.125, -1.727, 0.375), vec4(7.33, -3.95, -3.139, 0.55), vec4(7.705, -4.025, -0.672, 0.475), vec4(6.162, -4.1, -2.29, 0.4), vec4(6.225, -3.925, 0.204, 0.575), vec4(4.896, -4.0, -1.594, 0.5), vec4(4.646, -4.075, 0.888, 0.425), vec4(3.554, -4.15, -1.063, 0.35), vec4(2.994, -3.975, 1.369, 0.525), vec4(2.155, -4.05, -0.704, 0.45), vec4(1.295, -4.125, 1.639, 0.375), vec4(0.722, -3.95, -0.523, 0.55), vec4(-0.425, -4.025, 1.693, 0.475), vec4(-0.722, -4.1, -0.523, 0.4), vec4(-2.138, -3.925, 1.532, 0.575), vec4(-2.155, -4.0, -0.704, 0.5), vec4(-3.817, -4.075, 1.158, 0.425), vec4(-3.554, -4.15, -1.063, 0.35), vec4(-5.436, -3.975, 0.576, 0.525), vec4(-4.896, -4.05, -1.594, 0.45), vec4(-6.969, -4.125, -0.205, 0.375), vec4(-6.162, -3.95, -2.29, 0.55), vec4(-8.392, -4.025, -1.171, 0.475), vec4(-7.33, -4.1, -3.139, 0.4), vec4(-9.683, -3.925, -2.309, 0.575), vec4(-8.383, -4.0, -4.128, 0.5), vec4(-10.822, -4.075, -3.599, 0.425), vec4(-9.304, -4.15, -5.24, 0.35), vec4(-11.789, -3.975, -5.021, 0.525), vec4(-10.078, -4.05, -6.46, 0.45), vec4(-12.571, -4.125, -6.554, 0.375), vec4(-10.692, -3.95, -7.767, 0.55), vec4(-13.154, -4.025, -8.172, 0.475), vec4(-11.139, -4.1, -9.14, 0.4), vec4(-13.53, -3.925, -9.851, 0.575), vec4(-11.409, -4.0, -10.559, 0.5), vec4(-13.693, -4.075, -11.564, 0.425), vec4(-11.5, -4.15, -12.0, 0.35), vec4(-13.64, -3.975, -13.284, 0.525), vec4(-11.409, -4.05, -13.441, 0.45), vec4(-13.371, -4.125, -14.983, 0.375), vec4(-11.139, -3.95, -14.86, 0.55), vec4(-12.892, -4.025, -16.635, 0.475), vec4(-10.692, -4.1, -16.233, 0.4), vec4(-12.209, -3.925, -18.215, 0.575), vec4(-10.078, -4.0, -17.54, 0.5), vec4(-11.334, -4.075, -19.696, 0.425), vec4(-9.304, -4.15, -18.76, 0.35), vec4(-10.28, -3.975, -21.056, 0.525), vec4(-8.383, -4.05, -19.872, 0.45), vec4(-9.064, -4.125, -22.273, 0.375), vec4(-7.33, -3.95, -20.861, 0.55), vec4(-7.705, -4.025, -23.328, 0.475), vec4(-6.162, -4.1, -21.71, 0.4), vec4(-6.225, -3.925, -24.204, 0.575), vec4(-4.896, -4.0, -22.406, 0.5), vec4(-4.646, -4.075, -24.888, 0.425), vec4(-3.554, -4.15, -22.937, 0.35), vec4(-2.994, -3.975, -25.369, 0.525), vec4(-2.155, -4.05, -23.296, 0.45), vec4(-1.295, -4.125, -25.639, 0.375), vec4(-0.722, -3.95, -23.477, 0.55), vec4(0.425, -4.025, -25.693, 0.475), vec4(0.722, -4.1, -23.477, 0.4), vec4(2.138, -3.925, -25.532, 0.575), vec4(2.155, -4.0, -23.296, 0.5), vec4(3.817, -4.075, -25.158, 0.425), vec4(3.554, -4.15, -22.937, 0.35), vec4(5.436, -3.975, -24.576, 0.525), vec4(4.896, -4.05, -22.406, 0.45), vec4(6.969, -4.125, -23.795, 0.375), vec4(6.162, -3.95, -21.71, 0.55), vec4(8.392, -4.025, -22.829, 0.475), vec4(7.33, -4.1, -20.861, 0.4), vec4(9.683, -3.925, -21.691, 0.575), vec4(8.383, -4.0, -19.872, 0.5), vec4(10.822, -4.075, -20.401, 0.425), vec4(9.304, -4.15, -18.76, 0.35), vec4(11.789, -3.975, -18.979, 0.525), vec4(10.078, -4.05, -17.54, 0.45), vec4(12.571, -4.125, -17.446, 0.375), vec4(10.692, -3.95, -16.233, 0.55), vec4(13.154, -4.025, -15.828, 0.475), vec4(11.139, -4.1, -14.86, 0.4), vec4(13.53, -3.925, -14.149, 0.575), vec4(11.409, -4.0, -13.441, 0.5), vec4(13.693, -4.075, -12.436, 0.425), vec4(-30.0, 22.0, -72.0, 5.0));
+const int _678[108] = int[](2, 5, 4, 7, 11, 0, 13, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 14, 13, 0, 6, 11, 5, 7, 10, 12);
+const vec4 _694[2] = vec4[](vec4(0.0, -0.8, -12.0, 0.4), vec4(4.8, -1.5, -14.5, 0.8));
+const vec4 _707[2] = vec4[](vec4(2.6, 0.0, 0.0, 0.31415927), vec4(0.0, 0.0, 0.0, 1.5707964));
+const vec4 _716[2] = vec4[](vec4(0.0, 0.0, -2.6, 0.0), vec4(0.0, 0.6, 0.0, 0.0));
+const int _725[2] = int[](8, 6);
+const vec4 _736[1] = vec4[](vec4(0.0, 1.0, 0.0, -4.5));
+const vec4 _747[1] = vec4[](vec4(0.0, 0.0, 0.25, 3.0));
+const vec4 _755[1] = vec4[](vec4(0.25, 0.0, 0.0, 0.0));
+const int _764[1] = int[](1);
+const vec4 _775[1] = vec4[](vec4(0.0, -3.0, -12.0, 9.0));
+const vec3 _784[1] = vec3[](vec3(0.0, 1.0, 0.0));
+const int _793[1] = int[](3);
+const mat3 _836[14] = mat3[](mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0)), mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 2.6, 0.0), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 0.0, 0.0), vec3(2.6, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -11.7), vec3(2.6, 2.6, 0.0), vec3(0.0, 2.6, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 0.0), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(2.6, 0.0, 2.6), vec3(0.0, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(0.0, 0.0, 2.6), vec3(2.6, 0.0, 2.6)), mat3(vec3(-7.8, -0.1, -14.3), vec3(2.6, 0.0, 2.6), vec3(2.6, 0.0, 0.0)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 0.0, 2.6), vec3(0.0, 2.6, 2.6)), mat3(vec3(-7.8, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 2.6, 0.0)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 0.0), vec3(0.0, 2.6, 2.6)), mat3(vec3(-5.2, -2.7, -14.3), vec3(0.0, 2.6, 2.6), vec3(0.0, 0.0, 2.6)));
+const int _845[14] = int[](7, 7, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4);
+const vec3 _856[1] = vec3[](vec3(-6.5, -1.4, -13.0));
+const mat3 _876[1] = mat3[](mat3(vec3(0.0, -0.19611613, 0.9805807), vec3(0.9593508, -0.2767358, -0.055347163), vec3(0.28221625, 0.94072086, 0.18814418)));
+const vec2 _887[1] = vec2[](vec2(0.8, 0.28));
+const int _896[1] = int[](9);
+const vec4 _934[15] = vec4[](vec4(0.15, 0.3, 0.85, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.5, 0.55, 0.6, 0.0), vec4(0.96, 0.98, 1.0, 2.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(0.15, 0.7, 0.2, 0.0), vec4(0.9, 0.9, 0.92, 1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(0.95, 0.45, 0.1, 0.0), vec4(0.55, 0.2, 0.75, 0.0), vec4(0.85, 0.15, 0.12, 0.0), vec4(1.0, 0.92, 0.65, 4.0), vec4(0.9, 0.9, 0.9, 0.0), vec4(0.9, 0.8, 0.2, 0.0));
+const vec4 _956[15] = vec4[](vec4(0.5, 30.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.25, 40.0, 1.5, 0.0), vec4(0.1, 30.0, 1.5, 0.0), vec4(0.9, 80.0, 1.5, 0.0), vec4(0.8, 60.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.6, 30.0, 1.5, 0.0), vec4(0.05, 30.0, 1.5, 0.0), vec4(0.6, 50.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0), vec4(0.5, 30.0, 1.5, 0.0));
+const vec4 _970[15] = vec4[](vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 0.0), vec4(1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(0.143, 0.374, 1.442, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, 3.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0), vec4(1.0, 1.0, 1.0, -1.0));
+const vec4 _984[15] = vec4[](vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 2.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(3.983, 2.385, 1.603, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, 4.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0), vec4(0.0, 0.0, 0.0, -1.0));
+const vec4 _1033[1] = vec4[](vec4(-30.0, 22.0, -72.0, 5.0));
+const vec4 _1042[1] = vec4[](vec4(1.0, 0.65, 0.25, 14.0));
 
 struct Pending
 {
@@ -90,31 +87,31 @@ Hit sb_no_hit()
 
 vec4 sb_sphere_at(int i)
 {
-    return _646[i];
+    return _658[i];
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _1608 = 0.0;
+    float _1616 = 0.0;
     if (as < 2048.0)
     {
-        _1608 = 1.0;
+        _1616 = 1.0;
     }
     else
     {
-        float _1615 = 0.0;
+        float _1623 = 0.0;
         if (as < 32768.0)
         {
-            _1615 = 16.0;
+            _1623 = 16.0;
         }
         else
         {
-            _1615 = (as < 524288.0) ? 256.0 : 4096.0;
+            _1623 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _1608 = _1615;
+        _1616 = _1623;
     }
-    float q = _1608;
+    float q = _1616;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -128,29 +125,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1689 = 0.0;
+        float _1697 = 0.0;
         if (q != 0.0)
         {
-            _1689 = c / q;
+            _1697 = c / q;
         }
         else
         {
-            _1689 = 0.0;
+            _1697 = 0.0;
         }
-        float t0 = _1689;
+        float t0 = _1697;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1710 = 0.0;
+        float _1718 = 0.0;
         if (near_t > t_min)
         {
-            _1710 = near_t;
+            _1718 = near_t;
         }
         else
         {
-            _1710 = (far_t > t_min) ? far_t : 1e+30;
+            _1718 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1710;
+        t = _1718;
     }
     return t;
 }
@@ -185,22 +182,22 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    return _666[i];
+    return _678[i];
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    return _682[i];
+    return _694[i];
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    return _695[i];
+    return _707[i];
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    return _704[i];
+    return _716[i];
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -219,12 +216,12 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    return _713[i];
+    return _725[i];
 }
 
 vec4 sb_plane_at(int i)
 {
-    return _724[i];
+    return _736[i];
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -241,27 +238,27 @@ float sb_hit_plane(Ray ray, vec4 plane, float t_min)
 
 vec4 sb_plane_u_at(int i)
 {
-    return _735[i];
+    return _747[i];
 }
 
 vec4 sb_plane_v_at(int i)
 {
-    return _743[i];
+    return _755[i];
 }
 
 int sb_plane_mat_at(int i)
 {
-    return _752[i];
+    return _764[i];
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return _772[i];
+    return _784[i];
 }
 
 vec4 sb_disc_at(int i)
 {
-    return _763[i];
+    return _775[i];
 }
 
 float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
@@ -277,88 +274,88 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return _781[i];
+    return _793[i];
 }
 
 mat3 sb_tri_at(int i)
 {
-    return _824[i];
+    return _836[i];
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1873 = vec3(0.0);
+    vec3 _1881 = vec3(0.0);
     if (kz == 0)
     {
-        _1873 = v.yzx;
+        _1881 = v.yzx;
     }
     else
     {
-        vec3 _1881 = vec3(0.0);
+        vec3 _1889 = vec3(0.0);
         if (kz == 1)
         {
-            _1881 = v.zxy;
+            _1889 = v.zxy;
         }
         else
         {
-            _1881 = v;
+            _1889 = v;
         }
-        _1873 = _1881;
+        _1881 = _1889;
     }
-    return _1873;
+    return _1881;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1897 = p.x > q.x;
-    bool _1914 = false;
-    if (!_1897)
+    bool _1905 = p.x > q.x;
+    bool _1922 = false;
+    if (!_1905)
     {
-        bool _1905 = p.x == q.x;
-        bool _1913 = false;
-        if (_1905)
+        bool _1913 = p.x == q.x;
+        bool _1921 = false;
+        if (_1913)
         {
-            _1913 = p.y > q.y;
+            _1921 = p.y > q.y;
         }
         else
         {
-            _1913 = _1905;
+            _1921 = _1913;
         }
-        _1914 = _1913;
+        _1922 = _1921;
     }
     else
     {
-        _1914 = _1897;
+        _1922 = _1905;
     }
-    bool swap = _1914;
+    bool swap = _1922;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1941 = 0.0;
+    float _1949 = 0.0;
     if (swap)
     {
-        _1941 = -e;
+        _1949 = -e;
     }
     else
     {
-        _1941 = e;
+        _1949 = e;
     }
-    return _1941;
+    return _1949;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1961 = 0;
+    int _1969 = 0;
     if (ad.x > ad.y)
     {
-        _1961 = (ad.x > ad.z) ? 0 : 2;
+        _1969 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1961 = (ad.y > ad.z) ? 1 : 2;
+        _1969 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1961;
+    int kz = _1969;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -380,17 +377,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _2096 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _2107 = false;
-    if (_2096)
+    bool _2104 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _2115 = false;
+    if (_2104)
     {
-        _2107 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _2115 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _2107 = _2096;
+        _2115 = _2104;
     }
-    bool outside = _2107;
+    bool outside = _2115;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -402,22 +399,22 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    return _833[i];
+    return _845[i];
 }
 
 vec3 sb_torus_centre_at(int i)
 {
-    return _844[i];
+    return _856[i];
 }
 
 mat3 sb_torus_frame_at(int i)
 {
-    return _864[i];
+    return _876[i];
 }
 
 vec2 sb_torus_radii_at(int i)
 {
-    return _875[i];
+    return _887[i];
 }
 
 vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
@@ -474,16 +471,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _1429 = 0.0;
+        float _1437 = 0.0;
         if (d1 != 0.0)
         {
-            _1429 = c1 / d1;
+            _1437 = c1 / d1;
         }
         else
         {
-            _1429 = 0.0;
+            _1437 = 0.0;
         }
-        d2 = _1429;
+        d2 = _1437;
     }
     if (valid)
     {
@@ -491,57 +488,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _1466 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _1466.x;
-            roots.y = _1466.y;
+            vec2 _1474 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _1474.x;
+            roots.y = _1474.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _1495 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _1495.x;
-            roots.w = _1495.y;
+            vec2 _1503 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _1503.x;
+            roots.w = _1503.y;
         }
         if (po < 0.0)
         {
-            float _1508 = 0.0;
+            float _1516 = 0.0;
             if (roots.x < 1e+30)
             {
-                _1508 = 2.0 / roots.x;
+                _1516 = 2.0 / roots.x;
             }
             else
             {
-                _1508 = 1e+30;
+                _1516 = 1e+30;
             }
-            float _1519 = 0.0;
+            float _1527 = 0.0;
             if (roots.y < 1e+30)
             {
-                _1519 = 2.0 / roots.y;
+                _1527 = 2.0 / roots.y;
             }
             else
             {
-                _1519 = 1e+30;
+                _1527 = 1e+30;
             }
-            float _1530 = 0.0;
+            float _1538 = 0.0;
             if (roots.z < 1e+30)
             {
-                _1530 = 2.0 / roots.z;
+                _1538 = 2.0 / roots.z;
             }
             else
             {
-                _1530 = 1e+30;
+                _1538 = 1e+30;
             }
-            float _1541 = 0.0;
+            float _1549 = 0.0;
             if (roots.w < 1e+30)
             {
-                _1541 = 2.0 / roots.w;
+                _1549 = 2.0 / roots.w;
             }
             else
             {
-                _1541 = 1e+30;
+                _1549 = 1e+30;
             }
-            roots = vec4(_1508, _1519, _1530, _1541);
+            roots = vec4(_1516, _1527, _1538, _1549);
         }
     }
     return roots;
@@ -554,26 +551,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _2200 = 0.0;
+    float _2208 = 0.0;
     if (df != 0.0)
     {
-        _2200 = f / df;
+        _2208 = f / df;
     }
     else
     {
-        _2200 = 0.0;
+        _2208 = 0.0;
     }
-    float dt = _2200;
-    float _2213 = 0.0;
+    float dt = _2208;
+    float _2221 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _2213 = t - dt;
+        _2221 = t - dt;
     }
     else
     {
-        _2213 = t;
+        _2221 = t;
     }
-    return _2213;
+    return _2221;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -584,16 +581,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _2255 = 0.0;
+    float _2263 = 0.0;
     if (tr > t_min)
     {
-        _2255 = min(best, tr);
+        _2263 = min(best, tr);
     }
     else
     {
-        _2255 = best;
+        _2263 = best;
     }
-    return _2255;
+    return _2263;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -618,16 +615,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _2411 = 0.0;
+        float _2419 = 0.0;
         if (tl < 1e+30)
         {
-            _2411 = (tl * big_r) + shift;
+            _2419 = (tl * big_r) + shift;
         }
         else
         {
-            _2411 = 1e+30;
+            _2419 = 1e+30;
         }
-        t = _2411;
+        t = _2419;
     }
     return t;
 }
@@ -643,7 +640,7 @@ vec3 sb_torus_normal(vec3 p_world, vec3 centre, mat3 frame, float big_r, float s
 
 int sb_torus_mat_at(int i)
 {
-    return _884[i];
+    return _896[i];
 }
 
 float sb_torus_scale(vec2 radii)
@@ -660,16 +657,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _2580 = vec3(0.0);
+    vec3 _2625 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _2580 = t * inversesqrt(len2);
+        _2625 = t * inversesqrt(len2);
     }
     else
     {
-        _2580 = vec3(1.0, 0.0, 0.0);
+        _2625 = vec3(1.0, 0.0, 0.0);
     }
-    return _2580;
+    return _2625;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -772,12 +769,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return _1021[i];
+    return _1033[i];
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return _1030[i];
+    return _1042[i];
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -789,17 +786,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3479 = t_close > 0.0;
-        bool _3488 = false;
-        if (_3479)
+        bool _3553 = t_close > 0.0;
+        bool _3562 = false;
+        if (_3553)
         {
-            _3488 = t_close < (hit_t + sphere.w);
+            _3562 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3488 = _3479;
+            _3562 = _3553;
         }
-        if (_3488)
+        if (_3562)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -820,36 +817,41 @@ vec3 sb_background(vec3 dir)
     return sb_sample_sky(sb_direction_uv(dir));
 }
 
+bool sb_material_known(int id)
+{
+    return (id >= 0) && (id < 15);
+}
+
 vec4 sb_mat_albedo_at(int i)
 {
-    return _922[i];
+    return _934[i];
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    return _944[i];
+    return _956[i];
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    return _958[i];
+    return _970[i];
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    return _972[i];
+    return _984[i];
 }
 
 Material sb_material(int id)
 {
-    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, 1.0, vec3(1.0), vec3(0.0), -1, -1);
-    if ((id >= 0) && (id < 15))
+    Material m = Material(vec3(0.0), 0.0, 0.0, 1.0, -1, -1);
+    if (sb_material_known(id))
     {
         vec4 albedo = sb_mat_albedo_at(id);
         vec4 spec = sb_mat_spec_at(id);
-        vec4 n = sb_mat_n_at(id);
-        vec4 k = sb_mat_k_at(id);
-        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, spec.z, n.xyz, k.xyz, int(n.w), int(k.w));
+        int param_3 = id;
+        int param_4 = id;
+        m = Material(albedo.xyz, albedo.w, spec.x, spec.y, int(sb_mat_n_at(param_3).w), int(sb_mat_k_at(param_4).w));
     }
     return m;
 }
@@ -888,6 +890,12 @@ vec3 sb_apply_normal_map(vec3 n, vec3 tangent, vec3 encoded)
     return normalize(((t * m.x) + (b * m.y)) + (n * m.z));
 }
 
+float sb_offset_length(vec3 p, vec3 from, float scale)
+{
+    vec3 m = max(abs(p), abs(from));
+    return max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale));
+}
+
 vec3 sb_light_pos(int i)
 {
     vec3 v = vec3(0.0);
@@ -906,12 +914,6 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec3 sb_offset_origin(vec3 p, vec3 n, vec3 from, float scale)
-{
-    vec3 m = max(abs(p), abs(from));
-    return p + (n * max(1e-30, 3.8146973e-06 * max(max(m.x, max(m.y, m.z)), scale)));
-}
-
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
@@ -924,58 +926,58 @@ bool sb_occluded(Ray ray, float max_t)
     bool blocked = false;
     for (int i = 0; i < 107; i++)
     {
-        bool _3174 = false;
+        bool _3219 = false;
         if (!blocked)
         {
             int param = i;
             Ray param_1 = ray;
             vec4 param_2 = sb_sphere_at(param);
             float param_3 = 0.0;
-            _3174 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            _3219 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
         }
         else
         {
-            _3174 = blocked;
+            _3219 = blocked;
         }
-        blocked = _3174;
+        blocked = _3219;
     }
     for (int i_1 = 0; i_1 < 2; i_1++)
     {
-        bool _3199 = false;
+        bool _3244 = false;
         if (!blocked)
         {
             int param_4 = i_1;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _3199 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _3244 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _3199 = blocked;
+            _3244 = blocked;
         }
-        blocked = _3199;
+        blocked = _3244;
     }
     for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _3224 = false;
+        bool _3269 = false;
         if (!blocked)
         {
             int param_8 = i_2;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _3224 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _3269 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _3224 = blocked;
+            _3269 = blocked;
         }
-        blocked = _3224;
+        blocked = _3269;
     }
     for (int i_3 = 0; i_3 < 1; i_3++)
     {
-        bool _3253 = false;
+        bool _3298 = false;
         if (!blocked)
         {
             int param_12 = i_3;
@@ -984,32 +986,32 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _3253 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _3298 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _3253 = blocked;
+            _3298 = blocked;
         }
-        blocked = _3253;
+        blocked = _3298;
     }
     for (int i_4 = 0; i_4 < 14; i_4++)
     {
         mat3 tri = sb_tri_at(i_4);
-        bool _3287 = false;
+        bool _3332 = false;
         if (!blocked)
         {
-            _3287 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _3332 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _3287 = blocked;
+            _3332 = blocked;
         }
-        blocked = _3287;
+        blocked = _3332;
     }
     for (int i_5 = 0; i_5 < 1; i_5++)
     {
         vec2 radii = sb_torus_radii_at(i_5);
-        bool _3326 = false;
+        bool _3371 = false;
         if (!blocked)
         {
             int param_25 = i_5;
@@ -1020,13 +1022,13 @@ bool sb_occluded(Ray ray, float max_t)
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _3326 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _3371 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _3326 = blocked;
+            _3371 = blocked;
         }
-        blocked = _3326;
+        blocked = _3371;
     }
     return blocked;
 }
@@ -1049,44 +1051,75 @@ vec3 sb_light_color(int i)
     return v;
 }
 
-vec3 sb_shade(Ray ray, vec3 p, vec3 n, float scale, Material m, vec3 albedo)
+vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 {
     if (m.kind == 4.0)
     {
         return albedo;
     }
-    bvec3 _3351 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3351.x ? albedo.x : vec3(0.0).x, _3351.y ? albedo.y : vec3(0.0).y, _3351.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    float visible[3] = float[](0.0, 0.0, 0.0);
     for (int i = 0; i < 3; i++)
     {
+        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        float ndl = dot(n, l);
+        bool _3421 = dot(n, l) > 0.0;
+        bool _3428 = false;
+        if (_3421)
+        {
+            _3428 = sb_on(cfg_shadows);
+        }
+        else
+        {
+            _3428 = _3421;
+        }
+        bool _3438 = false;
+        if (_3428)
+        {
+            _3438 = sb_occluded(Ray(above, l), dist);
+        }
+        else
+        {
+            _3438 = _3428;
+        }
+        if (_3438)
+        {
+            visible[i] = 0.0;
+        }
+    }
+    bvec3 _3450 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3450.x ? albedo.x : vec3(0.0).x, _3450.y ? albedo.y : vec3(0.0).y, _3450.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
+    for (int i_1 = 0; i_1 < 3; i_1++)
+    {
+        vec3 to_light_1 = sb_light_pos(i_1) - p;
+        float dist_1 = length(to_light_1);
+        vec3 l_1 = to_light_1 / vec3(dist_1);
+        float ndl = dot(n, l_1);
         if (ndl > 0.0)
         {
-            float visible = 1.0;
-            bool _3392 = sb_on(cfg_shadows);
-            bool _3411 = false;
-            if (_3392)
-            {
-                _3411 = sb_occluded(Ray(sb_offset_origin(p, n, ray.origin, scale), l), dist);
-            }
-            else
-            {
-                _3411 = _3392;
-            }
-            if (_3411)
-            {
-                visible = 0.0;
-            }
-            vec3 h = normalize(l - ray.dir);
+            vec3 h = normalize(l_1 - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
+}
+
+float sb_ior(int id)
+{
+    int param = id;
+    float _2480 = 0.0;
+    if (sb_material_known(param))
+    {
+        _2480 = sb_mat_spec_at(id).z;
+    }
+    else
+    {
+        _2480 = 1.0;
+    }
+    return _2480;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -1107,6 +1140,36 @@ int sb_level_bit(int level)
         }
     }
     return bit;
+}
+
+vec3 sb_metal_n(int id)
+{
+    int param = id;
+    vec3 _2494 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _2494 = sb_mat_n_at(id).xyz;
+    }
+    else
+    {
+        _2494 = vec3(1.0);
+    }
+    return _2494;
+}
+
+vec3 sb_metal_k(int id)
+{
+    int param = id;
+    vec3 _2508 = vec3(0.0);
+    if (sb_material_known(param))
+    {
+        _2508 = sb_mat_k_at(id).xyz;
+    }
+    else
+    {
+        _2508 = vec3(0.0);
+    }
+    return _2508;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1133,9 +1196,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _3643 = vec3(0.0);
-    float _3753 = 0.0;
-    float _3785 = 0.0;
+    vec3 _3717 = vec3(0.0);
+    float _3846 = 0.0;
+    float _3874 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1155,83 +1218,85 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3643 = hit.normal;
+                _3717 = hit.normal;
             }
             else
             {
-                _3643 = -hit.normal;
+                _3717 = -hit.normal;
             }
-            vec3 n = _3643;
+            vec3 n = _3717;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3673 = sb_on(cfg_normal_maps);
-            bool _3679 = false;
-            if (_3673)
+            bool _3747 = sb_on(cfg_normal_maps);
+            bool _3753 = false;
+            if (_3747)
             {
-                _3679 = m.normal_map >= 0;
+                _3753 = m.normal_map >= 0;
             }
             else
             {
-                _3679 = _3673;
+                _3753 = _3747;
             }
-            if (_3679)
+            if (_3753)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
-            color += (coeff * sb_shade(ray, p, n, hit.scale, m, albedo));
+            float lift = sb_offset_length(p, ray.origin, hit.scale);
+            color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _3724 = level < cfg_depth;
-            bool _3730 = false;
-            if (_3724)
+            bool _3812 = level < cfg_depth;
+            bool _3818 = false;
+            if (_3812)
             {
-                _3730 = m.kind != 0.0;
+                _3818 = m.kind != 0.0;
             }
             else
             {
-                _3730 = _3724;
+                _3818 = _3812;
             }
-            bool _3736 = false;
-            if (_3730)
+            bool _3824 = false;
+            if (_3818)
             {
-                _3736 = m.kind != 4.0;
+                _3824 = m.kind != 4.0;
             }
             else
             {
-                _3736 = _3730;
+                _3824 = _3818;
             }
-            if (_3736)
+            if (_3824)
             {
                 alive = true;
                 level++;
                 vec3 reflected = reflect(ray.dir, n);
                 if (m.kind == 2.0)
                 {
+                    float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _3753 = 1.0 / m.ior;
+                        _3846 = 1.0 / ior;
                     }
                     else
                     {
-                        _3753 = m.ior;
+                        _3846 = ior;
                     }
-                    float eta = _3753;
+                    float eta = _3846;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
-                        float f0 = (m.ior - 1.0) / (m.ior + 1.0);
+                        float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _3785 = cos_i;
+                            _3874 = cos_i;
                         }
                         else
                         {
-                            _3785 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3874 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_3785, vec3(f0 * f0));
-                        Pending next = Pending(Ray(sb_offset_origin(p, -n, ray.origin, hit.scale), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
+                        vec3 fresnel = sb_fresnel_schlick(_3874, vec3(f0 * f0));
+                        Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
                             if (i_1 == stack_size)
@@ -1250,9 +1315,14 @@ vec3 sb_trace(Ray primary)
                 }
                 if (m.kind == 3.0)
                 {
-                    coeff *= sb_fresnel_conductor(cos_i, m.n, m.k);
+                    int param_29 = hit.material;
+                    int param_30 = hit.material;
+                    float param_31 = cos_i;
+                    vec3 param_32 = sb_metal_n(param_29);
+                    vec3 param_33 = sb_metal_k(param_30);
+                    coeff *= sb_fresnel_conductor(param_31, param_32, param_33);
                 }
-                ray = Ray(sb_offset_origin(p, n, ray.origin, hit.scale), normalize(reflected));
+                ray = Ray(p + (n * lift), normalize(reflected));
             }
         }
         if (!alive)
