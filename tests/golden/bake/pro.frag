@@ -1034,7 +1034,7 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo) {
   // Every shadow ray first, then the lighting, so that what only the lighting reads (the
   // highlight, the sum so far) is not held in registers across the shadow rays' loops.
   float visible[SB_NUM_LIGHTS];
-  SB_UNROLL for (int i = 0; i < SB_NUM_LIGHTS; i++) {
+  for (int i = 0; i < SB_NUM_LIGHTS; i++) {
     visible[i] = 1.0;
     vec3 to_light = sb_light_pos(i) - p;
     float dist = length(to_light);
