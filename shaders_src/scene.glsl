@@ -152,12 +152,21 @@ Hit sb_find_closest(Ray ray) {
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
 #if SB_HAS_SPHERE_CASTERS
-  // One sphere a lookup even where the closest-hit loop reads four (SB_GROUPED_SPHERES): a
-  // shadow ray is traced inside a branch some pixels skip, where a group's 16 values would
-  // take 16 vector registers beside everything the trace keeps (bench/results/gpustats.md).
+#if SB_GROUPED_SPHERES
+  SB_SCENE_LOOP for (int g = 0; g < SB_NUM_SPHERE_CASTER_GROUPS; g++) {
+    mat4 group = sb_sphere_group_at(g);
+    SB_UNROLL for (int k = 0; k < 4; k++) {
+      // The casters are the table's first rows: a group may run into the emissive ones.
+      if (4 * g + k < SB_NUM_SPHERE_CASTERS) {
+        blocked = blocked || sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+      }
+    }
+  }
+#else
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
+#endif
 #endif
 #if SB_HAS_MOVING_CASTERS
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_MOVING_CASTERS; i++) {

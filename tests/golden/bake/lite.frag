@@ -552,9 +552,6 @@ Hit sb_find_closest(Ray ray) {
 // baked last in each table and cast no shadow (a light sits inside the sun).
 bool sb_occluded(Ray ray, float max_t) {
   bool blocked = false;
-  // One sphere a lookup even where the closest-hit loop reads four (SB_GROUPED_SPHERES): a
-  // shadow ray is traced inside a branch some pixels skip, where a group's 16 values would
-  // take 16 vector registers beside everything the trace keeps (bench/results/gpustats.md).
   SB_SCENE_LOOP for (int i = 0; i < SB_NUM_SPHERE_CASTERS; i++) {
     blocked = blocked || sb_hit_sphere_shadow(ray, sb_sphere_at(i), 0.0) < max_t;
   }
@@ -579,16 +576,6 @@ vec3 sb_background(vec3 dir) {
 // above: where the shadow rays leave from (p lifted along n, as the reflected ray is).
 vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo) {
   if (m.kind == SB_KIND_EMISSIVE) return albedo;
-  // Every shadow ray first, then the lighting, so that what only the lighting reads (the
-  // highlight, the sum so far) is not held in registers across the shadow rays' loops.
-  float visible[SB_NUM_LIGHTS];
-  for (int i = 0; i < SB_NUM_LIGHTS; i++) {
-    visible[i] = 1.0;
-    vec3 to_light = sb_light_pos(i) - p;
-    float dist = length(to_light);
-    vec3 l = to_light / dist;
-    if (dot(n, l) > 0.0 && sb_on(cfg_shadows) && sb_occluded(Ray(above, l), dist)) visible[i] = 0.0;
-  }
   vec3 diffuse_weight = m.kind == SB_KIND_DIFFUSE ? albedo : vec3(0.0);
   vec3 color = SB_AMBIENT * diffuse_weight;
   for (int i = 0; i < SB_NUM_LIGHTS; i++) {
@@ -597,9 +584,11 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo) {
     vec3 l = to_light / dist;
     float ndl = dot(n, l);
     if (ndl > 0.0) {
+      float visible = 1.0;
+      if (sb_on(cfg_shadows) && sb_occluded(Ray(above, l), dist)) visible = 0.0;
       vec3 h = normalize(l - dir);
       float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-      color += visible[i] * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
+      color += visible * sb_light_color(i) * (diffuse_weight * ndl + vec3(spec));
     }
   }
   return color;

@@ -771,51 +771,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[2] = float[](0.0, 0.0);
+    bvec3 _2101 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2101.x ? albedo.x : vec3(0.0).x, _2101.y ? albedo.y : vec3(0.0).y, _2101.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.1) * diffuse_weight;
     for (int i = 0; i < 2; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _2125 = dot(n, l) > 0.0;
-        bool _2133 = false;
-        if (_2125)
-        {
-            _2133 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _2133 = _2125;
-        }
-        bool _2143 = false;
-        if (_2133)
-        {
-            _2143 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _2143 = _2133;
-        }
-        if (_2143)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _2156 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2156.x ? albedo.x : vec3(0.0).x, _2156.y ? albedo.y : vec3(0.0).y, _2156.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.1) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 2; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _2143 = sb_on(cfg_shadows);
+            bool _2153 = false;
+            if (_2143)
+            {
+                _2153 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _2153 = _2143;
+            }
+            if (_2153)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -910,9 +894,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2332 = vec3(0.0);
-    float _2422 = 0.0;
-    float _2450 = 0.0;
+    vec3 _2293 = vec3(0.0);
+    float _2383 = 0.0;
+    float _2411 = 0.0;
     for (int _step = 0; _step < 255; _step++)
     {
         bool alive = false;
@@ -928,37 +912,37 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2332 = hit.normal;
+                _2293 = hit.normal;
             }
             else
             {
-                _2332 = -hit.normal;
+                _2293 = -hit.normal;
             }
-            vec3 n = _2332;
+            vec3 n = _2293;
             vec3 albedo = m.albedo;
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2387 = level < cfg_depth;
-            bool _2393 = false;
-            if (_2387)
+            bool _2348 = level < cfg_depth;
+            bool _2354 = false;
+            if (_2348)
             {
-                _2393 = m.kind != 0.0;
+                _2354 = m.kind != 0.0;
             }
             else
             {
-                _2393 = _2387;
+                _2354 = _2348;
             }
-            bool _2399 = false;
-            if (_2393)
+            bool _2360 = false;
+            if (_2354)
             {
-                _2399 = m.kind != 4.0;
+                _2360 = m.kind != 4.0;
             }
             else
             {
-                _2399 = _2393;
+                _2360 = _2354;
             }
-            if (_2399)
+            if (_2360)
             {
                 alive = true;
                 level++;
@@ -968,26 +952,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2422 = 1.0 / ior;
+                        _2383 = 1.0 / ior;
                     }
                     else
                     {
-                        _2422 = ior;
+                        _2383 = ior;
                     }
-                    float eta = _2422;
+                    float eta = _2383;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2450 = cos_i;
+                            _2411 = cos_i;
                         }
                         else
                         {
-                            _2450 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2411 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2450, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2411, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 7; i_1++)
                         {

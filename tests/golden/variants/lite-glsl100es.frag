@@ -76,25 +76,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _942 = 0.0;
+    float _902 = 0.0;
     if (as < 2048.0)
     {
-        _942 = 1.0;
+        _902 = 1.0;
     }
     else
     {
-        float _949 = 0.0;
+        float _909 = 0.0;
         if (as < 32768.0)
         {
-            _949 = 16.0;
+            _909 = 16.0;
         }
         else
         {
-            _949 = (as < 524288.0) ? 256.0 : 4096.0;
+            _909 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _942 = _949;
+        _902 = _909;
     }
-    float q = _942;
+    float q = _902;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -108,29 +108,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _1023 = 0.0;
+        float _983 = 0.0;
         if (q != 0.0)
         {
-            _1023 = c / q;
+            _983 = c / q;
         }
         else
         {
-            _1023 = 0.0;
+            _983 = 0.0;
         }
-        float t0 = _1023;
+        float t0 = _983;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1044 = 0.0;
+        float _1004 = 0.0;
         if (near_t > t_min)
         {
-            _1044 = near_t;
+            _1004 = near_t;
         }
         else
         {
-            _1044 = (far_t > t_min) ? far_t : 1e+30;
+            _1004 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1044;
+        t = _1004;
     }
     return t;
 }
@@ -295,78 +295,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1208 = vec3(0.0);
+    vec3 _1168 = vec3(0.0);
     if (kz == 0)
     {
-        _1208 = v.yzx;
+        _1168 = v.yzx;
     }
     else
     {
-        vec3 _1216 = vec3(0.0);
+        vec3 _1176 = vec3(0.0);
         if (kz == 1)
         {
-            _1216 = v.zxy;
+            _1176 = v.zxy;
         }
         else
         {
-            _1216 = v;
+            _1176 = v;
         }
-        _1208 = _1216;
+        _1168 = _1176;
     }
-    return _1208;
+    return _1168;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1233 = p.x > q.x;
-    bool _1250 = false;
-    if (!_1233)
+    bool _1193 = p.x > q.x;
+    bool _1210 = false;
+    if (!_1193)
     {
-        bool _1241 = p.x == q.x;
-        bool _1249 = false;
-        if (_1241)
+        bool _1201 = p.x == q.x;
+        bool _1209 = false;
+        if (_1201)
         {
-            _1249 = p.y > q.y;
+            _1209 = p.y > q.y;
         }
         else
         {
-            _1249 = _1241;
+            _1209 = _1201;
         }
-        _1250 = _1249;
+        _1210 = _1209;
     }
     else
     {
-        _1250 = _1233;
+        _1210 = _1193;
     }
-    bool swap = _1250;
+    bool swap = _1210;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1277 = 0.0;
+    float _1237 = 0.0;
     if (swap)
     {
-        _1277 = -e;
+        _1237 = -e;
     }
     else
     {
-        _1277 = e;
+        _1237 = e;
     }
-    return _1277;
+    return _1237;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1297 = 0;
+    int _1257 = 0;
     if (ad.x > ad.y)
     {
-        _1297 = (ad.x > ad.z) ? 0 : 2;
+        _1257 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1297 = (ad.y > ad.z) ? 1 : 2;
+        _1257 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1297;
+    int kz = _1257;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -388,17 +388,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1432 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1443 = false;
-    if (_1432)
+    bool _1392 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1403 = false;
+    if (_1392)
     {
-        _1443 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1403 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1443 = _1432;
+        _1403 = _1392;
     }
-    bool outside = _1443;
+    bool outside = _1403;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -426,16 +426,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1677 = vec3(0.0);
+    vec3 _1637 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1677 = t * inversesqrt(len2);
+        _1637 = t * inversesqrt(len2);
     }
     else
     {
-        _1677 = vec3(1.0, 0.0, 0.0);
+        _1637 = vec3(1.0, 0.0, 0.0);
     }
-    return _1677;
+    return _1637;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -532,17 +532,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2389 = t_close > 0.0;
-        bool _2398 = false;
-        if (_2389)
+        bool _2331 = t_close > 0.0;
+        bool _2340 = false;
+        if (_2331)
         {
-            _2398 = t_close < (hit_t + sphere.w);
+            _2340 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2398 = _2389;
+            _2340 = _2331;
         }
-        if (_2398)
+        if (_2340)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -816,39 +816,6 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec4 sb_sphere_at(int i)
-{
-    if (i < 4)
-    {
-        if (i == 0)
-        {
-            return vec4(0.0, -1.4, -12.0, 1.5);
-        }
-        if (i == 1)
-        {
-            return vec4(3.2, -2.0, -10.8, 1.0);
-        }
-        if (i == 2)
-        {
-            return vec4(-2.8, -2.0, -10.0, 1.0);
-        }
-        return vec4(1.6, -2.4, -8.4, 0.6);
-    }
-    if (i == 4)
-    {
-        return vec4(-4.5, -2.2, -14.0, 0.8);
-    }
-    if (i == 5)
-    {
-        return vec4(-0.4, -2.5, -7.8, 0.5);
-    }
-    if (i == 6)
-    {
-        return vec4(-1.8, -2.6, -7.2, 0.4);
-    }
-    return vec4(-30.0, 22.0, -72.0, 5.0);
-}
-
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
@@ -859,72 +826,75 @@ float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 bool sb_occluded(Ray ray, float max_t)
 {
     bool blocked = false;
-    for (int i = 0; i < 7; i++)
+    for (int g = 0; g < 2; g++)
     {
-        bool _2119 = false;
-        if (!blocked)
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
         {
-            int param = i;
-            Ray param_1 = ray;
-            vec4 param_2 = sb_sphere_at(param);
-            float param_3 = 0.0;
-            _2119 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            if (((4 * g) + k) < 7)
+            {
+                bool _2098 = false;
+                if (!blocked)
+                {
+                    _2098 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                }
+                else
+                {
+                    _2098 = blocked;
+                }
+                blocked = _2098;
+            }
         }
-        else
-        {
-            _2119 = blocked;
-        }
-        blocked = _2119;
     }
-    for (int i_1 = 0; i_1 < 2; i_1++)
+    for (int i = 0; i < 2; i++)
     {
-        bool _2144 = false;
+        bool _2125 = false;
         if (!blocked)
         {
-            int param_4 = i_1;
+            int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2144 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2125 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2144 = blocked;
+            _2125 = blocked;
         }
-        blocked = _2144;
+        blocked = _2125;
     }
-    for (int i_2 = 0; i_2 < 1; i_2++)
+    for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2173 = false;
+        bool _2154 = false;
         if (!blocked)
         {
-            int param_8 = i_2;
-            int param_9 = i_2;
+            int param_8 = i_1;
+            int param_9 = i_1;
             Ray param_10 = ray;
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2173 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2154 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2173 = blocked;
+            _2154 = blocked;
         }
-        blocked = _2173;
+        blocked = _2154;
     }
-    for (int i_3 = 0; i_3 < 2; i_3++)
+    for (int i_2 = 0; i_2 < 2; i_2++)
     {
-        mat3 tri = sb_tri_at(i_3);
-        bool _2207 = false;
+        mat3 tri = sb_tri_at(i_2);
+        bool _2188 = false;
         if (!blocked)
         {
-            _2207 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2188 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2207 = blocked;
+            _2188 = blocked;
         }
-        blocked = _2207;
+        blocked = _2188;
     }
     return blocked;
 }
@@ -953,54 +923,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[3];
-    visible[0] = 0.0;
-    visible[1] = 0.0;
-    visible[2] = 0.0;
+    bvec3 _2213 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2213.x ? albedo.x : vec3(0.0).x, _2213.y ? albedo.y : vec3(0.0).y, _2213.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _2257 = dot(n, l) > 0.0;
-        bool _2264 = false;
-        if (_2257)
-        {
-            _2264 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _2264 = _2257;
-        }
-        bool _2274 = false;
-        if (_2264)
-        {
-            _2274 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _2274 = _2264;
-        }
-        if (_2274)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _2286 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2286.x ? albedo.x : vec3(0.0).x, _2286.y ? albedo.y : vec3(0.0).y, _2286.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 3; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _2254 = sb_on(cfg_shadows);
+            bool _2264 = false;
+            if (_2254)
+            {
+                _2264 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _2264 = _2254;
+            }
+            if (_2264)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -1009,16 +960,16 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 float sb_ior(int id)
 {
     int param = id;
-    float _1532 = 0.0;
+    float _1492 = 0.0;
     if (sb_material_known(param))
     {
-        _1532 = sb_mat_spec_at(id).z;
+        _1492 = sb_mat_spec_at(id).z;
     }
     else
     {
-        _1532 = 1.0;
+        _1492 = 1.0;
     }
-    return _1532;
+    return _1492;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -1044,31 +995,31 @@ int sb_level_bit(int level)
 vec3 sb_metal_n(int id)
 {
     int param = id;
-    vec3 _1546 = vec3(0.0);
+    vec3 _1506 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1546 = sb_mat_n_at(id).xyz;
+        _1506 = sb_mat_n_at(id).xyz;
     }
     else
     {
-        _1546 = vec3(1.0);
+        _1506 = vec3(1.0);
     }
-    return _1546;
+    return _1506;
 }
 
 vec3 sb_metal_k(int id)
 {
     int param = id;
-    vec3 _1560 = vec3(0.0);
+    vec3 _1520 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1560 = sb_mat_k_at(id).xyz;
+        _1520 = sb_mat_k_at(id).xyz;
     }
     else
     {
-        _1560 = vec3(0.0);
+        _1520 = vec3(0.0);
     }
-    return _1560;
+    return _1520;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1099,9 +1050,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2553 = vec3(0.0);
-    float _2683 = 0.0;
-    float _2711 = 0.0;
+    vec3 _2495 = vec3(0.0);
+    float _2625 = 0.0;
+    float _2653 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1121,55 +1072,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2553 = hit.normal;
+                _2495 = hit.normal;
             }
             else
             {
-                _2553 = -hit.normal;
+                _2495 = -hit.normal;
             }
-            vec3 n = _2553;
+            vec3 n = _2495;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2583 = sb_on(cfg_normal_maps);
-            bool _2589 = false;
-            if (_2583)
+            bool _2525 = sb_on(cfg_normal_maps);
+            bool _2531 = false;
+            if (_2525)
             {
-                _2589 = m.normal_map >= 0;
+                _2531 = m.normal_map >= 0;
             }
             else
             {
-                _2589 = _2583;
+                _2531 = _2525;
             }
-            if (_2589)
+            if (_2531)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2648 = level < cfg_depth;
-            bool _2654 = false;
-            if (_2648)
+            bool _2590 = level < cfg_depth;
+            bool _2596 = false;
+            if (_2590)
             {
-                _2654 = m.kind != 0.0;
+                _2596 = m.kind != 0.0;
             }
             else
             {
-                _2654 = _2648;
+                _2596 = _2590;
             }
-            bool _2660 = false;
-            if (_2654)
+            bool _2602 = false;
+            if (_2596)
             {
-                _2660 = m.kind != 4.0;
+                _2602 = m.kind != 4.0;
             }
             else
             {
-                _2660 = _2654;
+                _2602 = _2596;
             }
-            if (_2660)
+            if (_2602)
             {
                 alive = true;
                 level++;
@@ -1179,26 +1130,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2683 = 1.0 / ior;
+                        _2625 = 1.0 / ior;
                     }
                     else
                     {
-                        _2683 = ior;
+                        _2625 = ior;
                     }
-                    float eta = _2683;
+                    float eta = _2625;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2711 = cos_i;
+                            _2653 = cos_i;
                         }
                         else
                         {
-                            _2711 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2653 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2711, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2653, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

@@ -485,17 +485,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2162 = t_close > 0.0;
-        bool _2171 = false;
-        if (_2162)
+        bool _2123 = t_close > 0.0;
+        bool _2132 = false;
+        if (_2123)
         {
-            _2171 = t_close < (hit_t + sphere.w);
+            _2132 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2171 = _2162;
+            _2132 = _2123;
         }
-        if (_2171)
+        if (_2132)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -713,51 +713,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[3] = float[](0.0, 0.0, 0.0);
+    bvec3 _2005 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2005.x ? albedo.x : vec3(0.0).x, _2005.y ? albedo.y : vec3(0.0).y, _2005.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _2030 = dot(n, l) > 0.0;
-        bool _2037 = false;
-        if (_2030)
-        {
-            _2037 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _2037 = _2030;
-        }
-        bool _2047 = false;
-        if (_2037)
-        {
-            _2047 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _2047 = _2037;
-        }
-        if (_2047)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _2059 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2059.x ? albedo.x : vec3(0.0).x, _2059.y ? albedo.y : vec3(0.0).y, _2059.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 3; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _2046 = sb_on(cfg_shadows);
+            bool _2056 = false;
+            if (_2046)
+            {
+                _2056 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _2056 = _2046;
+            }
+            if (_2056)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -852,9 +836,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2326 = vec3(0.0);
-    float _2456 = 0.0;
-    float _2484 = 0.0;
+    vec3 _2287 = vec3(0.0);
+    float _2417 = 0.0;
+    float _2445 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -874,55 +858,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2326 = hit.normal;
+                _2287 = hit.normal;
             }
             else
             {
-                _2326 = -hit.normal;
+                _2287 = -hit.normal;
             }
-            vec3 n = _2326;
+            vec3 n = _2287;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2356 = sb_on(cfg_normal_maps);
-            bool _2362 = false;
-            if (_2356)
+            bool _2317 = sb_on(cfg_normal_maps);
+            bool _2323 = false;
+            if (_2317)
             {
-                _2362 = m.normal_map >= 0;
+                _2323 = m.normal_map >= 0;
             }
             else
             {
-                _2362 = _2356;
+                _2323 = _2317;
             }
-            if (_2362)
+            if (_2323)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2421 = level < cfg_depth;
-            bool _2427 = false;
-            if (_2421)
+            bool _2382 = level < cfg_depth;
+            bool _2388 = false;
+            if (_2382)
             {
-                _2427 = m.kind != 0.0;
+                _2388 = m.kind != 0.0;
             }
             else
             {
-                _2427 = _2421;
+                _2388 = _2382;
             }
-            bool _2433 = false;
-            if (_2427)
+            bool _2394 = false;
+            if (_2388)
             {
-                _2433 = m.kind != 4.0;
+                _2394 = m.kind != 4.0;
             }
             else
             {
-                _2433 = _2427;
+                _2394 = _2388;
             }
-            if (_2433)
+            if (_2394)
             {
                 alive = true;
                 level++;
@@ -932,26 +916,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2456 = 1.0 / ior;
+                        _2417 = 1.0 / ior;
                     }
                     else
                     {
-                        _2456 = ior;
+                        _2417 = ior;
                     }
-                    float eta = _2456;
+                    float eta = _2417;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2484 = cos_i;
+                            _2445 = cos_i;
                         }
                         else
                         {
-                            _2484 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2445 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2484, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2445, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

@@ -978,17 +978,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _4817 = t_close > 0.0;
-        bool _4826 = false;
-        if (_4817)
+        bool _4778 = t_close > 0.0;
+        bool _4787 = false;
+        if (_4778)
         {
-            _4826 = t_close < (hit_t + sphere.w);
+            _4787 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _4826 = _4817;
+            _4787 = _4778;
         }
-        if (_4826)
+        if (_4787)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1288,51 +1288,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[3] = float[](0.0, 0.0, 0.0);
+    bvec3 _4660 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4660.x ? albedo.x : vec3(0.0).x, _4660.y ? albedo.y : vec3(0.0).y, _4660.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _4685 = dot(n, l) > 0.0;
-        bool _4692 = false;
-        if (_4685)
-        {
-            _4692 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _4692 = _4685;
-        }
-        bool _4702 = false;
-        if (_4692)
-        {
-            _4702 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _4702 = _4692;
-        }
-        if (_4702)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _4714 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_4714.x ? albedo.x : vec3(0.0).x, _4714.y ? albedo.y : vec3(0.0).y, _4714.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 3; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _4701 = sb_on(cfg_shadows);
+            bool _4711 = false;
+            if (_4701)
+            {
+                _4711 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _4711 = _4701;
+            }
+            if (_4711)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -1427,9 +1411,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _4981 = vec3(0.0);
-    float _5110 = 0.0;
-    float _5138 = 0.0;
+    vec3 _4942 = vec3(0.0);
+    float _5071 = 0.0;
+    float _5099 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1449,55 +1433,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _4981 = hit.normal;
+                _4942 = hit.normal;
             }
             else
             {
-                _4981 = -hit.normal;
+                _4942 = -hit.normal;
             }
-            vec3 n = _4981;
+            vec3 n = _4942;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _5011 = sb_on(cfg_normal_maps);
-            bool _5017 = false;
-            if (_5011)
+            bool _4972 = sb_on(cfg_normal_maps);
+            bool _4978 = false;
+            if (_4972)
             {
-                _5017 = m.normal_map >= 0;
+                _4978 = m.normal_map >= 0;
             }
             else
             {
-                _5017 = _5011;
+                _4978 = _4972;
             }
-            if (_5017)
+            if (_4978)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _5076 = level < cfg_depth;
-            bool _5082 = false;
-            if (_5076)
+            bool _5037 = level < cfg_depth;
+            bool _5043 = false;
+            if (_5037)
             {
-                _5082 = m.kind != 0.0;
+                _5043 = m.kind != 0.0;
             }
             else
             {
-                _5082 = _5076;
+                _5043 = _5037;
             }
-            bool _5088 = false;
-            if (_5082)
+            bool _5049 = false;
+            if (_5043)
             {
-                _5088 = m.kind != 4.0;
+                _5049 = m.kind != 4.0;
             }
             else
             {
-                _5088 = _5082;
+                _5049 = _5043;
             }
-            if (_5088)
+            if (_5049)
             {
                 alive = true;
                 level++;
@@ -1507,26 +1491,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _5110 = 1.0 / ior;
+                        _5071 = 1.0 / ior;
                     }
                     else
                     {
-                        _5110 = ior;
+                        _5071 = ior;
                     }
-                    float eta = _5110;
+                    float eta = _5071;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _5138 = cos_i;
+                            _5099 = cos_i;
                         }
                         else
                         {
-                            _5138 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _5099 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_5138, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_5099, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

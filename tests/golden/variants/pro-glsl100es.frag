@@ -177,25 +177,25 @@ mat4 sb_sphere_group_at(int i)
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _3193 = 0.0;
+    float _2653 = 0.0;
     if (as < 2048.0)
     {
-        _3193 = 1.0;
+        _2653 = 1.0;
     }
     else
     {
-        float _3200 = 0.0;
+        float _2660 = 0.0;
         if (as < 32768.0)
         {
-            _3200 = 16.0;
+            _2660 = 16.0;
         }
         else
         {
-            _3200 = (as < 524288.0) ? 256.0 : 4096.0;
+            _2660 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _3193 = _3200;
+        _2653 = _2660;
     }
-    float q = _3193;
+    float q = _2653;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -209,29 +209,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _3274 = 0.0;
+        float _2734 = 0.0;
         if (q != 0.0)
         {
-            _3274 = c / q;
+            _2734 = c / q;
         }
         else
         {
-            _3274 = 0.0;
+            _2734 = 0.0;
         }
-        float t0 = _3274;
+        float t0 = _2734;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _3295 = 0.0;
+        float _2755 = 0.0;
         if (near_t > t_min)
         {
-            _3295 = near_t;
+            _2755 = near_t;
         }
         else
         {
-            _3295 = (far_t > t_min) ? far_t : 1e+30;
+            _2755 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _3295;
+        t = _2755;
     }
     return t;
 }
@@ -864,78 +864,78 @@ mat3 sb_tri_at(int i)
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _3458 = vec3(0.0);
+    vec3 _2918 = vec3(0.0);
     if (kz == 0)
     {
-        _3458 = v.yzx;
+        _2918 = v.yzx;
     }
     else
     {
-        vec3 _3466 = vec3(0.0);
+        vec3 _2926 = vec3(0.0);
         if (kz == 1)
         {
-            _3466 = v.zxy;
+            _2926 = v.zxy;
         }
         else
         {
-            _3466 = v;
+            _2926 = v;
         }
-        _3458 = _3466;
+        _2918 = _2926;
     }
-    return _3458;
+    return _2918;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _3482 = p.x > q.x;
-    bool _3499 = false;
-    if (!_3482)
+    bool _2942 = p.x > q.x;
+    bool _2959 = false;
+    if (!_2942)
     {
-        bool _3490 = p.x == q.x;
-        bool _3498 = false;
-        if (_3490)
+        bool _2950 = p.x == q.x;
+        bool _2958 = false;
+        if (_2950)
         {
-            _3498 = p.y > q.y;
+            _2958 = p.y > q.y;
         }
         else
         {
-            _3498 = _3490;
+            _2958 = _2950;
         }
-        _3499 = _3498;
+        _2959 = _2958;
     }
     else
     {
-        _3499 = _3482;
+        _2959 = _2942;
     }
-    bool swap = _3499;
+    bool swap = _2959;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _3526 = 0.0;
+    float _2986 = 0.0;
     if (swap)
     {
-        _3526 = -e;
+        _2986 = -e;
     }
     else
     {
-        _3526 = e;
+        _2986 = e;
     }
-    return _3526;
+    return _2986;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _3546 = 0;
+    int _3006 = 0;
     if (ad.x > ad.y)
     {
-        _3546 = (ad.x > ad.z) ? 0 : 2;
+        _3006 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _3546 = (ad.y > ad.z) ? 1 : 2;
+        _3006 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _3546;
+    int kz = _3006;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -957,17 +957,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _3681 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _3692 = false;
-    if (_3681)
+    bool _3141 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _3152 = false;
+    if (_3141)
     {
-        _3692 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _3152 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _3692 = _3681;
+        _3152 = _3141;
     }
-    bool outside = _3692;
+    bool outside = _3152;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -1103,16 +1103,16 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
     {
         valid = d1 >= 0.0;
         d1 = sqrt(max(d1, 0.0) * 0.5);
-        float _3014 = 0.0;
+        float _2474 = 0.0;
         if (d1 != 0.0)
         {
-            _3014 = c1 / d1;
+            _2474 = c1 / d1;
         }
         else
         {
-            _3014 = 0.0;
+            _2474 = 0.0;
         }
-        d2 = _3014;
+        d2 = _2474;
     }
     if (valid)
     {
@@ -1120,57 +1120,57 @@ vec4 sb_torus_roots(vec3 ro, vec3 rd, float big_r, float small_r)
         if (h1 > 0.0)
         {
             h1 = sqrt(h1);
-            vec2 _3051 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
-            roots.x = _3051.x;
-            roots.y = _3051.y;
+            vec2 _2511 = vec2(((-d1) - h1) - k3, ((-d1) + h1) - k3);
+            roots.x = _2511.x;
+            roots.y = _2511.y;
         }
         float h2 = ((d1 * d1) - z) - d2;
         if (h2 > 0.0)
         {
             h2 = sqrt(h2);
-            vec2 _3080 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
-            roots.z = _3080.x;
-            roots.w = _3080.y;
+            vec2 _2540 = vec2((d1 - h2) - k3, (d1 + h2) - k3);
+            roots.z = _2540.x;
+            roots.w = _2540.y;
         }
         if (po < 0.0)
         {
-            float _3093 = 0.0;
+            float _2553 = 0.0;
             if (roots.x < 1e+30)
             {
-                _3093 = 2.0 / roots.x;
+                _2553 = 2.0 / roots.x;
             }
             else
             {
-                _3093 = 1e+30;
+                _2553 = 1e+30;
             }
-            float _3104 = 0.0;
+            float _2564 = 0.0;
             if (roots.y < 1e+30)
             {
-                _3104 = 2.0 / roots.y;
+                _2564 = 2.0 / roots.y;
             }
             else
             {
-                _3104 = 1e+30;
+                _2564 = 1e+30;
             }
-            float _3115 = 0.0;
+            float _2575 = 0.0;
             if (roots.z < 1e+30)
             {
-                _3115 = 2.0 / roots.z;
+                _2575 = 2.0 / roots.z;
             }
             else
             {
-                _3115 = 1e+30;
+                _2575 = 1e+30;
             }
-            float _3126 = 0.0;
+            float _2586 = 0.0;
             if (roots.w < 1e+30)
             {
-                _3126 = 2.0 / roots.w;
+                _2586 = 2.0 / roots.w;
             }
             else
             {
-                _3126 = 1e+30;
+                _2586 = 1e+30;
             }
-            roots = vec4(_3093, _3104, _3115, _3126);
+            roots = vec4(_2553, _2564, _2575, _2586);
         }
     }
     return roots;
@@ -1183,26 +1183,26 @@ float sb_torus_newton(vec3 ro, vec3 rd, float big_r, float small_r, float t)
     float k = (dot(p, p) + big_r2) - (small_r * small_r);
     float f = (k * k) - ((4.0 * big_r2) * dot(p.xy, p.xy));
     float df = ((4.0 * k) * dot(p, rd)) - ((8.0 * big_r2) * dot(p.xy, rd.xy));
-    float _3785 = 0.0;
+    float _3245 = 0.0;
     if (df != 0.0)
     {
-        _3785 = f / df;
+        _3245 = f / df;
     }
     else
     {
-        _3785 = 0.0;
+        _3245 = 0.0;
     }
-    float dt = _3785;
-    float _3798 = 0.0;
+    float dt = _3245;
+    float _3258 = 0.0;
     if (abs(dt) < (0.1 * small_r))
     {
-        _3798 = t - dt;
+        _3258 = t - dt;
     }
     else
     {
-        _3798 = t;
+        _3258 = t;
     }
-    return _3798;
+    return _3258;
 }
 
 float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, float t, float t_min)
@@ -1213,16 +1213,16 @@ float sb_torus_take(float best, vec3 ro, vec3 rd, float big_r, float small_r, fl
         tr = sb_torus_newton(ro, rd, big_r, small_r, t);
         tr = sb_torus_newton(ro, rd, big_r, small_r, tr);
     }
-    float _3840 = 0.0;
+    float _3300 = 0.0;
     if (tr > t_min)
     {
-        _3840 = min(best, tr);
+        _3300 = min(best, tr);
     }
     else
     {
-        _3840 = best;
+        _3300 = best;
     }
-    return _3840;
+    return _3300;
 }
 
 float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r, float t_min)
@@ -1247,16 +1247,16 @@ float sb_hit_torus(Ray ray, vec3 centre, mat3 frame, float big_r, float small_r,
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.y, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.z, tl_min);
         tl = sb_torus_take(tl, ro, rd, 1.0, s, roots.w, tl_min);
-        float _3996 = 0.0;
+        float _3456 = 0.0;
         if (tl < 1e+30)
         {
-            _3996 = (tl * big_r) + shift;
+            _3456 = (tl * big_r) + shift;
         }
         else
         {
-            _3996 = 1e+30;
+            _3456 = 1e+30;
         }
-        t = _3996;
+        t = _3456;
     }
     return t;
 }
@@ -1289,16 +1289,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _4202 = vec3(0.0);
+    vec3 _3662 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _4202 = t * inversesqrt(len2);
+        _3662 = t * inversesqrt(len2);
     }
     else
     {
-        _4202 = vec3(1.0, 0.0, 0.0);
+        _3662 = vec3(1.0, 0.0, 0.0);
     }
-    return _4202;
+    return _3662;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -1421,17 +1421,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _5147 = t_close > 0.0;
-        bool _5156 = false;
-        if (_5147)
+        bool _4589 = t_close > 0.0;
+        bool _4598 = false;
+        if (_4589)
         {
-            _5156 = t_close < (hit_t + sphere.w);
+            _4598 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _5156 = _5147;
+            _4598 = _4589;
         }
-        if (_5156)
+        if (_4598)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1773,439 +1773,6 @@ vec3 sb_light_pos(int i)
     return v;
 }
 
-vec4 sb_sphere_at(int i)
-{
-    if (i < 54)
-    {
-        if (i < 27)
-        {
-            if (i < 13)
-            {
-                if (i < 6)
-                {
-                    if (i < 3)
-                    {
-                        if (i == 0)
-                        {
-                            return vec4(0.0, -1.4, -12.0, 1.5);
-                        }
-                        if (i == 1)
-                        {
-                            return vec4(3.2, -2.0, -10.8, 1.0);
-                        }
-                        return vec4(-2.8, -2.0, -10.0, 1.0);
-                    }
-                    if (i == 3)
-                    {
-                        return vec4(1.6, -2.4, -8.4, 0.6);
-                    }
-                    if (i == 4)
-                    {
-                        return vec4(-4.5, -2.2, -14.0, 0.8);
-                    }
-                    return vec4(-0.4, -2.5, -7.8, 0.5);
-                }
-                if (i < 9)
-                {
-                    if (i == 6)
-                    {
-                        return vec4(-1.8, -2.6, -7.2, 0.4);
-                    }
-                    if (i == 7)
-                    {
-                        return vec4(11.5, -4.15, -12.0, 0.35);
-                    }
-                    return vec4(13.64, -3.975, -10.716, 0.525);
-                }
-                if (i == 9)
-                {
-                    return vec4(11.409, -4.05, -10.559, 0.45);
-                }
-                if (i == 10)
-                {
-                    return vec4(13.371, -4.125, -9.017, 0.375);
-                }
-                if (i == 11)
-                {
-                    return vec4(11.139, -3.95, -9.14, 0.55);
-                }
-                return vec4(12.892, -4.025, -7.365, 0.475);
-            }
-            if (i < 20)
-            {
-                if (i < 16)
-                {
-                    if (i == 13)
-                    {
-                        return vec4(10.692, -4.1, -7.767, 0.4);
-                    }
-                    if (i == 14)
-                    {
-                        return vec4(12.209, -3.925, -5.785, 0.575);
-                    }
-                    return vec4(10.078, -4.0, -6.46, 0.5);
-                }
-                if (i == 16)
-                {
-                    return vec4(11.334, -4.075, -4.304, 0.425);
-                }
-                if (i == 17)
-                {
-                    return vec4(9.304, -4.15, -5.24, 0.35);
-                }
-                if (i == 18)
-                {
-                    return vec4(10.28, -3.975, -2.944, 0.525);
-                }
-                return vec4(8.383, -4.05, -4.128, 0.45);
-            }
-            if (i < 23)
-            {
-                if (i == 20)
-                {
-                    return vec4(9.064, -4.125, -1.727, 0.375);
-                }
-                if (i == 21)
-                {
-                    return vec4(7.33, -3.95, -3.139, 0.55);
-                }
-                return vec4(7.705, -4.025, -0.672, 0.475);
-            }
-            if (i == 23)
-            {
-                return vec4(6.162, -4.1, -2.29, 0.4);
-            }
-            if (i == 24)
-            {
-                return vec4(6.225, -3.925, 0.204, 0.575);
-            }
-            if (i == 25)
-            {
-                return vec4(4.896, -4.0, -1.594, 0.5);
-            }
-            return vec4(4.646, -4.075, 0.888, 0.425);
-        }
-        if (i < 40)
-        {
-            if (i < 33)
-            {
-                if (i < 30)
-                {
-                    if (i == 27)
-                    {
-                        return vec4(3.554, -4.15, -1.063, 0.35);
-                    }
-                    if (i == 28)
-                    {
-                        return vec4(2.994, -3.975, 1.369, 0.525);
-                    }
-                    return vec4(2.155, -4.05, -0.704, 0.45);
-                }
-                if (i == 30)
-                {
-                    return vec4(1.295, -4.125, 1.639, 0.375);
-                }
-                if (i == 31)
-                {
-                    return vec4(0.722, -3.95, -0.523, 0.55);
-                }
-                return vec4(-0.425, -4.025, 1.693, 0.475);
-            }
-            if (i < 36)
-            {
-                if (i == 33)
-                {
-                    return vec4(-0.722, -4.1, -0.523, 0.4);
-                }
-                if (i == 34)
-                {
-                    return vec4(-2.138, -3.925, 1.532, 0.575);
-                }
-                return vec4(-2.155, -4.0, -0.704, 0.5);
-            }
-            if (i == 36)
-            {
-                return vec4(-3.817, -4.075, 1.158, 0.425);
-            }
-            if (i == 37)
-            {
-                return vec4(-3.554, -4.15, -1.063, 0.35);
-            }
-            if (i == 38)
-            {
-                return vec4(-5.436, -3.975, 0.576, 0.525);
-            }
-            return vec4(-4.896, -4.05, -1.594, 0.45);
-        }
-        if (i < 47)
-        {
-            if (i < 43)
-            {
-                if (i == 40)
-                {
-                    return vec4(-6.969, -4.125, -0.205, 0.375);
-                }
-                if (i == 41)
-                {
-                    return vec4(-6.162, -3.95, -2.29, 0.55);
-                }
-                return vec4(-8.392, -4.025, -1.171, 0.475);
-            }
-            if (i == 43)
-            {
-                return vec4(-7.33, -4.1, -3.139, 0.4);
-            }
-            if (i == 44)
-            {
-                return vec4(-9.683, -3.925, -2.309, 0.575);
-            }
-            if (i == 45)
-            {
-                return vec4(-8.383, -4.0, -4.128, 0.5);
-            }
-            return vec4(-10.822, -4.075, -3.599, 0.425);
-        }
-        if (i < 50)
-        {
-            if (i == 47)
-            {
-                return vec4(-9.304, -4.15, -5.24, 0.35);
-            }
-            if (i == 48)
-            {
-                return vec4(-11.789, -3.975, -5.021, 0.525);
-            }
-            return vec4(-10.078, -4.05, -6.46, 0.45);
-        }
-        if (i == 50)
-        {
-            return vec4(-12.571, -4.125, -6.554, 0.375);
-        }
-        if (i == 51)
-        {
-            return vec4(-10.692, -3.95, -7.767, 0.55);
-        }
-        if (i == 52)
-        {
-            return vec4(-13.154, -4.025, -8.172, 0.475);
-        }
-        return vec4(-11.139, -4.1, -9.14, 0.4);
-    }
-    if (i < 81)
-    {
-        if (i < 67)
-        {
-            if (i < 60)
-            {
-                if (i < 57)
-                {
-                    if (i == 54)
-                    {
-                        return vec4(-13.53, -3.925, -9.851, 0.575);
-                    }
-                    if (i == 55)
-                    {
-                        return vec4(-11.409, -4.0, -10.559, 0.5);
-                    }
-                    return vec4(-13.693, -4.075, -11.564, 0.425);
-                }
-                if (i == 57)
-                {
-                    return vec4(-11.5, -4.15, -12.0, 0.35);
-                }
-                if (i == 58)
-                {
-                    return vec4(-13.64, -3.975, -13.284, 0.525);
-                }
-                return vec4(-11.409, -4.05, -13.441, 0.45);
-            }
-            if (i < 63)
-            {
-                if (i == 60)
-                {
-                    return vec4(-13.371, -4.125, -14.983, 0.375);
-                }
-                if (i == 61)
-                {
-                    return vec4(-11.139, -3.95, -14.86, 0.55);
-                }
-                return vec4(-12.892, -4.025, -16.635, 0.475);
-            }
-            if (i == 63)
-            {
-                return vec4(-10.692, -4.1, -16.233, 0.4);
-            }
-            if (i == 64)
-            {
-                return vec4(-12.209, -3.925, -18.215, 0.575);
-            }
-            if (i == 65)
-            {
-                return vec4(-10.078, -4.0, -17.54, 0.5);
-            }
-            return vec4(-11.334, -4.075, -19.696, 0.425);
-        }
-        if (i < 74)
-        {
-            if (i < 70)
-            {
-                if (i == 67)
-                {
-                    return vec4(-9.304, -4.15, -18.76, 0.35);
-                }
-                if (i == 68)
-                {
-                    return vec4(-10.28, -3.975, -21.056, 0.525);
-                }
-                return vec4(-8.383, -4.05, -19.872, 0.45);
-            }
-            if (i == 70)
-            {
-                return vec4(-9.064, -4.125, -22.273, 0.375);
-            }
-            if (i == 71)
-            {
-                return vec4(-7.33, -3.95, -20.861, 0.55);
-            }
-            if (i == 72)
-            {
-                return vec4(-7.705, -4.025, -23.328, 0.475);
-            }
-            return vec4(-6.162, -4.1, -21.71, 0.4);
-        }
-        if (i < 77)
-        {
-            if (i == 74)
-            {
-                return vec4(-6.225, -3.925, -24.204, 0.575);
-            }
-            if (i == 75)
-            {
-                return vec4(-4.896, -4.0, -22.406, 0.5);
-            }
-            return vec4(-4.646, -4.075, -24.888, 0.425);
-        }
-        if (i == 77)
-        {
-            return vec4(-3.554, -4.15, -22.937, 0.35);
-        }
-        if (i == 78)
-        {
-            return vec4(-2.994, -3.975, -25.369, 0.525);
-        }
-        if (i == 79)
-        {
-            return vec4(-2.155, -4.05, -23.296, 0.45);
-        }
-        return vec4(-1.295, -4.125, -25.639, 0.375);
-    }
-    if (i < 94)
-    {
-        if (i < 87)
-        {
-            if (i < 84)
-            {
-                if (i == 81)
-                {
-                    return vec4(-0.722, -3.95, -23.477, 0.55);
-                }
-                if (i == 82)
-                {
-                    return vec4(0.425, -4.025, -25.693, 0.475);
-                }
-                return vec4(0.722, -4.1, -23.477, 0.4);
-            }
-            if (i == 84)
-            {
-                return vec4(2.138, -3.925, -25.532, 0.575);
-            }
-            if (i == 85)
-            {
-                return vec4(2.155, -4.0, -23.296, 0.5);
-            }
-            return vec4(3.817, -4.075, -25.158, 0.425);
-        }
-        if (i < 90)
-        {
-            if (i == 87)
-            {
-                return vec4(3.554, -4.15, -22.937, 0.35);
-            }
-            if (i == 88)
-            {
-                return vec4(5.436, -3.975, -24.576, 0.525);
-            }
-            return vec4(4.896, -4.05, -22.406, 0.45);
-        }
-        if (i == 90)
-        {
-            return vec4(6.969, -4.125, -23.795, 0.375);
-        }
-        if (i == 91)
-        {
-            return vec4(6.162, -3.95, -21.71, 0.55);
-        }
-        if (i == 92)
-        {
-            return vec4(8.392, -4.025, -22.829, 0.475);
-        }
-        return vec4(7.33, -4.1, -20.861, 0.4);
-    }
-    if (i < 101)
-    {
-        if (i < 97)
-        {
-            if (i == 94)
-            {
-                return vec4(9.683, -3.925, -21.691, 0.575);
-            }
-            if (i == 95)
-            {
-                return vec4(8.383, -4.0, -19.872, 0.5);
-            }
-            return vec4(10.822, -4.075, -20.401, 0.425);
-        }
-        if (i == 97)
-        {
-            return vec4(9.304, -4.15, -18.76, 0.35);
-        }
-        if (i == 98)
-        {
-            return vec4(11.789, -3.975, -18.979, 0.525);
-        }
-        if (i == 99)
-        {
-            return vec4(10.078, -4.05, -17.54, 0.45);
-        }
-        return vec4(12.571, -4.125, -17.446, 0.375);
-    }
-    if (i < 104)
-    {
-        if (i == 101)
-        {
-            return vec4(10.692, -3.95, -16.233, 0.55);
-        }
-        if (i == 102)
-        {
-            return vec4(13.154, -4.025, -15.828, 0.475);
-        }
-        return vec4(11.139, -4.1, -14.86, 0.4);
-    }
-    if (i == 104)
-    {
-        return vec4(13.53, -3.925, -14.149, 0.575);
-    }
-    if (i == 105)
-    {
-        return vec4(11.409, -4.0, -13.441, 0.5);
-    }
-    if (i == 106)
-    {
-        return vec4(13.693, -4.075, -12.436, 0.425);
-    }
-    return vec4(-30.0, 22.0, -72.0, 5.0);
-}
-
 float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 {
     vec3 f = ray.origin - sphere.xyz;
@@ -2216,111 +1783,114 @@ float sb_hit_sphere_shadow(Ray ray, vec4 sphere, float t_min)
 bool sb_occluded(Ray ray, float max_t)
 {
     bool blocked = false;
-    for (int i = 0; i < 107; i++)
+    for (int g = 0; g < 27; g++)
     {
-        bool _4813 = false;
-        if (!blocked)
+        mat4 group = sb_sphere_group_at(g);
+        for (int k = 0; k < 4; k++)
         {
-            int param = i;
-            Ray param_1 = ray;
-            vec4 param_2 = sb_sphere_at(param);
-            float param_3 = 0.0;
-            _4813 = sb_hit_sphere_shadow(param_1, param_2, param_3) < max_t;
+            if (((4 * g) + k) < 107)
+            {
+                bool _4292 = false;
+                if (!blocked)
+                {
+                    _4292 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                }
+                else
+                {
+                    _4292 = blocked;
+                }
+                blocked = _4292;
+            }
         }
-        else
-        {
-            _4813 = blocked;
-        }
-        blocked = _4813;
     }
-    for (int i_1 = 0; i_1 < 2; i_1++)
+    for (int i = 0; i < 2; i++)
     {
-        bool _4838 = false;
+        bool _4319 = false;
         if (!blocked)
         {
-            int param_4 = i_1;
+            int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _4838 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _4319 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _4838 = blocked;
+            _4319 = blocked;
         }
-        blocked = _4838;
+        blocked = _4319;
     }
-    for (int i_2 = 0; i_2 < 1; i_2++)
+    for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _4863 = false;
+        bool _4344 = false;
         if (!blocked)
         {
-            int param_8 = i_2;
+            int param_8 = i_1;
             Ray param_9 = ray;
             vec4 param_10 = sb_plane_at(param_8);
             float param_11 = 0.0;
-            _4863 = sb_hit_plane(param_9, param_10, param_11) < max_t;
+            _4344 = sb_hit_plane(param_9, param_10, param_11) < max_t;
         }
         else
         {
-            _4863 = blocked;
+            _4344 = blocked;
         }
-        blocked = _4863;
+        blocked = _4344;
     }
-    for (int i_3 = 0; i_3 < 1; i_3++)
+    for (int i_2 = 0; i_2 < 1; i_2++)
     {
-        bool _4892 = false;
+        bool _4373 = false;
         if (!blocked)
         {
-            int param_12 = i_3;
-            int param_13 = i_3;
+            int param_12 = i_2;
+            int param_13 = i_2;
             Ray param_14 = ray;
             vec4 param_15 = sb_disc_at(param_12);
             vec3 param_16 = sb_disc_n_at(param_13);
             float param_17 = 0.0;
-            _4892 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
+            _4373 = sb_hit_disc(param_14, param_15, param_16, param_17) < max_t;
         }
         else
         {
-            _4892 = blocked;
+            _4373 = blocked;
         }
-        blocked = _4892;
+        blocked = _4373;
     }
-    for (int i_4 = 0; i_4 < 14; i_4++)
+    for (int i_3 = 0; i_3 < 14; i_3++)
     {
-        mat3 tri = sb_tri_at(i_4);
-        bool _4926 = false;
+        mat3 tri = sb_tri_at(i_3);
+        bool _4407 = false;
         if (!blocked)
         {
-            _4926 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _4407 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _4926 = blocked;
+            _4407 = blocked;
         }
-        blocked = _4926;
+        blocked = _4407;
     }
-    for (int i_5 = 0; i_5 < 1; i_5++)
+    for (int i_4 = 0; i_4 < 1; i_4++)
     {
-        vec2 radii = sb_torus_radii_at(i_5);
-        bool _4965 = false;
+        vec2 radii = sb_torus_radii_at(i_4);
+        bool _4446 = false;
         if (!blocked)
         {
-            int param_25 = i_5;
-            int param_26 = i_5;
+            int param_25 = i_4;
+            int param_26 = i_4;
             Ray param_27 = ray;
             vec3 param_28 = sb_torus_centre_at(param_25);
             mat3 param_29 = sb_torus_frame_at(param_26);
             float param_30 = radii.x;
             float param_31 = radii.y;
             float param_32 = 0.0;
-            _4965 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
+            _4446 = sb_hit_torus(param_27, param_28, param_29, param_30, param_31, param_32) < max_t;
         }
         else
         {
-            _4965 = blocked;
+            _4446 = blocked;
         }
-        blocked = _4965;
+        blocked = _4446;
     }
     return blocked;
 }
@@ -2349,54 +1919,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[3];
-    visible[0] = 0.0;
-    visible[1] = 0.0;
-    visible[2] = 0.0;
+    bvec3 _4471 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_4471.x ? albedo.x : vec3(0.0).x, _4471.y ? albedo.y : vec3(0.0).y, _4471.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _5015 = dot(n, l) > 0.0;
-        bool _5022 = false;
-        if (_5015)
-        {
-            _5022 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _5022 = _5015;
-        }
-        bool _5032 = false;
-        if (_5022)
-        {
-            _5032 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _5032 = _5022;
-        }
-        if (_5032)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _5044 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_5044.x ? albedo.x : vec3(0.0).x, _5044.y ? albedo.y : vec3(0.0).y, _5044.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 3; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _4512 = sb_on(cfg_shadows);
+            bool _4522 = false;
+            if (_4512)
+            {
+                _4522 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _4522 = _4512;
+            }
+            if (_4522)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -2405,16 +1956,16 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 float sb_ior(int id)
 {
     int param = id;
-    float _4057 = 0.0;
+    float _3517 = 0.0;
     if (sb_material_known(param))
     {
-        _4057 = sb_mat_spec_at(id).z;
+        _3517 = sb_mat_spec_at(id).z;
     }
     else
     {
-        _4057 = 1.0;
+        _3517 = 1.0;
     }
-    return _4057;
+    return _3517;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -2440,31 +1991,31 @@ int sb_level_bit(int level)
 vec3 sb_metal_n(int id)
 {
     int param = id;
-    vec3 _4071 = vec3(0.0);
+    vec3 _3531 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _4071 = sb_mat_n_at(id).xyz;
+        _3531 = sb_mat_n_at(id).xyz;
     }
     else
     {
-        _4071 = vec3(1.0);
+        _3531 = vec3(1.0);
     }
-    return _4071;
+    return _3531;
 }
 
 vec3 sb_metal_k(int id)
 {
     int param = id;
-    vec3 _4085 = vec3(0.0);
+    vec3 _3545 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _4085 = sb_mat_k_at(id).xyz;
+        _3545 = sb_mat_k_at(id).xyz;
     }
     else
     {
-        _4085 = vec3(0.0);
+        _3545 = vec3(0.0);
     }
-    return _4085;
+    return _3545;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -2495,9 +2046,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _5310 = vec3(0.0);
-    float _5439 = 0.0;
-    float _5467 = 0.0;
+    vec3 _4752 = vec3(0.0);
+    float _4881 = 0.0;
+    float _4909 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -2517,55 +2068,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _5310 = hit.normal;
+                _4752 = hit.normal;
             }
             else
             {
-                _5310 = -hit.normal;
+                _4752 = -hit.normal;
             }
-            vec3 n = _5310;
+            vec3 n = _4752;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _5340 = sb_on(cfg_normal_maps);
-            bool _5346 = false;
-            if (_5340)
+            bool _4782 = sb_on(cfg_normal_maps);
+            bool _4788 = false;
+            if (_4782)
             {
-                _5346 = m.normal_map >= 0;
+                _4788 = m.normal_map >= 0;
             }
             else
             {
-                _5346 = _5340;
+                _4788 = _4782;
             }
-            if (_5346)
+            if (_4788)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _5405 = level < cfg_depth;
-            bool _5411 = false;
-            if (_5405)
+            bool _4847 = level < cfg_depth;
+            bool _4853 = false;
+            if (_4847)
             {
-                _5411 = m.kind != 0.0;
+                _4853 = m.kind != 0.0;
             }
             else
             {
-                _5411 = _5405;
+                _4853 = _4847;
             }
-            bool _5417 = false;
-            if (_5411)
+            bool _4859 = false;
+            if (_4853)
             {
-                _5417 = m.kind != 4.0;
+                _4859 = m.kind != 4.0;
             }
             else
             {
-                _5417 = _5411;
+                _4859 = _4853;
             }
-            if (_5417)
+            if (_4859)
             {
                 alive = true;
                 level++;
@@ -2575,26 +2126,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _5439 = 1.0 / ior;
+                        _4881 = 1.0 / ior;
                     }
                     else
                     {
-                        _5439 = ior;
+                        _4881 = ior;
                     }
-                    float eta = _5439;
+                    float eta = _4881;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _5467 = cos_i;
+                            _4909 = cos_i;
                         }
                         else
                         {
-                            _5467 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _4909 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_5467, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_4909, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

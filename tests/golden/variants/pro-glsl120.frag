@@ -785,17 +785,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _3553 = t_close > 0.0;
-        bool _3562 = false;
-        if (_3553)
+        bool _3514 = t_close > 0.0;
+        bool _3523 = false;
+        if (_3514)
         {
-            _3562 = t_close < (hit_t + sphere.w);
+            _3523 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _3562 = _3553;
+            _3523 = _3514;
         }
-        if (_3562)
+        if (_3523)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -1056,51 +1056,35 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    float visible[3] = float[](0.0, 0.0, 0.0);
+    bvec3 _3396 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_3396.x ? albedo.x : vec3(0.0).x, _3396.y ? albedo.y : vec3(0.0).y, _3396.z ? albedo.z : vec3(0.0).z);
+    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
-        visible[i] = 1.0;
         vec3 to_light = sb_light_pos(i) - p;
         float dist = length(to_light);
         vec3 l = to_light / vec3(dist);
-        bool _3421 = dot(n, l) > 0.0;
-        bool _3428 = false;
-        if (_3421)
-        {
-            _3428 = sb_on(cfg_shadows);
-        }
-        else
-        {
-            _3428 = _3421;
-        }
-        bool _3438 = false;
-        if (_3428)
-        {
-            _3438 = sb_occluded(Ray(above, l), dist);
-        }
-        else
-        {
-            _3438 = _3428;
-        }
-        if (_3438)
-        {
-            visible[i] = 0.0;
-        }
-    }
-    bvec3 _3450 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_3450.x ? albedo.x : vec3(0.0).x, _3450.y ? albedo.y : vec3(0.0).y, _3450.z ? albedo.z : vec3(0.0).z);
-    vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
-    for (int i_1 = 0; i_1 < 3; i_1++)
-    {
-        vec3 to_light_1 = sb_light_pos(i_1) - p;
-        float dist_1 = length(to_light_1);
-        vec3 l_1 = to_light_1 / vec3(dist_1);
-        float ndl = dot(n, l_1);
+        float ndl = dot(n, l);
         if (ndl > 0.0)
         {
-            vec3 h = normalize(l_1 - dir);
+            float visible = 1.0;
+            bool _3437 = sb_on(cfg_shadows);
+            bool _3447 = false;
+            if (_3437)
+            {
+                _3447 = sb_occluded(Ray(above, l), dist);
+            }
+            else
+            {
+                _3447 = _3437;
+            }
+            if (_3447)
+            {
+                visible = 0.0;
+            }
+            vec3 h = normalize(l - dir);
             float spec = m.specular * pow(max(dot(n, h), 0.0), m.shininess);
-            color += ((sb_light_color(i_1) * visible[i_1]) * ((diffuse_weight * ndl) + vec3(spec)));
+            color += ((sb_light_color(i) * visible) * ((diffuse_weight * ndl) + vec3(spec)));
         }
     }
     return color;
@@ -1195,9 +1179,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _3717 = vec3(0.0);
-    float _3846 = 0.0;
-    float _3874 = 0.0;
+    vec3 _3678 = vec3(0.0);
+    float _3807 = 0.0;
+    float _3835 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1217,55 +1201,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _3717 = hit.normal;
+                _3678 = hit.normal;
             }
             else
             {
-                _3717 = -hit.normal;
+                _3678 = -hit.normal;
             }
-            vec3 n = _3717;
+            vec3 n = _3678;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _3747 = sb_on(cfg_normal_maps);
-            bool _3753 = false;
-            if (_3747)
+            bool _3708 = sb_on(cfg_normal_maps);
+            bool _3714 = false;
+            if (_3708)
             {
-                _3753 = m.normal_map >= 0;
+                _3714 = m.normal_map >= 0;
             }
             else
             {
-                _3753 = _3747;
+                _3714 = _3708;
             }
-            if (_3753)
+            if (_3714)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _3812 = level < cfg_depth;
-            bool _3818 = false;
-            if (_3812)
+            bool _3773 = level < cfg_depth;
+            bool _3779 = false;
+            if (_3773)
             {
-                _3818 = m.kind != 0.0;
+                _3779 = m.kind != 0.0;
             }
             else
             {
-                _3818 = _3812;
+                _3779 = _3773;
             }
-            bool _3824 = false;
-            if (_3818)
+            bool _3785 = false;
+            if (_3779)
             {
-                _3824 = m.kind != 4.0;
+                _3785 = m.kind != 4.0;
             }
             else
             {
-                _3824 = _3818;
+                _3785 = _3779;
             }
-            if (_3824)
+            if (_3785)
             {
                 alive = true;
                 level++;
@@ -1275,26 +1259,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _3846 = 1.0 / ior;
+                        _3807 = 1.0 / ior;
                     }
                     else
                     {
-                        _3846 = ior;
+                        _3807 = ior;
                     }
-                    float eta = _3846;
+                    float eta = _3807;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _3874 = cos_i;
+                            _3835 = cos_i;
                         }
                         else
                         {
-                            _3874 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _3835 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_3874, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_3835, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {
