@@ -31,6 +31,9 @@ add_library(shaderbake_core STATIC
   pipeline/features.cpp
   pipeline/preprocess.cpp
   pipeline/bake.cpp
+  pipeline/bake_bvh.cpp
+  pipeline/bake_data.cpp
+  pipeline/bake_tables.cpp
   pipeline/spirv_compile.cpp
   pipeline/optimize.cpp
   pipeline/emit.cpp
