@@ -12,7 +12,8 @@ if(SHADERBAKE_FUZZ)
     ${tool}/core/json_source.cpp ${tool}/scene/scene.cpp ${tool}/scene/bvh.cpp
     ${tool}/pipeline/preprocess.cpp
     ${tool}/pipeline/bake.cpp ${tool}/pipeline/bake_bvh.cpp ${tool}/pipeline/bake_data.cpp
-    ${tool}/pipeline/bake_tables.cpp ${tool}/pipeline/features.cpp ${tool}/glsl/glsl_literal.cpp
+    ${tool}/pipeline/bake_tables.cpp ${tool}/pipeline/primitives.cpp ${tool}/pipeline/features.cpp
+    ${tool}/glsl/glsl_literal.cpp
     ${tool}/scene/scene_layout.cpp ${tool}/core/image.cpp ${PROJECT_SOURCE_DIR}/runtime/file_input.cpp
     ${PROJECT_SOURCE_DIR}/runtime/file_output.cpp ${PROJECT_SOURCE_DIR}/runtime/json_text.cpp
     ${PROJECT_SOURCE_DIR}/runtime/live_settings.cpp ${PROJECT_SOURCE_DIR}/runtime/variant_manifest.cpp)

@@ -26,12 +26,9 @@
 // walk visits objects in another order, so it applies the order-free form of the same rule
 // (sb_bvh_closer) and finds the very same hit.
 
-const int SB_BVH_SPHERE = 1;  // rows of sb_sphere that cast shadows
-const int SB_BVH_EMISSIVE_SPHERE = 2;
-const int SB_BVH_MOVING = 3;
-const int SB_BVH_EMISSIVE_MOVING = 4;
-const int SB_BVH_DISC = 5;
-const int SB_BVH_TRIANGLE = 6;
+// The leaf kinds: SB_BVH_SPHERE (rows of sb_sphere that cast shadows), SB_BVH_EMISSIVE_SPHERE
+// (those that do not), SB_BVH_MOVING, SB_BVH_EMISSIVE_MOVING, SB_BVH_DISC, SB_BVH_TRIANGLE.
+#include "sb:bvh_kinds"  // the baker's `const int`s, numbered by tool/pipeline/primitives.h
 
 struct BvhLeaf {
   int kind;

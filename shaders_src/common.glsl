@@ -30,11 +30,7 @@ const float SB_TINY = 1.0e-30;
 #endif
 
 // Material kinds, as baked into the w component of sb_mat_albedo.
-const float SB_KIND_DIFFUSE = 0.0;
-const float SB_KIND_MIRROR = 1.0;
-const float SB_KIND_GLASS = 2.0;
-const float SB_KIND_METAL = 3.0;
-const float SB_KIND_EMISSIVE = 4.0;
+#include "sb:material_kinds"  // SB_KIND_DIFFUSE ...: the baker's, from scene.h's MaterialKind
 
 struct Ray {
   vec3 origin;

@@ -34,6 +34,7 @@ add_library(shaderbake_core STATIC
   pipeline/bake_bvh.cpp
   pipeline/bake_data.cpp
   pipeline/bake_tables.cpp
+  pipeline/primitives.cpp
   pipeline/spirv_compile.cpp
   pipeline/optimize.cpp
   pipeline/emit.cpp

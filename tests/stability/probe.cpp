@@ -9,17 +9,25 @@
 #include <memory>
 #include <sstream>
 
+#include "pipeline/primitives.h"
 #include "runtime/gl_program.h"
 #include "runtime/hosts/osmesa_host.h"
 
 namespace sbst {
 namespace {
 
+// The file's text, with the material kinds the baker would put in place of their include.
 std::string read_source(const std::string& name) {
   std::ifstream in(std::string(SB_SOURCE_DIR) + "/shaders_src/" + name);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string out, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("#include \"sb:material_kinds\"", 0) == 0) {
+      for (const std::string& kind : sb::material_kind_lines()) out += kind + "\n";
+    } else {
+      out += line + "\n";
+    }
+  }
+  return out;
 }
 
 const char* kVertex = R"(#version 450

@@ -5,6 +5,7 @@
 
 #include "core/version.h"
 #include "glsl/glsl_literal.h"
+#include "pipeline/primitives.h"
 #include "pipeline/scene_baker.h"
 #include "runtime/live_settings.h"
 
@@ -227,8 +228,16 @@ std::optional<BakedShader> bake_scene(const Scene& scene, const BakeOptions& opt
   generated.push_back({"const int SB_TRACE_STEPS = " + std::to_string(out.trace_steps) + ";",
                        SourceLoc{scene.file, 1, 0}});
 
+  // The kind numbers the master tests come from the tables (primitives.h), not from its text.
+  auto lines_of = [&](const std::vector<std::string>& texts) {
+    std::vector<SourceLine> out_lines;
+    for (const std::string& text : texts) out_lines.push_back({text, SourceLoc{scene.file, 1, 0}});
+    return out_lines;
+  };
   VirtualInclude vi = [&](const std::string& name) -> std::optional<std::vector<SourceLine>> {
     if (name == "scene") return generated;
+    if (name == "bvh_kinds") return lines_of(bvh_kind_lines());
+    if (name == "material_kinds") return lines_of(material_kind_lines());
     return std::nullopt;
   };
   const FeatureFlags flags = out.features.flags();

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "core/limits.h"
+#include "pipeline/primitives.h"
 #include "pipeline/scene_baker.h"
 
 namespace sb {
@@ -54,9 +55,10 @@ int texels_per_row(const std::string& type, const std::string& name) {
 // bounded objects. The flat loops over 10^4 rows would be unusable, so the hierarchy comes
 // with it.
 void SceneBaker::choose_geometry() {
-  const SceneLayout& l = layout_;
-  const std::size_t bounded =
-      l.spheres.size() + l.moving.size() + l.discs.size() + l.triangles.size() + l.tori.size();
+  std::size_t bounded = 0;
+  for (const PrimitiveInfo& p : primitive_table()) {
+    if (p.bounded) bounded += layout_rows(layout_, p.primitive);
+  }
   const Geometry mode = scene_.geometry.value;
   data_mode_ = mode == Geometry::Texture || (mode == Geometry::Auto && bounded > kAutoCodeObjects);
   const SourceLoc at = or_scene(scene_.geometry.loc);

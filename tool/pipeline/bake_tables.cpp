@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "glsl/glsl_literal.h"
+#include "pipeline/primitives.h"
 #include "pipeline/scene_baker.h"
 
 namespace sb {
@@ -83,24 +84,23 @@ void SceneBaker::emit_count(const char* name, std::size_t n, Feature feature) {
   emit_count(name, n);
 }
 
+// Each primitive's count (primitives.h), and its casters' where its shadow loop stops early.
 void SceneBaker::emit_counts() {
-  const SceneLayout& l = layout_;
   // Shadow loops stop at the casters (the emissives come after them in each table).
-  bool shadows = features_.has(Feature::kShadows);
-  emit_count("SB_NUM_SPHERES", l.spheres.size(), Feature::kSpheres);
-  emit_count("SB_NUM_SPHERE_CASTERS", shadows ? l.sphere_casters : 0, Feature::kSphereCasters);
-  if (options_.table_functions && !bvh_) {
-    auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
-    emit_count("SB_NUM_SPHERE_GROUPS", groups(l.spheres.size()), Feature::kGroupedSpheres);
-    // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
-    emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(l.sphere_casters) : 0);
+  const bool shadows = features_.has(Feature::kShadows);
+  for (const PrimitiveInfo& p : primitive_table()) {
+    emit_count(p.count, layout_rows(layout_, p.primitive), p.feature);
+    if (p.caster_count) {
+      emit_count(p.caster_count, shadows ? layout_casters(layout_, p.primitive) : 0,
+                 p.caster_feature);
+    }
+    if (p.primitive == Primitive::kSphere && options_.table_functions && !bvh_) {
+      auto groups = [](std::size_t n) { return (n + kSphereGroup - 1) / kSphereGroup; };
+      emit_count("SB_NUM_SPHERE_GROUPS", groups(layout_.spheres.size()), Feature::kGroupedSpheres);
+      // The shadow loop is there when SB_HAS_SPHERE_CASTERS is: no flag of its own.
+      emit_count("SB_NUM_SPHERE_CASTER_GROUPS", shadows ? groups(layout_.sphere_casters) : 0);
+    }
   }
-  emit_count("SB_NUM_MOVING", l.moving.size(), Feature::kMoving);
-  emit_count("SB_NUM_MOVING_CASTERS", shadows ? l.moving_casters : 0, Feature::kMovingCasters);
-  emit_count("SB_NUM_PLANES", l.planes.size(), Feature::kPlanes);
-  emit_count("SB_NUM_DISCS", l.discs.size(), Feature::kDiscs);
-  emit_count("SB_NUM_TRIANGLES", l.triangles.size(), Feature::kTriangles);
-  emit_count("SB_NUM_TORI", l.tori.size(), Feature::kTorus);
 }
 
 void SceneBaker::emit_spheres() {

@@ -12,6 +12,7 @@
 #include "core/limits.h"
 #include "runtime/live_settings.h"
 #include "runtime/variant_manifest.h"
+#include "scene/object_types.h"
 
 namespace sb {
 namespace {
@@ -221,6 +222,18 @@ class Reader {
   Diagnostics& diags_;
 };
 
+}  // namespace
+
+// One object's fields: the reader, the object's node and the object being filled.
+class ObjectReader {
+ public:
+  Reader& r;
+  const Node& n;
+  Object& o;
+};
+
+namespace {
+
 class SceneParser {
  public:
   SceneParser(const JsonDocument& doc, Diagnostics& diags) : r_(doc, diags), doc_(doc) {}
@@ -251,7 +264,6 @@ class SceneParser {
   void parse_lights(const Node& n);
   void parse_objects(const Node& n);
   void parse_object(const Node& n);
-  void parse_motion(const Node& n, Object* o);
   void parse_sky(const Node& n);
   int texture_index(const Node& n, const char* key);
   int material_index(const Node& n);
@@ -511,22 +523,19 @@ void SceneParser::parse_material(const Node& n, Material* m) {
   }
   std::string type;
   if (r_.read_string(n, "type", &type, true)) {
-    static const std::pair<const char*, MaterialKind> kKinds[] = {
-        {"diffuse", MaterialKind::Diffuse},
-        {"mirror", MaterialKind::Mirror},
-        {"glass", MaterialKind::Glass},
-        {"metal", MaterialKind::Metal},
-        {"emissive", MaterialKind::Emissive}};
+    std::string names;
     bool found = false;
-    for (const auto& [name, kind] : kKinds) {
+    for (int k = 0; k < kMaterialKindCount; ++k) {
+      const std::string_view name = material_kind_name(static_cast<MaterialKind>(k));
+      names += (k == 0 ? "" : k + 1 < kMaterialKindCount ? ", " : " or ") + std::string(name);
       if (type == name) {
-        m->kind = kind;
+        m->kind = static_cast<MaterialKind>(k);
         found = true;
       }
     }
     if (!found) {
-      r_.fail(n.pointer + "/type", "unknown material type \"" + type +
-                                       "\" (expected diffuse, mirror, glass, metal or emissive)");
+      r_.fail(n.pointer + "/type",
+              "unknown material type \"" + type + "\" (expected " + names + ")");
     }
   }
   if (m->kind != MaterialKind::Diffuse) m->color = glm::dvec3(1.0);
@@ -609,75 +618,27 @@ void SceneParser::parse_object(const Node& n) {
   }
   std::string type;
   if (!r_.read_string(n, "type", &type, true)) return;
-  if (type == "sphere") {
-    o.type = ObjectType::Sphere;
-    r_.expect_object(n, {"type", "material", "centre", "radius", "motion"});
-    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
-    r_.read_positive(n, "radius", &o.radius, true, Range::Coordinate);
-    if (auto m = r_.field(n, "motion", false)) parse_motion(*m, &o);
-  } else if (type == "plane") {
-    o.type = ObjectType::Plane;
-    r_.expect_object(n, {"type", "material", "point", "normal", "uv_scale"});
-    r_.read_vec3(n, "point", &o.point, true, Range::Coordinate);
-    r_.read_direction(n, "normal", &o.normal, true);
-    // Baked as the texture plane's offset, dot(u, point) * uv_scale: a coordinate too.
-    if (r_.read_positive(n, "uv_scale", &o.uv_scale, false) &&
-        !float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate).empty()) {
-      r_.fail(n.pointer + "/uv_scale",
-              "uv_scale times the distance of point from the origin " +
-                  float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate));
-    }
-  } else if (type == "disc") {
-    o.type = ObjectType::Disc;
-    r_.expect_object(n, {"type", "material", "centre", "normal", "radius"});
-    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
-    r_.read_direction(n, "normal", &o.normal, true);
-    r_.read_positive(n, "radius", &o.radius, true, Range::Coordinate);
-  } else if (type == "triangle") {
-    o.type = ObjectType::Triangle;
-    r_.expect_object(n, {"type", "material", "vertices"});
-    if (auto v = r_.field(n, "vertices", true)) {
-      if (!v->value->is_array() || v->value->size() != 3) {
-        r_.fail(v->pointer, "expected an array of 3 vertices");
-      } else {
-        for (int i = 0; i < 3; ++i) {
-          auto p = r_.vec3(Node{&(*v->value)[i], v->pointer + "/" + std::to_string(i)},
-                           Range::Coordinate);
-          if (p) o.vertices[i] = *p;
-        }
-        glm::dvec3 c = glm::cross(o.vertices[1] - o.vertices[0], o.vertices[2] - o.vertices[0]);
-        if (glm::length(c) < 1e-12) r_.fail(v->pointer, "degenerate triangle (zero area)");
-      }
-    }
-  } else if (type == "box") {
-    o.type = ObjectType::Box;
-    r_.expect_object(n, {"type", "material", "centre", "size"});
-    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
-    if (r_.read_vec3(n, "size", &o.size, true, Range::Coordinate) &&
-        (o.size.x <= 0 || o.size.y <= 0 || o.size.z <= 0)) {
-      r_.fail(n.pointer + "/size", "box size must be positive in every axis");
-    }
-  } else if (type == "torus") {
-    o.type = ObjectType::Torus;
-    r_.expect_object(n, {"type", "material", "centre", "axis", "major_radius", "minor_radius"});
-    r_.read_vec3(n, "centre", &o.centre, true, Range::Coordinate);
-    o.normal = glm::dvec3(0.0, 0.0, 1.0);
-    r_.read_direction(n, "axis", &o.normal, false);
-    r_.read_positive(n, "major_radius", &o.major_radius, true, Range::Coordinate);
-    r_.read_positive(n, "minor_radius", &o.minor_radius, true, Range::Coordinate);
-    if (o.minor_radius >= o.major_radius) {
-      r_.fail(n.pointer + "/minor_radius", "minor_radius must be below major_radius");
-    }
-  } else {
-    r_.fail(n.pointer + "/type", "unknown object type \"" + type +
-                                     "\" (expected sphere, plane, disc, triangle, box or torus)");
+  const ObjectTypeInfo* info = nullptr;
+  std::string names;
+  for (const ObjectTypeInfo& t : object_types()) {
+    if (type == t.json) info = &t;
+    names += std::string(names.empty()                  ? ""
+                         : &t == &object_types().back() ? " or "
+                                                        : ", ") +
+             t.json;
+  }
+  if (!info) {
+    r_.fail(n.pointer + "/type", "unknown object type \"" + type + "\" (expected " + names + ")");
     return;
   }
+  o.type = info->type;
+  ObjectReader reader{r_, n, o};
+  info->parse(reader);
   o.material = material_index(n);
   scene_.objects.push_back(o);
 }
 
-void SceneParser::parse_motion(const Node& n, Object* o) {
+void parse_motion(Reader& r_, const Node& n, Object* o) {
   if (!r_.expect_object(n, {"type", "around", "axis", "period", "phase", "amplitude"})) return;
   std::string type;
   if (!r_.read_string(n, "type", &type, true)) return;
@@ -716,6 +677,80 @@ void SceneParser::parse_motion(const Node& n, Object* o) {
   }
 }
 
+void parse_sphere(ObjectReader& in) {
+  Reader& r = in.r;
+  r.expect_object(in.n, {"type", "material", "centre", "radius", "motion"});
+  r.read_vec3(in.n, "centre", &in.o.centre, true, Range::Coordinate);
+  r.read_positive(in.n, "radius", &in.o.radius, true, Range::Coordinate);
+  if (auto m = r.field(in.n, "motion", false)) parse_motion(r, *m, &in.o);
+}
+
+void parse_plane(ObjectReader& in) {
+  Reader& r = in.r;
+  Object& o = in.o;
+  r.expect_object(in.n, {"type", "material", "point", "normal", "uv_scale"});
+  r.read_vec3(in.n, "point", &o.point, true, Range::Coordinate);
+  r.read_direction(in.n, "normal", &o.normal, true);
+  // Baked as the texture plane's offset, dot(u, point) * uv_scale: a coordinate too.
+  if (r.read_positive(in.n, "uv_scale", &o.uv_scale, false) &&
+      !float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate).empty()) {
+    r.fail(in.n.pointer + "/uv_scale",
+           "uv_scale times the distance of point from the origin " +
+               float32_problem(glm::length(o.point) * o.uv_scale, Range::Coordinate));
+  }
+}
+
+void parse_disc(ObjectReader& in) {
+  Reader& r = in.r;
+  r.expect_object(in.n, {"type", "material", "centre", "normal", "radius"});
+  r.read_vec3(in.n, "centre", &in.o.centre, true, Range::Coordinate);
+  r.read_direction(in.n, "normal", &in.o.normal, true);
+  r.read_positive(in.n, "radius", &in.o.radius, true, Range::Coordinate);
+}
+
+void parse_triangle(ObjectReader& in) {
+  Reader& r = in.r;
+  Object& o = in.o;
+  r.expect_object(in.n, {"type", "material", "vertices"});
+  auto v = r.field(in.n, "vertices", true);
+  if (!v) return;
+  if (!v->value->is_array() || v->value->size() != 3) {
+    r.fail(v->pointer, "expected an array of 3 vertices");
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    auto p = r.vec3(Node{&(*v->value)[i], v->pointer + "/" + std::to_string(i)}, Range::Coordinate);
+    if (p) o.vertices[i] = *p;
+  }
+  glm::dvec3 c = glm::cross(o.vertices[1] - o.vertices[0], o.vertices[2] - o.vertices[0]);
+  if (glm::length(c) < 1e-12) r.fail(v->pointer, "degenerate triangle (zero area)");
+}
+
+void parse_box(ObjectReader& in) {
+  Reader& r = in.r;
+  Object& o = in.o;
+  r.expect_object(in.n, {"type", "material", "centre", "size"});
+  r.read_vec3(in.n, "centre", &o.centre, true, Range::Coordinate);
+  if (r.read_vec3(in.n, "size", &o.size, true, Range::Coordinate) &&
+      (o.size.x <= 0 || o.size.y <= 0 || o.size.z <= 0)) {
+    r.fail(in.n.pointer + "/size", "box size must be positive in every axis");
+  }
+}
+
+void parse_torus(ObjectReader& in) {
+  Reader& r = in.r;
+  Object& o = in.o;
+  r.expect_object(in.n, {"type", "material", "centre", "axis", "major_radius", "minor_radius"});
+  r.read_vec3(in.n, "centre", &o.centre, true, Range::Coordinate);
+  o.normal = glm::dvec3(0.0, 0.0, 1.0);
+  r.read_direction(in.n, "axis", &o.normal, false);
+  r.read_positive(in.n, "major_radius", &o.major_radius, true, Range::Coordinate);
+  r.read_positive(in.n, "minor_radius", &o.minor_radius, true, Range::Coordinate);
+  if (o.minor_radius >= o.major_radius) {
+    r.fail(in.n.pointer + "/minor_radius", "minor_radius must be below major_radius");
+  }
+}
+
 }  // namespace
 
 glm::dvec3 Motion::at(double t) const {
@@ -735,9 +770,25 @@ std::optional<ColorMode> color_mode_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+static_assert(static_cast<int>(MaterialKind::Emissive) + 1 == kMaterialKindCount,
+              "object_types.h's kMaterialKindCount counts scene.h's MaterialKind");
+
 std::string_view material_kind_name(MaterialKind k) {
-  static const char* kNames[] = {"diffuse", "mirror", "glass", "metal", "emissive"};
+  static const char* kNames[kMaterialKindCount] = {"diffuse", "mirror", "glass", "metal",
+                                                   "emissive"};
   return kNames[static_cast<int>(k)];
+}
+
+const std::vector<ObjectTypeInfo>& object_types() {
+  static const std::vector<ObjectTypeInfo> kTypes = {
+      {ObjectType::Sphere, "sphere", parse_sphere},
+      {ObjectType::Plane, "plane", parse_plane},
+      {ObjectType::Disc, "disc", parse_disc},
+      {ObjectType::Triangle, "triangle", parse_triangle},
+      {ObjectType::Box, "box", parse_box},
+      {ObjectType::Torus, "torus", parse_torus},
+  };
+  return kTypes;
 }
 
 void set_origin(Scene& scene, const glm::dvec3& world_origin) {

@@ -10,10 +10,14 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "pipeline/primitives.h"
 #include "render/render.h"
+#include "scene/object_types.h"
 #include "scene/scene.h"
 
 namespace sb {
@@ -210,7 +214,7 @@ TEST(BakeTest, PinnedSettingsBecomeConstants) {
   const std::string text = baked->fragment.str();
   EXPECT_TRUE(contains(text, "const int cfg_depth = 3;"));
   EXPECT_TRUE(contains(text, "const int SB_MAX_DEPTH = 3;"));
-  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 2;"));  // levels 2 and 3 may wait
+  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 2;"));   // levels 2 and 3 may wait
   EXPECT_TRUE(contains(text, "const int SB_TRACE_STEPS = 7;"));  // glass: 2^3 - 1
   EXPECT_TRUE(contains(text, "vec3 sb_apply_color_mode(vec3 c) { return c.ggr; }"));
   EXPECT_FALSE(contains(text, "cfg_color_mode"));
@@ -401,6 +405,76 @@ TEST(BakeTest, UnknownFeatureFlagIsAnError) {
   ASSERT_NE(d, nullptr) << format_diagnostics(diags);
   EXPECT_EQ(d->loc.file, copy.reported("shading.glsl"));
   EXPECT_EQ(d->loc.line, line);
+}
+
+// The primitive table (pipeline/primitives.h) is the one place of the BVH leaf kinds and the
+// material kinds: the master spells no number of either, the baked shader defines every kind
+// once with the table's number, and each kind fits the leaf code's three bits.
+TEST(BakeTest, KindNumbersComeFromTheTablesOnly) {
+  const std::regex spelt(R"(const\s+(int|float)\s+SB_(BVH_[A-Z_]*|KIND_[A-Z_]+)\s*=\s*[0-9])");
+  for (const auto& entry : fs::directory_iterator(kShaderDir)) {
+    const std::string text = read_text(entry.path());
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(text, m, spelt))
+        << entry.path().filename() << " spells a kind number: " << m.str();
+  }
+  Scene scene = load("pro");
+  scene.acceleration.value = Acceleration::Bvh;
+  const std::string text = bake_text(scene);
+  ASSERT_TRUE(contains(text, "SB_BVH_NODES")) << "pro did not bake with the BVH";
+  std::set<int> numbers;
+  for (const PrimitiveInfo& p : primitive_table()) {
+    for (const bool emissive : {false, true}) {
+      const char* name = emissive ? p.bvh_emissive_kind : p.bvh_kind;
+      if (name == nullptr) continue;
+      const int kind = bvh_kind(p.primitive, emissive);
+      EXPECT_GT(kind, 0) << name;
+      EXPECT_LT(kind, 8) << name << ": the leaf code keeps a kind in 3 bits (bvh.glsl)";
+      EXPECT_EQ(bvh_kind_primitive(kind), p.primitive) << name;
+      EXPECT_TRUE(numbers.insert(kind).second) << name << " shares its number";
+      const std::string line =
+          "const int " + std::string(name) + " = " + std::to_string(kind) + ";";
+      EXPECT_TRUE(contains(text, line)) << line;
+      EXPECT_EQ(text.find("const int " + std::string(name) + " "),
+                text.rfind("const int " + std::string(name) + " "))
+          << name << " is defined twice";
+    }
+  }
+  EXPECT_EQ(static_cast<int>(numbers.size()), bvh_kind_count());
+  for (int k = 0; k < kMaterialKindCount; ++k) {
+    std::string name(material_kind_name(static_cast<MaterialKind>(k)));
+    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const std::string line = "const float SB_KIND_" + name + " = " + std::to_string(k) + ".0;";
+    EXPECT_TRUE(contains(text, line)) << line;
+  }
+}
+
+// Every object type the scene file knows (scene.h's object_types(), which parses them) becomes
+// rows of some primitive of the baker's table, and every primitive names known object types;
+// the primitives are in enum order, and each has its own count and feature.
+TEST(BakeTest, EveryObjectTypeHasAPrimitive) {
+  std::set<ObjectType> parsed, baked;
+  for (const ObjectTypeInfo& t : object_types()) {
+    EXPECT_TRUE(parsed.insert(t.type).second) << t.json << " is listed twice";
+    EXPECT_NE(t.parse, nullptr) << t.json;
+  }
+  std::set<std::string> counts;
+  std::set<Feature> features;
+  for (std::size_t i = 0; i < primitive_table().size(); ++i) {
+    const PrimitiveInfo& p = primitive_table()[i];
+    EXPECT_EQ(static_cast<std::size_t>(p.primitive), i) << p.name;
+    EXPECT_TRUE(counts.insert(p.count).second) << p.name;
+    EXPECT_TRUE(features.insert(p.feature).second) << p.name;
+    EXPECT_FALSE(p.objects.empty()) << p.name;
+    for (ObjectType o : p.objects) {
+      EXPECT_TRUE(parsed.count(o)) << p.name << " comes from an object type the parser lacks";
+      baked.insert(o);
+    }
+    if (p.bvh_kind) {
+      EXPECT_TRUE(p.bounded) << p.name << ": a BVH primitive needs a box";
+    }
+  }
+  EXPECT_EQ(parsed, baked) << "an object type becomes no primitive";
 }
 
 }  // namespace
