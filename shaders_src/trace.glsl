@@ -26,6 +26,12 @@ int sb_level_bit(int level) {
 #endif
 
 vec3 sb_trace(Ray primary) {
+#if !(SB_HAS_SPHERES || SB_HAS_MOVING || SB_HAS_PLANES || SB_HAS_DISCS || SB_HAS_TRIANGLES || SB_HAS_TORUS)
+  // Nothing to hit (and so no glow, which needs a sphere): the loop below would return the
+  // background on its first step, and this is that value without the loop, the hit record and
+  // the material tables.
+  return sb_background(primary.dir);
+#else
   vec3 color = vec3(0.0);
   Ray ray = primary;
   vec3 coeff = vec3(1.0);
@@ -122,4 +128,5 @@ vec3 sb_trace(Ray primary) {
     }
   }
   return color;
+#endif
 }
