@@ -20,6 +20,7 @@
 #include "scene/scene.h"
 #include "support/golden_util.h"
 #include "support/required_tool.h"
+#include "support/shipped_bake.h"
 
 namespace sb {
 namespace {
@@ -67,11 +68,9 @@ class GoldenBakeTest : public ::testing::TestWithParam<const char*> {};
 TEST_P(GoldenBakeTest, MatchesGolden) {
   const std::string name = GetParam();
   Diagnostics diags;
-  auto scene = load_scene(kSourceDir / "variants" / (name + ".json"), diags);
-  ASSERT_TRUE(scene) << format_diagnostics(diags);
-  auto baked = bake_scene(*scene, BakeOptions{kSourceDir / "shaders_src"}, diags);
-  ASSERT_TRUE(baked) << format_diagnostics(diags);
-  const std::string raw = baked->fragment.str();
+  auto shipped = sb_test::bake_shipped(name, diags);
+  ASSERT_TRUE(shipped) << format_diagnostics(diags);
+  const std::string raw = shipped->baked.fragment.str();
 
   // The baked text must not depend on where the repository is checked out.
   EXPECT_EQ(raw.find(kSourceDir.string()), std::string::npos)
