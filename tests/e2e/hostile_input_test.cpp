@@ -17,11 +17,7 @@
 
 namespace {
 
-using sbrt_test::cli;
-using sbrt_test::read_all;
-using sbrt_test::run;
-using sbrt_test::TempDir;
-namespace fs = std::filesystem;
+using namespace sbrt_test;  // cli, run, read_all, write_all, TempDir, fs
 
 const std::string& kScene = sb_test::kMinimalScene;
 
@@ -29,10 +25,6 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "test bug: " << from;
   return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
 }
 
 // The first error of parsing `text` as a scene; fails the test when it is accepted.
@@ -70,7 +62,7 @@ TEST(HostileOutput, NonRegularTargetsAreRefusedNeverReplaced) {
 
 TEST(HostileOutput, BakeOntoADirectoryWritesNothing) {
   TempDir dir("bake");
-  write(dir.path() / "s.json", kScene);
+  write_all(dir.path() / "s.json", kScene);
   fs::create_directory(dir.path() / "taken");
   auto r = run(cli() + " bake --scene " + (dir.path() / "s.json").string() + " -o " +
                (dir.path() / "taken").string());
@@ -81,8 +73,8 @@ TEST(HostileOutput, BakeOntoADirectoryWritesNothing) {
 
 TEST(HostileOutput, CompileChecksDepfileAndDumpBeforeWriting) {
   TempDir dir("compile");
-  write(dir.path() / "s.json", kScene);
-  write(dir.path() / "file", "a regular file");
+  write_all(dir.path() / "s.json", kScene);
+  write_all(dir.path() / "file", "a regular file");
   const std::string base = cli() + " compile --no-driver-check --target glsl330 --scene " +
                            (dir.path() / "s.json").string() + " -o " +
                            (dir.path() / "out").string();
@@ -106,7 +98,7 @@ TEST(HostileInput, DevicesFifosAndHugeFilesAreRefused) {
   const fs::path fifo = dir.path() / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_FALSE(sb::read_file(fifo, &error)) << "a fifo must not block the reader";
-  write(dir.path() / "big", std::string(100, 'x'));
+  write_all(dir.path() / "big", std::string(100, 'x'));
   EXPECT_FALSE(sb::read_file(dir.path() / "big", &error, 99));
   EXPECT_NE(error.find("over the input limit of 99 bytes"), std::string::npos) << error;
   EXPECT_FALSE(sb::read_file(dir.path() / "none", &error));
@@ -206,10 +198,10 @@ TEST(HostileParse, MergedManifestVariantsAreLimited) {
   for (std::size_t i = 0; i <= sb::kMaxVariants; ++i) {
     variants.push_back({{"name", "v" + std::to_string(i)}});
   }
-  write(dir.path() / "m.json", nlohmann::json{{"format", "shaderbake-manifest"},
-                                              {"variants", variants},
-                                              {"textures", nlohmann::json::array()}}
-                                   .dump());
+  write_all(dir.path() / "m.json", nlohmann::json{{"format", "shaderbake-manifest"},
+                                                  {"variants", variants},
+                                                  {"textures", nlohmann::json::array()}}
+                                       .dump());
   sb::Diagnostics diags;
   EXPECT_FALSE(sb::merge_manifests({dir.path() / "m.json"}, diags));
   EXPECT_NE(sb::format_diagnostics(diags).find("limit of 1024"), std::string::npos);
@@ -218,7 +210,7 @@ TEST(HostileParse, MergedManifestVariantsAreLimited) {
 // ---- the preprocessor ---------------------------------------------------------------------
 
 std::string preprocess_error(const fs::path& dir, const std::string& shader) {
-  write(dir / "main.frag", shader);
+  write_all(dir / "main.frag", shader);
   sb::Diagnostics diags;
   EXPECT_FALSE(sb::preprocess(dir / "main.frag", {{"SB_A", true}}, nullptr, diags));
   return sb::format_diagnostics(diags);
@@ -230,7 +222,7 @@ TEST(HostilePreprocess, DeepConditionsAndEscapingIncludesAreErrors) {
   const fs::path shader = dir.path() / "shader";
   const std::string deep = "#if " + std::string(30000, '(') + "SB_A" + std::string(30000, ')');
   EXPECT_NE(preprocess_error(shader, deep + "\n#endif\n").find("limit of 64"), std::string::npos);
-  write(dir.path() / "outside.glsl", "secret");
+  write_all(dir.path() / "outside.glsl", "secret");
   for (std::string name : {"/etc/passwd", "../outside.glsl", "../../../../etc/passwd"}) {
     const std::string e = preprocess_error(shader, "#include \"" + name + "\"\n");
     EXPECT_NE(e.find("main.frag:1:1: error: #include \"" + name + "\" is outside"),
@@ -241,7 +233,7 @@ TEST(HostilePreprocess, DeepConditionsAndEscapingIncludesAreErrors) {
   EXPECT_NE(preprocess_error(shader, "#include \"up/outside.glsl\"\n").find("is outside"),
             std::string::npos);
   // An include folder given explicitly is allowed.
-  write(shader / "main.frag", "#include \"../outside.glsl\"\n");
+  write_all(shader / "main.frag", "#include \"../outside.glsl\"\n");
   sb::Diagnostics diags;
   auto text = sb::preprocess(shader / "main.frag", {}, nullptr, diags, {dir.path()});
   ASSERT_TRUE(text) << sb::format_diagnostics(diags);

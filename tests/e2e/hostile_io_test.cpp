@@ -24,17 +24,9 @@
 
 namespace {
 
-using sbrt_test::cli;
-using sbrt_test::read_all;
-using sbrt_test::run;
-using sbrt_test::TempDir;
-namespace fs = std::filesystem;
+using namespace sbrt_test;  // cli, run, read_all, write_all, TempDir, fs
 
 const std::string& kScene = sb_test::kMinimalScene;
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 // A path as one shell word.
 std::string q(const fs::path& p) {
@@ -74,7 +66,7 @@ TEST(HostileDepfile, NinjaReadsItBack) {
   TempDir dir("depfile");
   const fs::path shaders = dir.path() / "sh#a$rp dir";
   fs::copy(fs::path(SB_SOURCE_DIR) / "shaders_src", shaders, fs::copy_options::recursive);
-  write(dir.path() / "s.json", kScene);
+  write_all(dir.path() / "s.json", kScene);
   auto ninja_word = [](const fs::path& p) {
     std::string out;
     for (char c : p.string())
@@ -86,10 +78,10 @@ TEST(HostileDepfile, NinjaReadsItBack) {
                               " -o out --depfile out.d";
   std::string dollars;  // a ninja command line: '$' doubled
   for (char c : command) dollars += c == '$' ? std::string("$$") : std::string(1, c);
-  write(dir.path() / "build.ninja", "rule sb\n  command = " + dollars +
-                                        "\n  depfile = out.d\n  deps = gcc\n"
-                                        "build out/manifest.json: sb " +
-                                        ninja_word(dir.path() / "s.json") + "\n");
+  write_all(dir.path() / "build.ninja", "rule sb\n  command = " + dollars +
+                                            "\n  depfile = out.d\n  deps = gcc\n"
+                                            "build out/manifest.json: sb " +
+                                            ninja_word(dir.path() / "s.json") + "\n");
   const std::string ninja = "cd " + q(dir.path()) + " && ninja";
   auto r = run(ninja);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
@@ -116,7 +108,7 @@ struct Clobber {
 TEST(HostileClobber, NoCommandWritesOverItsInputsOrTwiceOneFile) {
   TempDir dir("clobber");
   const fs::path d = dir.path();
-  write(d / "s.json", kScene);
+  write_all(d / "s.json", kScene);
   fs::create_directory(d / "sub");
   fs::create_hard_link(d / "s.json", d / "hard.json");
   fs::create_symlink(d / "s.json", d / "link.json");
@@ -158,7 +150,7 @@ TEST(HostileClobber, NoCommandWritesOverItsInputsOrTwiceOneFile) {
        {},
        "are the same file"},
   };
-  write(d / "m.json", R"({"variants": [{"scene": "s.json", "targets": ["glsl330"]}]})");
+  write_all(d / "m.json", R"({"variants": [{"scene": "s.json", "targets": ["glsl330"]}]})");
   for (const auto& c : cases) {
     if (c.error.empty()) continue;  // the bake case below
     const std::string before = c.kept.empty() ? "" : read_all(c.kept);
@@ -175,7 +167,7 @@ TEST(HostileClobber, NoCommandWritesOverItsInputsOrTwiceOneFile) {
   EXPECT_EQ(read_all(d / "v" / "manifest.json"), manifest_before);
   EXPECT_FALSE(fs::exists(d / "w")) << "compile created its output folder before refusing";
   // The sidecar: `-o X` writes X.map.json, so a scene named X.map.json is an input it hits.
-  write(d / "x.frag.map.json", kScene);
+  write_all(d / "x.frag.map.json", kScene);
   auto r = run(cli() + " " + cases[4].args);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("is also input"), std::string::npos) << r.err;
@@ -186,11 +178,11 @@ TEST(HostileClobber, NoCommandWritesOverItsInputsOrTwiceOneFile) {
 
 TEST(HostileMatrix, DuplicateVariantNamesAreRefusedBeforeCompiling) {
   TempDir dir("dupnames");
-  write(dir / "a.json", kScene);
-  write(dir / "b.json", kScene);  // the same "name": "t"
-  write(dir / "m.json",
-        "{\"variants\": [\n  {\"scene\": \"a.json\", \"targets\": [\"glsl330\"]},\n"
-        "  {\"scene\": \"b.json\", \"targets\": [\"glsl120\", \"glsl330\"]}\n]}\n");
+  write_all(dir / "a.json", kScene);
+  write_all(dir / "b.json", kScene);  // the same "name": "t"
+  write_all(dir / "m.json",
+            "{\"variants\": [\n  {\"scene\": \"a.json\", \"targets\": [\"glsl330\"]},\n"
+            "  {\"scene\": \"b.json\", \"targets\": [\"glsl120\", \"glsl330\"]}\n]}\n");
   auto r = run(cli() + " build --matrix " + q(dir / "m.json") + " -o " + q(dir / "out") +
                " --cache " + q(dir / "cache"));
   EXPECT_EQ(r.status, 1) << r.err;
@@ -290,8 +282,8 @@ TEST(HostileLimits, ImageHeadersAreCheckedBeforeDecoding) {
   // that are no zlib stream, so a decoder that went on (after allocating the 1 GiB the header
   // asks for) would fail with libpng's message, not the header check's asserted here.
   TempDir dir("bigpng");
-  write(dir / "a.png", png_header(16384, 16384));
-  write(dir / "b.png", png_header(16384, 16384));
+  write_all(dir / "a.png", png_header(16384, 16384));
+  write_all(dir / "b.png", png_header(16384, 16384));
   auto r = run(cli() + " compare " + q(dir / "a.png") + " " + q(dir / "b.png"));
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("16384x16384, over the limit"), std::string::npos) << r.err;
@@ -301,7 +293,7 @@ TEST(HostileLimits, ImageHeadersAreCheckedBeforeDecoding) {
 
 TEST(HostileFs, LongNamesAndSymlinkLoopsAreErrors) {
   TempDir dir("fserr");
-  write(dir / "s.json", kScene);
+  write_all(dir / "s.json", kScene);
   const fs::path loop = dir / "loop";
   fs::create_symlink(loop, loop);
   const std::string name250(250, 'n');
@@ -356,7 +348,7 @@ TEST(HostileTemporaries, StaleOnesAreReclaimedAndNeverInstalled) {
   const fs::path live = dir / (prefix + std::to_string(::getppid()) + ".0123456789abcdef");
   const fs::path other_host = dir / (".t-glsl330.frag.tmp.another-host." +
                                      std::to_string(dead_pid()) + ".0123456789abcdef");
-  for (const auto& p : {stale, live, other_host}) write(p, "half a shader");
+  for (const auto& p : {stale, live, other_host}) write_all(p, "half a shader");
   std::string error;
   ASSERT_TRUE(sbrt::write_file_atomic(target, "whole", &error)) << error;
   EXPECT_FALSE(fs::exists(stale)) << "a dead writer's temporary survived the next write";

@@ -39,6 +39,10 @@ inline std::string read_all(const fs::path& p) {
   return s.str();
 }
 
+inline void write_all(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 // A fresh directory under the system temp dir, removed by the destructor (unit/temp_dir.h).
 using TempDir = sb::test::ScopedTempDir;
 

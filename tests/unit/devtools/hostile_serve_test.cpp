@@ -23,11 +23,8 @@
 namespace {
 
 using sbrt_test::TempDir;
+using sbrt_test::write_all;
 namespace fs = std::filesystem;
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 // ---- serve --------------------------------------------------------------------------------
 
@@ -35,7 +32,7 @@ class HostileServe : public ::testing::Test {
  protected:
   void SetUp() override {
     fs::create_directories(dir_.path() / "variants");
-    write(dir_.path() / "variants" / "manifest.json", "0123456789");
+    write_all(dir_.path() / "variants" / "manifest.json", "0123456789");
     options_.variants_dir = dir_.path() / "variants";
     options_.web_dir = dir_.path() / "variants";
     options_.log_requests = false;
@@ -161,6 +158,13 @@ class HostileServeSocket : public HostileServe {
     if (server_) server_->stop();
     if (thread_.joinable()) thread_.join();
   }
+  // Every deadline an hour but the head's: only the deadline a test is about can end its
+  // clients.
+  void set_deadlines(double head_seconds) {
+    options_.limits.head_seconds = head_seconds;
+    options_.limits.idle_seconds = 3600;
+    options_.limits.request_seconds = 3600;
+  }
   // A connection closed at the end of the test (the listener may need a moment to start).
   int open() {
     int fd = -1;
@@ -171,6 +175,11 @@ class HostileServeSocket : public HostileServe {
     EXPECT_GE(fd, 0);
     fds_.push_back(fd);
     return fd;
+  }
+  std::vector<int> open_many(int n) {
+    std::vector<int> fds;
+    for (int i = 0; i < n; ++i) fds.push_back(open());
+    return fds;
   }
   // One complete request on a connection of its own; the whole response.
   std::string get() {
@@ -240,8 +249,7 @@ TEST_F(HostileServeSocket, ConnectionLimit) {
 TEST_F(HostileServeSocket, IdleConnectionsAreClosedAndDoNotStarveOthers) {
   options_.limits.idle_seconds = 1;
   start();
-  std::vector<int> idle;
-  for (int i = 0; i < 100; ++i) idle.push_back(open());
+  const std::vector<int> idle = open_many(100);
   const std::string r = get_until_served();
   EXPECT_EQ(r.rfind("HTTP/1.1 200", 0), 0u) << r;
   for (int fd : idle) {
@@ -364,7 +372,7 @@ long rss_bytes() {
 TEST_F(HostileServeSocket, FilesAreStreamedWithBoundedMemory) {
   std::string big(16 << 20, '\0');
   for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<char>('a' + i % 23);
-  write(dir_.path() / "variants" / "big.frag", big);
+  write_all(dir_.path() / "variants" / "big.frag", big);
   start();
   const long before = rss_bytes();
   const std::string request = "GET /big.frag HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
@@ -408,12 +416,9 @@ bool ended(int fd) {
 // while every one of them is still held (before, they were answered 503 for 10 s): every
 // deadline is an hour here, so a GET answered with the slow clients open did not wait for them.
 TEST_F(HostileServeSocket, SlowHeadsDoNotBlockGets) {
-  options_.limits.head_seconds = 3600;
-  options_.limits.idle_seconds = 3600;
-  options_.limits.request_seconds = 3600;
+  set_deadlines(3600);
   start();
-  std::vector<int> slow;
-  for (int i = 0; i < 40; ++i) slow.push_back(open());
+  const std::vector<int> slow = open_many(40);
   const std::string head = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: abcdefgh";
   for (std::size_t byte = 0; byte < 6; ++byte) {
     for (int fd : slow) send_text(fd, head.substr(byte, 1));
@@ -430,12 +435,9 @@ TEST_F(HostileServeSocket, SlowHeadsDoNotBlockGets) {
 // byte every 0.1 s, and the idle and request limits are an hour, so only the head deadline can
 // close them. The head is long enough to last a minute: the test's only watchdog.
 TEST_F(HostileServeSocket, SlowHeadsAreCutOffAtTheHeadDeadline) {
-  options_.limits.head_seconds = 1;
-  options_.limits.idle_seconds = 3600;
-  options_.limits.request_seconds = 3600;
+  set_deadlines(1);
   start();
-  std::vector<int> slow;
-  for (int i = 0; i < 40; ++i) slow.push_back(open());
+  const std::vector<int> slow = open_many(40);
   const std::string head = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: " + std::string(600, 'a');
   std::vector<Peer> seen(slow.size(), Peer::Open);
   for (std::size_t byte = 0; byte < head.size(); ++byte) {
@@ -462,10 +464,8 @@ TEST_F(HostileServeSocket, SlowHeadsAreCutOffAtTheHeadDeadline) {
 // is an hour here, so run() returning means stop() ended them rather than outwaited them; no
 // clock (a stop that waited would hang until ctest's TIMEOUT).
 TEST_F(HostileServeSocket, StopEndsEveryConnection) {
-  options_.limits.idle_seconds = 3600;
-  options_.limits.head_seconds = 3600;
-  options_.limits.request_seconds = 3600;
-  write(dir_.path() / "variants" / "big.frag", std::string(16 << 20, 'x'));
+  set_deadlines(3600);
+  write_all(dir_.path() / "variants" / "big.frag", std::string(16 << 20, 'x'));
   start();
   const int streaming = open();
   send_text(streaming, "GET /big.frag HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
