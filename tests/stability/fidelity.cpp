@@ -45,8 +45,34 @@ sb::Scene load_scene_file(const std::string& path) {
   return scene ? *scene : sb::Scene{};
 }
 
+sb::Scene load_shipped(const std::string& name) {
+  return load_scene_file(std::string(SB_SOURCE_DIR) + "/variants/" + name + ".json");
+}
+
 sb::Scene load_stiff(const std::string& name) {
   return load_scene_file(std::string(SB_SOURCE_DIR) + "/tests/data/stiff/" + name + ".json");
+}
+
+sb::Image render_baked(const sb::Scene& scene, const sb::BakedShader& baked,
+                       const sb::CameraView& view, int w, int h, double time, int frames,
+                       double* frame_ms) {
+  sb::RenderRequest r;
+  r.scene = &scene;
+  r.vertex = baked.vertex;
+  r.fragment = baked.fragment;
+  r.width = w;
+  r.height = h;
+  r.view = view;
+  r.time = time;
+  r.frames = frames;
+  r.data = baked.data.empty() ? nullptr : &baked.data;
+  sb::Diagnostics diags;
+  auto result = sb::render_osmesa(r, diags);
+  EXPECT_TRUE(result) << sb::format_diagnostics(diags);
+  if (!result)
+    return sb::Image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  if (frame_ms) *frame_ms = result->frame_ms;
+  return result->image;
 }
 
 sb::Image render_master(const sb::Scene& scene, int w, int h, double time) {
@@ -54,21 +80,9 @@ sb::Image render_master(const sb::Scene& scene, int w, int h, double time) {
   sb::Diagnostics diags;
   auto baked = sb::bake_scene(scene, sb::BakeOptions{shaders}, diags);
   EXPECT_TRUE(baked) << sb::format_diagnostics(diags);
-  sb::Image blank{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
-  if (!baked) return blank;
-  sb::RenderRequest r;
-  r.scene = &scene;
-  r.vertex = baked->vertex;
-  r.fragment = baked->fragment;
-  r.width = w;
-  r.height = h;
-  r.view = scene.camera;
-  r.time = time;
-  r.frames = 0;
-  r.data = baked->data.empty() ? nullptr : &baked->data;
-  auto result = sb::render_osmesa(r, diags);
-  EXPECT_TRUE(result) << sb::format_diagnostics(diags);
-  return result ? result->image : blank;
+  if (!baked)
+    return sb::Image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  return render_baked(scene, *baked, scene.camera, w, h, time);
 }
 
 sb::Image render_float64(const sb::Scene& scene, int w, int h, double time) {

@@ -1,10 +1,12 @@
-// Helpers of the scale and time fidelity tests (issue 29): a scene with every length
-// multiplied by k, and its renders through the raw float32 master and the float64 reference.
+// Helpers of the scale and time fidelity tests (issue 29) and the whole-render stability tests:
+// a scene with every length multiplied by k, and its renders through the raw float32 master and
+// the float64 reference.
 #pragma once
 
 #include <string>
 
 #include "core/image.h"
+#include "pipeline/bake.h"
 #include "reference/reference.h"
 #include "scene/scene.h"
 
@@ -15,8 +17,16 @@ namespace sbst {
 sb::Scene scaled(const sb::Scene& scene, double k);
 
 sb::Scene load_scene_file(const std::string& path);
+// variants/NAME.json
+sb::Scene load_shipped(const std::string& name);
 // tests/data/stiff/NAME.json
 sb::Scene load_stiff(const std::string& name);
+
+// `baked` drawn on OSMesa from `view` (a black image, and a failure, when it does not render);
+// *frame_ms gets the median time of `frames` more frames.
+sb::Image render_baked(const sb::Scene& scene, const sb::BakedShader& baked,
+                       const sb::CameraView& view, int w, int h, double time = 0.0, int frames = 0,
+                       double* frame_ms = nullptr);
 
 // The raw master (bake, then OSMesa) and the float64 reference, at the scene's camera.
 sb::Image render_master(const sb::Scene& scene, int w, int h, double time = 0.0);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fidelity.h"
 #include "pipeline/bake.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/preprocess.h"
@@ -26,13 +27,6 @@ namespace {
 using glm::dvec3;
 
 const std::filesystem::path kShaderDir = std::filesystem::path(SB_SOURCE_DIR) / "shaders_src";
-
-sb::Scene load(const std::string& name) {
-  sb::Diagnostics diags;
-  auto scene = sb::load_scene(std::string(SB_SOURCE_DIR) + "/variants/" + name + ".json", diags);
-  EXPECT_TRUE(scene) << sb::format_diagnostics(diags);
-  return scene ? *scene : sb::Scene{};
-}
 
 // The baked master with intersect.glsl's lines replaced by intersect_thesis.glsl's (same
 // functions, same feature flags): the thesis baseline of a real render.
@@ -64,25 +58,6 @@ sb::BakedShader bake(const sb::Scene& scene) {
   return baked ? *baked : sb::BakedShader{};
 }
 
-sb::Image render(const sb::Scene& scene, const sb::BakedShader& baked, const sb::CameraView& view,
-                 int w, int h, int frames = 0, double* frame_ms = nullptr) {
-  sb::RenderRequest r;
-  r.scene = &scene;
-  r.vertex = baked.vertex;
-  r.fragment = baked.fragment;
-  r.width = w;
-  r.height = h;
-  r.view = view;
-  r.frames = frames;
-  sb::Diagnostics diags;
-  auto result = sb::render_osmesa(r, diags);
-  EXPECT_TRUE(result) << sb::format_diagnostics(diags);
-  if (!result)
-    return sb::Image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
-  if (frame_ms) *frame_ms = result->frame_ms;
-  return result->image;
-}
-
 // The scene with every coordinate as written in its file larger by `offset`, as if it had been
 // modelled there; then measured either from the world origin ("origin": "world") or from its
 // default camera (the loader's default, "origin": "camera").
@@ -96,12 +71,12 @@ sb::Scene moved(const sb::Scene& base, const dvec3& offset, bool camera_relative
 
 TEST(StabilityScene, WholeSceneOffset) {
   const int w = 80, h = 60;
-  sb::Scene base = load("lite");
+  sb::Scene base = load_shipped("lite");
   for (bool camera_relative : {false, true}) {
     std::map<Formulas, sb::Image> at_zero;
     sb::Scene zero = moved(base, dvec3(0.0), camera_relative);
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      at_zero[f] = render(zero, with_formulas(bake(zero), f), *zero.find_view("front"), w, h);
+      at_zero[f] = render_baked(zero, with_formulas(bake(zero), f), *zero.find_view("front"), w, h);
     }
     // (Camera-relative, two offsets are enough: the baked coordinates do not depend on it.)
     for (double offset : camera_relative ? std::vector<double>{1e3, 1e5}
@@ -109,7 +84,7 @@ TEST(StabilityScene, WholeSceneOffset) {
       sb::Scene s = moved(base, dvec3(1.0, 0.25, -0.5) * offset, camera_relative);
       sb::ImageDiff d[2];
       for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-        sb::Image img = render(s, with_formulas(bake(s), f), *s.find_view("front"), w, h);
+        sb::Image img = render_baked(s, with_formulas(bake(s), f), *s.find_view("front"), w, h);
         std::string error;
         auto diff = sb::compare_images(at_zero[f], img, 1, &error);
         ASSERT_TRUE(diff) << error;
@@ -194,7 +169,7 @@ TEST(StabilityScene, StiffScenesAgainstFloat64) {
     ASSERT_TRUE(ref) << sb::format_diagnostics(diags);
     sb::ImageDiff d[2];
     for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
-      sb::Image img = render(scene, with_formulas(bake(scene), f), scene.camera, w, h);
+      sb::Image img = render_baked(scene, with_formulas(bake(scene), f), scene.camera, w, h);
       std::string error;
       auto diff = sb::compare_images(img, ref->image, 2, &error);
       ASSERT_TRUE(diff) << error;
@@ -230,7 +205,7 @@ std::filesystem::path shader_dir(Formulas f) {
 // glsl100es at mediump (what a host without highp fragment shaders runs) against highp.
 TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
   const int w = 64, h = 48;
-  sb::Scene scene = load("lite");
+  sb::Scene scene = load_shipped("lite");
   sb::ImageDiff diff[2];
   for (Formulas f : {Formulas::Thesis, Formulas::Robust}) {
     sb::Image img[2];
@@ -287,7 +262,7 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
 TEST(StabilityBench, FrameCostOfRobustIntersections) {
   if (!std::getenv("SB_STABILITY_BENCH"))
     GTEST_SKIP() << "set SB_STABILITY_BENCH=1 (bench/stability.sh)";
-  sb::Scene scene = load("pro");
+  sb::Scene scene = load_shipped("pro");
   sb::BakedShader baked = bake(scene);
   const char* views[] = {"front", "cube"};
   // Wall time is at the mercy of whatever else runs on the machine; the process's CPU time
@@ -305,9 +280,9 @@ TEST(StabilityBench, FrameCostOfRobustIntersections) {
       int k = f == Formulas::Robust;
       sb::BakedShader shader = with_formulas(baked, f);
       double c0 = cpu_ms();
-      render(scene, shader, *scene.find_view(name), 400, 300, 0);
+      render_baked(scene, shader, *scene.find_view(name), 400, 300, 0.0, 0);
       double c1 = cpu_ms();
-      render(scene, shader, *scene.find_view(name), 400, 300, 4, &wall[k]);
+      render_baked(scene, shader, *scene.find_view(name), 400, 300, 0.0, 4, &wall[k]);
       double c2 = cpu_ms();
       cpu[k] = ((c2 - c1) - (c1 - c0)) / 4.0;
     }
