@@ -149,6 +149,38 @@ TEST(CacheTest, ChangedIncludeOrOptionIsAMiss) {
   EXPECT_EQ(c.bakes, 0);
 }
 
+// One glsl330 variant of `scene_file` through the cache, Mesa's check on or off, with
+// `before_store` in the window between the compile and the store; *warnings gets the
+// diagnostics' text.
+CompiledVariant compile_cached(const fs::path& scene_file, const fs::path& shaders,
+                               const fs::path& cache, OptLevel opt, bool driver, bool* hit,
+                               std::function<void()> before_store = {},
+                               std::string* warnings = nullptr) {
+  Diagnostics diags;
+  auto scene = load_scene(scene_file, diags);
+  EXPECT_TRUE(scene) << format_diagnostics(diags);
+  CompileOptions options;
+  options.target = Target::Glsl330;
+  options.opt = opt;
+  options.shader_dir = shaders;
+  options.validation.driver = driver;
+  auto v = scene ? compile_variant_cached(*scene, options,
+                                          {cache, nullptr, std::move(before_store)}, hit, diags)
+                 : std::nullopt;
+  EXPECT_TRUE(v) << format_diagnostics(diags);
+  if (warnings) *warnings = format_diagnostics(diags);
+  return v.value_or(CompiledVariant{});
+}
+
+// The same without Mesa's check, at the default level.
+CompiledVariant compile_lite(const fs::path& scene_file, const fs::path& shaders,
+                             const fs::path& cache, bool* hit,
+                             std::function<void()> before_store = {},
+                             std::string* warnings = nullptr) {
+  return compile_cached(scene_file, shaders, cache, kDefaultOptLevel, false, hit,
+                        std::move(before_store), warnings);
+}
+
 // Mesa's check is kept by output text: a miss whose outputs are the same texts as a checked
 // variant's (here a scene edit the shader does not see: one more camera view) is not checked
 // again, and gives the same logs; different texts are checked.
@@ -161,18 +193,7 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
   auto compile = [&](const std::string& text, OptLevel opt, bool* hit) {
     const fs::path file = dir / "lite.json";
     EXPECT_TRUE(write_file_atomic(file, text, &error)) << error;
-    Diagnostics diags;
-    auto scene = load_scene(file, diags);
-    EXPECT_TRUE(scene) << format_diagnostics(diags);
-    CompileOptions options;
-    options.target = Target::Glsl330;
-    options.opt = opt;
-    options.shader_dir = kSourceDir / "shaders_src";
-    auto v = scene
-                 ? compile_variant_cached(*scene, options, {dir / "cache", nullptr, {}}, hit, diags)
-                 : std::nullopt;
-    EXPECT_TRUE(v) << format_diagnostics(diags);
-    return v.value_or(CompiledVariant{});
+    return compile_cached(file, kSourceDir / "shaders_src", dir / "cache", opt, true, hit);
   };
   bool hit = true;
   const CompiledVariant first = compile(scene_text, OptLevel::Speed, &hit);
@@ -192,27 +213,6 @@ TEST(CacheTest, UnchangedOutputTextsReuseMesasCheck) {
   EXPECT_NE(sized.fragment, first.fragment);
   EXPECT_FALSE(sized.validation.reused);
   EXPECT_TRUE(sized.validation.ms.count("mesa"));
-}
-
-// One variant of `scene_file` through the cache, with `before_store` in the window between
-// the compile and the store; *warnings gets the diagnostics' text.
-CompiledVariant compile_lite(const fs::path& scene_file, const fs::path& shaders,
-                             const fs::path& cache, bool* hit,
-                             std::function<void()> before_store = {},
-                             std::string* warnings = nullptr) {
-  Diagnostics diags;
-  auto scene = load_scene(scene_file, diags);
-  EXPECT_TRUE(scene) << format_diagnostics(diags);
-  CompileOptions options;
-  options.target = Target::Glsl330;
-  options.shader_dir = shaders;
-  options.validation.driver = false;
-  auto v = scene ? compile_variant_cached(*scene, options,
-                                          {cache, nullptr, std::move(before_store)}, hit, diags)
-                 : std::nullopt;
-  EXPECT_TRUE(v) << format_diagnostics(diags);
-  if (warnings) *warnings = format_diagnostics(diags);
-  return v.value_or(CompiledVariant{});
 }
 
 // An edit that changes the shader: the camera's ray starts elsewhere.
