@@ -25,6 +25,7 @@
 #include "scene/scene.h"
 #include "support/cli_render.h"
 #include "support/golden_util.h"
+#include "support/render_request.h"
 #include "support/shipped_bake.h"
 #include "support/temp_dir.h"
 
@@ -49,15 +50,9 @@ using golden::update_requested;
 // The front view drawn by the baked shader on OSMesa at kWidth x kHeight.
 std::optional<RenderResult> render_front(const sb_test::ShippedBake& shipped,
                                          const CameraView& front, Diagnostics& diags) {
-  RenderRequest request;
-  request.scene = &shipped.scene;
-  request.vertex = shipped.baked.vertex;
-  request.fragment = shipped.baked.fragment;
-  request.width = kWidth;
-  request.height = kHeight;
-  request.view = front;
-  request.time = 0.0;
-  return render_osmesa(request, diags);
+  return render_osmesa(sb_test::render_request(shipped.scene, shipped.baked.vertex,
+                                               shipped.baked.fragment, kWidth, kHeight, front),
+                       diags);
 }
 
 // The first half of an update's check: `actual` is within the stiff-scene bound of the float64

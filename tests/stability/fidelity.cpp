@@ -6,6 +6,7 @@
 
 #include "pipeline/bake.h"
 #include "render/render.h"
+#include "support/render_request.h"
 
 namespace sbst {
 
@@ -56,16 +57,9 @@ sb::Scene load_stiff(const std::string& name) {
 sb::Image render_baked(const sb::Scene& scene, const sb::BakedShader& baked,
                        const sb::CameraView& view, int w, int h, double time, int frames,
                        double* frame_ms) {
-  sb::RenderRequest r;
-  r.scene = &scene;
-  r.vertex = baked.vertex;
-  r.fragment = baked.fragment;
-  r.width = w;
-  r.height = h;
-  r.view = view;
+  sb::RenderRequest r = sb_test::render_request(scene, baked, w, h, view);
   r.time = time;
   r.frames = frames;
-  r.data = baked.data.empty() ? nullptr : &baked.data;
   sb::Diagnostics diags;
   auto result = sb::render_osmesa(r, diags);
   EXPECT_TRUE(result) << sb::format_diagnostics(diags);

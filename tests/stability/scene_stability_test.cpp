@@ -20,6 +20,7 @@
 #include "reference/reference.h"
 #include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_request.h"
 
 namespace sbst {
 namespace {
@@ -223,13 +224,11 @@ TEST(StabilityScene, Glsl100esMediumpAgainstHighp) {
             << "a mediump fragment shader must not compute in highp";
         EXPECT_NE(v->fragment.find("precision mediump float"), std::string::npos);
       }
-      sb::RenderRequest r;
-      r.scene = &scene;
-      r.vertex.lines = {{v->vertex, {}}};
-      r.fragment.lines = {{v->fragment, {}}};
-      r.width = w;
-      r.height = h;
-      r.view = *scene.find_view("front");
+      sb::SourceText vertex, fragment;
+      vertex.lines = {{v->vertex, {}}};
+      fragment.lines = {{v->fragment, {}}};
+      sb::RenderRequest r =
+          sb_test::render_request(scene, vertex, fragment, w, h, *scene.find_view("front"));
       auto result = sb::render_egl(r, 3, diags);
       ASSERT_TRUE(result) << sb::format_diagnostics(diags);
       img[mediump] = result->image;

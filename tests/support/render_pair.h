@@ -11,6 +11,7 @@
 #include "reference/reference.h"
 #include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_request.h"
 
 namespace sb_test {
 
@@ -25,14 +26,7 @@ inline std::optional<RenderPair> render_pair(const sb::Scene& scene, int size,
   auto baked =
       sb::bake_scene(scene, sb::BakeOptions{std::string(SB_SOURCE_DIR) + "/shaders_src"}, diags);
   if (!baked) return std::nullopt;
-  sb::RenderRequest request;
-  request.scene = &scene;
-  request.vertex = baked->vertex;
-  request.fragment = baked->fragment;
-  request.data = &baked->data;
-  request.width = request.height = size;
-  request.view = scene.camera;
-  auto gpu = sb::render_osmesa(request, diags);
+  auto gpu = sb::render_osmesa(render_request(scene, *baked, size, size, scene.camera), diags);
   if (!gpu) return std::nullopt;
   sb::ReferenceRequest ref;
   ref.scene = &scene;

@@ -11,6 +11,7 @@
 #include "glsl/glsl_literal.h"
 #include "pipeline/pipeline.h"
 #include "render/render.h"
+#include "support/render_request.h"
 
 namespace sb {
 namespace {
@@ -141,13 +142,10 @@ TEST(GlslOutputTest, RewrittenOutputRendersLikeSpirvCrossText) {
   }
   EXPECT_GT(literals, 100);
 
-  RenderRequest before;
-  before.scene = &*scene;
-  before.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
-  before.fragment = load_mapped_source("spirv-cross.frag", raw, std::nullopt);
-  before.width = 96;
-  before.height = 72;
-  before.view = *scene->find_view("front");
+  RenderRequest before =
+      sb_test::render_request(*scene, load_mapped_source("v.vert", v->vertex, std::nullopt),
+                              load_mapped_source("spirv-cross.frag", raw, std::nullopt), 96, 72,
+                              *scene->find_view("front"));
   RenderRequest after = before;
   after.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);
   auto a = render_osmesa(before, diags);

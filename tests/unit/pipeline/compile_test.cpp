@@ -16,6 +16,7 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/validate.h"
 #include "render/render.h"
+#include "support/render_request.h"
 #include "support/temp_dir.h"
 
 namespace sb {
@@ -57,13 +58,8 @@ TEST_P(EveryTarget, LiteOutputIsValidatedAndRendersLikeTheRawMaster) {
   ASSERT_FALSE(v.fragment.empty());
   EXPECT_EQ(v.validation.driver_logs.find("used uninitialized"), std::string::npos);
 
-  RenderRequest raw;
-  raw.scene = &scene;
-  raw.vertex = v.baked.vertex;
-  raw.fragment = v.baked.fragment;
-  raw.width = 96;
-  raw.height = 72;
-  raw.view = *scene.find_view("front");
+  RenderRequest raw = sb_test::render_request(scene, v.baked.vertex, v.baked.fragment, 96, 72,
+                                              *scene.find_view("front"));
   RenderRequest opt = raw;
   opt.vertex = load_mapped_source("v.vert", v.vertex, std::nullopt);
   opt.fragment = load_mapped_source("v.frag", v.fragment, std::nullopt);
@@ -122,13 +118,8 @@ TEST(CompileTest, AColourThatIsNotANumberLeavesThePixelUnwritten) {
       EXPECT_NE(v->fragment.find("discard"), std::string::npos);
       if (target != Target::Glsl330) continue;  // one desktop target drawn is enough
 
-      RenderRequest raw;
-      raw.scene = &scene;
-      raw.vertex = raw_bake->vertex;
-      raw.fragment = raw_bake->fragment;
-      raw.width = 32;
-      raw.height = 24;
-      raw.view = *scene.find_view("front");
+      RenderRequest raw = sb_test::render_request(scene, raw_bake->vertex, raw_bake->fragment, 32,
+                                                  24, *scene.find_view("front"));
       RenderRequest opt = raw;
       opt.vertex = load_mapped_source("v.vert", v->vertex, std::nullopt);
       opt.fragment = load_mapped_source("v.frag", v->fragment, std::nullopt);

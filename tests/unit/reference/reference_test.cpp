@@ -16,6 +16,7 @@
 #include "pipeline/bake.h"
 #include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_request.h"
 #include "support/temp_dir.h"
 
 namespace sb {
@@ -56,13 +57,8 @@ TEST(Reference, MatchesTheShaderToWithinFloat32) {
     auto baked = bake_scene(scene, BakeOptions{kSourceDir / "shaders_src"}, diags);
     ASSERT_TRUE(baked) << format_diagnostics(diags);
     for (const char* view : {"front", "mirror"}) {
-      RenderRequest r;
-      r.scene = &scene;
-      r.vertex = baked->vertex;
-      r.fragment = baked->fragment;
-      r.width = 80;
-      r.height = 60;
-      r.view = *scene.find_view(view);
+      RenderRequest r = sb_test::render_request(scene, baked->vertex, baked->fragment, 80, 60,
+                                                *scene.find_view(view));
       auto gpu = render_osmesa(r, diags);
       ASSERT_TRUE(gpu) << format_diagnostics(diags);
       ReferenceResult ref = reference(scene, view, 80, 60);
@@ -125,13 +121,8 @@ TEST(Reference, TheTraceStackLosesNoRayAtItsFullDepth) {
   ASSERT_NE(baked->fragment.str().find(full), std::string::npos);
   ReferenceResult ref = reference(*scene, "default", 160, 120, 2, {{"cfg_depth", 5}});
   auto render = [&](const SourceText& fragment) {
-    RenderRequest r;
-    r.scene = &*scene;
-    r.vertex = baked->vertex;
-    r.fragment = fragment;
-    r.width = 160;
-    r.height = 120;
-    r.view = scene->camera;
+    RenderRequest r =
+        sb_test::render_request(*scene, baked->vertex, fragment, 160, 120, scene->camera);
     r.settings = {{"cfg_depth", 5}};
     auto gpu = render_osmesa(r, diags);
     EXPECT_TRUE(gpu) << format_diagnostics(diags);
