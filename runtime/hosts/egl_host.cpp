@@ -197,16 +197,6 @@ bool EglHost::make_current() {
   return egl().eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
 }
 
-bool EglHost::resize(int width, int height) {
-  std::string ignored;
-  if (!check_surface_size(width, height, &ignored)) return false;
-  return target_.resize(gl_, width, height, &ignored);
-}
-
-std::vector<uint8_t> EglHost::read_rgba() const {
-  return read_framebuffer_rgba(gl_, target_.width(), target_.height());
-}
-
 std::string EglHost::egl_vendor() const {
   return query(display_, EGL_VENDOR);
 }

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "runtime/gl_api.h"
-#include "runtime/hosts/offscreen_host.h"
 #include "runtime/hosts/render_target.h"
 
 namespace sbrt {
@@ -20,7 +19,7 @@ struct EglOptions {
   int es_major = 3;
 };
 
-class EglHost final : public OffscreenHost {
+class EglHost final : public FboHost {
  public:
   // Initialises the display, creates and makes current the context, and binds an FBO whose
   // colour attachment is a width x height RGBA8 texture (unsized RGBA on ES 2.0 contexts).
@@ -31,19 +30,8 @@ class EglHost final : public OffscreenHost {
   EglHost(const EglHost&) = delete;
   EglHost& operator=(const EglHost&) = delete;
 
-  const GlApi& gl() const override { return gl_; }
-  int width() const override { return target_.width(); }
-  int height() const override { return target_.height(); }
-  // The FBO to bind again after rendering elsewhere; read_rgba() reads whatever is bound.
-  unsigned framebuffer() const override { return target_.framebuffer(); }
-
   // Only needed when several hosts share a thread: each create() makes its own context current.
   bool make_current() override;
-  // Reallocates the colour texture (contents are lost), rebinds the FBO and sets the viewport;
-  // on failure the old size is restored.
-  bool resize(int width, int height) override;
-  // Reads the current framebuffer, top row first. Empty on a GL error.
-  std::vector<uint8_t> read_rgba() const override;
 
   // Diagnostics: EGL_VENDOR, EGL_VERSION, the display's EGL_EXTENSIONS, and the Mesa driver
   // name ("swrast" for llvmpipe) when EGL_MESA_query_driver is offered, else "".
@@ -60,8 +48,6 @@ class EglHost final : public OffscreenHost {
   // EGLDisplay and EGLContext are void* typedefs; spelled out to keep EGL headers private.
   void* display_ = nullptr;
   void* context_ = nullptr;
-  RenderTarget target_;
-  GlApi gl_;
 };
 
 }  // namespace sbrt

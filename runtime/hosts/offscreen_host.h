@@ -1,6 +1,6 @@
 // One interface for the offscreen GL contexts (OsmesaHost: desktop GL; EglHost: GLES through
-// surfaceless EGL), both drawing into an FBO of the same kind (render_target.h); host_factory.h
-// makes either from a kind.
+// surfaceless EGL), both drawing into an FBO of the same kind through the FboHost base
+// (render_target.h); host_factory.h makes either from a kind.
 #ifndef SHADERBAKE_RUNTIME_OFFSCREEN_HOST_H_
 #define SHADERBAKE_RUNTIME_OFFSCREEN_HOST_H_
 

@@ -118,14 +118,4 @@ bool OsmesaHost::attach_buffer() {
   return osmesa().OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
 }
 
-bool OsmesaHost::resize(int width, int height) {
-  std::string ignored;
-  if (!check_surface_size(width, height, &ignored)) return false;
-  return target_.resize(gl_, width, height, &ignored);
-}
-
-std::vector<uint8_t> OsmesaHost::read_rgba() const {
-  return read_framebuffer_rgba(gl_, target_.width(), target_.height());
-}
-
 }  // namespace sbrt

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "runtime/gl_program.h"
+
 namespace sbrt {
 
 bool RenderTarget::create(const GlApi& gl, int width, int height, bool sized_rgba8,
@@ -53,6 +55,16 @@ bool RenderTarget::allocate(const GlApi& gl, int width, int height, std::string*
   width_ = width;
   height_ = height;
   return true;
+}
+
+bool FboHost::resize(int width, int height) {
+  std::string ignored;
+  if (!check_surface_size(width, height, &ignored)) return false;
+  return target_.resize(gl_, width, height, &ignored);
+}
+
+std::vector<uint8_t> FboHost::read_rgba() const {
+  return read_framebuffer_rgba(gl_, target_.width(), target_.height());
 }
 
 }  // namespace sbrt

@@ -11,9 +11,12 @@
 #ifndef SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
 #define SHADERBAKE_RUNTIME_HOSTS_RENDER_TARGET_H_
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "runtime/gl_api.h"
+#include "runtime/hosts/offscreen_host.h"
 
 namespace sbrt {
 
@@ -36,6 +39,28 @@ class RenderTarget {
   unsigned color_texture_ = 0;
   bool sized_rgba8_ = false;
   int width_ = 0, height_ = 0;
+};
+
+// The half of a host that draws into a RenderTarget, the same for both (OsmesaHost, EglHost):
+// the GL API, the target's size and FBO, resizing it and reading it back. Each host adds its
+// context, creates gl_ and target_ on it, and makes it current.
+class FboHost : public OffscreenHost {
+ public:
+  const GlApi& gl() const final { return gl_; }
+  int width() const final { return target_.width(); }
+  int height() const final { return target_.height(); }
+  // The FBO to bind again after rendering elsewhere; read_rgba() reads whatever is bound.
+  unsigned framebuffer() const final { return target_.framebuffer(); }
+  // Reallocates the colour texture (contents are lost), rebinds the FBO and sets the viewport;
+  // on failure the old size is restored.
+  bool resize(int width, int height) final;
+  // Reads the current framebuffer (the host's FBO unless the caller bound another), top row
+  // first. Empty on a GL error.
+  std::vector<uint8_t> read_rgba() const final;
+
+ protected:
+  RenderTarget target_;
+  GlApi gl_;
 };
 
 }  // namespace sbrt
