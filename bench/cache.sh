@@ -8,12 +8,9 @@
 # same texts, so Mesa's check is restored from the cache instead of run ("checks reused").
 # Usage: bash bench/cache.sh [TOOL] [REPS] [extra build args, e.g. --no-driver-check]
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 reps=${2:-5}
 shift 2 || shift $#
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
 
 run() {  # run LABEL OUT_DIR [build args]

@@ -14,13 +14,10 @@
 # Usage: bash bench/first_frame_experiments.sh [TOOL] [REPS] [SCENES]
 #   (default build/tool/shaderbake 3 "lite pro")
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 reps=${2:-3}
 scenes=${3:-lite pro}
 root=$PWD
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
 
 cp -r shaders_src "$work/master"
@@ -32,13 +29,10 @@ source bench/render_times.sh
 
 # measure FRAG SCENE PNG [VERT]: "first-frame-ms frame-ms" (medians); the last render is PNG.
 measure() {
-  local frag=$1 scene=$2 png=$3 vert=${4:-} ff="" fr="" f r _c
-  for _ in $(seq 1 "$reps"); do
-    read -r _c f r < <(timed_render "$tool" "$frag" --scene "$scene" ${vert:+--vertex "$vert"} \
-      --size 200x150 --frames 10 -o "$png")
-    ff+="$f " fr+="$r "
-  done
-  echo "$(median <<<"$ff") $(median <<<"$fr")"
+  local frag=$1 scene=$2 png=$3 vert=${4:-} _c ff fr
+  read -r _c ff fr < <(timed_medians "$reps" "$tool" "$frag" --scene "$scene" \
+    ${vert:+--vertex "$vert"} --size 200x150 --frames 10 -o "$png")
+  echo "$ff $fr"
 }
 
 echo "| scene | master | shader | bytes | first frame ms | frame ms | first frame × master raw | frame × master raw | image |"

@@ -7,12 +7,9 @@
 # Prints a Markdown table. Usage:
 #   bash bench/first_frame_shape.sh [TOOL] [REPS] [SCENES]   (default build/tool/shaderbake 3 "lite pro")
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 reps=${2:-3}
 scenes=${3:-lite pro}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
 
 # shape SCENE NAME [SETTING]: a copy of variants/SCENE.json with SETTING pinned to false.
@@ -32,13 +29,10 @@ source bench/render_times.sh
 
 # first_frame FRAG SCENE [VERT]: "compile+link first-frame" medians over REPS processes.
 first_frame() {
-  local frag=$1 scene=$2 vert=${3:-} cl="" ff="" c f _r
-  for _ in $(seq 1 "$reps"); do
-    read -r c f _r < <(timed_render "$tool" "$frag" --scene "$scene" ${vert:+--vertex "$vert"} \
-      --size 200x150 -o "$work/out.png")
-    cl+="$c " ff+="$f "
-  done
-  echo "$(median <<<"$cl") $(median <<<"$ff")"
+  local frag=$1 scene=$2 vert=${3:-} cl ff _fr
+  read -r cl ff _fr < <(timed_medians "$reps" "$tool" "$frag" --scene "$scene" \
+    ${vert:+--vertex "$vert"} --size 200x150 -o "$work/out.png")
+  echo "$cl $ff"
 }
 
 echo "| scene | shape | raw bytes | glsl330 bytes | raw compile+link ms | raw first frame ms | glsl330 compile+link ms | glsl330 first frame ms | × raw |"

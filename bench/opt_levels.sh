@@ -6,14 +6,11 @@
 # Usage: bash bench/opt_levels.sh [TOOL] [ROUNDS] [SCENES] [TARGETS]
 #   (default build/tool/shaderbake 3 "lite pro" "glsl120 glsl330 glsl100es glsl300es")
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 rounds=${2:-3}
 scenes=${3:-lite pro}
 targets=${4:-glsl120 glsl330 glsl100es glsl300es}
 levels="none size speed"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 export MESA_SHADER_CACHE_DISABLE=true
 source bench/render_times.sh
 

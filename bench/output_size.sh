@@ -7,11 +7,8 @@
 # Writes a markdown table to stdout.
 # Usage: bash bench/output_size.sh [TOOL] [BASELINE_TOOL]
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 base=${2:+$(realpath "$2")}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 
 bytes() { wc -c < "$1" | tr -d ' '; }
 compile() {  # compile TOOL TAG SCENE TARGET [ARGS...]

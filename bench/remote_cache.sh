@@ -9,11 +9,9 @@
 # from and sent to the server (per process).
 # Usage: bash bench/remote_cache.sh [TOOL] [CLIENTS=8] [extra build args, e.g. --no-driver-check]
 set -euo pipefail
-cd "$(dirname "$0")/.."
-tool=$(realpath "${1:-build/tool/shaderbake}")
+source "$(dirname "$0")/lib.sh"  # cd to the root; $tool, $work
 clients=${2:-8}
 shift 2 || shift $#
-work=$(mktemp -d)
 chmod 755 "$work"  # the nginx worker (nobody) passes through it
 export MESA_SHADER_CACHE_DISABLE=true
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')

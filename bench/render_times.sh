@@ -14,3 +14,15 @@ timed_render() {
     "$(sed -n 's/.*first frame \([0-9.]*\) ms.*/\1/p' <<<"$line")" \
     "$(sed -n 's/.*, frame \([0-9.]*\) ms.*/\1/p' <<<"$line")"
 }
+
+# timed_medians REPS TOOL RENDER-ARGS...: timed_render REPS times in a row (fresh processes), and
+# the median of each of its three columns.
+timed_medians() {
+  local reps=$1 cl="" ff="" fr="" c f r
+  shift
+  for _ in $(seq 1 "$reps"); do
+    read -r c f r < <(timed_render "$@")
+    cl+="$c " ff+="$f " fr+="$r "
+  done
+  echo "$(median <<<"$cl") $(median <<<"$ff") $(median <<<"$fr")"
+}
