@@ -8,6 +8,7 @@
 
 #include "runtime/gl_api.h"
 #include "runtime/hosts/egl_host.h"
+#include "runtime/hosts/offscreen_host.h"
 #include "runtime/hosts/osmesa_host.h"
 #include "support/gl_draw.h"
 
@@ -21,20 +22,30 @@ extern "C" const char* __lsan_default_suppressions() {
 namespace sbrt {
 namespace {
 
-// Host-agnostic checks, so both hosts run exactly the same assertions.
-template <typename Host>
-void expect_renders_red(Host& host, const Dialect& dialect) {
+// Checks through the hosts' one interface, so both run exactly the same assertions.
+void expect_renders_red(OffscreenHost& host, const Dialect& dialect) {
   ASSERT_TRUE(draw_fullscreen(host.gl(), dialect.vertex, dialect.fragment_red, host.height()));
   EXPECT_TRUE(rows_are(host.read_rgba(), host.width(), host.height(), 0, host.height(), kRed));
 }
 
-template <typename Host>
-void expect_top_half_red(Host& host, const Dialect& dialect) {
+void expect_top_half_red(OffscreenHost& host, const Dialect& dialect) {
   ASSERT_TRUE(draw_fullscreen(host.gl(), dialect.vertex, dialect.fragment_top_red, host.height()));
   const std::vector<uint8_t> rgba = host.read_rgba();
   const int h = host.height();
   EXPECT_TRUE(rows_are(rgba, host.width(), h, 0, h / 2, kRed));
   EXPECT_TRUE(rows_are(rgba, host.width(), h, h / 2, h, kBlue));
+}
+
+// Resizes to w x h and draws there; a size the host refuses leaves it as it was.
+void expect_resizes(OffscreenHost& host, const Dialect& dialect, int w, int h, int bad_w,
+                    int bad_h) {
+  ASSERT_TRUE(host.resize(w, h));
+  EXPECT_EQ(host.width(), w);
+  EXPECT_EQ(host.height(), h);
+  expect_top_half_red(host, dialect);
+  EXPECT_FALSE(host.resize(bad_w, bad_h));
+  EXPECT_EQ(host.width(), w);
+  EXPECT_EQ(host.height(), h);
 }
 
 std::unique_ptr<OsmesaHost> make_osmesa(OsmesaOptions options = {}) {
@@ -128,12 +139,7 @@ TEST(OsmesaHostTest, ReadRgbaReturnsTopRowFirst) {
 TEST(OsmesaHostTest, ResizeChangesTheTarget) {
   auto host = make_osmesa();
   ASSERT_NE(host, nullptr);
-  ASSERT_TRUE(host->resize(33, 12));
-  EXPECT_EQ(host->width(), 33);
-  EXPECT_EQ(host->height(), 12);
-  expect_top_half_red(*host, kGlsl120);
-  EXPECT_FALSE(host->resize(0, 12));
-  EXPECT_EQ(host->width(), 33);
+  expect_resizes(*host, kGlsl120, 33, 12, 0, 12);
 }
 
 TEST(OsmesaHostTest, SyntaxErrorFailsWithLog) {
@@ -216,12 +222,7 @@ TEST(EglHostTest, ReadRgbaReturnsTopRowFirst) {
 TEST(EglHostTest, ResizeChangesTheTarget) {
   auto host = make_egl();
   ASSERT_NE(host, nullptr);
-  ASSERT_TRUE(host->resize(31, 14));
-  EXPECT_EQ(host->width(), 31);
-  EXPECT_EQ(host->height(), 14);
-  expect_top_half_red(*host, kEssl100);
-  EXPECT_FALSE(host->resize(-1, 4));
-  EXPECT_EQ(host->height(), 14);
+  expect_resizes(*host, kEssl100, 31, 14, -1, 4);
 }
 
 TEST(EglHostTest, SyntaxErrorFailsWithLog) {
