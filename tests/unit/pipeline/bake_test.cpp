@@ -15,6 +15,7 @@
 
 #include "render/render.h"
 #include "scene/scene.h"
+#include "support/render_request.h"
 
 namespace sb {
 namespace {
@@ -210,7 +211,7 @@ TEST(BakeTest, PinnedSettingsBecomeConstants) {
   const std::string text = baked->fragment.str();
   EXPECT_TRUE(contains(text, "const int cfg_depth = 3;"));
   EXPECT_TRUE(contains(text, "const int SB_MAX_DEPTH = 3;"));
-  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 2;"));  // levels 2 and 3 may wait
+  EXPECT_TRUE(contains(text, "const int SB_STACK_SIZE = 2;"));   // levels 2 and 3 may wait
   EXPECT_TRUE(contains(text, "const int SB_TRACE_STEPS = 7;"));  // glass: 2^3 - 1
   EXPECT_TRUE(contains(text, "vec3 sb_apply_color_mode(vec3 c) { return c.ggr; }"));
   EXPECT_FALSE(contains(text, "cfg_color_mode"));
@@ -332,14 +333,8 @@ TEST(BakeTest, GlslErrorInAnIncludeIsReportedThere) {
   // Baking does not parse GLSL, so it succeeds; the driver finds the error.
   auto baked = bake(scene, diags, copy.dir());
   ASSERT_TRUE(baked) << format_diagnostics(diags);
-  RenderRequest request;
-  request.scene = &scene;
-  request.vertex = baked->vertex;
-  request.fragment = baked->fragment;
-  request.width = 8;
-  request.height = 8;
-  request.view = scene.camera;
-  auto result = render_osmesa(request, diags);
+  auto result = render_osmesa(
+      sb_test::render_request(scene, baked->vertex, baked->fragment, 8, 8, scene.camera), diags);
   EXPECT_FALSE(result);
   ASSERT_TRUE(diags.has_errors());
   SCOPED_TRACE(format_diagnostics(diags));
