@@ -72,14 +72,20 @@ export function cameraLookAt(eye, target, fovYDeg) {
 // ---------------------------------------------------------------------------------------------
 // Manifest
 
-// The live settings by short name, as the native viewer and `render --set` call them.
-export const SETTING_UNIFORMS = {
-  depth: 'cfg_depth',
-  shadows: 'cfg_shadows',
-  glow: 'cfg_glow',
-  normal_maps: 'cfg_normal_maps',
-  color_mode: 'cfg_color_mode',
-};
+// The live settings: the name the native viewer's and `render`'s --set take (and its other
+// spellings), the uniform, and the label messages print. A copy of the table in
+// runtime/live_settings.h, which tests/unit/runtime/settings_copies_test.cpp checks it against.
+export const SETTINGS = [
+  {name: 'depth', aliases: ['max_depth'], uniform: 'cfg_depth', label: 'depth'},
+  {name: 'shadows', aliases: [], uniform: 'cfg_shadows', label: 'shadows'},
+  {name: 'glow', aliases: [], uniform: 'cfg_glow', label: 'glow'},
+  {name: 'normal_maps', aliases: [], uniform: 'cfg_normal_maps', label: 'normal maps'},
+  {name: 'color_mode', aliases: ['colour_mode'], uniform: 'cfg_color_mode', label: 'colour mode'},
+];
+
+// Every name and alias -> its uniform.
+export const SETTING_UNIFORMS = Object.fromEntries(
+    SETTINGS.flatMap((s) => [s.name, ...s.aliases].map((name) => [name, s.uniform])));
 
 // Targets each WebGL version runs, best first: WebGL 2 accepts GLSL ES 3.00 and 1.00.
 export const TARGETS_FOR_WEBGL = {

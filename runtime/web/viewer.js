@@ -22,7 +22,7 @@
 // loading failed); window.sbApi is the test hook (see makeApi below).
 
 import {runSelftest, shareRecord} from './selftest.js';
-import {SETTING_UNIFORMS, TracerRenderer} from './shaderbake.js';
+import {SETTING_UNIFORMS, SETTINGS, TracerRenderer} from './shaderbake.js';
 
 async function startSelftest() {
   const status = document.getElementById('selftest-status');
@@ -124,11 +124,7 @@ function updateHud() {
   $('compile').textContent = `compile+link ${r.compileLinkMs.toFixed(1)} ms, first frame ` +
       `${r.firstFrameMs.toFixed(1)} ms`;
   const parts = [];
-  for (const [label, uniform] of [
-           ['shadows', 'cfg_shadows'], ['glow', 'cfg_glow'], ['normal maps', 'cfg_normal_maps'],
-           ['depth', 'cfg_depth'], ['colour', 'cfg_color_mode']]) {
-    parts.push(`${label} ${r.settingLabel(uniform)}`);
-  }
+  for (const {label, uniform} of SETTINGS) parts.push(`${label} ${r.settingLabel(uniform)}`);
   parts.push(state.paused ? 'time paused' : 'time running');
   parts.push(`t=${r.time.toFixed(2)} s`);
   $('settings').textContent = parts.join(' · ');
@@ -140,7 +136,12 @@ function changed() {
   updateHud();
 }
 
-function toggle(uniform, label) {
+function setting(name) {
+  return SETTINGS.find((s) => s.name === name);
+}
+
+function toggle(name) {
+  const {uniform, label} = setting(name);
   const r = renderer;
   if (!r.hasSetting(uniform)) {
     r.log('info', `${label} is baked into ${r.variant.name}; not a live setting`);
@@ -151,7 +152,8 @@ function toggle(uniform, label) {
   changed();
 }
 
-function step(uniform, label, delta) {
+function step(name, delta) {
+  const {uniform, label} = setting(name);
   const r = renderer;
   if (!r.hasSetting(uniform)) {
     r.log('info', `${label} is baked into ${r.variant.name}; not a live setting`);
@@ -169,14 +171,14 @@ function togglePause() {
 }
 
 const ACTIONS = {
-  'shadows': () => toggle('cfg_shadows', 'shadows'),
-  'glow': () => toggle('cfg_glow', 'glow'),
-  'normal_maps': () => toggle('cfg_normal_maps', 'normal maps'),
+  'shadows': () => toggle('shadows'),
+  'glow': () => toggle('glow'),
+  'normal_maps': () => toggle('normal_maps'),
   'pause': () => togglePause(),
-  'depth+': () => step('cfg_depth', 'depth', +1),
-  'depth-': () => step('cfg_depth', 'depth', -1),
-  'color+': () => step('cfg_color_mode', 'colour mode', +1),
-  'color-': () => step('cfg_color_mode', 'colour mode', -1),
+  'depth+': () => step('depth', +1),
+  'depth-': () => step('depth', -1),
+  'color+': () => step('color_mode', +1),
+  'color-': () => step('color_mode', -1),
 };
 
 function actionForKey(e) {

@@ -165,7 +165,7 @@ describe('the viewer controls (lite, WebGL 2)', () => {
   test('] and [ cycle the colour mode: BRB swaps the channels exactly', async () => {
     await page.keyboard.press(']');
     assert.equal((await info(page)).settings.cfg_color_mode, 1);
-    assert.match(await text(page, '#settings'), /colour BRB/);
+    assert.match(await text(page, '#settings'), /colour mode BRB/);
     const brb = await grabFrame(page);
     let mismatches = 0;
     for (let p = 0; p < brb.rgba.length; p += 4) {

@@ -26,29 +26,33 @@ nlohmann::json vec3_json(const glm::dvec3& v) {
   return {v.x, v.y, v.z};
 }
 
+// Each live setting by the table's kind: a bool, an int in a range (depth's up to the scene's
+// "max") or an int naming one of the table's values.
 nlohmann::json live_settings(const Scene& scene, const BakedShader& baked) {
-  using sbrt::Setting;
-  const Settings& s = scene.settings;
-  auto is = [](const std::string& name, Setting which) {
-    return name == sbrt::setting_uniform(which);
-  };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& name : baked.live_settings) {
+    const auto which = sbrt::setting_from_uniform(name);
+    if (!which) continue;  // the baker names its uniforms from the same table
+    const sbrt::SettingInfo& info = sbrt::setting_info(*which);
+    const int value = setting_state(scene.settings, *which).value;
     nlohmann::json e = {{"name", name}};
-    if (is(name, Setting::kDepth)) {
-      e.update({{"type", "int"},
-                {"default", s.max_depth.value},
-                {"min", sbrt::kMinDepth},
-                {"max", s.max_depth_limit}});
-    } else if (is(name, Setting::kColorMode)) {
-      e.update({{"type", "int"},
-                {"default", static_cast<int>(s.color_mode.value)},
-                {"values", {"RGB", "BRB", "BRR", "RBB", "GGR"}}});
-    } else {
-      bool v = is(name, Setting::kShadows) ? s.shadows.value
-               : is(name, Setting::kGlow)  ? s.glow.value
-                                           : s.normal_maps.value;
-      e.update({{"type", "bool"}, {"default", v}});
+    switch (info.kind) {
+      case sbrt::SettingKind::kBool:
+        e.update({{"type", "bool"}, {"default", value != 0}});
+        break;
+      case sbrt::SettingKind::kIntRange: {
+        const bool depth = *which == sbrt::Setting::kDepth;
+        e.update({{"type", "int"},
+                  {"default", value},
+                  {"min", info.min},
+                  {"max", depth ? scene.settings.max_depth_limit : info.max}});
+        break;
+      }
+      case sbrt::SettingKind::kNamed:
+        e.update({{"type", "int"},
+                  {"default", value},
+                  {"values", std::vector<std::string>(info.names, info.names + info.max + 1)}});
+        break;
     }
     out.push_back(e);
   }

@@ -8,6 +8,7 @@
 #include "core/fsutil.h"
 #include "render/render.h"
 #include "runtime/limits.h"
+#include "runtime/live_settings.h"
 
 namespace sb {
 
@@ -78,7 +79,9 @@ void add_frame_options(CLI::App* cmd, FrameArgs* args) {
   auto* view = cmd->add_option("--view", args->view, "A named view of the scene");
   cmd->add_option("--camera", args->camera, "Camera PX,PY,PZ:TX,TY,TZ")->excludes(view);
   cmd->add_option("--time", args->time, "Scene time in seconds")->check(finite_number());
-  cmd->add_option("--set", args->sets, "Live setting, e.g. shadows=off, depth=3, color_mode=BRB");
+  cmd->add_option("--set", args->sets,
+                  "Live setting SETTING=VALUE (" + sbrt::setting_names_text() +
+                      "), e.g. shadows=off, depth=3, color_mode=BRB");
 }
 
 bool resolve_size(const FrameArgs& args, int* width, int* height, std::string* error) {
@@ -119,10 +122,10 @@ bool resolve_size_and_view(const Scene& scene, const FrameArgs& args, int* width
 bool resolve_settings(const FrameArgs& args, std::map<std::string, int>* settings,
                       std::string* error) {
   for (const auto& s : args.sets) {
-    std::string name;
-    int value = 0;
-    if (!parse_setting_override(s, &name, &value, error)) return false;
-    (*settings)[name] = value;
+    // The runtime's parser, so that --set takes what the viewer's --set takes.
+    const auto o = sbrt::parse_setting_override(s, error);
+    if (!o) return false;
+    (*settings)[sbrt::setting_uniform(o->setting)] = o->value;
   }
   return true;
 }

@@ -4,6 +4,7 @@
 
 #include "build/build.h"
 #include "pipeline/bake.h"
+#include "runtime/live_settings.h"
 
 namespace sb {
 namespace {
@@ -28,7 +29,9 @@ ScenePoints scene_points(const Scene& scene, SweepSize sweep) {
     }
   }
   auto add = [&](const CameraView& v, int depth, int shadows, bool view) {
-    FramePoint p{v, {{"cfg_depth", depth}, {"cfg_shadows", shadows}}};
+    FramePoint p{v,
+                 {{sbrt::setting_uniform(sbrt::Setting::kDepth), depth},
+                  {sbrt::setting_uniform(sbrt::Setting::kShadows), shadows}}};
     sp.points.push_back(p);
     sp.keys.push_back(v.name + " d" + std::to_string(depth) + " sh" + std::to_string(shadows));
     sp.is_view.push_back(view);

@@ -756,12 +756,17 @@ void SceneBaker::emit_textures() {
 }
 
 void SceneBaker::emit_color_mode() {
-  static const char* kSwizzles[] = {"rgb", "brb", "brr", "rbb", "ggr"};
+  // A colour mode's name in lower case is its swizzle (BRB: c.brb).
+  auto swizzle = [](std::size_t i) {
+    std::string text(sbrt::kColorModeNames[i]);
+    for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return text;
+  };
   auto mode = scene_.settings.color_mode;
   mode.loc = or_scene(mode.loc);
   if (!mode.live) {
     line(std::string("vec3 sb_apply_color_mode(vec3 c) { return c.") +
-             kSwizzles[static_cast<int>(mode.value)] + "; }",
+             swizzle(static_cast<std::size_t>(mode.value)) + "; }",
          mode.loc);
     return;
   }
@@ -771,9 +776,8 @@ void SceneBaker::emit_color_mode() {
   out_.uniforms.push_back({uniform, "int", "setting"});
   line("vec3 sb_apply_color_mode(vec3 c) {", mode.loc);
   line("  vec3 r = c;", mode.loc);
-  for (int i = 1; i < 5; ++i) {
-    line("  if (" + uniform + " == " + std::to_string(i) + ") r = c." + kSwizzles[i] + ";",
-         mode.loc);
+  for (std::size_t i = 1; i < sbrt::kColorModeNames.size(); ++i) {
+    line("  if (" + uniform + " == " + std::to_string(i) + ") r = c." + swizzle(i) + ";", mode.loc);
   }
   line("  return r;", mode.loc);
   line("}", mode.loc);

@@ -416,21 +416,16 @@ const Image& cached_texture(TextureKind kind, int width, int height) {
 // scene's value unless the request overrides it).
 void resolve_settings(const Scene& scene, const std::map<std::string, int>& overrides,
                       RefScene* s) {
-  const Settings& st = scene.settings;
-  std::map<std::string, int> live = scene_setting_values(scene);
-  for (const auto& [k, v] : overrides) {
-    if (live.count(k)) live[k] = v;
-  }
-  auto uniform = [&](sbrt::Setting which) { return live[sbrt::setting_uniform(which)]; };
-  auto boolean = [&](const Setting<bool>& setting, sbrt::Setting which) {
-    return setting.live ? uniform(which) != 0 : setting.value;
+  auto value = [&](sbrt::Setting which) {
+    const SettingState st = setting_state(scene.settings, which);
+    auto it = overrides.find(sbrt::setting_uniform(which));
+    return st.live && it != overrides.end() ? it->second : st.value;
   };
-  s->shadows = boolean(st.shadows, sbrt::Setting::kShadows);
-  s->glow = boolean(st.glow, sbrt::Setting::kGlow);
-  s->normal_maps = boolean(st.normal_maps, sbrt::Setting::kNormalMaps);
-  s->depth = st.max_depth.live ? uniform(sbrt::Setting::kDepth) : st.max_depth.value;
-  s->color_mode = st.color_mode.live ? static_cast<ColorMode>(uniform(sbrt::Setting::kColorMode))
-                                     : st.color_mode.value;
+  s->shadows = value(sbrt::Setting::kShadows) != 0;
+  s->glow = value(sbrt::Setting::kGlow) != 0;
+  s->normal_maps = value(sbrt::Setting::kNormalMaps) != 0;
+  s->depth = value(sbrt::Setting::kDepth);
+  s->color_mode = static_cast<ColorMode>(value(sbrt::Setting::kColorMode));
 }
 
 // The textures the shader samples: materials' colour maps, normal maps when the feature is
@@ -766,21 +761,13 @@ dvec3 Tracer::trace(Ray primary) const {
   return color;
 }
 
-// The baked sb_apply_color_mode.
+// The baked sb_apply_color_mode: the mode's name is the swizzle (BRB: c.brb).
 dvec3 Tracer::apply_color_mode(const dvec3& c) const {
-  switch (s_.color_mode) {
-    case ColorMode::RGB:
-      return c;
-    case ColorMode::BRB:
-      return dvec3(c.b, c.r, c.b);
-    case ColorMode::BRR:
-      return dvec3(c.b, c.r, c.r);
-    case ColorMode::RBB:
-      return dvec3(c.r, c.b, c.b);
-    case ColorMode::GGR:
-      return dvec3(c.g, c.g, c.r);
-  }
-  return c;
+  const std::string_view swizzle = color_mode_name(s_.color_mode);
+  dvec3 out(0.0);
+  for (int i = 0; i < 3; ++i)
+    out[i] = c[static_cast<int>(std::string_view("RGB").find(swizzle[i]))];
+  return out;
 }
 
 }  // namespace
@@ -798,8 +785,12 @@ std::optional<ReferenceResult> render_reference(const ReferenceRequest& request,
     return std::nullopt;
   }
   for (const auto& [name, value] : request.settings) {
-    if (name == sbrt::setting_uniform(sbrt::Setting::kDepth) && !sbrt::depth_in_range(value)) {
-      diags.error({}, "reference: depth must be in " + sbrt::depth_range() + ", got " +
+    const auto which = sbrt::setting_from_uniform(name);
+    if (!which) continue;
+    const sbrt::SettingInfo& info = sbrt::setting_info(*which);
+    if (value < info.min || value > info.max) {
+      diags.error({}, "reference: " + std::string(info.name) + " must be in " +
+                          std::to_string(info.min) + ".." + std::to_string(info.max) + ", got " +
                           std::to_string(value));
       return std::nullopt;
     }

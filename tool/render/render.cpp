@@ -9,7 +9,6 @@
 #include "runtime/clock.h"
 #include "runtime/frame.h"
 #include "runtime/gl_program.h"
-#include "runtime/live_settings.h"
 #include "scene/scene_layout.h"
 #include "scene/textures.h"
 
@@ -21,53 +20,6 @@ using sbrt::ms_since;
 sbrt::FrameState frame_state(const RenderRequest& r) {
   return scene_frame_state(*r.scene, r.view, r.settings, r.width, r.height, r.time);
 }
-
-}  // namespace
-
-bool parse_setting_override(const std::string& text, std::string* name, int* value,
-                            std::string* error) {
-  auto eq = text.find('=');
-  if (eq == std::string::npos) {
-    *error = "expected SETTING=VALUE, got \"" + text + "\"";
-    return false;
-  }
-  std::string key = text.substr(0, eq), val = text.substr(eq + 1);
-  // The runtime's names, so that --set takes what the viewer's --set takes.
-  const auto setting = sbrt::setting_from_name(key);
-  if (!setting) {
-    *error = "unknown setting \"" + key +
-             "\" (expected depth, shadows, glow, normal_maps or "
-             "color_mode)";
-    return false;
-  }
-  *name = sbrt::setting_uniform(*setting);
-  if (*setting == sbrt::Setting::kColorMode) {
-    auto mode = color_mode_from_name(val);
-    if (!mode) {
-      *error = "unknown colour mode \"" + val + "\" (expected RGB, BRB, BRR, RBB or GGR)";
-      return false;
-    }
-    *value = static_cast<int>(*mode);
-    return true;
-  }
-  if (val == "true" || val == "on") val = "1";
-  if (val == "false" || val == "off") val = "0";
-  try {
-    std::size_t used = 0;
-    *value = std::stoi(val, &used);
-    if (used != val.size()) throw std::invalid_argument(val);
-  } catch (const std::exception&) {
-    *error = "setting \"" + key + "\" needs an integer or on/off, got \"" + val + "\"";
-    return false;
-  }
-  if (*setting == sbrt::Setting::kDepth && !sbrt::depth_in_range(*value)) {
-    *error = "depth must be in " + sbrt::depth_range() + ", got " + val;
-    return false;
-  }
-  return true;
-}
-
-namespace {
 
 using ReadFn = std::function<std::vector<std::uint8_t>()>;
 

@@ -42,10 +42,6 @@ struct RenderResult {
   double frame_ms = 0;  // median of the frames after the first
 };
 
-// Parses "shadows=0", "depth=3", "color_mode=BRB" into uniform name and value.
-bool parse_setting_override(const std::string& text, std::string* name, int* value,
-                            std::string* error);
-
 std::optional<RenderResult> render_osmesa(const RenderRequest& request, Diagnostics& diags);
 // The same under a surfaceless EGL GLES context (es_major 2 or 3; Mesa gives ES 3.x for 2
 // unless MESA_GLES_VERSION_OVERRIDE=2.0 was set before the first EGL call). For the

@@ -41,6 +41,11 @@ std::string float32_problem(double v, Range range) {
   return {};
 }
 
+// The scene file's key of a setting under "settings" ("max_depth", "shadows", ...).
+const char* scene_key(sbrt::Setting s) {
+  return sbrt::setting_info(s).scene_key.data();
+}
+
 // Scene names become file names and a shader comment; texture keys become GLSL identifiers
 // (t_KEY), so both are restricted rather than escaped.
 bool is_scene_name(const std::string& s) {
@@ -76,12 +81,13 @@ class Reader {
   }
   SourceLoc loc(const Node& n) const { return doc_.loc(n.pointer); }
 
-  bool expect_object(const Node& n, std::initializer_list<const char*> allowed) {
+  bool expect_object(const Node& n, const std::vector<std::string_view>& allowed) {
     if (!n.value->is_object()) {
       fail(n.pointer, "expected an object");
       return false;
     }
-    std::set<std::string> keys(allowed.begin(), allowed.end());
+    std::set<std::string> keys;
+    for (std::string_view k : allowed) keys.emplace(k);
     bool ok = true;
     for (auto it = n.value->begin(); it != n.value->end(); ++it) {
       if (!keys.count(it.key())) {
@@ -257,7 +263,7 @@ class SceneParser {
   int material_index(const Node& n);
   template <typename T, typename F>
   void parse_setting(const Node& settings, const char* key, Setting<T>* out, F read_value,
-                     std::initializer_list<const char*> keys = {"value", "mode"});
+                     const std::vector<std::string_view>& keys = {"value", "mode"});
   void parse_depth_limit(const Node& settings);
 
   Reader r_;
@@ -349,7 +355,7 @@ void SceneParser::parse_camera(const Node& n, CameraView* view) {
 
 template <typename T, typename F>
 void SceneParser::parse_setting(const Node& settings, const char* key, Setting<T>* out,
-                                F read_value, std::initializer_list<const char*> keys) {
+                                F read_value, const std::vector<std::string_view>& keys) {
   auto f = r_.field(settings, key, false);
   if (!f) return;
   out->loc = r_.loc(*f);
@@ -366,7 +372,7 @@ void SceneParser::parse_setting(const Node& settings, const char* key, Setting<T
 
 // max_depth's optional "max" (a live depth only): at least its value, at most the runtime's.
 void SceneParser::parse_depth_limit(const Node& settings) {
-  auto f = r_.field(settings, "max_depth", false);
+  auto f = r_.field(settings, scene_key(sbrt::Setting::kDepth), false);
   if (!f || !f->value->is_object()) return;
   auto v = r_.field(*f, "max", false);
   if (!v) return;
@@ -377,7 +383,8 @@ void SceneParser::parse_depth_limit(const Node& settings) {
     r_.fail(v->pointer,
             "max must be an integer in " + sbrt::depth_range() + ", got " + Reader::format(*d));
   } else if (!depth.live) {
-    r_.fail(v->pointer, "max applies to a live max_depth only (a pinned depth is its value)");
+    r_.fail(v->pointer, std::string("max applies to a live ") + scene_key(sbrt::Setting::kDepth) +
+                            " only (a pinned depth is its value)");
   } else if (*d < depth.value) {
     r_.fail(v->pointer, "max (" + Reader::format(*d) + ") is below the depth's value (" +
                             std::to_string(depth.value) + ")");
@@ -387,7 +394,9 @@ void SceneParser::parse_depth_limit(const Node& settings) {
 }
 
 void SceneParser::parse_settings(const Node& n) {
-  if (!r_.expect_object(n, {"max_depth", "shadows", "glow", "normal_maps", "color_mode"})) return;
+  std::vector<std::string_view> keys;
+  for (const sbrt::SettingInfo& info : sbrt::kSettings) keys.push_back(info.scene_key);
+  if (!r_.expect_object(n, keys)) return;
   auto read_bool = [this](const Node& v, bool* out) {
     if (!v.value->is_boolean()) {
       r_.fail(v.pointer, "expected true or false, got " + Reader::type_name(*v.value));
@@ -395,12 +404,13 @@ void SceneParser::parse_settings(const Node& n) {
     }
     *out = v.value->get<bool>();
   };
-  parse_setting(n, "max_depth", &scene_.settings.max_depth,
+  parse_setting(n, scene_key(sbrt::Setting::kDepth), &scene_.settings.max_depth,
                 [this](const Node& v, int* out) {
                   auto d = r_.number(v);
                   if (!d) return;
                   if (*d != std::floor(*d) || !sbrt::depth_in_range(*d)) {
-                    r_.fail(v.pointer, "max_depth must be an integer in " + sbrt::depth_range() +
+                    r_.fail(v.pointer, std::string(scene_key(sbrt::Setting::kDepth)) +
+                                           " must be an integer in " + sbrt::depth_range() +
                                            ", got " + Reader::format(*d));
                     return;
                   }
@@ -408,21 +418,20 @@ void SceneParser::parse_settings(const Node& n) {
                 },
                 {"value", "mode", "max"});
   parse_depth_limit(n);
-  parse_setting(n, "shadows", &scene_.settings.shadows, read_bool);
-  parse_setting(n, "glow", &scene_.settings.glow, read_bool);
-  parse_setting(n, "normal_maps", &scene_.settings.normal_maps, read_bool);
-  parse_setting(
-      n, "color_mode", &scene_.settings.color_mode, [this](const Node& v, ColorMode* out) {
-        auto s = r_.string(v);
-        if (!s) return;
-        auto m = color_mode_from_name(*s);
-        if (!m) {
-          r_.fail(v.pointer,
-                  "unknown colour mode \"" + *s + "\" (expected RGB, BRB, BRR, RBB or GGR)");
-          return;
-        }
-        *out = *m;
-      });
+  parse_setting(n, scene_key(sbrt::Setting::kShadows), &scene_.settings.shadows, read_bool);
+  parse_setting(n, scene_key(sbrt::Setting::kGlow), &scene_.settings.glow, read_bool);
+  parse_setting(n, scene_key(sbrt::Setting::kNormalMaps), &scene_.settings.normal_maps, read_bool);
+  parse_setting(n, scene_key(sbrt::Setting::kColorMode), &scene_.settings.color_mode,
+                [this](const Node& v, ColorMode* out) {
+                  auto s = r_.string(v);
+                  if (!s) return;
+                  auto m = color_mode_from_name(*s);
+                  if (!m) {
+                    r_.fail(v.pointer, sbrt::unknown_value_message(sbrt::Setting::kColorMode, *s));
+                    return;
+                  }
+                  *out = *m;
+                });
 }
 
 void SceneParser::parse_textures(const Node& n) {
@@ -721,18 +730,6 @@ void SceneParser::parse_motion(const Node& n, Object* o) {
 glm::dvec3 Motion::at(double t) const {
   double a = omega * t + phase;
   return base + u * std::cos(a) + v * std::sin(a);
-}
-
-std::string_view color_mode_name(ColorMode m) {
-  static const char* kNames[] = {"RGB", "BRB", "BRR", "RBB", "GGR"};
-  return kNames[static_cast<int>(m)];
-}
-
-std::optional<ColorMode> color_mode_from_name(std::string_view name) {
-  for (int i = 0; i < 5; ++i) {
-    if (color_mode_name(static_cast<ColorMode>(i)) == name) return static_cast<ColorMode>(i);
-  }
-  return std::nullopt;
 }
 
 std::string_view material_kind_name(MaterialKind k) {

@@ -9,13 +9,17 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "runtime/live_settings.h"
 
 namespace sb {
 
 enum class MaterialKind { Diffuse = 0, Mirror = 1, Glass = 2, Metal = 3, Emissive = 4 };
 enum class ObjectType { Sphere, Plane, Disc, Triangle, Box, Torus };
 enum class MotionType { None, Orbit, Bob };
-enum class ColorMode { RGB = 0, BRB = 1, BRR = 2, RBB = 3, GGR = 4 };
+// The colour modes and their names: the runtime's settings table (runtime/live_settings.h).
+using sbrt::color_mode_from_name;
+using sbrt::color_mode_name;
+using sbrt::ColorMode;
 // How the shader finds hits: a bounding volume hierarchy (scene/bvh.h), the flat loops over
 // every object, or whichever the baker's cost model expects to be faster.
 enum class Acceleration { Auto, Bvh, None };
@@ -23,8 +27,6 @@ enum class Acceleration { Auto, Bvh, None };
 // data texture (large scenes; docs/scene-format.md "Geometry").
 enum class Geometry { Auto, Code, Texture };
 
-std::string_view color_mode_name(ColorMode m);
-std::optional<ColorMode> color_mode_from_name(std::string_view name);
 std::string_view material_kind_name(MaterialKind k);
 
 // A setting is pinned (baked as a constant) or live (a uniform the runtime can change).

@@ -153,18 +153,29 @@ SceneLayout layout_scene(const Scene& scene) {
   return out;
 }
 
+SettingState setting_state(const Settings& s, sbrt::Setting which) {
+  auto state = [](const auto& setting, int value) { return SettingState{value, setting.live}; };
+  switch (which) {
+    case sbrt::Setting::kDepth:
+      return state(s.max_depth, s.max_depth.value);
+    case sbrt::Setting::kShadows:
+      return state(s.shadows, s.shadows.value ? 1 : 0);
+    case sbrt::Setting::kGlow:
+      return state(s.glow, s.glow.value ? 1 : 0);
+    case sbrt::Setting::kNormalMaps:
+      return state(s.normal_maps, s.normal_maps.value ? 1 : 0);
+    case sbrt::Setting::kColorMode:
+      return state(s.color_mode, static_cast<int>(s.color_mode.value));
+  }
+  return {};
+}
+
 std::map<std::string, int> scene_setting_values(const Scene& scene) {
-  using sbrt::Setting;
-  const Settings& s = scene.settings;
   std::map<std::string, int> out;
-  auto add = [&](const auto& setting, Setting which, int value) {
-    if (setting.live) out[sbrt::setting_uniform(which)] = value;
-  };
-  add(s.max_depth, Setting::kDepth, s.max_depth.value);
-  add(s.shadows, Setting::kShadows, s.shadows.value ? 1 : 0);
-  add(s.glow, Setting::kGlow, s.glow.value ? 1 : 0);
-  add(s.normal_maps, Setting::kNormalMaps, s.normal_maps.value ? 1 : 0);
-  add(s.color_mode, Setting::kColorMode, static_cast<int>(s.color_mode.value));
+  for (const sbrt::SettingInfo& info : sbrt::kSettings) {
+    const SettingState st = setting_state(scene.settings, info.setting);
+    if (st.live) out[std::string(info.uniform)] = st.value;
+  }
   return out;
 }
 

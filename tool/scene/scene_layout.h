@@ -127,6 +127,14 @@ bool surface_spheres(const SceneLayout& layout);
 // (deeper than its max_depth's "max": the trace stack would overflow); empty when it can.
 std::string depth_override_error(const Scene& scene, const std::map<std::string, int>& settings);
 
+// One setting of the scene by the runtime's table: its value as the uniform takes it (booleans
+// 0 or 1, a colour mode its number) and whether it is live.
+struct SettingState {
+  int value = 0;
+  bool live = false;
+};
+SettingState setting_state(const Settings& settings, sbrt::Setting which);
+
 // The live settings' values from the scene, by uniform name.
 std::map<std::string, int> scene_setting_values(const Scene& scene);
 
