@@ -60,7 +60,7 @@ bool accepts_connections(int port) {
 }
 
 // Debian's nginx on 127.0.0.1, a free port, with a temporary prefix and config: a WebDAV
-// store as the README's "Shared cache" section configures it, its worker as `nobody` when the
+// store as docs/cache.md's "Shared cache" section configures it, its worker as `nobody` when the
 // test runs as root. Stopped when the test ends.
 class Nginx {
  public:
@@ -458,6 +458,14 @@ std::unique_ptr<store::ActionCache> open_store(const std::string& url, long time
   o.request_timeout_ms = timeout_ms;
   o.bearer_token = token;
   return std::make_unique<store::ActionCache>(store::open_http_store(o), false);
+}
+
+// docs/cache.md: "Connecting is given 1 s and a request 10 s in all" (the CLI's store takes
+// these defaults, tool/cli/cache_args.cpp).
+TEST(RemoteCacheTest, TimeoutsAreTheDocumentedOnes) {
+  const store::HttpStoreOptions o;
+  EXPECT_EQ(o.connect_timeout_ms, 1000);
+  EXPECT_EQ(o.request_timeout_ms, 10000);
 }
 
 // Each fault: one warning, a local compile, outputs byte-identical to a cold build, and a
