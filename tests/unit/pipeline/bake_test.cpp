@@ -19,6 +19,7 @@
 #include "render/render.h"
 #include "scene/object_types.h"
 #include "scene/scene.h"
+#include "support/render_request.h"
 
 namespace sb {
 namespace {
@@ -336,14 +337,8 @@ TEST(BakeTest, GlslErrorInAnIncludeIsReportedThere) {
   // Baking does not parse GLSL, so it succeeds; the driver finds the error.
   auto baked = bake(scene, diags, copy.dir());
   ASSERT_TRUE(baked) << format_diagnostics(diags);
-  RenderRequest request;
-  request.scene = &scene;
-  request.vertex = baked->vertex;
-  request.fragment = baked->fragment;
-  request.width = 8;
-  request.height = 8;
-  request.view = scene.camera;
-  auto result = render_osmesa(request, diags);
+  auto result = render_osmesa(
+      sb_test::render_request(scene, baked->vertex, baked->fragment, 8, 8, scene.camera), diags);
   EXPECT_FALSE(result);
   ASSERT_TRUE(diags.has_errors());
   SCOPED_TRACE(format_diagnostics(diags));
