@@ -10,17 +10,19 @@
 #   nice bash bench/mutants.sh            # every mutant (a scratch build, then minutes each)
 #   nice bash bench/mutants.sh NAME...    # only these
 #   SB_MUTANTS_JOBS=2 (build and ctest -j), SB_MUTANTS_KEEP=1 (keep the scratch copy)
+#   SB_MUTANTS_TREE=DIR: mutate DIR in place instead (a clean clone whose build/ is configured
+#   and built, e.g. the one `.ci/run` leaves), skipping the scratch build; each file is restored
 set -euo pipefail
 SRC="$(cd "$(dirname "$0")/.." && pwd)"
 OUT="${SB_MUTANTS_OUT:-$SRC/bench/results/mutants.md}"
 JOBS="${SB_MUTANTS_JOBS:-2}"
 SCRATCH="$(mktemp -d /tmp/sb-mutants.XXXXXX)"
-TREE="$SCRATCH/src"
+TREE="${SB_MUTANTS_TREE:-$SCRATCH/src}"
 TARGETS="shaderbake shaderbake_tests shaderbake_gensuite_tests"
 
 cleanup() {
   if [ "${SB_MUTANTS_KEEP:-0}" = 1 ]; then echo "kept $SCRATCH"; return; fi
-  git -C "$SRC" worktree remove --force "$TREE" >/dev/null 2>&1 || true
+  [ -n "${SB_MUTANTS_TREE:-}" ] || git -C "$SRC" worktree remove --force "$TREE" >/dev/null 2>&1 || true
   rm -rf "$SCRATCH"
 }
 trap cleanup EXIT
@@ -53,7 +55,7 @@ build() { nice cmake --build "$TREE/build" -j "$JOBS" --target $TARGETS >"$SCRAT
 # Runs ctest on a regex; prints the failing tests, comma-separated; status 0 when all passed.
 run_tests() {
   local regex="$1" log="$SCRATCH/ctest.log"
-  if nice ctest --test-dir "$TREE/build" -R "$regex" -j "$JOBS" --timeout 900 >"$log" 2>&1; then
+  if nice ctest --test-dir "$TREE/build" -R "$regex" -j "$JOBS" --timeout 900 --output-on-failure >"$log" 2>&1; then
     grep -q "tests passed" "$log" || { echo "(no test matched)"; return 0; }
     return 0
   fi
@@ -62,11 +64,18 @@ run_tests() {
   return 1
 }
 
-COMMIT="$(git -C "$SRC" rev-parse --short HEAD)"  # the copy's commit, whatever HEAD does later
-echo "scratch copy of $COMMIT in $TREE"
-git -C "$SRC" worktree add --detach "$TREE" HEAD >/dev/null
 export CCACHE_BASEDIR="$TREE" CCACHE_NOHASHDIR=true
-cmake -S "$TREE" -B "$TREE/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$SCRATCH/cmake.log"
+if [ -n "${SB_MUTANTS_TREE:-}" ]; then
+  [ -z "$(git -C "$TREE" status --porcelain --untracked-files=no)" ] ||
+    { echo "$TREE has changes: SB_MUTANTS_TREE must be a clean checkout"; exit 1; }
+  COMMIT="$(git -C "$TREE" rev-parse --short HEAD)"
+  echo "mutating $TREE in place, at $COMMIT"
+else
+  COMMIT="$(git -C "$SRC" rev-parse --short HEAD)"  # the copy's commit, whatever HEAD does later
+  echo "scratch copy of $COMMIT in $TREE"
+  git -C "$SRC" worktree add --detach "$TREE" HEAD >/dev/null
+  cmake -S "$TREE" -B "$TREE/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$SCRATCH/cmake.log"
+fi
 build || { tail -30 "$SCRATCH/build.log"; exit 1; }
 
 selected=("$@")
@@ -104,6 +113,7 @@ for m in "${picked[@]}"; do
 done
 if ! baseline=$(run_tests "$union"); then
   echo "the tests fail unmutated: $baseline"
+  grep -E -B2 -A12 'Failure|FAILED|Timeout' "$SCRATCH/ctest.log" | tail -60
   rows+=("| (baseline) | the tests, unmutated | | **fail**: $baseline | | |")
   write_table
   exit 1
