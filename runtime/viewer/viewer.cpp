@@ -88,23 +88,23 @@ void push_key(SDL_Keycode key, bool down) {
   SDL_PushEvent(&e);
 }
 
-void push_drag(int dx, int dy) {
+void push_left_button(bool down) {
   SDL_Event e{};
-  e.type = SDL_MOUSEBUTTONDOWN;
+  e.type = down ? SDL_MOUSEBUTTONDOWN : SDL_MOUSEBUTTONUP;
   e.button.button = SDL_BUTTON_LEFT;
-  e.button.state = SDL_PRESSED;
+  e.button.state = down ? SDL_PRESSED : SDL_RELEASED;
   SDL_PushEvent(&e);
-  e = SDL_Event{};
+}
+
+void push_drag(int dx, int dy) {
+  push_left_button(true);
+  SDL_Event e{};
   e.type = SDL_MOUSEMOTION;
   e.motion.state = SDL_BUTTON_LMASK;
   e.motion.xrel = dx;
   e.motion.yrel = dy;
   SDL_PushEvent(&e);
-  e = SDL_Event{};
-  e.type = SDL_MOUSEBUTTONUP;
-  e.button.button = SDL_BUTTON_LEFT;
-  e.button.state = SDL_RELEASED;
-  SDL_PushEvent(&e);
+  push_left_button(false);
 }
 
 void* sdl_get_proc(const char* name) {

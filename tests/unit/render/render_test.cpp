@@ -19,6 +19,7 @@
 #include "runtime/camera.h"
 #include "scene/scene.h"
 #include "scene/scene_layout.h"
+#include "support/render_request.h"
 
 namespace sb {
 namespace {
@@ -61,6 +62,12 @@ const CameraView& view(const std::string& name) {
   return v ? *v : lite().scene.camera;
 }
 
+// lite's baked shader drawn from `v` at w x h.
+RenderRequest lite_request(int w, int h, const CameraView& v) {
+  return sb_test::render_request(lite().scene, lite().shader.vertex, lite().shader.fragment, w, h,
+                                 v);
+}
+
 // Renders lite; renders are cached, since compiling the tracer dominates their cost.
 const Image& render(const std::string& view_name, const std::map<std::string, int>& settings = {},
                     double time = 0.0) {
@@ -72,13 +79,7 @@ const Image& render(const std::string& view_name, const std::map<std::string, in
   for (const auto& [k, v] : all) key += " " + k + "=" + std::to_string(v);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  RenderRequest request;
-  request.scene = &lite().scene;
-  request.vertex = lite().shader.vertex;
-  request.fragment = lite().shader.fragment;
-  request.width = kWidth;
-  request.height = kHeight;
-  request.view = view(view_name);
+  RenderRequest request = lite_request(kWidth, kHeight, view(view_name));
   request.time = time;
   request.settings = all;
   Diagnostics diags;
@@ -337,13 +338,7 @@ TEST(RenderTest, DepthChangesTheMirror) {
 TEST(RenderTest, DepthAboveTheScenesMaxIsRefused) {
   // lite's live depth has "max": 5 (its trace stack holds 4 waiting rays): depth 6 would lose
   // rays, so it is an error, not a wrong picture.
-  RenderRequest request;
-  request.scene = &lite().scene;
-  request.vertex = lite().shader.vertex;
-  request.fragment = lite().shader.fragment;
-  request.width = 8;
-  request.height = 6;
-  request.view = view("mirror");
+  RenderRequest request = lite_request(8, 6, view("mirror"));
   request.settings = {{"cfg_depth", 6}};
   Diagnostics diags;
   EXPECT_FALSE(render_osmesa(request, diags));
@@ -417,13 +412,7 @@ TEST(RenderTest, TheMoonMovesWithTime) {
 }
 
 TEST(RenderTest, SameTimeRendersIdentically) {
-  RenderRequest request;
-  request.scene = &lite().scene;
-  request.vertex = lite().shader.vertex;
-  request.fragment = lite().shader.fragment;
-  request.width = kWidth;
-  request.height = kHeight;
-  request.view = view("front");
+  RenderRequest request = lite_request(kWidth, kHeight, view("front"));
   request.time = 5.0;
   Diagnostics diags;
   auto a = render_osmesa(request, diags);
