@@ -201,8 +201,9 @@ TEST(CompareImages, OnePixelDifference) {
   EXPECT_EQ(d->threshold, 1);
   EXPECT_EQ(d->pixels_over, 1);
   EXPECT_DOUBLE_EQ(d->share_over, 0.01);
-  // The threshold is exclusive: a difference equal to it does not count.
+  // The threshold is exclusive: a difference equal to it does not count, one step more does.
   EXPECT_EQ(compare_images(a, b, 30, &error)->pixels_over, 0);
+  EXPECT_EQ(compare_images(a, b, 29, &error)->pixels_over, 1);
 }
 
 TEST(CompareImages, IgnoresAlpha) {
