@@ -66,35 +66,36 @@ Hit sb_no_hit()
 
 mat4 sb_sphere_group_at(int i)
 {
+    mat4 row = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
     if (i == 0)
     {
-        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+        row = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
     }
-    return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+    return row;
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _902 = 0.0;
+    float _897 = 0.0;
     if (as < 2048.0)
     {
-        _902 = 1.0;
+        _897 = 1.0;
     }
     else
     {
-        float _909 = 0.0;
+        float _904 = 0.0;
         if (as < 32768.0)
         {
-            _909 = 16.0;
+            _904 = 16.0;
         }
         else
         {
-            _909 = (as < 524288.0) ? 256.0 : 4096.0;
+            _904 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _902 = _909;
+        _897 = _904;
     }
-    float q = _902;
+    float q = _897;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -108,29 +109,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _983 = 0.0;
+        float _978 = 0.0;
         if (q != 0.0)
         {
-            _983 = c / q;
+            _978 = c / q;
         }
         else
         {
-            _983 = 0.0;
+            _978 = 0.0;
         }
-        float t0 = _983;
+        float t0 = _978;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _1004 = 0.0;
+        float _999 = 0.0;
         if (near_t > t_min)
         {
-            _1004 = near_t;
+            _999 = near_t;
         }
         else
         {
-            _1004 = (far_t > t_min) ? far_t : 1e+30;
+            _999 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _1004;
+        t = _999;
     }
     return t;
 }
@@ -165,62 +166,70 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
+    int row = 0;
     if (i < 4)
     {
+        row = 6;
         if (i == 0)
         {
-            return 1;
+            row = 1;
         }
         if (i == 1)
         {
-            return 4;
+            row = 4;
         }
         if (i == 2)
         {
-            return 3;
+            row = 3;
         }
-        return 6;
     }
-    if (i == 4)
+    else
     {
-        return 8;
+        row = 9;
+        if (i == 4)
+        {
+            row = 8;
+        }
+        if (i == 5)
+        {
+            row = 0;
+        }
+        if (i == 6)
+        {
+            row = 10;
+        }
     }
-    if (i == 5)
-    {
-        return 0;
-    }
-    if (i == 6)
-    {
-        return 10;
-    }
-    return 9;
+    return row;
 }
 
 vec4 sb_moving_base_at(int i)
 {
+    vec4 row = vec4(4.8, -1.5, -14.5, 0.8);
     if (i == 0)
     {
-        return vec4(0.0, -0.8, -12.0, 0.4);
+        row = vec4(0.0, -0.8, -12.0, 0.4);
     }
-    return vec4(4.8, -1.5, -14.5, 0.8);
+    return row;
 }
 
 vec4 sb_moving_u_at(int i)
 {
+    vec4 row = vec4(0.0, 0.0, 0.0, 1.5707964);
     if (i == 0)
     {
-        return vec4(2.6, 0.0, 0.0, 0.31415927);
+        row = vec4(2.6, 0.0, 0.0, 0.31415927);
     }
-    return vec4(0.0, 0.0, 0.0, 1.5707964);
+    return row;
 }
 
 vec4 sb_moving_v_at(int i)
 {
+    vec4 row = vec4(0.0, 0.6, 0.0, 0.0);
     if (i == 0)
     {
-        return vec4(0.0, 0.0, -2.6, 0.0);
+        row = vec4(0.0, 0.0, -2.6, 0.0);
     }
-    return vec4(0.0, 0.6, 0.0, 0.0);
+    return row;
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -239,21 +248,24 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
+    int row = 5;
     if (i == 0)
     {
-        return 7;
+        row = 7;
     }
-    return 5;
+    return row;
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    return vec3(0.0, 1.0, 0.0);
+    vec3 row = vec3(0.0, 1.0, 0.0);
+    return row;
 }
 
 vec4 sb_disc_at(int i)
 {
-    return vec4(0.0, -3.0, -12.0, 9.0);
+    vec4 row = vec4(0.0, -3.0, -12.0, 9.0);
+    return row;
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -281,92 +293,94 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    return 2;
+    int row = 2;
+    return row;
 }
 
 mat3 sb_tri_at(int i)
 {
+    mat3 row = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
     if (i == 0)
     {
-        return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
+        row = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
     }
-    return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
+    return row;
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1168 = vec3(0.0);
+    vec3 _1163 = vec3(0.0);
     if (kz == 0)
     {
-        _1168 = v.yzx;
+        _1163 = v.yzx;
     }
     else
     {
-        vec3 _1176 = vec3(0.0);
+        vec3 _1171 = vec3(0.0);
         if (kz == 1)
         {
-            _1176 = v.zxy;
+            _1171 = v.zxy;
         }
         else
         {
-            _1176 = v;
+            _1171 = v;
         }
-        _1168 = _1176;
+        _1163 = _1171;
     }
-    return _1168;
+    return _1163;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1193 = p.x > q.x;
-    bool _1210 = false;
-    if (!_1193)
+    bool _1188 = p.x > q.x;
+    bool _1205 = false;
+    if (!_1188)
     {
-        bool _1201 = p.x == q.x;
-        bool _1209 = false;
-        if (_1201)
+        bool _1196 = p.x == q.x;
+        bool _1204 = false;
+        if (_1196)
         {
-            _1209 = p.y > q.y;
+            _1204 = p.y > q.y;
         }
         else
         {
-            _1209 = _1201;
+            _1204 = _1196;
         }
-        _1210 = _1209;
+        _1205 = _1204;
     }
     else
     {
-        _1210 = _1193;
+        _1205 = _1188;
     }
-    bool swap = _1210;
+    bool swap = _1205;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1237 = 0.0;
+    float _1232 = 0.0;
     if (swap)
     {
-        _1237 = -e;
+        _1232 = -e;
     }
     else
     {
-        _1237 = e;
+        _1232 = e;
     }
-    return _1237;
+    return _1232;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1257 = 0;
+    int _1252 = 0;
     if (ad.x > ad.y)
     {
-        _1257 = (ad.x > ad.z) ? 0 : 2;
+        _1252 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1257 = (ad.y > ad.z) ? 1 : 2;
+        _1252 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1257;
+    int kz = _1252;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -388,17 +402,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1392 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1403 = false;
-    if (_1392)
+    bool _1387 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1398 = false;
+    if (_1387)
     {
-        _1403 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1398 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1403 = _1392;
+        _1398 = _1387;
     }
-    bool outside = _1403;
+    bool outside = _1398;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -410,11 +424,12 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
+    int row = 6;
     if (i == 0)
     {
-        return 6;
+        row = 6;
     }
-    return 6;
+    return row;
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -426,16 +441,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1637 = vec3(0.0);
+    vec3 _1632 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1637 = t * inversesqrt(len2);
+        _1632 = t * inversesqrt(len2);
     }
     else
     {
-        _1637 = vec3(1.0, 0.0, 0.0);
+        _1632 = vec3(1.0, 0.0, 0.0);
     }
-    return _1637;
+    return _1632;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -515,12 +530,14 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    return vec4(-30.0, 22.0, -72.0, 5.0);
+    vec4 row = vec4(-30.0, 22.0, -72.0, 5.0);
+    return row;
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    return vec4(1.0, 0.65, 0.25, 14.0);
+    vec4 row = vec4(1.0, 0.65, 0.25, 14.0);
+    return row;
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -532,17 +549,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2331 = t_close > 0.0;
-        bool _2340 = false;
-        if (_2331)
+        bool _2324 = t_close > 0.0;
+        bool _2333 = false;
+        if (_2324)
         {
-            _2340 = t_close < (hit_t + sphere.w);
+            _2333 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2340 = _2331;
+            _2333 = _2324;
         }
-        if (_2340)
+        if (_2333)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -570,182 +587,226 @@ bool sb_material_known(int id)
 
 vec4 sb_mat_albedo_at(int i)
 {
+    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
+            row = vec4(1.0, 1.0, 1.0, 0.0);
             if (i == 0)
             {
-                return vec4(0.15, 0.3, 0.85, 0.0);
+                row = vec4(0.15, 0.3, 0.85, 0.0);
             }
-            return vec4(1.0, 1.0, 1.0, 0.0);
         }
-        if (i == 2)
+        else
         {
-            return vec4(0.5, 0.55, 0.6, 0.0);
+            row = vec4(1.0, 1.0, 1.0, 3.0);
+            if (i == 2)
+            {
+                row = vec4(0.5, 0.55, 0.6, 0.0);
+            }
+            if (i == 3)
+            {
+                row = vec4(0.96, 0.98, 1.0, 2.0);
+            }
         }
-        if (i == 3)
-        {
-            return vec4(0.96, 0.98, 1.0, 2.0);
-        }
-        return vec4(1.0, 1.0, 1.0, 3.0);
     }
-    if (i < 8)
+    else
     {
-        if (i == 5)
+        if (i < 8)
         {
-            return vec4(0.15, 0.7, 0.2, 0.0);
+            row = vec4(1.0, 1.0, 1.0, 0.0);
+            if (i == 5)
+            {
+                row = vec4(0.15, 0.7, 0.2, 0.0);
+            }
+            if (i == 6)
+            {
+                row = vec4(0.9, 0.9, 0.92, 1.0);
+            }
         }
-        if (i == 6)
+        else
         {
-            return vec4(0.9, 0.9, 0.92, 1.0);
+            row = vec4(0.9, 0.9, 0.9, 0.0);
+            if (i == 8)
+            {
+                row = vec4(0.85, 0.15, 0.12, 0.0);
+            }
+            if (i == 9)
+            {
+                row = vec4(1.0, 0.92, 0.65, 4.0);
+            }
         }
-        return vec4(1.0, 1.0, 1.0, 0.0);
     }
-    if (i == 8)
-    {
-        return vec4(0.85, 0.15, 0.12, 0.0);
-    }
-    if (i == 9)
-    {
-        return vec4(1.0, 0.92, 0.65, 4.0);
-    }
-    return vec4(0.9, 0.9, 0.9, 0.0);
+    return row;
 }
 
 vec4 sb_mat_spec_at(int i)
 {
+    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
+            row = vec4(0.25, 40.0, 1.5, 0.0);
             if (i == 0)
             {
-                return vec4(0.5, 30.0, 1.5, 0.0);
+                row = vec4(0.5, 30.0, 1.5, 0.0);
             }
-            return vec4(0.25, 40.0, 1.5, 0.0);
         }
-        if (i == 2)
+        else
         {
-            return vec4(0.1, 30.0, 1.5, 0.0);
+            row = vec4(0.8, 60.0, 1.5, 0.0);
+            if (i == 2)
+            {
+                row = vec4(0.1, 30.0, 1.5, 0.0);
+            }
+            if (i == 3)
+            {
+                row = vec4(0.9, 80.0, 1.5, 0.0);
+            }
         }
-        if (i == 3)
-        {
-            return vec4(0.9, 80.0, 1.5, 0.0);
-        }
-        return vec4(0.8, 60.0, 1.5, 0.0);
     }
-    if (i < 8)
+    else
     {
-        if (i == 5)
+        if (i < 8)
         {
-            return vec4(0.5, 30.0, 1.5, 0.0);
+            row = vec4(0.05, 30.0, 1.5, 0.0);
+            if (i == 5)
+            {
+                row = vec4(0.5, 30.0, 1.5, 0.0);
+            }
+            if (i == 6)
+            {
+                row = vec4(0.6, 30.0, 1.5, 0.0);
+            }
         }
-        if (i == 6)
+        else
         {
-            return vec4(0.6, 30.0, 1.5, 0.0);
+            row = vec4(0.5, 30.0, 1.5, 0.0);
+            if (i == 8)
+            {
+                row = vec4(0.5, 30.0, 1.5, 0.0);
+            }
+            if (i == 9)
+            {
+                row = vec4(0.5, 30.0, 1.5, 0.0);
+            }
         }
-        return vec4(0.05, 30.0, 1.5, 0.0);
     }
-    if (i == 8)
-    {
-        return vec4(0.5, 30.0, 1.5, 0.0);
-    }
-    if (i == 9)
-    {
-        return vec4(0.5, 30.0, 1.5, 0.0);
-    }
-    return vec4(0.5, 30.0, 1.5, 0.0);
+    return row;
 }
 
 vec4 sb_mat_n_at(int i)
 {
+    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
+            row = vec4(1.0, 1.0, 1.0, 0.0);
             if (i == 0)
             {
-                return vec4(1.0, 1.0, 1.0, -1.0);
+                row = vec4(1.0, 1.0, 1.0, -1.0);
             }
-            return vec4(1.0, 1.0, 1.0, 0.0);
         }
-        if (i == 2)
+        else
         {
-            return vec4(1.0, 1.0, 1.0, -1.0);
+            row = vec4(0.143, 0.374, 1.442, -1.0);
+            if (i == 2)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            if (i == 3)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
         }
-        if (i == 3)
-        {
-            return vec4(1.0, 1.0, 1.0, -1.0);
-        }
-        return vec4(0.143, 0.374, 1.442, -1.0);
     }
-    if (i < 8)
+    else
     {
-        if (i == 5)
+        if (i < 8)
         {
-            return vec4(1.0, 1.0, 1.0, -1.0);
+            row = vec4(1.0, 1.0, 1.0, 2.0);
+            if (i == 5)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            if (i == 6)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
         }
-        if (i == 6)
+        else
         {
-            return vec4(1.0, 1.0, 1.0, -1.0);
+            row = vec4(1.0, 1.0, 1.0, -1.0);
+            if (i == 8)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
+            if (i == 9)
+            {
+                row = vec4(1.0, 1.0, 1.0, -1.0);
+            }
         }
-        return vec4(1.0, 1.0, 1.0, 2.0);
     }
-    if (i == 8)
-    {
-        return vec4(1.0, 1.0, 1.0, -1.0);
-    }
-    if (i == 9)
-    {
-        return vec4(1.0, 1.0, 1.0, -1.0);
-    }
-    return vec4(1.0, 1.0, 1.0, -1.0);
+    return row;
 }
 
 vec4 sb_mat_k_at(int i)
 {
+    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
+            row = vec4(0.0, 0.0, 0.0, 1.0);
             if (i == 0)
             {
-                return vec4(0.0, 0.0, 0.0, -1.0);
+                row = vec4(0.0, 0.0, 0.0, -1.0);
             }
-            return vec4(0.0, 0.0, 0.0, 1.0);
         }
-        if (i == 2)
+        else
         {
-            return vec4(0.0, 0.0, 0.0, -1.0);
+            row = vec4(3.983, 2.385, 1.603, -1.0);
+            if (i == 2)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            if (i == 3)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
         }
-        if (i == 3)
-        {
-            return vec4(0.0, 0.0, 0.0, -1.0);
-        }
-        return vec4(3.983, 2.385, 1.603, -1.0);
     }
-    if (i < 8)
+    else
     {
-        if (i == 5)
+        if (i < 8)
         {
-            return vec4(0.0, 0.0, 0.0, -1.0);
+            row = vec4(0.0, 0.0, 0.0, 3.0);
+            if (i == 5)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            if (i == 6)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
         }
-        if (i == 6)
+        else
         {
-            return vec4(0.0, 0.0, 0.0, -1.0);
+            row = vec4(0.0, 0.0, 0.0, -1.0);
+            if (i == 8)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
+            if (i == 9)
+            {
+                row = vec4(0.0, 0.0, 0.0, -1.0);
+            }
         }
-        return vec4(0.0, 0.0, 0.0, 3.0);
     }
-    if (i == 8)
-    {
-        return vec4(0.0, 0.0, 0.0, -1.0);
-    }
-    if (i == 9)
-    {
-        return vec4(0.0, 0.0, 0.0, -1.0);
-    }
-    return vec4(0.0, 0.0, 0.0, -1.0);
+    return row;
 }
 
 Material sb_material(int id)
@@ -833,39 +894,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2098 = false;
+                bool _2091 = false;
                 if (!blocked)
                 {
-                    _2098 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2091 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2098 = blocked;
+                    _2091 = blocked;
                 }
-                blocked = _2098;
+                blocked = _2091;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2125 = false;
+        bool _2118 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2125 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2118 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2125 = blocked;
+            _2118 = blocked;
         }
-        blocked = _2125;
+        blocked = _2118;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2154 = false;
+        bool _2147 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -874,27 +935,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2154 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2147 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2154 = blocked;
+            _2147 = blocked;
         }
-        blocked = _2154;
+        blocked = _2147;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2188 = false;
+        bool _2181 = false;
         if (!blocked)
         {
-            _2188 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2181 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2188 = blocked;
+            _2181 = blocked;
         }
-        blocked = _2188;
+        blocked = _2181;
     }
     return blocked;
 }
@@ -923,8 +984,8 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2213 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2213.x ? albedo.x : vec3(0.0).x, _2213.y ? albedo.y : vec3(0.0).y, _2213.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2206 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2206.x ? albedo.x : vec3(0.0).x, _2206.y ? albedo.y : vec3(0.0).y, _2206.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -935,17 +996,17 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2254 = sb_on(cfg_shadows);
-            bool _2264 = false;
-            if (_2254)
+            bool _2247 = sb_on(cfg_shadows);
+            bool _2257 = false;
+            if (_2247)
             {
-                _2264 = sb_occluded(Ray(above, l), dist);
+                _2257 = sb_occluded(Ray(above, l), dist);
             }
             else
             {
-                _2264 = _2254;
+                _2257 = _2247;
             }
-            if (_2264)
+            if (_2257)
             {
                 visible = 0.0;
             }
@@ -960,16 +1021,16 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 float sb_ior(int id)
 {
     int param = id;
-    float _1492 = 0.0;
+    float _1487 = 0.0;
     if (sb_material_known(param))
     {
-        _1492 = sb_mat_spec_at(id).z;
+        _1487 = sb_mat_spec_at(id).z;
     }
     else
     {
-        _1492 = 1.0;
+        _1487 = 1.0;
     }
-    return _1492;
+    return _1487;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -995,31 +1056,31 @@ int sb_level_bit(int level)
 vec3 sb_metal_n(int id)
 {
     int param = id;
-    vec3 _1506 = vec3(0.0);
+    vec3 _1501 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1506 = sb_mat_n_at(id).xyz;
+        _1501 = sb_mat_n_at(id).xyz;
     }
     else
     {
-        _1506 = vec3(1.0);
+        _1501 = vec3(1.0);
     }
-    return _1506;
+    return _1501;
 }
 
 vec3 sb_metal_k(int id)
 {
     int param = id;
-    vec3 _1520 = vec3(0.0);
+    vec3 _1515 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1520 = sb_mat_k_at(id).xyz;
+        _1515 = sb_mat_k_at(id).xyz;
     }
     else
     {
-        _1520 = vec3(0.0);
+        _1515 = vec3(0.0);
     }
-    return _1520;
+    return _1515;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1050,9 +1111,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2495 = vec3(0.0);
-    float _2625 = 0.0;
-    float _2653 = 0.0;
+    vec3 _2488 = vec3(0.0);
+    float _2618 = 0.0;
+    float _2646 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1072,55 +1133,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2495 = hit.normal;
+                _2488 = hit.normal;
             }
             else
             {
-                _2495 = -hit.normal;
+                _2488 = -hit.normal;
             }
-            vec3 n = _2495;
+            vec3 n = _2488;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2525 = sb_on(cfg_normal_maps);
-            bool _2531 = false;
-            if (_2525)
+            bool _2518 = sb_on(cfg_normal_maps);
+            bool _2524 = false;
+            if (_2518)
             {
-                _2531 = m.normal_map >= 0;
+                _2524 = m.normal_map >= 0;
             }
             else
             {
-                _2531 = _2525;
+                _2524 = _2518;
             }
-            if (_2531)
+            if (_2524)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2590 = level < cfg_depth;
-            bool _2596 = false;
-            if (_2590)
+            bool _2583 = level < cfg_depth;
+            bool _2589 = false;
+            if (_2583)
             {
-                _2596 = m.kind != 0.0;
+                _2589 = m.kind != 0.0;
             }
             else
             {
-                _2596 = _2590;
+                _2589 = _2583;
             }
-            bool _2602 = false;
-            if (_2596)
+            bool _2595 = false;
+            if (_2589)
             {
-                _2602 = m.kind != 4.0;
+                _2595 = m.kind != 4.0;
             }
             else
             {
-                _2602 = _2596;
+                _2595 = _2589;
             }
-            if (_2602)
+            if (_2595)
             {
                 alive = true;
                 level++;
@@ -1130,26 +1191,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2625 = 1.0 / ior;
+                        _2618 = 1.0 / ior;
                     }
                     else
                     {
-                        _2625 = ior;
+                        _2618 = ior;
                     }
-                    float eta = _2625;
+                    float eta = _2618;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2653 = cos_i;
+                            _2646 = cos_i;
                         }
                         else
                         {
-                            _2653 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2646 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2653, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2646, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

@@ -93,12 +93,10 @@ TEST(GpuStats, SmallSceneCompilesSmallerThanLite) {
   EXPECT_LT(instructions(results[0]), instructions(results[1]));
 }
 
-// Issue 27's target, on the worst family of each kind: every shipped variant of lite and pro
-// at 2 waves or more per SIMD on GCN (tahiti: at most 128 VGPRs) and without spills or scratch
-// on RDNA3 (gfx1100), where at 8 trace-stack entries pro held 172 VGPRs and spilled 47.
-// pro-glsl100es (144 VGPRs: its tables are functions of constants, and the trace stack is live
-// across the shadow loop) is known to miss the first: its check fails the day it is met, so
-// that it joins the others (bench/results/gpustats.md).
+// Issue 27's target: every shipped variant of lite and pro at 2 waves or more per SIMD on GCN
+// (gfx6-gfx9: at most 128 VGPRs), and no spilled register or scratch memory on any family.
+// At 8 trace-stack entries pro held 172 VGPRs and spilled 47 on gfx1100; pro-glsl100es, with
+// a `return` in each leaf of its table functions, held 144 and spilled 20 VGPRs and 7 SGPRs.
 TEST(GpuStats, ShippedVariantsRunTwoWavesOnGcnWithoutSpills) {
   std::vector<GpuProgram> programs;
   for (const char* scene : {"lite", "pro"}) {
@@ -106,28 +104,27 @@ TEST(GpuStats, ShippedVariantsRunTwoWavesOnGcnWithoutSpills) {
       programs.push_back(shipped(std::string(scene) + "-" + target));
     }
   }
-  auto results = measure_gpu_stats(programs, {"tahiti", "gfx1100"}, 1);
+  std::vector<std::string> families;
+  for (const GpuFamily& f : gpu_families()) families.push_back(f.name);
+  ASSERT_EQ(families.size(), 6u);
+  auto results = measure_gpu_stats(programs, families, 1);
   ASSERT_EQ(results.size(), programs.size());
   for (const auto& r : results) {
     ASSERT_TRUE(r.error.empty()) << r.name << ": " << r.error;
-    const GpuFamilyResult* gcn = r.family("tahiti");
-    const GpuFamilyResult* rdna3 = r.family("gfx1100");
-    ASSERT_TRUE(gcn && gcn->stats && rdna3 && rdna3->stats) << r.name;
-    const GpuExecutable* g = gcn->stats->stage("fragment");
-    const GpuExecutable* n = rdna3->stats->stage("fragment");
-    ASSERT_TRUE(g && n) << r.name;
-    const int waves = static_cast<int>(g->get("Subgroups per SIMD").value_or(0));
-    const int vgprs = static_cast<int>(g->get("VGPRs").value_or(0));
-    if (r.name == "pro-glsl100es") {
-      EXPECT_EQ(waves, 1) << "pro-glsl100es reaches " << waves << " waves (" << vgprs
-                          << " VGPRs) on tahiti: move it to the checks below";
-    } else {
-      EXPECT_GE(waves, 2) << r.name << " on tahiti: " << vgprs << " VGPRs";
-      EXPECT_LE(vgprs, 128) << r.name << " on tahiti";
-      EXPECT_EQ(n->get("Spilled VGPRs").value_or(-1), 0) << r.name << " on gfx1100";
-      EXPECT_EQ(n->get("Scratch size").value_or(-1), 0) << r.name << " on gfx1100";
+    for (const GpuFamily& family : gpu_families()) {
+      const GpuFamilyResult* f = r.family(family.name);
+      ASSERT_TRUE(f && f->stats) << r.name << " on " << family.name;
+      const GpuExecutable* frag = f->stats->stage("fragment");
+      ASSERT_TRUE(frag) << r.name;
+      const std::string where = r.name + " on " + family.name;
+      if (std::string(family.gfx).size() == 4) {  // GCN: gfx6, gfx8, gfx9 (RDNA: gfx10 on)
+        EXPECT_GE(frag->get("Subgroups per SIMD").value_or(0), 2) << where;
+        EXPECT_LE(frag->get("VGPRs").value_or(999), 128) << where;
+      }
+      EXPECT_EQ(frag->get("Spilled VGPRs").value_or(-1), 0) << where;
+      EXPECT_EQ(frag->get("Spilled SGPRs").value_or(-1), 0) << where;
+      EXPECT_EQ(frag->get("Scratch size").value_or(-1), 0) << where;
     }
-    EXPECT_EQ(g->get("Spilled VGPRs").value_or(-1), 0) << r.name << " on tahiti";
   }
 }
 

@@ -175,13 +175,19 @@ TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
   EXPECT_TRUE(contains(text, "mat4 sb_sphere_group_at(int i) {"));
   EXPECT_FALSE(contains(text, "const vec4 sb_sphere["));  // no constant arrays in ES 1.00
   EXPECT_TRUE(contains(text, "mat3 sb_tri_at(int i) {"));
-  // One leaf per group in the lookup tree.
-  std::size_t leaves = 0;
-  for (std::size_t at = text.find("return mat4("); at != std::string::npos;
-       at = text.find("return mat4(", at + 1)) {
-    ++leaves;
-  }
-  EXPECT_EQ(leaves, 27u);
+  // One leaf per group in the lookup tree, and one exit: a `return` in each leaf made AMD's
+  // compiler keep a group alive across the trace loop (GpuStats.ShippedVariants...).
+  const std::size_t begin = text.find("mat4 sb_sphere_group_at(int i) {");
+  const std::string body = text.substr(begin, text.find("\n}\n", begin) - begin);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = body.find(what); at != std::string::npos; at = body.find(what, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count("row = mat4("), 27u);
+  EXPECT_EQ(count("return"), 1u);
 }
 
 TEST(BakeTest, ShadowsPinnedOffRemoveTheShadowCode) {
