@@ -43,9 +43,7 @@ void SceneBaker::emit_table(const Table& t) {
   const SourceLoc& at = t.rows.front().origin;
   if (options_.table_functions) {
     line(t.type + " " + t.name + "_at(int i) {", at);
-    line("  " + t.type + " row;", at);
-    emit_table_tree(t, 0, t.rows.size(), "  ");
-    line("  return row;", at);
+    emit_table_tree(t, 0, t.rows.size(), "  ", t.type == "mat4");
     line("}", at);
     return;
   }
@@ -58,28 +56,40 @@ void SceneBaker::emit_table(const Table& t) {
   line(t.type + " " + t.name + "_at(int i) { return " + t.name + "[i]; }", at);
 }
 
-// Rows lo..hi-1 as comparisons that assign `row`: halves while more than four rows remain, then
-// the last row and up to three one-line ifs over it (else-chains would nest a level a row).
-// About log2(N) + 3 comparisons per read; every row appears once, on its own source line.
-// One exit: with a `return` in each leaf, AMD's compiler (ACO) carried a mat4 group of the
-// shadow loop around the trace loop, and pro-glsl100es held 144 VGPRs on gfx6 and spilled 20
-// on gfx11, against 104 and none with this form (bench/results/gpustats.md).
+// Rows lo..hi-1 as a tree of comparisons, every row once, on its own source line. The short
+// form halves while more than four rows remain, then falls through a chain of early returns
+// (about log2(N) + 3 comparisons a read). A table of groups (mat4 rows: four spheres a read,
+// read in the shadow loop) is `structured` instead: halves down to single rows, every `if` with
+// its `else` and nothing after a branch. With the short form there, AMD's compiler (ACO)
+// carried a group around the trace loop (pro-glsl100es: 144 VGPRs on gfx6-gfx9, 20 spilled on
+// gfx11; 128 and none structured); every table structured held 104 but took SwiftShader's
+// first frame of pro 1.24x longer, and a single-exit form drew it 1.8x slower
+// (bench/results/gpustats.md, "After, part 5").
 void SceneBaker::emit_table_tree(const Table& t, std::size_t lo, std::size_t hi,
-                                 const std::string& indent) {
-  if (hi - lo <= 4) {
-    line(indent + "row = " + t.rows[hi - 1].text + ";", t.rows[hi - 1].origin);
+                                 const std::string& indent, bool structured) {
+  if (structured && hi - lo == 1) {
+    line(indent + "return " + t.rows[lo].text + ";", t.rows[lo].origin);
+    return;
+  }
+  if (!structured && hi - lo <= 4) {
     for (std::size_t i = lo; i + 1 < hi; ++i) {
-      line(indent + "if (i == " + std::to_string(i) + ") row = " + t.rows[i].text + ";",
+      line(indent + "if (i == " + std::to_string(i) + ") return " + t.rows[i].text + ";",
            t.rows[i].origin);
     }
+    line(indent + "return " + t.rows[hi - 1].text + ";", t.rows[hi - 1].origin);
     return;
   }
   std::size_t mid = lo + (hi - lo) / 2;
   line(indent + "if (i < " + std::to_string(mid) + ") {", t.rows[lo].origin);
-  emit_table_tree(t, lo, mid, indent + "  ");
-  line(indent + "} else {", t.rows[mid].origin);
-  emit_table_tree(t, mid, hi, indent + "  ");
-  line(indent + "}", t.rows[hi - 1].origin);
+  emit_table_tree(t, lo, mid, indent + "  ", structured);
+  if (structured) {
+    line(indent + "} else {", t.rows[mid].origin);
+    emit_table_tree(t, mid, hi, indent + "  ", structured);
+    line(indent + "}", t.rows[hi - 1].origin);
+  } else {
+    line(indent + "}", t.rows[mid - 1].origin);
+    emit_table_tree(t, mid, hi, indent, structured);
+  }
 }
 
 void SceneBaker::emit_count(const char* name, std::size_t n) {

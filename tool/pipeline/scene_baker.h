@@ -86,7 +86,8 @@ class SceneBaker {
   void line(const std::string& text, const SourceLoc& loc) { lines_.push_back({text, loc}); }
   // bake_tables.cpp
   void emit_table(const Table& t);
-  void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent);
+  void emit_table_tree(const Table& t, std::size_t lo, std::size_t hi, const std::string& indent,
+                       bool structured);
   void emit_count(const char* name, std::size_t n);
   void emit_count(const char* name, std::size_t n, Feature feature);
   void emit_counts();

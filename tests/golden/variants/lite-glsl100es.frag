@@ -66,36 +66,38 @@ Hit sb_no_hit()
 
 mat4 sb_sphere_group_at(int i)
 {
-    mat4 row = mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
-    if (i == 0)
+    if (i < 1)
     {
-        row = mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
+        return mat4(vec4(0.0, -1.4, -12.0, 1.5), vec4(3.2, -2.0, -10.8, 1.0), vec4(-2.8, -2.0, -10.0, 1.0), vec4(1.6, -2.4, -8.4, 0.6));
     }
-    return row;
+    else
+    {
+        return mat4(vec4(-4.5, -2.2, -14.0, 0.8), vec4(-0.4, -2.5, -7.8, 0.5), vec4(-1.8, -2.6, -7.2, 0.4), vec4(-30.0, 22.0, -72.0, 5.0));
+    }
 }
 
 vec3 sb_ray_point(vec3 f, vec3 dir, float s)
 {
     float as = abs(s);
-    float _897 = 0.0;
+    float _903 = 0.0;
     if (as < 2048.0)
     {
-        _897 = 1.0;
+        _903 = 1.0;
     }
     else
     {
-        float _904 = 0.0;
+        float _910 = 0.0;
         if (as < 32768.0)
         {
-            _904 = 16.0;
+            _910 = 16.0;
         }
         else
         {
-            _904 = (as < 524288.0) ? 256.0 : 4096.0;
+            _910 = (as < 524288.0) ? 256.0 : 4096.0;
         }
-        _897 = _904;
+        _903 = _910;
     }
-    float q = _897;
+    float q = _903;
     float s_hi = floor(s / q) * q;
     vec3 d_hi = floor(dir * 4096.0) * 0.00024414062;
     return (f + (d_hi * s_hi)) + (((dir - d_hi) * s_hi) + (dir * (s - s_hi)));
@@ -109,29 +111,29 @@ float sb_sphere_roots(vec3 f, vec3 perp, float b, float r2, float t_min)
     {
         float c = dot(f, f) - r2;
         float q = b + (((b >= 0.0) ? 1.0 : (-1.0)) * sqrt(disc));
-        float _978 = 0.0;
+        float _984 = 0.0;
         if (q != 0.0)
         {
-            _978 = c / q;
+            _984 = c / q;
         }
         else
         {
-            _978 = 0.0;
+            _984 = 0.0;
         }
-        float t0 = _978;
+        float t0 = _984;
         float t1 = q;
         float near_t = min(t0, t1);
         float far_t = max(t0, t1);
-        float _999 = 0.0;
+        float _1005 = 0.0;
         if (near_t > t_min)
         {
-            _999 = near_t;
+            _1005 = near_t;
         }
         else
         {
-            _999 = (far_t > t_min) ? far_t : 1e+30;
+            _1005 = (far_t > t_min) ? far_t : 1e+30;
         }
-        t = _999;
+        t = _1005;
     }
     return t;
 }
@@ -166,70 +168,62 @@ void sb_record_sphere(inout Hit hit, Ray ray, float t, vec4 sphere, int material
 
 int sb_sphere_mat_at(int i)
 {
-    int row = 0;
     if (i < 4)
     {
-        row = 6;
         if (i == 0)
         {
-            row = 1;
+            return 1;
         }
         if (i == 1)
         {
-            row = 4;
+            return 4;
         }
         if (i == 2)
         {
-            row = 3;
+            return 3;
         }
+        return 6;
     }
-    else
+    if (i == 4)
     {
-        row = 9;
-        if (i == 4)
-        {
-            row = 8;
-        }
-        if (i == 5)
-        {
-            row = 0;
-        }
-        if (i == 6)
-        {
-            row = 10;
-        }
+        return 8;
     }
-    return row;
+    if (i == 5)
+    {
+        return 0;
+    }
+    if (i == 6)
+    {
+        return 10;
+    }
+    return 9;
 }
 
 vec4 sb_moving_base_at(int i)
 {
-    vec4 row = vec4(4.8, -1.5, -14.5, 0.8);
     if (i == 0)
     {
-        row = vec4(0.0, -0.8, -12.0, 0.4);
+        return vec4(0.0, -0.8, -12.0, 0.4);
     }
-    return row;
+    return vec4(4.8, -1.5, -14.5, 0.8);
 }
 
 vec4 sb_moving_u_at(int i)
 {
-    vec4 row = vec4(0.0, 0.0, 0.0, 1.5707964);
     if (i == 0)
     {
-        row = vec4(2.6, 0.0, 0.0, 0.31415927);
+        return vec4(2.6, 0.0, 0.0, 0.31415927);
     }
-    return row;
+    return vec4(0.0, 0.0, 0.0, 1.5707964);
 }
 
 vec4 sb_moving_v_at(int i)
 {
-    vec4 row = vec4(0.0, 0.6, 0.0, 0.0);
     if (i == 0)
     {
-        row = vec4(0.0, 0.0, -2.6, 0.0);
+        return vec4(0.0, 0.0, -2.6, 0.0);
     }
-    return row;
+    return vec4(0.0, 0.6, 0.0, 0.0);
 }
 
 vec4 sb_sphere_row(vec3 centre, float radius)
@@ -248,24 +242,21 @@ vec4 sb_moving_sphere(int i)
 
 int sb_moving_mat_at(int i)
 {
-    int row = 5;
     if (i == 0)
     {
-        row = 7;
+        return 7;
     }
-    return row;
+    return 5;
 }
 
 vec3 sb_disc_n_at(int i)
 {
-    vec3 row = vec3(0.0, 1.0, 0.0);
-    return row;
+    return vec3(0.0, 1.0, 0.0);
 }
 
 vec4 sb_disc_at(int i)
 {
-    vec4 row = vec4(0.0, -3.0, -12.0, 9.0);
-    return row;
+    return vec4(0.0, -3.0, -12.0, 9.0);
 }
 
 float sb_hit_plane(Ray ray, vec4 plane, float t_min)
@@ -293,94 +284,92 @@ float sb_hit_disc(Ray ray, vec4 centre_radius, vec3 normal, float t_min)
 
 int sb_disc_mat_at(int i)
 {
-    int row = 2;
-    return row;
+    return 2;
 }
 
 mat3 sb_tri_at(int i)
 {
-    mat3 row = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
     if (i == 0)
     {
-        row = mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
+        return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 0.0, 0.0), vec3(9.0, 5.0, 0.0));
     }
-    return row;
+    return mat3(vec3(-4.5, -3.0, -18.0), vec3(9.0, 5.0, 0.0), vec3(0.0, 5.0, 0.0));
 }
 
 vec3 sb_permute(vec3 v, int kz)
 {
-    vec3 _1163 = vec3(0.0);
+    vec3 _1169 = vec3(0.0);
     if (kz == 0)
     {
-        _1163 = v.yzx;
+        _1169 = v.yzx;
     }
     else
     {
-        vec3 _1171 = vec3(0.0);
+        vec3 _1177 = vec3(0.0);
         if (kz == 1)
         {
-            _1171 = v.zxy;
+            _1177 = v.zxy;
         }
         else
         {
-            _1171 = v;
+            _1177 = v;
         }
-        _1163 = _1171;
+        _1169 = _1177;
     }
-    return _1163;
+    return _1169;
 }
 
 float sb_edge(vec2 p, vec2 q)
 {
-    bool _1188 = p.x > q.x;
-    bool _1205 = false;
-    if (!_1188)
+    bool _1194 = p.x > q.x;
+    bool _1211 = false;
+    if (!_1194)
     {
-        bool _1196 = p.x == q.x;
-        bool _1204 = false;
-        if (_1196)
+        bool _1202 = p.x == q.x;
+        bool _1210 = false;
+        if (_1202)
         {
-            _1204 = p.y > q.y;
+            _1210 = p.y > q.y;
         }
         else
         {
-            _1204 = _1196;
+            _1210 = _1202;
         }
-        _1205 = _1204;
+        _1211 = _1210;
     }
     else
     {
-        _1205 = _1188;
+        _1211 = _1194;
     }
-    bool swap = _1205;
+    bool swap = _1211;
     vec2 lo = swap ? q : p;
     vec2 hi = swap ? p : q;
     float e = (lo.x * hi.y) - (lo.y * hi.x);
-    float _1232 = 0.0;
+    float _1238 = 0.0;
     if (swap)
     {
-        _1232 = -e;
+        _1238 = -e;
     }
     else
     {
-        _1232 = e;
+        _1238 = e;
     }
-    return _1232;
+    return _1238;
 }
 
 float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 {
     vec3 ad = abs(ray.dir);
-    int _1252 = 0;
+    int _1258 = 0;
     if (ad.x > ad.y)
     {
-        _1252 = (ad.x > ad.z) ? 0 : 2;
+        _1258 = (ad.x > ad.z) ? 0 : 2;
     }
     else
     {
-        _1252 = (ad.y > ad.z) ? 1 : 2;
+        _1258 = (ad.y > ad.z) ? 1 : 2;
     }
-    int kz = _1252;
+    int kz = _1258;
     vec3 d = sb_permute(ray.dir, kz);
     vec3 a = sb_permute(v0 - ray.origin, kz);
     vec3 b = a + sb_permute(e1, kz);
@@ -402,17 +391,17 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
     float v = sb_edge(a2, c2);
     float w = sb_edge(b2, a2);
     float t = 1e+30;
-    bool _1387 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
-    bool _1398 = false;
-    if (_1387)
+    bool _1393 = ((u < 0.0) || (v < 0.0)) || (w < 0.0);
+    bool _1404 = false;
+    if (_1393)
     {
-        _1398 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
+        _1404 = ((u > 0.0) || (v > 0.0)) || (w > 0.0);
     }
     else
     {
-        _1398 = _1387;
+        _1404 = _1393;
     }
-    bool outside = _1398;
+    bool outside = _1404;
     float det = (u + v) + w;
     if ((!outside) && (det != 0.0))
     {
@@ -424,12 +413,11 @@ float sb_hit_triangle(Ray ray, vec3 v0, vec3 e1, vec3 e2, float t_min)
 
 int sb_tri_mat_at(int i)
 {
-    int row = 6;
     if (i == 0)
     {
-        row = 6;
+        return 6;
     }
-    return row;
+    return 6;
 }
 
 vec2 sb_direction_uv(vec3 d)
@@ -441,16 +429,16 @@ vec3 sb_sphere_tangent(vec3 n)
 {
     vec3 t = vec3(-n.z, 0.0, n.x);
     float len2 = dot(t, t);
-    vec3 _1632 = vec3(0.0);
+    vec3 _1638 = vec3(0.0);
     if (len2 > 1e-12)
     {
-        _1632 = t * inversesqrt(len2);
+        _1638 = t * inversesqrt(len2);
     }
     else
     {
-        _1632 = vec3(1.0, 0.0, 0.0);
+        _1638 = vec3(1.0, 0.0, 0.0);
     }
-    return _1632;
+    return _1638;
 }
 
 void sb_finish_hit(inout Hit hit)
@@ -530,14 +518,12 @@ bool sb_on(int live)
 
 vec4 sb_glow_sphere_at(int i)
 {
-    vec4 row = vec4(-30.0, 22.0, -72.0, 5.0);
-    return row;
+    return vec4(-30.0, 22.0, -72.0, 5.0);
 }
 
 vec4 sb_glow_color_at(int i)
 {
-    vec4 row = vec4(1.0, 0.65, 0.25, 14.0);
-    return row;
+    return vec4(1.0, 0.65, 0.25, 14.0);
 }
 
 vec3 sb_glow(Ray ray, float hit_t)
@@ -549,17 +535,17 @@ vec3 sb_glow(Ray ray, float hit_t)
         vec4 color = sb_glow_color_at(i);
         vec3 to_centre = sphere.xyz - ray.origin;
         float t_close = dot(to_centre, ray.dir);
-        bool _2324 = t_close > 0.0;
-        bool _2333 = false;
-        if (_2324)
+        bool _2332 = t_close > 0.0;
+        bool _2341 = false;
+        if (_2332)
         {
-            _2333 = t_close < (hit_t + sphere.w);
+            _2341 = t_close < (hit_t + sphere.w);
         }
         else
         {
-            _2333 = _2324;
+            _2341 = _2332;
         }
-        if (_2333)
+        if (_2341)
         {
             vec3 perp = to_centre - (ray.dir * t_close);
             float d = max(length(perp) - sphere.w, 0.0);
@@ -587,226 +573,182 @@ bool sb_material_known(int id)
 
 vec4 sb_mat_albedo_at(int i)
 {
-    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
-            row = vec4(1.0, 1.0, 1.0, 0.0);
             if (i == 0)
             {
-                row = vec4(0.15, 0.3, 0.85, 0.0);
+                return vec4(0.15, 0.3, 0.85, 0.0);
             }
+            return vec4(1.0, 1.0, 1.0, 0.0);
         }
-        else
+        if (i == 2)
         {
-            row = vec4(1.0, 1.0, 1.0, 3.0);
-            if (i == 2)
-            {
-                row = vec4(0.5, 0.55, 0.6, 0.0);
-            }
-            if (i == 3)
-            {
-                row = vec4(0.96, 0.98, 1.0, 2.0);
-            }
+            return vec4(0.5, 0.55, 0.6, 0.0);
         }
+        if (i == 3)
+        {
+            return vec4(0.96, 0.98, 1.0, 2.0);
+        }
+        return vec4(1.0, 1.0, 1.0, 3.0);
     }
-    else
+    if (i < 8)
     {
-        if (i < 8)
+        if (i == 5)
         {
-            row = vec4(1.0, 1.0, 1.0, 0.0);
-            if (i == 5)
-            {
-                row = vec4(0.15, 0.7, 0.2, 0.0);
-            }
-            if (i == 6)
-            {
-                row = vec4(0.9, 0.9, 0.92, 1.0);
-            }
+            return vec4(0.15, 0.7, 0.2, 0.0);
         }
-        else
+        if (i == 6)
         {
-            row = vec4(0.9, 0.9, 0.9, 0.0);
-            if (i == 8)
-            {
-                row = vec4(0.85, 0.15, 0.12, 0.0);
-            }
-            if (i == 9)
-            {
-                row = vec4(1.0, 0.92, 0.65, 4.0);
-            }
+            return vec4(0.9, 0.9, 0.92, 1.0);
         }
+        return vec4(1.0, 1.0, 1.0, 0.0);
     }
-    return row;
+    if (i == 8)
+    {
+        return vec4(0.85, 0.15, 0.12, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 0.92, 0.65, 4.0);
+    }
+    return vec4(0.9, 0.9, 0.9, 0.0);
 }
 
 vec4 sb_mat_spec_at(int i)
 {
-    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
-            row = vec4(0.25, 40.0, 1.5, 0.0);
             if (i == 0)
             {
-                row = vec4(0.5, 30.0, 1.5, 0.0);
+                return vec4(0.5, 30.0, 1.5, 0.0);
             }
+            return vec4(0.25, 40.0, 1.5, 0.0);
         }
-        else
+        if (i == 2)
         {
-            row = vec4(0.8, 60.0, 1.5, 0.0);
-            if (i == 2)
-            {
-                row = vec4(0.1, 30.0, 1.5, 0.0);
-            }
-            if (i == 3)
-            {
-                row = vec4(0.9, 80.0, 1.5, 0.0);
-            }
+            return vec4(0.1, 30.0, 1.5, 0.0);
         }
+        if (i == 3)
+        {
+            return vec4(0.9, 80.0, 1.5, 0.0);
+        }
+        return vec4(0.8, 60.0, 1.5, 0.0);
     }
-    else
+    if (i < 8)
     {
-        if (i < 8)
+        if (i == 5)
         {
-            row = vec4(0.05, 30.0, 1.5, 0.0);
-            if (i == 5)
-            {
-                row = vec4(0.5, 30.0, 1.5, 0.0);
-            }
-            if (i == 6)
-            {
-                row = vec4(0.6, 30.0, 1.5, 0.0);
-            }
+            return vec4(0.5, 30.0, 1.5, 0.0);
         }
-        else
+        if (i == 6)
         {
-            row = vec4(0.5, 30.0, 1.5, 0.0);
-            if (i == 8)
-            {
-                row = vec4(0.5, 30.0, 1.5, 0.0);
-            }
-            if (i == 9)
-            {
-                row = vec4(0.5, 30.0, 1.5, 0.0);
-            }
+            return vec4(0.6, 30.0, 1.5, 0.0);
         }
+        return vec4(0.05, 30.0, 1.5, 0.0);
     }
-    return row;
+    if (i == 8)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.5, 30.0, 1.5, 0.0);
+    }
+    return vec4(0.5, 30.0, 1.5, 0.0);
 }
 
 vec4 sb_mat_n_at(int i)
 {
-    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
-            row = vec4(1.0, 1.0, 1.0, 0.0);
             if (i == 0)
             {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
+                return vec4(1.0, 1.0, 1.0, -1.0);
             }
+            return vec4(1.0, 1.0, 1.0, 0.0);
         }
-        else
+        if (i == 2)
         {
-            row = vec4(0.143, 0.374, 1.442, -1.0);
-            if (i == 2)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
-            if (i == 3)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
+            return vec4(1.0, 1.0, 1.0, -1.0);
         }
+        if (i == 3)
+        {
+            return vec4(1.0, 1.0, 1.0, -1.0);
+        }
+        return vec4(0.143, 0.374, 1.442, -1.0);
     }
-    else
+    if (i < 8)
     {
-        if (i < 8)
+        if (i == 5)
         {
-            row = vec4(1.0, 1.0, 1.0, 2.0);
-            if (i == 5)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
-            if (i == 6)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
+            return vec4(1.0, 1.0, 1.0, -1.0);
         }
-        else
+        if (i == 6)
         {
-            row = vec4(1.0, 1.0, 1.0, -1.0);
-            if (i == 8)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
-            if (i == 9)
-            {
-                row = vec4(1.0, 1.0, 1.0, -1.0);
-            }
+            return vec4(1.0, 1.0, 1.0, -1.0);
         }
+        return vec4(1.0, 1.0, 1.0, 2.0);
     }
-    return row;
+    if (i == 8)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(1.0, 1.0, 1.0, -1.0);
+    }
+    return vec4(1.0, 1.0, 1.0, -1.0);
 }
 
 vec4 sb_mat_k_at(int i)
 {
-    vec4 row = vec4(0.0);
     if (i < 5)
     {
         if (i < 2)
         {
-            row = vec4(0.0, 0.0, 0.0, 1.0);
             if (i == 0)
             {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
+                return vec4(0.0, 0.0, 0.0, -1.0);
             }
+            return vec4(0.0, 0.0, 0.0, 1.0);
         }
-        else
+        if (i == 2)
         {
-            row = vec4(3.983, 2.385, 1.603, -1.0);
-            if (i == 2)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
-            if (i == 3)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
+            return vec4(0.0, 0.0, 0.0, -1.0);
         }
+        if (i == 3)
+        {
+            return vec4(0.0, 0.0, 0.0, -1.0);
+        }
+        return vec4(3.983, 2.385, 1.603, -1.0);
     }
-    else
+    if (i < 8)
     {
-        if (i < 8)
+        if (i == 5)
         {
-            row = vec4(0.0, 0.0, 0.0, 3.0);
-            if (i == 5)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
-            if (i == 6)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
+            return vec4(0.0, 0.0, 0.0, -1.0);
         }
-        else
+        if (i == 6)
         {
-            row = vec4(0.0, 0.0, 0.0, -1.0);
-            if (i == 8)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
-            if (i == 9)
-            {
-                row = vec4(0.0, 0.0, 0.0, -1.0);
-            }
+            return vec4(0.0, 0.0, 0.0, -1.0);
         }
+        return vec4(0.0, 0.0, 0.0, 3.0);
     }
-    return row;
+    if (i == 8)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (i == 9)
+    {
+        return vec4(0.0, 0.0, 0.0, -1.0);
+    }
+    return vec4(0.0, 0.0, 0.0, -1.0);
 }
 
 Material sb_material(int id)
@@ -894,39 +836,39 @@ bool sb_occluded(Ray ray, float max_t)
         {
             if (((4 * g) + k) < 7)
             {
-                bool _2091 = false;
+                bool _2099 = false;
                 if (!blocked)
                 {
-                    _2091 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
+                    _2099 = sb_hit_sphere_shadow(ray, group[k], 0.0) < max_t;
                 }
                 else
                 {
-                    _2091 = blocked;
+                    _2099 = blocked;
                 }
-                blocked = _2091;
+                blocked = _2099;
             }
         }
     }
     for (int i = 0; i < 2; i++)
     {
-        bool _2118 = false;
+        bool _2126 = false;
         if (!blocked)
         {
             int param_4 = i;
             Ray param_5 = ray;
             vec4 param_6 = sb_moving_sphere(param_4);
             float param_7 = 0.0;
-            _2118 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
+            _2126 = sb_hit_sphere_shadow(param_5, param_6, param_7) < max_t;
         }
         else
         {
-            _2118 = blocked;
+            _2126 = blocked;
         }
-        blocked = _2118;
+        blocked = _2126;
     }
     for (int i_1 = 0; i_1 < 1; i_1++)
     {
-        bool _2147 = false;
+        bool _2155 = false;
         if (!blocked)
         {
             int param_8 = i_1;
@@ -935,27 +877,27 @@ bool sb_occluded(Ray ray, float max_t)
             vec4 param_11 = sb_disc_at(param_8);
             vec3 param_12 = sb_disc_n_at(param_9);
             float param_13 = 0.0;
-            _2147 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
+            _2155 = sb_hit_disc(param_10, param_11, param_12, param_13) < max_t;
         }
         else
         {
-            _2147 = blocked;
+            _2155 = blocked;
         }
-        blocked = _2147;
+        blocked = _2155;
     }
     for (int i_2 = 0; i_2 < 2; i_2++)
     {
         mat3 tri = sb_tri_at(i_2);
-        bool _2181 = false;
+        bool _2189 = false;
         if (!blocked)
         {
-            _2181 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
+            _2189 = sb_hit_triangle(ray, tri[0], tri[1], tri[2], 0.0) < max_t;
         }
         else
         {
-            _2181 = blocked;
+            _2189 = blocked;
         }
-        blocked = _2181;
+        blocked = _2189;
     }
     return blocked;
 }
@@ -984,8 +926,8 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
     {
         return albedo;
     }
-    bvec3 _2206 = bvec3(m.kind == 0.0);
-    vec3 diffuse_weight = vec3(_2206.x ? albedo.x : vec3(0.0).x, _2206.y ? albedo.y : vec3(0.0).y, _2206.z ? albedo.z : vec3(0.0).z);
+    bvec3 _2214 = bvec3(m.kind == 0.0);
+    vec3 diffuse_weight = vec3(_2214.x ? albedo.x : vec3(0.0).x, _2214.y ? albedo.y : vec3(0.0).y, _2214.z ? albedo.z : vec3(0.0).z);
     vec3 color = vec3(0.12, 0.12, 0.14) * diffuse_weight;
     for (int i = 0; i < 3; i++)
     {
@@ -996,17 +938,17 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
         if (ndl > 0.0)
         {
             float visible = 1.0;
-            bool _2247 = sb_on(cfg_shadows);
-            bool _2257 = false;
-            if (_2247)
+            bool _2255 = sb_on(cfg_shadows);
+            bool _2265 = false;
+            if (_2255)
             {
-                _2257 = sb_occluded(Ray(above, l), dist);
+                _2265 = sb_occluded(Ray(above, l), dist);
             }
             else
             {
-                _2257 = _2247;
+                _2265 = _2255;
             }
-            if (_2257)
+            if (_2265)
             {
                 visible = 0.0;
             }
@@ -1021,16 +963,16 @@ vec3 sb_shade(vec3 dir, vec3 p, vec3 n, vec3 above, Material m, vec3 albedo)
 float sb_ior(int id)
 {
     int param = id;
-    float _1487 = 0.0;
+    float _1493 = 0.0;
     if (sb_material_known(param))
     {
-        _1487 = sb_mat_spec_at(id).z;
+        _1493 = sb_mat_spec_at(id).z;
     }
     else
     {
-        _1487 = 1.0;
+        _1493 = 1.0;
     }
-    return _1487;
+    return _1493;
 }
 
 vec3 sb_fresnel_schlick(float cos_theta, vec3 f0)
@@ -1056,31 +998,31 @@ int sb_level_bit(int level)
 vec3 sb_metal_n(int id)
 {
     int param = id;
-    vec3 _1501 = vec3(0.0);
+    vec3 _1507 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1501 = sb_mat_n_at(id).xyz;
+        _1507 = sb_mat_n_at(id).xyz;
     }
     else
     {
-        _1501 = vec3(1.0);
+        _1507 = vec3(1.0);
     }
-    return _1501;
+    return _1507;
 }
 
 vec3 sb_metal_k(int id)
 {
     int param = id;
-    vec3 _1515 = vec3(0.0);
+    vec3 _1521 = vec3(0.0);
     if (sb_material_known(param))
     {
-        _1515 = sb_mat_k_at(id).xyz;
+        _1521 = sb_mat_k_at(id).xyz;
     }
     else
     {
-        _1515 = vec3(0.0);
+        _1521 = vec3(0.0);
     }
-    return _1515;
+    return _1521;
 }
 
 vec3 sb_fresnel_conductor(float cos_theta, vec3 n, vec3 k)
@@ -1111,9 +1053,9 @@ vec3 sb_trace(Ray primary)
     }
     int stack_size = 0;
     int pending_levels = 0;
-    vec3 _2488 = vec3(0.0);
-    float _2618 = 0.0;
-    float _2646 = 0.0;
+    vec3 _2496 = vec3(0.0);
+    float _2626 = 0.0;
+    float _2654 = 0.0;
     for (int _step = 0; _step < 31; _step++)
     {
         bool alive = false;
@@ -1133,55 +1075,55 @@ vec3 sb_trace(Ray primary)
             bool entering = dot(ray.dir, hit.normal) < 0.0;
             if (entering)
             {
-                _2488 = hit.normal;
+                _2496 = hit.normal;
             }
             else
             {
-                _2488 = -hit.normal;
+                _2496 = -hit.normal;
             }
-            vec3 n = _2488;
+            vec3 n = _2496;
             vec3 albedo = m.albedo;
             if (m._texture >= 0)
             {
                 albedo *= sb_sample_texture(m._texture, hit.uv);
             }
-            bool _2518 = sb_on(cfg_normal_maps);
-            bool _2524 = false;
-            if (_2518)
+            bool _2526 = sb_on(cfg_normal_maps);
+            bool _2532 = false;
+            if (_2526)
             {
-                _2524 = m.normal_map >= 0;
+                _2532 = m.normal_map >= 0;
             }
             else
             {
-                _2524 = _2518;
+                _2532 = _2526;
             }
-            if (_2524)
+            if (_2532)
             {
                 n = sb_apply_normal_map(n, hit.tangent, sb_sample_texture(m.normal_map, hit.uv));
             }
             float lift = sb_offset_length(p, ray.origin, hit.scale);
             color += (coeff * sb_shade(ray.dir, p, n, p + (n * lift), m, albedo));
             float cos_i = clamp(-dot(ray.dir, n), 0.0, 1.0);
-            bool _2583 = level < cfg_depth;
-            bool _2589 = false;
-            if (_2583)
+            bool _2591 = level < cfg_depth;
+            bool _2597 = false;
+            if (_2591)
             {
-                _2589 = m.kind != 0.0;
+                _2597 = m.kind != 0.0;
             }
             else
             {
-                _2589 = _2583;
+                _2597 = _2591;
             }
-            bool _2595 = false;
-            if (_2589)
+            bool _2603 = false;
+            if (_2597)
             {
-                _2595 = m.kind != 4.0;
+                _2603 = m.kind != 4.0;
             }
             else
             {
-                _2595 = _2589;
+                _2603 = _2597;
             }
-            if (_2595)
+            if (_2603)
             {
                 alive = true;
                 level++;
@@ -1191,26 +1133,26 @@ vec3 sb_trace(Ray primary)
                     float ior = sb_ior(hit.material);
                     if (entering)
                     {
-                        _2618 = 1.0 / ior;
+                        _2626 = 1.0 / ior;
                     }
                     else
                     {
-                        _2618 = ior;
+                        _2626 = ior;
                     }
-                    float eta = _2618;
+                    float eta = _2626;
                     vec3 refracted = refract(ray.dir, n, eta);
                     if (dot(refracted, refracted) > 0.0)
                     {
                         float f0 = (ior - 1.0) / (ior + 1.0);
                         if (entering)
                         {
-                            _2646 = cos_i;
+                            _2654 = cos_i;
                         }
                         else
                         {
-                            _2646 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
+                            _2654 = clamp(-dot(normalize(refracted), n), 0.0, 1.0);
                         }
-                        vec3 fresnel = sb_fresnel_schlick(_2646, vec3(f0 * f0));
+                        vec3 fresnel = sb_fresnel_schlick(_2654, vec3(f0 * f0));
                         Pending next = Pending(Ray(p + ((-n) * lift), normalize(refracted)), (coeff * (vec3(1.0) - fresnel)) * albedo);
                         for (int i_1 = 0; i_1 < 4; i_1++)
                         {

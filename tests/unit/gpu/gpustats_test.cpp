@@ -95,8 +95,8 @@ TEST(GpuStats, SmallSceneCompilesSmallerThanLite) {
 
 // Issue 27's target: every shipped variant of lite and pro at 2 waves or more per SIMD on GCN
 // (gfx6-gfx9: at most 128 VGPRs), and no spilled register or scratch memory on any family.
-// At 8 trace-stack entries pro held 172 VGPRs and spilled 47 on gfx1100; pro-glsl100es, with
-// a `return` in each leaf of its table functions, held 144 and spilled 20 VGPRs and 7 SGPRs.
+// At 8 trace-stack entries pro held 172 VGPRs and spilled 47 on gfx1100; pro-glsl100es, its
+// sphere groups read through a chain of early returns, held 144 and spilled 20 VGPRs and 7 SGPRs.
 TEST(GpuStats, ShippedVariantsRunTwoWavesOnGcnWithoutSpills) {
   std::vector<GpuProgram> programs;
   for (const char* scene : {"lite", "pro"}) {

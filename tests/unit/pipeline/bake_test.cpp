@@ -175,8 +175,9 @@ TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
   EXPECT_TRUE(contains(text, "mat4 sb_sphere_group_at(int i) {"));
   EXPECT_FALSE(contains(text, "const vec4 sb_sphere["));  // no constant arrays in ES 1.00
   EXPECT_TRUE(contains(text, "mat3 sb_tri_at(int i) {"));
-  // One leaf per group in the lookup tree, and one exit: a `return` in each leaf made AMD's
-  // compiler keep a group alive across the trace loop (GpuStats.ShippedVariants...).
+  // One leaf per group in the lookup tree, which is structured: every `if` has its `else`, so
+  // no leaf falls through to the next rows (with fall-through, AMD's compiler kept a group alive
+  // across the trace loop: GpuStats.ShippedVariantsRunTwoWavesOnGcnWithoutSpills).
   const std::size_t begin = text.find("mat4 sb_sphere_group_at(int i) {");
   const std::string body = text.substr(begin, text.find("\n}\n", begin) - begin);
   auto count = [&](const std::string& what) {
@@ -186,8 +187,11 @@ TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
     }
     return n;
   };
-  EXPECT_EQ(count("row = mat4("), 27u);
-  EXPECT_EQ(count("return"), 1u);
+  EXPECT_EQ(count("return mat4("), 27u);
+  EXPECT_EQ(count("if ("), 26u);
+  EXPECT_EQ(count("} else {"), 26u);
+  // The other tables keep the short form: a chain of early returns.
+  EXPECT_TRUE(contains(text, "if (i == 0) return 2;")) << "sb_sphere_mat_at";
 }
 
 TEST(BakeTest, ShadowsPinnedOffRemoveTheShadowCode) {
