@@ -67,7 +67,11 @@ bool collect_inputs(const GpuStatsArgs& a, std::vector<GpuProgram>* out, Diagnos
   for (const auto& scene_file : a.scenes) {
     auto scene = load_scene(scene_file, diags);
     if (!scene) return false;
-    auto baked = bake_scene(*scene, BakeOptions{default_shader_dir()}, diags);
+    // Baked as compile bakes it, NaN guard included (every variant has it: baked.h), so that the
+    // baseline differs from a variant only by what the pipeline does after the bake.
+    BakeOptions options{default_shader_dir()};
+    options.discard_nan = true;
+    auto baked = bake_scene(*scene, options, diags);
     if (!baked) return false;
     out->push_back({fs::path(scene_file).stem().string() + "/raw", baked->vertex.str(),
                     baked->fragment.str()});
@@ -117,7 +121,8 @@ void register_gpustats_command(CLI::App& app, CommandRunners& runners) {
       "instructions, latency and throughput estimates, pipeline creation time");
   cmd->add_option("inputs", args->inputs, "Variant directories or .frag files (beside .vert)")
       ->check(CLI::ExistingPath);
-  cmd->add_option("--scene", args->scenes, "Also measure this scene's raw baked master")
+  cmd->add_option("--scene", args->scenes,
+                  "Also measure this scene's raw baked master (NaN guard included)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--family", args->families,
                   "RADV families (default: all: " + family_names() + ")")
