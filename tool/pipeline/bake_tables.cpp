@@ -43,7 +43,7 @@ void SceneBaker::emit_table(const Table& t) {
   const SourceLoc& at = t.rows.front().origin;
   if (options_.table_functions) {
     line(t.type + " " + t.name + "_at(int i) {", at);
-    emit_table_tree(t, 0, t.rows.size(), "  ", t.type == "mat4");
+    emit_table_tree(t, 0, t.rows.size(), "  ", options_.structured_groups && t.type == "mat4");
     line("}", at);
     return;
   }
@@ -64,7 +64,7 @@ void SceneBaker::emit_table(const Table& t) {
 // carried a group around the trace loop (pro-glsl100es: 144 VGPRs on gfx6-gfx9, 20 spilled on
 // gfx11; 128 and none structured); every table structured held 104 but took SwiftShader's
 // first frame of pro 1.24x longer, and a single-exit form drew it 1.8x slower
-// (bench/results/gpustats.md, "After, part 5").
+// (bench/results/gpustats.md, "After, part 5"). Only at --opt none (BakeOptions).
 void SceneBaker::emit_table_tree(const Table& t, std::size_t lo, std::size_t hi,
                                  const std::string& indent, bool structured) {
   if (structured && hi - lo == 1) {

@@ -50,6 +50,12 @@ struct BakeOptions {
   // constants instead, for targets without constant arrays (GLSL ES 1.00): the scene loops
   // then stay loops (SB_SCENE_LOOP is not unrolled) rather than one copy per object.
   bool table_functions = false;
+  // With table_functions, the table of sphere groups (mat4 rows, read in the shadow loop) is a
+  // structured tree, each `if` with its `else` and a return in every leaf, instead of a chain
+  // that falls through to the next rows (bake_tables.cpp says why). Set at --opt none only:
+  // the other levels inline the lookups, where spirv-opt's merge of the returns left a loop
+  // with `continue` and phi copies that GLSL ES 1.00 cannot take.
+  bool structured_groups = false;
   // The variant computes in mediump only (compile --precision mediump): sets the flag SB_MEDIUMP,
   // so that the master's precision-dependent constants (the secondary-ray offsets) follow.
   bool mediump = false;

@@ -101,6 +101,7 @@ BakeOptions bake_options(const CompileOptions& options) {
   BakeOptions out{options.shader_dir};
   // Without constant arrays, tables become functions so that scene loops stay loops.
   out.table_functions = !target_info(options.target).constant_arrays;
+  out.structured_groups = out.table_functions && options.opt == OptLevel::None;
   out.mediump = options.force_mediump;
   out.discard_nan = true;
   return out;

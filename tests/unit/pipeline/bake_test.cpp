@@ -166,6 +166,7 @@ TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
   Scene scene = load("pro");
   BakeOptions options{kShaderDir};
   options.table_functions = true;
+  options.structured_groups = true;  // as compile bakes glsl100es at --opt none
   Diagnostics diags;
   auto baked = bake_scene(scene, options, diags);
   ASSERT_TRUE(baked) << format_diagnostics(diags);
@@ -192,6 +193,16 @@ TEST(BakeTest, TableFunctionsReadSpheresFourAtATime) {
   EXPECT_EQ(count("} else {"), 26u);
   // The other tables keep the short form: a chain of early returns.
   EXPECT_TRUE(contains(text, "if (i == 0) return 2;")) << "sb_sphere_mat_at";
+  // So do the groups at the levels that inline (size, speed).
+  options.structured_groups = false;
+  baked = bake_scene(scene, options, diags);
+  ASSERT_TRUE(baked) << format_diagnostics(diags);
+  const std::string inlined = baked->fragment.str();
+  const std::size_t from = inlined.find("mat4 sb_sphere_group_at(int i) {");
+  ASSERT_NE(from, std::string::npos);
+  const std::string group = inlined.substr(from, inlined.find("\n}\n", from) - from);
+  EXPECT_FALSE(contains(group, "else")) << group;
+  EXPECT_TRUE(contains(group, "if (i == 1) return mat4(")) << group;
 }
 
 TEST(BakeTest, ShadowsPinnedOffRemoveTheShadowCode) {
