@@ -421,6 +421,31 @@ TEST(CompileErrorTest, AFailingStageWritesNothingFromTheCli) {
   EXPECT_TRUE(fs::is_empty(out.parent_path())) << "a temporary was left behind";
 }
 
+// The same when the master is fine for glslang but its GLSL 1.20 output is not: a bit cast
+// (GLSL 3.30) comes through SPIR-V and SPIRV-Cross, and the emitted text's validation under
+// GLSL 1.20's rules refuses it, after every stage has run.
+TEST(CompileErrorTest, ALateStageFailingWritesNothingFromTheCli) {
+  const fs::path dir = broken_shader_dir(
+      "cli_late_stage", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
+      "float denom = dot(plane.xyz, ray.dir) + float(floatBitsToUint(plane.x) & 0u);");
+  const fs::path out = temp_dir("cli_late_stage_out") / "out";
+  const std::string log = out.string() + ".log";
+  const std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
+                          (source_dir() / "variants/lite.json").string() +
+                          " --target glsl120 --shader-dir " + dir.string() + " -o " + out.string() +
+                          " --depfile " + (out.string() + ".d") + " 2>" + log;
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  std::string error;
+  const auto text = read_file(log, &error);
+  ASSERT_TRUE(text) << error;
+  EXPECT_NE(text->find("rejected the emitted fragment shader"), std::string::npos) << *text;
+  EXPECT_NE(text->find("floatBitsToUint"), std::string::npos) << *text;
+  fs::remove(log);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".d"));
+  EXPECT_TRUE(fs::is_empty(out.parent_path())) << "a temporary was left behind";
+}
+
 TEST(CompileErrorTest, UnknownTargetIsAnErrorFromTheCli) {
   const fs::path never = temp_dir("unknown_target") / "never_written";
   std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
