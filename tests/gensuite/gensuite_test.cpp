@@ -217,6 +217,43 @@ TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
   }
 }
 
+// Another, found by session 16's sweep: seed 629 shrunk to 3 objects, the camera inside glass
+// far from the origin. The BVH against the flat loops is within the shape bound's share (1.67%
+// of pixels over 2/255, max 5/255) but changes 62% of the pixels at all, past the bound's half
+// (kShapeChangedShare), so it fails the clause that fails a frame off everywhere. Every ray goes
+// through the glass at large coordinates, where the driver's fused multiply-adds, which differ
+// by the code's shape, move many pixels one step. With `precise` the two are identical.
+TEST(KnownFailure, Seed629BvhVsFlatInGlassChangesMostPixels) {
+  Diagnostics diags;
+  auto scene = load_scene(fs::path(SB_TEST_DATA_DIR) /
+                              "gensuite/known_failures/seed629-bvh-vs-flat-camera-in-glass.json",
+                          diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  CheckOptions options;
+  options.shader_dir = kSourceDir / "shaders_src";
+  options.egl = false;
+  options.reference = false;
+  options.opt_levels = false;
+  options.only = "bvh vs flat (raw)";
+  SceneReport report = check_scene(*scene, options);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  for (const char* what : {"bvh vs flat (raw)", "bvh vs flat (raw), precise"}) {
+    int frames = 0, outside = 0;
+    for (const Comparison& c : report.comparisons) {
+      if (c.what != what) continue;
+      ++frames;
+      outside += !within_bound(c);
+    }
+    ASSERT_EQ(frames, report.frames) << what;
+    if (std::string(what).find("precise") != std::string::npos) {
+      EXPECT_EQ(outside, 0) << what << ": owed identical";
+    } else {
+      EXPECT_GT(outside, 0) << what << " now passes its bound: seed 629 is fixed; move it to "
+                            << "tests/data/gensuite/ and its row in README.md there";
+    }
+  }
+}
+
 // The rotation of the other --opt levels reaches every target at every level within the seeds
 // that both builds run.
 TEST(Generator, FirstSeedsHoldEveryTargetAtEveryLevel) {
