@@ -179,42 +179,50 @@ INSTANTIATE_TEST_SUITE_P(Shrunk, Regression, ::testing::ValuesIn(regression_file
                          });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Regression);
 
+// Runs `what` and `what, precise` on a known failure: the first must break its bound on some
+// frame (else `fixed` says what to do), the second must be identical on every frame.
+void expect_known_failure(const std::string& file, const std::string& what, int width, int height,
+                          const std::string& fixed) {
+  Diagnostics diags;
+  auto scene = load_scene(fs::path(SB_TEST_DATA_DIR) / "gensuite/known_failures" / file, diags);
+  ASSERT_TRUE(scene) << format_diagnostics(diags);
+  CheckOptions options;
+  options.shader_dir = kSourceDir / "shaders_src";
+  if (width > 0) {
+    options.width = width;
+    options.height = height;
+  }
+  options.egl = false;
+  options.reference = false;
+  options.opt_levels = false;
+  options.only = what;
+  SceneReport report = check_scene(*scene, options);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  for (const std::string& kind : {what, what + ", precise"}) {
+    int frames = 0, outside = 0;
+    for (const Comparison& c : report.comparisons) {
+      if (c.what != kind) continue;
+      ++frames;
+      outside += !within_bound(c);
+    }
+    ASSERT_EQ(frames, report.frames) << kind;
+    if (kind != what) {
+      EXPECT_EQ(outside, 0) << kind << ": owed identical";
+    } else {
+      EXPECT_GT(outside, 0) << kind << " now passes its bound: " << fixed;
+    }
+  }
+}
+
 // A known failure, kept in the suite so that it fails the day it starts passing (then move the
 // scene up into tests/data/gensuite/ and the exception in docs/scene-format.md goes): seed 2015
 // shrunk, a tilted plane and a sphere at x, z = 33136 with "origin": "world", whose texture bake
 // and code bake are other shapes of the same code and break the shape bound there (5.2% of pixels
 // over 2/255 at 80x60; bench/results/gensuite.md, session 11). With `precise` they are identical.
 TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
-  Diagnostics diags;
-  auto scene = load_scene(
-      fs::path(SB_TEST_DATA_DIR) / "gensuite/known_failures/seed2015-texture-vs-code.json", diags);
-  ASSERT_TRUE(scene) << format_diagnostics(diags);
-  CheckOptions options;
-  options.shader_dir = kSourceDir / "shaders_src";
-  options.width = 80;
-  options.height = 60;
-  options.egl = false;
-  options.reference = false;
-  options.opt_levels = false;
-  options.only = "texture vs code (raw)";
-  SceneReport report = check_scene(*scene, options);
-  ASSERT_TRUE(report.error.empty()) << report.error;
-  for (const char* what : {"texture vs code (raw)", "texture vs code (raw), precise"}) {
-    int frames = 0, outside = 0;
-    for (const Comparison& c : report.comparisons) {
-      if (c.what != what) continue;
-      ++frames;
-      outside += !within_bound(c);
-    }
-    ASSERT_EQ(frames, report.frames) << what;
-    if (std::string(what).find("precise") != std::string::npos) {
-      EXPECT_EQ(outside, 0) << what << ": owed identical";
-    } else {
-      EXPECT_GT(outside, 0)
-          << what << " now passes its bound: seed 2015 is fixed; move it to "
-          << "tests/data/gensuite/ and drop the exception in docs/scene-format.md";
-    }
-  }
+  expect_known_failure("seed2015-texture-vs-code.json", "texture vs code (raw)", 80, 60,
+                       "seed 2015 is fixed; move it to tests/data/gensuite/ and drop the "
+                       "exception in docs/scene-format.md");
 }
 
 // Another, found by session 16's sweep: seed 629 shrunk to 3 objects, the camera inside glass
@@ -224,34 +232,9 @@ TEST(KnownFailure, Seed2015TextureVsCodeBreaksTheShapeBound) {
 // through the glass at large coordinates, where the driver's fused multiply-adds, which differ
 // by the code's shape, move many pixels one step. With `precise` the two are identical.
 TEST(KnownFailure, Seed629BvhVsFlatInGlassChangesMostPixels) {
-  Diagnostics diags;
-  auto scene = load_scene(fs::path(SB_TEST_DATA_DIR) /
-                              "gensuite/known_failures/seed629-bvh-vs-flat-camera-in-glass.json",
-                          diags);
-  ASSERT_TRUE(scene) << format_diagnostics(diags);
-  CheckOptions options;
-  options.shader_dir = kSourceDir / "shaders_src";
-  options.egl = false;
-  options.reference = false;
-  options.opt_levels = false;
-  options.only = "bvh vs flat (raw)";
-  SceneReport report = check_scene(*scene, options);
-  ASSERT_TRUE(report.error.empty()) << report.error;
-  for (const char* what : {"bvh vs flat (raw)", "bvh vs flat (raw), precise"}) {
-    int frames = 0, outside = 0;
-    for (const Comparison& c : report.comparisons) {
-      if (c.what != what) continue;
-      ++frames;
-      outside += !within_bound(c);
-    }
-    ASSERT_EQ(frames, report.frames) << what;
-    if (std::string(what).find("precise") != std::string::npos) {
-      EXPECT_EQ(outside, 0) << what << ": owed identical";
-    } else {
-      EXPECT_GT(outside, 0) << what << " now passes its bound: seed 629 is fixed; move it to "
-                            << "tests/data/gensuite/ and its row in README.md there";
-    }
-  }
+  expect_known_failure("seed629-bvh-vs-flat-camera-in-glass.json", "bvh vs flat (raw)", 0, 0,
+                       "seed 629 is fixed; move it to tests/data/gensuite/ with its row in the "
+                       "README there, and drop its sentence in docs/fidelity.md");
 }
 
 // The rotation of the other --opt levels reaches every target at every level within the seeds
