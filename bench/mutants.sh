@@ -40,6 +40,7 @@ MUTANTS=(
 "cache-key-drops-opt@@tool/build/cache.cpp@@s/\" opt \" \+ std::string\(opt_level_name\(options\.opt\)\)/std::string(\" opt\")/@@CacheKey\.|CacheTest\.@@the cache key leaves out --opt"
 "texture-side-16384@@tool/core/limits.h@@s/kMaxTextureSide = 8192;/kMaxTextureSide = 16384;/@@DocumentedLimits\.@@textures may be 16384 a side"
 "include-depth-64@@tool/core/limits.h@@s/kMaxIncludeDepth = 32;/kMaxIncludeDepth = 64;/@@DocumentedLimits\.@@#include may nest 64 deep"
+"data-texture-rows-4096@@tool/core/limits.h@@s/kMaxDataTextureRows = 2048;/kMaxDataTextureRows = 4096;/@@DocumentedLimits\.@@a data texture may have 4096 rows"
 "png-side-32768@@runtime/limits.h@@s/kMaxImageSide = 16384;/kMaxImageSide = 32768;/@@DocumentedLimits\.@@a PNG may be 32768 a side"
 "fixup-mediump-ignored@@tool/pipeline/fixups.cpp@@s/precision_fallback\(lines, ctx\.force_mediump\)/precision_fallback(lines, false)/@@GoldenFlavoursTest|Mediump|mediump|CompileTest\.|GlslOutput@@the ES fix-up ignores --precision mediump"
 "fixup-keeps-fragdata@@tool/pipeline/fixups.cpp@@s/replace_all\(text, \"gl_FragData\[0\]\", \"gl_FragColor\"\);//@@GoldenVariantsTest|CompileTest\.|GlslOutput@@glsl120 and glsl100es keep gl_FragData[0]"

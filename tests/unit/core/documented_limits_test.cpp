@@ -11,6 +11,7 @@
 #include "core/diagnostics.h"
 #include "core/fsutil.h"
 #include "core/image.h"
+#include "pipeline/bake.h"
 #include "pipeline/preprocess.h"
 #include "scene/scene.h"
 #include "support/temp_dir.h"
@@ -181,6 +182,44 @@ TEST(DocumentedLimits, InputSize) {
       EXPECT_NE(error.find("over the input limit of 67108864 bytes"), std::string::npos) << error;
     }
   }
+}
+
+// A scene's data texture is at most 1024 x 2048 texels. Boxes in a BVH are the cheapest way to
+// fill it from JSON: each takes 108 texels (its 12 triangles and their nodes), so 19000 boxes
+// (2052002 texels) bake into 2048 rows, and 19500 (2106002) are refused at `geometry`, the
+// field that put the tables in a texture (rows are a power of two: 19500 boxes would take 4096).
+std::optional<BakedShader> bake_boxes(int n, std::string* errors) {
+  std::string objects;
+  for (int i = 0; i < n; ++i) {
+    objects += std::string(i ? ", " : "") + R"({"type": "box", "centre": [)" +
+               std::to_string(2 * (i % 200)) + ", " + std::to_string(2 * (i / 200)) +
+               R"(, 0], "size": [1, 1, 1], "material": "m"})";
+  }
+  const std::string text =
+      replaced(replaced(sb_test::kMinimalScene, "\"name\": \"t\",",
+                        R"("name": "t", "geometry": "texture", "acceleration": "bvh",)"),
+               R"({"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"})", objects);
+  Diagnostics diags;
+  auto scene = parse_scene(text, "limits.json", diags);
+  std::optional<BakedShader> baked;
+  if (scene)
+    baked = bake_scene(*scene, BakeOptions{fs::path(SB_SOURCE_DIR) / "shaders_src"}, diags);
+  *errors = format_diagnostics(diags);
+  return baked;
+}
+
+TEST(DocumentedLimits, DataTextureTexels) {
+  std::string errors;
+  auto baked = bake_boxes(19000, &errors);
+  ASSERT_TRUE(baked) << errors;
+  EXPECT_EQ(baked->data.width, 1024);
+  EXPECT_EQ(baked->data.height, 2048);
+  EXPECT_FALSE(bake_boxes(19500, &errors));
+  EXPECT_NE(errors.find("limits.json:2:"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("error: the scene's tables need 2106002 texels, more than the data "
+                        "texture's 1024x2048"),
+            std::string::npos)
+      << errors;
 }
 
 }  // namespace
