@@ -62,5 +62,30 @@ TEST(Fidelity, MixedLayoutAtExtremeScales) {
   check_scales("stiff scale_mixed", load_stiff("scale_mixed"), {1e-3, 1e4}, 96, 72);
 }
 
+// docs/fidelity.md's envelope: coordinates, measured from the default camera, within about 1e3
+// times the size of the objects they hold. The mixed layout's camera moved back along its line
+// of sight to 1e3 (unit-sized box, spheres and torus, 1e3 to 6.7e3 times their sizes away), its
+// field of view narrowed to keep the framing: within the stiff bound of float64. At 1e4 the row
+// is printed, not asserted: the edge the docs' "about" leaves open.
+TEST(Fidelity, ObjectsAThousandTimesTheirSizeFromTheCamera) {
+  for (double distance : {1e3, 1e4}) {
+    sb::Scene s = load_stiff("scale_mixed");
+    sb::CameraView& c = s.camera;
+    const double near = glm::length(c.position - c.target);
+    c.position = c.target + (c.position - c.target) * (distance / near);
+    const double half = std::tan(glm::radians(c.fov_y_deg) / 2.0) * near / distance;
+    c.fov_y_deg = glm::degrees(2.0 * std::atan(half));
+    const sb::ImageDiff d = diff2(render_master(s, 96, 72), render_float64(s, 96, 72));
+    const bool asserted = distance == 1e3;
+    const std::string row = "stiff scale_mixed, camera " + scale_name(distance) + " away, 96x72";
+    auto verdict = [&](bool pass) { return !asserted ? "measured" : pass ? "pass" : "FAIL"; };
+    print_row(row, "raw vs float64: PSNR (dB)", d.psnr, d.psnr, ">= 40", verdict(d.psnr >= 40.0));
+    print_row(row, "raw vs float64: share > 2/255", d.share_over, d.share_over, "<= 0.005",
+              verdict(d.share_over <= 0.005));
+    if (!asserted) continue;
+    EXPECT_GE(d.psnr, 40.0) << row << ": " << sb::format_diff(d);
+    EXPECT_LE(d.share_over, 0.005) << row << ": " << sb::format_diff(d);
+  }
+}
 }  // namespace
 }  // namespace sbst
