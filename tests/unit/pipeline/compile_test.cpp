@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -421,29 +422,68 @@ TEST(CompileErrorTest, AFailingStageWritesNothingFromTheCli) {
   EXPECT_TRUE(fs::is_empty(out.parent_path())) << "a temporary was left behind";
 }
 
-// The same when the master is fine for glslang but its GLSL 1.20 output is not: a bit cast
-// (GLSL 3.30) comes through SPIR-V and SPIRV-Cross, and the emitted text's validation under
-// GLSL 1.20's rules refuses it, after every stage has run.
-TEST(CompileErrorTest, ALateStageFailingWritesNothingFromTheCli) {
-  const fs::path dir = broken_shader_dir(
-      "cli_late_stage", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
-      "float denom = dot(plane.xyz, ray.dir) + float(floatBitsToUint(plane.x) & 0u);");
-  const fs::path out = temp_dir("cli_late_stage_out") / "out";
-  const std::string log = out.string() + ".log";
-  const std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
-                          (source_dir() / "variants/lite.json").string() +
-                          " --target glsl120 --shader-dir " + dir.string() + " -o " + out.string() +
-                          " --depfile " + (out.string() + ".d") + " 2>" + log;
-  EXPECT_NE(std::system(cmd.c_str()), 0);
+// Every file under dir (relative path -> contents).
+std::map<std::string, std::string> tree_of(const fs::path& dir) {
+  std::map<std::string, std::string> files;
   std::string error;
-  const auto text = read_file(log, &error);
-  ASSERT_TRUE(text) << error;
-  EXPECT_NE(text->find("rejected the emitted fragment shader"), std::string::npos) << *text;
-  EXPECT_NE(text->find("floatBitsToUint"), std::string::npos) << *text;
-  fs::remove(log);
-  EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out.string() + ".d"));
-  EXPECT_TRUE(fs::is_empty(out.parent_path())) << "a temporary was left behind";
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).string()] = read_file(e.path(), &error).value_or("?");
+  }
+  return files;
+}
+
+// The same when the master is fine for glslang and a later stage fails, each a real failure
+// of its own stage: SPIRV-Cross refusing an unsigned integer for GLSL 1.20; the emitted text's
+// validation under GLSL 1.20's rules refusing a bit cast (GLSL 3.30) that came through SPIR-V
+// and SPIRV-Cross; Mesa refusing to link a uniform array past its limit, after every other
+// stage has passed. Through the CLI, onto a new output path (nothing is created) and onto the
+// folder and depfile of an earlier good compile (nothing in them changes).
+TEST(CompileErrorTest, ALateStageFailingWritesNothingFromTheCli) {
+  struct Late {
+    const char *stage, *file, *from, *to, *message;
+  };
+  const Late cases[] = {
+      {"spirv_cross", "tracer.frag", "  vec3 color = sb_trace(sb_camera_ray(v_ray));",
+       "  vec3 color = sb_trace(sb_camera_ray(v_ray)) + float(uint(gl_FragCoord.x) * 3u);",
+       "error: SPIRV-Cross (glsl120): Unsigned integers are not supported on legacy targets"},
+      {"validation", "intersect.glsl", "float denom = dot(plane.xyz, ray.dir);",
+       "float denom = dot(plane.xyz, ray.dir) + float(floatBitsToUint(plane.x) & 0u);",
+       "rejected the emitted fragment shader"},
+      {"mesa", "tracer.frag", "void main() {\n  vec3 color = sb_trace(sb_camera_ray(v_ray));",
+       "uniform vec4 sb_big[8192];\nvoid main() {\n"
+       "  vec3 color = sb_trace(sb_camera_ray(v_ray)) + sb_big[int(gl_FragCoord.x)].xyz;",
+       "error: Mesa (OSMesa) rejected the variant:\nprogram link info log:\nerror: Too many "
+       "fragment shader default uniform block components"},
+  };
+  const fs::path root = temp_dir("cli_late_stage_out");
+  auto compile = [&](const fs::path& shaders, const fs::path& out, const fs::path& log) {
+    const std::string cmd = std::string(SB_SHADERBAKE_EXE) + " compile --scene " +
+                            (source_dir() / "variants/lite.json").string() +
+                            " --target glsl120 --shader-dir " + shaders.string() + " -o " +
+                            out.string() + " --depfile " + (out.string() + ".d") + " 2>" +
+                            log.string();
+    return std::system(cmd.c_str());
+  };
+  const fs::path good = root / "good";
+  ASSERT_EQ(compile(source_dir() / "shaders_src", good, root / "good.log"), 0);
+  fs::remove(root / "good.log");
+  const auto before = tree_of(root);
+  ASSERT_TRUE(before.count("good.d") && before.count("good/lite-glsl120.frag"));
+  for (const Late& c : cases) {
+    const fs::path dir =
+        broken_shader_dir(std::string("cli_late_") + c.stage, c.file, c.from, c.to);
+    for (const fs::path& out : {root / "new", good}) {
+      const fs::path log = temp_dir(std::string("cli_late_log_") + c.stage) / "log";
+      EXPECT_NE(compile(dir, out, log), 0) << c.stage;
+      std::string error;
+      const auto text = read_file(log, &error);
+      ASSERT_TRUE(text) << error;
+      EXPECT_NE(text->find(c.message), std::string::npos) << c.stage << ": " << *text;
+      EXPECT_EQ(tree_of(root), before) << c.stage << " onto " << out << ": a file was written";
+      EXPECT_FALSE(fs::exists(root / "new")) << c.stage;
+    }
+  }
 }
 
 TEST(CompileErrorTest, UnknownTargetIsAnErrorFromTheCli) {
