@@ -140,6 +140,11 @@ void main() {
     // conductor with n = u_a.xyz, k = u_b.xyz.
     float c = ray.origin.x;
     r = vec4(sb_fresnel_schlick(c, vec3(u_a.w)).x, sb_fresnel_conductor(c, u_a.xyz, u_b.xyz));
+  } else if (u_mode == 10) {
+    // trace.glsl's offset: the hit point, the hit ray's origin and the hit's scale.
+    float torus = sb_torus_scale(u_a.yz);
+    r = vec4(sb_offset_length(ray.origin, ray.dir, u_a.x), torus,
+             sb_offset_length(ray.origin, ray.dir, torus), 0.0);
   }
   o_result = r;
 }

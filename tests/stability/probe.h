@@ -26,8 +26,11 @@ enum class ProbeMode {
   Secondary = 7,    // sphere a hit (r.x), then its reflected (r.y, shadow test r.w) and
                     // refracted (r.z) rays' t
   TrianglesMT = 8,  // as Triangles, with the master's former Moller-Trumbore (det > 1e-12)
-  Fresnel = 9       // fresnel.glsl at cos = origin.x: r.x = Schlick (f0 = a.w), r.yzw = the
+  Fresnel = 9,      // fresnel.glsl at cos = origin.x: r.x = Schlick (f0 = a.w), r.yzw = the
                     // conductor (n = a.xyz, k = b.xyz)
+  Offset = 10       // common.glsl's offset rule, p = origin, from = dir: r.x =
+                    // sb_offset_length(p, from, a.x), r.y = sb_torus_scale(a.yz), r.z =
+                    // sb_offset_length(p, from, sb_torus_scale(a.yz))
 };
 
 struct ProbeRay {
