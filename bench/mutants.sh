@@ -18,7 +18,7 @@ OUT="${SB_MUTANTS_OUT:-$SRC/bench/results/mutants.md}"
 JOBS="${SB_MUTANTS_JOBS:-2}"
 SCRATCH="$(mktemp -d /tmp/sb-mutants.XXXXXX)"
 TREE="${SB_MUTANTS_TREE:-$SCRATCH/src}"
-TARGETS="shaderbake shaderbake_tests shaderbake_gensuite_tests"
+TARGETS="shaderbake shaderbake_tests shaderbake_gensuite_tests shaderbake_stability"
 
 cleanup() {
   if [ "${SB_MUTANTS_KEEP:-0}" = 1 ]; then echo "kept $SCRATCH"; return; fi
@@ -48,6 +48,8 @@ MUTANTS=(
 "bvh-box-no-margin@@shaders_src/bvh.glsl@@s/c\.hit\.t \+ sb_bvh_margin\(c\.hit\.t, origin_scale\)\)/c.hit.t)/@@CoincidentSurfaces\.|Regression.*bvh_@@a box just beyond the best hit is skipped, though it may hold an earlier object within the margin"
 "reference-ignores-origin@@tool/reference/reference.cpp@@s/kEpsRel \* std::max\(best_t, origin_scale\)/kEpsRel * best_t/@@CoincidentSurfaces\.|Reference\.@@the float64 reference's coincidence margin ignores the ray origin"
 "reference-no-shadows@@tool/reference/reference.cpp@@s/if \(s_\.shadows && occluded/if (false \&\& occluded/@@Reference\.|AnalyticShading\.@@the float64 reference draws no shadows"
+"offset-rel-doubled@@shaders_src/common.glsl@@s/const float SB_EPS_REL = 3\.814697265625e-06;/const float SB_EPS_REL = 7.62939453125e-06;/@@StabilityOffset\.@@secondary rays leave from 2^-17 instead of 2^-18 of the hit's lengths (highp)"
+"torus-cap-2-7@@shaders_src/torus.glsl@@s/1024\.0 \* radii\.y\)/2048.0 * radii.y)/@@StabilityOffset\.@@a thin torus's offset capped at 2^-7 r instead of 2^-8 r"
 "image-diff-threshold@@tool/core/image.cpp@@s/if \(pixel_max > threshold\) \+\+d\.pixels_over;/if (pixel_max > threshold + 1) ++d.pixels_over;/@@CompareImages\.|ImageTest\.@@compare_images counts a pixel over the threshold only one step later"
 )
 
