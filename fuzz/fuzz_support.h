@@ -8,20 +8,29 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace sb::fuzz {
 
-// A folder of this process's own under the temporary directory, made once.
+// A folder of this process's own under the temporary directory, made once and removed when the
+// process exits normally (libFuzzer's -runs and -max_total_time end through exit()).
 inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d =
-        std::filesystem::temp_directory_path() / ("shaderbake-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Scratch {
+    std::filesystem::path path;
+    Scratch()
+        : path(std::filesystem::temp_directory_path() /
+               ("shaderbake-fuzz-" + std::to_string(::getpid()))) {
+      std::filesystem::create_directories(path);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Scratch dir;
+  return dir.path;
 }
 
 inline std::string as_text(const std::uint8_t* data, std::size_t size) {

@@ -21,6 +21,7 @@
 #include "render/render.h"
 #include "scene/scene.h"
 #include "support/render_request.h"
+#include "support/temp_dir.h"
 
 namespace sbst {
 namespace {
@@ -192,9 +193,7 @@ TEST(StabilityScene, StiffScenesAgainstFloat64) {
 std::filesystem::path shader_dir(Formulas f) {
   if (f == Formulas::Robust) return kShaderDir;
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("shaderbake_thesis_shaders_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(d);
+    auto d = sb::test::fresh_temp_dir("shaderbake_thesis_shaders");  // removed at exit
     std::filesystem::copy(kShaderDir, d);
     std::filesystem::copy_file(kShaderDir / "intersect_thesis.glsl", d / "intersect.glsl",
                                std::filesystem::copy_options::overwrite_existing);

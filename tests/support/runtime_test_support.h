@@ -84,6 +84,30 @@ inline std::string lite_build_key() {
   return sb::sha256_hex(all).substr(0, 16);
 }
 
+// The shared lite builds of other keys (an earlier binary, a shader edit) that no test process
+// has used for an hour are removed, each under its own lock, so the temp dir keeps about one
+// build per tree in use instead of one per edit (the rule ccache's cleanup follows: least
+// recently used first). `keep` is this process's own.
+inline void prune_stale_lite_builds(const fs::path& keep) {
+  std::error_code ec;
+  const std::string stem = "sb-rt-lite-" + std::to_string(::getuid()) + "-";
+  const auto cutoff = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+    const fs::path dir = e.path();
+    if (dir.filename().string().rfind(stem, 0) != 0 || dir == keep || !e.is_directory(ec)) continue;
+    const auto used = fs::last_write_time(dir, ec);
+    if (ec || used > cutoff) continue;
+    const std::string lock_path = dir.string() + ".lock";
+    const int lock = ::open(lock_path.c_str(), O_CREAT | O_RDWR, 0600);
+    if (lock < 0) continue;
+    if (::flock(lock, LOCK_EX | LOCK_NB) == 0) {
+      fs::remove_all(dir, ec);
+      fs::remove(lock_path, ec);
+    }
+    ::close(lock);
+  }
+}
+
 // The lite variants (all four targets) with manifest and textures, built once per CLI binary.
 // Tests must not modify it: copy_variants() gives a private copy.
 inline fs::path lite_variants() {
@@ -107,7 +131,9 @@ inline fs::path lite_variants() {
         ADD_FAILURE() << "shaderbake build lite failed:\n" << r.out << r.err;
       }
     }
+    fs::last_write_time(shared, fs::file_time_type::clock::now(), ec);  // used now
     if (lock >= 0) ::close(lock);
+    prune_stale_lite_builds(shared);
     return shared;
   }();
   return dir;
