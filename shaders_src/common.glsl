@@ -5,10 +5,11 @@ const float SB_PI = 3.14159265358979;
 // 2^-18 (64 float32 ulps) of the largest number the hit point was computed from: its
 // coordinates, those of the ray that found it (the hit point's rounding grows with both
 // |origin| and t), and the hit's own scale (Hit.scale: a sphere's radius, since a point on it
-// is known only to float32's spacing at its own size; a torus's sb_torus_scale; 0 for planes,
-// discs, triangles and sphere rows (P, k)). Every term is a length of the scene, so the offset scales with it and a scene in
-// other units is the same picture (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is
-// no absolute floor (highp's SB_EPS is only a guard against an offset of 0). No acne and no
+// is known only to float32's spacing at its own size; a ring's R + r, capped for a thin one;
+// 0 for planes, discs, triangles and sphere rows (P, k)). Every term is a length of the
+// scene, so the offset scales with it and a scene in other units is the same picture
+// (tests/stability/scale_test.cpp: k = 1e-3..1e4); there is no absolute floor (highp's SB_EPS
+// is only a guard against an offset of 0). No acne and no
 // leaks far out or on huge objects, without a gap that shows (tests/stability: acne, leaks,
 // the scene moved to 1e2..1e5, spheres of radius 1e-3..1e5). The same 2^-18 is what tells two
 // hits apart (sb_nearer in scene.glsl).
