@@ -75,16 +75,13 @@ void expect_near_rel(double got, double want, double rel, const std::string& wha
 }
 
 TEST(StabilityOffset, TheRuleAtItsDocumentedConstants) {
-  std::vector<ProbeRay> rays;
-  for (const OffsetCase& c : kCases) rays.push_back({vec3(c.p), vec3(c.from)});
   // One probe run per case: the scale and radii are uniforms.
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const OffsetCase& c = kCases[i];
+  for (const OffsetCase& c : kCases) {
     ProbeParams params;
     params.mode = ProbeMode::Offset;
     params.a = vec4(static_cast<float>(c.scale), static_cast<float>(c.radii.x),
                     static_cast<float>(c.radii.y), 0.0f);
-    const vec4 r = probe(Formulas::Robust, {rays[i]}, params)[0];
+    const vec4 r = probe(Formulas::Robust, {ProbeRay{vec3(c.p), vec3(c.from)}}, params)[0];
     // float32: each input is within 2^-24 of its double, so the shader's lengths are too.
     expect_near_rel(r.x, c.length, 1e-6, std::string("shader, ") + c.what);
     expect_near_rel(r.y, c.torus_scale, 1e-6, std::string("shader torus scale, ") + c.what);
